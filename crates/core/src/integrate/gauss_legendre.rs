@@ -1,0 +1,61 @@
+//! The 2-stage Gauss–Legendre collocation method: implicit, order 4, A-stable and symplectic,
+//! so for this Hamiltonian system (constant gravity, no damping) its energy error stays
+//! bounded instead of drifting. Its stage equations are solved by fixed-point iteration to
+//! round-off; for the real-time sub-step that takes a handful of iterations.
+
+use crate::State;
+use crate::scalar::{Real, all_finite4, axpy};
+
+/// `√3/6`, from the Gauss–Legendre nodes `c = ½ ∓ √3/6`.
+const SQRT3_OVER_6: f64 = 0.288_675_134_594_812_9;
+const A11: f64 = 0.25;
+const A12: f64 = 0.25 - SQRT3_OVER_6;
+const A21: f64 = 0.25 + SQRT3_OVER_6;
+const A22: f64 = 0.25;
+
+/// Fixed-point iterations allowed per step before the last iterate is taken as it is.
+pub const GL4_MAX_ITERATIONS: u32 = 40;
+
+/// One Gauss–Legendre step of `h_secs`; returns the fixed-point iterations it took.
+///
+/// Solves `k₁ = f(x + h(a₁₁k₁ + a₁₂k₂))`, `k₂ = f(x + h(a₂₁k₁ + a₂₂k₂))`, then
+/// `x ← x + h/2·(k₁ + k₂)`. Iteration stops when the stage update, relative to each
+/// component's size, reaches round-off or stops shrinking.
+#[inline]
+pub fn gauss_legendre_step<S: Real>(
+    f: impl Fn(&State<S>) -> State<S>,
+    x: &mut State<S>,
+    h_secs: f64,
+) -> u32 {
+    let h = S::splat(h_secs);
+    let (a11, a12, a21, a22) = (S::splat(A11), S::splat(A12), S::splat(A21), S::splat(A22));
+    let one = S::splat(1.0);
+    let mut k1 = f(x);
+    let mut k2 = k1;
+    let mut previous_change = f64::INFINITY;
+    let mut iterations = 0;
+    while iterations < GL4_MAX_ITERATIONS {
+        iterations += 1;
+        let y1: State<S> = std::array::from_fn(|i| x[i] + h * (a11 * k1[i] + a12 * k2[i]));
+        let y2: State<S> = std::array::from_fn(|i| x[i] + h * (a21 * k1[i] + a22 * k2[i]));
+        let (next1, next2) = (f(&y1), f(&y2));
+        let mut change = 0.0_f64;
+        for i in 0..4 {
+            let scale = one + x[i].abs();
+            change = change
+                .max((h * (next1[i] - k1[i]) / scale).max_abs())
+                .max((h * (next2[i] - k2[i]) / scale).max_abs());
+        }
+        (k1, k2) = (next1, next2);
+        let converged = change <= 2.0 * f64::EPSILON;
+        let stalled = iterations > 2 && change >= previous_change;
+        if converged || stalled || !all_finite4(&k1) {
+            break;
+        }
+        previous_change = change;
+    }
+    let half_h = S::splat(0.5 * h_secs);
+    let sum: State<S> = std::array::from_fn(|i| k1[i] + k2[i]);
+    *x = axpy(x, half_h, &sum);
+    iterations
+}

@@ -1,0 +1,61 @@
+//! Integrators for `ẋ = f(x)` on the 4-component state, all allocation-free per step.
+//!
+//! | method | kind | order | use |
+//! |---|---|---|---|
+//! | [`rk4_step`] | explicit, fixed step | 4 | what the phone apps use |
+//! | [`gauss_legendre_step`] (`gl4`) | implicit, fixed step, symplectic | 4 | long real-time runs: energy error stays bounded |
+//! | [`Adaptive`] with [`Dopri5`] | explicit, adaptive 5(4) | 5 | scipy's `RK45`, same error norm and step control |
+//! | [`Adaptive`] with [`Dop853`] | explicit, adaptive 8(5,3), dense output | 8 | reference-grade trajectories |
+//!
+//! The fixed-step methods are generic over [`Real`](crate::Real), so they step many pendulums
+//! in SIMD lanes as readily as one.
+
+mod adaptive;
+mod dop853;
+mod dop853_coefficients;
+mod dopri5;
+mod gauss_legendre;
+mod rk4;
+mod sample;
+
+pub use adaptive::{Adaptive, AdaptivePair, IntegrationError, StepStats, Tolerances};
+pub use dop853::Dop853;
+pub use dopri5::Dopri5;
+pub use gauss_legendre::{GL4_MAX_ITERATIONS, gauss_legendre_step};
+pub use rk4::{rk4_step, rk4_step_batch};
+pub use sample::{Method, MethodSettings, SolveError, sample_trajectory};
+
+/// A fixed-step integrator, chosen at run time (the real-time stepper and the CLI).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FixedMethod {
+    /// Classic 4th-order Runge–Kutta.
+    Rk4,
+    /// 2-stage Gauss–Legendre, order 4, symplectic.
+    Gl4,
+}
+
+impl FixedMethod {
+    /// Advances `x` by one step of `h_secs` under `f`.
+    #[inline]
+    pub fn step(
+        self,
+        f: impl Fn(&crate::State) -> crate::State,
+        x: &mut crate::State,
+        h_secs: f64,
+    ) {
+        match self {
+            Self::Rk4 => rk4_step(f, x, h_secs),
+            Self::Gl4 => {
+                gauss_legendre_step(f, x, h_secs);
+            }
+        }
+    }
+
+    /// The name the CLI and the bindings use.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Rk4 => "rk4",
+            Self::Gl4 => "gl4",
+        }
+    }
+}

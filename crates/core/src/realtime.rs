@@ -1,0 +1,257 @@
+//! The stepper the browser calls once per animation frame: a fixed internal sub-step fed by
+//! an accumulator, a cap on long frames, gravity and damping settable between frames, a guard
+//! against non-finite steps, and the outer end's trace in a ring buffer. No allocation per frame.
+
+use crate::State;
+use crate::error::{ParamError, StateError};
+use crate::integrate::FixedMethod;
+use crate::model::{JointDamping, Model};
+use crate::params::{Params, validate_state};
+use crate::trace::TraceRing;
+use glam::DVec2;
+use thiserror::Error;
+
+/// How the real-time stepper integrates.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RealtimeConfig {
+    /// The integrator of each sub-step.
+    pub method: FixedMethod,
+    /// Internal sub-step, s. The default, 1/1000 s with `gl4`, was chosen by measurement
+    /// (`twolinks bench`, README "Benchmarks"): its energy error stays far below 1e-6 over an
+    /// hour at about 0.4 ms of CPU per simulated second.
+    pub substep_secs: f64,
+    /// Longest frame honoured, s; the rest of a longer frame (a hidden tab) is dropped, not
+    /// caught up.
+    pub max_frame_secs: f64,
+    /// Trace points kept.
+    pub trace_capacity: usize,
+    /// Simulated time between trace points, s (rounded to whole sub-steps).
+    pub trace_interval_secs: f64,
+}
+
+impl Default for RealtimeConfig {
+    fn default() -> Self {
+        Self {
+            method: FixedMethod::Gl4,
+            substep_secs: 1e-3,
+            max_frame_secs: 0.1,
+            trace_capacity: 4096,
+            trace_interval_secs: 2e-3,
+        }
+    }
+}
+
+/// A sub-step that went non-finite; the state was put back to the last good one.
+#[derive(Clone, Copy, Debug, PartialEq, Error)]
+#[error("a step at t = {t_secs} s went non-finite; kept the last good state")]
+pub struct StepFault {
+    /// Simulated time of the last good state, s.
+    pub t_secs: f64,
+}
+
+/// A frame time that cannot be honoured.
+#[derive(Clone, Copy, Debug, PartialEq, Error)]
+pub enum AdvanceError {
+    /// Negative, NaN or infinite.
+    #[error("frame_dt_secs must be a finite number >= 0 (got {0})")]
+    InvalidFrameDt(f64),
+}
+
+/// A setting of the stepper that broke its rule.
+#[derive(Clone, Copy, Debug, PartialEq, Error)]
+pub enum ConfigError {
+    /// A parameter or the initial state.
+    #[error(transparent)]
+    Param(#[from] ParamError),
+    /// The initial state.
+    #[error(transparent)]
+    State(#[from] StateError),
+    /// A field of [`RealtimeConfig`].
+    #[error("{field} must be a finite number > 0 (got {value})")]
+    Config {
+        /// Its name.
+        field: &'static str,
+        /// The rejected value.
+        value: f64,
+    },
+}
+
+/// What one [`RealtimeStepper::advance`] did.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct AdvanceReport {
+    /// Sub-steps taken.
+    pub substeps: u32,
+    /// Frame time beyond `max_frame_secs` that was dropped, s.
+    pub dropped_secs: f64,
+    /// Set when a sub-step went non-finite and was undone.
+    pub fault: Option<StepFault>,
+}
+
+/// One pendulum, stepped in real time.
+#[derive(Clone, Debug)]
+pub struct RealtimeStepper {
+    model: Model,
+    config: RealtimeConfig,
+    initial_state: State,
+    state: State,
+    t_secs: f64,
+    accumulator_secs: f64,
+    substeps_per_trace_point: u32,
+    substeps_since_trace_point: u32,
+    trace: TraceRing,
+}
+
+impl RealtimeStepper {
+    /// A stepper at `initial_state`, t = 0, undamped, with an empty trace.
+    pub fn new(
+        params: Params,
+        initial_state: State,
+        config: RealtimeConfig,
+    ) -> Result<Self, ConfigError> {
+        let model = Model::new(params)?;
+        validate_state(&initial_state)?;
+        for (field, value) in [
+            ("substep_secs", config.substep_secs),
+            ("max_frame_secs", config.max_frame_secs),
+            ("trace_interval_secs", config.trace_interval_secs),
+        ] {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(ConfigError::Config { field, value });
+            }
+        }
+        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // clamped to [1, 1e6]
+        let substeps_per_trace_point = (config.trace_interval_secs / config.substep_secs)
+            .round()
+            .clamp(1.0, 1e6) as u32;
+        let mut stepper = Self {
+            model,
+            config,
+            initial_state,
+            state: initial_state,
+            t_secs: 0.0,
+            accumulator_secs: 0.0,
+            substeps_per_trace_point,
+            substeps_since_trace_point: 0,
+            trace: TraceRing::new(config.trace_capacity),
+        };
+        stepper.record_trace_point();
+        Ok(stepper)
+    }
+
+    /// Advances by one animation frame of `frame_dt_secs` wall time (already scaled by any
+    /// time rate), capped at `max_frame_secs`. Whole sub-steps are taken; the remainder waits
+    /// in the accumulator for the next frame.
+    pub fn advance(&mut self, frame_dt_secs: f64) -> Result<AdvanceReport, AdvanceError> {
+        if !(frame_dt_secs.is_finite() && frame_dt_secs >= 0.0) {
+            return Err(AdvanceError::InvalidFrameDt(frame_dt_secs));
+        }
+        let honoured_secs = frame_dt_secs.min(self.config.max_frame_secs);
+        let mut report = AdvanceReport {
+            dropped_secs: frame_dt_secs - honoured_secs,
+            ..AdvanceReport::default()
+        };
+        let h = self.config.substep_secs;
+        self.accumulator_secs += honoured_secs;
+        while self.accumulator_secs >= h {
+            self.accumulator_secs -= h;
+            let last_good = self.state;
+            let model = &self.model;
+            self.config
+                .method
+                .step(|x| model.derivative(x), &mut self.state, h);
+            if !self.state.iter().all(|v| v.is_finite()) {
+                self.state = last_good;
+                self.accumulator_secs = 0.0;
+                report.fault = Some(StepFault {
+                    t_secs: self.t_secs,
+                });
+                break;
+            }
+            self.t_secs += h;
+            report.substeps += 1;
+            self.substeps_since_trace_point += 1;
+            if self.substeps_since_trace_point >= self.substeps_per_trace_point {
+                self.record_trace_point();
+            }
+        }
+        Ok(report)
+    }
+
+    fn record_trace_point(&mut self) {
+        self.substeps_since_trace_point = 0;
+        let (_, b_end) = self.model.ends(&self.state);
+        self.trace.push(b_end, self.t_secs);
+    }
+
+    /// Sets gravity, m/s² in the inertial frame (y up); effective from the next sub-step.
+    pub fn set_gravity(&mut self, gravity: DVec2) -> Result<(), ParamError> {
+        self.model.set_gravity(gravity)
+    }
+
+    /// Sets the joint damping.
+    pub fn set_damping(&mut self, damping: JointDamping) -> Result<(), ParamError> {
+        self.model.set_damping(damping)
+    }
+
+    /// Replaces the model constants (gravity included), keeping state, time and trace. On
+    /// error nothing changes.
+    pub fn set_params(&mut self, params: Params) -> Result<(), ParamError> {
+        let damping = self.model.damping();
+        let mut model = Model::new(params)?;
+        model.set_damping(damping)?;
+        self.model = model;
+        Ok(())
+    }
+
+    /// Jumps to `state` (time and trace go on). On error nothing changes.
+    pub fn set_state(&mut self, state: State) -> Result<(), StateError> {
+        validate_state(&state)?;
+        self.state = state;
+        Ok(())
+    }
+
+    /// Back to the initial state at t = 0 with an empty trace; model and gravity are kept.
+    pub fn reset(&mut self) {
+        self.state = self.initial_state;
+        self.t_secs = 0.0;
+        self.accumulator_secs = 0.0;
+        self.trace.clear();
+        self.record_trace_point();
+    }
+
+    /// Empties the trace, keeping the current point as its start.
+    pub fn clear_trace(&mut self) {
+        self.trace.clear();
+        self.record_trace_point();
+    }
+
+    /// The current state `(θa, θb, ωa, ωb)`.
+    pub fn state(&self) -> &State {
+        &self.state
+    }
+
+    /// Simulated time, s.
+    pub fn t_secs(&self) -> f64 {
+        self.t_secs
+    }
+
+    /// Total energy of the current state, J.
+    pub fn energy(&self) -> f64 {
+        self.model.energy(&self.state)
+    }
+
+    /// The model in use.
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    /// The configuration in use.
+    pub fn config(&self) -> &RealtimeConfig {
+        &self.config
+    }
+
+    /// The outer end's recent path.
+    pub fn trace(&self) -> &TraceRing {
+        &self.trace
+    }
+}

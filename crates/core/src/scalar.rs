@@ -1,0 +1,90 @@
+//! The number type the right-hand side and the fixed-step integrators are generic over, so the
+//! same code steps one pendulum in `f64` or many at once in SIMD lanes (a later issue adds
+//! lane types). Monomorphised for `f64`, it costs nothing over plain `f64` code.
+
+use std::ops::{Add, Div, Mul, Neg, Sub};
+
+/// A real number, or a bundle of them stepped in lock-step.
+pub trait Real:
+    Copy
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+{
+    /// The same value in every lane.
+    fn splat(value: f64) -> Self;
+    /// `(sin x, cos x)`.
+    fn sin_cos(self) -> (Self, Self);
+    /// `|x|`, lane-wise.
+    fn abs(self) -> Self;
+    /// The largest `|lane|`, as `f64`: for convergence tests (NaN lanes are skipped).
+    fn max_abs(self) -> f64;
+    /// Whether every lane is finite.
+    fn all_finite(self) -> bool;
+}
+
+impl Real for f64 {
+    #[inline(always)]
+    fn splat(value: f64) -> Self {
+        value
+    }
+    #[inline(always)]
+    fn sin_cos(self) -> (Self, Self) {
+        f64::sin_cos(self)
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        f64::abs(self)
+    }
+    #[inline(always)]
+    fn max_abs(self) -> f64 {
+        f64::abs(self)
+    }
+    #[inline(always)]
+    fn all_finite(self) -> bool {
+        self.is_finite()
+    }
+}
+
+impl Real for f32 {
+    #[inline(always)]
+    #[allow(clippy::cast_possible_truncation)] // f32 lanes are chosen for speed over precision
+    fn splat(value: f64) -> Self {
+        value as f32
+    }
+    #[inline(always)]
+    fn sin_cos(self) -> (Self, Self) {
+        f32::sin_cos(self)
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        f32::abs(self)
+    }
+    #[inline(always)]
+    fn max_abs(self) -> f64 {
+        f64::from(f32::abs(self))
+    }
+    #[inline(always)]
+    fn all_finite(self) -> bool {
+        self.is_finite()
+    }
+}
+
+/// `y + h·k`, component-wise.
+#[inline(always)]
+pub(crate) fn axpy<S: Real>(y: &[S; 4], h: S, k: &[S; 4]) -> [S; 4] {
+    [
+        y[0] + h * k[0],
+        y[1] + h * k[1],
+        y[2] + h * k[2],
+        y[3] + h * k[3],
+    ]
+}
+
+/// Whether every component of a state-shaped vector is finite.
+#[inline(always)]
+pub(crate) fn all_finite4<S: Real>(v: &[S; 4]) -> bool {
+    v[0].all_finite() && v[1].all_finite() && v[2].all_finite() && v[3].all_finite()
+}

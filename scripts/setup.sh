@@ -1,0 +1,99 @@
+#!/usr/bin/env bash
+# Installs everything this project needs on a fresh Debian 12 machine (root, package registries
+# only). Idempotent: each step checks first and stays quiet when its tool is already present.
+# See ../shared/TOOLCHAIN.md for why each fallback exists.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+WASM_BINDGEN_VERSION=0.2.130 # must equal the `wasm-bindgen` pin in Cargo.toml
+WEB_TOOLCHAIN=twolinks-web   # Debian's rustc-web 1.96 (sysroot /usr), linked into rustup
+WASM_LIB=/usr/lib/rustlib/wasm32-unknown-unknown/lib
+
+say() { printf 'setup: %s\n' "$*"; }
+fail() { printf 'setup: error: %s\n' "$*" >&2; exit 1; }
+export PATH="$HOME/.cargo/bin:$PATH"
+
+apt_updated=0
+apt_install() { # apt_install PACKAGE... : installs the ones that are missing
+  local missing=()
+  for pkg in "$@"; do dpkg -s "$pkg" >/dev/null 2>&1 || missing+=("$pkg"); done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  command -v apt-get >/dev/null || fail "apt-get not found; install ${missing[*]} by hand"
+  if [ $apt_updated -eq 0 ]; then apt-get update -qq >/dev/null; apt_updated=1; fi
+  say "installing ${missing[*]} (apt)"
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >/dev/null \
+    || fail "apt-get could not install ${missing[*]}"
+}
+
+# --- Native Rust (rustup's stable) -----------------------------------------------------------
+command -v cargo >/dev/null || fail "cargo not found: install Rust with rustup first"
+
+# --- Rust for wasm32-unknown-unknown ---------------------------------------------------------
+have_wasm_target() {
+  rustup target list --installed 2>/dev/null | grep -q '^wasm32-unknown-unknown$' && return 0
+  ls "$WASM_LIB"/libstd-*.rlib >/dev/null 2>&1
+}
+if ! have_wasm_target; then
+  # rustup's download host is unreachable here: build the wasm32 std from Debian's sources.
+  apt_install rustc-web cargo-web rust-web-src lld-19
+  say "building the wasm32 standard library from source (about 70 s)"
+  scratch=$(mktemp -d)
+  (
+    cd "$scratch"
+    export PATH="/usr/bin:$PATH" RUSTUP_TOOLCHAIN= RUSTC=/usr/bin/rustc CARGO=/usr/bin/cargo
+    /usr/bin/cargo init -q --lib --name wasm_std_seed .
+    RUSTC_BOOTSTRAP=1 /usr/bin/cargo build -q --release --target wasm32-unknown-unknown \
+      -Zbuild-std=std,panic_abort,panic_unwind
+    mkdir -p "$WASM_LIB"
+    find target/wasm32-unknown-unknown/release/deps -name '*.rlib' ! -name 'libwasm_std_seed*' \
+      -exec cp {} "$WASM_LIB"/ \;
+  ) || fail "building the wasm32 standard library failed"
+  rm -rf "$scratch"
+fi
+if [ -d /usr/lib/rustlib/x86_64-unknown-linux-gnu ] && [ ! -e /usr/lib/rustlib/x86_64-unknown-linux-gnu/bin/rust-lld ]; then
+  apt_install lld-19
+  mkdir -p /usr/lib/rustlib/x86_64-unknown-linux-gnu/bin
+  ln -sf /usr/lib/llvm-19/bin/lld /usr/lib/rustlib/x86_64-unknown-linux-gnu/bin/rust-lld
+fi
+if [ -x /usr/bin/rustc ] && ! rustup toolchain list 2>/dev/null | grep -q "^$WEB_TOOLCHAIN"; then
+  rustup toolchain link "$WEB_TOOLCHAIN" /usr
+fi
+
+# --- wasm-bindgen-cli and wasm-pack ----------------------------------------------------------
+if [ "$(wasm-bindgen --version 2>/dev/null)" != "wasm-bindgen $WASM_BINDGEN_VERSION" ]; then
+  say "installing wasm-bindgen-cli $WASM_BINDGEN_VERSION (about 4 min)"
+  cargo install -q wasm-bindgen-cli --version "$WASM_BINDGEN_VERSION" --force \
+    || fail "cargo install wasm-bindgen-cli $WASM_BINDGEN_VERSION failed"
+fi
+if ! command -v wasm-pack >/dev/null; then
+  say "installing wasm-pack (about 2 min)"
+  cargo install -q wasm-pack || fail "cargo install wasm-pack failed"
+fi
+
+# --- Browser for the end-to-end tests --------------------------------------------------------
+apt_install chromium chromium-driver
+
+# --- npm packages (vite, typescript, playwright, binaryen's wasm-opt) ------------------------
+if [ -f package-lock.json ]; then
+  if [ ! -d node_modules ] || [ package-lock.json -nt node_modules/.package-lock.json ]; then
+    say "installing npm packages"
+    npm ci --no-audit --no-fund --loglevel=error >/dev/null || fail "npm ci failed"
+  fi
+fi
+
+# --- Python packages for the reference derivation --------------------------------------------
+if ! python3 - <<'PY' 2>/dev/null
+import sys, importlib.metadata as md
+want = {}
+for line in open("tests/reference/requirements.txt"):
+    line = line.split("#")[0].strip()
+    if line:
+        name, version = line.split("==")
+        want[name] = version
+sys.exit(0 if all(md.version(n) == v for n, v in want.items()) else 1)
+PY
+then
+  say "installing Python packages for the reference (pip)"
+  python3 -m pip install -q --disable-pip-version-check -r tests/reference/requirements.txt \
+    || fail "pip could not install tests/reference/requirements.txt"
+fi
