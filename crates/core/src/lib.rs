@@ -20,6 +20,7 @@ pub mod params;
 pub mod realtime;
 pub mod scalar;
 pub mod trace;
+pub mod trig;
 
 pub use error::{ParamError, ParamRule, StateError};
 pub use model::{JointDamping, LinkPoints, Model};

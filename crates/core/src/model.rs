@@ -203,8 +203,7 @@ impl Model {
     #[inline(always)]
     pub fn derivative<S: Real>(&self, x: &State<S>) -> State<S> {
         let [theta_a, theta_b, omega_a, omega_b] = *x;
-        let (sin_a, cos_a) = theta_a.sin_cos();
-        let (sin_b, cos_b) = theta_b.sin_cos();
+        let ([sin_a, sin_b], [cos_a, cos_b]) = S::sin_cos_pair([theta_a, theta_b]);
         let cos_ab = cos_a * cos_b + sin_a * sin_b;
         let sin_ba = sin_b * cos_a - cos_b * sin_a;
         let [f_a, f_b] = self.speed_forcing(sin_a, cos_a, sin_b, cos_b, sin_ba, omega_a, omega_b);

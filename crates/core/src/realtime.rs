@@ -155,10 +155,9 @@ impl RealtimeStepper {
         while self.accumulator_secs >= h {
             self.accumulator_secs -= h;
             let last_good = self.state;
-            let model = &self.model;
             self.config
                 .method
-                .step(|x| model.derivative(x), &mut self.state, h);
+                .step(&self.model, &mut self.state, h);
             if !self.state.iter().all(|v| v.is_finite()) {
                 self.state = last_good;
                 self.accumulator_secs = 0.0;

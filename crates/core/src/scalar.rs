@@ -17,6 +17,12 @@ pub trait Real:
     fn splat(value: f64) -> Self;
     /// `(sin x, cos x)`.
     fn sin_cos(self) -> (Self, Self);
+    /// `sin_cos` of two values at once (the two link angles), vectorised where the type allows.
+    #[inline(always)]
+    fn sin_cos_pair(x: [Self; 2]) -> ([Self; 2], [Self; 2]) {
+        let ((s0, c0), (s1, c1)) = (x[0].sin_cos(), x[1].sin_cos());
+        ([s0, s1], [c0, c1])
+    }
     /// `|x|`, lane-wise.
     fn abs(self) -> Self;
     /// The largest `|lane|`, as `f64`: for convergence tests (NaN lanes are skipped).
@@ -32,7 +38,11 @@ impl Real for f64 {
     }
     #[inline(always)]
     fn sin_cos(self) -> (Self, Self) {
-        f64::sin_cos(self)
+        crate::trig::sin_cos(self)
+    }
+    #[inline(always)]
+    fn sin_cos_pair(x: [Self; 2]) -> ([Self; 2], [Self; 2]) {
+        crate::trig::sin_cos_lanes(x)
     }
     #[inline(always)]
     fn abs(self) -> Self {

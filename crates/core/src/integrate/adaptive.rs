@@ -2,6 +2,7 @@
 //! control (`scipy/integrate/_ivp/rk.py`), line for line, so that for the same tolerances our
 //! steps are the steps scipy's `solve_ivp` takes.
 
+use super::Rhs;
 use crate::State;
 use thiserror::Error;
 
@@ -54,7 +55,7 @@ pub trait AdaptivePair {
 
     /// Fills `k[1..]` from `k[0] = f(y)` and returns the step's new state; the pair's FSAL row
     /// receives `f(y_new)`. Returns the RHS evaluations made.
-    fn step(f: &mut impl FnMut(&State) -> State, y: &State, h: f64, k: &mut Stages)
+    fn step(f: &impl Rhs, y: &State, h: f64, k: &mut Stages)
     -> (State, u64);
     /// The pair's RMS error norm of the step just taken, with `scale = atol + max(|y|,|y_new|)·rtol`.
     fn error_norm(k: &Stages, h: f64, scale: &State) -> f64;
@@ -63,7 +64,7 @@ pub trait AdaptivePair {
     /// Builds the interpolant of the accepted step `y_old → y_new` over `h`. Returns it and the
     /// extra RHS evaluations it needed.
     fn dense(
-        f: &mut impl FnMut(&State) -> State,
+        f: &impl Rhs,
         y_old: &State,
         y_new: &State,
         h: f64,
@@ -84,7 +85,7 @@ pub(crate) fn rms(v: &State) -> f64 {
 }
 
 /// An adaptive integration from `t0` to `t_bound`, advanced one accepted step at a time.
-pub struct Adaptive<P: AdaptivePair, F: FnMut(&State) -> State> {
+pub struct Adaptive<P: AdaptivePair, F: Rhs> {
     f: F,
     tolerances: Tolerances,
     t_bound: f64,
@@ -101,10 +102,10 @@ pub struct Adaptive<P: AdaptivePair, F: FnMut(&State) -> State> {
     stats: StepStats,
 }
 
-impl<P: AdaptivePair, F: FnMut(&State) -> State> Adaptive<P, F> {
+impl<P: AdaptivePair, F: Rhs> Adaptive<P, F> {
     /// Starts at `(t0, y0)`; the first step is chosen as scipy's `select_initial_step`.
-    pub fn new(mut f: F, t0: f64, y0: State, t_bound: f64, tolerances: Tolerances) -> Self {
-        let f_y = f(&y0);
+    pub fn new(f: F, t0: f64, y0: State, t_bound: f64, tolerances: Tolerances) -> Self {
+        let f_y = f.eval(&y0);
         let mut solver = Self {
             f,
             tolerances,
@@ -145,7 +146,7 @@ impl<P: AdaptivePair, F: FnMut(&State) -> State> Adaptive<P, F> {
         }
         .min(interval);
         let y1: State = std::array::from_fn(|i| y0[i] + h0 * f0[i]);
-        let f1 = (self.f)(&y1);
+        let f1 = self.f.eval(&y1);
         self.stats.rhs_evaluations += 1;
         let d2 = rms(&std::array::from_fn(|i| (f1[i] - f0[i]) / scale[i])) / h0;
         let h1 = if d1 <= 1e-15 && d2 <= 1e-15 {
@@ -172,7 +173,7 @@ impl<P: AdaptivePair, F: FnMut(&State) -> State> Adaptive<P, F> {
             let h = t_new - t;
             h_abs = h.abs();
             self.k[0] = self.f_y;
-            let (y_new, evaluations) = P::step(&mut self.f, &self.y, h, &mut self.k);
+            let (y_new, evaluations) = P::step(&self.f, &self.y, h, &mut self.k);
             self.stats.rhs_evaluations += evaluations;
             let scale: State =
                 std::array::from_fn(|i| atol + self.y[i].abs().max(y_new[i].abs()) * rtol);
@@ -216,7 +217,7 @@ impl<P: AdaptivePair, F: FnMut(&State) -> State> Adaptive<P, F> {
             Some(dense) => dense,
             None => {
                 let (dense, evaluations) = P::dense(
-                    &mut self.f,
+                    &self.f,
                     &self.y_old,
                     &self.y,
                     self.h_previous,
@@ -255,7 +256,7 @@ impl<P: AdaptivePair, F: FnMut(&State) -> State> Adaptive<P, F> {
 /// Explicit stages `k[s] = f(y + h·Σ_{j<s} a[s][j]·k[j])` for `s` in `stages`.
 #[inline(always)]
 pub(crate) fn explicit_stages<const W: usize>(
-    f: &mut impl FnMut(&State) -> State,
+    f: &impl Rhs,
     y: &State,
     h: f64,
     a: &[[f64; W]],
@@ -269,7 +270,7 @@ pub(crate) fn explicit_stages<const W: usize>(
                 dy[i] += a_sj * k[j][i];
             }
         }
-        k[s] = f(&std::array::from_fn(|i| y[i] + h * dy[i]));
+        k[s] = f.eval(&std::array::from_fn(|i| y[i] + h * dy[i]));
     }
 }
 

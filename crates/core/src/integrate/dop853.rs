@@ -5,6 +5,7 @@ use super::adaptive::{AdaptivePair, Stages, combine, explicit_stages};
 use super::dop853_coefficients::{
     A, B, D, E3, E5, INTERPOLATOR_POWER, N_STAGES, N_STAGES_EXTENDED,
 };
+use super::Rhs;
 use crate::State;
 
 /// The DOP853 method (`solve_ivp(method='DOP853')`).
@@ -18,14 +19,14 @@ impl AdaptivePair for Dop853 {
 
     #[inline]
     fn step(
-        f: &mut impl FnMut(&State) -> State,
+        f: &impl Rhs,
         y: &State,
         h: f64,
         k: &mut Stages,
     ) -> (State, u64) {
         explicit_stages(f, y, h, &A, 1..N_STAGES, k);
         let y_new = combine(y, h, &B, k);
-        k[N_STAGES] = f(&y_new);
+        k[N_STAGES] = f.eval(&y_new);
         (y_new, N_STAGES as u64)
     }
 
@@ -53,7 +54,7 @@ impl AdaptivePair for Dop853 {
     }
 
     fn dense(
-        f: &mut impl FnMut(&State) -> State,
+        f: &impl Rhs,
         y_old: &State,
         y_new: &State,
         h: f64,

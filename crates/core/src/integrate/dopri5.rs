@@ -1,6 +1,7 @@
 //! Dormand–Prince 5(4) with Shampine's quartic dense output: scipy's `RK45`, same tableau.
 
 use super::adaptive::{AdaptivePair, Stages, combine, explicit_stages, rms};
+use super::Rhs;
 use crate::State;
 
 /// The Dormand–Prince 5(4) pair (`solve_ivp(method='RK45')`).
@@ -94,14 +95,14 @@ impl AdaptivePair for Dopri5 {
 
     #[inline]
     fn step(
-        f: &mut impl FnMut(&State) -> State,
+        f: &impl Rhs,
         y: &State,
         h: f64,
         k: &mut Stages,
     ) -> (State, u64) {
         explicit_stages(f, y, h, &A, 1..N_STAGES, k);
         let y_new = combine(y, h, &B, k);
-        k[N_STAGES] = f(&y_new);
+        k[N_STAGES] = f.eval(&y_new);
         (y_new, N_STAGES as u64)
     }
 
@@ -121,7 +122,7 @@ impl AdaptivePair for Dopri5 {
     }
 
     fn dense(
-        _f: &mut impl FnMut(&State) -> State,
+        _f: &impl Rhs,
         _y_old: &State,
         _y_new: &State,
         _h: f64,

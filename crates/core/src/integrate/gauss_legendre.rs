@@ -4,6 +4,7 @@
 //! round-off; for the real-time sub-step that takes a handful of iterations.
 
 use crate::State;
+use super::Rhs;
 use crate::scalar::{Real, all_finite4, axpy};
 
 /// `√3/6`, from the Gauss–Legendre nodes `c = ½ ∓ √3/6`.
@@ -23,14 +24,14 @@ pub const GL4_MAX_ITERATIONS: u32 = 40;
 /// component's size, reaches round-off or stops shrinking.
 #[inline]
 pub fn gauss_legendre_step<S: Real>(
-    f: impl Fn(&State<S>) -> State<S>,
+    f: &impl Rhs<S>,
     x: &mut State<S>,
     h_secs: f64,
 ) -> u32 {
     let h = S::splat(h_secs);
     let (a11, a12, a21, a22) = (S::splat(A11), S::splat(A12), S::splat(A21), S::splat(A22));
     let one = S::splat(1.0);
-    let mut k1 = f(x);
+    let mut k1 = f.eval(x);
     let mut k2 = k1;
     let mut previous_change = f64::INFINITY;
     let mut iterations = 0;
@@ -38,7 +39,7 @@ pub fn gauss_legendre_step<S: Real>(
         iterations += 1;
         let y1: State<S> = std::array::from_fn(|i| x[i] + h * (a11 * k1[i] + a12 * k2[i]));
         let y2: State<S> = std::array::from_fn(|i| x[i] + h * (a21 * k1[i] + a22 * k2[i]));
-        let (next1, next2) = (f(&y1), f(&y2));
+        let (next1, next2) = (f.eval(&y1), f.eval(&y2));
         let mut change = 0.0_f64;
         for i in 0..4 {
             let scale = one + x[i].abs();

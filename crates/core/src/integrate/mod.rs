@@ -25,6 +25,31 @@ pub use gauss_legendre::{GL4_MAX_ITERATIONS, gauss_legendre_step};
 pub use rk4::{rk4_step, rk4_step_batch};
 pub use sample::{Method, MethodSettings, SolveError, sample_trajectory};
 
+use crate::State;
+use crate::scalar::Real;
+
+/// A right-hand side `ẋ = f(x)`. A trait rather than a closure so that the integrators
+/// inline the model's equations into their stage loops (measured: a closure stayed an
+/// out-of-line call in the adaptive driver, costing about a third of its time).
+pub trait Rhs<S: Real = f64> {
+    /// `f(x)`.
+    fn eval(&self, x: &State<S>) -> State<S>;
+}
+
+impl<S: Real, R: Rhs<S>> Rhs<S> for &R {
+    #[inline(always)]
+    fn eval(&self, x: &State<S>) -> State<S> {
+        (**self).eval(x)
+    }
+}
+
+impl<S: Real> Rhs<S> for crate::Model {
+    #[inline(always)]
+    fn eval(&self, x: &State<S>) -> State<S> {
+        self.derivative(x)
+    }
+}
+
 /// A fixed-step integrator, chosen at run time (the real-time stepper and the CLI).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum FixedMethod {
@@ -39,8 +64,8 @@ impl FixedMethod {
     #[inline]
     pub fn step(
         self,
-        f: impl Fn(&crate::State) -> crate::State,
-        x: &mut crate::State,
+        f: &impl Rhs,
+        x: &mut State,
         h_secs: f64,
     ) {
         match self {

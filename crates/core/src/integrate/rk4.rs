@@ -2,17 +2,18 @@
 
 use crate::State;
 use crate::model::Model;
+use super::Rhs;
 use crate::scalar::{Real, axpy};
 
 /// One RK4 step of `h_secs`: `x ← x + h/6·(k₁ + 2k₂ + 2k₃ + k₄)`.
 #[inline(always)]
-pub fn rk4_step<S: Real>(f: impl Fn(&State<S>) -> State<S>, x: &mut State<S>, h_secs: f64) {
+pub fn rk4_step<S: Real>(f: &impl Rhs<S>, x: &mut State<S>, h_secs: f64) {
     let h = S::splat(h_secs);
     let half_h = S::splat(0.5 * h_secs);
-    let k1 = f(x);
-    let k2 = f(&axpy(x, half_h, &k1));
-    let k3 = f(&axpy(x, half_h, &k2));
-    let k4 = f(&axpy(x, h, &k3));
+    let k1 = f.eval(x);
+    let k2 = f.eval(&axpy(x, half_h, &k1));
+    let k3 = f.eval(&axpy(x, half_h, &k2));
+    let k4 = f.eval(&axpy(x, h, &k3));
     let sixth_h = S::splat(h_secs / 6.0);
     let two = S::splat(2.0);
     for i in 0..4 {
@@ -23,6 +24,6 @@ pub fn rk4_step<S: Real>(f: impl Fn(&State<S>) -> State<S>, x: &mut State<S>, h_
 /// One RK4 step of `h_secs` for every state in `states`, all under the same model.
 pub fn rk4_step_batch(model: &Model, states: &mut [State], h_secs: f64) {
     for x in states {
-        rk4_step(|y| model.derivative(y), x, h_secs);
+        rk4_step(model, x, h_secs);
     }
 }

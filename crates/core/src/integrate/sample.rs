@@ -139,7 +139,6 @@ pub fn sample_trajectory(
             duration_secs * i as f64 / (samples - 1) as f64
         }
     };
-    let f = |y: &State| model.derivative(y);
     emit(0.0, x0);
     match settings {
         MethodSettings::Fixed { method, dt_secs } => {
@@ -158,9 +157,9 @@ pub fn sample_trajectory(
                 let h = (t_to - t_from) / steps as f64;
                 for _ in 0..steps {
                     match method {
-                        FixedMethod::Rk4 => super::rk4_step(f, &mut x, h),
+                        FixedMethod::Rk4 => super::rk4_step(model, &mut x, h),
                         FixedMethod::Gl4 => {
-                            let iterations = super::gauss_legendre_step(f, &mut x, h);
+                            let iterations = super::gauss_legendre_step(model, &mut x, h);
                             stats.rhs_evaluations += 1 + 2 * u64::from(iterations);
                         }
                     }
@@ -175,17 +174,17 @@ pub fn sample_trajectory(
             Ok(stats)
         }
         MethodSettings::Dopri5(tolerances) => {
-            let solver = Adaptive::<Dopri5, _>::new(f, 0.0, *x0, duration_secs, tolerances);
+            let solver = Adaptive::<Dopri5, _>::new(model, 0.0, *x0, duration_secs, tolerances);
             run_adaptive(solver, samples, sample_time, emit)
         }
         MethodSettings::Dop853(tolerances) => {
-            let solver = Adaptive::<Dop853, _>::new(f, 0.0, *x0, duration_secs, tolerances);
+            let solver = Adaptive::<Dop853, _>::new(model, 0.0, *x0, duration_secs, tolerances);
             run_adaptive(solver, samples, sample_time, emit)
         }
     }
 }
 
-fn run_adaptive<P: super::AdaptivePair, F: FnMut(&State) -> State>(
+fn run_adaptive<P: super::AdaptivePair, F: super::Rhs>(
     mut solver: Adaptive<P, F>,
     samples: usize,
     sample_time: impl Fn(usize) -> f64,
