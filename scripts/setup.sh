@@ -74,8 +74,9 @@ fi
 apt_install chromium chromium-driver
 
 # --- npm packages (vite, typescript, playwright, binaryen's wasm-opt) ------------------------
-if [ -f package-lock.json ]; then
-  if [ ! -d node_modules ] || [ package-lock.json -nt node_modules/.package-lock.json ]; then
+# (only once package-lock.json lists packages beyond the project itself)
+if [ -f package-lock.json ] && node -e 'process.exit(Object.keys(require("./package-lock.json").packages || {}).length > 1 ? 0 : 1)'; then
+  if [ ! -f node_modules/.package-lock.json ] || [ package-lock.json -nt node_modules/.package-lock.json ]; then
     say "installing npm packages"
     npm ci --no-audit --no-fund --loglevel=error >/dev/null || fail "npm ci failed"
   fi

@@ -5,7 +5,9 @@
 use crate::CliError;
 use std::hint::black_box;
 use std::time::{Duration, Instant};
-use twolinks_core::integrate::{FixedMethod, MethodSettings, Tolerances, gauss_legendre_step, rk4_step, sample_trajectory};
+use twolinks_core::integrate::{
+    FixedMethod, MethodSettings, Tolerances, gauss_legendre_step, rk4_step, sample_trajectory,
+};
 use twolinks_core::{Model, Params, SEED_DURATION_SECS, SEED_INITIAL_STATE, State};
 
 /// Median wall time of `repeats` runs of `work`.
@@ -24,23 +26,43 @@ fn median_time(repeats: usize, mut work: impl FnMut()) -> Duration {
 fn seed_samples(model: &Model, settings: MethodSettings) -> Vec<State> {
     let mut states = Vec::with_capacity(101);
     // The seed scenario always integrates: its parameters and state are valid.
-    let _ = sample_trajectory(model, &SEED_INITIAL_STATE, SEED_DURATION_SECS, 101, settings, |_, x| states.push(*x));
+    let _ = sample_trajectory(
+        model,
+        &SEED_INITIAL_STATE,
+        SEED_DURATION_SECS,
+        101,
+        settings,
+        |_, x| states.push(*x),
+    );
     states
 }
 
 fn max_angle_error(states: &[State], reference: &[State]) -> f64 {
-    states.iter().zip(reference).map(|(x, r)| (x[0] - r[0]).abs().max((x[1] - r[1]).abs())).fold(0.0, f64::max)
+    states
+        .iter()
+        .zip(reference)
+        .map(|(x, r)| (x[0] - r[0]).abs().max((x[1] - r[1]).abs()))
+        .fold(0.0, f64::max)
 }
 
 /// Relative energy change after `duration_secs` from the seed state under constant gravity,
-/// and the CPU time per simulated second.
-fn energy_drift(model: &Model, method: FixedMethod, substep_secs: f64, duration_secs: f64) -> (f64, f64) {
+/// its largest excursion on the way (checked every 1000 steps), and the CPU time per simulated second.
+fn energy_drift(
+    model: &Model,
+    method: FixedMethod,
+    substep_secs: f64,
+    duration_secs: f64,
+) -> (f64, f64, f64) {
     let mut x = SEED_INITIAL_STATE;
     let energy_0 = model.energy(&x);
     #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
     let steps = (duration_secs / substep_secs).round() as u64;
+    let mut largest = 0.0_f64;
     let start = Instant::now();
-    for _ in 0..steps {
+    for step in 0..steps {
+        if step % 1000 == 0 {
+            largest = largest.max((model.energy(&x) - energy_0).abs());
+        }
         match method {
             FixedMethod::Rk4 => rk4_step(model, &mut x, substep_secs),
             FixedMethod::Gl4 => {
@@ -49,29 +71,100 @@ fn energy_drift(model: &Model, method: FixedMethod, substep_secs: f64, duration_
         }
     }
     let cpu_secs = start.elapsed().as_secs_f64();
-    ((model.energy(&x) - energy_0).abs() / energy_0.abs(), cpu_secs / duration_secs)
+    let drift = (model.energy(&x) - energy_0).abs();
+    (
+        drift / energy_0.abs(),
+        largest.max(drift) / energy_0.abs(),
+        cpu_secs / duration_secs,
+    )
 }
 
 fn adaptive_drift(model: &Model, settings: MethodSettings, duration_secs: f64) -> (f64, f64) {
     let energy_0 = model.energy(&SEED_INITIAL_STATE);
     let mut last = SEED_INITIAL_STATE;
     let start = Instant::now();
-    let _ = sample_trajectory(model, &SEED_INITIAL_STATE, duration_secs, 2, settings, |_, x| last = *x);
+    let _ = sample_trajectory(
+        model,
+        &SEED_INITIAL_STATE,
+        duration_secs,
+        2,
+        settings,
+        |_, x| last = *x,
+    );
     let cpu_secs = start.elapsed().as_secs_f64();
-    ((model.energy(&last) - energy_0).abs() / energy_0.abs(), cpu_secs / duration_secs)
+    (
+        (model.energy(&last) - energy_0).abs() / energy_0.abs(),
+        cpu_secs / duration_secs,
+    )
+}
+
+/// The seed pipeline's own figures, measured by `scripts/bench.sh` in the same run.
+struct SeedPipeline {
+    secs: f64,
+    angle_error_rad: f64,
+}
+
+fn parse_args(args: &[String]) -> Result<(bool, Option<SeedPipeline>), CliError> {
+    let mut quick = false;
+    let (mut secs, mut error) = (None, None);
+    let mut rest = args.iter();
+    while let Some(flag) = rest.next() {
+        let mut value = |name: &str| -> Result<f64, CliError> {
+            let text = rest
+                .next()
+                .ok_or_else(|| CliError::new(name, "missing value"))?;
+            match text.parse::<f64>() {
+                Ok(v) if v.is_finite() && v > 0.0 => Ok(v),
+                _ => Err(CliError::new(
+                    name,
+                    format!("must be a number > 0 (got {text})"),
+                )),
+            }
+        };
+        match flag.as_str() {
+            "--quick" => quick = true,
+            "--seed-pipeline-secs" => secs = Some(value("--seed-pipeline-secs")?),
+            "--seed-pipeline-error" => error = Some(value("--seed-pipeline-error")?),
+            other => {
+                return Err(CliError::new(
+                    other,
+                    "unknown bench flag (expected --quick, --seed-pipeline-secs S, --seed-pipeline-error E)",
+                ));
+            }
+        }
+    }
+    let seed = match (secs, error) {
+        (Some(secs), Some(angle_error_rad)) => Some(SeedPipeline {
+            secs,
+            angle_error_rad,
+        }),
+        (None, None) => None,
+        _ => {
+            return Err(CliError::new(
+                "--seed-pipeline-secs",
+                "give both --seed-pipeline-secs and --seed-pipeline-error",
+            ));
+        }
+    };
+    Ok((quick, seed))
 }
 
 pub fn run(args: &[String]) -> Result<(), CliError> {
-    let quick = match args {
-        [] => false,
-        [flag] if flag == "--quick" => true,
-        [other, ..] => return Err(CliError::new(other.as_str(), "unknown bench flag (expected --quick)")),
-    };
+    let (quick, seed_pipeline) = parse_args(args)?;
     let model = Model::new(Params::SEED).map_err(|error| CliError::new("bench", error))?;
-    let (step_count, repeats, drift_secs) = if quick { (20_000, 3, 60.0) } else { (1_000_000, 9, 3600.0) };
+    let (step_count, repeats, drift_secs) = if quick {
+        (20_000, 3, 60.0)
+    } else {
+        (1_000_000, 9, 3600.0)
+    };
 
-    println!("twolinks bench: the seed's model on this machine{}", if quick { " (--quick: short runs)" } else { "" });
-    let per_step_ns = |work: &mut dyn FnMut()| median_time(repeats, work).as_secs_f64() * 1e9 / f64::from(step_count);
+    println!(
+        "twolinks bench: the seed's model on this machine{}",
+        if quick { " (--quick: short runs)" } else { "" }
+    );
+    let per_step_ns = |work: &mut dyn FnMut()| {
+        median_time(repeats, work).as_secs_f64() * 1e9 / f64::from(step_count)
+    };
     let mut x = SEED_INITIAL_STATE;
     let rhs_ns = per_step_ns(&mut || {
         for _ in 0..step_count {
@@ -93,13 +186,45 @@ pub fn run(args: &[String]) -> Result<(), CliError> {
     println!("rk4 step (h = 1 ms)        {rk4_ns:8.1} ns per step");
     println!("gl4 step (h = 1 ms)        {gl4_ns:8.1} ns per step");
 
-    let reference = seed_samples(&model, MethodSettings::Dop853(Tolerances { rtol: 1e-13, atol: 1e-13 }));
-    println!("seed scenario, 1.75 s, 101 samples (angle error against dop853 at rtol = atol = 1e-13):");
+    let reference = seed_samples(
+        &model,
+        MethodSettings::Dop853(Tolerances {
+            rtol: 1e-13,
+            atol: 1e-13,
+        }),
+    );
+    println!(
+        "seed scenario, 1.75 s, 101 samples (angle error against dop853 at rtol = atol = 1e-13):"
+    );
     for (name, settings) in [
-        ("dop853 rtol=atol=1e-10", MethodSettings::Dop853(Tolerances { rtol: 1e-10, atol: 1e-10 })),
-        ("dop853 rtol=atol=1e-7", MethodSettings::Dop853(Tolerances { rtol: 1e-7, atol: 1e-7 })),
-        ("dopri5 rtol=atol=1e-7", MethodSettings::Dopri5(Tolerances { rtol: 1e-7, atol: 1e-7 })),
-        ("rk4 dt=1e-4", MethodSettings::Fixed { method: FixedMethod::Rk4, dt_secs: 1e-4 }),
+        (
+            "dop853 rtol=atol=1e-10",
+            MethodSettings::Dop853(Tolerances {
+                rtol: 1e-10,
+                atol: 1e-10,
+            }),
+        ),
+        (
+            "dop853 rtol=atol=1e-7",
+            MethodSettings::Dop853(Tolerances {
+                rtol: 1e-7,
+                atol: 1e-7,
+            }),
+        ),
+        (
+            "dopri5 rtol=atol=1e-7",
+            MethodSettings::Dopri5(Tolerances {
+                rtol: 1e-7,
+                atol: 1e-7,
+            }),
+        ),
+        (
+            "rk4 dt=1e-4",
+            MethodSettings::Fixed {
+                method: FixedMethod::Rk4,
+                dt_secs: 1e-4,
+            },
+        ),
     ] {
         let micros = median_time(repeats * 5, || {
             black_box(seed_samples(&model, settings));
@@ -107,15 +232,34 @@ pub fn run(args: &[String]) -> Result<(), CliError> {
         .as_secs_f64()
             * 1e6;
         let error = max_angle_error(&seed_samples(&model, settings), &reference);
-        println!("  {name:26} {micros:8.1} µs   angle error {error:.1e} rad");
+        let comparison = seed_pipeline.as_ref().map_or(String::new(), |seed| {
+            let verdict = if error < seed.angle_error_rad {
+                "more accurate"
+            } else {
+                "LESS accurate"
+            };
+            format!(
+                "   {:6.0}x the seed pipeline's speed, {verdict}",
+                seed.secs * 1e6 / micros
+            )
+        });
+        println!("  {name:26} {micros:8.1} µs   angle error {error:.1e} rad{comparison}");
+    }
+    if let Some(seed) = &seed_pipeline {
+        println!(
+            "  seed pipeline (sympy lambdify + solve_ivp RK45 rtol=1e-9) {:8.1} µs   angle error {:.1e} rad (against scipy DOP853 at 1e-13)",
+            seed.secs * 1e6,
+            seed.angle_error_rad
+        );
     }
 
     println!("relative energy drift after {drift_secs} s simulated, seed state, constant gravity:");
     for method in [FixedMethod::Gl4, FixedMethod::Rk4] {
-        for substep_secs in [1.0 / 250.0, 1.0 / 500.0, 1e-3, 1.0 / 2000.0] {
-            let (drift, cpu_per_sim) = energy_drift(&model, method, substep_secs, drift_secs);
+        for substep_secs in [2e-3, 1e-3, 5e-4, 2.5e-4] {
+            let (drift, largest, cpu_per_sim) =
+                energy_drift(&model, method, substep_secs, drift_secs);
             println!(
-                "  {:3} sub-step {:6.3} ms   drift {drift:.1e}   {:7.3} ms CPU per simulated s",
+                "  {:3} sub-step {:6.3} ms   drift {drift:.1e}   largest {largest:.1e}   {:7.3} ms CPU per simulated s",
                 method.name(),
                 substep_secs * 1e3,
                 cpu_per_sim * 1e3
@@ -123,11 +267,26 @@ pub fn run(args: &[String]) -> Result<(), CliError> {
         }
     }
     for (name, settings) in [
-        ("dop853 rtol=atol=1e-10", MethodSettings::Dop853(Tolerances { rtol: 1e-10, atol: 1e-10 })),
-        ("dopri5 rtol=atol=1e-10", MethodSettings::Dopri5(Tolerances { rtol: 1e-10, atol: 1e-10 })),
+        (
+            "dop853 rtol=atol=1e-10",
+            MethodSettings::Dop853(Tolerances {
+                rtol: 1e-10,
+                atol: 1e-10,
+            }),
+        ),
+        (
+            "dopri5 rtol=atol=1e-10",
+            MethodSettings::Dopri5(Tolerances {
+                rtol: 1e-10,
+                atol: 1e-10,
+            }),
+        ),
     ] {
         let (drift, cpu_per_sim) = adaptive_drift(&model, settings, drift_secs);
-        println!("  {name:26}   drift {drift:.1e}   {:7.3} ms CPU per simulated s", cpu_per_sim * 1e3);
+        println!(
+            "  {name:26}   drift {drift:.1e}   {:7.3} ms CPU per simulated s",
+            cpu_per_sim * 1e3
+        );
     }
     Ok(())
 }

@@ -41,7 +41,10 @@ pub struct CliError {
 
 impl CliError {
     fn new(subject: impl Into<String>, reason: impl std::fmt::Display) -> Self {
-        Self { subject: subject.into(), reason: reason.to_string() }
+        Self {
+            subject: subject.into(),
+            reason: reason.to_string(),
+        }
     }
 }
 
@@ -58,8 +61,14 @@ fn main() -> ExitCode {
             println!("{USAGE}");
             Ok(())
         }
-        Some(other) => Err(CliError::new(other, "unknown command (expected simulate or bench; see --help)")),
-        None => Err(CliError::new("twolinks", "missing command (expected simulate or bench; see --help)")),
+        Some(other) => Err(CliError::new(
+            other,
+            "unknown command (expected simulate or bench; see --help)",
+        )),
+        None => Err(CliError::new(
+            "twolinks",
+            "missing command (expected simulate or bench; see --help)",
+        )),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -73,10 +82,12 @@ fn main() -> ExitCode {
 /// Writes the whole output at once; a closed pipe (`| head`) ends quietly.
 fn write_stdout(text: &str) {
     let mut stdout = std::io::stdout().lock();
-    if let Err(error) = stdout.write_all(text.as_bytes()).and_then(|()| stdout.flush()) {
-        if error.kind() != std::io::ErrorKind::BrokenPipe {
-            eprintln!("twolinks: writing output: {error}");
-            std::process::exit(1);
-        }
+    if let Err(error) = stdout
+        .write_all(text.as_bytes())
+        .and_then(|()| stdout.flush())
+        && error.kind() != std::io::ErrorKind::BrokenPipe
+    {
+        eprintln!("twolinks: writing output: {error}");
+        std::process::exit(1);
     }
 }

@@ -15,8 +15,10 @@ pub enum Format {
 }
 
 /// The CSV columns, also the JSON keys of each sample.
-pub const COLUMNS: [&str; 10] =
-    ["t", "theta_a", "theta_b", "omega_a", "omega_b", "energy", "xa_end", "ya_end", "xb_end", "yb_end"];
+pub const COLUMNS: [&str; 10] = [
+    "t", "theta_a", "theta_b", "omega_a", "omega_b", "energy", "xa_end", "ya_end", "xb_end",
+    "yb_end",
+];
 
 /// One output row: t, the state, E, then a′ and b′.
 pub struct Sample([f64; 10]);
@@ -24,7 +26,18 @@ pub struct Sample([f64; 10]);
 impl Sample {
     pub fn new(model: &Model, t_secs: f64, x: &State) -> Self {
         let (a_end, b_end) = model.ends(x);
-        Self([t_secs, x[0], x[1], x[2], x[3], model.energy(x), a_end.x, a_end.y, b_end.x, b_end.y])
+        Self([
+            t_secs,
+            x[0],
+            x[1],
+            x[2],
+            x[3],
+            model.energy(x),
+            a_end.x,
+            a_end.y,
+            b_end.x,
+            b_end.y,
+        ])
     }
 }
 
@@ -54,7 +67,13 @@ pub fn json(
 ) -> String {
     let rows: Vec<serde_json::Map<String, serde_json::Value>> = samples
         .iter()
-        .map(|Sample(row)| COLUMNS.iter().zip(row).map(|(key, value)| ((*key).to_owned(), (*value).into())).collect())
+        .map(|Sample(row)| {
+            COLUMNS
+                .iter()
+                .zip(row)
+                .map(|(key, value)| ((*key).to_owned(), (*value).into()))
+                .collect()
+        })
         .collect();
     let mut document = serde_json::json!({
         "method": method.name(),

@@ -2,7 +2,9 @@
 
 use crate::CliError;
 use crate::output::{Format, Sample};
-use twolinks_core::integrate::{FixedMethod, Method, MethodSettings, Tolerances, sample_trajectory};
+use twolinks_core::integrate::{
+    FixedMethod, Method, MethodSettings, Tolerances, sample_trajectory,
+};
 use twolinks_core::{Model, Params, SEED_DURATION_SECS, SEED_INITIAL_STATE, State, validate_state};
 
 /// Largest `--samples`: the output is built in memory before it is printed.
@@ -21,8 +23,17 @@ pub struct SimulateRun {
     format: Format,
 }
 
-const FLAGS: [&str; 9] =
-    ["--params", "--state", "--duration", "--method", "--rtol", "--atol", "--dt", "--samples", "--format"];
+const FLAGS: [&str; 9] = [
+    "--params",
+    "--state",
+    "--duration",
+    "--method",
+    "--rtol",
+    "--atol",
+    "--dt",
+    "--samples",
+    "--format",
+];
 
 /// Parses `--flag value` and `--flag=value` pairs; every flag at most once.
 fn flag_values(args: &[String]) -> Result<Vec<(&'static str, String)>, CliError> {
@@ -34,12 +45,19 @@ fn flag_values(args: &[String]) -> Result<Vec<(&'static str, String)>, CliError>
             None => (arg.as_str(), None),
         };
         let Some(&flag) = FLAGS.iter().find(|&&flag| flag == name) else {
-            let reason = if arg.starts_with('-') { "unknown flag (see twolinks --help)" } else { "unexpected argument" };
+            let reason = if arg.starts_with('-') {
+                "unknown flag (see twolinks --help)"
+            } else {
+                "unexpected argument"
+            };
             return Err(CliError::new(arg.as_str(), reason));
         };
         let value = match inline_value {
             Some(value) => value,
-            None => rest.next().cloned().ok_or_else(|| CliError::new(flag, "missing value"))?,
+            None => rest
+                .next()
+                .cloned()
+                .ok_or_else(|| CliError::new(flag, "missing value"))?,
         };
         if values.iter().any(|(seen, _)| *seen == flag) {
             return Err(CliError::new(flag, "given more than once"));
@@ -50,9 +68,15 @@ fn flag_values(args: &[String]) -> Result<Vec<(&'static str, String)>, CliError>
 }
 
 fn number(flag: &str, text: &str) -> Result<f64, CliError> {
-    let value: f64 = text.trim().parse().map_err(|_| CliError::new(flag, format!("`{text}` is not a number")))?;
+    let value: f64 = text
+        .trim()
+        .parse()
+        .map_err(|_| CliError::new(flag, format!("`{text}` is not a number")))?;
     if !value.is_finite() {
-        return Err(CliError::new(flag, format!("must be a finite number (got {text})")));
+        return Err(CliError::new(
+            flag,
+            format!("must be a finite number (got {text})"),
+        ));
     }
     Ok(value)
 }
@@ -70,12 +94,18 @@ fn parse_state(text: &str) -> Result<State, CliError> {
     if parts.len() != 4 {
         return Err(CliError::new(
             "--state",
-            format!("expected 4 comma-separated numbers θa,θb,ωa,ωb (got {})", parts.len()),
+            format!(
+                "expected 4 comma-separated numbers θa,θb,ωa,ωb (got {})",
+                parts.len()
+            ),
         ));
     }
     let mut state = [0.0; 4];
     for (slot, part) in state.iter_mut().zip(&parts) {
-        *slot = part.trim().parse().map_err(|_| CliError::new("--state", format!("`{part}` is not a number")))?;
+        *slot = part
+            .trim()
+            .parse()
+            .map_err(|_| CliError::new("--state", format!("`{part}` is not a number")))?;
     }
     validate_state(&state).map_err(|error| CliError::new("--state", error))?;
     Ok(state)
@@ -85,63 +115,132 @@ fn read_params(path: &str) -> Result<Params, CliError> {
     let subject = format!("--params {path}");
     let text = std::fs::read_to_string(path).map_err(|error| CliError::new(&subject, error))?;
     // serde would also accept an array for a struct; a parameter file is an object of named values.
-    let value: serde_json::Value = serde_json::from_str(&text).map_err(|error| CliError::new(&subject, error))?;
+    let value: serde_json::Value =
+        serde_json::from_str(&text).map_err(|error| CliError::new(&subject, error))?;
     if !value.is_object() {
-        return Err(CliError::new(&subject, "expected a JSON object such as {\"l_a\": 0.2}"));
+        return Err(CliError::new(
+            &subject,
+            "expected a JSON object such as {\"l_a\": 0.2}",
+        ));
     }
     let deserializer = &mut serde_json::Deserializer::from_str(&text);
     let params: Params = serde_path_to_error::deserialize(deserializer).map_err(|error| {
         let path = error.path().to_string();
         let inner = error.into_inner();
-        if path == "." { CliError::new(&subject, inner) } else { CliError::new(&subject, format!("{path}: {inner}")) }
+        if path == "." {
+            CliError::new(&subject, inner)
+        } else {
+            CliError::new(&subject, format!("{path}: {inner}"))
+        }
     })?;
-    params.validate().map_err(|error| CliError::new(&subject, error))?;
+    params
+        .validate()
+        .map_err(|error| CliError::new(&subject, error))?;
     Ok(params)
 }
 
 /// Checks every flag; nothing is computed or printed until all are good.
 pub fn parse(args: &[String]) -> Result<SimulateRun, CliError> {
     let values = flag_values(args)?;
-    let get = |flag: &str| values.iter().find(|(name, _)| *name == flag).map(|(_, value)| value.as_str());
+    let get = |flag: &str| {
+        values
+            .iter()
+            .find(|(name, _)| *name == flag)
+            .map(|(_, value)| value.as_str())
+    };
 
-    let params = get("--params").map(read_params).transpose()?.unwrap_or(Params::SEED);
-    let state = get("--state").map(parse_state).transpose()?.unwrap_or(SEED_INITIAL_STATE);
-    let duration_secs = get("--duration").map(|v| positive("--duration", v)).transpose()?.unwrap_or(SEED_DURATION_SECS);
+    let params = get("--params")
+        .map(read_params)
+        .transpose()?
+        .unwrap_or(Params::SEED);
+    let state = get("--state")
+        .map(parse_state)
+        .transpose()?
+        .unwrap_or(SEED_INITIAL_STATE);
+    let duration_secs = get("--duration")
+        .map(|v| positive("--duration", v))
+        .transpose()?
+        .unwrap_or(SEED_DURATION_SECS);
     let method = match get("--method") {
         None => Method::Dop853,
         Some(name) => Method::from_name(name).ok_or_else(|| {
             let known: Vec<&str> = Method::ALL.iter().map(|m| m.name()).collect();
-            CliError::new("--method", format!("unknown method `{name}` (expected one of {})", known.join(", ")))
+            CliError::new(
+                "--method",
+                format!(
+                    "unknown method `{name}` (expected one of {})",
+                    known.join(", ")
+                ),
+            )
         })?,
     };
     let settings = if method.is_fixed_step() {
         for flag in ["--rtol", "--atol"] {
             if get(flag).is_some() {
-                return Err(CliError::new(flag, format!("applies to dop853 and dopri5, not the fixed-step {}", method.name())));
+                return Err(CliError::new(
+                    flag,
+                    format!(
+                        "applies to dop853 and dopri5, not the fixed-step {}",
+                        method.name()
+                    ),
+                ));
             }
         }
-        let dt_secs = get("--dt").map(|v| positive("--dt", v)).transpose()?.unwrap_or(DEFAULT_DT_SECS);
-        let fixed = if method == Method::Rk4 { FixedMethod::Rk4 } else { FixedMethod::Gl4 };
-        MethodSettings::Fixed { method: fixed, dt_secs }
+        let dt_secs = get("--dt")
+            .map(|v| positive("--dt", v))
+            .transpose()?
+            .unwrap_or(DEFAULT_DT_SECS);
+        let fixed = if method == Method::Rk4 {
+            FixedMethod::Rk4
+        } else {
+            FixedMethod::Gl4
+        };
+        MethodSettings::Fixed {
+            method: fixed,
+            dt_secs,
+        }
     } else {
         if get("--dt").is_some() {
-            return Err(CliError::new("--dt", format!("applies to rk4 and gl4; {} takes --rtol and --atol", method.name())));
+            return Err(CliError::new(
+                "--dt",
+                format!(
+                    "applies to rk4 and gl4; {} takes --rtol and --atol",
+                    method.name()
+                ),
+            ));
         }
-        let rtol = get("--rtol").map(|v| positive("--rtol", v)).transpose()?.unwrap_or(DEFAULT_TOLERANCE);
-        let atol = get("--atol").map(|v| positive("--atol", v)).transpose()?.unwrap_or(DEFAULT_TOLERANCE);
+        let rtol = get("--rtol")
+            .map(|v| positive("--rtol", v))
+            .transpose()?
+            .unwrap_or(DEFAULT_TOLERANCE);
+        let atol = get("--atol")
+            .map(|v| positive("--atol", v))
+            .transpose()?
+            .unwrap_or(DEFAULT_TOLERANCE);
         let tolerances = Tolerances { rtol, atol };
-        if method == Method::Dopri5 { MethodSettings::Dopri5(tolerances) } else { MethodSettings::Dop853(tolerances) }
+        if method == Method::Dopri5 {
+            MethodSettings::Dopri5(tolerances)
+        } else {
+            MethodSettings::Dop853(tolerances)
+        }
     };
     let samples = match get("--samples") {
         None => 101,
         Some(text) => {
-            let count: usize =
-                text.trim().parse().map_err(|_| CliError::new("--samples", format!("`{text}` is not a whole number")))?;
+            let count: usize = text.trim().parse().map_err(|_| {
+                CliError::new("--samples", format!("`{text}` is not a whole number"))
+            })?;
             if count < 2 {
-                return Err(CliError::new("--samples", format!("must be at least 2 (got {count})")));
+                return Err(CliError::new(
+                    "--samples",
+                    format!("must be at least 2 (got {count})"),
+                ));
             }
             if count > MAX_SAMPLES {
-                return Err(CliError::new("--samples", format!("must be at most {MAX_SAMPLES} (got {count})")));
+                return Err(CliError::new(
+                    "--samples",
+                    format!("must be at most {MAX_SAMPLES} (got {count})"),
+                ));
             }
             count
         }
@@ -149,9 +248,22 @@ pub fn parse(args: &[String]) -> Result<SimulateRun, CliError> {
     let format = match get("--format") {
         None | Some("csv") => Format::Csv,
         Some("json") => Format::Json,
-        Some(other) => return Err(CliError::new("--format", format!("unknown format `{other}` (expected csv or json)"))),
+        Some(other) => {
+            return Err(CliError::new(
+                "--format",
+                format!("unknown format `{other}` (expected csv or json)"),
+            ));
+        }
     };
-    Ok(SimulateRun { params, state, duration_secs, method, settings, samples, format })
+    Ok(SimulateRun {
+        params,
+        state,
+        duration_secs,
+        method,
+        settings,
+        samples,
+        format,
+    })
 }
 
 impl SimulateRun {
@@ -159,13 +271,27 @@ impl SimulateRun {
     pub fn execute(&self) -> Result<String, CliError> {
         let model = Model::new(self.params).map_err(|error| CliError::new("--params", error))?;
         let mut samples = Vec::with_capacity(self.samples);
-        sample_trajectory(&model, &self.state, self.duration_secs, self.samples, self.settings, |t, x| {
-            samples.push(Sample::new(&model, t, x));
-        })
+        sample_trajectory(
+            &model,
+            &self.state,
+            self.duration_secs,
+            self.samples,
+            self.settings,
+            |t, x| {
+                samples.push(Sample::new(&model, t, x));
+            },
+        )
         .map_err(|error| CliError::new("simulate", error))?;
         Ok(match self.format {
             Format::Csv => crate::output::csv(&samples),
-            Format::Json => crate::output::json(self.method, &self.params, &self.state, self.duration_secs, &self.settings, &samples),
+            Format::Json => crate::output::json(
+                self.method,
+                &self.params,
+                &self.state,
+                self.duration_secs,
+                &self.settings,
+                &samples,
+            ),
         })
     }
 }

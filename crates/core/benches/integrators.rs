@@ -30,15 +30,40 @@ fn seed_scenario(c: &mut Criterion) {
     let model = Model::new(Params::SEED).expect("seed params are valid");
     let mut group = c.benchmark_group("seed_scenario_101_samples");
     for (name, settings) in [
-        ("dop853_1e-10", MethodSettings::Dop853(Tolerances { rtol: 1e-10, atol: 1e-10 })),
-        ("dop853_1e-7", MethodSettings::Dop853(Tolerances { rtol: 1e-7, atol: 1e-7 })),
-        ("dopri5_1e-7", MethodSettings::Dopri5(Tolerances { rtol: 1e-7, atol: 1e-7 })),
+        (
+            "dop853_1e-10",
+            MethodSettings::Dop853(Tolerances {
+                rtol: 1e-10,
+                atol: 1e-10,
+            }),
+        ),
+        (
+            "dop853_1e-7",
+            MethodSettings::Dop853(Tolerances {
+                rtol: 1e-7,
+                atol: 1e-7,
+            }),
+        ),
+        (
+            "dopri5_1e-7",
+            MethodSettings::Dopri5(Tolerances {
+                rtol: 1e-7,
+                atol: 1e-7,
+            }),
+        ),
     ] {
         group.bench_function(name, |b| {
             b.iter(|| {
                 let mut last = [0.0; 4];
-                sample_trajectory(&model, &SEED_INITIAL_STATE, SEED_DURATION_SECS, 101, settings, |_, x| last = *x)
-                    .expect("integrates");
+                sample_trajectory(
+                    &model,
+                    &SEED_INITIAL_STATE,
+                    SEED_DURATION_SECS,
+                    101,
+                    settings,
+                    |_, x| last = *x,
+                )
+                .expect("integrates");
                 last
             });
         });
@@ -47,8 +72,9 @@ fn seed_scenario(c: &mut Criterion) {
 }
 
 fn realtime_frame(c: &mut Criterion) {
-    let mut stepper = RealtimeStepper::new(Params::SEED, SEED_INITIAL_STATE, RealtimeConfig::default())
-        .expect("seed params are valid");
+    let mut stepper =
+        RealtimeStepper::new(Params::SEED, SEED_INITIAL_STATE, RealtimeConfig::default())
+            .expect("seed params are valid");
     c.bench_function("realtime_advance_60hz_frame", |b| {
         b.iter(|| stepper.advance(black_box(1.0 / 60.0)).expect("finite dt"));
     });

@@ -106,13 +106,14 @@ impl Params {
         }
         let inner_about_o = self.i_a + self.m_a * self.x_a * self.x_a;
         let outer_about_p = self.i_b + self.m_b * self.x_b * self.x_b;
-        if !(outer_about_p > 0.0) {
+        if outer_about_p <= 0.0 {
             return err("I_b", ParamRule::OuterLinkSingular);
         }
         let det_min = inner_about_o * outer_about_p + self.m_b * self.x_p * self.x_p * self.i_b;
         // Relative to the diagonal product, so the rule does not depend on the units chosen.
+        // (All values are finite here, so plain comparisons are exact.)
         let diagonal = (inner_about_o + self.m_b * self.x_p * self.x_p) * outer_about_p;
-        if !(det_min > 1e-12 * diagonal) {
+        if det_min <= 1e-12 * diagonal {
             return err("I_b", ParamRule::SingularWhenAligned);
         }
         Ok(())

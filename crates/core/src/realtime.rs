@@ -16,9 +16,10 @@ use thiserror::Error;
 pub struct RealtimeConfig {
     /// The integrator of each sub-step.
     pub method: FixedMethod,
-    /// Internal sub-step, s. The default, 1/1000 s with `gl4`, was chosen by measurement
-    /// (`twolinks bench`, README "Benchmarks"): its energy error stays far below 1e-6 over an
-    /// hour at about 0.4 ms of CPU per simulated second.
+    /// Internal sub-step, s. The default, 0.5 ms with `gl4`, was chosen by measurement
+    /// (`twolinks bench`, README "Benchmarks"): on the seed's violent scenario its energy error
+    /// stays bounded below 1e-6 over an hour (1 ms: ~1e-5; rk4 at 0.5 ms drifts to ~5e-3) for
+    /// about 0.6 ms of CPU per simulated second natively.
     pub substep_secs: f64,
     /// Longest frame honoured, s; the rest of a longer frame (a hidden tab) is dropped, not
     /// caught up.
@@ -33,7 +34,7 @@ impl Default for RealtimeConfig {
     fn default() -> Self {
         Self {
             method: FixedMethod::Gl4,
-            substep_secs: 1e-3,
+            substep_secs: 5e-4,
             max_frame_secs: 0.1,
             trace_capacity: 4096,
             trace_interval_secs: 2e-3,
@@ -155,9 +156,7 @@ impl RealtimeStepper {
         while self.accumulator_secs >= h {
             self.accumulator_secs -= h;
             let last_good = self.state;
-            self.config
-                .method
-                .step(&self.model, &mut self.state, h);
+            self.config.method.step(&self.model, &mut self.state, h);
             if !self.state.iter().all(|v| v.is_finite()) {
                 self.state = last_good;
                 self.accumulator_secs = 0.0;

@@ -101,7 +101,10 @@ mod tests {
             let (s, c) = sin_cos(x);
             worst = worst.max(ulps(s, x.sin())).max(ulps(c, x.cos()));
         }
-        assert!(worst <= 4.0, "worst error {worst} ulps (of max(1, |value|))");
+        assert!(
+            worst <= 4.0,
+            "worst error {worst} ulps (of max(1, |value|))"
+        );
     }
 
     #[test]
@@ -109,7 +112,10 @@ mod tests {
         for k in -40..40 {
             let x = f64::from(k) * std::f64::consts::FRAC_PI_2;
             let (s, c) = sin_cos(x);
-            assert!((s - x.sin()).abs() < 1e-15 && (c - x.cos()).abs() < 1e-15, "x = {x}");
+            assert!(
+                (s - x.sin()).abs() < 1e-15 && (c - x.cos()).abs() < 1e-15,
+                "x = {x}"
+            );
         }
         assert!(sin_cos(f64::NAN).0.is_nan());
         assert!(sin_cos(f64::INFINITY).1.is_nan());

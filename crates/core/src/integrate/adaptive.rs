@@ -55,8 +55,7 @@ pub trait AdaptivePair {
 
     /// Fills `k[1..]` from `k[0] = f(y)` and returns the step's new state; the pair's FSAL row
     /// receives `f(y_new)`. Returns the RHS evaluations made.
-    fn step(f: &impl Rhs, y: &State, h: f64, k: &mut Stages)
-    -> (State, u64);
+    fn step(f: &impl Rhs, y: &State, h: f64, k: &mut Stages) -> (State, u64);
     /// The pair's RMS error norm of the step just taken, with `scale = atol + max(|y|,|y_new|)·rtol`.
     fn error_norm(k: &Stages, h: f64, scale: &State) -> f64;
     /// The new derivative `f(y_new)` left in `k` by [`Self::step`].
@@ -216,13 +215,8 @@ impl<P: AdaptivePair, F: Rhs> Adaptive<P, F> {
         let dense = match self.dense {
             Some(dense) => dense,
             None => {
-                let (dense, evaluations) = P::dense(
-                    &self.f,
-                    &self.y_old,
-                    &self.y,
-                    self.h_previous,
-                    &mut self.k,
-                );
+                let (dense, evaluations) =
+                    P::dense(&self.f, &self.y_old, &self.y, self.h_previous, &mut self.k);
                 self.stats.rhs_evaluations += evaluations;
                 self.dense = Some(dense);
                 dense

@@ -1,11 +1,11 @@
 //! DOP853: explicit Runge–Kutta of order 8 with a 5th/3rd-order error estimate and a
 //! 7th-order dense output, as scipy's `DOP853` (itself Hairer's Fortran algorithm).
 
+use super::Rhs;
 use super::adaptive::{AdaptivePair, Stages, combine, explicit_stages};
 use super::dop853_coefficients::{
     A, B, D, E3, E5, INTERPOLATOR_POWER, N_STAGES, N_STAGES_EXTENDED,
 };
-use super::Rhs;
 use crate::State;
 
 /// The DOP853 method (`solve_ivp(method='DOP853')`).
@@ -18,12 +18,7 @@ impl AdaptivePair for Dop853 {
     type Dense = [State; INTERPOLATOR_POWER];
 
     #[inline]
-    fn step(
-        f: &impl Rhs,
-        y: &State,
-        h: f64,
-        k: &mut Stages,
-    ) -> (State, u64) {
+    fn step(f: &impl Rhs, y: &State, h: f64, k: &mut Stages) -> (State, u64) {
         explicit_stages(f, y, h, &A, 1..N_STAGES, k);
         let y_new = combine(y, h, &B, k);
         k[N_STAGES] = f.eval(&y_new);

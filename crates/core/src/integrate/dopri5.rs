@@ -1,7 +1,7 @@
 //! Dormand–Prince 5(4) with Shampine's quartic dense output: scipy's `RK45`, same tableau.
 
-use super::adaptive::{AdaptivePair, Stages, combine, explicit_stages, rms};
 use super::Rhs;
+use super::adaptive::{AdaptivePair, Stages, combine, explicit_stages, rms};
 use crate::State;
 
 /// The Dormand–Prince 5(4) pair (`solve_ivp(method='RK45')`).
@@ -94,12 +94,7 @@ impl AdaptivePair for Dopri5 {
     type Dense = [State; 4];
 
     #[inline]
-    fn step(
-        f: &impl Rhs,
-        y: &State,
-        h: f64,
-        k: &mut Stages,
-    ) -> (State, u64) {
+    fn step(f: &impl Rhs, y: &State, h: f64, k: &mut Stages) -> (State, u64) {
         explicit_stages(f, y, h, &A, 1..N_STAGES, k);
         let y_new = combine(y, h, &B, k);
         k[N_STAGES] = f.eval(&y_new);

@@ -3,8 +3,8 @@
 //! bounded instead of drifting. Its stage equations are solved by fixed-point iteration to
 //! round-off; for the real-time sub-step that takes a handful of iterations.
 
-use crate::State;
 use super::Rhs;
+use crate::State;
 use crate::scalar::{Real, all_finite4, axpy};
 
 /// `√3/6`, from the Gauss–Legendre nodes `c = ½ ∓ √3/6`.
@@ -23,11 +23,7 @@ pub const GL4_MAX_ITERATIONS: u32 = 40;
 /// `x ← x + h/2·(k₁ + k₂)`. Iteration stops when the stage update, relative to each
 /// component's size, reaches round-off or stops shrinking.
 #[inline]
-pub fn gauss_legendre_step<S: Real>(
-    f: &impl Rhs<S>,
-    x: &mut State<S>,
-    h_secs: f64,
-) -> u32 {
+pub fn gauss_legendre_step<S: Real>(f: &impl Rhs<S>, x: &mut State<S>, h_secs: f64) -> u32 {
     let h = S::splat(h_secs);
     let (a11, a12, a21, a22) = (S::splat(A11), S::splat(A12), S::splat(A21), S::splat(A22));
     let one = S::splat(1.0);
@@ -49,7 +45,8 @@ pub fn gauss_legendre_step<S: Real>(
         }
         (k1, k2) = (next1, next2);
         let converged = change <= 2.0 * f64::EPSILON;
-        let stalled = iterations > 2 && change >= previous_change;
+        // Round-off has been reached once the update stops shrinking at this size.
+        let stalled = change >= previous_change && change <= 1e-13;
         if converged || stalled || !all_finite4(&k1) {
             break;
         }

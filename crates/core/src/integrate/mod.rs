@@ -62,12 +62,7 @@ pub enum FixedMethod {
 impl FixedMethod {
     /// Advances `x` by one step of `h_secs` under `f`.
     #[inline]
-    pub fn step(
-        self,
-        f: &impl Rhs,
-        x: &mut State,
-        h_secs: f64,
-    ) {
+    pub fn step(self, f: &impl Rhs, x: &mut State, h_secs: f64) {
         match self {
             Self::Rk4 => rk4_step(f, x, h_secs),
             Self::Gl4 => {

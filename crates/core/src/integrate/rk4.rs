@@ -1,8 +1,8 @@
 //! Classic 4th-order Runge–Kutta, fixed step: the integrator of the TwoLinks phone apps.
 
+use super::Rhs;
 use crate::State;
 use crate::model::Model;
-use super::Rhs;
 use crate::scalar::{Real, axpy};
 
 /// One RK4 step of `h_secs`: `x ← x + h/6·(k₁ + 2k₂ + 2k₃ + k₄)`.

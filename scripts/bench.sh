@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Benchmarks on this machine, in one run: Criterion benches of the core, `twolinks bench`
+# (step costs, the seed scenario per method with its angle error, energy drift over 1 h
+# simulated), and the seed notebook's own pipeline timed beside them, with the ratios.
+#   scripts/bench.sh            # full (a few minutes)
+#   scripts/bench.sh --quick    # short runs, for a look
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export PATH="$HOME/.cargo/bin:$PATH"
+quick=()
+[ "${1:-}" = "--quick" ] && quick=(--quick)
+
+cargo build --release --quiet -p twolinks-cli
+echo "== seed pipeline (python3 tests/reference/seed_pipeline.py)"
+seed_json=$(cd tests/reference && python3 seed_pipeline.py)
+echo "$seed_json"
+seed_secs=$(python3 -c 'import json,sys; print(json.loads(sys.argv[1])["seed_pipeline_secs"])' "$seed_json")
+seed_error=$(python3 -c 'import json,sys; print(json.loads(sys.argv[1])["angle_error_rad"])' "$seed_json")
+
+echo "== twolinks bench"
+./target/release/twolinks bench "${quick[@]}" --seed-pipeline-secs "$seed_secs" --seed-pipeline-error "$seed_error"
+
+echo "== criterion (cargo bench -p twolinks-core)"
+if [ ${#quick[@]} -gt 0 ]; then
+  cargo bench --quiet -p twolinks-core -- --warm-up-time 0.5 --measurement-time 1 2>&1 | grep -E "time:|^[a-z]"
+else
+  cargo bench --quiet -p twolinks-core 2>&1 | grep -E "time:|^[a-z]"
+fi

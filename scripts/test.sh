@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Every check of the project: formatting, lints, Rust tests (unit, reference, property, CLI),
+# and the Python reference tests against the seed's own sympy/scipy method.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+export PATH="$HOME/.cargo/bin:$PATH"
+
+echo "== cargo fmt --check"
+cargo fmt --all --check
+echo "== cargo clippy -D warnings"
+cargo clippy --workspace --all-targets --quiet -- -D warnings
+echo "== cargo test"
+cargo test --workspace --quiet
+echo "== reference tests (sympy KanesMethod, scipy solve_ivp)"
+cargo build --release --quiet -p twolinks-cli
+python3 -m pytest -q -p no:cacheprovider tests/reference
