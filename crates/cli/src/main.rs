@@ -66,7 +66,7 @@ fn main() -> ExitCode {
             "unknown command (expected simulate or bench; see --help)",
         )),
         None => Err(CliError::new(
-            "twolinks",
+            "command",
             "missing command (expected simulate or bench; see --help)",
         )),
     };

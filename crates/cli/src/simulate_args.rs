@@ -10,6 +10,10 @@ use twolinks_core::{Model, Params, SEED_DURATION_SECS, SEED_INITIAL_STATE, State
 /// Largest `--samples`: the output is built in memory before it is printed.
 const MAX_SAMPLES: usize = 10_000_000;
 const DEFAULT_TOLERANCE: f64 = 1e-12;
+/// Longest `--duration`, s (about 12 days simulated): longer runs would not finish.
+const MAX_DURATION_SECS: f64 = 1e6;
+/// Most fixed steps one run may take (about a minute of rk4).
+const MAX_FIXED_STEPS: f64 = 1e9;
 const DEFAULT_DT_SECS: f64 = 1e-4;
 
 /// A fully checked `simulate` invocation.
@@ -161,6 +165,12 @@ pub fn parse(args: &[String]) -> Result<SimulateRun, CliError> {
         .map(|v| positive("--duration", v))
         .transpose()?
         .unwrap_or(SEED_DURATION_SECS);
+    if duration_secs > MAX_DURATION_SECS {
+        return Err(CliError::new(
+            "--duration",
+            format!("must be at most {MAX_DURATION_SECS:e} s (got {duration_secs:e})"),
+        ));
+    }
     let method = match get("--method") {
         None => Method::Dop853,
         Some(name) => Method::from_name(name).ok_or_else(|| {
@@ -190,6 +200,14 @@ pub fn parse(args: &[String]) -> Result<SimulateRun, CliError> {
             .map(|v| positive("--dt", v))
             .transpose()?
             .unwrap_or(DEFAULT_DT_SECS);
+        if duration_secs / dt_secs > MAX_FIXED_STEPS {
+            return Err(CliError::new(
+                "--dt",
+                format!(
+                    "{dt_secs} s would take more than {MAX_FIXED_STEPS:e} steps over {duration_secs} s"
+                ),
+            ));
+        }
         let fixed = if method == Method::Rk4 {
             FixedMethod::Rk4
         } else {

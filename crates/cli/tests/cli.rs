@@ -481,3 +481,43 @@ fn bench_rejects_unknown_flags() {
         problems.join("; ")
     );
 }
+
+#[test]
+fn runs_that_could_never_finish_are_refused_up_front() {
+    for (args, flag) in [
+        (
+            &[
+                "simulate",
+                "--duration",
+                "1e300",
+                "--method",
+                "rk4",
+                "--samples",
+                "2",
+            ][..],
+            "--duration",
+        ),
+        (
+            &[
+                "simulate",
+                "--duration",
+                "1e5",
+                "--method",
+                "rk4",
+                "--dt",
+                "1e-6",
+            ][..],
+            "--dt",
+        ),
+    ] {
+        let output = std::process::Command::new(env!("CARGO_BIN_EXE_twolinks"))
+            .args(args)
+            .output()
+            .expect("runs");
+        assert_eq!(output.status.code(), Some(2), "{args:?}");
+        assert!(output.stdout.is_empty());
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert_eq!(stderr.lines().count(), 1, "{stderr}");
+        assert!(stderr.contains(flag), "{stderr}");
+    }
+}
