@@ -12,6 +12,26 @@
 //! - [`realtime`]: the per-animation-frame stepper the browser calls, with its trace buffer.
 //!
 //! No web, rendering or wasm-bindgen code lives here; the crate builds and tests natively.
+//!
+//! ```
+//! use twolinks_core::integrate::{MethodSettings, Tolerances, sample_trajectory};
+//! use twolinks_core::{Model, Params, SEED_DURATION_SECS, SEED_INITIAL_STATE};
+//!
+//! // The seed's scenario: 44°/44° at rest under (0, −9.8), sampled at 0, 0.875 and 1.75 s.
+//! let model = Model::new(Params::SEED)?;
+//! let energy_0 = model.energy(&SEED_INITIAL_STATE);
+//! let settings = MethodSettings::Dop853(Tolerances { rtol: 1e-12, atol: 1e-12 });
+//! let mut energies = Vec::new();
+//! sample_trajectory(&model, &SEED_INITIAL_STATE, SEED_DURATION_SECS, 3, settings, |_t, x| {
+//!     energies.push(model.energy(x));
+//! })?;
+//! assert!(energies.iter().all(|e| (e - energy_0).abs() < 1e-9 * energy_0));
+//!
+//! // A rule broken: the error names the field.
+//! let error = Model::new(Params { m_b: 0.0, ..Params::SEED }).unwrap_err();
+//! assert_eq!(error.to_string(), "m_b must be > 0 (got 0)");
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 
 pub mod error;
 pub mod integrate;
