@@ -108,10 +108,11 @@ fn energy_is_conserved_by_every_integrator_with_stated_bounds() {
         rtol: 1e-10,
         atol: 1e-10,
     };
-    // (settings, bound): measured worst over 20 s of the seed's chaotic motion, with ~3x margin.
+    // (settings, bound): measured worst over 20 s on these two runs was 3.7e-9, 9.3e-9, 5.7e-7
+    // and 6.7e-7; each bound sits about 3x above.
     let cases = [
         (MethodSettings::Dop853(tolerances), 1e-8),
-        (MethodSettings::Dopri5(tolerances), 1e-8),
+        (MethodSettings::Dopri5(tolerances), 3e-8),
         (
             MethodSettings::Fixed {
                 method: FixedMethod::Rk4,
