@@ -63,12 +63,7 @@ fn energy_drift(
         if step % 1000 == 0 {
             largest = largest.max((model.energy(&x) - energy_0).abs());
         }
-        match method {
-            FixedMethod::Rk4 => rk4_step(model, &mut x, substep_secs),
-            FixedMethod::Gl4 => {
-                gauss_legendre_step(model, &mut x, substep_secs);
-            }
-        }
+        method.step(model, &mut x, substep_secs);
     }
     let cpu_secs = start.elapsed().as_secs_f64();
     let drift = (model.energy(&x) - energy_0).abs();

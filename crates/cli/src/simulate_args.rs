@@ -152,6 +152,9 @@ pub fn parse(args: &[String]) -> Result<SimulateRun, CliError> {
             .find(|(name, _)| *name == flag)
             .map(|(_, value)| value.as_str())
     };
+    // A flag that must be a number > 0, or its default when absent.
+    let positive_flag =
+        |flag: &str, default: f64| get(flag).map_or(Ok(default), |v| positive(flag, v));
 
     let params = get("--params")
         .map(read_params)
@@ -161,10 +164,7 @@ pub fn parse(args: &[String]) -> Result<SimulateRun, CliError> {
         .map(parse_state)
         .transpose()?
         .unwrap_or(SEED_INITIAL_STATE);
-    let duration_secs = get("--duration")
-        .map(|v| positive("--duration", v))
-        .transpose()?
-        .unwrap_or(SEED_DURATION_SECS);
+    let duration_secs = positive_flag("--duration", SEED_DURATION_SECS)?;
     if duration_secs > MAX_DURATION_SECS {
         return Err(CliError::new(
             "--duration",
@@ -196,10 +196,7 @@ pub fn parse(args: &[String]) -> Result<SimulateRun, CliError> {
                 ));
             }
         }
-        let dt_secs = get("--dt")
-            .map(|v| positive("--dt", v))
-            .transpose()?
-            .unwrap_or(DEFAULT_DT_SECS);
+        let dt_secs = positive_flag("--dt", DEFAULT_DT_SECS)?;
         if duration_secs / dt_secs > MAX_FIXED_STEPS {
             return Err(CliError::new(
                 "--dt",
@@ -227,14 +224,8 @@ pub fn parse(args: &[String]) -> Result<SimulateRun, CliError> {
                 ),
             ));
         }
-        let rtol = get("--rtol")
-            .map(|v| positive("--rtol", v))
-            .transpose()?
-            .unwrap_or(DEFAULT_TOLERANCE);
-        let atol = get("--atol")
-            .map(|v| positive("--atol", v))
-            .transpose()?
-            .unwrap_or(DEFAULT_TOLERANCE);
+        let rtol = positive_flag("--rtol", DEFAULT_TOLERANCE)?;
+        let atol = positive_flag("--atol", DEFAULT_TOLERANCE)?;
         let tolerances = Tolerances { rtol, atol };
         if method == Method::Dopri5 {
             MethodSettings::Dopri5(tolerances)

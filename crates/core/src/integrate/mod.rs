@@ -60,14 +60,15 @@ pub enum FixedMethod {
 }
 
 impl FixedMethod {
-    /// Advances `x` by one step of `h_secs` under `f`.
+    /// Advances `x` by one step of `h_secs` under `f`; returns the RHS evaluations it took.
     #[inline]
-    pub fn step(self, f: &impl Rhs, x: &mut State, h_secs: f64) {
+    pub fn step(self, f: &impl Rhs, x: &mut State, h_secs: f64) -> u32 {
         match self {
-            Self::Rk4 => rk4_step(f, x, h_secs),
-            Self::Gl4 => {
-                gauss_legendre_step(f, x, h_secs);
+            Self::Rk4 => {
+                rk4_step(f, x, h_secs);
+                4
             }
+            Self::Gl4 => 1 + 2 * gauss_legendre_step(f, x, h_secs),
         }
     }
 

@@ -144,10 +144,6 @@ pub fn sample_trajectory(
         MethodSettings::Fixed { method, dt_secs } => {
             let mut x = *x0;
             let mut stats = StepStats::default();
-            let evaluations_per_step = match method {
-                FixedMethod::Rk4 => 4,
-                FixedMethod::Gl4 => 0, // counted from the iterations below
-            };
             for i in 1..samples {
                 let (t_from, t_to) = (sample_time(i - 1), sample_time(i));
                 #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
@@ -156,19 +152,12 @@ pub fn sample_trajectory(
                 #[allow(clippy::cast_precision_loss)]
                 let h = (t_to - t_from) / steps as f64;
                 for _ in 0..steps {
-                    match method {
-                        FixedMethod::Rk4 => super::rk4_step(model, &mut x, h),
-                        FixedMethod::Gl4 => {
-                            let iterations = super::gauss_legendre_step(model, &mut x, h);
-                            stats.rhs_evaluations += 1 + 2 * u64::from(iterations);
-                        }
-                    }
+                    stats.rhs_evaluations += u64::from(method.step(model, &mut x, h));
                 }
                 if !x.iter().all(|v| v.is_finite()) {
                     return Err(IntegrationError::NonFinite { t_secs: t_from }.into());
                 }
                 stats.accepted += steps;
-                stats.rhs_evaluations += evaluations_per_step * steps;
                 emit(t_to, &x);
             }
             Ok(stats)
