@@ -9,7 +9,8 @@
 //!   a [`Model`] that evaluates the mass matrix, forcing, energy and link ends.
 //! - [`integrate`]: fixed-step RK4 and Gauss–Legendre, adaptive Dormand–Prince 5(4) and
 //!   DOP853 with dense output, and [`integrate::sample_trajectory`] that ties them to sample times.
-//! - [`realtime`]: the per-animation-frame stepper the browser calls, with its trace buffer.
+//! - [`realtime`]: the per-animation-frame stepper the browser calls, with its trace buffer,
+//!   and [`grab`]: a hand holding a point of the pendulum.
 //!
 //! No web, rendering or wasm-bindgen code lives here; the crate builds and tests natively.
 //!
@@ -34,6 +35,7 @@
 //! ```
 
 pub mod error;
+pub mod grab;
 pub mod integrate;
 pub mod model;
 pub mod params;

@@ -202,11 +202,28 @@ impl Model {
     /// formed from the angles' own sines and cosines, so one call costs two `sin_cos`.
     #[inline(always)]
     pub fn derivative<S: Real>(&self, x: &State<S>) -> State<S> {
+        self.derivative_forced(x, None)
+    }
+
+    /// `ẋ = M⁻¹·(F + Q)` with extra generalised forces `Q = (Q_a, Q_b)`, N·m, on the two speed
+    /// rows: how a hand holding a point of the pendulum acts (see [`crate::grab`]).
+    pub fn derivative_with_forces(&self, x: &State, q: [f64; 2]) -> State {
+        self.derivative_forced(x, Some(q))
+    }
+
+    /// Both of the above; `q` is known at each call site, so `None` costs nothing.
+    #[inline(always)]
+    fn derivative_forced<S: Real>(&self, x: &State<S>, q: Option<[S; 2]>) -> State<S> {
         let [theta_a, theta_b, omega_a, omega_b] = *x;
         let ([sin_a, sin_b], [cos_a, cos_b]) = S::sin_cos_pair([theta_a, theta_b]);
         let cos_ab = cos_a * cos_b + sin_a * sin_b;
         let sin_ba = sin_b * cos_a - cos_b * sin_a;
-        let [f_a, f_b] = self.speed_forcing(sin_a, cos_a, sin_b, cos_b, sin_ba, omega_a, omega_b);
+        let [mut f_a, mut f_b] =
+            self.speed_forcing(sin_a, cos_a, sin_b, cos_b, sin_ba, omega_a, omega_b);
+        if let Some([q_a, q_b]) = q {
+            f_a = f_a + q_a;
+            f_b = f_b + q_b;
+        }
         let (m_aa, m_bb) = (S::splat(self.m_aa), S::splat(self.m_bb));
         let m_ab = S::splat(self.k_ab) * cos_ab;
         let inv_det = S::splat(1.0) / (m_aa * m_bb - m_ab * m_ab);
@@ -216,6 +233,12 @@ impl Model {
             (m_bb * f_a - m_ab * f_b) * inv_det,
             (m_aa * f_b - m_ab * f_a) * inv_det,
         ]
+    }
+
+    /// The lower 2×2 block of `M` at `x`: `[[M₃₃, M₃₄], [M₃₄, M₄₄]]`.
+    pub fn speed_mass_matrix(&self, x: &State) -> [[f64; 2]; 2] {
+        let m_ab = self.k_ab * (x[0] - x[1]).cos();
+        [[self.m_aa, m_ab], [m_ab, self.m_bb]]
     }
 
     /// Kinetic energy `T = ½(M₃₃ωa² + 2M₃₄ωaωb + M₄₄ωb²)`, J.

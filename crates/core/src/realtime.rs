@@ -4,6 +4,7 @@
 
 use crate::State;
 use crate::error::{ParamError, StateError};
+use crate::grab::{GrabPoint, Hand, HeldModel, pick};
 use crate::integrate::FixedMethod;
 use crate::model::{JointDamping, Model};
 use crate::params::{Params, validate_state};
@@ -100,6 +101,29 @@ pub struct RealtimeStepper {
     substeps_per_trace_point: u32,
     substeps_since_trace_point: u32,
     trace: TraceRing,
+    hand: Option<Hand>,
+    /// Simulated time since the hand last moved, s: the target is carried on at the hand's
+    /// velocity for up to [`HAND_EXTRAPOLATION_SECS`] between pointer samples.
+    secs_since_hand_moved: f64,
+}
+
+/// How long a held point is carried on at the hand's last velocity without a new sample, s.
+pub const HAND_EXTRAPOLATION_SECS: f64 = 0.1;
+
+/// A hand move that cannot be honoured.
+#[derive(Clone, Copy, Debug, PartialEq, Error)]
+pub enum HandError {
+    /// A component of the target or its velocity is NaN or infinite.
+    #[error("{field} must be a finite number (got {value})")]
+    NotFinite {
+        /// `x_m`, `y_m`, `vx_mps` or `vy_mps`.
+        field: &'static str,
+        /// The rejected value.
+        value: f64,
+    },
+    /// Nothing is held.
+    #[error("nothing is held: grab a point first")]
+    NotHeld,
 }
 
 impl RealtimeStepper {
@@ -134,6 +158,8 @@ impl RealtimeStepper {
             substeps_per_trace_point,
             substeps_since_trace_point: 0,
             trace: TraceRing::new(config.trace_capacity),
+            hand: None,
+            secs_since_hand_moved: 0.0,
         };
         stepper.record_trace_point();
         Ok(stepper)
@@ -156,7 +182,17 @@ impl RealtimeStepper {
         while self.accumulator_secs >= h {
             self.accumulator_secs -= h;
             let last_good = self.state;
-            self.config.method.step(&self.model, &mut self.state, h);
+            match self.hand_now() {
+                Some(hand) => {
+                    let held = HeldModel {
+                        model: &self.model,
+                        hand,
+                    };
+                    self.config.method.step(&held, &mut self.state, h)
+                }
+                None => self.config.method.step(&self.model, &mut self.state, h),
+            };
+            self.secs_since_hand_moved += h;
             if !self.state.iter().all(|v| v.is_finite()) {
                 self.state = last_good;
                 self.accumulator_secs = 0.0;
@@ -173,6 +209,61 @@ impl RealtimeStepper {
             }
         }
         Ok(report)
+    }
+
+    /// The hand at this sub-step, its target carried on at its velocity since the last move.
+    fn hand_now(&self) -> Option<Hand> {
+        self.hand.map(|hand| Hand {
+            target_m: hand.target_m
+                + hand.target_velocity_mps
+                    * self.secs_since_hand_moved.min(HAND_EXTRAPOLATION_SECS),
+            ..hand
+        })
+    }
+
+    /// What a press at `position_m` (m, from O) within `radius_m` would hold, if anything.
+    pub fn pick(&self, position_m: DVec2, radius_m: f64) -> Option<GrabPoint> {
+        pick(&self.model, &self.state, position_m, radius_m)
+    }
+
+    /// Holds `point` where it is now, at rest in the hand; the pendulum keeps being stepped.
+    pub fn grab(&mut self, point: GrabPoint) {
+        let (target_m, _) = point.kinematics(self.model.params(), &self.state);
+        self.hand = Some(Hand {
+            point,
+            target_m,
+            target_velocity_mps: DVec2::ZERO,
+        });
+        self.secs_since_hand_moved = 0.0;
+    }
+
+    /// Moves the hand to `target_m` (m, from O), moving at `velocity_mps`.
+    pub fn move_hand(&mut self, target_m: DVec2, velocity_mps: DVec2) -> Result<(), HandError> {
+        for (field, value) in [
+            ("x_m", target_m.x),
+            ("y_m", target_m.y),
+            ("vx_mps", velocity_mps.x),
+            ("vy_mps", velocity_mps.y),
+        ] {
+            if !value.is_finite() {
+                return Err(HandError::NotFinite { field, value });
+            }
+        }
+        let hand = self.hand.as_mut().ok_or(HandError::NotHeld)?;
+        hand.target_m = target_m;
+        hand.target_velocity_mps = velocity_mps;
+        self.secs_since_hand_moved = 0.0;
+        Ok(())
+    }
+
+    /// Lets go: the pendulum swings on with the velocity the hand gave it.
+    pub fn release(&mut self) {
+        self.hand = None;
+    }
+
+    /// The hand, while something is held.
+    pub fn hand(&self) -> Option<&Hand> {
+        self.hand.as_ref()
     }
 
     fn record_trace_point(&mut self) {
@@ -208,8 +299,10 @@ impl RealtimeStepper {
         Ok(())
     }
 
-    /// Back to the initial state at t = 0 with an empty trace; model and gravity are kept.
+    /// Back to the initial state at t = 0 with an empty trace, let go; model and gravity are
+    /// kept.
     pub fn reset(&mut self) {
+        self.hand = None;
         self.state = self.initial_state;
         self.t_secs = 0.0;
         self.accumulator_secs = 0.0;

@@ -22,6 +22,10 @@ pub struct TraceRing {
     /// Index the next point is written to.
     head: usize,
     len: usize,
+    /// Times the ring was cleared, so a copy elsewhere (the GPU's) knows to start over.
+    clears: u64,
+    /// Points pushed since the last clear: push `k` went to index `k mod capacity`.
+    pushed_since_clear: u64,
 }
 
 impl TraceRing {
@@ -31,6 +35,8 @@ impl TraceRing {
             points: vec![TracePoint::default(); capacity.max(1)],
             head: 0,
             len: 0,
+            clears: 0,
+            pushed_since_clear: 0,
         }
     }
 
@@ -44,12 +50,21 @@ impl TraceRing {
         };
         self.head = (self.head + 1) % self.points.len();
         self.len = (self.len + 1).min(self.points.len());
+        self.pushed_since_clear += 1;
     }
 
     /// Forgets every point (no deallocation).
     pub fn clear(&mut self) {
         self.head = 0;
         self.len = 0;
+        self.clears += 1;
+        self.pushed_since_clear = 0;
+    }
+
+    /// `(clears so far, points pushed since the last clear)`: what a mirror of the ring needs
+    /// to copy only the points it has not seen.
+    pub fn revision(&self) -> (u64, u64) {
+        (self.clears, self.pushed_since_clear)
     }
 
     /// Points held.

@@ -1,0 +1,42 @@
+//! The TwoLinks picture, drawn with wgpu: a deterministic starfield, the two links as rounded
+//! bars with their pivots, the outer end's trace in the seed's rainbow colours growing thicker
+//! with time, and a gravity arrow at the pivot.
+//!
+//! Everything is one kind of primitive, an antialiased capsule (a segment with a radius,
+//! shaded by distance in the fragment stage), so lines have real width on every backend.
+//! The trace lives on the GPU as a mirror of the core's ring buffer; only new points are
+//! uploaded each frame. Capsules are instanced, so many pendulums cost one draw.
+//!
+//! - [`view`]: metres ↔ CSS pixels, fitted to the canvas.
+//! - [`colour`]: the rainbow colour map and the palette.
+//! - [`scene`]: what one frame shows, and the capsules it becomes.
+//! - [`gpu`]: pipelines and buffers, target-agnostic ([`gpu::SceneRenderer`]).
+//! - [`surface`]: a presentable surface (a browser canvas, WebGPU or WebGL2).
+//! - `offscreen` (native only): render to memory, for tests and exported pictures.
+
+pub mod colour;
+pub mod error;
+pub mod gpu;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod offscreen;
+pub mod scene;
+pub mod surface;
+pub mod view;
+
+pub use error::RenderError;
+pub use gpu::SceneRenderer;
+pub use scene::Scene;
+pub use surface::{BackendRequest, SurfaceRenderer};
+pub use view::View;
+
+/// Which graphics API a renderer ended up on, as the page reports it.
+pub fn backend_name(backend: wgpu::Backend) -> &'static str {
+    match backend {
+        wgpu::Backend::BrowserWebGpu => "webgpu",
+        wgpu::Backend::Gl => "webgl2",
+        wgpu::Backend::Vulkan => "vulkan",
+        wgpu::Backend::Metal => "metal",
+        wgpu::Backend::Dx12 => "dx12",
+        wgpu::Backend::Noop => "noop",
+    }
+}
