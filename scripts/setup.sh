@@ -5,12 +5,14 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-WASM_BINDGEN_VERSION=0.2.130 # must equal the `wasm-bindgen` pin in Cargo.toml
+# The CLI must equal the crate: read the one pin, in Cargo.toml's [workspace.dependencies].
+WASM_BINDGEN_VERSION=$(sed -n 's/^wasm-bindgen = "=\([0-9.]*\)".*/\1/p' Cargo.toml)
 WEB_TOOLCHAIN=twolinks-web   # Debian's rustc-web 1.96 (sysroot /usr), linked into rustup
 WASM_LIB=/usr/lib/rustlib/wasm32-unknown-unknown/lib
 
 say() { printf 'setup: %s\n' "$*"; }
 fail() { printf 'setup: error: %s\n' "$*" >&2; exit 1; }
+[ -n "$WASM_BINDGEN_VERSION" ] || fail "no wasm-bindgen = \"=X.Y.Z\" pin found in Cargo.toml"
 export PATH="$HOME/.cargo/bin:$PATH"
 
 apt_updated=0
@@ -70,8 +72,8 @@ if ! command -v wasm-pack >/dev/null; then
   cargo install -q wasm-pack || fail "cargo install wasm-pack failed"
 fi
 
-# --- Browser for the end-to-end tests --------------------------------------------------------
-apt_install chromium chromium-driver
+# --- Browser for the end-to-end tests; Mesa's lavapipe for native GPU-less rendering ---------
+apt_install chromium chromium-driver mesa-vulkan-drivers libvulkan1
 
 # --- npm packages (vite, typescript, playwright, binaryen's wasm-opt) ------------------------
 # (only once package-lock.json lists packages beyond the project itself)

@@ -76,6 +76,36 @@ impl Params {
         std::array::from_fn(|i| (Self::FIELD_NAMES[i], values[i]))
     }
 
+    /// The field named `name` (spelled as in [`Self::FIELD_NAMES`]), to set it by name.
+    pub fn field_mut(&mut self, name: &str) -> Option<&mut f64> {
+        Some(match name {
+            "l_a" => &mut self.l_a,
+            "l_b" => &mut self.l_b,
+            "m_a" => &mut self.m_a,
+            "m_b" => &mut self.m_b,
+            "I_a" => &mut self.i_a,
+            "I_b" => &mut self.i_b,
+            "x_a" => &mut self.x_a,
+            "x_b" => &mut self.x_b,
+            "x_p" => &mut self.x_p,
+            "g_x" => &mut self.g_x,
+            "g_y" => &mut self.g_y,
+            _ => return None,
+        })
+    }
+
+    /// Farthest any point of the links can be from O, m: link A's far end, or p plus link
+    /// B's far end, whichever is farther.
+    pub fn reach_m(&self) -> f64 {
+        let a_far = (self.x_a - 0.5 * self.l_a)
+            .abs()
+            .max(self.x_a + 0.5 * self.l_a);
+        let b_far = (self.x_b - 0.5 * self.l_b)
+            .abs()
+            .max(self.x_b + 0.5 * self.l_b);
+        a_far.max(self.x_p + b_far)
+    }
+
     /// Checks every rule; the first broken one is returned, naming its field.
     ///
     /// Rules: all finite; `l`, `m` > 0; `I` ≥ 0; `x_p` > 0; and the mass matrix positive

@@ -4,7 +4,7 @@ use glam::DVec2;
 
 /// One recorded position of the outer end b′, with its simulated time. `repr(C)` so the
 /// bindings can hand the buffer to JavaScript as a `Float64Array` of `[x, y, t]` triples.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 #[repr(C)]
 pub struct TracePoint {
     /// x of b′ from O, m.

@@ -166,3 +166,17 @@ fn states_must_be_finite_and_the_bad_component_is_named() {
         assert_eq!(validate_state(&state).expect_err("NaN").field, *name);
     }
 }
+
+#[test]
+fn every_field_can_be_set_by_its_name_and_the_reach_covers_the_links() {
+    let mut params = Params::SEED;
+    for (i, name) in Params::FIELD_NAMES.iter().enumerate() {
+        *params.field_mut(name).expect("known field") = i as f64 + 0.5;
+    }
+    for (i, (_, value)) in params.fields().iter().enumerate() {
+        assert_eq!(*value, i as f64 + 0.5);
+    }
+    assert!(params.field_mut("mass").is_none());
+    // The seed: p at the end of A (0.2 m) and B's far end 0.15 m beyond it.
+    assert!((Params::SEED.reach_m() - 0.35).abs() < 1e-15);
+}

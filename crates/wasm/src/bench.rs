@@ -1,0 +1,27 @@
+//! The benchmark page's WASM side: the same RK4 the TypeScript comparison runs.
+
+use crate::params::params_from_js;
+use twolinks_core::integrate::rk4_step;
+use twolinks_core::{Model, Params, State};
+use wasm_bindgen::prelude::*;
+
+/// Takes `steps` RK4 steps of `dt_secs` from `[θa, θb, ωa, ωb]` under `params` (seed values
+/// for missing keys) and returns the final state, so the page can check both implementations
+/// agree before it compares their speed.
+#[wasm_bindgen(js_name = rk4Steps)]
+pub fn rk4_steps(
+    params: &JsValue,
+    state: &[f64],
+    steps: u32,
+    dt_secs: f64,
+) -> Result<Vec<f64>, JsError> {
+    let model = Model::new(params_from_js(params, Params::SEED)?)
+        .map_err(|e| JsError::new(&e.to_string()))?;
+    let mut x: State = state
+        .try_into()
+        .map_err(|_| JsError::new("state must hold 4 numbers: thetaA, thetaB, omegaA, omegaB"))?;
+    for _ in 0..steps {
+        rk4_step(&model, &mut x, dt_secs);
+    }
+    Ok(x.to_vec())
+}

@@ -1,0 +1,17 @@
+//! The browser's handle on TwoLinks: every `#[wasm_bindgen]` item of the project, kept thin.
+//! The physics is `twolinks-core`, the drawing `twolinks-render`; this crate converts
+//! JavaScript values at the boundary and turns typed errors into JS `Error`s with the same
+//! words the CLI prints. The boundary is documented in this crate's README.
+
+mod bench;
+mod panic;
+mod params;
+#[cfg(target_arch = "wasm32")]
+mod renderer;
+mod simulation;
+
+pub use bench::rk4_steps;
+pub use panic::panic_message;
+#[cfg(target_arch = "wasm32")]
+pub use renderer::Renderer;
+pub use simulation::Simulation;
