@@ -10,7 +10,7 @@ use wasm_bindgen::prelude::*;
 /// agree before it compares their speed.
 #[wasm_bindgen(js_name = rk4Steps)]
 pub fn rk4_steps(
-    params: &JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Partial<ParamsObject>")] params: &JsValue,
     state: &[f64],
     steps: u32,
     dt_secs: f64,

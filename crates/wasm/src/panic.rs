@@ -8,9 +8,9 @@ thread_local! {
     static PANIC_MESSAGE: RefCell<Option<String>> = const { RefCell::new(None) };
 }
 
-/// Installs the hook when the module is instantiated.
+/// Installs the hook when the module is instantiated (not exported).
 #[wasm_bindgen(start)]
-pub fn install_panic_hook() {
+fn install_panic_hook() {
     std::panic::set_hook(Box::new(|info| {
         let message = format!("TwoLinks stopped on an internal error: {info}");
         log_error(&message);

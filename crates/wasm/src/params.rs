@@ -4,6 +4,20 @@ use js_sys::{Object, Reflect};
 use twolinks_core::Params;
 use wasm_bindgen::prelude::*;
 
+#[wasm_bindgen(typescript_custom_section)]
+const PARAMS_OBJECT_TS: &str = r#"
+/** The model constants, keyed by the seed's symbols: SI units, gravity in physics axes (y up). */
+export interface ParamsObject {
+  l_a: number; l_b: number; m_a: number; m_b: number; I_a: number; I_b: number;
+  x_a: number; x_b: number; x_p: number; g_x: number; g_y: number;
+}
+/** What a press holds. */
+export type GrabTarget = "b_end" | "a_end" | "link_b" | "link_a";
+/** Which backend a renderer uses, and which it may be asked for. */
+export type Backend = "webgpu" | "webgl2";
+export type BackendRequest = "auto" | "webgl2";
+"#;
+
 /// `base` with every key of the object `value` applied: keys are the seed's symbols
 /// (`l_a`, `I_b`, …), values finite or not (the model's validation names the rule broken),
 /// but numbers. Unknown keys and non-numbers are refused with a message naming them.

@@ -17,7 +17,10 @@ pub struct Renderer {
 impl Renderer {
     /// Starts drawing on `canvas`: `request` is `"auto"` (WebGPU where the browser has an
     /// adapter, else WebGL2) or `"webgl2"`. Rejects with the reason in words.
-    pub async fn create(canvas: HtmlCanvasElement, request: String) -> Result<Renderer, JsError> {
+    pub async fn create(
+        canvas: HtmlCanvasElement,
+        #[wasm_bindgen(unchecked_param_type = "BackendRequest")] request: String,
+    ) -> Result<Renderer, JsError> {
         let request = match request.as_str() {
             "auto" => BackendRequest::Auto,
             "webgl2" => BackendRequest::WebGl2,
@@ -43,6 +46,7 @@ impl Renderer {
     }
 
     /// `"webgpu"` or `"webgl2"`.
+    #[wasm_bindgen(unchecked_return_type = "Backend")]
     pub fn backend(&self) -> String {
         backend_name(self.surface.backend()).to_owned()
     }

@@ -33,7 +33,7 @@ impl Simulation {
     /// A pendulum with `params` (seed values for missing keys) at `(θa, θb, ωa, ωb)`, t = 0.
     #[wasm_bindgen(constructor)]
     pub fn new(
-        params: &JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Partial<ParamsObject>")] params: &JsValue,
         theta_a: f64,
         theta_b: f64,
         omega_a: f64,
@@ -91,12 +91,16 @@ impl Simulation {
 
     /// Replaces the keys given (the rest stay as they are); state, time and trace go on.
     #[wasm_bindgen(js_name = setParams)]
-    pub fn set_params(&mut self, params: &JsValue) -> Result<(), JsError> {
+    pub fn set_params(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "Partial<ParamsObject>")] params: &JsValue,
+    ) -> Result<(), JsError> {
         let params = params_from_js(params, *self.stepper.model().params())?;
         self.stepper.set_params(params).map_err(js_error)
     }
 
     /// The parameters in use, keyed by the seed's symbols.
+    #[wasm_bindgen(unchecked_return_type = "ParamsObject")]
     pub fn params(&self) -> JsValue {
         params_to_js(self.stepper.model().params())
     }
@@ -178,6 +182,7 @@ impl Simulation {
 
     /// Grabs what lies within `radius_m` of `(x_m, y_m)`: `"b_end"`, `"a_end"`, `"link_b"`,
     /// `"link_a"`, or nothing (the press is on the background).
+    #[wasm_bindgen(unchecked_return_type = "GrabTarget | undefined")]
     pub fn grab(&mut self, x_m: f64, y_m: f64, radius_m: f64) -> Option<String> {
         let point = self.stepper.pick(DVec2::new(x_m, y_m), radius_m)?;
         self.stepper.grab(point);
@@ -204,6 +209,7 @@ impl Simulation {
     }
 
     /// What is held, if anything.
+    #[wasm_bindgen(unchecked_return_type = "GrabTarget | undefined")]
     pub fn grabbed(&self) -> Option<String> {
         self.stepper
             .hand()

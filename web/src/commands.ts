@@ -1,0 +1,27 @@
+// User intents from buttons and keys. Handlers only queue them; the loop applies them in order.
+
+export type Command =
+  | { readonly kind: 'togglePause' }
+  | { readonly kind: 'step' }
+  | { readonly kind: 'reset' }
+  | { readonly kind: 'clearTrace' }
+  | { readonly kind: 'gravityDown' }
+  | { readonly kind: 'rotateGravity'; readonly angleDeg: number }
+  | { readonly kind: 'useTilt' }
+  | { readonly kind: 'timeRate'; readonly rate: number }
+  | { readonly kind: 'invertAxes'; readonly invert: boolean }
+  | { readonly kind: 'preset'; readonly id: string };
+
+export class CommandQueue {
+  private queue: Command[] = [];
+
+  push(command: Command): void {
+    this.queue.push(command);
+  }
+
+  drain(): Command[] {
+    const commands = this.queue;
+    this.queue = [];
+    return commands;
+  }
+}

@@ -1,0 +1,101 @@
+// What a pointer does to the pendulum, applied by the loop from queued samples:
+// a press near the links grabs them; a press elsewhere drags the direction of gravity.
+import { pointerGravity } from './gravity';
+import type { PointerSample } from './input/pointer';
+import type { Renderer } from './loader';
+import type { Session } from './session';
+
+/** A press within this many CSS px of a link grabs it. */
+const GRAB_RADIUS_CSS = 24;
+/** The pointer's velocity is estimated over this much recent motion. */
+const VELOCITY_WINDOW_MS = 50;
+
+interface ViewTransform {
+  readonly originXCss: number;
+  readonly originYCss: number;
+  readonly pxPerM: number;
+}
+
+interface TimedPointM {
+  readonly xM: number;
+  readonly yM: number;
+  readonly timeMs: number;
+}
+
+export function readView(renderer: Renderer): ViewTransform {
+  const view = renderer.view();
+  return { originXCss: view[0] ?? 0, originYCss: view[1] ?? 0, pxPerM: view[2] ?? 1 };
+}
+
+export class Interaction {
+  private pointerId: number | null = null;
+  private mode: 'grab' | 'gravity' = 'gravity';
+  private history: TimedPointM[] = [];
+
+  constructor(private readonly session: Session) {}
+
+  /** Applies queued pointer samples; `nowMs` is the frame's timestamp. */
+  apply(samples: readonly PointerSample[], renderer: Renderer, nowMs: number): void {
+    const view = readView(renderer);
+    for (const sample of samples) this.handle(sample, view);
+    // Keep the grabbed point live every frame, even while the pointer rests.
+    if (this.pointerId !== null && this.mode === 'grab') this.moveGrab(nowMs);
+  }
+
+  /** Forget a grab without touching the simulation (it was replaced). */
+  forget(): void {
+    this.pointerId = null;
+    this.history = [];
+  }
+
+  private handle(sample: PointerSample, view: ViewTransform): void {
+    const xM = (sample.xCss - view.originXCss) / view.pxPerM;
+    const yM = (view.originYCss - sample.yCss) / view.pxPerM;
+    const sim = this.session.sim;
+    if (sample.type === 'down') {
+      if (this.pointerId !== null) return; // one pointer at a time
+      this.pointerId = sample.pointerId;
+      this.history = [{ xM, yM, timeMs: sample.timeMs }];
+      const target = sim.grab(xM, yM, GRAB_RADIUS_CSS / view.pxPerM);
+      this.mode = target === undefined ? 'gravity' : 'grab';
+      if (this.mode === 'gravity') this.steer(sample, view);
+      return;
+    }
+    if (sample.pointerId !== this.pointerId) return;
+    if (this.mode === 'gravity') {
+      this.steer(sample, view);
+      if (sample.type === 'up') this.forget();
+      return;
+    }
+    this.history.push({ xM, yM, timeMs: sample.timeMs });
+    if (sample.type === 'up') {
+      // Last position and velocity first, so the release carries the pointer's velocity.
+      this.moveGrab(sample.timeMs);
+      sim.release();
+      this.forget();
+    }
+  }
+
+  private steer(sample: PointerSample, view: ViewTransform): void {
+    const pivotCss = { x: view.originXCss, y: view.originYCss };
+    const gravity = pointerGravity(pivotCss, { x: sample.xCss, y: sample.yCss }, this.session.gMagMps2);
+    if (gravity !== null) this.session.steerByPointer(gravity);
+  }
+
+  private moveGrab(nowMs: number): void {
+    const latest = this.history[this.history.length - 1];
+    if (latest === undefined) return;
+    // Drop samples older than the window (keep the latest even if it is old).
+    const cutoffMs = latest.timeMs - VELOCITY_WINDOW_MS;
+    while (this.history.length > 1 && (this.history[0]?.timeMs ?? Infinity) < cutoffMs) {
+      this.history.shift();
+    }
+    const oldest = this.history[0] ?? latest;
+    const spanSecs = (latest.timeMs - oldest.timeMs) / 1000;
+    // A pointer that has not moved for a window is at rest.
+    const resting = nowMs - latest.timeMs > VELOCITY_WINDOW_MS || !(spanSecs > 0);
+    const vxMps = resting ? 0 : (latest.xM - oldest.xM) / spanSecs;
+    const vyMps = resting ? 0 : (latest.yM - oldest.yM) / spanSecs;
+    this.session.sim.moveGrab(latest.xM, latest.yM, vxMps, vyMps);
+  }
+}

@@ -1,0 +1,192 @@
+// The requestAnimationFrame loop: apply queued input, steer gravity, advance, draw, report.
+// Every wasm call runs inside a guard: a Rust panic stops the loop and says so in #fatal;
+// any other error is shown as a notice and the loop goes on.
+import type { CommandQueue, Command } from './commands';
+import { LowPass2, tiltToGravity } from './gravity';
+import { screenAngleDeg, type TiltInput } from './input/tilt';
+import type { PointerInput } from './input/pointer';
+import type { Interaction } from './interaction';
+import { panicMessage, type Renderer } from './loader';
+import { errorMessage } from './model';
+import { presetById } from './presets';
+import type { Session } from './session';
+import type { Controls } from './ui/controls';
+import type { ParamsPanel } from './ui/params-panel';
+import { showFatal, type StatusView } from './ui/status';
+import type { Viewport } from './viewport';
+import type { WakeLockKeeper } from './wake-lock';
+
+/** A single step advances one 60 Hz frame of simulated time. */
+const SINGLE_STEP_SECS = 1 / 60;
+/** Time constant of the tilt low-pass filter. */
+const TILT_TAU_SECS = 0.1;
+const TIME_RATE_MIN = 0.1;
+const TIME_RATE_MAX = 2;
+
+export interface LoopParts {
+  readonly session: Session;
+  readonly renderer: Renderer;
+  readonly viewport: Viewport;
+  readonly commands: CommandQueue;
+  readonly pointer: PointerInput;
+  readonly interaction: Interaction;
+  readonly tilt: TiltInput;
+  readonly wakeLock: WakeLockKeeper;
+  readonly controls: Controls;
+  readonly paramsPanel: ParamsPanel;
+  readonly status: StatusView;
+  /** Called once, after the first frame has been drawn. */
+  readonly onFirstFrame: () => void;
+}
+
+export class FrameLoop {
+  /** Frames drawn so far. */
+  frames = 0;
+  private lastFrameMs: number | null = null;
+  private stopped = false;
+  private stepPending = false;
+  private tiltSeen = false;
+  private shownFault: string | undefined;
+  private readonly tiltFilter = new LowPass2(TILT_TAU_SECS);
+
+  constructor(private readonly parts: LoopParts) {}
+
+  start(): void {
+    requestAnimationFrame(this.frame);
+  }
+
+  private readonly frame = (nowMs: number): void => {
+    if (this.stopped) return;
+    const wallDtSecs = this.lastFrameMs === null ? 0 : Math.max(0, (nowMs - this.lastFrameMs) / 1000);
+    this.lastFrameMs = nowMs;
+    const { session, renderer, status } = this.parts;
+
+    this.guard(() => this.applyCommands());
+    this.guard(() => {
+      const size = this.parts.viewport.takeChange();
+      if (size !== null) renderer.resize(size.cssWidth, size.cssHeight, size.devicePixelRatio);
+    });
+    this.guard(() => {
+      this.readTilt(wallDtSecs);
+      this.parts.interaction.apply(this.parts.pointer.drain(), renderer, nowMs);
+      const gravity = session.gravity();
+      session.sim.setGravity(gravity.x, gravity.y);
+      this.advance(wallDtSecs);
+    });
+    this.guard(() => {
+      renderer.draw(session.sim);
+      this.frames += 1;
+      if (this.frames === 1) this.parts.onFirstFrame();
+    });
+    this.guard(() => {
+      const state = session.sim.state();
+      const g = session.sim.gravity();
+      status.update(
+        {
+          source: session.source,
+          gravity: { x: g[0] ?? 0, y: g[1] ?? 0 },
+          energyJ: session.sim.energy(),
+          tSecs: state[0] ?? 0,
+          paused: session.paused,
+        },
+        nowMs,
+      );
+    });
+    this.parts.controls.sync(session, this.tiltSeen);
+    this.parts.wakeLock.want(session.source === 'tilt');
+    if (!this.stopped) requestAnimationFrame(this.frame);
+  };
+
+  /** Runs one stage; a panic ends the loop, any other error becomes a notice. */
+  private guard(stage: () => void): void {
+    if (this.stopped) return;
+    try {
+      stage();
+    } catch (error) {
+      const panic = panicMessage();
+      if (panic !== undefined) {
+        this.stopped = true;
+        showFatal(`The simulation stopped after an internal error: ${panic}`);
+        return;
+      }
+      this.parts.status.notify(errorMessage(error));
+    }
+  }
+
+  private applyCommands(): void {
+    for (const command of this.parts.commands.drain()) this.apply(command);
+  }
+
+  private apply(command: Command): void {
+    const { session, interaction } = this.parts;
+    switch (command.kind) {
+      case 'togglePause':
+        session.paused = !session.paused;
+        break;
+      case 'step':
+        session.paused = true;
+        this.stepPending = true;
+        break;
+      case 'reset':
+        interaction.forget();
+        if (session.sim.grabbed() !== undefined) session.sim.release();
+        session.sim.reset();
+        break;
+      case 'clearTrace':
+        session.sim.clearTrace();
+        break;
+      case 'gravityDown':
+        session.gravityDown();
+        break;
+      case 'rotateGravity':
+        session.rotateGravity(command.angleDeg);
+        break;
+      case 'useTilt':
+        if (this.tiltSeen) session.source = 'tilt';
+        break;
+      case 'timeRate':
+        session.timeRate = Math.min(TIME_RATE_MAX, Math.max(TIME_RATE_MIN, command.rate));
+        break;
+      case 'invertAxes':
+        session.invertAxes = command.invert;
+        break;
+      case 'preset': {
+        const preset = presetById(command.id);
+        if (preset === undefined) break;
+        interaction.forget();
+        session.applyPreset(preset);
+        this.shownFault = undefined;
+        this.parts.paramsPanel.refresh();
+        break;
+      }
+    }
+  }
+
+  /** Latest tilt sample → filtered gravity; the first real sample hands steering to tilt. */
+  private readTilt(wallDtSecs: number): void {
+    const sample = this.parts.tilt.sample();
+    if (sample === null) return;
+    const { session } = this.parts;
+    if (!this.tiltSeen) {
+      this.tiltSeen = true;
+      session.source = 'tilt';
+    }
+    const raw = tiltToGravity(sample.axMps2, sample.ayMps2, screenAngleDeg(), session.invertAxes, 1);
+    session.tiltGravity = this.tiltFilter.update(raw, wallDtSecs);
+  }
+
+  private advance(wallDtSecs: number): void {
+    const { session } = this.parts;
+    let simDtSecs = session.paused ? 0 : wallDtSecs * session.timeRate;
+    if (this.stepPending) {
+      this.stepPending = false;
+      simDtSecs = SINGLE_STEP_SECS;
+    }
+    if (simDtSecs > 0) session.sim.advance(simDtSecs);
+    const fault = session.sim.lastFault();
+    if (fault !== undefined && fault !== this.shownFault) {
+      this.shownFault = fault;
+      this.parts.status.notify(`Step undone: ${fault}`);
+    }
+  }
+}

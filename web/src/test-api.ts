@@ -1,0 +1,122 @@
+// `window.twolinks`: a read-only view of the running app for browser tests (see the README).
+import type { Vec2 } from './gravity';
+import type { Renderer } from './loader';
+import type { Session } from './session';
+
+export type Backend = 'webgpu' | 'webgl2';
+
+export interface PendulumState {
+  readonly t: number;
+  readonly thetaA: number;
+  readonly thetaB: number;
+  readonly omegaA: number;
+  readonly omegaB: number;
+  readonly energy: number;
+}
+
+export interface ScreenPoints {
+  readonly pivot: Vec2;
+  readonly aEnd: Vec2;
+  readonly bEnd: Vec2;
+}
+
+export interface TwoLinksTestApi {
+  /** Resolves after the first frame is drawn; rejects with the page's fatal message. */
+  readonly ready: Promise<void>;
+  /** The renderer's backend; null until the renderer exists. */
+  readonly backend: Backend | null;
+  /** Seconds, radians from +x counter-clockwise, rad/s, joules (as the CLI). */
+  state(): PendulumState;
+  /** Gravity applied to the simulation, m/s², physics axes (y up). */
+  gravity(): Vec2;
+  /** O, a′ and b′ in CSS px of the viewport (y down). */
+  points(): ScreenPoints;
+  /** Frames drawn so far. */
+  readonly frames: number;
+}
+
+export interface RunningApp {
+  readonly session: Session;
+  readonly renderer: Renderer;
+  readonly canvas: HTMLCanvasElement;
+  frames(): number;
+}
+
+/** Indices of x in `Simulation.points()` ([O, a_start, a′, p, b_start, b′] as x,y pairs). */
+const POINT_O = 0;
+const POINT_A_END = 2;
+const POINT_B_END = 5;
+
+export interface TestApiHandle {
+  attach(app: RunningApp): void;
+  resolveReady(): void;
+  rejectReady(message: string): void;
+}
+
+export function installTestApi(): TestApiHandle {
+  let app: RunningApp | null = null;
+  let resolveReady: () => void = () => undefined;
+  let rejectReady: (error: Error) => void = () => undefined;
+  const ready = new Promise<void>((resolve, reject) => {
+    resolveReady = resolve;
+    rejectReady = reject;
+  });
+  ready.catch(() => undefined); // the page shows the message itself; no unhandled rejection
+
+  const running = (): RunningApp => {
+    if (app === null) throw new Error('twolinks is not running yet: await window.twolinks.ready');
+    return app;
+  };
+
+  const api: TwoLinksTestApi = Object.freeze({
+    ready,
+    get backend(): Backend | null {
+      if (app === null) return null;
+      const backend = app.renderer.backend();
+      return backend === 'webgpu' || backend === 'webgl2' ? backend : null;
+    },
+    state(): PendulumState {
+      const sim = running().session.sim;
+      const s = sim.state();
+      return {
+        t: s[0] ?? NaN,
+        thetaA: s[1] ?? NaN,
+        thetaB: s[2] ?? NaN,
+        omegaA: s[3] ?? NaN,
+        omegaB: s[4] ?? NaN,
+        energy: sim.energy(),
+      };
+    },
+    gravity(): Vec2 {
+      const g = running().session.sim.gravity();
+      return { x: g[0] ?? NaN, y: g[1] ?? NaN };
+    },
+    points(): ScreenPoints {
+      const { session, renderer, canvas } = running();
+      const p = session.sim.points();
+      const view = renderer.view();
+      const rect = canvas.getBoundingClientRect();
+      const originXCss = rect.left + (view[0] ?? NaN);
+      const originYCss = rect.top + (view[1] ?? NaN);
+      const pxPerM = view[2] ?? NaN;
+      const toViewport = (index: number): Vec2 => ({
+        x: originXCss + (p[2 * index] ?? NaN) * pxPerM,
+        y: originYCss - (p[2 * index + 1] ?? NaN) * pxPerM,
+      });
+      return { pivot: toViewport(POINT_O), aEnd: toViewport(POINT_A_END), bEnd: toViewport(POINT_B_END) };
+    },
+    get frames(): number {
+      return app?.frames() ?? 0;
+    },
+  });
+
+  Object.defineProperty(window, 'twolinks', { value: api, writable: false, enumerable: true, configurable: false });
+
+  return {
+    attach(next) {
+      app = next;
+    },
+    resolveReady: () => resolveReady(),
+    rejectReady: (message) => rejectReady(new Error(message)),
+  };
+}

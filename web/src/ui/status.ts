@@ -1,0 +1,68 @@
+// The status read-out (backend, gravity source and vector, energy, time, fps) and notices.
+import type { Vec2 } from '../gravity';
+import type { GravitySource } from '../session';
+import { byId, setText } from './dom';
+
+const MESSAGE_SHOWN_MS = 8000;
+const FPS_WINDOW_MS = 500;
+
+export interface StatusSnapshot {
+  readonly source: GravitySource;
+  readonly gravity: Vec2;
+  readonly energyJ: number;
+  readonly tSecs: number;
+  readonly paused: boolean;
+}
+
+export class StatusView {
+  private readonly backend = byId('status-backend', HTMLElement);
+  private readonly source = byId('gravity-source', HTMLElement);
+  private readonly gravity = byId('status-gravity', HTMLElement);
+  private readonly energy = byId('status-energy', HTMLElement);
+  private readonly time = byId('status-time', HTMLElement);
+  private readonly fps = byId('status-fps', HTMLElement);
+  private readonly message = byId('message', HTMLElement);
+  private messageTimer: number | undefined;
+  private fpsWindowStartMs: number | null = null;
+  private fpsFrames = 0;
+
+  setBackend(backend: string): void {
+    setText(this.backend, backend);
+  }
+
+  /** A short notice; it fades after a few seconds. */
+  notify(text: string): void {
+    setText(this.message, text);
+    this.message.hidden = false;
+    window.clearTimeout(this.messageTimer);
+    this.messageTimer = window.setTimeout(() => {
+      this.message.hidden = true;
+    }, MESSAGE_SHOWN_MS);
+  }
+
+  update(snapshot: StatusSnapshot, nowMs: number): void {
+    setText(this.source, snapshot.source);
+    setText(this.gravity, `(${snapshot.gravity.x.toFixed(2)}, ${snapshot.gravity.y.toFixed(2)}) m/s²`);
+    setText(this.energy, `${snapshot.energyJ.toFixed(5)} J`);
+    setText(this.time, `${snapshot.tSecs.toFixed(2)} s${snapshot.paused ? ' (paused)' : ''}`);
+    this.fpsFrames += 1;
+    if (this.fpsWindowStartMs === null) {
+      this.fpsWindowStartMs = nowMs;
+      this.fpsFrames = 0;
+    } else if (nowMs - this.fpsWindowStartMs >= FPS_WINDOW_MS) {
+      const fps = (1000 * this.fpsFrames) / (nowMs - this.fpsWindowStartMs);
+      setText(this.fps, fps.toFixed(0));
+      this.fpsWindowStartMs = nowMs;
+      this.fpsFrames = 0;
+    }
+  }
+}
+
+/** Replaces the canvas with words: the app cannot go on. */
+export function showFatal(text: string): void {
+  const fatal = document.getElementById('fatal');
+  if (fatal === null) return;
+  fatal.textContent = text;
+  fatal.hidden = false;
+  document.body.classList.add('has-fatal');
+}

@@ -1,0 +1,52 @@
+// Tracks the canvas container's size (CSS px) and devicePixelRatio; the loop applies changes.
+
+export interface ViewportSize {
+  readonly cssWidth: number;
+  readonly cssHeight: number;
+  readonly devicePixelRatio: number;
+}
+
+export class Viewport {
+  private cssWidth: number;
+  private cssHeight: number;
+  private applied: ViewportSize | null = null;
+
+  constructor(container: HTMLElement) {
+    const rect = container.getBoundingClientRect();
+    this.cssWidth = rect.width;
+    this.cssHeight = rect.height;
+    new ResizeObserver((entries) => {
+      const box = entries[entries.length - 1]?.contentRect;
+      if (box === undefined) return;
+      this.cssWidth = box.width;
+      this.cssHeight = box.height;
+    }).observe(container);
+    // Some phones report the new size only after rotation settles: re-read then.
+    window.addEventListener('orientationchange', () => {
+      const next = container.getBoundingClientRect();
+      this.cssWidth = next.width;
+      this.cssHeight = next.height;
+      this.applied = null;
+    });
+  }
+
+  /** The size to apply if it changed since the last call, else null. */
+  takeChange(): ViewportSize | null {
+    const size: ViewportSize = {
+      cssWidth: Math.max(1, this.cssWidth),
+      cssHeight: Math.max(1, this.cssHeight),
+      devicePixelRatio: window.devicePixelRatio || 1,
+    };
+    const previous = this.applied;
+    if (
+      previous !== null &&
+      previous.cssWidth === size.cssWidth &&
+      previous.cssHeight === size.cssHeight &&
+      previous.devicePixelRatio === size.devicePixelRatio
+    ) {
+      return null;
+    }
+    this.applied = size;
+    return size;
+  }
+}
