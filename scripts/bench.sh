@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Benchmarks on this machine, in one run: Criterion benches of the core, `twolinks bench`
 # (step costs, the seed scenario per method with its angle error, energy drift over 1 h
-# simulated), and the seed notebook's own pipeline timed beside them, with the ratios.
+# simulated), the seed notebook's own pipeline timed beside them, with the ratios, and the
+# browser benchmark (sizes, per-frame costs, WASM against TypeScript RK4, first frame) in
+# headless Chromium on both backends.
 #   scripts/bench.sh            # full (a few minutes)
 #   scripts/bench.sh --quick    # short runs, for a look
 set -euo pipefail
@@ -26,3 +28,7 @@ if [ ${#quick[@]} -gt 0 ]; then
 else
   cargo bench --quiet -p twolinks-core 2>&1 | grep -E "time:|^[a-z]"
 fi
+
+echo "== browser (node scripts/bench-web.mjs: production build, headless Chromium)"
+bash scripts/build-web.sh
+node scripts/bench-web.mjs

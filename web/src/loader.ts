@@ -1,8 +1,8 @@
 // The one module that touches the wasm package: fetch + instantiate it once, re-export its API.
-import init, { Renderer, Simulation, panicMessage } from '../../crates/wasm/pkg/twolinks_wasm.js';
+import init, { Renderer, Simulation, panicMessage, rk4Steps } from '../../crates/wasm/pkg/twolinks_wasm.js';
 import { errorMessage } from './model';
 
-export { Renderer, Simulation, panicMessage };
+export { Renderer, Simulation, panicMessage, rk4Steps };
 
 let loading: Promise<void> | null = null;
 

@@ -76,7 +76,11 @@ export class FrameLoop {
     this.guard(() => {
       renderer.draw(session.sim);
       this.frames += 1;
-      if (this.frames === 1) this.parts.onFirstFrame();
+      if (this.frames === 1) {
+        // Navigation → first frame, for scripts/bench-web.mjs (startTime: ms since navigation).
+        performance.mark('twolinks:first-frame');
+        this.parts.onFirstFrame();
+      }
     });
     this.guard(() => {
       const state = session.sim.state();

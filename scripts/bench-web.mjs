@@ -1,0 +1,385 @@
+#!/usr/bin/env node
+// The browser benchmark (issue 3, §8 "Measure"): gzipped sizes of the wasm and of dist/, then,
+// in headless Chromium with WebGPU (SwiftShader) and with WebGL2, time from navigation to the
+// first frame on `/` and bench.html's figures (RK4 WASM vs TypeScript, ms per frame).
+// Prints a markdown table, writes the same numbers to target/bench-web.json.
+// Exits non-zero only when something broke (wrong backend, RK4 implementations disagree, a
+// page error), never because a figure missed its budget.
+//
+//   npm run bench:web            (builds dist/ first if it is missing)
+import { spawn, spawnSync } from 'node:child_process';
+import { existsSync, mkdirSync, readFileSync, readdirSync, statSync, writeFileSync } from 'node:fs';
+import { cpus, loadavg } from 'node:os';
+import { join, relative } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { gzipSync } from 'node:zlib';
+import { chromium } from '@playwright/test';
+
+const repoRoot = fileURLToPath(new URL('..', import.meta.url));
+const distDir = join(repoRoot, 'dist');
+const jsonPath = join(repoRoot, 'target', 'bench-web.json');
+const viteConfig = 'web/vite.config.ts';
+
+// Not 4173: that port is `npm run preview` and the browser tests'.
+const HOST = '127.0.0.1';
+const PORT = 4174;
+const BASE_URL = `http://${HOST}:${PORT}`;
+const CHROMIUM_PATH = '/usr/bin/chromium';
+
+/** KB = 1000 bytes, as the budgets are stated. */
+const BYTES_PER_KB = 1000;
+const WASM_BUDGET_KB = 450;
+const SITE_BUDGET_KB = 700;
+
+const FIRST_FRAME_LOADS = 5;
+const SERVER_START_TIMEOUT_MS = 30_000;
+const PAGE_READY_TIMEOUT_MS = 60_000;
+const BENCH_TIMEOUT_MS = 240_000;
+const VIEWPORT = { width: 1280, height: 800 };
+
+// Chromium's own connections to the closed network fail many at a time without these.
+const QUIET_FLAGS = [
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+  '--no-first-run',
+];
+// The only way to a WebGPU adapter in headless Chromium here (SwiftShader).
+const WEBGPU_FLAGS = [
+  '--enable-unsafe-webgpu',
+  '--enable-features=Vulkan',
+  '--use-vulkan=swiftshader',
+  '--use-webgpu-adapter=swiftshader',
+  '--use-angle=swiftshader',
+  '--enable-unsafe-swiftshader',
+];
+const RUNS = [
+  { expectedBackend: 'webgpu', flags: [...WEBGPU_FLAGS, ...QUIET_FLAGS] },
+  { expectedBackend: 'webgl2', flags: QUIET_FLAGS },
+];
+
+/** Things that broke; any of them makes the exit status 1. */
+const failures = [];
+
+function log(message) {
+  // stdout is the report; progress goes to stderr.
+  process.stderr.write(`bench-web: ${message}\n`);
+}
+
+function median(values) {
+  const sorted = [...values].sort((a, b) => a - b);
+  const mid = sorted.length >> 1;
+  return sorted.length % 2 === 1 ? sorted[mid] : (sorted[mid - 1] + sorted[mid]) / 2;
+}
+
+function ensureBuilt() {
+  if (existsSync(join(distDir, 'index.html')) && existsSync(join(distDir, 'bench.html'))) return;
+  log('dist/ is missing or has no bench.html: building it');
+  const build = spawnSync('npx', ['vite', 'build', '--config', viteConfig], {
+    cwd: repoRoot,
+    stdio: ['ignore', process.stderr, process.stderr],
+  });
+  if (build.status !== 0) throw new Error(`vite build failed (exit ${build.status})`);
+}
+
+function listFiles(dir) {
+  return readdirSync(dir, { withFileTypes: true }).flatMap((entry) => {
+    const path = join(dir, entry.name);
+    return entry.isDirectory() ? listFiles(path) : [path];
+  });
+}
+
+function measureSizes() {
+  const files = listFiles(distDir).map((path) => {
+    const bytes = readFileSync(path);
+    return {
+      path: relative(distDir, path),
+      rawBytes: bytes.length,
+      gzipBytes: gzipSync(bytes, { level: 9 }).length,
+    };
+  });
+  const total = (list) => ({
+    files: list.length,
+    rawBytes: list.reduce((sum, f) => sum + f.rawBytes, 0),
+    gzipBytes: list.reduce((sum, f) => sum + f.gzipBytes, 0),
+  });
+  const wasmFiles = files.filter((f) => f.path.startsWith('assets/') && f.path.endsWith('.wasm'));
+  if (wasmFiles.length !== 1) {
+    failures.push(`expected one .wasm in dist/assets, found ${wasmFiles.length}`);
+  }
+  // Files only bench.html needs (Vite names an entry's own chunks after it).
+  const benchOnly = files.filter((f) => /^(bench\.html|assets\/bench-[^/]*)$/.test(f.path));
+  const wasm = total(wasmFiles);
+  const site = total(files);
+  return {
+    kbIs: `${BYTES_PER_KB} bytes`,
+    gzip: 'node:zlib gzip, level 9, each file on its own',
+    wasm: {
+      ...wasm,
+      paths: wasmFiles.map((f) => f.path),
+      budgetKb: WASM_BUDGET_KB,
+      withinBudget: wasm.gzipBytes <= WASM_BUDGET_KB * BYTES_PER_KB,
+    },
+    site: { ...site, budgetKb: SITE_BUDGET_KB, withinBudget: site.gzipBytes <= SITE_BUDGET_KB * BYTES_PER_KB },
+    benchPageOnly: { ...total(benchOnly), paths: benchOnly.map((f) => f.path) },
+    files,
+  };
+}
+
+async function startServer() {
+  const server = spawn(
+    'npx',
+    // --bypass-lock: Vite 8 refuses a second preview of the same project, but the browser tests'
+    // preview on 4173 may be up; this one only reads dist/ on its own port.
+    ['vite', 'preview', '--config', viteConfig, '--host', HOST, '--port', String(PORT), '--strictPort', '--bypass-lock'],
+    // Its own process group, so stopping it also stops the node that npx starts.
+    { cwd: repoRoot, detached: true, stdio: ['ignore', 'pipe', 'pipe'] },
+  );
+  let output = '';
+  server.stdout.on('data', (chunk) => (output += chunk));
+  server.stderr.on('data', (chunk) => (output += chunk));
+  let exited = false;
+  server.on('exit', () => (exited = true));
+  const stop = () => {
+    if (exited) return;
+    try {
+      process.kill(-server.pid, 'SIGTERM');
+    } catch {
+      // Already gone.
+    }
+  };
+  const deadline = Date.now() + SERVER_START_TIMEOUT_MS;
+  while (Date.now() < deadline) {
+    if (exited) throw new Error(`vite preview exited early:\n${output}`);
+    try {
+      const response = await fetch(`${BASE_URL}/bench.html`);
+      if (response.ok) return stop;
+    } catch {
+      // Not listening yet.
+    }
+    await new Promise((resolve) => setTimeout(resolve, 200));
+  }
+  stop();
+  throw new Error(`vite preview did not answer on ${BASE_URL} within ${SERVER_START_TIMEOUT_MS} ms:\n${output}`);
+}
+
+/** A fresh context per load: cold HTTP cache, nothing carried over from the previous load. */
+async function firstFrameOnce(browser, expectedBackend, label) {
+  const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: 1 });
+  try {
+    const page = await context.newPage();
+    const pageErrors = [];
+    page.on('pageerror', (error) => pageErrors.push(error.message));
+    await page.goto(`${BASE_URL}/`);
+    const result = await page.evaluate(
+      async (timeoutMs) => {
+        const timeout = new Promise((_, reject) =>
+          setTimeout(() => reject(new Error(`no first frame within ${timeoutMs} ms`)), timeoutMs),
+        );
+        await Promise.race([window.twolinks.ready, timeout]);
+        const mark = performance.getEntriesByName('twolinks:first-frame')[0];
+        const [navigation] = performance.getEntriesByType('navigation');
+        return {
+          firstFrameMs: mark === undefined ? null : mark.startTime,
+          domContentLoadedMs: navigation?.domContentLoadedEventEnd ?? null,
+          backend: window.twolinks.backend,
+        };
+      },
+      PAGE_READY_TIMEOUT_MS,
+    );
+    if (result.backend !== expectedBackend) {
+      failures.push(`${label}: / got backend ${result.backend}, expected ${expectedBackend}`);
+    }
+    if (result.firstFrameMs === null) failures.push(`${label}: / has no twolinks:first-frame mark`);
+    for (const message of pageErrors) failures.push(`${label}: / page error: ${message}`);
+    return result;
+  } finally {
+    await context.close();
+  }
+}
+
+/**
+ * Serves bench.html cross-origin isolated (COOP + COEP added on the way in), which gives it a
+ * 5 µs performance.now() instead of 100 µs: `advance` takes well under 0.1 ms. The app's own
+ * loads above are left as a plain static server sends them.
+ */
+async function isolate(context) {
+  await context.route(`${BASE_URL}/**`, async (route) => {
+    const response = await route.fetch();
+    await route.fulfill({
+      response,
+      headers: {
+        ...response.headers(),
+        'cross-origin-opener-policy': 'same-origin',
+        'cross-origin-embedder-policy': 'require-corp',
+      },
+    });
+  });
+}
+
+async function benchPage(browser, expectedBackend, label) {
+  const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: 1 });
+  try {
+    await isolate(context);
+    const page = await context.newPage();
+    const pageErrors = [];
+    page.on('pageerror', (error) => pageErrors.push(error.message));
+    await page.goto(`${BASE_URL}/bench.html`);
+    await page.waitForFunction(() => window.benchResults !== undefined, null, { timeout: BENCH_TIMEOUT_MS });
+    const results = await page.evaluate(() => window.benchResults);
+    if (!results.ok) failures.push(`${label}: bench.html failed: ${results.error}`);
+    if (results.backend !== expectedBackend) {
+      failures.push(`${label}: bench.html got backend ${results.backend}, expected ${expectedBackend}`);
+    }
+    if (results.rk4 !== null && !results.rk4.check.agree) {
+      failures.push(`${label}: WASM and TypeScript RK4 disagree (max |Δθ| ${results.rk4.check.maxAngleDiffRad} rad)`);
+    }
+    for (const message of pageErrors) failures.push(`${label}: bench.html page error: ${message}`);
+    if (!results.crossOriginIsolated) log(`${label}: bench.html was not cross-origin isolated: timer steps are coarse`);
+    return results;
+  } finally {
+    await context.close();
+  }
+}
+
+async function runBrowser({ expectedBackend, flags }) {
+  const label = `${expectedBackend} run`;
+  log(`${label}: launching headless Chromium (${flags.includes('--enable-unsafe-webgpu') ? 'WebGPU' : 'no WebGPU'} flags)`);
+  const browser = await chromium.launch({ executablePath: CHROMIUM_PATH, headless: true, args: flags });
+  try {
+    const loads = [];
+    for (let i = 0; i < FIRST_FRAME_LOADS; i++) loads.push(await firstFrameOnce(browser, expectedBackend, label));
+    const firstFrames = loads.map((l) => l.firstFrameMs).filter((ms) => ms !== null);
+    log(`${label}: first frame ${firstFrames.map((ms) => ms.toFixed(0)).join(', ')} ms; running bench.html`);
+    const bench = await benchPage(browser, expectedBackend, label);
+    return {
+      expectedBackend,
+      flags,
+      browserVersion: browser.version(),
+      firstFrame: {
+        loads: FIRST_FRAME_LOADS,
+        coldContextEachLoad: true,
+        viewport: VIEWPORT,
+        firstFrameMs: loads.map((l) => l.firstFrameMs),
+        domContentLoadedMs: loads.map((l) => l.domContentLoadedMs),
+        medianFirstFrameMs: firstFrames.length > 0 ? median(firstFrames) : null,
+        backends: loads.map((l) => l.backend),
+      },
+      bench,
+    };
+  } finally {
+    await browser.close();
+  }
+}
+
+// ---- report ----
+
+const kb = (bytes) => `${(bytes / BYTES_PER_KB).toFixed(1)} KB`;
+const ms = (value, digits = 2) => (typeof value === 'number' && Number.isFinite(value) ? value.toFixed(digits) : '—');
+const mSteps = (stepsPerSec) => (Number.isFinite(stepsPerSec) ? `${(stepsPerSec / 1e6).toFixed(2)} M` : '—');
+const triple = (s) => (s ? `${ms(s.meanMs, 3)} / ${ms(s.medianMs, 3)} / ${ms(s.p95Ms, 3)}` : '—');
+
+function markdown(report) {
+  const { sizes, runs } = report;
+  const lines = [];
+  lines.push(`## Browser benchmark (${report.date})`);
+  lines.push('');
+  lines.push(
+    `Headless Chromium ${runs[0]?.browserVersion ?? '?'} on ${report.machine}; ` +
+      `1-min load average ${report.loadAverage1Min.before.toFixed(2)} before, ${report.loadAverage1Min.after.toFixed(2)} after.`,
+  );
+  lines.push('');
+  lines.push(`Sizes: gzip level 9 per file (node:zlib), summed; KB = ${BYTES_PER_KB} bytes.`);
+  lines.push('');
+  lines.push('| what | raw | gzipped | budget | within |');
+  lines.push('|---|---:|---:|---:|---|');
+  lines.push(
+    `| wasm (${sizes.wasm.paths.join(', ')}) | ${kb(sizes.wasm.rawBytes)} | ${kb(sizes.wasm.gzipBytes)} | ${WASM_BUDGET_KB} KB | ${sizes.wasm.withinBudget ? 'yes' : 'NO'} |`,
+  );
+  lines.push(
+    `| whole site: dist/, ${sizes.site.files} files (bench page included) | ${kb(sizes.site.rawBytes)} | ${kb(sizes.site.gzipBytes)} | ${SITE_BUDGET_KB} KB | ${sizes.site.withinBudget ? 'yes' : 'NO'} |`,
+  );
+  lines.push(
+    `| of which bench-page-only files (${sizes.benchPageOnly.files}) | ${kb(sizes.benchPageOnly.rawBytes)} | ${kb(sizes.benchPageOnly.gzipBytes)} | | |`,
+  );
+  lines.push('');
+  const header = runs.map((r) => r.expectedBackend);
+  lines.push(`| measure | ${header.join(' | ')} |`);
+  lines.push(`|---|${header.map(() => '---:').join('|')}|`);
+  const rowOf = (name, cell) => lines.push(`| ${name} | ${runs.map(cell).join(' | ')} |`);
+  rowOf('backend got (/ and bench.html)', (r) => `${[...new Set(r.firstFrame.backends)].join(',')} / ${r.bench.backend}`);
+  rowOf(`navigation → first frame on /, median of ${FIRST_FRAME_LOADS} cold loads, ms`, (r) => ms(r.firstFrame.medianFirstFrameMs, 0));
+  rowOf('… each load, ms', (r) => r.firstFrame.firstFrameMs.map((v) => ms(v, 0)).join(', '));
+  rowOf('sim.advance(1/60) mean / median / p95, ms', (r) => triple(r.bench.frameCost?.advance));
+  rowOf('renderer.draw mean / median / p95, ms', (r) => triple(r.bench.frameCost?.draw));
+  rowOf('rAF interval median, ms', (r) => ms(r.bench.frameCost?.rafIntervalMedianMs));
+  rowOf('performance.now() step on bench.html, ms', (r) =>
+    `${ms(r.bench.frameCost?.timerResolutionMs, 3)}${r.bench.crossOriginIsolated ? ' (isolated)' : ''}`,
+  );
+  rowOf('RK4 WASM, steps/s (median)', (r) => mSteps(r.bench.rk4?.wasm.medianStepsPerSec ?? NaN));
+  rowOf('RK4 TypeScript, steps/s (median)', (r) => mSteps(r.bench.rk4?.ts.medianStepsPerSec ?? NaN));
+  rowOf('WASM / TypeScript', (r) => (r.bench.rk4 ? `${r.bench.rk4.wasmOverTs.toFixed(2)}×` : '—'));
+  rowOf('RK4 agreement after 1000 × 1 ms: max \\|Δθ\\|, rad', (r) =>
+    r.bench.rk4 ? r.bench.rk4.check.maxAngleDiffRad.toExponential(2) : '—',
+  );
+  lines.push('');
+  const sample = runs[0]?.bench;
+  if (sample?.frameCost && sample.rk4) {
+    lines.push(
+      `Frames: ${sample.frameCost.frames} after ${sample.frameCost.warmupFrames} warm-up, canvas ` +
+        `${sample.frameCost.canvasCssWidth}×${sample.frameCost.canvasCssHeight} CSS px at dpr ${sample.frameCost.devicePixelRatio}; ` +
+        'main-thread time only (WebGPU: draw encodes and submits, the GPU work is asynchronous). ' +
+        `RK4: ${sample.rk4.trials} interleaved trials per implementation, aimed at ≥ ${sample.rk4.minTrialMs} ms each ` +
+        `(shortest: ${runs.map((r) => ms(r.bench.rk4?.shortestTrialMs, 0)).join(' / ')} ms), dt = 1 ms; ` +
+        'one rk4Steps call per trial, so the JS↔WASM boundary cost is negligible.',
+    );
+  }
+  if (report.failures.length > 0) {
+    lines.push('');
+    lines.push('**Broken:**');
+    for (const failure of report.failures) lines.push(`- ${failure}`);
+  }
+  return lines.join('\n');
+}
+
+async function main() {
+  // Other work on the machine skews every timing: keep the load beside the figures.
+  const loadAverageBefore = loadavg()[0];
+  ensureBuilt();
+  const sizes = measureSizes();
+  const stopServer = await startServer();
+  const onSignal = () => {
+    stopServer();
+    process.exit(130);
+  };
+  process.on('SIGINT', onSignal);
+  process.on('SIGTERM', onSignal);
+  const runs = [];
+  try {
+    for (const run of RUNS) runs.push(await runBrowser(run));
+  } finally {
+    stopServer();
+  }
+  const cpu = cpus();
+  const report = {
+    date: new Date().toISOString(),
+    machine: `${cpu.length} × ${cpu[0]?.model.trim() ?? 'unknown CPU'}`,
+    loadAverage1Min: { before: loadAverageBefore, after: loadavg()[0] },
+    sizes,
+    runs,
+    failures,
+  };
+  mkdirSync(join(repoRoot, 'target'), { recursive: true });
+  writeFileSync(jsonPath, `${JSON.stringify(report, null, 2)}\n`);
+  process.stdout.write(`${markdown(report)}\n`);
+  log(`wrote ${relative(repoRoot, jsonPath)} (${statSync(jsonPath).size} bytes)`);
+  if (failures.length > 0) {
+    log(`FAILED: ${failures.length} thing(s) broke`);
+    process.exitCode = 1;
+  }
+}
+
+main().catch((error) => {
+  process.stderr.write(`bench-web: ${error instanceof Error ? (error.stack ?? error.message) : String(error)}\n`);
+  process.exit(1);
+});

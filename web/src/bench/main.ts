@@ -1,0 +1,290 @@
+// bench.html: RK4 steps/s in WASM against the same RK4 in TypeScript, then main-thread ms per
+// frame for `advance` and `draw`. Results go to `window.benchResults` (plain JSON) and a table;
+// `window.benchDone` resolves when it ends. scripts/bench-web.mjs drives it headless.
+import './bench.css';
+import { Renderer, Simulation, loadWasm, rk4Steps } from '../loader';
+import { errorMessage } from '../model';
+import { SEED_PARAMS, SeedModel, rk4StepsTs } from './rk4';
+import type { BenchResults, FrameCost, MsStats, Rk4Check, Rk4Race, Rk4Timing } from './results';
+
+const DEG_TO_RAD = Math.PI / 180;
+/** The seed's initial state: 44°, 44°, at rest. */
+const SEED_STATE: readonly number[] = [44 * DEG_TO_RAD, 44 * DEG_TO_RAD, 0, 0];
+
+const CHECK_STEPS = 1000;
+const CHECK_DT_SECS = 1e-3;
+const CHECK_TOLERANCE_RAD = 1e-9;
+/** Long enough that performance.now()'s coarse (100 µs, jittered) clock is noise. */
+const MIN_TRIAL_MS = 300;
+/** Calibration aims here, so warmer, faster trials still stay above MIN_TRIAL_MS. */
+const TARGET_TRIAL_MS = 500;
+const TRIALS = 7;
+const CALIBRATION_START_STEPS = 100_000;
+const BENCH_DT_SECS = 1e-3;
+
+const WARMUP_FRAMES = 30;
+const MEASURED_FRAMES = 300;
+const FRAME_DT_SECS = 1 / 60;
+const CANVAS_CSS_WIDTH = 800;
+const CANVAS_CSS_HEIGHT = 600;
+/** Fixed so runs on different screens draw the same number of pixels. */
+const DEVICE_PIXEL_RATIO = 1;
+
+type StepRunner = (steps: number) => Float64Array;
+
+function median(values: readonly number[]): number {
+  const sorted = [...values].sort((a, b) => a - b);
+  const mid = sorted.length >> 1;
+  if (sorted.length === 0) return NaN;
+  return sorted.length % 2 === 1 ? (sorted[mid] ?? NaN) : ((sorted[mid - 1] ?? NaN) + (sorted[mid] ?? NaN)) / 2;
+}
+
+function stats(valuesMs: readonly number[]): MsStats {
+  const sorted = [...valuesMs].sort((a, b) => a - b);
+  const p95Index = Math.min(sorted.length - 1, Math.ceil(0.95 * sorted.length) - 1);
+  return {
+    meanMs: sorted.reduce((sum, v) => sum + v, 0) / sorted.length,
+    medianMs: median(sorted),
+    p95Ms: sorted[p95Index] ?? NaN,
+    maxMs: sorted[sorted.length - 1] ?? NaN,
+  };
+}
+
+function sumOf(values: ArrayLike<number>): number {
+  let sum = 0;
+  for (let i = 0; i < values.length; i++) sum += values[i] ?? NaN;
+  return sum;
+}
+
+/** Both implementations from the same state must land on the same state: same work, or no race. */
+function checkAgreement(wasm: StepRunner, ts: StepRunner): Rk4Check {
+  const wasmFinal = Array.from(wasm(CHECK_STEPS));
+  const tsFinal = Array.from(ts(CHECK_STEPS));
+  const diff = (i: number): number => Math.abs((wasmFinal[i] ?? NaN) - (tsFinal[i] ?? NaN));
+  const maxAngleDiffRad = Math.max(diff(0), diff(1));
+  const maxRateDiffRadPerSec = Math.max(diff(2), diff(3));
+  return {
+    steps: CHECK_STEPS,
+    dtSecs: CHECK_DT_SECS,
+    initialState: SEED_STATE,
+    wasmFinalState: wasmFinal,
+    tsFinalState: tsFinal,
+    maxAngleDiffRad,
+    maxRateDiffRadPerSec,
+    toleranceRad: CHECK_TOLERANCE_RAD,
+    // Written so NaN fails too.
+    agree: maxAngleDiffRad <= CHECK_TOLERANCE_RAD,
+  };
+}
+
+/** Scales the step count until one run takes about TARGET_TRIAL_MS (this also warms the JIT up). */
+function calibrate(run: StepRunner): number {
+  let steps = CALIBRATION_START_STEPS;
+  for (;;) {
+    const startMs = performance.now();
+    run(steps);
+    const elapsedMs = performance.now() - startMs;
+    if (elapsedMs >= 0.8 * TARGET_TRIAL_MS) return steps;
+    steps = Math.ceil((steps * TARGET_TRIAL_MS) / Math.max(elapsedMs, 1));
+  }
+}
+
+/** The smallest step performance.now() takes here: 5 µs cross-origin isolated, else 100 µs. */
+function timerResolutionMs(): number {
+  let smallestMs = Infinity;
+  for (let i = 0; i < 50; i++) {
+    const startMs = performance.now();
+    let nowMs = startMs;
+    while (nowMs === startMs) nowMs = performance.now();
+    smallestMs = Math.min(smallestMs, nowMs - startMs);
+  }
+  return smallestMs;
+}
+
+function timeTrial(run: StepRunner, steps: number): { ms: number; checksum: number } {
+  const startMs = performance.now();
+  const final = run(steps);
+  const ms = performance.now() - startMs;
+  return { ms, checksum: sumOf(final) };
+}
+
+function summarize(stepsPerTrial: number, trialMs: readonly number[]): Rk4Timing {
+  const trialStepsPerSec = trialMs.map((ms) => stepsPerTrial / (ms / 1000));
+  return { stepsPerTrial, trialMs, trialStepsPerSec, medianStepsPerSec: median(trialStepsPerSec) };
+}
+
+function raceRk4(): Rk4Race {
+  const model = new SeedModel(SEED_PARAMS);
+  const initial = Float64Array.from(SEED_STATE);
+  // `{}`: the wasm takes the seed's values for missing keys, the same SEED_PARAMS as the TS side.
+  // One call runs all `steps` inside wasm, so the JS↔wasm boundary is crossed once per trial.
+  const wasm: StepRunner = (steps) => rk4Steps({}, initial, steps, BENCH_DT_SECS);
+  const ts: StepRunner = (steps) => rk4StepsTs(model, initial, steps, BENCH_DT_SECS);
+
+  const check = checkAgreement(
+    (steps) => rk4Steps({}, initial, steps, CHECK_DT_SECS),
+    (steps) => rk4StepsTs(model, initial, steps, CHECK_DT_SECS),
+  );
+  if (!check.agree) {
+    throw new Error(
+      `WASM and TypeScript RK4 disagree after ${CHECK_STEPS} steps: max |Δθ| = ${check.maxAngleDiffRad} rad ` +
+        `> ${CHECK_TOLERANCE_RAD} rad (wasm ${check.wasmFinalState.join(', ')}; ts ${check.tsFinalState.join(', ')})`,
+    );
+  }
+
+  const wasmSteps = calibrate(wasm);
+  const tsSteps = calibrate(ts);
+  const wasmMs: number[] = [];
+  const tsMs: number[] = [];
+  let checksum = 0;
+  // Interleaved, so a slow patch of the machine hits both alike.
+  for (let trial = 0; trial < TRIALS; trial++) {
+    const w = timeTrial(wasm, wasmSteps);
+    const t = timeTrial(ts, tsSteps);
+    wasmMs.push(w.ms);
+    tsMs.push(t.ms);
+    checksum += w.checksum + t.checksum;
+  }
+  const wasmTiming = summarize(wasmSteps, wasmMs);
+  const tsTiming = summarize(tsSteps, tsMs);
+  const shortestTrialMs = Math.min(...wasmMs, ...tsMs);
+  return {
+    check,
+    minTrialMs: MIN_TRIAL_MS,
+    shortestTrialMs,
+    trials: TRIALS,
+    wasm: wasmTiming,
+    ts: tsTiming,
+    wasmOverTs: wasmTiming.medianStepsPerSec / tsTiming.medianStepsPerSec,
+    checksum,
+  };
+}
+
+function nextFrame(): Promise<number> {
+  return new Promise((resolve) => requestAnimationFrame(resolve));
+}
+
+async function measureFrames(renderer: Renderer, sim: Simulation): Promise<FrameCost> {
+  const advanceMs: number[] = [];
+  const drawMs: number[] = [];
+  const rafIntervalMs: number[] = [];
+  const substeps: number[] = [];
+  let lastRafMs: number | null = null;
+  for (let frame = 0; frame < WARMUP_FRAMES + MEASURED_FRAMES; frame++) {
+    const rafMs = await nextFrame();
+    const t0 = performance.now();
+    const taken = sim.advance(FRAME_DT_SECS);
+    const t1 = performance.now();
+    renderer.draw(sim);
+    const t2 = performance.now();
+    if (frame >= WARMUP_FRAMES) {
+      advanceMs.push(t1 - t0);
+      drawMs.push(t2 - t1);
+      substeps.push(taken);
+      if (lastRafMs !== null) rafIntervalMs.push(rafMs - lastRafMs);
+    }
+    lastRafMs = rafMs;
+  }
+  return {
+    warmupFrames: WARMUP_FRAMES,
+    frames: MEASURED_FRAMES,
+    canvasCssWidth: CANVAS_CSS_WIDTH,
+    canvasCssHeight: CANVAS_CSS_HEIGHT,
+    devicePixelRatio: DEVICE_PIXEL_RATIO,
+    frameDtSecs: FRAME_DT_SECS,
+    advance: stats(advanceMs),
+    draw: stats(drawMs),
+    rafIntervalMedianMs: median(rafIntervalMs),
+    timerResolutionMs: timerResolutionMs(),
+    substepsPerFrameMedian: median(substeps),
+  };
+}
+
+function setStatus(text: string, failed = false): void {
+  const status = document.getElementById('bench-status');
+  if (status === null) return;
+  status.textContent = text;
+  status.classList.toggle('failed', failed);
+}
+
+const fmt = (value: number, digits = 3): string =>
+  Number.isFinite(value) ? value.toPrecision(digits) : String(value);
+const fmtRate = (stepsPerSec: number): string => `${(stepsPerSec / 1e6).toFixed(2)} M steps/s`;
+
+function row(table: HTMLTableSectionElement, cells: readonly string[]): void {
+  const tr = table.insertRow();
+  for (const text of cells) tr.insertCell().textContent = text;
+}
+
+function showTable(results: BenchResults): void {
+  const body = document.querySelector<HTMLTableSectionElement>('#bench-table tbody');
+  if (body === null) return;
+  body.replaceChildren();
+  row(body, ['backend', results.backend ?? '—', '']);
+  const { rk4, frameCost } = results;
+  if (rk4 !== null) {
+    row(body, [
+      'RK4 agreement (1000 × 1 ms)',
+      `max |Δθ| ${fmt(rk4.check.maxAngleDiffRad)} rad`,
+      `max |Δω| ${fmt(rk4.check.maxRateDiffRadPerSec)} rad/s; tolerance ${rk4.check.toleranceRad} rad`,
+    ]);
+    row(body, ['RK4 WASM', fmtRate(rk4.wasm.medianStepsPerSec), `median of ${rk4.trials} × ${rk4.wasm.stepsPerTrial} steps`]);
+    row(body, ['RK4 TypeScript', fmtRate(rk4.ts.medianStepsPerSec), `median of ${rk4.trials} × ${rk4.ts.stepsPerTrial} steps`]);
+    row(body, ['WASM / TS', `${rk4.wasmOverTs.toFixed(2)}×`, 'one boundary crossing per trial: negligible']);
+  }
+  if (frameCost !== null) {
+    const { advance, draw } = frameCost;
+    const line = (s: MsStats): string => `mean ${fmt(s.meanMs)} · median ${fmt(s.medianMs)} · p95 ${fmt(s.p95Ms)} ms`;
+    row(body, ['sim.advance(1/60)', line(advance), `${frameCost.substepsPerFrameMedian} sub-steps/frame`]);
+    row(body, [
+      'renderer.draw',
+      line(draw),
+      `${frameCost.canvasCssWidth}×${frameCost.canvasCssHeight} CSS px, dpr ${frameCost.devicePixelRatio}; ` +
+        `rAF interval ${fmt(frameCost.rafIntervalMedianMs)} ms; timer step ${fmt(frameCost.timerResolutionMs)} ms`,
+    ]);
+  }
+}
+
+async function runBench(): Promise<BenchResults> {
+  const request = new URLSearchParams(location.search).get('renderer') === 'webgl2' ? 'webgl2' : 'auto';
+  let backend: BenchResults['backend'] = null;
+  let rk4: Rk4Race | null = null;
+  let frameCost: FrameCost | null = null;
+  try {
+    setStatus('Loading WebAssembly…');
+    await loadWasm();
+    setStatus('Racing RK4 (WASM vs TypeScript)…');
+    // Let the status paint before the main thread is busy for a few seconds.
+    await nextFrame();
+    rk4 = raceRk4();
+
+    setStatus('Measuring frames…');
+    const canvas = document.createElement('canvas');
+    canvas.style.width = `${CANVAS_CSS_WIDTH}px`;
+    canvas.style.height = `${CANVAS_CSS_HEIGHT}px`;
+    document.getElementById('bench-stage')?.append(canvas);
+    const renderer = await Renderer.create(canvas, request);
+    backend = renderer.backend();
+    renderer.resize(CANVAS_CSS_WIDTH, CANVAS_CSS_HEIGHT, DEVICE_PIXEL_RATIO);
+    const sim = new Simulation({}, SEED_STATE[0] ?? NaN, SEED_STATE[1] ?? NaN, 0, 0);
+    frameCost = await measureFrames(renderer, sim);
+    sim.free();
+    renderer.free();
+    setStatus('Done.');
+    if (rk4.shortestTrialMs < MIN_TRIAL_MS) {
+      console.warn(`an RK4 trial took ${rk4.shortestTrialMs} ms, under ${MIN_TRIAL_MS} ms`);
+    }
+    return { ok: true, error: null, backend, crossOriginIsolated, userAgent: navigator.userAgent, rk4, frameCost };
+  } catch (error) {
+    const message = errorMessage(error);
+    console.error(`bench failed: ${message}`);
+    setStatus(`BENCH FAILED: ${message}`, true);
+    return { ok: false, error: message, backend, crossOriginIsolated, userAgent: navigator.userAgent, rk4, frameCost };
+  }
+}
+
+window.benchDone = runBench().then((results) => {
+  window.benchResults = results;
+  showTable(results);
+  return results;
+});

@@ -1,0 +1,78 @@
+// The shape of `window.benchResults`: plain JSON, read by scripts/bench-web.mjs.
+
+/** Summary of per-frame main-thread times, ms. */
+export interface MsStats {
+  readonly meanMs: number;
+  readonly medianMs: number;
+  /** Nearest-rank 95th percentile. */
+  readonly p95Ms: number;
+  readonly maxMs: number;
+}
+
+export interface Rk4Check {
+  readonly steps: number;
+  readonly dtSecs: number;
+  /** (θa, θb, ωa, ωb) at the start, rad and rad/s. */
+  readonly initialState: readonly number[];
+  readonly wasmFinalState: readonly number[];
+  readonly tsFinalState: readonly number[];
+  /** max |Δθ| between the two final states, rad. */
+  readonly maxAngleDiffRad: number;
+  /** max |Δω| between the two final states, rad/s. */
+  readonly maxRateDiffRadPerSec: number;
+  readonly toleranceRad: number;
+  readonly agree: boolean;
+}
+
+export interface Rk4Timing {
+  /** Steps per trial, chosen so one trial takes ≥ minTrialMs. */
+  readonly stepsPerTrial: number;
+  readonly trialMs: readonly number[];
+  readonly trialStepsPerSec: readonly number[];
+  readonly medianStepsPerSec: number;
+}
+
+export interface Rk4Race {
+  readonly check: Rk4Check;
+  readonly minTrialMs: number;
+  /** The shortest trial actually timed, ms (should be ≥ minTrialMs). */
+  readonly shortestTrialMs: number;
+  readonly trials: number;
+  readonly wasm: Rk4Timing;
+  readonly ts: Rk4Timing;
+  /** WASM median steps/s over TS median steps/s. */
+  readonly wasmOverTs: number;
+  /** Sum of every timed run's final state: keeps the JIT from dropping the TS work. */
+  readonly checksum: number;
+}
+
+export interface FrameCost {
+  readonly warmupFrames: number;
+  readonly frames: number;
+  readonly canvasCssWidth: number;
+  readonly canvasCssHeight: number;
+  readonly devicePixelRatio: number;
+  readonly frameDtSecs: number;
+  /** `sim.advance(1/60)`, main thread. */
+  readonly advance: MsStats;
+  /** `renderer.draw(sim)`, main thread (WebGPU: encode + submit only; the GPU runs later). */
+  readonly draw: MsStats;
+  /** requestAnimationFrame timestamp to timestamp: the frame rate the browser gave. */
+  readonly rafIntervalMedianMs: number;
+  /** Smallest step of performance.now() seen: the resolution of every figure above. */
+  readonly timerResolutionMs: number;
+  /** RK4 sub-steps `advance` took per frame, median. */
+  readonly substepsPerFrameMedian: number;
+}
+
+export interface BenchResults {
+  readonly ok: boolean;
+  /** Why the bench failed, when `ok` is false. */
+  readonly error: string | null;
+  readonly backend: 'webgpu' | 'webgl2' | null;
+  /** Cross-origin isolated pages get a 5 µs performance.now(); others 100 µs. */
+  readonly crossOriginIsolated: boolean;
+  readonly userAgent: string;
+  readonly rk4: Rk4Race | null;
+  readonly frameCost: FrameCost | null;
+}
