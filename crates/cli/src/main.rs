@@ -4,11 +4,13 @@
 //! twolinks simulate [--params FILE.json] [--state θa,θb,ωa,ωb] [--duration T]
 //!                   [--method dop853|dopri5|rk4|gl4] [--rtol R] [--atol A] [--dt H]
 //!                   [--samples N] [--format csv|json]
+//! twolinks icon [--params FILE.json] [--state θa,θb,ωa,ωb] [--duration T] [--size PX] --out FILE.png
 //! twolinks bench [--quick]
 //! ```
 //! Bad input exits with status 2 and one line on stderr naming the flag and the reason.
 
 mod bench;
+mod icon;
 mod output;
 mod simulate_args;
 
@@ -19,6 +21,8 @@ const USAGE: &str = "\
 usage: twolinks simulate [--params FILE.json] [--state θa,θb,ωa,ωb] [--duration T]
                          [--method dop853|dopri5|rk4|gl4] [--rtol R] [--atol A] [--dt H]
                          [--samples N] [--format csv|json]
+       twolinks icon [--params FILE.json] [--state θa,θb,ωa,ωb] [--duration T] [--size PX]
+                     --out FILE.png
        twolinks bench [--quick]
 
 simulate   integrates the seed notebook's double pendulum and prints N samples evenly spaced
@@ -29,6 +33,9 @@ simulate   integrates the seed notebook's double pendulum and prints N samples e
            --state    initial θa,θb,ωa,ωb in rad and rad/s, angles from +x counter-clockwise
            --rtol --atol  tolerances of dop853 and dopri5 (default 1e-12 each)
            --dt       largest step of rk4 and gl4, s (default 1e-4)
+icon       renders the seed notebook's icon figure (the link ends' paths over a starfield,
+           ±0.4 m) to a square PNG, natively and offscreen; --size default 1024, --duration
+           default 1.75 s, markers at the seed's RK45 (rtol 1e-9) steps
 bench      measures the core on this machine and prints the figures (--quick: shorter runs)";
 
 /// A command-line error: the flag (or file) it concerns and what was wrong, on one line.
@@ -56,6 +63,11 @@ fn main() -> ExitCode {
             write_stdout(&text);
             Ok(())
         }),
+        Some("icon") => icon::parse(&args[1..]).and_then(|run| {
+            let summary = run.execute()?;
+            write_stdout(&format!("{summary}\n"));
+            Ok(())
+        }),
         Some("bench") => bench::run(&args[1..]),
         Some("-h" | "--help" | "help") => {
             println!("{USAGE}");
@@ -63,11 +75,11 @@ fn main() -> ExitCode {
         }
         Some(other) => Err(CliError::new(
             other,
-            "unknown command (expected simulate or bench; see --help)",
+            "unknown command (expected simulate, icon or bench; see --help)",
         )),
         None => Err(CliError::new(
             "command",
-            "missing command (expected simulate or bench; see --help)",
+            "missing command (expected simulate, icon or bench; see --help)",
         )),
     };
     match result {

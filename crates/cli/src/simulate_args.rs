@@ -39,8 +39,11 @@ const FLAGS: [&str; 9] = [
     "--format",
 ];
 
-/// Parses `--flag value` and `--flag=value` pairs; every flag at most once.
-fn flag_values(args: &[String]) -> Result<Vec<(&'static str, String)>, CliError> {
+/// Parses `--flag value` and `--flag=value` pairs of the `allowed` flags; each at most once.
+pub fn flag_values(
+    args: &[String],
+    allowed: &[&'static str],
+) -> Result<Vec<(&'static str, String)>, CliError> {
     let mut values: Vec<(&'static str, String)> = Vec::new();
     let mut rest = args.iter();
     while let Some(arg) = rest.next() {
@@ -48,7 +51,7 @@ fn flag_values(args: &[String]) -> Result<Vec<(&'static str, String)>, CliError>
             Some((name, value)) => (name, Some(value.to_owned())),
             None => (arg.as_str(), None),
         };
-        let Some(&flag) = FLAGS.iter().find(|&&flag| flag == name) else {
+        let Some(&flag) = allowed.iter().find(|&&flag| flag == name) else {
             let reason = if arg.starts_with('-') {
                 "unknown flag (see twolinks --help)"
             } else {
@@ -71,7 +74,7 @@ fn flag_values(args: &[String]) -> Result<Vec<(&'static str, String)>, CliError>
     Ok(values)
 }
 
-fn number(flag: &str, text: &str) -> Result<f64, CliError> {
+pub fn number(flag: &str, text: &str) -> Result<f64, CliError> {
     let value: f64 = text
         .trim()
         .parse()
@@ -85,7 +88,7 @@ fn number(flag: &str, text: &str) -> Result<f64, CliError> {
     Ok(value)
 }
 
-fn positive(flag: &str, text: &str) -> Result<f64, CliError> {
+pub fn positive(flag: &str, text: &str) -> Result<f64, CliError> {
     let value = number(flag, text)?;
     if value <= 0.0 {
         return Err(CliError::new(flag, format!("must be > 0 (got {text})")));
@@ -93,7 +96,7 @@ fn positive(flag: &str, text: &str) -> Result<f64, CliError> {
     Ok(value)
 }
 
-fn parse_state(text: &str) -> Result<State, CliError> {
+pub fn parse_state(text: &str) -> Result<State, CliError> {
     let parts: Vec<&str> = text.split(',').collect();
     if parts.len() != 4 {
         return Err(CliError::new(
@@ -115,7 +118,7 @@ fn parse_state(text: &str) -> Result<State, CliError> {
     Ok(state)
 }
 
-fn read_params(path: &str) -> Result<Params, CliError> {
+pub fn read_params(path: &str) -> Result<Params, CliError> {
     let subject = format!("--params {path}");
     let text = std::fs::read_to_string(path).map_err(|error| CliError::new(&subject, error))?;
     // serde would also accept an array for a struct; a parameter file is an object of named values.
@@ -145,7 +148,7 @@ fn read_params(path: &str) -> Result<Params, CliError> {
 
 /// Checks every flag; nothing is computed or printed until all are good.
 pub fn parse(args: &[String]) -> Result<SimulateRun, CliError> {
-    let values = flag_values(args)?;
+    let values = flag_values(args, &FLAGS)?;
     let get = |flag: &str| {
         values
             .iter()

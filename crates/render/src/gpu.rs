@@ -4,7 +4,7 @@
 use crate::scene::{Capsule, Scene, Style};
 use crate::view::View;
 use bytemuck::{Pod, Zeroable};
-use twolinks_core::trace::TracePoint;
+use twolinks_core::trace::{TracePoint, TraceRing};
 
 /// Capsules the instance buffer holds before it must grow (one pendulum needs 7).
 const INITIAL_CAPSULE_CAPACITY: usize = 64;
@@ -196,8 +196,7 @@ impl SceneRenderer {
         }
     }
 
-    /// Uploads what changed since the last frame: the uniform, the capsules, new trace points.
-    #[allow(clippy::cast_possible_truncation)] // pixel and trace values fit f32
+    /// Uploads what changed since the last frame for one pendulum's scene.
     pub fn prepare(
         &mut self,
         device: &wgpu::Device,
@@ -206,19 +205,44 @@ impl SceneRenderer {
         view: &View,
         scene: &Scene<'_>,
     ) {
+        let capsules = scene.capsules(view, viewport.device_pixel_ratio, &self.style);
+        self.prepare_layers(device, queue, viewport, view, &capsules, Some(scene.trace));
+    }
+
+    /// Uploads a frame of any capsules (device px, drawn in order over the trace) and,
+    /// optionally, a trace ring (only its new points): what [`Self::encode`] then draws.
+    #[allow(clippy::cast_possible_truncation)] // pixel and trace values fit f32
+    pub fn prepare_layers(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        viewport: Viewport,
+        view: &View,
+        capsules: &[Capsule],
+        trace: Option<&TraceRing>,
+    ) {
         let dpr = viewport.device_pixel_ratio;
-        let capsules = scene.capsules(view, dpr, &self.style);
         if capsules.len() > self.capsule_capacity {
             self.capsule_capacity = capsules.len().next_power_of_two();
             self.capsule_buffer = capsule_buffer(device, self.capsule_capacity);
         }
-        queue.write_buffer(&self.capsule_buffer, 0, bytemuck::cast_slice(&capsules));
+        queue.write_buffer(&self.capsule_buffer, 0, bytemuck::cast_slice(capsules));
         self.capsule_count = u32::try_from(capsules.len()).unwrap_or(u32::MAX);
 
-        self.upload_trace(device, queue, scene);
-        let (t_oldest, t_newest) = match (scene.trace.iter().next(), scene.trace.latest()) {
-            (Some(oldest), Some(newest)) => (oldest.t_secs, newest.t_secs),
-            _ => (0.0, 0.0),
+        let (t_oldest, t_newest) = match trace {
+            Some(trace) => {
+                self.upload_trace(device, queue, trace);
+                match (trace.iter().next(), trace.latest()) {
+                    (Some(oldest), Some(newest)) => (oldest.t_secs, newest.t_secs),
+                    _ => (0.0, 0.0),
+                }
+            }
+            None => {
+                if let Some(mirror) = &mut self.trace {
+                    mirror.len = 0;
+                }
+                (0.0, 0.0)
+            }
         };
         let origin = view.origin_css * dpr;
         let [r_old, r_new] = self.style.trace_radius_css;
@@ -238,10 +262,10 @@ impl SceneRenderer {
 
     /// Copies the trace points the GPU has not seen; everything after a clear or an overrun.
     #[allow(clippy::cast_possible_truncation)] // indices below the ring's capacity
-    fn upload_trace(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, scene: &Scene<'_>) {
-        let (raw, start) = scene.trace.raw();
+    fn upload_trace(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, trace: &TraceRing) {
+        let (raw, start) = trace.raw();
         let capacity = raw.len();
-        let revision = scene.trace.revision();
+        let revision = trace.revision();
         let mirror = match &mut self.trace {
             Some(mirror) if mirror.capacity == capacity => mirror,
             _ => self.trace.insert(TraceMirror {
@@ -295,7 +319,7 @@ impl SceneRenderer {
         }
         mirror.revision = revision;
         mirror.start = start;
-        mirror.len = scene.trace.len();
+        mirror.len = trace.len();
     }
 
     /// Records the frame's draws into `target`, clearing it first.

@@ -3,9 +3,10 @@
 
 use crate::error::RenderError;
 use crate::gpu::{SceneRenderer, Viewport};
-use crate::scene::Scene;
+use crate::scene::{Capsule, Scene};
 use crate::surface::{BackendRequest, device_limits, instance_for};
 use crate::view::View;
+use twolinks_core::trace::TraceRing;
 
 /// The texture format of offscreen pictures: 8-bit sRGB, straight RGBA bytes out.
 const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
@@ -65,6 +66,23 @@ impl Offscreen {
         view: &View,
         scene: &Scene<'_>,
     ) -> Result<Vec<u8>, RenderError> {
+        let capsules = scene.capsules(
+            view,
+            viewport.device_pixel_ratio,
+            &self.scene_renderer.style,
+        );
+        self.render_layers(viewport, view, &capsules, Some(scene.trace))
+    }
+
+    /// Draws the starfield, an optional trace and `capsules` (device px), and returns the
+    /// pixels: rows top to bottom, sRGB RGBA8 (straight alpha, opaque).
+    pub fn render_layers(
+        &mut self,
+        viewport: Viewport,
+        view: &View,
+        capsules: &[Capsule],
+        trace: Option<&TraceRing>,
+    ) -> Result<Vec<u8>, RenderError> {
         let (width, height) = (viewport.width_px.max(1), viewport.height_px.max(1));
         let texture = self.device.create_texture(&wgpu::TextureDescriptor {
             label: Some("offscreen"),
@@ -81,8 +99,14 @@ impl Offscreen {
             view_formats: &[],
         });
         let target = texture.create_view(&wgpu::TextureViewDescriptor::default());
-        self.scene_renderer
-            .prepare(&self.device, &self.queue, viewport, view, scene);
+        self.scene_renderer.prepare_layers(
+            &self.device,
+            &self.queue,
+            viewport,
+            view,
+            capsules,
+            trace,
+        );
         let padded_row = (width * 4).div_ceil(ROW_ALIGNMENT) * ROW_ALIGNMENT;
         let readback = self.device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("readback"),

@@ -1,0 +1,127 @@
+//! The TwoLinks icon, as the seed notebook's last figure composes it: over a starfield, the
+//! inner end's path in pale yellow with markers shrinking with height (the outline of the
+//! moon's shadow), a dark green-tinted disk at the pivot (the shadow itself), and the outer
+//! end's path in the rainbow colour map by time with markers growing with time; square, ±0.4 m.
+//!
+//! The seed's calls, reproduced in pixels (`figsize=(6.4, 6.4), dpi=160`, axes at
+//! `[-0.01, -0.01, 1.01, 1.01]`, marker `s` = area in pt²):
+//! `scatter(inner, s=42*(0.2 - y_inner), c=(252, 229, 112)/255)`,
+//! `scatter(0, 0, s=5.3e4, c=(0.03, 0.07, 0.05))`,
+//! `scatter(outer, s=8*t*3.14, c=t, cmap='rainbow')`.
+
+use crate::colour::{Rgba, rainbow};
+use crate::scene::Capsule;
+use crate::view::View;
+use glam::DVec2;
+
+/// Half the side of the square the seed frames, m (`xlim = ylim = [-0.4, 0.4]`).
+pub const ICON_HALF_SIDE_M: f64 = 0.4;
+/// The seed's figure side in pixels (6.4 in × 160 dpi); marker sizes scale from it.
+pub const SEED_FIGURE_PX: f64 = 1024.0;
+/// The axes span 1.02 figure widths (`set_position([-0.01, -0.01, 1.01, 1.01])`).
+const AXES_SPAN_OF_FIGURE: f64 = 1.02;
+/// matplotlib points per inch over the seed's dpi: pixels per point at 1024 px.
+const PX_PER_PT_AT_SEED_SIZE: f64 = 160.0 / 72.0;
+
+/// The seed writes π as `3.14` in `s=8*sol.t*3.14`; kept, so the markers match its figure.
+#[allow(clippy::approx_constant)]
+const SEED_PI: f64 = 3.14;
+
+/// The inner path's colour, (252, 229, 112) / 255.
+pub const INNER_PATH: Rgba = [252.0 / 255.0, 229.0 / 255.0, 112.0 / 255.0, 1.0];
+/// The moon's shadow at the pivot, (0.03, 0.07, 0.05).
+pub const MOON_SHADOW: Rgba = [0.03, 0.07, 0.05, 1.0];
+
+/// One sample of the run the icon draws.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct IconSample {
+    /// Simulated time, s.
+    pub t_secs: f64,
+    /// a′, the inner link's end, m.
+    pub a_end_m: DVec2,
+    /// b′, the outer link's end, m.
+    pub b_end_m: DVec2,
+}
+
+/// The icon's framing on a square of `side_px`: O at the centre, ±0.4 m across the axes.
+pub fn icon_view(side_px: u32) -> View {
+    let side = f64::from(side_px);
+    View {
+        origin_css: DVec2::splat(0.5 * side),
+        px_per_m_css: AXES_SPAN_OF_FIGURE * side / (2.0 * ICON_HALF_SIDE_M),
+    }
+}
+
+/// The markers of the three scatter calls, in drawing order, for a square of `side_px`.
+#[allow(clippy::cast_possible_truncation)] // pixel values fit f32
+pub fn icon_capsules(samples: &[IconSample], side_px: u32) -> Vec<Capsule> {
+    let view = icon_view(side_px);
+    let px_per_pt = PX_PER_PT_AT_SEED_SIZE * f64::from(side_px) / SEED_FIGURE_PX;
+    // A scatter marker of area `s` pt² is a disk of diameter √s pt.
+    let radius_px = |area_pt2: f64| (0.5 * area_pt2.max(0.0).sqrt() * px_per_pt) as f32;
+    let disk = |at_m: DVec2, radius_px: f32, colour: Rgba| {
+        let p = view.to_css(at_m);
+        let p = [p.x as f32, p.y as f32];
+        Capsule {
+            p0_px: p,
+            p1_px: p,
+            radius_px,
+            colour,
+        }
+    };
+    let t_end = samples
+        .iter()
+        .map(|s| s.t_secs)
+        .fold(0.0_f64, f64::max)
+        .max(f64::MIN_POSITIVE);
+    let mut capsules = Vec::with_capacity(2 * samples.len() + 1);
+    capsules.extend(
+        samples
+            .iter()
+            .map(|s| disk(s.a_end_m, radius_px(42.0 * (0.2 - s.a_end_m.y)), INNER_PATH)),
+    );
+    capsules.push(disk(DVec2::ZERO, radius_px(5.3e4), MOON_SHADOW));
+    capsules.extend(samples.iter().map(|s| {
+        let [r, g, b] = rainbow((s.t_secs / t_end) as f32);
+        disk(
+            s.b_end_m,
+            radius_px(8.0 * s.t_secs * SEED_PI),
+            [r, g, b, 1.0],
+        )
+    }));
+    capsules
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn markers_follow_the_seeds_sizes_and_order() {
+        let samples = [
+            IconSample {
+                t_secs: 0.0,
+                a_end_m: DVec2::new(0.0, -0.2),
+                b_end_m: DVec2::new(0.1, -0.3),
+            },
+            IconSample {
+                t_secs: 1.75,
+                a_end_m: DVec2::new(0.0, 0.2),
+                b_end_m: DVec2::new(-0.1, -0.3),
+            },
+        ];
+        let capsules = icon_capsules(&samples, 1024);
+        assert_eq!(capsules.len(), 5);
+        // Inner markers: s = 42·(0.2 − y): 16.8 pt² at the bottom, nothing at the top.
+        let bottom = 0.5 * 16.8_f64.sqrt() * 160.0 / 72.0;
+        assert!((f64::from(capsules[0].radius_px) - bottom).abs() < 1e-4);
+        assert_eq!(capsules[1].radius_px, 0.0);
+        // The shadow: s = 5.3e4 pt², about 0.2 m in radius at the seed's framing.
+        let shadow_m = f64::from(capsules[2].radius_px) / icon_view(1024).px_per_m_css;
+        assert!((shadow_m - 0.2).abs() < 0.01, "shadow radius {shadow_m} m");
+        // Outer markers: rainbow by time, growing with it.
+        assert_eq!(&capsules[3].colour[..3], &rainbow(0.0));
+        assert_eq!(&capsules[4].colour[..3], &rainbow(1.0));
+        assert!(capsules[4].radius_px > capsules[3].radius_px);
+    }
+}
