@@ -14,6 +14,10 @@ import { join, relative } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { gzipSync } from 'node:zlib';
 import { chromium } from '@playwright/test';
+// Chromium's path and flags, shared with playwright.config.ts.
+const { executablePath: CHROMIUM_PATH, quietArgs: QUIET_FLAGS, webgpuArgs: WEBGPU_FLAGS } = JSON.parse(
+  readFileSync(new URL('../tests/chromium.json', import.meta.url), 'utf8'),
+);
 
 const repoRoot = fileURLToPath(new URL('..', import.meta.url));
 const distDir = join(repoRoot, 'dist');
@@ -24,7 +28,7 @@ const viteConfig = 'web/vite.config.ts';
 const HOST = '127.0.0.1';
 const PORT = 4174;
 const BASE_URL = `http://${HOST}:${PORT}`;
-const CHROMIUM_PATH = '/usr/bin/chromium';
+
 
 /** KB = 1000 bytes, as the budgets are stated. */
 const BYTES_PER_KB = 1000;
@@ -37,22 +41,6 @@ const PAGE_READY_TIMEOUT_MS = 60_000;
 const BENCH_TIMEOUT_MS = 240_000;
 const VIEWPORT = { width: 1280, height: 800 };
 
-// Chromium's own connections to the closed network fail many at a time without these.
-const QUIET_FLAGS = [
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-  '--no-first-run',
-];
-// The only way to a WebGPU adapter in headless Chromium here (SwiftShader).
-const WEBGPU_FLAGS = [
-  '--enable-unsafe-webgpu',
-  '--enable-features=Vulkan',
-  '--use-vulkan=swiftshader',
-  '--use-webgpu-adapter=swiftshader',
-  '--use-angle=swiftshader',
-  '--enable-unsafe-swiftshader',
-];
 const RUNS = [
   { expectedBackend: 'webgpu', flags: [...WEBGPU_FLAGS, ...QUIET_FLAGS] },
   { expectedBackend: 'webgl2', flags: QUIET_FLAGS },

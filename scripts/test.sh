@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Every check of the project: formatting, lints, Rust tests (unit, reference, property, CLI),
-# and the Python reference tests against the seed's own sympy/scipy method.
+# Every check of the project: formatting, lints, Rust tests (unit, reference, property, CLI,
+# native offscreen rendering), the Python reference tests against the seed's own sympy/scipy
+# method, and the browser tests (Playwright, WebGPU and WebGL2) against the production build.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -15,3 +16,7 @@ cargo test --workspace --quiet
 echo "== reference tests (sympy KanesMethod, scipy solve_ivp)"
 cargo build --release --quiet -p twolinks-cli
 python3 -m pytest -q -p no:cacheprovider tests/reference
+echo "== production build (wasm, tsc, vite)"
+bash scripts/build-web.sh
+echo "== browser tests (Playwright: webgpu and webgl2 projects)"
+CI=1 npx playwright test

@@ -1,0 +1,58 @@
+// Playwright end-to-end tests of the production build (dist/, served by `npm run preview`),
+// run twice: with WebGPU (SwiftShader) and with WebGL2 only. Each project names the backend it
+// must get; tests/e2e/fixtures.ts asserts it, so a silent WebGPU → WebGL2 fallback fails.
+// Chromium is Debian's (/usr/bin/chromium); see shared/TOOLCHAIN.md "Browser tests".
+import { defineConfig } from '@playwright/test';
+import chromiumLaunch from './tests/chromium.json' with { type: 'json' };
+import type { TwoLinksOptions } from './tests/e2e/fixtures';
+
+const PORT = 4173;
+// Chromium's path and flags, shared with scripts/bench-web.mjs.
+const { executablePath: CHROMIUM, quietArgs: QUIET_ARGS, webgpuArgs: WEBGPU_ARGS } = chromiumLaunch;
+
+export default defineConfig<TwoLinksOptions>({
+  testDir: 'tests/e2e',
+  globalSetup: './tests/e2e/global-setup.ts',
+  // Software rendering on two cores: two workers saved only ~10 % here and starved the frame
+  // loop enough to make the fling test flaky; one browser at a time.
+  fullyParallel: false,
+  workers: 1,
+  retries: 0,
+  forbidOnly: !!process.env.CI,
+  timeout: 60_000,
+  expect: { timeout: 10_000 },
+  reporter: process.env.CI ? [['list'], ['html', { open: 'never' }]] : [['list']],
+  use: {
+    baseURL: `http://127.0.0.1:${PORT}`,
+    // Modest and dpr 1 (SwiftShader draws ~15–25 fps here). 900 × 520 still gets the desktop
+    // layout (≥ 900 × 501): the panel beside a 540 × 520 canvas. mobile.spec.ts sets a phone.
+    viewport: { width: 900, height: 520 },
+    deviceScaleFactor: 1,
+    screenshot: 'only-on-failure',
+    // A trace costs ~60 % more wall time here (a screenshot per action, software rendering):
+    // add `--trace=retain-on-failure` to look into a failure.
+    trace: 'off',
+  },
+  webServer: {
+    command: 'npm run preview',
+    url: `http://127.0.0.1:${PORT}/`,
+    reuseExistingServer: !process.env.CI,
+    timeout: 60_000,
+  },
+  projects: [
+    {
+      name: 'webgpu',
+      use: {
+        expectedBackend: 'webgpu',
+        launchOptions: { executablePath: CHROMIUM, args: [...QUIET_ARGS, ...WEBGPU_ARGS] },
+      },
+    },
+    {
+      name: 'webgl2',
+      use: {
+        expectedBackend: 'webgl2',
+        launchOptions: { executablePath: CHROMIUM, args: QUIET_ARGS },
+      },
+    },
+  ],
+});

@@ -1,0 +1,168 @@
+// §5: a press within 24 CSS px of the outer end grabs the pendulum; the end follows the pointer
+// live; on release the pendulum carries the pointer's velocity.
+import type { CDPSession, Page } from '@playwright/test';
+import { expect, poll, test, type TwoLinks } from './fixtures';
+
+interface Point {
+  readonly x: number;
+  readonly y: number;
+}
+
+const distance = (a: Point, b: Point): number => Math.hypot(a.x - b.x, a.y - b.y);
+
+/** The seed's link A (l_a = x_p = 0.2 m): its end a′ is also the joint p. */
+const LINK_A_M = 0.2;
+
+/**
+ * Moves the held mouse button from `from` at `pxPerMs` along +x for `durationMs`.
+ * Playwright's mouse waits a software-rendered frame (~50–150 ms here) per event, and one event
+ * per frame reads as a pointer at rest (the page estimates velocity over the last 50 ms); a hand
+ * gives several events per frame. So the events go through Chrome's input pipeline directly
+ * (CDP), three per round trip, stamped with the times a steady hand would give: the page sees
+ * them as coalesced pointermoves, as from real hardware. Returns where the pointer is.
+ */
+async function sweep(cdp: CDPSession, from: Point, pxPerMs: number, durationMs: number): Promise<Point> {
+  const startMs = Date.now();
+  const at = (ms: number): Point => ({ x: from.x + pxPerMs * (ms - startMs), y: from.y });
+  let last = from;
+  for (let nowMs = startMs; nowMs - startMs < durationMs; nowMs = Date.now()) {
+    await Promise.all(
+      [0, 4, 8].map((dtMs) => {
+        last = at(nowMs + dtMs);
+        return cdp.send('Input.dispatchMouseEvent', {
+          type: 'mouseMoved', ...last, button: 'left', buttons: 1, timestamp: (nowMs + dtMs) / 1000,
+        });
+      }),
+    );
+  }
+  return last;
+}
+
+/**
+ * Ends a sweep as a flick does, in one burst: a last move, Space (pause), and the release. The
+ * page's handlers see the pause before the frame that applies the release, so the state is
+ * frozen as the hand left it, still moving (a pause one frame later would see a pointer that
+ * has stopped: the page treats 50 ms without a move as rest).
+ */
+async function pauseAndRelease(cdp: CDPSession, at: Point): Promise<void> {
+  const nowMs = Date.now();
+  const key = { key: ' ', code: 'Space', windowsVirtualKeyCode: 32, nativeVirtualKeyCode: 32 };
+  await Promise.all([
+    cdp.send('Input.dispatchMouseEvent', { type: 'mouseMoved', ...at, button: 'left', buttons: 1, timestamp: nowMs / 1000 }),
+    cdp.send('Input.dispatchKeyEvent', { type: 'keyDown', ...key, text: ' ' }),
+    cdp.send('Input.dispatchKeyEvent', { type: 'keyUp', ...key }),
+    cdp.send('Input.dispatchMouseEvent', {
+      type: 'mouseReleased', ...at, button: 'left', buttons: 0, clickCount: 1, timestamp: (nowMs + 2) / 1000,
+    }),
+  ]);
+}
+
+/**
+ * The outer end's velocity, CSS px/s (y down), from the state and the screen points of one frame:
+ * v(b′) = ω_a × (p − O) + ω_b × (b′ − p); a counter-clockwise ω (physics, y up) turns a CSS
+ * offset (x, y) into the CSS velocity ω (y, −x).
+ */
+function outerEndVelocity(page: Page): Promise<Point> {
+  return page.evaluate(() => {
+    const s = window.twolinks.state();
+    const p = window.twolinks.points();
+    const a = { x: p.aEnd.x - p.pivot.x, y: p.aEnd.y - p.pivot.y };
+    const b = { x: p.bEnd.x - p.aEnd.x, y: p.bEnd.y - p.aEnd.y };
+    return { x: s.omegaA * a.y + s.omegaB * b.y, y: -s.omegaA * a.x - s.omegaB * b.x };
+  });
+}
+
+/**
+ * From 44°/44° at rest: grabs 10 px off the outer end (inside the 24 px radius) while paused,
+ * lets time run, moves the pointer in small steps to `offsetM` (metres, x right, y down) from
+ * the pivot, and checks the end follows it live and stays there. Returns the held point.
+ */
+async function grabAndHold(app: TwoLinks, page: Page, offsetM: Point): Promise<Point> {
+  await app.pause();
+  await page.locator('#btn-reset').click();
+  await poll(async () => (await app.state()).t).toBe(0);
+  const p0 = await app.points();
+  const pxPerM = distance(p0.aEnd, p0.pivot) / LINK_A_M;
+  await page.mouse.move(p0.bEnd.x + 6, p0.bEnd.y + 8);
+  await page.mouse.down();
+  await app.waitFrames(2);
+  await expect(page.locator('#gravity-source'), 'a grab is not a gravity drag').toHaveText('fixed');
+  await app.blur();
+  await page.keyboard.press(' '); // resume while holding (a click elsewhere would end the grab)
+  await expect(page.locator('#btn-play')).toHaveText('Pause');
+
+  const target = { x: p0.pivot.x + offsetM.x * pxPerM, y: p0.pivot.y + offsetM.y * pxPerM };
+  await page.mouse.move(target.x, target.y, { steps: 6 });
+  await poll(async () => distance((await app.points()).bEnd, target), {
+    message: 'outer end → pointer',
+    timeout: 15_000,
+  }).toBeLessThan(4);
+  // It stays there while held, time running (gravity would swing it away otherwise).
+  await app.waitSimTime(0.5);
+  expect(distance((await app.points()).bEnd, target)).toBeLessThan(4);
+  return target;
+}
+
+/**
+ * Holds the end at `startM`, sweeps it along +x at `pxPerMs` for 0.3 s (time running), then
+ * pauses and releases at once; returns the outer end's velocity, px/s, as the release left it.
+ */
+async function releaseVelocity(app: TwoLinks, page: Page, startM: Point, pxPerMs: number): Promise<Point> {
+  const start = await grabAndHold(app, page, startM);
+  const cdp = await page.context().newCDPSession(page);
+  try {
+    const end = await sweep(cdp, start, pxPerMs, 300);
+    if (pxPerMs > 0) expect(end.x - start.x).toBeGreaterThan(60);
+    // Freeze the state mid-motion, let go, and read the velocity the release left it with.
+    await pauseAndRelease(cdp, { x: end.x + pxPerMs * 4, y: end.y });
+  } finally {
+    await cdp.detach();
+  }
+  await expect(page.locator('#btn-play')).toHaveText('Play');
+  await app.waitFrames(2);
+  return outerEndVelocity(page);
+}
+
+test('grabbing the outer end: it follows the pointer, and a fling carries its velocity', async ({ app, page }) => {
+  // From below left of the pivot, a flick to the right at 0.4 px/ms (400 px/s).
+  const v = await releaseVelocity(app, page, { x: -0.08, y: 0.19 }, 0.4);
+  test.info().annotations.push({ type: 'release velocity (px/s)', description: JSON.stringify(v) });
+  expect(v.x, 'the end moves on in the drag direction (+x)').toBeGreaterThan(200);
+  expect(Math.abs(Math.atan2(v.y, v.x)), 'within 45° of the drag direction').toBeLessThan(Math.PI / 4);
+  expect(Math.hypot(v.x, v.y), 'about the pointer speed, not a whip').toBeLessThan(800);
+
+  // Free again: it flies on to +x, then swings; nobody steers gravity.
+  const before = (await app.points()).bEnd;
+  await app.resume();
+  await poll(async () => (await app.points()).bEnd.x - before.x).toBeGreaterThan(10);
+  const s = await app.waitSimTime(0.5);
+  expect(Math.abs(s.omegaA) + Math.abs(s.omegaB)).toBeGreaterThan(0.1);
+  await expect(page.locator('#gravity-source')).toHaveText('fixed');
+});
+
+test('letting go of a still pointer: the end is released at rest', async ({ app, page }) => {
+  const v = await releaseVelocity(app, page, { x: 0.12, y: 0.19 }, 0);
+  expect(Math.hypot(v.x, v.y), 'no velocity to carry').toBeLessThan(40);
+  // …and it falls under gravity from there.
+  await app.resume();
+  const s = await app.waitSimTime(0.3);
+  expect(Math.abs(s.omegaA) + Math.abs(s.omegaB)).toBeGreaterThan(0.1);
+});
+
+test('a press 40 px beyond the outer end steers gravity instead of grabbing', async ({ app, page }) => {
+  await app.pause();
+  await page.locator('#btn-reset').click(); // 44°/44°, at rest
+  await poll(async () => (await app.state()).t).toBe(0);
+  const p = await app.points();
+  const along = { x: p.bEnd.x - p.aEnd.x, y: p.bEnd.y - p.aEnd.y };
+  const length = Math.hypot(along.x, along.y);
+  const outside = { x: p.bEnd.x + (along.x / length) * 40, y: p.bEnd.y + (along.y / length) * 40 };
+  // Far from link A too (link A lies within |a′ − O| of the pivot).
+  expect(distance(outside, p.pivot)).toBeGreaterThan(distance(p.aEnd, p.pivot) + 24);
+  await page.mouse.click(outside.x, outside.y);
+  await expect(page.locator('#gravity-source')).toHaveText('pointer');
+  const g = await app.gravity();
+  const dx = outside.x - p.pivot.x;
+  const dy = p.pivot.y - outside.y;
+  expect(Math.atan2(g.y, g.x)).toBeCloseTo(Math.atan2(dy, dx), 6);
+});
