@@ -1,4 +1,5 @@
 // User intents from buttons and keys. Handlers only queue them; the loop applies them in order.
+import type { Settings } from './settings';
 
 export type Command =
   | { readonly kind: 'togglePause' }
@@ -10,7 +11,11 @@ export type Command =
   | { readonly kind: 'useTilt' }
   | { readonly kind: 'timeRate'; readonly rate: number }
   | { readonly kind: 'invertAxes'; readonly invert: boolean }
-  | { readonly kind: 'preset'; readonly id: string };
+  | { readonly kind: 'preset'; readonly id: string }
+  /** Settings from a link (hashchange): a new run. */
+  | { readonly kind: 'applySettings'; readonly settings: Settings }
+  /** "Reset to the seed": the seed scenario, default view, gravity down. */
+  | { readonly kind: 'resetToSeed' };
 
 export class CommandQueue {
   private queue: Command[] = [];

@@ -10,6 +10,9 @@ import { panicMessage, type Renderer } from './loader';
 import { errorMessage } from './model';
 import { presetById } from './presets';
 import type { Session } from './session';
+import { SEED_SETTINGS, TIME_RATE_MAX, TIME_RATE_MIN, type Settings } from './settings';
+import type { SettingsStore } from './settings-store';
+import type { Trajectory } from './trajectory';
 import type { Controls } from './ui/controls';
 import type { ParamsPanel } from './ui/params-panel';
 import { showFatal, type StatusView } from './ui/status';
@@ -20,8 +23,6 @@ import type { WakeLockKeeper } from './wake-lock';
 const SINGLE_STEP_SECS = 1 / 60;
 /** Time constant of the tilt low-pass filter. */
 const TILT_TAU_SECS = 0.1;
-const TIME_RATE_MIN = 0.1;
-const TIME_RATE_MAX = 2;
 
 export interface LoopParts {
   readonly session: Session;
@@ -35,6 +36,8 @@ export interface LoopParts {
   readonly controls: Controls;
   readonly paramsPanel: ParamsPanel;
   readonly status: StatusView;
+  readonly trajectory: Trajectory;
+  readonly store: SettingsStore;
   /** Called once, after the first frame has been drawn. */
   readonly onFirstFrame: () => void;
 }
@@ -72,6 +75,7 @@ export class FrameLoop {
       const gravity = session.gravity();
       session.sim.setGravity(gravity.x, gravity.y);
       this.advance(wallDtSecs);
+      this.parts.trajectory.record(session.sim);
     });
     this.guard(() => {
       renderer.draw(session.sim);
@@ -96,6 +100,7 @@ export class FrameLoop {
         nowMs,
       );
     });
+    this.guard(() => this.parts.store.maybeSave(() => session.settings(), nowMs));
     this.parts.controls.sync(session, this.tiltSeen);
     this.parts.wakeLock.want(session.source === 'tilt');
     if (!this.stopped) requestAnimationFrame(this.frame);
@@ -135,6 +140,7 @@ export class FrameLoop {
         interaction.forget();
         if (session.sim.grabbed() !== undefined) session.sim.release();
         session.sim.reset();
+        this.parts.trajectory.clear();
         break;
       case 'clearTrace':
         session.sim.clearTrace();
@@ -159,11 +165,32 @@ export class FrameLoop {
         if (preset === undefined) break;
         interaction.forget();
         session.applyPreset(preset);
-        this.shownFault = undefined;
-        this.parts.paramsPanel.refresh();
+        this.startedOver();
         break;
       }
+      case 'applySettings':
+        this.applySettings(command.settings);
+        break;
+      case 'resetToSeed':
+        this.applySettings(SEED_SETTINGS);
+        session.gravityDown();
+        session.paused = false;
+        break;
     }
+  }
+
+  private applySettings(settings: Settings): void {
+    this.parts.interaction.forget();
+    this.parts.session.applySettings(settings);
+    this.parts.store.markApplied(settings);
+    this.startedOver();
+  }
+
+  /** A new simulation: a new recording, the panel shows its values. */
+  private startedOver(): void {
+    this.shownFault = undefined;
+    this.parts.trajectory.clear();
+    this.parts.paramsPanel.refresh();
   }
 
   /** Latest tilt sample → filtered gravity; the first real sample hands steering to tilt. */

@@ -9,10 +9,16 @@ import { Interaction } from './interaction';
 import { Renderer, loadWasm } from './loader';
 import { FrameLoop } from './loop';
 import { errorMessage } from './model';
+import { registerOffline } from './offline';
 import { Session } from './session';
+import { SEED_SETTINGS, type ParsedSettings, type Settings } from './settings';
+import { SettingsStore } from './settings-store';
+import { readHash } from './share';
+import { Trajectory } from './trajectory';
 import { installTestApi } from './test-api';
 import { Controls } from './ui/controls';
 import { byId } from './ui/dom';
+import { listenToExports } from './ui/exports';
 import { ParamsPanel } from './ui/params-panel';
 import { StatusView, showFatal } from './ui/status';
 import { Viewport } from './viewport';
@@ -26,6 +32,31 @@ const testApi = installTestApi();
 function fail(message: string): void {
   showFatal(message);
   testApi.rejectReady(message);
+}
+
+/** Says what a link or storage carried that was refused (as text: nothing becomes HTML). */
+function reportProblems(where: string, parsed: ParsedSettings, status: StatusView): void {
+  if (parsed.problems.length === 0) return;
+  status.notify(`${where}: refused ${parsed.problems.join('; ')}. Defaults used for those.`);
+}
+
+/** Precedence: the URL's hash, then localStorage, then the seed. */
+function startingSettings(store: SettingsStore, status: StatusView): Settings {
+  const fromHash = readHash();
+  if (fromHash !== null) {
+    if ('refused' in fromHash) {
+      status.notify(fromHash.refused);
+    } else {
+      reportProblems('Link settings', fromHash, status);
+      return fromHash.settings;
+    }
+  }
+  const stored = store.load();
+  if (stored !== null) {
+    reportProblems('Saved settings', stored, status);
+    return stored.settings;
+  }
+  return SEED_SETTINGS;
 }
 
 async function main(): Promise<void> {
@@ -49,13 +80,22 @@ async function main(): Promise<void> {
     return;
   }
 
+  const store = new SettingsStore((text) => status.notify(text));
+  const settings = startingSettings(store, status);
   let session: Session;
   try {
-    session = new Session();
+    session = new Session(settings);
   } catch (error) {
-    fail(`The simulation could not start: ${errorMessage(error)}`);
-    return;
+    try {
+      session = new Session();
+      status.notify(`The given settings could not start (${errorMessage(error)}): the seed is used.`);
+    } catch (seedError) {
+      fail(`The simulation could not start: ${errorMessage(seedError)}`);
+      return;
+    }
   }
+  store.markApplied(session.settings());
+  const trajectory = new Trajectory();
 
   const request = new URLSearchParams(location.search).get('renderer') === 'webgl2' ? 'webgl2' : 'auto';
   let renderer: Renderer;
@@ -73,6 +113,19 @@ async function main(): Promise<void> {
 
   const controls = new Controls(commands, tilt, status, app);
   const paramsPanel = new ParamsPanel(byId('params', HTMLElement), () => session);
+  listenToExports(commands, () => session, trajectory, store, status);
+  // A link pasted into this tab's address bar starts its run (writing the hash uses
+  // history.replaceState, which fires no hashchange).
+  window.addEventListener('hashchange', () => {
+    const parsed = readHash();
+    if (parsed === null) return;
+    if ('refused' in parsed) {
+      status.notify(parsed.refused);
+      return;
+    }
+    reportProblems('Link settings', parsed, status);
+    commands.push({ kind: 'applySettings', settings: parsed.settings });
+  });
   const loop = new FrameLoop({
     session,
     renderer,
@@ -85,10 +138,13 @@ async function main(): Promise<void> {
     controls,
     paramsPanel,
     status,
+    trajectory,
+    store,
     onFirstFrame: () => testApi.resolveReady(),
   });
-  testApi.attach({ session, renderer, canvas, frames: () => loop.frames });
+  testApi.attach({ session, renderer, canvas, trajectory, frames: () => loop.frames });
   loop.start();
 }
 
 main().catch((error: unknown) => fail(`The page failed to start: ${errorMessage(error)}`));
+registerOffline();

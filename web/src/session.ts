@@ -3,13 +3,17 @@
 import { DOWN, STANDARD_GRAVITY_MPS2, rotateVec, unitOr, type Vec2 } from './gravity';
 import { Simulation } from './loader';
 import { readLinkParams, type LinkParams } from './model';
-import { DEFAULT_PRESET, type Preset } from './presets';
+import type { Preset } from './presets';
+import { SEED_SETTINGS, settingsFromPreset, type Settings } from './settings';
 
 export type GravitySource = 'tilt' | 'pointer' | 'fixed';
 
 export class Session {
   sim: Simulation;
-  preset: Preset;
+  /** The preset the run started from (its id is shared and saved). */
+  presetId: string;
+  /** What `reset` returns to: θa, θb (rad), ωa, ωb (rad/s). */
+  initialState: readonly [number, number, number, number];
   paused = false;
   /** Simulated seconds per wall-clock second, 0.1–2. */
   timeRate = 1;
@@ -24,20 +28,40 @@ export class Session {
   dampingA = 0;
   dampingB = 0;
 
-  constructor(preset: Preset = DEFAULT_PRESET) {
-    this.preset = preset;
-    this.gMagMps2 = preset.gMagMps2;
-    this.sim = Session.build(preset, this.gravity());
+  constructor(settings: Settings = SEED_SETTINGS) {
+    this.presetId = settings.presetId;
+    this.gMagMps2 = settings.gMagMps2;
+    this.initialState = Session.stateOf(settings);
+    this.sim = Session.build(settings, this.gravity());
+    this.adoptView(settings);
   }
 
-  private static build(preset: Preset, gravity: Vec2): Simulation {
-    return new Simulation(
-      { ...preset.links, g_x: gravity.x, g_y: gravity.y },
-      preset.thetaARad,
-      preset.thetaBRad,
-      0,
-      0,
+  private static stateOf(s: Settings): readonly [number, number, number, number] {
+    return [s.thetaARad, s.thetaBRad, s.omegaARadps, s.omegaBRadps];
+  }
+
+  private static build(settings: Settings, gravity: Vec2): Simulation {
+    const sim = new Simulation(
+      { ...settings.links, g_x: gravity.x, g_y: gravity.y },
+      settings.thetaARad,
+      settings.thetaBRad,
+      settings.omegaARadps,
+      settings.omegaBRadps,
     );
+    try {
+      sim.setDamping(settings.dampingA, settings.dampingB);
+    } catch (error) {
+      sim.free();
+      throw error;
+    }
+    return sim;
+  }
+
+  private adoptView(settings: Settings): void {
+    this.dampingA = settings.dampingA;
+    this.dampingB = settings.dampingB;
+    this.timeRate = settings.timeRate;
+    this.invertAxes = settings.invertAxes;
   }
 
   /** The gravity the simulation should have now, m/s², physics axes. */
@@ -53,21 +77,45 @@ export class Session {
     return readLinkParams(this.sim.params());
   }
 
-  /** Rebuilds the simulation from a preset; the old one is freed after the new one exists. */
+  /** What a link or storage would carry now: live constants, the run's start, view settings. */
+  settings(): Settings {
+    const [thetaARad, thetaBRad, omegaARadps, omegaBRadps] = this.initialState;
+    return {
+      presetId: this.presetId,
+      links: this.linkParams(),
+      gMagMps2: this.gMagMps2,
+      thetaARad,
+      thetaBRad,
+      omegaARadps,
+      omegaBRadps,
+      dampingA: this.dampingA,
+      dampingB: this.dampingB,
+      timeRate: this.timeRate,
+      invertAxes: this.invertAxes,
+    };
+  }
+
+  /** A preset's scenario; damping, time rate and axes stay as they are. */
   applyPreset(preset: Preset): void {
+    this.applySettings(settingsFromPreset(preset, this.settings()));
+  }
+
+  /** Rebuilds the simulation from settings; the old one is freed after the new one exists. */
+  applySettings(settings: Settings): void {
     const previousGMag = this.gMagMps2;
-    this.gMagMps2 = preset.gMagMps2;
+    this.gMagMps2 = settings.gMagMps2;
     let next: Simulation;
     try {
-      next = Session.build(preset, this.gravity());
-      next.setDamping(this.dampingA, this.dampingB);
+      next = Session.build(settings, this.gravity());
     } catch (error) {
       this.gMagMps2 = previousGMag;
       throw error;
     }
     const previous = this.sim;
     this.sim = next;
-    this.preset = preset;
+    this.presetId = settings.presetId;
+    this.initialState = Session.stateOf(settings);
+    this.adoptView(settings);
     previous.free();
   }
 

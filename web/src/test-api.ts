@@ -2,6 +2,7 @@
 import type { Vec2 } from './gravity';
 import type { Renderer } from './loader';
 import type { Session } from './session';
+import type { Trajectory } from './trajectory';
 
 export type Backend = 'webgpu' | 'webgl2';
 
@@ -33,12 +34,15 @@ export interface TwoLinksTestApi {
   points(): ScreenPoints;
   /** Frames drawn so far. */
   readonly frames: number;
+  /** The recording the downloads hold: rows in the CLI's columns (trajectory.ts), oldest first. */
+  trajectory(): number[][];
 }
 
 export interface RunningApp {
   readonly session: Session;
   readonly renderer: Renderer;
   readonly canvas: HTMLCanvasElement;
+  readonly trajectory: Trajectory;
   frames(): number;
 }
 
@@ -104,6 +108,9 @@ export function installTestApi(): TestApiHandle {
         y: originYCss - (p[2 * index + 1] ?? NaN) * pxPerM,
       });
       return { pivot: toViewport(POINT_O), aEnd: toViewport(POINT_A_END), bEnd: toViewport(POINT_B_END) };
+    },
+    trajectory(): number[][] {
+      return running().trajectory.rows();
     },
     get frames(): number {
       return app?.frames() ?? 0;

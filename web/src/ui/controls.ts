@@ -92,6 +92,9 @@ export class Controls {
     this.useTilt.hidden = !tiltAvailable || session.source === 'tilt';
     // Samples already flow (e.g. Chrome, which has requestPermission but needs no gesture).
     if (tiltAvailable) this.enableTilt.hidden = true;
-    if (this.presets.value !== session.preset.id) this.presets.value = session.preset.id;
+    if (this.presets.value !== session.presetId) this.presets.value = session.presetId;
+    // Settings from a link or storage move the widgets too.
+    if (Math.abs(Number(this.rate.value) - session.timeRate) > 0.051) this.rate.value = String(session.timeRate);
+    if (this.invert.checked !== session.invertAxes) this.invert.checked = session.invertAxes;
   }
 }

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# The web app's icons, web/public/icons/{icon-192,icon-512,icon-maskable-512}.png, rendered by
+# `twolinks icon` (the seed's icon figure). Builds the CLI if it is missing or has no `icon`
+# command; fails loudly if an icon is not made. The maskable icon is the same picture: the
+# figure stays inside the central safe zone (±0.4 m of a wider frame).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+OUT=web/public/icons
+BIN=target/release/twolinks
+if [[ ! -x "$BIN" ]] || ! "$BIN" --help 2>/dev/null | grep -q "twolinks icon"; then
+  echo "build-icons: building twolinks-cli (release) for \`twolinks icon\`" >&2
+  cargo build --release -p twolinks-cli
+fi
+mkdir -p "$OUT"
+make_icon() { # size file
+  rm -f "$OUT/$2"
+  # stderr: lavapipe's harmless "XDG_RUNTIME_DIR" line is filtered; anything else is shown.
+  if ! "$BIN" icon --size "$1" --out "$OUT/$2" 2> >(grep -v XDG_RUNTIME_DIR >&2); then
+    echo "build-icons: \`twolinks icon --size $1\` failed" >&2
+    exit 1
+  fi
+  if [[ ! -s "$OUT/$2" ]] || [[ "$(head -c 8 "$OUT/$2" | od -An -tx1 | tr -d ' \n')" != 89504e470d0a1a0a ]]; then
+    echo "build-icons: $OUT/$2 is not a PNG" >&2
+    exit 1
+  fi
+}
+make_icon 192 icon-192.png
+make_icon 512 icon-512.png
+make_icon 512 icon-maskable-512.png

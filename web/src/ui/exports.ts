@@ -1,0 +1,54 @@
+// "Download CSV", "Download JSON", "Copy link" and "Reset to the seed". Downloads read the
+// recording as it is (no physics is stepped); a reset to the seed is queued for the loop.
+import type { CommandQueue } from '../commands';
+import type { Session } from '../session';
+import { clearHash, copyText, writeHash } from '../share';
+import type { SettingsStore } from '../settings-store';
+import type { Trajectory } from '../trajectory';
+import { byId } from './dom';
+import type { StatusView } from './status';
+
+export const CSV_FILE_NAME = 'twolinks-trajectory.csv';
+export const JSON_FILE_NAME = 'twolinks-trajectory.json';
+
+export function listenToExports(
+  commands: CommandQueue,
+  session: () => Session,
+  trajectory: Trajectory,
+  store: SettingsStore,
+  status: StatusView,
+): void {
+  const on = (id: string, handler: () => void): void =>
+    byId(id, HTMLButtonElement).addEventListener('click', handler);
+
+  on('btn-csv', () => download(trajectory.toCsv(), 'text/csv', CSV_FILE_NAME));
+  on('btn-json', () => {
+    const sim = session().sim;
+    download(trajectory.toJson(sim.params(), session().initialState), 'application/json', JSON_FILE_NAME);
+  });
+  on('btn-share', () => {
+    const href = writeHash(session().settings());
+    void copyText(href).then((copied) =>
+      status.notify(copied ? 'Link copied: it opens this run.' : 'Link in the address bar: it opens this run.'),
+    );
+  });
+  on('btn-reset-seed', () => {
+    store.clear();
+    clearHash();
+    commands.push({ kind: 'resetToSeed' });
+    status.notify('Back to the seed; saved settings cleared.');
+  });
+}
+
+function download(text: string, type: string, fileName: string): void {
+  const url = URL.createObjectURL(new Blob([text], { type }));
+  const link = document.createElement('a');
+  link.href = url;
+  link.download = fileName;
+  link.hidden = true;
+  document.body.append(link);
+  link.click();
+  link.remove();
+  // Well after the click has started the download.
+  window.setTimeout(() => URL.revokeObjectURL(url), 10_000);
+}
