@@ -15,6 +15,7 @@ import type { SettingsStore } from './settings-store';
 import type { Trajectory } from './trajectory';
 import type { Controls } from './ui/controls';
 import type { ParamsPanel } from './ui/params-panel';
+import type { Plots } from './ui/plots';
 import { showFatal, type StatusView } from './ui/status';
 import type { Viewport } from './viewport';
 import type { WakeLockKeeper } from './wake-lock';
@@ -37,6 +38,8 @@ export interface LoopParts {
   readonly paramsPanel: ParamsPanel;
   readonly status: StatusView;
   readonly trajectory: Trajectory;
+  /** Live plots (optional: bench pages run without). */
+  readonly plots?: Plots;
   readonly store: SettingsStore;
   /** Called once, after the first frame has been drawn. */
   readonly onFirstFrame: () => void;
@@ -86,6 +89,7 @@ export class FrameLoop {
         this.parts.onFirstFrame();
       }
     });
+    this.guard(() => this.parts.plots?.update(session.sim, nowMs));
     this.guard(() => {
       const state = session.sim.state();
       const g = session.sim.gravity();

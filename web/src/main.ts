@@ -20,6 +20,7 @@ import { Controls } from './ui/controls';
 import { byId } from './ui/dom';
 import { listenToExports } from './ui/exports';
 import { ParamsPanel } from './ui/params-panel';
+import { Plots } from './ui/plots';
 import { StatusView, showFatal } from './ui/status';
 import { Viewport } from './viewport';
 import { WakeLockKeeper } from './wake-lock';
@@ -113,6 +114,8 @@ async function main(): Promise<void> {
 
   const controls = new Controls(commands, tilt, status, app);
   const paramsPanel = new ParamsPanel(byId('params', HTMLElement), () => session);
+  const paramsSection = document.getElementById('params-title')?.parentElement ?? null;
+  const plots = new Plots(paramsSection?.parentElement ?? byId('panel', HTMLElement), paramsSection);
   listenToExports(commands, () => session, trajectory, store, status);
   // A link pasted into this tab's address bar starts its run (writing the hash uses
   // history.replaceState, which fires no hashchange).
@@ -139,6 +142,7 @@ async function main(): Promise<void> {
     paramsPanel,
     status,
     trajectory,
+    plots,
     store,
     onFirstFrame: () => testApi.resolveReady(),
   });
