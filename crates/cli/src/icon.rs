@@ -6,10 +6,10 @@
 //! scatter plots. Our dopri5 is a port of scipy's driver and takes the same steps.
 
 use crate::CliError;
-use crate::simulate_args::{flag_values, parse_state, positive, read_params};
+use crate::simulate_args::Flags;
 use std::path::PathBuf;
 use twolinks_core::integrate::{Adaptive, Dopri5, Tolerances};
-use twolinks_core::{Model, Params, SEED_DURATION_SECS, SEED_INITIAL_STATE, State};
+use twolinks_core::{Model, Params, SEED_DURATION_SECS, State};
 use twolinks_render::gpu::Viewport;
 use twolinks_render::icon::{IconSample, icon_capsules, icon_view};
 use twolinks_render::offscreen::Offscreen;
@@ -40,32 +40,17 @@ pub struct IconRun {
 
 /// Checks every flag; nothing runs until all are good.
 pub fn parse(args: &[String]) -> Result<IconRun, CliError> {
-    let values = flag_values(args, &FLAGS)?;
-    let get = |flag: &str| {
-        values
-            .iter()
-            .find(|(name, _)| *name == flag)
-            .map(|(_, value)| value.as_str())
-    };
-    let params = get("--params")
-        .map(read_params)
-        .transpose()?
-        .unwrap_or(Params::SEED);
-    let state = get("--state")
-        .map(parse_state)
-        .transpose()?
-        .unwrap_or(SEED_INITIAL_STATE);
-    let duration_secs = get("--duration")
-        .map(|v| positive("--duration", v))
-        .transpose()?
-        .unwrap_or(SEED_DURATION_SECS);
+    let flags = Flags::parse(args, &FLAGS)?;
+    let params = flags.params()?;
+    let state = flags.state()?;
+    let duration_secs = flags.positive_or("--duration", SEED_DURATION_SECS)?;
     if duration_secs > MAX_DURATION_SECS {
         return Err(CliError::new(
             "--duration",
             format!("must be at most {MAX_DURATION_SECS} s (got {duration_secs})"),
         ));
     }
-    let side_px = match get("--size") {
+    let side_px = match flags.get("--size") {
         None => DEFAULT_SIZE_PX,
         Some(text) => text
             .trim()
@@ -79,7 +64,8 @@ pub fn parse(args: &[String]) -> Result<IconRun, CliError> {
                 )
             })?,
     };
-    let out = get("--out")
+    let out = flags
+        .get("--out")
         .map(PathBuf::from)
         .ok_or_else(|| CliError::new("--out", "missing: where to write the PNG"))?;
     Ok(IconRun {

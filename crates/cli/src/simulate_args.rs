@@ -40,7 +40,7 @@ const FLAGS: [&str; 9] = [
 ];
 
 /// Parses `--flag value` and `--flag=value` pairs of the `allowed` flags; each at most once.
-pub fn flag_values(
+fn flag_values(
     args: &[String],
     allowed: &[&'static str],
 ) -> Result<Vec<(&'static str, String)>, CliError> {
@@ -74,6 +74,46 @@ pub fn flag_values(
     Ok(values)
 }
 
+/// The `--flag value` pairs of one command, checked against its flags, looked up by name:
+/// what `simulate` and `icon` share (the scenario flags and their defaults).
+pub struct Flags(Vec<(&'static str, String)>);
+
+impl Flags {
+    /// Parses `args` with the `allowed` flags (see [`flag_values`]).
+    pub fn parse(args: &[String], allowed: &[&'static str]) -> Result<Self, CliError> {
+        flag_values(args, allowed).map(Self)
+    }
+
+    /// The value given for `flag`, if any.
+    pub fn get(&self, flag: &str) -> Option<&str> {
+        self.0
+            .iter()
+            .find(|(name, _)| *name == flag)
+            .map(|(_, value)| value.as_str())
+    }
+
+    /// `flag` as a number > 0, or `default` when absent.
+    pub fn positive_or(&self, flag: &str, default: f64) -> Result<f64, CliError> {
+        self.get(flag).map_or(Ok(default), |v| positive(flag, v))
+    }
+
+    /// `--params FILE.json`, or the seed's constants.
+    pub fn params(&self) -> Result<Params, CliError> {
+        self.get("--params")
+            .map(read_params)
+            .transpose()
+            .map(|params| params.unwrap_or(Params::SEED))
+    }
+
+    /// `--state θa,θb,ωa,ωb`, or the seed's initial state.
+    pub fn state(&self) -> Result<State, CliError> {
+        self.get("--state")
+            .map(parse_state)
+            .transpose()
+            .map(|state| state.unwrap_or(SEED_INITIAL_STATE))
+    }
+}
+
 pub fn number(flag: &str, text: &str) -> Result<f64, CliError> {
     let value: f64 = text
         .trim()
@@ -88,7 +128,7 @@ pub fn number(flag: &str, text: &str) -> Result<f64, CliError> {
     Ok(value)
 }
 
-pub fn positive(flag: &str, text: &str) -> Result<f64, CliError> {
+fn positive(flag: &str, text: &str) -> Result<f64, CliError> {
     let value = number(flag, text)?;
     if value <= 0.0 {
         return Err(CliError::new(flag, format!("must be > 0 (got {text})")));
@@ -96,7 +136,7 @@ pub fn positive(flag: &str, text: &str) -> Result<f64, CliError> {
     Ok(value)
 }
 
-pub fn parse_state(text: &str) -> Result<State, CliError> {
+fn parse_state(text: &str) -> Result<State, CliError> {
     let parts: Vec<&str> = text.split(',').collect();
     if parts.len() != 4 {
         return Err(CliError::new(
@@ -118,7 +158,7 @@ pub fn parse_state(text: &str) -> Result<State, CliError> {
     Ok(state)
 }
 
-pub fn read_params(path: &str) -> Result<Params, CliError> {
+fn read_params(path: &str) -> Result<Params, CliError> {
     let subject = format!("--params {path}");
     let text = std::fs::read_to_string(path).map_err(|error| CliError::new(&subject, error))?;
     // serde would also accept an array for a struct; a parameter file is an object of named values.
@@ -148,25 +188,11 @@ pub fn read_params(path: &str) -> Result<Params, CliError> {
 
 /// Checks every flag; nothing is computed or printed until all are good.
 pub fn parse(args: &[String]) -> Result<SimulateRun, CliError> {
-    let values = flag_values(args, &FLAGS)?;
-    let get = |flag: &str| {
-        values
-            .iter()
-            .find(|(name, _)| *name == flag)
-            .map(|(_, value)| value.as_str())
-    };
-    // A flag that must be a number > 0, or its default when absent.
-    let positive_flag =
-        |flag: &str, default: f64| get(flag).map_or(Ok(default), |v| positive(flag, v));
-
-    let params = get("--params")
-        .map(read_params)
-        .transpose()?
-        .unwrap_or(Params::SEED);
-    let state = get("--state")
-        .map(parse_state)
-        .transpose()?
-        .unwrap_or(SEED_INITIAL_STATE);
+    let flags = Flags::parse(args, &FLAGS)?;
+    let get = |flag: &str| flags.get(flag);
+    let positive_flag = |flag: &str, default: f64| flags.positive_or(flag, default);
+    let params = flags.params()?;
+    let state = flags.state()?;
     let duration_secs = positive_flag("--duration", SEED_DURATION_SECS)?;
     if duration_secs > MAX_DURATION_SECS {
         return Err(CliError::new(

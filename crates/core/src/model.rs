@@ -150,12 +150,12 @@ impl Model {
 
     /// The full 4×4 mass matrix `M(x)` of `M·ẋ = F` (the seed's `kane.mass_matrix_full`).
     pub fn mass_matrix_full(&self, x: &State) -> [[f64; 4]; 4] {
-        let m_ab = self.k_ab * (x[0] - x[1]).cos();
+        let [[m_aa, m_ab], [_, m_bb]] = self.speed_mass_matrix(x);
         [
             [1.0, 0.0, 0.0, 0.0],
             [0.0, 1.0, 0.0, 0.0],
-            [0.0, 0.0, self.m_aa, m_ab],
-            [0.0, 0.0, m_ab, self.m_bb],
+            [0.0, 0.0, m_aa, m_ab],
+            [0.0, 0.0, m_ab, m_bb],
         ]
     }
 

@@ -150,22 +150,13 @@ impl SceneRenderer {
             step_mode: wgpu::VertexStepMode::Instance,
             attributes: &capsule_attributes,
         };
-        let trace_layout = |location: u32| wgpu::VertexBufferLayout {
+        // Each trace segment reads point i (location 0) and point i + 1 (location 1).
+        let trace_p0 = wgpu::vertex_attr_array![0 => Float32x3];
+        let trace_p1 = wgpu::vertex_attr_array![1 => Float32x3];
+        let trace_layout = |attributes| wgpu::VertexBufferLayout {
             array_stride: TRACE_POINT_BYTES,
             step_mode: wgpu::VertexStepMode::Instance,
-            attributes: if location == 0 {
-                &[wgpu::VertexAttribute {
-                    format: wgpu::VertexFormat::Float32x3,
-                    offset: 0,
-                    shader_location: 0,
-                }]
-            } else {
-                &[wgpu::VertexAttribute {
-                    format: wgpu::VertexFormat::Float32x3,
-                    offset: 0,
-                    shader_location: 1,
-                }]
-            },
+            attributes,
         };
         let background = pipeline("background", "background_vs", "background_fs", &[]);
         let capsules = pipeline(
@@ -178,7 +169,7 @@ impl SceneRenderer {
             "trace",
             "trace_vs",
             "capsule_fs",
-            &[Some(trace_layout(0)), Some(trace_layout(1))],
+            &[Some(trace_layout(&trace_p0)), Some(trace_layout(&trace_p1))],
         );
         Self {
             background,

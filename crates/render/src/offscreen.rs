@@ -4,7 +4,7 @@
 use crate::error::RenderError;
 use crate::gpu::{SceneRenderer, Viewport};
 use crate::scene::{Capsule, Scene};
-use crate::surface::{BackendRequest, device_limits, instance_for};
+use crate::surface::{BackendRequest, instance_for, request_device};
 use crate::view::View;
 use twolinks_core::trace::TraceRing;
 
@@ -24,8 +24,7 @@ pub struct Offscreen {
 impl Offscreen {
     /// Any adapter the platform offers (lavapipe counts).
     pub async fn new() -> Result<Self, RenderError> {
-        let request = BackendRequest::Auto;
-        let instance = instance_for(request).await;
+        let instance = instance_for(BackendRequest::Auto).await;
         let adapter = instance
             .request_adapter(&wgpu::RequestAdapterOptions::default())
             .await
@@ -33,13 +32,7 @@ impl Offscreen {
                 backends: "any native backend",
                 source,
             })?;
-        let (device, queue) = adapter
-            .request_device(&wgpu::DeviceDescriptor {
-                label: Some("twolinks offscreen"),
-                required_limits: device_limits(&adapter),
-                ..Default::default()
-            })
-            .await?;
+        let (device, queue) = request_device(&adapter, "twolinks offscreen").await?;
         let scene_renderer = SceneRenderer::new(&device, FORMAT);
         Ok(Self {
             device,

@@ -40,9 +40,22 @@ pub async fn instance_for(request: BackendRequest) -> wgpu::Instance {
     }
 }
 
-/// Limits a device may ask for: WebGL2's floor, within what the adapter offers.
-pub fn device_limits(adapter: &wgpu::Adapter) -> wgpu::Limits {
-    wgpu::Limits::downlevel_webgl2_defaults().using_resolution(adapter.limits())
+/// A device on `adapter` with WebGL2's floor of limits, within what the adapter offers: the
+/// same limits wherever the picture is drawn.
+pub async fn request_device(
+    adapter: &wgpu::Adapter,
+    label: &str,
+) -> Result<(wgpu::Device, wgpu::Queue), RenderError> {
+    let required_limits =
+        wgpu::Limits::downlevel_webgl2_defaults().using_resolution(adapter.limits());
+    let device = adapter
+        .request_device(&wgpu::DeviceDescriptor {
+            label: Some(label),
+            required_limits,
+            ..Default::default()
+        })
+        .await?;
+    Ok(device)
 }
 
 /// Draws scenes into a presentable surface.
@@ -75,13 +88,7 @@ impl SurfaceRenderer {
                 backends: request.describe(),
                 source,
             })?;
-        let (device, queue) = adapter
-            .request_device(&wgpu::DeviceDescriptor {
-                label: Some("twolinks"),
-                required_limits: device_limits(&adapter),
-                ..Default::default()
-            })
-            .await?;
+        let (device, queue) = request_device(&adapter, "twolinks").await?;
         let mut config = surface
             .get_default_config(
                 &adapter,
