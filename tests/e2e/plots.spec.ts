@@ -25,11 +25,15 @@ test('the plots panel shows two live uPlot charts and an honest energy drift', a
   const s = await app.state();
   expect(s.t - (await tMax())).toBeLessThan(1);
 
-  // Energy: total matches the simulation; kinetic + potential = total; drift ≈ 0.
-  const total = Number.parseFloat((await page.locator('#energy-total').textContent()) ?? '');
+  // Energy: total matches the simulation; kinetic + potential = total; drift ≈ 0. The three
+  // read-outs are read in one go: they are rewritten together, ten times a second.
+  const readout = await page.evaluate(() =>
+    ['total', 'kinetic', 'potential'].map((name) =>
+      Number.parseFloat(document.getElementById(`energy-${name}`)?.textContent ?? ''),
+    ),
+  );
+  const [total = NaN, kinetic = NaN, potential = NaN] = readout;
   expect(total).toBeCloseTo(s.energy, 2);
-  const kinetic = Number.parseFloat((await page.locator('#energy-kinetic').textContent()) ?? '');
-  const potential = Number.parseFloat((await page.locator('#energy-potential').textContent()) ?? '');
   expect(kinetic).toBeGreaterThan(0);
   expect(kinetic + potential).toBeCloseTo(total, 4);
   const drift = await page.locator('#energy-drift').textContent();
