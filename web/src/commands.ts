@@ -15,7 +15,15 @@ export type Command =
   /** Settings from a link (hashchange): a new run. */
   | { readonly kind: 'applySettings'; readonly settings: Settings }
   /** "Reset to the seed": the seed scenario, default view, gravity down. */
-  | { readonly kind: 'resetToSeed' };
+  | { readonly kind: 'resetToSeed' }
+  /** The canvas shows the live pendulum or the seed's icon figure of this run. */
+  | { readonly kind: 'view'; readonly view: CanvasView }
+  /** A new length for the icon's run, s (checked by the renderer; refused values change nothing). */
+  | { readonly kind: 'iconDuration'; readonly secs: number }
+  /** Save the icon as a `sidePx` square PNG. */
+  | { readonly kind: 'exportIcon'; readonly sidePx: number };
+
+export type CanvasView = 'live' | 'icon';
 
 export class CommandQueue {
   private queue: Command[] = [];

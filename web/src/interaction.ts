@@ -34,10 +34,13 @@ export class Interaction {
 
   constructor(private readonly session: Session) {}
 
-  /** Applies queued pointer samples; `nowMs` is the frame's timestamp. */
-  apply(samples: readonly PointerSample[], renderer: Renderer, nowMs: number): void {
+  /**
+   * Applies queued pointer samples; `nowMs` is the frame's timestamp. Without `canGrab` (the
+   * canvas shows no links) every press steers gravity.
+   */
+  apply(samples: readonly PointerSample[], renderer: Renderer, nowMs: number, canGrab = true): void {
     const view = readView(renderer);
-    for (const sample of samples) this.handle(sample, view);
+    for (const sample of samples) this.handle(sample, view, canGrab);
     // Keep the grabbed point live every frame, even while the pointer rests.
     if (this.pointerId !== null && this.mode === 'grab') this.moveGrab(nowMs);
   }
@@ -48,7 +51,7 @@ export class Interaction {
     this.history = [];
   }
 
-  private handle(sample: PointerSample, view: ViewTransform): void {
+  private handle(sample: PointerSample, view: ViewTransform, canGrab: boolean): void {
     const xM = (sample.xCss - view.originXCss) / view.pxPerM;
     const yM = (view.originYCss - sample.yCss) / view.pxPerM;
     const sim = this.session.sim;
@@ -56,7 +59,7 @@ export class Interaction {
       if (this.pointerId !== null) return; // one pointer at a time
       this.pointerId = sample.pointerId;
       this.history = [{ xM, yM, timeMs: sample.timeMs }];
-      const target = sim.grab(xM, yM, GRAB_RADIUS_CSS / view.pxPerM);
+      const target = canGrab ? sim.grab(xM, yM, GRAB_RADIUS_CSS / view.pxPerM) : undefined;
       this.mode = target === undefined ? 'gravity' : 'grab';
       if (this.mode === 'gravity') this.steer(sample, view);
       return;

@@ -5,6 +5,7 @@ import type { CommandQueue, Command } from './commands';
 import { LowPass2, tiltToGravity } from './gravity';
 import { screenAngleDeg, type TiltInput } from './input/tilt';
 import type { PointerInput } from './input/pointer';
+import type { IconView } from './icon';
 import type { Interaction } from './interaction';
 import { panicMessage, type Renderer } from './loader';
 import { errorMessage } from './model';
@@ -40,6 +41,8 @@ export interface LoopParts {
   readonly trajectory: Trajectory;
   /** Live plots (optional: bench pages run without). */
   readonly plots?: Plots;
+  /** The icon view and its exports. */
+  readonly icon: IconView;
   readonly store: SettingsStore;
   /** Called once, after the first frame has been drawn. */
   readonly onFirstFrame: () => void;
@@ -67,21 +70,22 @@ export class FrameLoop {
     this.lastFrameMs = nowMs;
     const { session, renderer, status } = this.parts;
 
-    this.guard(() => this.applyCommands());
+    this.guard(() => this.applyCommands(nowMs));
     this.guard(() => {
       const size = this.parts.viewport.takeChange();
       if (size !== null) renderer.resize(size.cssWidth, size.cssHeight, size.devicePixelRatio);
     });
     this.guard(() => {
       this.readTilt(wallDtSecs);
-      this.parts.interaction.apply(this.parts.pointer.drain(), renderer, nowMs);
+      this.parts.interaction.apply(this.parts.pointer.drain(), renderer, nowMs, !this.parts.icon.showing);
       const gravity = session.gravity();
       session.sim.setGravity(gravity.x, gravity.y);
       this.advance(wallDtSecs);
       this.parts.trajectory.record(session.sim);
     });
     this.guard(() => {
-      renderer.draw(session.sim);
+      const iconDrawn = this.parts.icon.showing && this.parts.icon.draw(renderer, session.sim, nowMs);
+      if (!iconDrawn) renderer.draw(session.sim);
       this.frames += 1;
       if (this.frames === 1) {
         // Navigation → first frame, for scripts/bench-web.mjs (startTime: ms since navigation).
@@ -106,6 +110,7 @@ export class FrameLoop {
     });
     this.guard(() => this.parts.store.maybeSave(() => session.settings(), nowMs));
     this.parts.controls.sync(session, this.tiltSeen);
+    this.parts.icon.panel.sync(this.parts.icon.markers);
     this.parts.wakeLock.want(session.source === 'tilt');
     if (!this.stopped) requestAnimationFrame(this.frame);
   };
@@ -126,12 +131,12 @@ export class FrameLoop {
     }
   }
 
-  private applyCommands(): void {
-    for (const command of this.parts.commands.drain()) this.apply(command);
+  private applyCommands(nowMs: number): void {
+    for (const command of this.parts.commands.drain()) this.apply(command, nowMs);
   }
 
-  private apply(command: Command): void {
-    const { session, interaction } = this.parts;
+  private apply(command: Command, nowMs: number): void {
+    const { session, interaction, icon, renderer } = this.parts;
     switch (command.kind) {
       case 'togglePause':
         session.paused = !session.paused;
@@ -180,6 +185,21 @@ export class FrameLoop {
         session.gravityDown();
         session.paused = false;
         break;
+      case 'view':
+        if (command.view === 'icon') {
+          // The links are not on screen: let go of any grab.
+          interaction.forget();
+          if (session.sim.grabbed() !== undefined) session.sim.release();
+          icon.invalidate();
+        }
+        icon.panel.view = command.view;
+        break;
+      case 'iconDuration':
+        icon.setDuration(renderer, session.sim, command.secs, nowMs);
+        break;
+      case 'exportIcon':
+        icon.export(renderer, session.sim, command.sidePx, nowMs);
+        break;
     }
   }
 
@@ -193,6 +213,7 @@ export class FrameLoop {
   /** A new simulation: a new recording, the panel shows its values. */
   private startedOver(): void {
     this.shownFault = undefined;
+    this.parts.icon.invalidate();
     this.parts.trajectory.clear();
     this.parts.paramsPanel.refresh();
   }

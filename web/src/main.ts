@@ -5,6 +5,7 @@ import { CommandQueue } from './commands';
 import { listenToKeyboard } from './input/keyboard';
 import { PointerInput } from './input/pointer';
 import { TiltInput } from './input/tilt';
+import { IconView } from './icon';
 import { Interaction } from './interaction';
 import { Renderer, loadWasm } from './loader';
 import { FrameLoop } from './loop';
@@ -19,6 +20,7 @@ import { installTestApi } from './test-api';
 import { Controls } from './ui/controls';
 import { byId } from './ui/dom';
 import { listenToExports } from './ui/exports';
+import { IconPanel } from './ui/icon-panel';
 import { ParamsPanel } from './ui/params-panel';
 import { Plots } from './ui/plots';
 import { StatusView, showFatal } from './ui/status';
@@ -143,6 +145,7 @@ async function main(): Promise<void> {
     status,
     trajectory,
     plots,
+    icon: new IconView(new IconPanel(commands), status),
     store,
     onFirstFrame: () => testApi.resolveReady(),
   });

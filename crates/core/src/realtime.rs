@@ -316,6 +316,11 @@ impl RealtimeStepper {
         self.record_trace_point();
     }
 
+    /// The state the run starts from, and `reset` returns to.
+    pub fn initial_state(&self) -> &State {
+        &self.initial_state
+    }
+
     /// The current state `(θa, θb, ωa, ωb)`.
     pub fn state(&self) -> &State {
         &self.state

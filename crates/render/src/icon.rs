@@ -10,9 +10,12 @@
 //! `scatter(outer, s=8*t*3.14, c=t, cmap='rainbow')`.
 
 use crate::colour::{Rgba, rainbow};
+use crate::gpu::Viewport;
 use crate::scene::Capsule;
 use crate::view::View;
 use glam::DVec2;
+use twolinks_core::integrate::{Adaptive, Dopri5, IntegrationError, Tolerances};
+use twolinks_core::{Model, State};
 
 /// Half the side of the square the seed frames, m (`xlim = ylim = [-0.4, 0.4]`).
 pub const ICON_HALF_SIDE_M: f64 = 0.4;
@@ -43,19 +46,67 @@ pub struct IconSample {
     pub b_end_m: DVec2,
 }
 
-/// The icon's framing on a square of `side_px`: O at the centre, ±0.4 m across the axes.
-pub fn icon_view(side_px: u32) -> View {
-    let side = f64::from(side_px);
+/// Longest run drawn, s: markers beyond a minute pile up into a solid disk.
+pub const ICON_MAX_DURATION_SECS: f64 = 60.0;
+/// The starfield is sized for a 512 CSS px canvas: bigger pictures scale it up.
+const STARFIELD_CSS_SIDE_PX: f64 = 512.0;
+
+/// A square picture of `side_px`, its starfield scaled as on a 512 px canvas.
+pub fn icon_viewport(side_px: u32) -> Viewport {
+    Viewport {
+        width_px: side_px,
+        height_px: side_px,
+        device_pixel_ratio: f64::from(side_px) / STARFIELD_CSS_SIDE_PX,
+    }
+}
+
+/// The seed's `solve_ivp(ode, [0, 1.75], q0 + u0, rtol=1e-9)`, atol at scipy's default.
+pub const SEED_TOLERANCES: Tolerances = Tolerances {
+    rtol: 1e-9,
+    atol: 1e-6,
+};
+
+/// The link ends at every accepted step of the seed's run from `state` (initial state
+/// included): `solve_ivp` RK45 with no `t_eval`, so the markers sit at the solver's steps, as
+/// in the seed's scatter plots. Our dopri5 is a port of scipy's driver and takes the same steps.
+pub fn seed_run(
+    model: &Model,
+    state: State,
+    duration_secs: f64,
+) -> Result<Vec<IconSample>, IntegrationError> {
+    let sample = |t_secs: f64, x: &State| {
+        let (a_end_m, b_end_m) = model.ends(x);
+        IconSample {
+            t_secs,
+            a_end_m,
+            b_end_m,
+        }
+    };
+    let mut solver = Adaptive::<Dopri5, _>::new(model, 0.0, state, duration_secs, SEED_TOLERANCES);
+    let mut samples = vec![sample(0.0, &state)];
+    while !solver.finished() {
+        solver.step()?;
+        samples.push(sample(solver.t(), solver.y()));
+    }
+    Ok(samples)
+}
+
+/// The icon's framing on a `width_px × height_px` target: the seed's square (±0.4 m across
+/// its axes) as large as fits, O at the centre. Values are target pixels.
+pub fn icon_view(width_px: u32, height_px: u32) -> View {
+    let side = f64::from(width_px.min(height_px));
     View {
-        origin_css: DVec2::splat(0.5 * side),
+        origin_css: DVec2::new(0.5 * f64::from(width_px), 0.5 * f64::from(height_px)),
         px_per_m_css: AXES_SPAN_OF_FIGURE * side / (2.0 * ICON_HALF_SIDE_M),
     }
 }
 
-/// The markers of the three scatter calls, in drawing order, for a square of `side_px`.
+/// The markers of the three scatter calls, in drawing order, for a `width_px × height_px`
+/// target (the seed's square centred in it; markers scale with the square).
 #[allow(clippy::cast_possible_truncation)] // pixel values fit f32
-pub fn icon_capsules(samples: &[IconSample], side_px: u32) -> Vec<Capsule> {
-    let view = icon_view(side_px);
+pub fn icon_capsules(samples: &[IconSample], width_px: u32, height_px: u32) -> Vec<Capsule> {
+    let view = icon_view(width_px, height_px);
+    let side_px = width_px.min(height_px);
     let px_per_pt = PX_PER_PT_AT_SEED_SIZE * f64::from(side_px) / SEED_FIGURE_PX;
     // A scatter marker of area `s` pt² is a disk of diameter √s pt.
     let radius_px = |area_pt2: f64| (0.5 * area_pt2.max(0.0).sqrt() * px_per_pt) as f32;
@@ -110,18 +161,34 @@ mod tests {
                 b_end_m: DVec2::new(-0.1, -0.3),
             },
         ];
-        let capsules = icon_capsules(&samples, 1024);
+        let capsules = icon_capsules(&samples, 1024, 1024);
         assert_eq!(capsules.len(), 5);
         // Inner markers: s = 42·(0.2 − y): 16.8 pt² at the bottom, nothing at the top.
         let bottom = 0.5 * 16.8_f64.sqrt() * 160.0 / 72.0;
         assert!((f64::from(capsules[0].radius_px) - bottom).abs() < 1e-4);
         assert_eq!(capsules[1].radius_px, 0.0);
         // The shadow: s = 5.3e4 pt², about 0.2 m in radius at the seed's framing.
-        let shadow_m = f64::from(capsules[2].radius_px) / icon_view(1024).px_per_m_css;
+        let shadow_m = f64::from(capsules[2].radius_px) / icon_view(1024, 1024).px_per_m_css;
         assert!((shadow_m - 0.2).abs() < 0.01, "shadow radius {shadow_m} m");
         // Outer markers: rainbow by time, growing with it.
         assert_eq!(&capsules[3].colour[..3], &rainbow(0.0));
         assert_eq!(&capsules[4].colour[..3], &rainbow(1.0));
         assert!(capsules[4].radius_px > capsules[3].radius_px);
+    }
+
+    #[test]
+    fn a_wide_target_centres_the_seeds_square() {
+        let samples = [IconSample {
+            t_secs: 1.0,
+            a_end_m: DVec2::new(0.0, -0.2),
+            b_end_m: DVec2::new(0.3, 0.0),
+        }];
+        let square = icon_capsules(&samples, 600, 600);
+        let wide = icon_capsules(&samples, 1000, 600);
+        for (s, w) in square.iter().zip(&wide) {
+            assert_eq!(w.p0_px[0], s.p0_px[0] + 200.0);
+            assert_eq!(w.p0_px[1], s.p0_px[1]);
+            assert_eq!(w.radius_px, s.radius_px);
+        }
     }
 }

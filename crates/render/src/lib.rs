@@ -13,13 +13,12 @@
 //! - [`gpu`]: pipelines and buffers, target-agnostic ([`gpu::SceneRenderer`]).
 //! - [`surface`]: a presentable surface (a browser canvas, WebGPU or WebGL2).
 //! - [`icon`]: the seed notebook's icon figure as capsules.
-//! - `offscreen` (native only): render to memory, for tests and exported pictures.
+//! - [`offscreen`]: render to memory, for tests, files and the page's exported pictures.
 
 pub mod colour;
 pub mod error;
 pub mod gpu;
 pub mod icon;
-#[cfg(not(target_arch = "wasm32"))]
 pub mod offscreen;
 pub mod scene;
 pub mod surface;

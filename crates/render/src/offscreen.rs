@@ -1,17 +1,94 @@
-//! Rendering into memory, natively (a real GPU, or Mesa's lavapipe on a machine without one):
-//! for tests and for pictures written to files.
+//! Rendering into memory: natively (a real GPU, or Mesa's lavapipe on a machine without one) for
+//! tests and pictures written to files, and in the browser for exported pictures, on the
+//! canvas renderer's own device ([`crate::SurfaceRenderer::offscreen`]).
+//!
+//! Reading back is split in two so nothing is borrowed while the GPU works:
+//! [`Offscreen::start_layers`] records and submits, and the [`PendingPicture`] it returns is
+//! awaited ([`PendingPicture::pixels`], in the browser) or waited on ([`PendingPicture::wait`],
+//! natively).
 
 use crate::error::RenderError;
 use crate::gpu::{SceneRenderer, Viewport};
-use crate::scene::{Capsule, Scene};
+use crate::scene::Capsule;
+#[cfg(not(target_arch = "wasm32"))]
+use crate::scene::Scene;
 use crate::surface::{BackendRequest, instance_for, request_device};
 use crate::view::View;
+use futures_channel::oneshot;
 use twolinks_core::trace::TraceRing;
 
 /// The texture format of offscreen pictures: 8-bit sRGB, straight RGBA bytes out.
 const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
 /// Row pitch the GPU copies with.
 const ROW_ALIGNMENT: u32 = wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+
+type MapResult = Result<(), wgpu::BufferAsyncError>;
+
+/// A picture submitted to the GPU and being copied back.
+pub struct PendingPicture {
+    /// Polled while waiting natively; the browser drives the map itself.
+    #[cfg(not(target_arch = "wasm32"))]
+    device: wgpu::Device,
+    readback: wgpu::Buffer,
+    mapped: oneshot::Receiver<MapResult>,
+    width_px: u32,
+    padded_row_bytes: u32,
+}
+
+impl PendingPicture {
+    /// The pixels once the copy is done: rows top to bottom, sRGB RGBA8 (straight alpha,
+    /// opaque). In the browser the map resolves on its own (WebGPU) or at the next submit
+    /// (WebGL2, which the canvas's frames provide).
+    pub async fn pixels(self) -> Result<Vec<u8>, RenderError> {
+        let mapped = self.mapped;
+        match mapped.await {
+            Ok(result) => result.map_err(|e| RenderError::Readback(e.to_string()))?,
+            Err(oneshot::Canceled) => {
+                return Err(RenderError::Readback(
+                    "the copy was dropped by the GPU".into(),
+                ));
+            }
+        }
+        Self::unpad(&self.readback, self.width_px, self.padded_row_bytes)
+    }
+
+    /// Blocks until the copy is done (native only: the browser cannot block).
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn wait(mut self) -> Result<Vec<u8>, RenderError> {
+        self.device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map_err(|e| RenderError::Readback(e.to_string()))?;
+        match self.mapped.try_recv() {
+            Ok(Some(result)) => result.map_err(|e| RenderError::Readback(e.to_string()))?,
+            Ok(None) | Err(oneshot::Canceled) => {
+                return Err(RenderError::Readback(
+                    "the GPU finished without mapping the copy".into(),
+                ));
+            }
+        }
+        Self::unpad(&self.readback, self.width_px, self.padded_row_bytes)
+    }
+
+    fn unpad(
+        readback: &wgpu::Buffer,
+        width_px: u32,
+        padded_row_bytes: u32,
+    ) -> Result<Vec<u8>, RenderError> {
+        let slice = readback.slice(..);
+        let mapped = slice
+            .get_mapped_range()
+            .map_err(|e| RenderError::Readback(e.to_string()))?;
+        let row_bytes = (width_px * 4) as usize;
+        let pixels = mapped
+            .chunks(padded_row_bytes as usize)
+            .flat_map(|row| &row[..row_bytes])
+            .copied()
+            .collect();
+        drop(mapped);
+        readback.unmap();
+        Ok(pixels)
+    }
+}
 
 /// A device and a scene renderer drawing into a texture that is read back.
 pub struct Offscreen {
@@ -33,13 +110,19 @@ impl Offscreen {
                 source,
             })?;
         let (device, queue) = request_device(&adapter, "twolinks offscreen").await?;
+        Ok(Self::sharing(device, queue, adapter.get_info().backend))
+    }
+
+    /// Pictures on an existing device (the canvas renderer's, so the browser needs no second
+    /// graphics context).
+    pub fn sharing(device: wgpu::Device, queue: wgpu::Queue, backend: wgpu::Backend) -> Self {
         let scene_renderer = SceneRenderer::new(&device, FORMAT);
-        Ok(Self {
+        Self {
             device,
             queue,
-            backend: adapter.get_info().backend,
+            backend,
             scene_renderer,
-        })
+        }
     }
 
     /// The backend in use.
@@ -52,7 +135,8 @@ impl Offscreen {
         &mut self.scene_renderer
     }
 
-    /// Draws `scene` at `viewport` and returns its pixels: rows top to bottom, sRGB RGBA8.
+    /// Draws `scene` at `viewport` and returns its pixels (native: blocks until done).
+    #[cfg(not(target_arch = "wasm32"))]
     pub fn render(
         &mut self,
         viewport: Viewport,
@@ -67,8 +151,8 @@ impl Offscreen {
         self.render_layers(viewport, view, &capsules, Some(scene.trace))
     }
 
-    /// Draws the starfield, an optional trace and `capsules` (device px), and returns the
-    /// pixels: rows top to bottom, sRGB RGBA8 (straight alpha, opaque).
+    /// [`Self::start_layers`], then waits for the pixels (native: blocks until done).
+    #[cfg(not(target_arch = "wasm32"))]
     pub fn render_layers(
         &mut self,
         viewport: Viewport,
@@ -76,6 +160,18 @@ impl Offscreen {
         capsules: &[Capsule],
         trace: Option<&TraceRing>,
     ) -> Result<Vec<u8>, RenderError> {
+        self.start_layers(viewport, view, capsules, trace).wait()
+    }
+
+    /// Draws the starfield, an optional trace and `capsules` (device px) into a new texture,
+    /// and starts copying it back.
+    pub fn start_layers(
+        &mut self,
+        viewport: Viewport,
+        view: &View,
+        capsules: &[Capsule],
+        trace: Option<&TraceRing>,
+    ) -> PendingPicture {
         let (width, height) = (viewport.width_px.max(1), viewport.height_px.max(1));
         let texture = self.device.create_texture(&wgpu::TextureDescriptor {
             label: Some("offscreen"),
@@ -130,30 +226,20 @@ impl Offscreen {
             },
         );
         self.queue.submit([encoder.finish()]);
-        let slice = readback.slice(..);
-        let (sender, receiver) = std::sync::mpsc::channel();
-        slice.map_async(wgpu::MapMode::Read, move |result| {
-            // The receiver outlives the poll below; a send error cannot happen.
-            let _ = sender.send(result);
-        });
-        self.device
-            .poll(wgpu::PollType::wait_indefinitely())
-            .map_err(|e| RenderError::Readback(e.to_string()))?;
-        receiver
-            .recv()
-            .map_err(|e| RenderError::Readback(e.to_string()))?
-            .map_err(|e| RenderError::Readback(e.to_string()))?;
-        let mapped = slice
-            .get_mapped_range()
-            .map_err(|e| RenderError::Readback(e.to_string()))?;
-        let row_bytes = (width * 4) as usize;
-        let pixels = mapped
-            .chunks(padded_row as usize)
-            .flat_map(|row| &row[..row_bytes])
-            .copied()
-            .collect();
-        drop(mapped);
-        readback.unmap();
-        Ok(pixels)
+        let (sender, mapped) = oneshot::channel();
+        readback
+            .slice(..)
+            .map_async(wgpu::MapMode::Read, move |result| {
+                // A dropped receiver means nobody wants the picture any more.
+                let _ = sender.send(result);
+            });
+        PendingPicture {
+            #[cfg(not(target_arch = "wasm32"))]
+            device: self.device.clone(),
+            readback,
+            mapped,
+            width_px: width,
+            padded_row_bytes: padded_row,
+        }
     }
 }

@@ -3,8 +3,10 @@
 
 use crate::error::RenderError;
 use crate::gpu::{SceneRenderer, Viewport};
-use crate::scene::Scene;
+use crate::offscreen::Offscreen;
+use crate::scene::{Capsule, Scene};
 use crate::view::View;
+use twolinks_core::trace::TraceRing;
 
 /// Which backends to try.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -139,6 +141,17 @@ impl SurfaceRenderer {
 
     /// Draws and presents one frame; a frame the surface cannot take now is skipped.
     pub fn render(&mut self, view: &View, scene: &Scene<'_>) {
+        let capsules = scene.capsules(
+            view,
+            self.viewport.device_pixel_ratio,
+            &self.scene_renderer.style,
+        );
+        self.render_layers(view, &capsules, Some(scene.trace));
+    }
+
+    /// Draws and presents the starfield, an optional trace and `capsules` (device px, in
+    /// order); a frame the surface cannot take now is skipped.
+    pub fn render_layers(&mut self, view: &View, capsules: &[Capsule], trace: Option<&TraceRing>) {
         let texture = match self.surface.get_current_texture() {
             wgpu::CurrentSurfaceTexture::Success(texture)
             | wgpu::CurrentSurfaceTexture::Suboptimal(texture) => texture,
@@ -153,8 +166,14 @@ impl SurfaceRenderer {
         let target = texture
             .texture
             .create_view(&wgpu::TextureViewDescriptor::default());
-        self.scene_renderer
-            .prepare(&self.device, &self.queue, self.viewport, view, scene);
+        self.scene_renderer.prepare_layers(
+            &self.device,
+            &self.queue,
+            self.viewport,
+            view,
+            capsules,
+            trace,
+        );
         let mut encoder = self
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
@@ -163,5 +182,11 @@ impl SurfaceRenderer {
         self.scene_renderer.encode(&mut encoder, &target);
         self.queue.submit([encoder.finish()]);
         self.queue.present(texture);
+    }
+
+    /// Pictures in memory on this renderer's device (exports: no second graphics context,
+    /// which WebGL2 could not share with the canvas anyway).
+    pub fn offscreen(&self) -> Offscreen {
+        Offscreen::sharing(self.device.clone(), self.queue.clone(), self.backend)
     }
 }

@@ -1,16 +1,40 @@
 //! `Renderer`: the picture of a `Simulation` on a canvas, through WebGPU or WebGL2.
 
 use crate::simulation::Simulation;
+use twolinks_core::{Params, State};
 use twolinks_render::gpu::Viewport;
+use twolinks_render::icon::{
+    ICON_MAX_DURATION_SECS, IconSample, icon_capsules, icon_view, icon_viewport, seed_run,
+};
+use twolinks_render::offscreen::Offscreen;
+use twolinks_render::scene::Capsule;
 use twolinks_render::{BackendRequest, Scene, SurfaceRenderer, View, backend_name};
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
+
+/// Exported icon sides, px: from a favicon to twice the seed's figure.
+const EXPORT_MIN_SIDE_PX: u32 = 16;
+const EXPORT_MAX_SIDE_PX: u32 = 2048;
 
 /// Draws a simulation on one canvas.
 #[wasm_bindgen]
 pub struct Renderer {
     surface: SurfaceRenderer,
     view: View,
+    icon: Option<IconPicture>,
+    /// Created at the first export (its pipelines cost a few ms).
+    offscreen: Option<Offscreen>,
+}
+
+/// The seed's icon run as last composed, and what it was composed from.
+struct IconPicture {
+    params: Params,
+    initial_state: State,
+    duration_secs: f64,
+    samples: Vec<IconSample>,
+    /// Markers for the canvas at `capsules_size_px`.
+    capsules: Vec<Capsule>,
+    capsules_size_px: (u32, u32),
 }
 
 #[wasm_bindgen]
@@ -42,6 +66,8 @@ impl Renderer {
         Ok(Self {
             surface,
             view: View::fit(css_width, css_height, 1.0),
+            icon: None,
+            offscreen: None,
         })
     }
 
@@ -94,5 +120,101 @@ impl Renderer {
             self.view.origin_css.y,
             self.view.px_per_m_css,
         ]
+    }
+
+    /// Composes the seed notebook's icon figure for `simulation`'s run: its parameters and
+    /// gravity now, from its initial state, over `durationSecs`, integrated as the seed does
+    /// (RK45, rtol 1e-9). Only recomputed when one of those changed. Returns the markers per
+    /// path. A bad duration or a failed run throws, and the last picture stays.
+    #[wasm_bindgen(js_name = composeIcon)]
+    pub fn compose_icon(
+        &mut self,
+        simulation: &Simulation,
+        #[wasm_bindgen(js_name = durationSecs)] duration_secs: f64,
+    ) -> Result<usize, JsError> {
+        let stepper = simulation.stepper();
+        let params = *stepper.model().params();
+        let initial_state = *stepper.initial_state();
+        if let Some(icon) = &self.icon
+            && icon.params == params
+            && icon.initial_state == initial_state
+            && icon.duration_secs == duration_secs
+        {
+            return Ok(icon.samples.len());
+        }
+        if !(duration_secs > 0.0 && duration_secs <= ICON_MAX_DURATION_SECS) {
+            return Err(JsError::new(&format!(
+                "icon run must be > 0 and at most {ICON_MAX_DURATION_SECS} s (got {duration_secs})"
+            )));
+        }
+        let samples = seed_run(stepper.model(), initial_state, duration_secs)
+            .map_err(|e| JsError::new(&format!("the icon's run failed: {e}")))?;
+        let count = samples.len();
+        self.icon = Some(IconPicture {
+            params,
+            initial_state,
+            duration_secs,
+            samples,
+            capsules: Vec::new(),
+            capsules_size_px: (0, 0),
+        });
+        Ok(count)
+    }
+
+    /// Draws the composed icon on the canvas: the seed's square, as large as fits, centred.
+    #[wasm_bindgen(js_name = drawIcon)]
+    pub fn draw_icon(&mut self) -> Result<(), JsError> {
+        let viewport = self.surface.viewport();
+        let size = (viewport.width_px, viewport.height_px);
+        let Some(icon) = self.icon.as_mut() else {
+            return Err(JsError::new("no icon to draw: composeIcon first"));
+        };
+        if icon.capsules_size_px != size {
+            icon.capsules = icon_capsules(&icon.samples, size.0, size.1);
+            icon.capsules_size_px = size;
+        }
+        let view_px = icon_view(size.0, size.1);
+        self.surface.render_layers(&view_px, &icon.capsules, None);
+        // `view()` reports the icon's framing in CSS px, so pointer steering aims at its pivot.
+        let dpr = viewport.device_pixel_ratio;
+        self.view = View {
+            origin_css: view_px.origin_css / dpr,
+            px_per_m_css: view_px.px_per_m_css / dpr,
+        };
+        Ok(())
+    }
+
+    /// The composed icon as a `sidePx` square picture, drawn offscreen on this renderer's
+    /// device: resolves to its RGBA8 pixels, rows top to bottom (sRGB, opaque), for the page to
+    /// encode as PNG. Throws if nothing was composed or the side is out of range.
+    #[wasm_bindgen(js_name = exportIcon, unchecked_return_type = "Promise<Uint8Array>")]
+    pub fn export_icon(
+        &mut self,
+        #[wasm_bindgen(js_name = sidePx)] side_px: u32,
+    ) -> Result<js_sys::Promise, JsError> {
+        if !(EXPORT_MIN_SIDE_PX..=EXPORT_MAX_SIDE_PX).contains(&side_px) {
+            return Err(JsError::new(&format!(
+                "icon side must be {EXPORT_MIN_SIDE_PX} to {EXPORT_MAX_SIDE_PX} px (got {side_px})"
+            )));
+        }
+        let Some(icon) = self.icon.as_ref() else {
+            return Err(JsError::new("no icon to export: composeIcon first"));
+        };
+        let capsules = icon_capsules(&icon.samples, side_px, side_px);
+        let surface = &self.surface;
+        let offscreen = self.offscreen.get_or_insert_with(|| surface.offscreen());
+        let pending = offscreen.start_layers(
+            icon_viewport(side_px),
+            &icon_view(side_px, side_px),
+            &capsules,
+            None,
+        );
+        Ok(wasm_bindgen_futures::future_to_promise(async move {
+            let pixels = pending
+                .pixels()
+                .await
+                .map_err(|e| JsValue::from(JsError::new(&e.to_string())))?;
+            Ok(js_sys::Uint8Array::from(pixels.as_slice()).into())
+        }))
     }
 }

@@ -6,6 +6,7 @@ import { clearHash, copyText, writeHash } from '../share';
 import type { SettingsStore } from '../settings-store';
 import type { Trajectory } from '../trajectory';
 import { byId } from './dom';
+import { download } from './download';
 import type { StatusView } from './status';
 
 export const CSV_FILE_NAME = 'twolinks-trajectory.csv';
@@ -21,10 +22,13 @@ export function listenToExports(
   const on = (id: string, handler: () => void): void =>
     byId(id, HTMLButtonElement).addEventListener('click', handler);
 
-  on('btn-csv', () => download(trajectory.toCsv(), 'text/csv', CSV_FILE_NAME));
+  on('btn-csv', () => download(new Blob([trajectory.toCsv()], { type: 'text/csv' }), CSV_FILE_NAME));
   on('btn-json', () => {
     const sim = session().sim;
-    download(trajectory.toJson(sim.params(), session().initialState), 'application/json', JSON_FILE_NAME);
+    download(
+      new Blob([trajectory.toJson(sim.params(), session().initialState)], { type: 'application/json' }),
+      JSON_FILE_NAME,
+    );
   });
   on('btn-share', () => {
     const href = writeHash(session().settings());
@@ -38,17 +42,4 @@ export function listenToExports(
     commands.push({ kind: 'resetToSeed' });
     status.notify('Back to the seed; saved settings cleared.');
   });
-}
-
-function download(text: string, type: string, fileName: string): void {
-  const url = URL.createObjectURL(new Blob([text], { type }));
-  const link = document.createElement('a');
-  link.href = url;
-  link.download = fileName;
-  link.hidden = true;
-  document.body.append(link);
-  link.click();
-  link.remove();
-  // Well after the click has started the download.
-  window.setTimeout(() => URL.revokeObjectURL(url), 10_000);
 }

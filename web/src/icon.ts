@@ -1,0 +1,101 @@
+// The icon view inside the frame loop: compose the seed's icon figure for the running
+// simulation (at most every RECOMPOSE_MS while its gravity or parameters move), draw it on
+// the canvas, and save it as a PNG drawn offscreen by the same renderer.
+import type { Renderer, Simulation } from './loader';
+import { errorMessage } from './model';
+import { download } from './ui/download';
+import type { IconPanel } from './ui/icon-panel';
+import type { StatusView } from './ui/status';
+
+/** Steering gravity reshapes the icon; recomposing ten times a second keeps that live and cheap. */
+const RECOMPOSE_MS = 100;
+
+export function iconFileName(sidePx: number): string {
+  return `twolinks-icon-${sidePx}.png`;
+}
+
+/** RGBA8 rows (sRGB, top to bottom) → a PNG, encoded by the browser. */
+export function encodePng(pixels: Uint8Array, sidePx: number): Promise<Blob> {
+  const canvas = document.createElement('canvas');
+  canvas.width = sidePx;
+  canvas.height = sidePx;
+  const context = canvas.getContext('2d');
+  if (context === null) return Promise.reject(new Error('this browser cannot encode pictures (no 2D canvas)'));
+  // A copy into a fresh ArrayBuffer (ImageData refuses views that could be shared memory).
+  const rgba = new Uint8ClampedArray(pixels);
+  context.putImageData(new ImageData(rgba, sidePx, sidePx), 0, 0);
+  return new Promise((resolve, reject) =>
+    canvas.toBlob((blob) => (blob === null ? reject(new Error('the PNG could not be encoded')) : resolve(blob)), 'image/png'),
+  );
+}
+
+export class IconView {
+  /** Markers per path of the composed picture; null before the first. */
+  markers: number | null = null;
+  private lastComposeMs = -Infinity;
+  private shownError: string | null = null;
+
+  constructor(
+    readonly panel: IconPanel,
+    private readonly status: StatusView,
+  ) {}
+
+  /** True while the canvas shows the icon. */
+  get showing(): boolean {
+    return this.panel.view === 'icon';
+  }
+
+  /** Draws the icon, recomposed if due; false if there is no picture to draw (the caller draws live). */
+  draw(renderer: Renderer, sim: Simulation, nowMs: number): boolean {
+    if (this.markers === null || nowMs - this.lastComposeMs >= RECOMPOSE_MS) this.compose(renderer, sim, nowMs);
+    if (this.markers === null) return false;
+    renderer.drawIcon();
+    return true;
+  }
+
+  /** A new run length: kept if the renderer composes with it, refused with a notice otherwise. */
+  setDuration(renderer: Renderer, sim: Simulation, secs: number, nowMs: number): void {
+    try {
+      this.markers = renderer.composeIcon(sim, secs);
+      this.lastComposeMs = nowMs;
+      this.panel.acceptDuration(secs);
+    } catch (error) {
+      this.panel.refuseDuration();
+      this.status.notify(`Icon run refused: ${errorMessage(error)}. Still ${this.panel.durationSecs} s.`);
+    }
+  }
+
+  /** Starts a PNG export of this run's icon; the file downloads when the GPU is done. */
+  export(renderer: Renderer, sim: Simulation, sidePx: number, nowMs: number): void {
+    this.compose(renderer, sim, nowMs);
+    if (this.markers === null) return;
+    const pending = renderer.exportIcon(sidePx);
+    this.panel.setExporting(true);
+    pending
+      .then((pixels) => encodePng(pixels, sidePx))
+      .then((png) => {
+        download(png, iconFileName(sidePx));
+        this.status.notify(`Saved ${iconFileName(sidePx)} (${sidePx}×${sidePx} px).`);
+      })
+      .catch((error: unknown) => this.status.notify(`The icon could not be saved: ${errorMessage(error)}`))
+      .finally(() => this.panel.setExporting(false));
+  }
+
+  /** A new simulation: compose its icon at the next frame. */
+  invalidate(): void {
+    this.lastComposeMs = -Infinity;
+  }
+
+  private compose(renderer: Renderer, sim: Simulation, nowMs: number): void {
+    this.lastComposeMs = nowMs;
+    try {
+      this.markers = renderer.composeIcon(sim, this.panel.durationSecs);
+      this.shownError = null;
+    } catch (error) {
+      // Said once; the last good picture (if any) stays on the canvas.
+      const message = `The icon could not be composed: ${errorMessage(error)}`;
+      if (message !== this.shownError) this.status.notify(message);
+      this.shownError = message;
+    }
+  }
+}
