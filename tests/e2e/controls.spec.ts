@@ -71,10 +71,12 @@ test('reset returns to t = 0 and 44°/44° at rest', async ({ app, page }) => {
   await app.waitSimTime(0.5);
   expect((await app.state()).thetaA).not.toBeCloseTo(SEED.thetaRad, 3);
   await app.resetPausedToSeed();
-  // Reset while running: it starts over and swings again.
+  // Reset while running: it starts over and swings again. Time first runs on past 1 s, so the
+  // drop is the reset's doing (straight after the paused reset, t < 0.5 held anyway).
   await app.resume();
+  const running = await app.waitSimTime(1);
   await page.locator('#btn-reset').click();
-  await poll(async () => (await app.state()).t).toBeLessThan(0.5);
+  await poll(async () => (await app.state()).t).toBeLessThan(running.t);
   await app.waitSimTime(0.3);
 });
 
@@ -99,13 +101,16 @@ test('keyboard: space pauses and resumes, r resets, c clears the trace', async (
 
   await page.keyboard.press(' ');
   await expect(page.locator('#btn-play')).toHaveText('Pause');
-  await app.waitSimTime(0.2);
+  // 2 s in: well past the sim time the two key presses below take, so a reset would show.
+  const typedAt = (await app.waitSimTime(2)).t;
 
   // Typing in a field keeps its keys: "r" or space in an input is not a shortcut.
   await page.locator('#param-l_b').press('r');
   await page.locator('#param-l_b').press(' ');
+  // Shortcuts act at the loop's next frame: let two pass, or a toggle would not show yet.
+  await app.waitFrames(2);
   await expect(page.locator('#btn-play')).toHaveText('Pause');
-  expect((await app.state()).t).toBeGreaterThan(0.2);
+  expect((await app.state()).t, 'not reset').toBeGreaterThan(typedAt);
 });
 
 test('arrow keys turn gravity by 5°, |g| unchanged, source fixed', async ({ app, page }) => {

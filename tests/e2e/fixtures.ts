@@ -153,9 +153,18 @@ export class TwoLinks {
    * and without the `exclude` rectangles (viewport CSS px).
    */
   async canvasStats(exclude: readonly Rect[] = []): Promise<ColourStats> {
-    const canvas = this.page.locator('#view');
-    const png = await canvas.screenshot();
-    const overlays = await this.page.evaluate((extra) => {
+    // The overlays' boxes are read just before and just after the screenshot and both are left
+    // out: the loop keeps rewriting the read-outs (and a notice can show or fade) between the
+    // round trips, so one read could miss the box the picture was taken with.
+    const before = await this.overlayRects(exclude);
+    const png = await this.page.locator('#view').screenshot();
+    const after = await this.overlayRects([]);
+    return colourStats(decodePng(png), before.concat(after));
+  }
+
+  /** `extra` and the visible read-out and notice overlays, in canvas CSS px. */
+  private overlayRects(extra: readonly Rect[]): Promise<Rect[]> {
+    return this.page.evaluate((extra) => {
       const view = document.getElementById('view')?.getBoundingClientRect();
       const toCanvas = (r: { x: number; y: number; width: number; height: number }) => ({
         x: r.x - (view?.x ?? 0),
@@ -169,8 +178,7 @@ export class TwoLinks {
           .filter((element): element is HTMLElement => element !== null && !element.hidden)
           .map((element) => toCanvas(element.getBoundingClientRect())),
       );
-    }, exclude);
-    return colourStats(decodePng(png), overlays);
+    }, extra);
   }
 
   /** A CSS-px point of the canvas well outside the pendulum's reach (to press on the background). */

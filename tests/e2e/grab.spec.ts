@@ -20,12 +20,17 @@ const LINK_A_M = 0.2;
  * gives several events per frame. So the events go through Chrome's input pipeline directly
  * (CDP), three per round trip, stamped with the times a steady hand would give: the page sees
  * them as coalesced pointermoves, as from real hardware. Returns where the pointer is.
+ * It goes on until the last move sent is stamped `durationMs` in: a round trip can take a
+ * frame or more on a loaded machine, and stopping at the first clock reading past the duration
+ * could leave the pointer after a single early batch, a few px from where it started.
  */
 async function sweep(cdp: CDPSession, from: Point, pxPerMs: number, durationMs: number): Promise<Point> {
   const startMs = Date.now();
   const at = (ms: number): Point => ({ x: from.x + pxPerMs * (ms - startMs), y: from.y });
   let last = from;
-  for (let nowMs = startMs; nowMs - startMs < durationMs; nowMs = Date.now()) {
+  for (let sentMs = startMs; sentMs - startMs < durationMs; ) {
+    const nowMs = Date.now();
+    sentMs = nowMs + 8;
     await Promise.all(
       [0, 4, 8].map((dtMs) => {
         last = at(nowMs + dtMs);
@@ -70,6 +75,21 @@ function outerEndVelocity(page: Page): Promise<Point> {
     const b = { x: p.bEnd.x - p.aEnd.x, y: p.bEnd.y - p.aEnd.y };
     return { x: s.omegaA * a.y + s.omegaB * b.y, y: -s.omegaA * a.x - s.omegaB * b.x };
   });
+}
+
+/**
+ * Polls until the links are seen moving (|ω_a| + |ω_b| > 0.1 rad/s). One read at a set time is
+ * not enough: a swing has instants where both links turn at once (released at rest from the
+ * second test's pose, the sum dips to 0.15 rad/s 0.5 s later; some flings go below 0.07).
+ */
+async function expectMoving(app: TwoLinks): Promise<void> {
+  await poll(
+    async () => {
+      const s = await app.state();
+      return Math.abs(s.omegaA) + Math.abs(s.omegaB);
+    },
+    { message: '|ω_a| + |ω_b|: the pendulum swings' },
+  ).toBeGreaterThan(0.1);
 }
 
 /**
@@ -135,8 +155,8 @@ test('grabbing the outer end: it follows the pointer, and a fling carries its ve
   const before = (await app.points()).bEnd;
   await app.resume();
   await poll(async () => (await app.points()).bEnd.x - before.x).toBeGreaterThan(10);
-  const s = await app.waitSimTime(0.5);
-  expect(Math.abs(s.omegaA) + Math.abs(s.omegaB)).toBeGreaterThan(0.1);
+  await app.waitSimTime(0.5);
+  await expectMoving(app);
   await expect(page.locator('#gravity-source')).toHaveText('fixed');
 });
 
@@ -145,8 +165,8 @@ test('letting go of a still pointer: the end is released at rest', async ({ app,
   expect(Math.hypot(v.x, v.y), 'no velocity to carry').toBeLessThan(40);
   // …and it falls under gravity from there.
   await app.resume();
-  const s = await app.waitSimTime(0.3);
-  expect(Math.abs(s.omegaA) + Math.abs(s.omegaB)).toBeGreaterThan(0.1);
+  await app.waitSimTime(0.3);
+  await expectMoving(app);
 });
 
 test('a press 40 px beyond the outer end steers gravity instead of grabbing', async ({ app, page }) => {

@@ -1,6 +1,6 @@
 // §3: every model constant has an input with inline validation; a refused value shows a message
 // naming the field, and the simulation keeps running with its last valid parameters.
-import { expect, isFiniteState, test } from './fixtures';
+import { expect, isFiniteState, test, SEED } from './fixtures';
 
 test('an invalid mass or length: a message naming the field, the simulation runs on unchanged', async ({ app, page }) => {
   const before = await app.state();
@@ -31,11 +31,18 @@ test('an invalid mass or length: a message naming the field, the simulation runs
   await expect(page.locator('#fatal')).toBeHidden();
 
   // A valid value clears its message and takes effect at once (the energy moves with m_b).
+  // Looked at from the seed's start, paused: how far m_b moves E depends on the pose (link B's
+  // kinetic and potential parts cancel in some, where doubling m_b changes E by almost
+  // nothing; a running pendulum is in such a pose about 0.4 % of the time).
+  await app.resetPausedToSeed();
   await massB.fill('0.2');
   await expect(massError).toBeHidden();
   await expect(massB).not.toHaveAttribute('aria-invalid', 'true');
   await app.waitFrames(2);
   const heavier = await app.state();
+  // At rest at 44°/44°: E = g (m_a x_a + m_b (x_p + x_b)) sin 44°, now with m_b = 0.2.
+  const heavierJ = SEED.gMag * (0.1 * 0.1 + 0.2 * (0.2 + 0.075)) * Math.sin(SEED.thetaRad);
+  expect(Math.abs(heavier.energy - heavierJ) / heavierJ, 'E with m_b = 0.2').toBeLessThan(1e-9);
   expect(Math.abs(heavier.energy - before.energy) / before.energy).toBeGreaterThan(0.05);
   await expect(lengthError).toBeVisible(); // the other refusal still stands
 });

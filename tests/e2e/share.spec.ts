@@ -182,7 +182,21 @@ test('settings survive a reload; "Reset to the seed" restores the seed and clear
   await expect(page.locator('#param-m_b')).toHaveValue('0.1');
   await expect(page.locator('#time-rate')).toHaveValue('1');
   await expect(page.locator('#invert-axes')).not.toBeChecked();
-  await page.waitForTimeout(800); // longer than the save interval: nothing is written back
+  // Longer than the save interval, counted in the page's own frames (the store checks on frame
+  // timestamps; a wall-clock sleep could pass while a loaded machine drew no frame): nothing
+  // is written back.
+  await page.evaluate(
+    () =>
+      new Promise<void>((resolve) => {
+        let firstMs: number | null = null;
+        const tick = (nowMs: number): void => {
+          firstMs ??= nowMs;
+          if (nowMs - firstMs >= 800) resolve();
+          else requestAnimationFrame(tick);
+        };
+        requestAnimationFrame(tick);
+      }),
+  );
   expect(await page.evaluate((key) => localStorage.getItem(key), STORAGE_KEY)).toBeNull();
   expect(await page.evaluate(() => location.hash)).toBe('');
   const seeded = await open();
