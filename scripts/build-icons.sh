@@ -1,16 +1,14 @@
 #!/usr/bin/env bash
 # The web app's icons, web/public/icons/{icon-192,icon-512,icon-maskable-512}.png, rendered by
-# `twolinks icon` (the seed's icon figure). Builds the CLI if it is missing or has no `icon`
-# command; fails loudly if an icon is not made. The maskable icon is the same picture: the
-# figure stays inside the central safe zone (±0.4 m of a wider frame).
+# `twolinks icon` (the seed's icon figure). Builds the CLI first (a no-op when it is up to
+# date, so an icon is never drawn by a stale binary); fails loudly if an icon is not made. The
+# maskable icon is the same picture: the figure stays inside the central safe zone (±0.4 m of
+# a wider frame).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 OUT=web/public/icons
 BIN=target/release/twolinks
-if [[ ! -x "$BIN" ]] || ! "$BIN" --help 2>/dev/null | grep -q "twolinks icon"; then
-  echo "build-icons: building twolinks-cli (release) for \`twolinks icon\`" >&2
-  cargo build --release -p twolinks-cli
-fi
+cargo build --release --quiet -p twolinks-cli
 mkdir -p "$OUT"
 make_icon() { # size file
   rm -f "$OUT/$2"

@@ -1,14 +1,16 @@
 // Issue 4 §1: live plots. The panel is there (open on the desktop layout), has two uPlot charts
-// whose time window moves on, the energy drift read-out is near zero under constant gravity,
-// and turning gravity restarts the baseline with a note.
-import { expect, poll, test } from './fixtures';
+// whose time window moves on and a phase view whose pair can be chosen; the energy drift
+// read-out is near zero under constant gravity and stays so while tilt keeps turning gravity
+// (the baseline moves by the work of each change, with a note); holding the pendulum or
+// editing a constant restarts the baseline, with a note.
+import { SEED, expect, poll, test } from './fixtures';
 
 test('the plots panel shows two live uPlot charts and an honest energy drift', async ({ app, page }) => {
   const plots = page.locator('#plots');
   await expect(plots).toBeVisible();
   await expect(plots).toHaveAttribute('open', '');
-  await expect(page.locator('#plots .uplot')).toHaveCount(2);
-  await expect(page.locator('#plots .uplot canvas')).toHaveCount(2);
+  await expect(page.locator('#plots .uplot')).toHaveCount(3);
+  await expect(page.locator('#plots .uplot canvas')).toHaveCount(3);
   await expect(page.locator('#plot-angles .u-legend')).toContainText('θa');
   await expect(page.locator('#plot-angles .u-legend')).toContainText('θb');
   await expect(page.locator('#plot-rates .u-legend')).toContainText('ωa');
@@ -42,22 +44,94 @@ test('the plots panel shows two live uPlot charts and an honest energy drift', a
   await expect(page.locator('#energy-baseline-note')).toBeHidden();
 });
 
-test('turning gravity restarts the energy baseline and says so', async ({ app, page }) => {
-  await expect(page.locator('#plots .uplot')).toHaveCount(2);
+const NOTE = '#energy-baseline-note';
+
+async function drift(page: import('@playwright/test').Page): Promise<number> {
+  return Number.parseFloat((await page.locator('#energy-drift').textContent()) ?? '');
+}
+
+test('turning gravity moves the energy baseline by its work and says so; the drift stays honest', async ({ app, page }) => {
+  await expect(page.locator('#plots .uplot')).toHaveCount(3);
   await app.waitSimTime(1);
-  await expect(page.locator('#energy-baseline-note')).toBeHidden();
+  await expect(page.locator(NOTE)).toBeHidden();
   await app.blur();
   await page.keyboard.press('ArrowRight');
-  await expect(page.locator('#energy-baseline-note')).toBeVisible();
-  await expect(page.locator('#energy-baseline-note')).toHaveText('baseline restarted: gravity changed');
+  await expect(page.locator(NOTE)).toBeVisible();
+  await expect(page.locator(NOTE)).toHaveText('gravity changed: the baseline moved by the work it did');
   await app.waitSimTime(1);
-  const drift = Number.parseFloat((await page.locator('#energy-drift').textContent()) ?? '');
-  expect(Math.abs(drift)).toBeLessThan(0.01);
+  expect(Math.abs(await drift(page))).toBeLessThan(0.01);
+});
+
+test('under tilt, gravity changes every frame and the drift still measures the integrator alone', async ({ app, page }) => {
+  await expect(page.locator('#plots .uplot')).toHaveCount(3);
+  // Sweep the phone's tilt for 3 s of simulated time: gravity turns every frame (low-pass).
+  const start = (await app.state()).t;
+  let k = 0;
+  while ((await app.state()).t < start + 3) {
+    const angle = 0.6 * Math.sin(k++ / 4);
+    await app.motion(9.81 * Math.sin(angle), 9.81 * Math.cos(angle), 0);
+    await app.waitFrames(1);
+  }
+  await expect(page.locator('#gravity-source')).toHaveText('tilt');
+  await expect(page.locator(NOTE)).toHaveText('gravity changed: the baseline moved by the work it did');
+  // Energy itself moved a lot (the pendulum was driven), but not the drift.
+  const e = await app.state();
+  expect(Math.abs(e.energy - SEED.energyJ) / SEED.energyJ, 'the tilt did work').toBeGreaterThan(0.01);
+  await poll(async () => Math.abs(await drift(page))).toBeLessThan(0.01);
+});
+
+test('holding the pendulum or editing a constant restarts the baseline, with a note', async ({ app, page }) => {
+  await expect(page.locator('#plots .uplot')).toHaveCount(3);
+  await app.waitSimTime(0.5);
+  // Hold the outer end for a moment.
+  const p = await app.points();
+  await page.mouse.move(p.bEnd.x, p.bEnd.y);
+  await page.mouse.down();
+  await page.mouse.move(p.bEnd.x + 30, p.bEnd.y - 20, { steps: 5 });
+  await expect(page.locator(NOTE)).toHaveText('baseline restarted: the pendulum was held');
+  await page.mouse.up();
+  await app.waitSimTime(1);
+  expect(Math.abs(await drift(page)), 'after letting go, a fresh baseline').toBeLessThan(0.01);
+
+  await page.locator('#param-m_b').fill('0.12');
+  await expect(page.locator(NOTE)).toHaveText('baseline restarted: the constants changed');
+  await app.waitSimTime(1);
+  expect(Math.abs(await drift(page))).toBeLessThan(0.01);
+});
+
+test('the phase view: θb against θa by default, and ω against θ for either link', async ({ app, page }) => {
+  const phase = page.locator('#plot-phase');
+  await expect(phase.locator('.uplot')).toHaveCount(1);
+  await expect(phase).toHaveAttribute('data-pair', 'theta');
+  await expect(phase.locator('.u-legend')).toContainText('θb against θa');
+  await poll(async () => Number(await phase.getAttribute('data-points'))).toBeGreaterThan(10);
+  const select = page.locator('#phase-pair');
+  await expect(phase).toHaveAttribute('aria-label', 'Phase view: θb (rad) against θa (rad)');
+  for (const [value, label, xAxis, yAxis] of [
+    ['a', 'ωa against θa', 'θa (rad)', 'ωa (rad/s)'],
+    ['b', 'ωb against θb', 'θb (rad)', 'ωb (rad/s)'],
+  ] as const) {
+    const before = await phase.locator('canvas').screenshot();
+    await select.selectOption(value);
+    await expect(phase).toHaveAttribute('data-pair', value);
+    await expect(phase.locator('.u-legend')).toContainText(label);
+    await expect(phase).toHaveAttribute('aria-label', `Phase view: ${yAxis} against ${xAxis}`);
+    await poll(async () => (await phase.locator('canvas').screenshot()).equals(before)).toBe(false);
+  }
+  // Every pair's samples span the same 10 s window as the time plots.
+  await app.waitSimTime(0.5);
+  // Both are written by the same redraw: read them in one go.
+  const counts = await page.evaluate(() => [
+    document.getElementById('plot-phase')?.dataset['points'],
+    document.getElementById('plots')?.dataset['samples'],
+  ]);
+  expect(Number(counts[0])).toBeGreaterThan(10);
+  expect(counts[0]).toBe(counts[1]);
 });
 
 test('the plots fold away and stop updating when closed', async ({ app, page }) => {
   const plots = page.locator('#plots');
-  await expect(page.locator('#plots .uplot')).toHaveCount(2);
+  await expect(page.locator('#plots .uplot')).toHaveCount(3);
   await page.locator('#plots > summary').click();
   await expect(plots).not.toHaveAttribute('open', '');
   const frozen = await plots.getAttribute('data-t-max');

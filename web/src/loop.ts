@@ -78,8 +78,7 @@ export class FrameLoop {
     this.guard(() => {
       this.readTilt(wallDtSecs);
       this.parts.interaction.apply(this.parts.pointer.drain(), renderer, nowMs, !this.parts.icon.showing);
-      const gravity = session.gravity();
-      session.sim.setGravity(gravity.x, gravity.y);
+      this.steerGravity(nowMs);
       this.advance(wallDtSecs);
       this.parts.trajectory.record(session.sim);
     });
@@ -216,6 +215,20 @@ export class FrameLoop {
     this.parts.icon.invalidate();
     this.parts.trajectory.clear();
     this.parts.paramsPanel.refresh();
+  }
+
+  /**
+   * Hands the session's gravity to the simulation. A change is a step in the potential at the
+   * present state; its size is passed to the plots, so their drift stays the integrator's.
+   */
+  private steerGravity(nowMs: number): void {
+    const { session, plots } = this.parts;
+    const gravity = session.gravity();
+    const applied = session.sim.gravity();
+    if (applied[0] === gravity.x && applied[1] === gravity.y) return;
+    const beforeJ = session.sim.energy();
+    session.sim.setGravity(gravity.x, gravity.y);
+    plots?.gravityWork(session.sim.energy() - beforeJ, nowMs);
   }
 
   /** Latest tilt sample → filtered gravity; the first real sample hands steering to tilt. */

@@ -158,6 +158,15 @@ impl Simulation {
         self.stepper.energy()
     }
 
+    /// `[total, kinetic, potential]` energy, J, of the current state (pivot O as zero).
+    pub fn energies(&self) -> Vec<f64> {
+        let model = self.stepper.model();
+        let x = self.stepper.state();
+        let kinetic_j = model.kinetic_energy(x);
+        let potential_j = model.potential_energy(x);
+        vec![kinetic_j + potential_j, kinetic_j, potential_j]
+    }
+
     /// `[O, a_start, a′, p, b_start, b′]` as x, y pairs, m from O.
     pub fn points(&self) -> Vec<f64> {
         let p = self.stepper.model().points(self.stepper.state());

@@ -1,15 +1,21 @@
 // Live plots (issue 4 §1): the seed's two-panel figure — angles θa, θb (rad) and rates ωa, ωb
-// (rad/s) against time over the last WINDOW_SECS — and an energy read-out (total, kinetic,
+// (rad/s) against time over the last WINDOW_SECS — a phase view (θb against θa, or ω against θ
+// for one link, selectable) over the same window, and an energy read-out (total, kinetic,
 // potential, drift from the start in percent). uPlot draws; this module keeps the samples.
 //
-// Cost: `sample` runs every frame (a few array writes); the charts and read-out are redrawn at
+// The drift says whether the integrator is honest, so only what the integrator did moves it:
+// a change of gravity adds or takes exactly the potential energy of the step (measured by the
+// loop, `gravityWork`), and the baseline moves by that amount; holding the pendulum or editing
+// its constants restarts the baseline. Each is said in a note.
+//
+// Cost: `update` runs every frame (a few array writes); the charts and read-out are redrawn at
 // most every UPDATE_MS and only while the panel is open. Samples live in preallocated
 // Float64Arrays of twice the capacity, slid back with copyWithin when the end is reached, so the
 // window is always one contiguous subarray handed to `setData` without copying.
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
 import type { Simulation } from '../loader';
-import { readLinkParams, type LinkParams } from '../model';
+import { PARAM_KEYS } from '../model';
 
 /** Seconds of simulated time shown. */
 export const WINDOW_SECS = 10;
@@ -17,19 +23,28 @@ export const WINDOW_SECS = 10;
 const UPDATE_MS = 100;
 /** Samples kept: 10 s at up to ~400 frames/s. */
 const CAPACITY = 4096;
-/** How long the "baseline restarted" note stays up. */
+/** How long a baseline note stays up. */
 const NOTE_MS = 4000;
 /** Narrow screens get the panel folded. */
 const DESKTOP_QUERY = '(min-width: 900px) and (min-height: 501px)';
 const CHART_HEIGHT = 140;
+const PHASE_HEIGHT = 180;
 
-/** Kinetic energy (J) of the two links: T = ½(M33 ωa² + 2 M34 ωa ωb + M44 ωb²). */
-export function kineticEnergy(p: LinkParams, thetaA: number, thetaB: number, omegaA: number, omegaB: number): number {
-  const m33 = p.I_a + p.m_a * p.x_a * p.x_a + p.m_b * p.x_p * p.x_p;
-  const m44 = p.I_b + p.m_b * p.x_b * p.x_b;
-  const m34 = p.m_b * p.x_p * p.x_b * Math.cos(thetaA - thetaB);
-  return 0.5 * (m33 * omegaA * omegaA + 2 * m34 * omegaA * omegaB + m44 * omegaB * omegaB);
-}
+export const BASELINE_NOTES = {
+  gravity: 'gravity changed: the baseline moved by the work it did',
+  held: 'baseline restarted: the pendulum was held',
+  params: 'baseline restarted: the constants changed',
+} as const;
+type BaselineReason = keyof typeof BASELINE_NOTES;
+
+/** The phase view's pairs: [id, label, x column, y column, x unit, y unit]. */
+const PHASE_PAIRS = [
+  { id: 'theta', label: 'θb against θa', x: 'θa', y: 'θb', xUnit: 'θa (rad)', yUnit: 'θb (rad)' },
+  { id: 'a', label: 'ωa against θa', x: 'θa', y: 'ωa', xUnit: 'θa (rad)', yUnit: 'ωa (rad/s)' },
+  { id: 'b', label: 'ωb against θb', x: 'θb', y: 'ωb', xUnit: 'θb (rad)', yUnit: 'ωb (rad/s)' },
+] as const;
+type PhasePair = (typeof PHASE_PAIRS)[number];
+type ColumnName = 'θa' | 'θb' | 'ωa' | 'ωb';
 
 /** "+0.0000 %" (drift in percent, sign always shown). */
 export function formatDrift(percent: number): string {
@@ -49,30 +64,36 @@ class Column {
   readonly data = new Float64Array(CAPACITY * 2);
 }
 
+/** The link constants, to notice an edit (gravity is left out: it is accounted for as work). */
+function linkKey(params: unknown): string {
+  const record = (typeof params === 'object' && params !== null ? params : {}) as Record<string, unknown>;
+  return PARAM_KEYS.map((key) => String(record[key])).join(',');
+}
+
 export class Plots {
   readonly details: HTMLDetailsElement;
   private readonly anglesBox: HTMLDivElement;
   private readonly ratesBox: HTMLDivElement;
+  private readonly phaseBox: HTMLDivElement;
+  private readonly phaseSelect: HTMLSelectElement;
   private readonly out: Record<'total' | 'kinetic' | 'potential' | 'drift', HTMLElement>;
   private readonly note: HTMLElement;
   private angles: uPlot | null = null;
   private rates: uPlot | null = null;
+  private phase: uPlot | null = null;
+  private phasePair: PhasePair = PHASE_PAIRS[0];
   private chartWidth = 0;
 
   private readonly t = new Column();
-  private readonly thA = new Column();
-  private readonly thB = new Column();
-  private readonly omA = new Column();
-  private readonly omB = new Column();
+  private readonly columns: Record<ColumnName, Column> = { θa: new Column(), θb: new Column(), ωa: new Column(), ωb: new Column() };
   private begin = 0;
   private end = 0;
 
   private lastUpdateMs = -Infinity;
-  private lastGravity: [number, number] | null = null;
   private baselineJ: number | null = null;
   private noteUntilMs = -Infinity;
-  private params: LinkParams | null = null;
   private paramsSim: Simulation | null = null;
+  private linkParams = '';
 
   constructor(parent: HTMLElement, before: Node | null = null) {
     this.details = el('details', { id: 'plots' });
@@ -81,6 +102,11 @@ export class Plots {
     const body = el('div', { class: 'plots-body' });
     this.anglesBox = el('div', { class: 'plot', id: 'plot-angles', 'aria-label': 'θa, θb (rad) against time' });
     this.ratesBox = el('div', { class: 'plot', id: 'plot-rates', 'aria-label': 'ωa, ωb (rad/s) against time' });
+    const phaseRow = el('div', { class: 'setting' });
+    this.phaseSelect = el('select', { id: 'phase-pair' });
+    for (const pair of PHASE_PAIRS) this.phaseSelect.append(el('option', { value: pair.id }, pair.label));
+    phaseRow.append(el('label', { for: 'phase-pair' }, 'Phase view'), this.phaseSelect);
+    this.phaseBox = el('div', { class: 'plot phase', id: 'plot-phase', 'aria-label': 'Phase view' });
     const energy = el('dl', { class: 'energy', id: 'energy-readout' });
     const row = (label: string, id: string): HTMLElement => {
       const dd = el('dd', { id });
@@ -95,13 +121,19 @@ export class Plots {
       potential: row('potential', 'energy-potential'),
       drift: row('drift', 'energy-drift'),
     };
-    this.note = el('p', { id: 'energy-baseline-note', class: 'note' }, 'baseline restarted: gravity changed');
+    this.note = el('p', { id: 'energy-baseline-note', class: 'note' });
     this.note.hidden = true;
-    body.append(this.anglesBox, this.ratesBox, energy, this.note);
+    body.append(this.anglesBox, this.ratesBox, phaseRow, this.phaseBox, energy, this.note);
     this.details.append(body);
     parent.insertBefore(this.details, before);
     this.details.addEventListener('toggle', () => {
       if (this.details.open) this.lastUpdateMs = -Infinity;
+    });
+    this.phaseSelect.addEventListener('change', () => {
+      this.phasePair = PHASE_PAIRS.find((pair) => pair.id === this.phaseSelect.value) ?? PHASE_PAIRS[0];
+      this.phase?.destroy();
+      this.phase = null;
+      this.lastUpdateMs = -Infinity;
     });
     window.addEventListener('resize', () => {
       this.chartWidth = 0;
@@ -113,8 +145,17 @@ export class Plots {
     this.begin = 0;
     this.end = 0;
     this.baselineJ = null;
-    this.lastGravity = null;
     this.noteUntilMs = -Infinity;
+  }
+
+  /**
+   * Gravity was changed by the loop, which changed the energy by exactly `deltaJ` (the
+   * potential of the same state under the new gravity): the baseline follows.
+   */
+  gravityWork(deltaJ: number, nowMs: number): void {
+    if (this.baselineJ === null || !Number.isFinite(deltaJ)) return;
+    this.baselineJ += deltaJ;
+    this.say('gravity', nowMs);
   }
 
   /** Called once per frame after drawing: records a sample, redraws at most every UPDATE_MS. */
@@ -123,90 +164,110 @@ export class Plots {
     const tSecs = state[0] ?? NaN;
     if (sim !== this.paramsSim) {
       this.paramsSim = sim;
-      this.params = null;
+      this.linkParams = linkKey(sim.params());
       this.clear();
     }
     if (this.end > this.begin && tSecs < this.t.data[this.end - 1]!) this.clear();
-
-    const g = sim.gravity();
-    const gx = g[0] ?? 0;
-    const gy = g[1] ?? 0;
-    if (this.lastGravity !== null && (this.lastGravity[0] !== gx || this.lastGravity[1] !== gy)) {
-      this.baselineJ = null;
-      this.noteUntilMs = nowMs + NOTE_MS;
-    }
-    this.lastGravity = [gx, gy];
-    const energyJ = sim.energy();
-    if (this.baselineJ === null) this.baselineJ = energyJ;
+    // The hand does work on the pendulum: energy is not the integrator's while it holds.
+    if (sim.grabbed() !== undefined) this.restart('held', nowMs);
+    if (this.baselineJ === null) this.baselineJ = sim.energy();
 
     if (this.end === 0 || tSecs > this.t.data[this.end - 1]!) this.push(state);
 
     if (!this.details.open || nowMs - this.lastUpdateMs < UPDATE_MS) return;
     this.lastUpdateMs = nowMs;
+    const links = linkKey(sim.params());
+    if (links !== this.linkParams) {
+      this.linkParams = links;
+      this.restart('params', nowMs);
+      this.baselineJ = sim.energy();
+    }
     this.draw();
-    this.params ??= readLinkParams(sim.params());
-    const kineticJ = kineticEnergy(this.params, state[1] ?? NaN, state[2] ?? NaN, state[3] ?? NaN, state[4] ?? NaN);
+    const [energyJ = NaN, kineticJ = NaN, potentialJ = NaN] = sim.energies();
     this.out.total.textContent = `${energyJ.toFixed(5)} J`;
     this.out.kinetic.textContent = `${kineticJ.toFixed(5)} J`;
-    this.out.potential.textContent = `${(energyJ - kineticJ).toFixed(5)} J`;
+    this.out.potential.textContent = `${potentialJ.toFixed(5)} J`;
     const base = this.baselineJ;
-    const drift = Math.abs(base) > 1e-12 ? ((energyJ - base) / Math.abs(base)) * 100 : NaN;
+    const drift = base !== null && Math.abs(base) > 1e-12 ? ((energyJ - base) / Math.abs(base)) * 100 : NaN;
     this.out.drift.textContent = formatDrift(drift);
     this.note.hidden = nowMs >= this.noteUntilMs;
   }
 
+  private restart(reason: BaselineReason, nowMs: number): void {
+    this.baselineJ = null;
+    this.say(reason, nowMs);
+  }
+
+  private say(reason: BaselineReason, nowMs: number): void {
+    this.note.textContent = BASELINE_NOTES[reason];
+    this.note.dataset['reason'] = reason;
+    this.noteUntilMs = nowMs + NOTE_MS;
+  }
+
   private push(state: ArrayLike<number>): void {
+    const all = [this.t, this.columns.θa, this.columns.θb, this.columns.ωa, this.columns.ωb];
     if (this.end === CAPACITY * 2) {
       // Slide the newest window back to the front.
       const keep = Math.min(this.end - this.begin, CAPACITY - 1);
       const from = this.end - keep;
-      for (const c of [this.t, this.thA, this.thB, this.omA, this.omB]) c.data.copyWithin(0, from, this.end);
+      for (const c of all) c.data.copyWithin(0, from, this.end);
       this.begin = 0;
       this.end = keep;
     }
     const i = this.end++;
-    const tSecs = state[0] ?? NaN;
-    this.t.data[i] = tSecs;
-    this.thA.data[i] = state[1] ?? NaN;
-    this.thB.data[i] = state[2] ?? NaN;
-    this.omA.data[i] = state[3] ?? NaN;
-    this.omB.data[i] = state[4] ?? NaN;
-    const oldest = tSecs - WINDOW_SECS;
+    all.forEach((column, k) => {
+      column.data[i] = state[k] ?? NaN;
+    });
+    const oldest = (state[0] ?? NaN) - WINDOW_SECS;
     while (this.begin < this.end - 1 && this.t.data[this.begin]! < oldest) this.begin++;
     if (this.end - this.begin > CAPACITY) this.begin = this.end - CAPACITY;
+  }
+
+  private window(column: Column): Float64Array {
+    return column.data.subarray(this.begin, this.end);
   }
 
   private draw(): void {
     const width = this.chartWidth > 0 ? this.chartWidth : Math.max(160, Math.floor(this.details.clientWidth) - 4);
     if (this.angles === null || this.rates === null) {
-      this.angles = new uPlot(chartOptions(width, 'rad', ['θa', 'θb']), [[], [], []], this.anglesBox);
-      this.rates = new uPlot(chartOptions(width, 'rad/s', ['ωa', 'ωb']), [[], [], []], this.ratesBox);
+      this.angles = new uPlot(timeChart(width, 'rad', ['θa', 'θb']), [[], [], []], this.anglesBox);
+      this.rates = new uPlot(timeChart(width, 'rad/s', ['ωa', 'ωb']), [[], [], []], this.ratesBox);
     } else if (width !== this.chartWidth) {
       this.angles.setSize({ width, height: CHART_HEIGHT });
       this.rates.setSize({ width, height: CHART_HEIGHT });
+      this.phase?.setSize({ width, height: PHASE_HEIGHT });
     }
+    this.phase ??= new uPlot(phaseChart(width, this.phasePair), [null, [[], []]] as unknown as uPlot.AlignedData, this.phaseBox);
     this.chartWidth = width;
-    const b = this.begin;
-    const e = this.end;
-    const t = this.t.data.subarray(b, e);
+    const t = this.window(this.t);
+    const c = this.columns;
     // uPlot reads typed arrays as it does number[] (AlignedData allows TypedArray).
-    this.angles.setData([t, this.thA.data.subarray(b, e), this.thB.data.subarray(b, e)]);
-    this.rates.setData([t, this.omA.data.subarray(b, e), this.omB.data.subarray(b, e)]);
-    const tMax = e > b ? (t[t.length - 1] ?? 0) : 0;
+    this.angles.setData([t, this.window(c.θa), this.window(c.θb)]);
+    this.rates.setData([t, this.window(c.ωa), this.window(c.ωb)]);
+    // Faceted (mode 2) data: [null, [xs, ys]] per series.
+    const phaseData = [null, [this.window(c[this.phasePair.x]), this.window(c[this.phasePair.y])]];
+    this.phase.setData(phaseData as unknown as uPlot.AlignedData);
+    const tMax = t.length > 0 ? (t[t.length - 1] ?? 0) : 0;
     this.details.dataset['tMax'] = tMax.toFixed(3);
-    this.details.dataset['samples'] = String(e - b);
+    this.details.dataset['samples'] = String(t.length);
+    this.phaseBox.dataset['pair'] = this.phasePair.id;
+    this.phaseBox.setAttribute('aria-label', `Phase view: ${this.phasePair.yUnit} against ${this.phasePair.xUnit}`);
+    this.phaseBox.dataset['points'] = String(t.length);
   }
 }
 
-function chartOptions(width: number, unit: string, labels: readonly [string, string]): uPlot.Options {
-  const axis = (label: string): uPlot.Axis => ({
+function axis(label: string): uPlot.Axis {
+  return {
     label,
     stroke: '#c9cbe0',
     grid: { stroke: 'rgba(255,255,255,0.08)', width: 1 },
     ticks: { stroke: 'rgba(255,255,255,0.15)', width: 1 },
     size: 42,
     labelSize: 16,
-  });
+  };
+}
+
+function timeChart(width: number, unit: string, labels: readonly [string, string]): uPlot.Options {
   return {
     width,
     height: CHART_HEIGHT,
@@ -228,5 +289,57 @@ function chartOptions(width: number, unit: string, labels: readonly [string, str
       { label: labels[1], stroke: '#5ec8f2', width: 1.5, points: { show: false } },
     ],
     axes: [axis('t (s)'), axis(unit)],
+  };
+}
+
+/** A polyline through the window's points in order (uPlot's own builders assume sorted x). */
+const polyline: uPlot.Series.PathBuilder = (u, seriesIdx, idx0, idx1) => {
+  const facets = (u.data as unknown as [null, ...[ArrayLike<number>, ArrayLike<number>][]])[seriesIdx];
+  const stroke = new Path2D();
+  if (facets !== undefined && facets !== null) {
+    const [xs, ys] = facets;
+    for (let i = idx0; i <= idx1; i++) {
+      const x = u.valToPos(xs[i] ?? NaN, 'x', true);
+      const y = u.valToPos(ys[i] ?? NaN, 'y', true);
+      if (i === idx0) stroke.moveTo(x, y);
+      else stroke.lineTo(x, y);
+    }
+  }
+  return { stroke, fill: null, clip: null, flags: 0 };
+};
+
+/** A symmetric-padded range so a still pendulum (min = max) still gets an axis. */
+function padded(_u: uPlot, min: number, max: number): uPlot.Range.MinMax {
+  const span = Math.max(max - min, 1e-3);
+  return [min - 0.05 * span, max + 0.05 * span];
+}
+
+function phaseChart(width: number, pair: PhasePair): uPlot.Options {
+  return {
+    mode: 2,
+    width,
+    height: PHASE_HEIGHT,
+    pxAlign: false,
+    cursor: { show: false },
+    legend: { live: false },
+    scales: {
+      x: { time: false, auto: true, range: padded },
+      y: { auto: true, range: padded },
+    },
+    series: [
+      {},
+      {
+        label: pair.label,
+        stroke: '#b58cff',
+        width: 1.25,
+        facets: [
+          { scale: 'x', auto: true },
+          { scale: 'y', auto: true },
+        ],
+        paths: polyline,
+        points: { show: false },
+      },
+    ],
+    axes: [axis(pair.xUnit), axis(pair.yUnit)],
   };
 }
