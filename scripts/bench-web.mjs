@@ -300,6 +300,11 @@ function markdown(report) {
   rowOf('… each load, ms', (r) => r.firstFrame.firstFrameMs.map((v) => ms(v, 0)).join(', '));
   rowOf('sim.advance(1/60) mean / median / p95, ms', (r) => triple(r.bench.frameCost?.advance));
   rowOf('renderer.draw mean / median / p95, ms', (r) => triple(r.bench.frameCost?.draw));
+  rowOf('plots.update (panel open) mean / median / p95, ms', (r) => triple(r.bench.frameCost?.plots));
+  rowOf('advance + draw + plots mean / median / p95, ms (budget 4)', (r) => triple(r.bench.frameCost?.total));
+  rowOf('… max, ms', (r) => ms(r.bench.frameCost?.total.maxMs));
+  rowOf('icon: composeIcon under a new gravity mean / median / p95, ms', (r) => triple(r.bench.iconCost?.compose));
+  rowOf('icon: drawIcon mean / median / p95, ms', (r) => triple(r.bench.iconCost?.draw));
   rowOf('rAF interval median, ms', (r) => ms(r.bench.frameCost?.rafIntervalMedianMs));
   rowOf('performance.now() step on bench.html, ms', (r) =>
     `${ms(r.bench.frameCost?.timerResolutionMs, 3)}${r.bench.crossOriginIsolated ? ' (isolated)' : ''}`,

@@ -72,6 +72,11 @@ test('no violation while loading, running and downloading', async ({ app, page, 
   await page.locator('#panel').evaluate((el) => ((el as HTMLDetailsElement).open = true));
   const [download] = await Promise.all([page.waitForEvent('download'), page.locator('#btn-csv').click()]);
   expect(download.suggestedFilename()).toMatch(/\.csv$/);
+  // The icon view and its PNG (offscreen render, a 2D canvas, toBlob, a blob: download).
+  await page.locator('#btn-icon').click();
+  const [png] = await Promise.all([page.waitForEvent('download'), page.locator('#btn-icon-512').click()]);
+  expect(png.suggestedFilename()).toBe('twolinks-icon-512.png');
+  await page.locator('#btn-icon').click();
   await page.locator('#btn-reset').click();
   await app.waitFrames(5);
   expect(await page.evaluate(() => window.__cspViolations ?? []), 'securitypolicyviolation events').toEqual([]);

@@ -83,13 +83,15 @@ test('under tilt, gravity changes every frame and the drift still measures the i
 test('holding the pendulum or editing a constant restarts the baseline, with a note', async ({ app, page }) => {
   await expect(page.locator('#plots .uplot')).toHaveCount(3);
   await app.waitSimTime(0.5);
-  // Hold the outer end for a moment.
+  // Hold the outer end for a moment (paused first, so the press lands on it).
+  await app.pause();
   const p = await app.points();
   await page.mouse.move(p.bEnd.x, p.bEnd.y);
   await page.mouse.down();
   await page.mouse.move(p.bEnd.x + 30, p.bEnd.y - 20, { steps: 5 });
   await expect(page.locator(NOTE)).toHaveText('baseline restarted: the pendulum was held');
   await page.mouse.up();
+  await app.resume();
   await app.waitSimTime(1);
   expect(Math.abs(await drift(page)), 'after letting go, a fresh baseline').toBeLessThan(0.01);
 
@@ -97,6 +99,12 @@ test('holding the pendulum or editing a constant restarts the baseline, with a n
   await expect(page.locator(NOTE)).toHaveText('baseline restarted: the constants changed');
   await app.waitSimTime(1);
   expect(Math.abs(await drift(page))).toBeLessThan(0.01);
+
+  // Damping takes energy on purpose: the note says so for as long as it is on, and the drift
+  // shows the loss.
+  await page.locator('#param-c_a').fill('0.002');
+  await expect(page.locator(NOTE)).toHaveText('damping is on: the drift includes what it dissipates', { timeout: 15_000 });
+  await poll(() => drift(page), { timeout: 15_000 }).toBeLessThan(-0.1);
 });
 
 test('the phase view: θb against θa by default, and ω against θ for either link', async ({ app, page }) => {

@@ -67,10 +67,20 @@ export class IconView {
 
   /** Starts a PNG export of this run's icon; the file downloads when the GPU is done. */
   export(renderer: Renderer, sim: Simulation, sidePx: number, nowMs: number): void {
-    this.compose(renderer, sim, nowMs);
-    if (this.markers === null) return;
-    const pending = renderer.exportIcon(sidePx);
-    this.panel.setExporting(true);
+    if (!this.compose(renderer, sim, nowMs)) {
+      // Never save an older run's picture as this one.
+      this.status.notify(`Not saved: ${this.shownError ?? 'the icon could not be composed'}`);
+      this.panel.exportDone();
+      return;
+    }
+    let pending: Promise<Uint8Array>;
+    try {
+      pending = renderer.exportIcon(sidePx);
+    } catch (error) {
+      this.status.notify(`The icon could not be saved: ${errorMessage(error)}`);
+      this.panel.exportDone();
+      return;
+    }
     pending
       .then((pixels) => encodePng(pixels, sidePx))
       .then((png) => {
@@ -78,7 +88,7 @@ export class IconView {
         this.status.notify(`Saved ${iconFileName(sidePx)} (${sidePx}×${sidePx} px).`);
       })
       .catch((error: unknown) => this.status.notify(`The icon could not be saved: ${errorMessage(error)}`))
-      .finally(() => this.panel.setExporting(false));
+      .finally(() => this.panel.exportDone());
   }
 
   /** A new simulation: compose its icon at the next frame. */
@@ -86,16 +96,19 @@ export class IconView {
     this.lastComposeMs = -Infinity;
   }
 
-  private compose(renderer: Renderer, sim: Simulation, nowMs: number): void {
+  /** True if the renderer now holds this run's icon. */
+  private compose(renderer: Renderer, sim: Simulation, nowMs: number): boolean {
     this.lastComposeMs = nowMs;
     try {
       this.markers = renderer.composeIcon(sim, this.panel.durationSecs);
       this.shownError = null;
+      return true;
     } catch (error) {
       // Said once; the last good picture (if any) stays on the canvas.
       const message = `The icon could not be composed: ${errorMessage(error)}`;
       if (message !== this.shownError) this.status.notify(message);
       this.shownError = message;
+      return false;
     }
   }
 }

@@ -183,6 +183,7 @@ export class FrameLoop {
         this.applySettings(SEED_SETTINGS);
         session.gravityDown();
         session.paused = false;
+        icon.panel.resetDuration();
         break;
       case 'view':
         if (command.view === 'icon') {

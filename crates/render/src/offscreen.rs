@@ -37,8 +37,9 @@ pub struct PendingPicture {
 
 impl PendingPicture {
     /// The pixels once the copy is done: rows top to bottom, sRGB RGBA8 (straight alpha,
-    /// opaque). In the browser the map resolves on its own (WebGPU) or at the next submit
-    /// (WebGL2, which the canvas's frames provide).
+    /// opaque). For the browser, where the map resolves on its own (WebGPU) or at the next
+    /// submit (WebGL2, which the canvas's frames provide; in a hidden tab it waits for them).
+    /// Natively nothing drives the map while this waits: use [`Self::wait`].
     pub async fn pixels(self) -> Result<Vec<u8>, RenderError> {
         let mapped = self.mapped;
         match mapped.await {

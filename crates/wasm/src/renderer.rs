@@ -1,7 +1,7 @@
 //! `Renderer`: the picture of a `Simulation` on a canvas, through WebGPU or WebGL2.
 
 use crate::simulation::Simulation;
-use twolinks_core::{Params, State};
+use twolinks_core::{JointDamping, Params, State};
 use twolinks_render::gpu::Viewport;
 use twolinks_render::icon::{
     ICON_MAX_DURATION_SECS, IconSample, icon_capsules, icon_view, icon_viewport, seed_run,
@@ -29,6 +29,7 @@ pub struct Renderer {
 /// The seed's icon run as last composed, and what it was composed from.
 struct IconPicture {
     params: Params,
+    damping: JointDamping,
     initial_state: State,
     duration_secs: f64,
     samples: Vec<IconSample>,
@@ -122,8 +123,8 @@ impl Renderer {
         ]
     }
 
-    /// Composes the seed notebook's icon figure for `simulation`'s run: its parameters and
-    /// gravity now, from its initial state, over `durationSecs`, integrated as the seed does
+    /// Composes the seed notebook's icon figure for `simulation`'s run: its parameters, gravity
+    /// and joint damping now, from its initial state, over `durationSecs`, integrated as the seed does
     /// (RK45, rtol 1e-9). Only recomputed when one of those changed. Returns the markers per
     /// path. A bad duration or a failed run throws, and the last picture stays.
     #[wasm_bindgen(js_name = composeIcon)]
@@ -134,9 +135,11 @@ impl Renderer {
     ) -> Result<usize, JsError> {
         let stepper = simulation.stepper();
         let params = *stepper.model().params();
+        let damping = stepper.model().damping();
         let initial_state = *stepper.initial_state();
         if let Some(icon) = &self.icon
             && icon.params == params
+            && icon.damping == damping
             && icon.initial_state == initial_state
             && icon.duration_secs == duration_secs
         {
@@ -152,6 +155,7 @@ impl Renderer {
         let count = samples.len();
         self.icon = Some(IconPicture {
             params,
+            damping,
             initial_state,
             duration_secs,
             samples,
@@ -173,14 +177,15 @@ impl Renderer {
             icon.capsules = icon_capsules(&icon.samples, size.0, size.1);
             icon.capsules_size_px = size;
         }
+        // The capsules are in device px; the view is kept in CSS px, as `view()` reports it,
+        // so pointer steering aims at the icon's pivot.
         let view_px = icon_view(size.0, size.1);
-        self.surface.render_layers(&view_px, &icon.capsules, None);
-        // `view()` reports the icon's framing in CSS px, so pointer steering aims at its pivot.
         let dpr = viewport.device_pixel_ratio;
         self.view = View {
             origin_css: view_px.origin_css / dpr,
             px_per_m_css: view_px.px_per_m_css / dpr,
         };
+        self.surface.render_layers(&self.view, &icon.capsules, None);
         Ok(())
     }
 

@@ -1,11 +1,12 @@
 // bench.html: RK4 steps/s in WASM against the same RK4 in TypeScript, then main-thread ms per
-// frame for `advance` and `draw`. Results go to `window.benchResults` (plain JSON) and a table;
+// frame for `advance`, `draw` and the open plots panel, then the icon view's compose and draw. Results go to `window.benchResults` (plain JSON) and a table;
 // `window.benchDone` resolves when it ends. scripts/bench-web.mjs drives it headless.
 import './bench.css';
 import { Renderer, Simulation, loadWasm, rk4Steps } from '../loader';
 import { errorMessage } from '../model';
 import { SEED_PARAMS, SeedModel, rk4StepsTs } from './rk4';
-import type { BenchResults, FrameCost, MsStats, Rk4Check, Rk4Race, Rk4Timing } from './results';
+import { Plots } from '../ui/plots';
+import type { BenchResults, FrameCost, IconCost, MsStats, Rk4Check, Rk4Race, Rk4Timing } from './results';
 
 const DEG_TO_RAD = Math.PI / 180;
 /** The seed's initial state: 44°, 44°, at rest. */
@@ -25,6 +26,10 @@ const BENCH_DT_SECS = 1e-3;
 const WARMUP_FRAMES = 30;
 const MEASURED_FRAMES = 300;
 const FRAME_DT_SECS = 1 / 60;
+const ICON_COMPOSES = 20;
+const ICON_DRAWS = 60;
+/** The seed's icon run, s. */
+const ICON_DURATION_SECS = 1.75;
 const CANVAS_CSS_WIDTH = 800;
 const CANVAS_CSS_HEIGHT = 600;
 /** Fixed so runs on different screens draw the same number of pixels. */
@@ -164,9 +169,11 @@ function nextFrame(): Promise<number> {
   return new Promise((resolve) => requestAnimationFrame(resolve));
 }
 
-async function measureFrames(renderer: Renderer, sim: Simulation): Promise<FrameCost> {
+async function measureFrames(renderer: Renderer, sim: Simulation, plots: Plots): Promise<FrameCost> {
   const advanceMs: number[] = [];
   const drawMs: number[] = [];
+  const plotsMs: number[] = [];
+  const totalMs: number[] = [];
   const rafIntervalMs: number[] = [];
   const substeps: number[] = [];
   let lastRafMs: number | null = null;
@@ -177,9 +184,13 @@ async function measureFrames(renderer: Renderer, sim: Simulation): Promise<Frame
     const t1 = performance.now();
     renderer.draw(sim);
     const t2 = performance.now();
+    plots.update(sim, rafMs);
+    const t3 = performance.now();
     if (frame >= WARMUP_FRAMES) {
       advanceMs.push(t1 - t0);
       drawMs.push(t2 - t1);
+      plotsMs.push(t3 - t2);
+      totalMs.push(t3 - t0);
       substeps.push(taken);
       if (lastRafMs !== null) rafIntervalMs.push(rafMs - lastRafMs);
     }
@@ -194,10 +205,33 @@ async function measureFrames(renderer: Renderer, sim: Simulation): Promise<Frame
     frameDtSecs: FRAME_DT_SECS,
     advance: stats(advanceMs),
     draw: stats(drawMs),
+    plots: stats(plotsMs),
+    total: stats(totalMs),
     rafIntervalMedianMs: median(rafIntervalMs),
     timerResolutionMs: timerResolutionMs(),
     substepsPerFrameMedian: median(substeps),
   };
+}
+
+async function measureIcon(renderer: Renderer, sim: Simulation): Promise<IconCost> {
+  const composeMs: number[] = [];
+  const drawMs: number[] = [];
+  let markers = 0;
+  for (let i = 0; i < ICON_COMPOSES; i++) {
+    // A new gravity each time: the icon is recomposed, as while the phone tilts.
+    const angleRad = -Math.PI / 2 + 0.01 * (i + 1);
+    sim.setGravity(9.8 * Math.cos(angleRad), 9.8 * Math.sin(angleRad));
+    const t0 = performance.now();
+    markers = renderer.composeIcon(sim, ICON_DURATION_SECS);
+    composeMs.push(performance.now() - t0);
+  }
+  for (let frame = 0; frame < ICON_DRAWS; frame++) {
+    await nextFrame();
+    const t0 = performance.now();
+    renderer.drawIcon();
+    drawMs.push(performance.now() - t0);
+  }
+  return { composes: ICON_COMPOSES, compose: stats(composeMs), draw: stats(drawMs), markers };
 }
 
 function setStatus(text: string, failed = false): void {
@@ -242,6 +276,14 @@ function showTable(results: BenchResults): void {
       `${frameCost.canvasCssWidth}×${frameCost.canvasCssHeight} CSS px, dpr ${frameCost.devicePixelRatio}; ` +
         `rAF interval ${fmt(frameCost.rafIntervalMedianMs)} ms; timer step ${fmt(frameCost.timerResolutionMs)} ms`,
     ]);
+    row(body, ['plots.update (panel open)', line(frameCost.plots), 'charts redrawn every 100 ms']);
+    row(body, ['advance + draw + plots', line(frameCost.total), 'budget 4 ms']);
+  }
+  const { iconCost } = results;
+  if (iconCost !== null) {
+    const line = (s: MsStats): string => `mean ${fmt(s.meanMs)} · median ${fmt(s.medianMs)} · p95 ${fmt(s.p95Ms)} ms`;
+    row(body, ['renderer.composeIcon (new gravity)', line(iconCost.compose), `${iconCost.markers} markers per path`]);
+    row(body, ['renderer.drawIcon', line(iconCost.draw), '']);
   }
 }
 
@@ -250,6 +292,7 @@ async function runBench(): Promise<BenchResults> {
   let backend: BenchResults['backend'] = null;
   let rk4: Rk4Race | null = null;
   let frameCost: FrameCost | null = null;
+  let iconCost: IconCost | null = null;
   try {
     setStatus('Loading WebAssembly…');
     await loadWasm();
@@ -267,19 +310,23 @@ async function runBench(): Promise<BenchResults> {
     backend = renderer.backend();
     renderer.resize(CANVAS_CSS_WIDTH, CANVAS_CSS_HEIGHT, DEVICE_PIXEL_RATIO);
     const sim = new Simulation({}, SEED_STATE[0] ?? NaN, SEED_STATE[1] ?? NaN, 0, 0);
-    frameCost = await measureFrames(renderer, sim);
+    const plots = new Plots(document.getElementById('bench-plots') ?? document.body);
+    plots.details.open = true;
+    frameCost = await measureFrames(renderer, sim, plots);
+    setStatus('Measuring the icon view…');
+    iconCost = await measureIcon(renderer, sim);
     sim.free();
     renderer.free();
     setStatus('Done.');
     if (rk4.shortestTrialMs < MIN_TRIAL_MS) {
       console.warn(`an RK4 trial took ${rk4.shortestTrialMs} ms, under ${MIN_TRIAL_MS} ms`);
     }
-    return { ok: true, error: null, backend, crossOriginIsolated, userAgent: navigator.userAgent, rk4, frameCost };
+    return { ok: true, error: null, backend, crossOriginIsolated, userAgent: navigator.userAgent, rk4, frameCost, iconCost };
   } catch (error) {
     const message = errorMessage(error);
     console.error(`bench failed: ${message}`);
     setStatus(`BENCH FAILED: ${message}`, true);
-    return { ok: false, error: message, backend, crossOriginIsolated, userAgent: navigator.userAgent, rk4, frameCost };
+    return { ok: false, error: message, backend, crossOriginIsolated, userAgent: navigator.userAgent, rk4, frameCost, iconCost };
   }
 }
 

@@ -57,12 +57,26 @@ export interface FrameCost {
   readonly advance: MsStats;
   /** `renderer.draw(sim)`, main thread (WebGPU: encode + submit only; the GPU runs later). */
   readonly draw: MsStats;
+  /** `plots.update(sim)` with the plots panel open (the charts redraw every 100 ms). */
+  readonly plots: MsStats;
+  /** advance + draw + plots in one frame: what the 4 ms budget covers. */
+  readonly total: MsStats;
   /** requestAnimationFrame timestamp to timestamp: the frame rate the browser gave. */
   readonly rafIntervalMedianMs: number;
   /** Smallest step of performance.now() seen: the resolution of every figure above. */
   readonly timerResolutionMs: number;
   /** RK4 sub-steps `advance` took per frame, median. */
   readonly substepsPerFrameMedian: number;
+}
+
+/** The icon view: composing the seed's RK45 run (each time under a new gravity, the worst case
+ * while tilting) and drawing it. */
+export interface IconCost {
+  readonly composes: number;
+  readonly compose: MsStats;
+  readonly draw: MsStats;
+  /** Markers per path of the seed's 1.75 s run. */
+  readonly markers: number;
 }
 
 export interface BenchResults {
@@ -75,4 +89,5 @@ export interface BenchResults {
   readonly userAgent: string;
   readonly rk4: Rk4Race | null;
   readonly frameCost: FrameCost | null;
+  readonly iconCost: IconCost | null;
 }

@@ -17,6 +17,8 @@ export class IconPanel {
   private readonly duration = byId('icon-duration', HTMLInputElement);
   private readonly markers = byId('icon-markers', HTMLElement);
   private readonly exportButtons = EXPORT_SIDES_PX.map((side) => byId(`btn-icon-${side}`, HTMLButtonElement));
+  /** Exports asked for and not finished: the buttons wait until none is left. */
+  private exporting = 0;
 
   constructor(commands: CommandQueue) {
     this.duration.value = String(SEED_ICON_DURATION_SECS);
@@ -29,7 +31,12 @@ export class IconPanel {
       commands.push({ kind: 'iconDuration', secs: text === '' ? Number.NaN : Number(text) });
     });
     EXPORT_SIDES_PX.forEach((sidePx, i) =>
-      this.exportButtons[i]?.addEventListener('click', () => commands.push({ kind: 'exportIcon', sidePx })),
+      this.exportButtons[i]?.addEventListener('click', () => {
+        // Disabled at once, so a double click saves one file.
+        this.exporting += 1;
+        this.setButtonsDisabled(true);
+        commands.push({ kind: 'exportIcon', sidePx });
+      }),
     );
   }
 
@@ -45,9 +52,20 @@ export class IconPanel {
     this.duration.setAttribute('aria-invalid', 'true');
   }
 
-  /** An export is running: its buttons wait. */
-  setExporting(exporting: boolean): void {
-    for (const button of this.exportButtons) button.disabled = exporting;
+  /** Back to the seed's run length. */
+  resetDuration(): void {
+    this.duration.value = String(SEED_ICON_DURATION_SECS);
+    this.acceptDuration(SEED_ICON_DURATION_SECS);
+  }
+
+  /** An export asked for by a click has ended (saved or refused). */
+  exportDone(): void {
+    this.exporting = Math.max(0, this.exporting - 1);
+    if (this.exporting === 0) this.setButtonsDisabled(false);
+  }
+
+  private setButtonsDisabled(disabled: boolean): void {
+    for (const button of this.exportButtons) button.disabled = disabled;
   }
 
   /** Reflects the state in the widgets (each frame; cheap when unchanged). */
@@ -56,6 +74,7 @@ export class IconPanel {
     setText(this.toggle, showing ? 'Back to live' : 'Show icon');
     const pressed = String(showing);
     if (this.toggle.getAttribute('aria-pressed') !== pressed) this.toggle.setAttribute('aria-pressed', pressed);
-    setText(this.markers, markersPerPath === null ? '' : `${markersPerPath} steps`);
+    // Only the shown picture's count: in the live view it could be an older run's.
+    setText(this.markers, !showing || markersPerPath === null ? '' : `${markersPerPath} steps`);
   }
 }

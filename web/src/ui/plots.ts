@@ -6,7 +6,8 @@
 // The drift says whether the integrator is honest, so only what the integrator did moves it:
 // a change of gravity adds or takes exactly the potential energy of the step (measured by the
 // loop, `gravityWork`), and the baseline moves by that amount; holding the pendulum or editing
-// its constants restarts the baseline. Each is said in a note.
+// its constants or damping restarts the baseline. Each is said in a note, and so is damping
+// while it is on (then the drift includes what it dissipates).
 //
 // Cost: `update` runs every frame (a few array writes); the charts and read-out are redrawn at
 // most every UPDATE_MS and only while the panel is open. Samples live in preallocated
@@ -34,6 +35,7 @@ export const BASELINE_NOTES = {
   gravity: 'gravity changed: the baseline moved by the work it did',
   held: 'baseline restarted: the pendulum was held',
   params: 'baseline restarted: the constants changed',
+  damped: 'damping is on: the drift includes what it dissipates',
 } as const;
 type BaselineReason = keyof typeof BASELINE_NOTES;
 
@@ -64,10 +66,11 @@ class Column {
   readonly data = new Float64Array(CAPACITY * 2);
 }
 
-/** The link constants, to notice an edit (gravity is left out: it is accounted for as work). */
-function linkKey(params: unknown): string {
+/** The link constants and damping, to notice an edit (gravity is left out: it is accounted for as work). */
+function linkKey(sim: Simulation): string {
+  const params = sim.params() as unknown;
   const record = (typeof params === 'object' && params !== null ? params : {}) as Record<string, unknown>;
-  return PARAM_KEYS.map((key) => String(record[key])).join(',');
+  return `${PARAM_KEYS.map((key) => String(record[key])).join(',')}|${sim.damping().join(',')}`;
 }
 
 export class Plots {
@@ -164,7 +167,7 @@ export class Plots {
     const tSecs = state[0] ?? NaN;
     if (sim !== this.paramsSim) {
       this.paramsSim = sim;
-      this.linkParams = linkKey(sim.params());
+      this.linkParams = linkKey(sim);
       this.clear();
     }
     if (this.end > this.begin && tSecs < this.t.data[this.end - 1]!) this.clear();
@@ -176,7 +179,7 @@ export class Plots {
 
     if (!this.details.open || nowMs - this.lastUpdateMs < UPDATE_MS) return;
     this.lastUpdateMs = nowMs;
-    const links = linkKey(sim.params());
+    const links = linkKey(sim);
     if (links !== this.linkParams) {
       this.linkParams = links;
       this.restart('params', nowMs);
@@ -190,7 +193,14 @@ export class Plots {
     const base = this.baselineJ;
     const drift = base !== null && Math.abs(base) > 1e-12 ? ((energyJ - base) / Math.abs(base)) * 100 : NaN;
     this.out.drift.textContent = formatDrift(drift);
-    this.note.hidden = nowMs >= this.noteUntilMs;
+    if (nowMs >= this.noteUntilMs && sim.damping().some((c) => c !== 0)) {
+      // Damping takes energy on purpose: say so for as long as it is on.
+      this.say('damped', nowMs);
+      this.noteUntilMs = nowMs;
+      this.note.hidden = false;
+    } else {
+      this.note.hidden = nowMs >= this.noteUntilMs;
+    }
   }
 
   private restart(reason: BaselineReason, nowMs: number): void {
