@@ -126,6 +126,28 @@ test('a shared link opened in a fresh page reproduces the run', async ({ app, pa
   await fresh.close();
 });
 
+test('a link carries the view: the icon view and its run length open as shared', async ({ app, page, context, expectedBackend }) => {
+  await app.waitFrames(1);
+  await page.locator('#btn-icon').click();
+  const duration = page.locator('#icon-duration');
+  await duration.fill('2.5');
+  await duration.press('Enter');
+  await expect(page.locator('#icon-markers')).toHaveText(/^\d+ steps$/);
+  await page.locator('#btn-share').click();
+  const hash = await page.evaluate(() => location.hash);
+  expect(hash).toContain('view=icon');
+  expect(hash).toContain('icon_run=2.5');
+
+  const fresh = await context.newPage();
+  await openApp(fresh, expectedBackend, { path: `/${hash}` });
+  await expect(fresh.locator('#btn-icon')).toHaveAttribute('aria-pressed', 'true');
+  await expect(fresh.locator('#icon-duration')).toHaveValue('2.5');
+  // The same run under the same gravity: the same solver steps.
+  await expect(fresh.locator('#icon-markers')).toHaveText((await page.locator('#icon-markers').textContent()) ?? '');
+  await expect(fresh.locator('#message')).toBeHidden();
+  await fresh.close();
+});
+
 test('a hostile hash is refused with a notice, nothing is injected, the defaults are used', async ({ open, page }) => {
   const dialogs: string[] = [];
   page.on('dialog', (dialog) => {
@@ -147,9 +169,16 @@ test('a hostile hash is refused with a notice, nothing is injected, the defaults
 
   // Out-of-range view settings and an over-long hash are refused too.
   await page.goto('about:blank'); // a fresh load, not a same-document hash change
-  const ranged = await open({ path: '/#rate=5&g=Infinity&omega_a=1e9&theta_a=0x10&preset=pluto' });
+  const ranged = await open({
+    path: '/#rate=5&g=Infinity&omega_a=1e9&theta_a=0x10&preset=pluto&view=%3Cb%3Eicon%3C%2Fb%3E&icon_run=99',
+  });
   for (const key of ['rate', 'g', 'omega_a', 'theta_a', 'preset']) await expect(message).toContainText(key);
+  await expect(message).toContainText('view: must be live or icon');
+  await expect(message).toContainText('icon_run: must be > 0 and at most 60 s (got 99)');
+  expect(await page.locator('#message *').count()).toBe(0);
   await expect(page.locator('#time-rate')).toHaveValue('1');
+  await expect(page.locator('#btn-icon')).toHaveAttribute('aria-pressed', 'false');
+  await expect(page.locator('#icon-duration')).toHaveValue('1.75');
   await ranged.resetPausedToSeed();
   await page.goto('about:blank');
   await open({ path: `/#l_a=0.3&${'x'.repeat(2100)}` });

@@ -1,9 +1,10 @@
 // The icon view inside the frame loop: compose the seed's icon figure for the running
 // simulation (at most every RECOMPOSE_MS while its gravity or parameters move), draw it on
 // the canvas, and save it as a PNG drawn offscreen by the same renderer.
-import type { Renderer, Simulation } from './loader';
+import type { Renderer } from './loader';
 import { errorMessage } from './model';
 import { download } from './ui/download';
+import type { Session } from './session';
 import type { IconPanel } from './ui/icon-panel';
 import type { StatusView } from './ui/status';
 
@@ -40,34 +41,30 @@ export class IconView {
     private readonly status: StatusView,
   ) {}
 
-  /** True while the canvas shows the icon. */
-  get showing(): boolean {
-    return this.panel.view === 'icon';
-  }
-
   /** Draws the icon, recomposed if due; false if there is no picture to draw (the caller draws live). */
-  draw(renderer: Renderer, sim: Simulation, nowMs: number): boolean {
-    if (this.markers === null || nowMs - this.lastComposeMs >= RECOMPOSE_MS) this.compose(renderer, sim, nowMs);
+  draw(renderer: Renderer, session: Session, nowMs: number): boolean {
+    if (this.markers === null || nowMs - this.lastComposeMs >= RECOMPOSE_MS) this.compose(renderer, session, nowMs);
     if (this.markers === null) return false;
     renderer.drawIcon();
     return true;
   }
 
   /** A new run length: kept if the renderer composes with it, refused with a notice otherwise. */
-  setDuration(renderer: Renderer, sim: Simulation, secs: number, nowMs: number): void {
+  setDuration(renderer: Renderer, session: Session, secs: number, nowMs: number): void {
     try {
-      this.markers = renderer.composeIcon(sim, secs);
+      this.markers = renderer.composeIcon(session.sim, secs);
       this.lastComposeMs = nowMs;
-      this.panel.acceptDuration(secs);
+      session.iconRunSecs = secs;
+      this.panel.accepted();
     } catch (error) {
-      this.panel.refuseDuration();
-      this.status.notify(`Icon run refused: ${errorMessage(error)}. Still ${this.panel.durationSecs} s.`);
+      this.panel.refused(session.iconRunSecs);
+      this.status.notify(`Icon run refused: ${errorMessage(error)}. Still ${session.iconRunSecs} s.`);
     }
   }
 
   /** Starts a PNG export of this run's icon; the file downloads when the GPU is done. */
-  export(renderer: Renderer, sim: Simulation, sidePx: number, nowMs: number): void {
-    if (!this.compose(renderer, sim, nowMs)) {
+  export(renderer: Renderer, session: Session, sidePx: number, nowMs: number): void {
+    if (!this.compose(renderer, session, nowMs)) {
       // Never save an older run's picture as this one.
       this.status.notify(`Not saved: ${this.shownError ?? 'the icon could not be composed'}`);
       this.panel.exportDone();
@@ -97,10 +94,10 @@ export class IconView {
   }
 
   /** True if the renderer now holds this run's icon. */
-  private compose(renderer: Renderer, sim: Simulation, nowMs: number): boolean {
+  private compose(renderer: Renderer, session: Session, nowMs: number): boolean {
     this.lastComposeMs = nowMs;
     try {
-      this.markers = renderer.composeIcon(sim, this.panel.durationSecs);
+      this.markers = renderer.composeIcon(session.sim, session.iconRunSecs);
       this.shownError = null;
       return true;
     } catch (error) {

@@ -77,13 +77,13 @@ export class FrameLoop {
     });
     this.guard(() => {
       this.readTilt(wallDtSecs);
-      this.parts.interaction.apply(this.parts.pointer.drain(), renderer, nowMs, !this.parts.icon.showing);
+      this.parts.interaction.apply(this.parts.pointer.drain(), renderer, nowMs, session.view !== 'icon');
       this.steerGravity(nowMs);
       this.advance(wallDtSecs);
       this.parts.trajectory.record(session.sim);
     });
     this.guard(() => {
-      const iconDrawn = this.parts.icon.showing && this.parts.icon.draw(renderer, session.sim, nowMs);
+      const iconDrawn = session.view === 'icon' && this.parts.icon.draw(renderer, session, nowMs);
       if (!iconDrawn) renderer.draw(session.sim);
       this.frames += 1;
       if (this.frames === 1) {
@@ -109,7 +109,7 @@ export class FrameLoop {
     });
     this.guard(() => this.parts.store.maybeSave(() => session.settings(), nowMs));
     this.parts.controls.sync(session, this.tiltSeen);
-    this.parts.icon.panel.sync(this.parts.icon.markers);
+    this.parts.icon.panel.sync(session, this.parts.icon.markers);
     this.parts.wakeLock.want(session.source === 'tilt');
     if (!this.stopped) requestAnimationFrame(this.frame);
   };
@@ -183,7 +183,6 @@ export class FrameLoop {
         this.applySettings(SEED_SETTINGS);
         session.gravityDown();
         session.paused = false;
-        icon.panel.resetDuration();
         break;
       case 'view':
         if (command.view === 'icon') {
@@ -192,13 +191,13 @@ export class FrameLoop {
           if (session.sim.grabbed() !== undefined) session.sim.release();
           icon.invalidate();
         }
-        icon.panel.view = command.view;
+        session.view = command.view;
         break;
       case 'iconDuration':
-        icon.setDuration(renderer, session.sim, command.secs, nowMs);
+        icon.setDuration(renderer, session, command.secs, nowMs);
         break;
       case 'exportIcon':
-        icon.export(renderer, session.sim, command.sidePx, nowMs);
+        icon.export(renderer, session, command.sidePx, nowMs);
         break;
     }
   }

@@ -3,6 +3,7 @@
 import { DOWN, STANDARD_GRAVITY_MPS2, rotateVec, unitOr, type Vec2 } from './gravity';
 import { Simulation } from './loader';
 import { readLinkParams, type LinkParams } from './model';
+import type { CanvasView } from './commands';
 import type { Preset } from './presets';
 import { SEED_SETTINGS, settingsFromPreset, type Settings } from './settings';
 
@@ -27,10 +28,15 @@ export class Session {
   tiltGravity: Vec2 | null = null;
   dampingA = 0;
   dampingB = 0;
+  /** What the canvas shows. */
+  view: CanvasView = 'live';
+  /** The icon's run length the renderer last accepted, s. */
+  iconRunSecs: number;
 
   constructor(settings: Settings = SEED_SETTINGS) {
     this.presetId = settings.presetId;
     this.gMagMps2 = settings.gMagMps2;
+    this.iconRunSecs = settings.iconRunSecs;
     this.initialState = Session.stateOf(settings);
     this.sim = Session.build(settings, this.gravity());
     this.adoptView(settings);
@@ -62,6 +68,8 @@ export class Session {
     this.dampingB = settings.dampingB;
     this.timeRate = settings.timeRate;
     this.invertAxes = settings.invertAxes;
+    this.view = settings.view;
+    this.iconRunSecs = settings.iconRunSecs;
   }
 
   /** The gravity the simulation should have now, m/s², physics axes. */
@@ -92,10 +100,12 @@ export class Session {
       dampingB: this.dampingB,
       timeRate: this.timeRate,
       invertAxes: this.invertAxes,
+      view: this.view,
+      iconRunSecs: this.iconRunSecs,
     };
   }
 
-  /** A preset's scenario; damping, time rate and axes stay as they are. */
+  /** A preset's scenario; damping, time rate, axes and the view stay as they are. */
   applyPreset(preset: Preset): void {
     this.applySettings(settingsFromPreset(preset, this.settings()));
   }

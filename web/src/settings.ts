@@ -1,7 +1,9 @@
 // The settings a link or localStorage carries: model constants, initial state, |g|, damping,
-// preset id, time rate, inverted tilt axes; and the one strict validator both go through.
+// preset id, time rate, inverted tilt axes, what the canvas shows (live or the icon) and the
+// icon's run length; and the one strict validator both go through.
 // Model constants and damping are checked by the wasm `Simulation` itself (its errors name the
 // field); the rest against the ranges below. A refused entry is dropped and reported by key.
+import type { CanvasView } from './commands';
 import { Simulation } from './loader';
 import { PARAM_KEYS, errorMessage, type LinkParams, type ParamKey } from './model';
 import { DEFAULT_PRESET, presetById, type Preset } from './presets';
@@ -21,10 +23,14 @@ export interface Settings {
   /** Simulated seconds per wall-clock second. */
   readonly timeRate: number;
   readonly invertAxes: boolean;
+  /** What the canvas shows: the live pendulum or the seed's icon figure of this run. */
+  readonly view: CanvasView;
+  /** How long a run the icon draws, s. */
+  readonly iconRunSecs: number;
 }
 
 const STATE_KEYS = ['theta_a', 'theta_b', 'omega_a', 'omega_b'] as const;
-export const SETTING_KEYS = [...PARAM_KEYS, ...STATE_KEYS, 'g', 'c_a', 'c_b', 'preset', 'rate', 'invert'] as const;
+export const SETTING_KEYS = [...PARAM_KEYS, ...STATE_KEYS, 'g', 'c_a', 'c_b', 'preset', 'rate', 'invert', 'view', 'icon_run'] as const;
 export type SettingKey = (typeof SETTING_KEYS)[number];
 /** The flat form written to the hash and to storage. */
 export type SettingsRecord = Record<SettingKey, number | string>;
@@ -35,6 +41,10 @@ export const G_MAG_MAX_MPS2 = 50;
 export const OMEGA_MAX_RADPS = 1000;
 /** Angles only need to be finite; this keeps them out of float64's coarse range. */
 export const THETA_MAX_RAD = 1e6;
+/** The seed's run: `solve_ivp(ode, [0, 1.75], …)`. */
+export const SEED_ICON_RUN_SECS = 1.75;
+/** The renderer's own limit (twolinks-render `ICON_MAX_DURATION_SECS`), which it also enforces. */
+export const ICON_RUN_MAX_SECS = 60;
 /** No number needs more characters than this. */
 const VALUE_MAX_CHARS = 40;
 /** A plain decimal: no hex, no "Infinity", no spaces. */
@@ -53,6 +63,8 @@ export function settingsFromPreset(preset: Preset, base?: Settings): Settings {
     dampingB: base?.dampingB ?? 0,
     timeRate: base?.timeRate ?? 1,
     invertAxes: base?.invertAxes ?? false,
+    view: base?.view ?? 'live',
+    iconRunSecs: base?.iconRunSecs ?? SEED_ICON_RUN_SECS,
   };
 }
 
@@ -71,6 +83,8 @@ export function toRecord(s: Settings): SettingsRecord {
     preset: s.presetId,
     rate: s.timeRate,
     invert: s.invertAxes ? 1 : 0,
+    view: s.view,
+    icon_run: s.iconRunSecs,
   };
 }
 
@@ -147,6 +161,11 @@ export function parseSettings(entries: ReadonlyArray<readonly [string, unknown]>
       else problems.push('invert: must be 0 or 1');
       continue;
     }
+    if (key === 'view') {
+      if (raw === 'live' || raw === 'icon') out.view = raw;
+      else problems.push('view: must be live or icon');
+      continue;
+    }
     const value = readNumber(raw);
     if (typeof value === 'string') {
       problems.push(`${key}: ${value}`);
@@ -180,6 +199,10 @@ export function parseSettings(entries: ReadonlyArray<readonly [string, unknown]>
           problem = inRange(value, TIME_RATE_MIN, TIME_RATE_MAX, '×');
           if (problem === null) out.timeRate = value;
           break;
+        case 'icon_run':
+          problem = value > 0 && value <= ICON_RUN_MAX_SECS ? null : `must be > 0 and at most ${ICON_RUN_MAX_SECS} s (got ${value})`;
+          if (problem === null) out.iconRunSecs = value;
+          break;
       }
     }
     if (problem !== null) problems.push(`${key}: ${problem}`);
@@ -189,7 +212,8 @@ export function parseSettings(entries: ReadonlyArray<readonly [string, unknown]>
   const whole = checkWhole(links, out);
   if (whole !== null) {
     problems.push(`model constants and state together: ${whole}; the preset's used`);
-    return { settings: { ...base, timeRate: out.timeRate, invertAxes: out.invertAxes, gMagMps2: out.gMagMps2 }, problems };
+    const { timeRate, invertAxes, gMagMps2, view, iconRunSecs } = out;
+    return { settings: { ...base, timeRate, invertAxes, gMagMps2, view, iconRunSecs }, problems };
   }
   return { settings: out, problems };
 }
