@@ -98,6 +98,15 @@ test('the icon view draws the seed figure for this run, and "Back to live" retur
   const live = await canvasImage(app);
   const centre = pixel(live, width / 2, height / 2);
   expect(near(centre, MOON_SHADOW, 6), `no shadow at the pivot in the live view: ${centre}`).toBe(false);
+
+  // The I key toggles the view too.
+  await app.blur();
+  await page.keyboard.press('i');
+  await expect(page.locator('#btn-icon')).toHaveAttribute('aria-pressed', 'true');
+  const again = await canvasImage(app);
+  expect(near(pixel(again, width / 2, height / 2), MOON_SHADOW, 6), 'the icon again').toBe(true);
+  await page.keyboard.press('I');
+  await expect(page.locator('#btn-icon')).toHaveAttribute('aria-pressed', 'false');
 });
 
 test('PNG 512 and PNG 1024: real PNGs of the icon, the same picture as `twolinks icon`', async ({ app, page }) => {

@@ -18,6 +18,8 @@ export type Command =
   | { readonly kind: 'resetToSeed' }
   /** The canvas shows the live pendulum or the seed's icon figure of this run. */
   | { readonly kind: 'view'; readonly view: CanvasView }
+  /** The other view than the one shown (the Icon button, the I key). */
+  | { readonly kind: 'toggleView' }
   /** A new length for the icon's run, s (checked by the renderer; refused values change nothing). */
   | { readonly kind: 'iconDuration'; readonly secs: number }
   /** Save the icon as a `sidePx` square PNG. */

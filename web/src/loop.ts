@@ -193,6 +193,9 @@ export class FrameLoop {
         }
         session.view = command.view;
         break;
+      case 'toggleView':
+        this.apply({ kind: 'view', view: session.view === 'icon' ? 'live' : 'icon' }, nowMs);
+        break;
       case 'iconDuration':
         icon.setDuration(renderer, session, command.secs, nowMs);
         break;

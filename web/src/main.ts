@@ -145,7 +145,7 @@ async function main(): Promise<void> {
     status,
     trajectory,
     plots,
-    icon: new IconView(new IconPanel(commands, () => session), status),
+    icon: new IconView(new IconPanel(commands), status),
     store,
     onFirstFrame: () => testApi.resolveReady(),
   });

@@ -10,6 +10,8 @@ const COMMANDS: Readonly<Record<string, Command>> = {
   R: { kind: 'reset' },
   c: { kind: 'clearTrace' },
   C: { kind: 'clearTrace' },
+  i: { kind: 'toggleView' },
+  I: { kind: 'toggleView' },
   // Left swings gravity toward −x (clockwise from "down"), right toward +x.
   ArrowLeft: { kind: 'rotateGravity', angleDeg: -ROTATE_STEP_DEG },
   ArrowRight: { kind: 'rotateGravity', angleDeg: ROTATE_STEP_DEG },

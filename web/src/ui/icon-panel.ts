@@ -18,10 +18,8 @@ export class IconPanel {
   /** The run length the field last showed, to notice a change from a link or a reset. */
   private shownSecs: number | null = null;
 
-  constructor(commands: CommandQueue, session: () => Session) {
-    this.toggle.addEventListener('click', () =>
-      commands.push({ kind: 'view', view: session().view === 'icon' ? 'live' : 'icon' }),
-    );
+  constructor(commands: CommandQueue) {
+    this.toggle.addEventListener('click', () => commands.push({ kind: 'toggleView' }));
     this.duration.addEventListener('change', () => {
       // An empty or non-numeric field reaches the renderer as NaN and is refused by name.
       const text = this.duration.value.trim();
