@@ -62,6 +62,22 @@ test('turning gravity moves the energy baseline by its work and says so; the dri
   expect(Math.abs(await drift(page))).toBeLessThan(0.01);
 });
 
+test('a gravity change moves the baseline, never restarts it: the loss so far stays in the drift', async ({ app, page }) => {
+  await expect(page.locator('#plots .uplot')).toHaveCount(3);
+  // Damping makes a drift that a restart would wipe out and a moved baseline keeps.
+  await page.locator('#param-c_a').fill('0.002');
+  await poll(() => drift(page), { timeout: 15_000 }).toBeLessThan(-0.1);
+  // Paused, energy stands still: only the gravity step can move the read-out (redrawn at 10 Hz).
+  await app.pause();
+  await app.waitFrames(10);
+  const before = await drift(page);
+  await app.blur();
+  await page.keyboard.press('ArrowRight');
+  await expect(page.locator(NOTE)).toHaveText('gravity changed: the baseline moved by the work it did');
+  await app.waitFrames(10);
+  expect(await drift(page), 'the loss so far stays').toBeLessThan(before / 2);
+});
+
 test('under tilt, gravity changes every frame and the drift still measures the integrator alone', async ({ app, page }) => {
   await expect(page.locator('#plots .uplot')).toHaveCount(3);
   // Sweep the phone's tilt for 3 s of simulated time: gravity turns every frame (low-pass).

@@ -129,6 +129,10 @@ test('a shared link opened in a fresh page reproduces the run', async ({ app, pa
 test('a link carries the view: the icon view and its run length open as shared', async ({ app, page, context, expectedBackend }) => {
   await app.waitFrames(1);
   await page.locator('#btn-icon').click();
+  const markers = async (p: Page): Promise<number> =>
+    Number.parseInt((await p.locator('#icon-markers').textContent()) ?? '', 10);
+  await poll(() => markers(page)).toBeGreaterThan(0);
+  const seedSteps = await markers(page); // the seed's 1.75 s
   const duration = page.locator('#icon-duration');
   await duration.fill('2.5');
   await duration.press('Enter');
@@ -142,7 +146,8 @@ test('a link carries the view: the icon view and its run length open as shared',
   await openApp(fresh, expectedBackend, { path: `/${hash}` });
   await expect(fresh.locator('#btn-icon')).toHaveAttribute('aria-pressed', 'true');
   await expect(fresh.locator('#icon-duration')).toHaveValue('2.5');
-  // The same run under the same gravity: the same solver steps.
+  // The same run under the same gravity: the same solver steps, more than the seed's 1.75 s.
+  await poll(() => markers(fresh)).toBeGreaterThan(seedSteps);
   await expect(fresh.locator('#icon-markers')).toHaveText((await page.locator('#icon-markers').textContent()) ?? '');
   await expect(fresh.locator('#message')).toBeHidden();
   await fresh.close();
