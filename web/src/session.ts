@@ -5,7 +5,7 @@ import { Simulation } from './loader';
 import { readLinkParams, type LinkParams } from './model';
 import type { CanvasView } from './commands';
 import type { Preset } from './presets';
-import { SEED_SETTINGS, settingsFromPreset, type Settings } from './settings';
+import { SEED_ICON_RUN_SECS, SEED_SETTINGS, settingsFromPreset, type Settings } from './settings';
 
 export type GravitySource = 'tilt' | 'pointer' | 'fixed';
 
@@ -31,12 +31,11 @@ export class Session {
   /** What the canvas shows. */
   view: CanvasView = 'live';
   /** The icon's run length the renderer last accepted, s. */
-  iconRunSecs: number;
+  iconRunSecs = SEED_ICON_RUN_SECS;
 
   constructor(settings: Settings = SEED_SETTINGS) {
     this.presetId = settings.presetId;
     this.gMagMps2 = settings.gMagMps2;
-    this.iconRunSecs = settings.iconRunSecs;
     this.initialState = Session.stateOf(settings);
     this.sim = Session.build(settings, this.gravity());
     this.adoptView(settings);

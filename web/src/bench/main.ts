@@ -5,6 +5,7 @@ import './bench.css';
 import { Renderer, Simulation, loadWasm, rk4Steps } from '../loader';
 import { errorMessage } from '../model';
 import { SEED_PARAMS, SeedModel, rk4StepsTs } from './rk4';
+import { SEED_ICON_RUN_SECS } from '../settings';
 import { Plots } from '../ui/plots';
 import type { BenchResults, FrameCost, IconCost, MsStats, Rk4Check, Rk4Race, Rk4Timing } from './results';
 
@@ -28,8 +29,6 @@ const MEASURED_FRAMES = 300;
 const FRAME_DT_SECS = 1 / 60;
 const ICON_COMPOSES = 20;
 const ICON_DRAWS = 60;
-/** The seed's icon run, s. */
-const ICON_DURATION_SECS = 1.75;
 const CANVAS_CSS_WIDTH = 800;
 const CANVAS_CSS_HEIGHT = 600;
 /** Fixed so runs on different screens draw the same number of pixels. */
@@ -222,7 +221,7 @@ async function measureIcon(renderer: Renderer, sim: Simulation): Promise<IconCos
     const angleRad = -Math.PI / 2 + 0.01 * (i + 1);
     sim.setGravity(9.8 * Math.cos(angleRad), 9.8 * Math.sin(angleRad));
     const t0 = performance.now();
-    markers = renderer.composeIcon(sim, ICON_DURATION_SECS);
+    markers = renderer.composeIcon(sim, SEED_ICON_RUN_SECS);
     composeMs.push(performance.now() - t0);
   }
   for (let frame = 0; frame < ICON_DRAWS; frame++) {
@@ -243,6 +242,7 @@ function setStatus(text: string, failed = false): void {
 
 const fmt = (value: number, digits = 3): string =>
   Number.isFinite(value) ? value.toPrecision(digits) : String(value);
+const line = (s: MsStats): string => `mean ${fmt(s.meanMs)} · median ${fmt(s.medianMs)} · p95 ${fmt(s.p95Ms)} ms`;
 const fmtRate = (stepsPerSec: number): string => `${(stepsPerSec / 1e6).toFixed(2)} M steps/s`;
 
 function row(table: HTMLTableSectionElement, cells: readonly string[]): void {
@@ -268,7 +268,6 @@ function showTable(results: BenchResults): void {
   }
   if (frameCost !== null) {
     const { advance, draw } = frameCost;
-    const line = (s: MsStats): string => `mean ${fmt(s.meanMs)} · median ${fmt(s.medianMs)} · p95 ${fmt(s.p95Ms)} ms`;
     row(body, ['sim.advance(1/60)', line(advance), `${frameCost.substepsPerFrameMedian} sub-steps/frame`]);
     row(body, [
       'renderer.draw',
@@ -281,7 +280,6 @@ function showTable(results: BenchResults): void {
   }
   const { iconCost } = results;
   if (iconCost !== null) {
-    const line = (s: MsStats): string => `mean ${fmt(s.meanMs)} · median ${fmt(s.medianMs)} · p95 ${fmt(s.p95Ms)} ms`;
     row(body, ['renderer.composeIcon (new gravity)', line(iconCost.compose), `${iconCost.markers} markers per path`]);
     row(body, ['renderer.drawIcon', line(iconCost.draw), '']);
   }

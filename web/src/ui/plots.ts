@@ -67,10 +67,9 @@ class Column {
 }
 
 /** The link constants and damping, to notice an edit (gravity is left out: it is accounted for as work). */
-function linkKey(sim: Simulation): string {
-  const params = sim.params() as unknown;
+function linkKey(params: unknown, damping: ArrayLike<number>): string {
   const record = (typeof params === 'object' && params !== null ? params : {}) as Record<string, unknown>;
-  return `${PARAM_KEYS.map((key) => String(record[key])).join(',')}|${sim.damping().join(',')}`;
+  return `${PARAM_KEYS.map((key) => String(record[key])).join(',')}|${Array.from(damping).join(',')}`;
 }
 
 export class Plots {
@@ -167,7 +166,7 @@ export class Plots {
     const tSecs = state[0] ?? NaN;
     if (sim !== this.paramsSim) {
       this.paramsSim = sim;
-      this.linkParams = linkKey(sim);
+      this.linkParams = linkKey(sim.params(), sim.damping());
       this.clear();
     }
     if (this.end > this.begin && tSecs < this.t.data[this.end - 1]!) this.clear();
@@ -179,28 +178,25 @@ export class Plots {
 
     if (!this.details.open || nowMs - this.lastUpdateMs < UPDATE_MS) return;
     this.lastUpdateMs = nowMs;
-    const links = linkKey(sim);
+    const damping = sim.damping();
+    const [energyJ = NaN, kineticJ = NaN, potentialJ = NaN] = sim.energies();
+    const links = linkKey(sim.params(), damping);
     if (links !== this.linkParams) {
       this.linkParams = links;
       this.restart('params', nowMs);
-      this.baselineJ = sim.energy();
+      this.baselineJ = energyJ;
     }
     this.draw();
-    const [energyJ = NaN, kineticJ = NaN, potentialJ = NaN] = sim.energies();
     this.out.total.textContent = `${energyJ.toFixed(5)} J`;
     this.out.kinetic.textContent = `${kineticJ.toFixed(5)} J`;
     this.out.potential.textContent = `${potentialJ.toFixed(5)} J`;
     const base = this.baselineJ;
     const drift = base !== null && Math.abs(base) > 1e-12 ? ((energyJ - base) / Math.abs(base)) * 100 : NaN;
     this.out.drift.textContent = formatDrift(drift);
-    if (nowMs >= this.noteUntilMs && sim.damping().some((c) => c !== 0)) {
-      // Damping takes energy on purpose: say so for as long as it is on.
-      this.say('damped', nowMs);
-      this.noteUntilMs = nowMs;
-      this.note.hidden = false;
-    } else {
-      this.note.hidden = nowMs >= this.noteUntilMs;
-    }
+    const noted = nowMs < this.noteUntilMs;
+    // Damping takes energy on purpose: say so for as long as it is on (other notes first).
+    if (!noted && damping.some((c) => c !== 0)) this.showNote('damped');
+    this.note.hidden = !noted && damping.every((c) => c === 0);
   }
 
   private restart(reason: BaselineReason, nowMs: number): void {
@@ -208,10 +204,15 @@ export class Plots {
     this.say(reason, nowMs);
   }
 
+  /** Shows `reason`'s note for NOTE_MS. */
   private say(reason: BaselineReason, nowMs: number): void {
+    this.showNote(reason);
+    this.noteUntilMs = nowMs + NOTE_MS;
+  }
+
+  private showNote(reason: BaselineReason): void {
     this.note.textContent = BASELINE_NOTES[reason];
     this.note.dataset['reason'] = reason;
-    this.noteUntilMs = nowMs + NOTE_MS;
   }
 
   private push(state: ArrayLike<number>): void {
@@ -277,13 +278,14 @@ function axis(label: string): uPlot.Axis {
   };
 }
 
+/** What every chart here shares: no cursor, a static legend, unaligned (smooth) lines. */
+function chartBase(width: number, height: number): Pick<uPlot.Options, 'width' | 'height' | 'pxAlign' | 'cursor' | 'legend'> {
+  return { width, height, pxAlign: false, cursor: { show: false }, legend: { live: false } };
+}
+
 function timeChart(width: number, unit: string, labels: readonly [string, string]): uPlot.Options {
   return {
-    width,
-    height: CHART_HEIGHT,
-    pxAlign: false,
-    cursor: { show: false },
-    legend: { live: false },
+    ...chartBase(width, CHART_HEIGHT),
     scales: {
       x: {
         time: false,
@@ -327,11 +329,7 @@ function padded(_u: uPlot, min: number, max: number): uPlot.Range.MinMax {
 function phaseChart(width: number, pair: PhasePair): uPlot.Options {
   return {
     mode: 2,
-    width,
-    height: PHASE_HEIGHT,
-    pxAlign: false,
-    cursor: { show: false },
-    legend: { live: false },
+    ...chartBase(width, PHASE_HEIGHT),
     scales: {
       x: { time: false, auto: true, range: padded },
       y: { auto: true, range: padded },
