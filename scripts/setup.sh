@@ -100,3 +100,13 @@ then
   python3 -m pip install -q --disable-pip-version-check -r tests/reference/requirements.txt \
     || fail "pip could not install tests/reference/requirements.txt"
 fi
+
+# --- Other browser engines for tests/engines (WebKitGTK and Firefox ESR through W3C WebDriver) -
+# WebKitWebDriver + MiniBrowser, Firefox ESR, and Xvfb for both (headless Firefox has no WebGL2
+# here); geckodriver is not packaged in Debian 12, so cargo builds it. See tests/engines/README.md.
+apt_install webkit2gtk-driver firefox-esr xvfb
+if ! command -v geckodriver >/dev/null; then
+  say "installing geckodriver (about 4 min)"
+  cargo install -q geckodriver --locked || fail "cargo install geckodriver failed"
+fi
+# --- end of the tests/engines block ---------------------------------------------------------

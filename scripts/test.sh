@@ -20,3 +20,5 @@ echo "== production build (wasm, tsc, vite)"
 bash scripts/build-web.sh
 echo "== browser tests (Playwright: webgpu and webgl2 projects)"
 CI=1 npx playwright test
+echo "== browser tests on WebKit and Firefox (W3C WebDriver: tests/engines)"
+bash tests/engines/run.sh

@@ -1,0 +1,45 @@
+// What the engine tests read in the page: the app's `window.twolinks` (web/src/test-api.ts,
+// restated here so this suite type-checks without the wasm bindings) and the probe's error list
+// (serve.ts).
+export interface PendulumState {
+  readonly t: number;
+  readonly thetaA: number;
+  readonly thetaB: number;
+  readonly omegaA: number;
+  readonly omegaB: number;
+  readonly energy: number;
+}
+
+export interface Vec2 {
+  readonly x: number;
+  readonly y: number;
+}
+
+export interface ScreenPoints {
+  readonly pivot: Vec2;
+  readonly aEnd: Vec2;
+  readonly bEnd: Vec2;
+}
+
+export interface TwoLinksTestApi {
+  readonly ready: Promise<void>;
+  readonly backend: 'webgpu' | 'webgl2' | null;
+  state(): PendulumState;
+  gravity(): Vec2;
+  points(): ScreenPoints;
+  readonly frames: number;
+  trajectory(): number[][];
+}
+
+declare global {
+  interface Window {
+    readonly twolinks?: TwoLinksTestApi;
+    /** Filled by /__engines/probe.js from before the app's first script. */
+    readonly __enginesErrors?: string[];
+    /** Set by the harness: how `twolinks.ready` settled ('ready' or 'failed: …'). */
+    __enginesReady?: string;
+    /** Set by the tilt test: the sample a synthetic sensor keeps sending, and its timer. */
+    __enginesMotion?: { x: number; y: number; z: number };
+    __enginesMotionTimer?: number | undefined;
+  }
+}

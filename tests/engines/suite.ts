@@ -1,0 +1,357 @@
+// The cross-engine checks, the same on every engine (webkit.test.ts, firefox.test.ts): load,
+// physics, tilt (or what the page says without a motion sensor), mouse steering and grabbing, a
+// shared link, and a screenshot of the rainbow trace. Each test opens the app afresh and fails
+// on any error the probe recorded in the page.
+import assert from 'node:assert/strict';
+import { mkdirSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { after, before, describe, it } from 'node:test';
+import { HUE_SECTORS } from '../e2e/png.js';
+import { App, SEED, angleBetweenDeg, baseUrl, distance, poll, startSession, type Browser, type Engine } from './harness.js';
+import type { Vec2 } from './page.js';
+
+/** Generous: WebKit draws about 7 frames a second here (software GL), Firefox about 35. */
+const TEST_TIMEOUT_MS = 240_000;
+const RESULTS_DIR = join(process.cwd(), 'test-results', 'engines');
+
+function saveArtifact(name: string, data: Buffer | string): string {
+  mkdirSync(RESULTS_DIR, { recursive: true });
+  const path = join(RESULTS_DIR, name);
+  writeFileSync(path, data);
+  return path;
+}
+
+const slug = (text: string): string => text.replace(/[^a-z0-9]+/gi, '-').replace(/^-|-$/g, '').toLowerCase();
+
+/**
+ * Declares one test: `body` runs on a fresh session's app, then the page must have recorded no
+ * error. On failure a screenshot of the page is kept in test-results/engines/.
+ */
+function check(engineName: string, getApp: () => App, name: string, body: (app: App) => Promise<void>): void {
+  it(name, { timeout: TEST_TIMEOUT_MS }, async () => {
+    const app = getApp();
+    try {
+      await body(app);
+      await app.expectNoErrors();
+    } catch (error) {
+      try {
+        const shot = await app.browser.takeScreenshot();
+        const path = saveArtifact(`${engineName}-${slug(name)}-failed.png`, Buffer.from(shot, 'base64'));
+        console.error(`  (screenshot of the failure: ${path})`);
+      } catch {
+        // no screenshot: the session itself may be gone
+      }
+      throw error;
+    } finally {
+      await app.releaseMouse().catch(() => undefined);
+    }
+  });
+}
+
+/** Sets the time-rate slider as a user's drag does (an input event). */
+async function setRate(app: App, rate: number): Promise<void> {
+  await app.browser.execute((value: number) => {
+    const input = document.getElementById('time-rate');
+    if (!(input instanceof HTMLInputElement)) throw new Error('#time-rate is not an input');
+    input.value = String(value);
+    input.dispatchEvent(new Event('input', { bubbles: true }));
+  }, rate);
+}
+
+/** Picks a preset in the select as a user does (a change event). */
+async function choosePreset(app: App, id: string): Promise<void> {
+  await app.browser.execute((presetId: string) => {
+    const select = document.getElementById('preset');
+    if (!(select instanceof HTMLSelectElement)) throw new Error('#preset is not a select');
+    select.value = presetId;
+    select.dispatchEvent(new Event('change', { bubbles: true }));
+  }, id);
+}
+
+/** Gravity from the pivot toward `pointer` (CSS px, y down) with magnitude `g`, physics axes. */
+function toward(pivot: Vec2, pointer: Vec2, g: number): Vec2 {
+  const dx = pointer.x - pivot.x;
+  const dy = -(pointer.y - pivot.y);
+  const length = Math.hypot(dx, dy);
+  return { x: (g * dx) / length, y: (g * dy) / length };
+}
+
+/** Starts (or retargets) a synthetic accelerometer in the page: one devicemotion event every 16 ms. */
+async function sensor(app: App, sample: { x: number; y: number; z: number } | null): Promise<void> {
+  await app.browser.execute((next: { x: number; y: number; z: number } | null) => {
+    if (next === null) {
+      window.clearInterval(window.__enginesMotionTimer);
+      window.__enginesMotionTimer = undefined;
+      return;
+    }
+    window.__enginesMotion = next;
+    const send = (): void => {
+      const s = window.__enginesMotion;
+      if (s === undefined) return;
+      window.dispatchEvent(new DeviceMotionEvent('devicemotion', { accelerationIncludingGravity: { x: s.x, y: s.y, z: s.z }, interval: 16 }));
+    };
+    send();
+    if (window.__enginesMotionTimer === undefined) window.__enginesMotionTimer = window.setInterval(send, 16);
+  }, sample);
+}
+
+export function engineSuite(engine: Engine): void {
+  describe(`${engine.name}: the app through W3C WebDriver`, () => {
+    let browser: Browser | undefined;
+    let app: App | undefined;
+    const getApp = (): App => {
+      if (app === undefined) throw new Error(`no ${engine.name} session`);
+      return app;
+    };
+    const test = (name: string, body: (app: App) => Promise<void>): void => check(engine.name, getApp, name, body);
+
+    before(async () => {
+      browser = await startSession(engine);
+      app = new App(browser, engine.name, baseUrl());
+    });
+    after(async () => {
+      await browser?.deleteSession();
+    });
+
+    test('loads with no error: WebGL2, the first frame, frames keep coming', async (app) => {
+      await app.open('/');
+      assert.equal(await app.backend(), 'webgl2', 'no WebGPU adapter here: the page picks WebGL2');
+      await poll(() => app.text('status-backend'), (t) => t === 'webgl2', { message: '#status-backend reads webgl2' });
+      assert.equal(await app.isHidden('fatal'), true, '#fatal hidden');
+      const frames = await app.frames();
+      assert.ok(frames >= 1, `a frame drawn (${frames})`);
+      await app.waitFrames(3);
+      // The read-outs are live: the time is a number of seconds, the frame rate a number.
+      await poll(() => app.text('status-time'), (t) => t !== null && /^\d+\.\d\d s$/.test(t), { message: '#status-time' });
+      await poll(() => app.text('status-fps'), (t) => t !== null && /^\d+$/.test(t), { message: '#status-fps' });
+      const presets = await app.browser.execute(() => document.querySelectorAll('#preset option').length);
+      assert.ok(presets >= 5, `the preset list is filled (${presets})`);
+    });
+
+    test('the pendulum moves and its energy holds (undamped seed)', async (app) => {
+      await app.open('/');
+      const start = await app.state();
+      assert.ok(Math.abs(start.energy - SEED.energyJ) / SEED.energyJ < 1e-6, `starts with the seed's energy (${start.energy} J)`);
+      const seen = [start];
+      await poll(
+        async () => {
+          const s = await app.state();
+          seen.push(s);
+          return s;
+        },
+        (s) => s.t >= start.t + 2.5,
+        { timeoutMs: 90_000, intervalMs: 150, message: 'simulated time advances 2.5 s' },
+      );
+      const last = seen[seen.length - 1] ?? start;
+      assert.ok(last.t > start.t, 'time advances');
+      const swingA = Math.max(...seen.map((s) => Math.abs(s.thetaA - start.thetaA)));
+      const swingB = Math.max(...seen.map((s) => Math.abs(s.thetaB - start.thetaB)));
+      assert.ok(swingA > 0.3 && swingB > 0.3, `both links swing (max |Δθa| ${swingA.toFixed(3)}, |Δθb| ${swingB.toFixed(3)} rad)`);
+      assert.ok(seen.every((s) => [s.t, s.thetaA, s.thetaB, s.omegaA, s.omegaB, s.energy].every(Number.isFinite)), 'finite state');
+      const worst = Math.max(...seen.map((s) => Math.abs(s.energy - start.energy) / Math.abs(start.energy)));
+      assert.ok(worst < 1e-4, `max |E − E0| / |E0| = ${worst.toExponential(2)} over ${(last.t - start.t).toFixed(2)} s`);
+      await poll(() => app.text('status-energy'), (t) => t !== null && /^0\.2552[89] J$/.test(t), { message: '#status-energy shows E0' });
+    });
+
+    test('tilt: synthetic devicemotion steers gravity, or the mouse steers where there is no sensor API', async (app) => {
+      await app.open('/');
+      const hasMotion = await app.browser.execute(() => typeof DeviceMotionEvent !== 'undefined');
+      assert.equal(await app.text('gravity-source'), 'fixed', 'before any input: fixed gravity');
+      if (!hasMotion) {
+        // WebKitGTK: no DeviceMotionEvent at all. Nothing may offer tilt; the mouse steers.
+        assert.equal(await app.isHidden('btn-enable-tilt'), true, '"Enable tilt" hidden');
+        assert.equal(await app.isHidden('btn-use-tilt'), true, '"Use tilt" hidden');
+        const help = await app.browser.execute(() => document.querySelector('.help')?.textContent ?? '');
+        assert.match(help, /Drag the background to steer gravity/, 'the help says the mouse steers');
+        await app.waitFrames(5);
+        assert.equal(await app.text('gravity-source'), 'fixed', 'still fixed: no tilt source appears');
+        const g = await app.gravity();
+        assert.ok(distance(g, { x: 0, y: -SEED.gMag }) < 1e-9, `gravity unchanged (${JSON.stringify(g)})`);
+        return;
+      }
+      const G = SEED.gMag;
+      try {
+        // Upright phone: gravity straight down the screen; the first sample hands steering to tilt.
+        await sensor(app, { x: 0, y: 9.81, z: 0 });
+        await poll(() => app.text('gravity-source'), (t) => t === 'tilt', { message: '#gravity-source reads tilt' });
+        await app.waitGravity({ x: 0, y: -G }, 0.05, 'upright → (0, −9.8)');
+        // Right edge down: toward +x; half a tilt the other way: half the pull toward −x.
+        await sensor(app, { x: -9.81, y: 0, z: 0 });
+        await app.waitGravity({ x: G, y: 0 }, 0.05, 'right edge down → (+9.8, 0)');
+        await sensor(app, { x: 4.905, y: 0, z: 8.5 });
+        await app.waitGravity({ x: -G / 2, y: 0 }, 0.05, 'left edge half down → (−4.9, 0)');
+        // Lying flat: almost nothing in the screen plane.
+        await sensor(app, { x: 0.05, y: -0.03, z: 9.81 });
+        await app.waitGravity({ x: 0, y: 0 }, 0.1, 'flat → ≈ (0, 0)');
+
+        // The low-pass filter: a flip is followed over several frames, not in one jump.
+        await sensor(app, { x: 0, y: 9.81, z: 0 });
+        await app.waitGravity({ x: 0, y: -G }, 0.05, 'upright again');
+        await sensor(app, null);
+        const path = await app.browser.execute(async () => {
+          const api = window.twolinks;
+          if (api === undefined) throw new Error('no twolinks');
+          const frame = (): Promise<number> => new Promise((resolve) => requestAnimationFrame(resolve));
+          await frame();
+          window.dispatchEvent(new DeviceMotionEvent('devicemotion', { accelerationIncludingGravity: { x: 0, y: -9.81, z: 0 }, interval: 16 }));
+          const ys: number[] = [];
+          for (let i = 0; i < 30; i += 1) {
+            await frame();
+            ys.push(api.gravity().y);
+          }
+          return ys;
+        });
+        const between = path.filter((y) => y > -0.8 * G && y < 0.8 * G);
+        assert.ok(between.length >= 1, `gravity passes through values between −g and +g (${path.map((y) => y.toFixed(2)).join(' ')})`);
+        for (let i = 1; i < path.length; i += 1) {
+          assert.ok((path[i] ?? 0) >= (path[i - 1] ?? 0) - 1e-9, `the filtered flip rises monotonically (${path.join(' ')})`);
+        }
+        await app.waitGravity({ x: 0, y: G }, 0.05, 'upside down → (0, +9.8)');
+
+        // |g| scales a full tilt: on Mars upright is 3.71 m/s² down.
+        await choosePreset(app, 'mars');
+        await poll(() => app.value('param-g'), (v) => v === '3.71', { message: '#param-g reads 3.71' });
+        await sensor(app, { x: 0, y: 9.81, z: 0 });
+        await app.waitGravity({ x: 0, y: -3.71 }, 0.05, 'Mars, upright → (0, −3.71)');
+        assert.equal(await app.text('gravity-source'), 'tilt');
+      } finally {
+        await sensor(app, null).catch(() => undefined);
+      }
+    });
+
+    test('a mouse drag on the background steers gravity toward the pointer, and it stays', async (app) => {
+      await app.open('/');
+      const G = SEED.gMag;
+      const { pivot } = await app.points();
+      const start = await app.backgroundPoint({ x: 1, y: 1 });
+      await app.mouse([{ type: 'move', at: start }, { type: 'down' }]);
+      await poll(() => app.text('gravity-source'), (t) => t === 'pointer', { message: '#gravity-source reads pointer' });
+      const first = await poll(
+        () => app.gravity(),
+        (g) => angleBetweenDeg(g, toward(pivot, start, G)) < 0.5,
+        { message: `gravity toward the pointer at ${JSON.stringify(start)}` },
+      );
+      assert.ok(Math.abs(Math.hypot(first.x, first.y) - G) < 1e-6, '|g| unchanged');
+
+      const lowerLeft = await app.backgroundPoint({ x: -1, y: 1.5 });
+      await app.mouse([{ type: 'move', at: lowerLeft, durationMs: 300 }]);
+      await poll(() => app.gravity(), (g) => angleBetweenDeg(g, toward(pivot, lowerLeft, G)) < 0.5, {
+        message: `gravity follows the pointer to ${JSON.stringify(lowerLeft)}`,
+      });
+      await app.mouse([{ type: 'up' }]);
+      await app.waitFrames(5);
+      const kept = await app.gravity();
+      assert.ok(angleBetweenDeg(kept, toward(pivot, lowerLeft, G)) < 0.5, `it stays after release (${JSON.stringify(kept)})`);
+      assert.ok(Math.abs(Math.hypot(kept.x, kept.y) - G) < 1e-6, '|g| unchanged after release');
+      assert.equal(await app.text('gravity-source'), 'pointer');
+      // The pendulum swings toward the new gravity: the outer end moves.
+      const before = await app.points();
+      await app.waitSimTime(0.5);
+      assert.ok(distance((await app.points()).bEnd, before.bEnd) > 5, 'the pendulum keeps swinging');
+
+      await app.click('btn-down');
+      await app.waitGravity({ x: 0, y: -G }, 1e-9, '"Gravity down" restores (0, −9.8)');
+      assert.equal(await app.text('gravity-source'), 'fixed');
+    });
+
+    test('grabbing the outer end: it follows the pointer, and swings free on release', async (app) => {
+      await app.open('/');
+      await app.pause();
+      const p = await app.points();
+      // Where to take it: the outer end turned 30° about the pivot (clockwise on screen) and
+      // brought in a little, well inside the pendulum's reach.
+      const r = { x: p.bEnd.x - p.pivot.x, y: p.bEnd.y - p.pivot.y };
+      const turn = (30 * Math.PI) / 180;
+      const target = {
+        x: Math.round(p.pivot.x + 0.85 * (r.x * Math.cos(turn) - r.y * Math.sin(turn))),
+        y: Math.round(p.pivot.y + 0.85 * (r.x * Math.sin(turn) + r.y * Math.cos(turn))),
+      };
+      assert.ok(distance(target, p.bEnd) > 60, `a move of ${distance(target, p.bEnd).toFixed(0)} px`);
+
+      await app.mouse([{ type: 'move', at: p.bEnd }, { type: 'down' }]);
+      await app.waitFrames(2);
+      // Play again with the button held (the button's own click, from script: the mouse is busy).
+      await app.browser.execute(() => document.getElementById('btn-play')?.click());
+      await poll(() => app.text('btn-play'), (t) => t === 'Pause', { message: 'playing again' });
+      await app.mouse([{ type: 'move', at: target, durationMs: 400 }]);
+      const held = await poll(() => app.points(), (q) => distance(q.bEnd, target) < 12, {
+        timeoutMs: 60_000,
+        message: `the outer end follows the pointer to ${JSON.stringify(target)}`,
+      });
+      await app.waitSimTime(0.3);
+      const still = await app.points();
+      assert.ok(distance(still.bEnd, target) < 12, `held at the pointer (${distance(still.bEnd, target).toFixed(1)} px off)`);
+      assert.ok(distance(held.pivot, p.pivot) < 0.5, 'the pivot stays put');
+      // A grab is not a gravity drag.
+      assert.equal(await app.text('gravity-source'), 'fixed', 'grabbing does not steer gravity');
+      assert.ok(distance(await app.gravity(), { x: 0, y: -SEED.gMag }) < 1e-9, 'gravity unchanged by the grab');
+
+      await app.mouse([{ type: 'up' }]);
+      await poll(() => app.points(), (q) => distance(q.bEnd, target) > 20, {
+        timeoutMs: 60_000,
+        message: 'released, the pendulum swings away from where it was held',
+      });
+      const s = await app.state();
+      assert.ok([s.thetaA, s.thetaB, s.omegaA, s.omegaB, s.energy].every(Number.isFinite), 'finite state after the release');
+    });
+
+    test('a shared link round-trips: the hash sets the run, "Copy link" writes it back', async (app) => {
+      const shared = { l_a: '0.25', m_b: '0.13', theta_a: '1', theta_b: '0.5', g: '3.71', preset: 'mars', rate: '0.5', invert: '1' };
+      await app.open(`/#${new URLSearchParams(shared).toString()}`);
+      const panel = async (): Promise<Record<string, string | null>> => ({
+        l_a: await app.value('param-l_a'),
+        m_b: await app.value('param-m_b'),
+        g: await app.value('param-g'),
+        preset: await app.value('preset'),
+        rate: await app.value('time-rate'),
+        invert: await app.value('invert-axes'),
+      });
+      const opened = await panel();
+      assert.deepEqual(opened, { l_a: '0.25', m_b: '0.13', g: '3.71', preset: 'mars', rate: '0.5', invert: 'true' }, 'the panel shows the link');
+      assert.equal(await app.isHidden('message'), true, `nothing refused (#message: ${JSON.stringify(await app.text('message'))})`);
+      assert.ok(distance(await app.gravity(), { x: 0, y: -3.71 }) < 1e-9, 'gravity starts down at |g| 3.71');
+      await app.pause();
+      await app.click('btn-reset');
+      const s = await poll(() => app.state(), (st) => st.t === 0, { message: 'reset to t = 0' });
+      assert.equal(s.thetaA, 1, 'θa from the link');
+      assert.equal(s.thetaB, 0.5, 'θb from the link');
+      assert.deepEqual([s.omegaA, s.omegaB], [0, 0]);
+
+      await app.click('btn-share');
+      await poll(() => app.text('message'), (t) => t !== null && /Link/.test(t), { message: 'a notice about the link' });
+      const hash = await app.browser.execute(() => location.hash);
+      const written = new URLSearchParams(hash.slice(1));
+      for (const [key, value] of Object.entries(shared)) {
+        const got = written.get(key);
+        const same = key === 'preset' ? got === value : got !== null && Number(got) === Number(value);
+        assert.ok(same, `the hash carries ${key}=${value}, got ${String(got)} (${hash})`);
+      }
+      assert.ok(hash.length < 2000);
+
+      // The written link, opened as a new page load, gives the same panel.
+      await app.open(`/${hash}`);
+      assert.deepEqual(await panel(), opened, 'the copied link reproduces the settings');
+      assert.equal(await app.isHidden('message'), true, 'nothing refused from the written link');
+    });
+
+    test('a screenshot shows the starry sky, the links and a rainbow trace', async (app) => {
+      await app.open('/');
+      await setRate(app, 2);
+      await app.waitSimTime(3, 120_000);
+      await app.pause();
+      const drawn = await app.canvasStats();
+      saveArtifact(`${engine.name}-canvas.png`, drawn.png);
+      await app.click('btn-clear');
+      await app.waitFrames(3);
+      const cleared = await app.canvasStats();
+      const summary = JSON.stringify({ drawn: drawn.stats, cleared: cleared.stats });
+      assert.ok(drawn.stats.distinctColours > 200, `not blank or flat: ${summary}`);
+      assert.ok(drawn.stats.darkFraction > 0.6 && drawn.stats.darkFraction < 0.995, `a dark sky, not all dark: ${summary}`);
+      assert.ok(cleared.stats.sectors.yellow > 200, `link B (orange) still drawn: ${summary}`);
+      const trace = Object.fromEntries(HUE_SECTORS.map((sector) => [sector, drawn.stats.sectors[sector] - cleared.stats.sectors[sector]]));
+      const present = HUE_SECTORS.filter((sector) => (trace[sector] ?? 0) >= 100);
+      assert.ok(present.length >= 5, `the trace spans the rainbow (sectors with ≥ 100 px: ${present.join(', ')}; ${JSON.stringify(trace)})`);
+      assert.ok(cleared.stats.sectors.red + cleared.stats.sectors.green < 60, `"Clear trace" clears it: ${summary}`);
+    });
+  });
+}
