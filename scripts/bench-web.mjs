@@ -1,7 +1,9 @@
 #!/usr/bin/env node
-// The browser benchmark (issue 3, §8 "Measure"): gzipped sizes of the wasm and of dist/, then,
-// in headless Chromium with WebGPU (SwiftShader) and with WebGL2, time from navigation to the
-// first frame on `/` and bench.html's figures (RK4 WASM vs TypeScript, ms per frame).
+// The browser benchmark: gzipped sizes of the two wasm builds and of dist/, then, in headless
+// Chromium with WebGPU (SwiftShader) and with WebGL2: the page weight (every file the browser
+// fetches, the service worker's included, up to the first frame and in the first 10 s), the
+// time from navigation to the first frame on `/`, and bench.html's figures (RK4 WASM vs
+// TypeScript, ms per frame).
 // Prints a markdown table, writes the same numbers to target/bench-web.json.
 // Exits non-zero only when something broke (wrong backend, RK4 implementations disagree, a
 // page error), never because a figure missed its budget.
@@ -32,14 +34,21 @@ const BASE_URL = `http://${HOST}:${PORT}`;
 
 /** KB = 1000 bytes, as the budgets are stated. */
 const BYTES_PER_KB = 1000;
-const WASM_BUDGET_KB = 450;
-const SITE_BUDGET_KB = 700;
+/** Page weight budgets, gzip -9 KB of every file fetched, per path. */
+const WEIGHT_BUDGETS_KB = {
+  webgpu: { firstFrame: 150, firstTenSecs: 250 },
+  webgl2: { firstFrame: 900, firstTenSecs: null },
+};
+/** Navigation → first frame, median, on the WebGPU path. */
+const FIRST_FRAME_BUDGET_MS = { webgpu: 350, webgl2: null };
+const WEIGHT_WINDOW_MS = 10_000;
 
 const FIRST_FRAME_LOADS = 5;
 const SERVER_START_TIMEOUT_MS = 30_000;
 const PAGE_READY_TIMEOUT_MS = 60_000;
 const BENCH_TIMEOUT_MS = 240_000;
-const VIEWPORT = { width: 1280, height: 800 };
+// A desktop window, with the panels as they open by default (controls and plots open).
+const VIEWPORT = { width: 1440, height: 900 };
 
 const RUNS = [
   { expectedBackend: 'webgpu', flags: [...WEBGPU_FLAGS, ...QUIET_FLAGS] },
@@ -63,11 +72,11 @@ function median(values) {
 function ensureBuilt() {
   if (existsSync(join(distDir, 'index.html')) && existsSync(join(distDir, 'bench.html'))) return;
   log('dist/ is missing or has no bench.html: building it');
-  const build = spawnSync('npx', ['vite', 'build', '--config', viteConfig], {
+  const build = spawnSync('npm', ['run', '--silent', 'build'], {
     cwd: repoRoot,
     stdio: ['ignore', process.stderr, process.stderr],
   });
-  if (build.status !== 0) throw new Error(`vite build failed (exit ${build.status})`);
+  if (build.status !== 0) throw new Error(`npm run build failed (exit ${build.status})`);
 }
 
 function listFiles(dir) {
@@ -91,24 +100,19 @@ function measureSizes() {
     rawBytes: list.reduce((sum, f) => sum + f.rawBytes, 0),
     gzipBytes: list.reduce((sum, f) => sum + f.gzipBytes, 0),
   });
-  const wasmFiles = files.filter((f) => f.path.startsWith('assets/') && f.path.endsWith('.wasm'));
-  if (wasmFiles.length !== 1) {
-    failures.push(`expected one .wasm in dist/assets, found ${wasmFiles.length}`);
+  const wasmOf = (build) => files.filter((f) => f.path.startsWith(`assets/${build}-`) && f.path.endsWith('.wasm'));
+  for (const build of ['webgpu', 'webgl2']) {
+    if (wasmOf(build).length !== 1) failures.push(`expected one assets/${build}-*.wasm in dist/, found ${wasmOf(build).length}`);
   }
   // Files only bench.html needs (Vite names an entry's own chunks after it).
   const benchOnly = files.filter((f) => /^(bench\.html|assets\/bench-[^/]*)$/.test(f.path));
-  const wasm = total(wasmFiles);
-  const site = total(files);
   return {
     kbIs: `${BYTES_PER_KB} bytes`,
     gzip: 'node:zlib gzip, level 9, each file on its own',
-    wasm: {
-      ...wasm,
-      paths: wasmFiles.map((f) => f.path),
-      budgetKb: WASM_BUDGET_KB,
-      withinBudget: wasm.gzipBytes <= WASM_BUDGET_KB * BYTES_PER_KB,
-    },
-    site: { ...site, budgetKb: SITE_BUDGET_KB, withinBudget: site.gzipBytes <= SITE_BUDGET_KB * BYTES_PER_KB },
+    wasm: Object.fromEntries(
+      ['webgpu', 'webgl2'].map((build) => [build, { ...total(wasmOf(build)), paths: wasmOf(build).map((f) => f.path) }]),
+    ),
+    site: total(files),
     benchPageOnly: { ...total(benchOnly), paths: benchOnly.map((f) => f.path) },
     files,
   };
@@ -187,6 +191,46 @@ async function firstFrameOnce(browser, expectedBackend, label) {
 }
 
 /**
+ * Every file the browser fetches in a fresh context (the page's and the service worker's), by
+ * when the request was sent: before the first frame, and within WEIGHT_WINDOW_MS of navigation.
+ * Each distinct file counts once, as its gzip -9 size in dist/ (what a compressing host sends).
+ */
+async function pageWeight(browser, expectedBackend, label, sizes) {
+  const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: 1 });
+  try {
+    const requests = [];
+    context.on('request', (request) => requests.push({ url: request.url(), atMs: Date.now() }));
+    const page = await context.newPage();
+    const navigationMs = Date.now();
+    await page.goto(`${BASE_URL}/`);
+    const firstFrameAtMs = await page.evaluate(async () => {
+      await window.twolinks.ready;
+      const mark = performance.getEntriesByName('twolinks:first-frame')[0];
+      return performance.timeOrigin + (mark?.startTime ?? NaN);
+    });
+    const backend = await page.evaluate(() => window.twolinks.backend);
+    if (backend !== expectedBackend) failures.push(`${label}: weight run got backend ${backend}`);
+    await page.waitForTimeout(Math.max(0, navigationMs + WEIGHT_WINDOW_MS - Date.now()));
+    const byPath = new Map(sizes.files.map((f) => [f.path, f]));
+    const fetched = (untilMs) => {
+      const paths = new Set();
+      for (const { url, atMs } of requests) {
+        if (atMs > untilMs || !url.startsWith(BASE_URL)) continue;
+        const path = decodeURIComponent(new URL(url).pathname).replace(/^\//, '') || 'index.html';
+        if (!byPath.has(path)) failures.push(`${label}: fetched ${path}, which is not in dist/`);
+        else paths.add(path);
+      }
+      const list = [...paths].sort().map((path) => byPath.get(path));
+      return { gzipBytes: list.reduce((sum, f) => sum + f.gzipBytes, 0), files: list.map((f) => ({ path: f.path, gzipBytes: f.gzipBytes })) };
+    };
+    // The clocks are the same machine's: Date.now() here and performance.timeOrigin there.
+    return { firstFrame: fetched(firstFrameAtMs), firstTenSecs: fetched(navigationMs + WEIGHT_WINDOW_MS), windowMs: WEIGHT_WINDOW_MS };
+  } finally {
+    await context.close();
+  }
+}
+
+/**
  * Serves bench.html cross-origin isolated (COOP + COEP added on the way in), which gives it a
  * 5 µs performance.now() instead of 100 µs: `advance` takes well under 0.1 ms. The app's own
  * loads above are left as a plain static server sends them.
@@ -230,11 +274,13 @@ async function benchPage(browser, expectedBackend, label) {
   }
 }
 
-async function runBrowser({ expectedBackend, flags }) {
+async function runBrowser({ expectedBackend, flags }, sizes) {
   const label = `${expectedBackend} run`;
   log(`${label}: launching headless Chromium (${flags.includes('--enable-unsafe-webgpu') ? 'WebGPU' : 'no WebGPU'} flags)`);
   const browser = await chromium.launch({ executablePath: CHROMIUM_PATH, headless: true, args: flags });
   try {
+    const weight = await pageWeight(browser, expectedBackend, label, sizes);
+    log(`${label}: ${kb(weight.firstFrame.gzipBytes)} to the first frame, ${kb(weight.firstTenSecs.gzipBytes)} in 10 s`);
     const loads = [];
     for (let i = 0; i < FIRST_FRAME_LOADS; i++) loads.push(await firstFrameOnce(browser, expectedBackend, label));
     const firstFrames = loads.map((l) => l.firstFrameMs).filter((ms) => ms !== null);
@@ -244,6 +290,7 @@ async function runBrowser({ expectedBackend, flags }) {
       expectedBackend,
       flags,
       browserVersion: browser.version(),
+      weight,
       firstFrame: {
         loads: FIRST_FRAME_LOADS,
         coldContextEachLoad: true,
@@ -279,24 +326,43 @@ function markdown(report) {
   lines.push('');
   lines.push(`Sizes: gzip level 9 per file (node:zlib), summed; KB = ${BYTES_PER_KB} bytes.`);
   lines.push('');
-  lines.push('| what | raw | gzipped | budget | within |');
-  lines.push('|---|---:|---:|---:|---|');
-  lines.push(
-    `| wasm (${sizes.wasm.paths.join(', ')}) | ${kb(sizes.wasm.rawBytes)} | ${kb(sizes.wasm.gzipBytes)} | ${WASM_BUDGET_KB} KB | ${sizes.wasm.withinBudget ? 'yes' : 'NO'} |`,
-  );
-  lines.push(
-    `| whole site: dist/, ${sizes.site.files} files (bench page included) | ${kb(sizes.site.rawBytes)} | ${kb(sizes.site.gzipBytes)} | ${SITE_BUDGET_KB} KB | ${sizes.site.withinBudget ? 'yes' : 'NO'} |`,
-  );
-  lines.push(
-    `| of which bench-page-only files (${sizes.benchPageOnly.files}) | ${kb(sizes.benchPageOnly.rawBytes)} | ${kb(sizes.benchPageOnly.gzipBytes)} | | |`,
-  );
+  lines.push('| file | raw | gzipped |');
+  lines.push('|---|---:|---:|');
+  for (const [build, wasm] of Object.entries(sizes.wasm)) {
+    lines.push(`| ${build} wasm (${wasm.paths.join(', ')}) | ${kb(wasm.rawBytes)} | ${kb(wasm.gzipBytes)} |`);
+  }
+  lines.push(`| whole site: dist/, ${sizes.site.files} files (bench page included) | ${kb(sizes.site.rawBytes)} | ${kb(sizes.site.gzipBytes)} |`);
+  lines.push(`| of which bench-page-only files (${sizes.benchPageOnly.files}) | ${kb(sizes.benchPageOnly.rawBytes)} | ${kb(sizes.benchPageOnly.gzipBytes)} |`);
+  lines.push('');
+  lines.push(`Page weight at ${VIEWPORT.width}×${VIEWPORT.height}: every file the browser fetched (the service worker's included), gzip -9 each.`);
+  lines.push('');
+  lines.push('| path | to the first frame | budget | in the first 10 s | budget |');
+  lines.push('|---|---:|---:|---:|---:|');
+  for (const r of runs) {
+    const budget = WEIGHT_BUDGETS_KB[r.expectedBackend];
+    const within = (bytes, kbMax) => (kbMax === null ? '' : `${kbMax} KB ${bytes <= kbMax * BYTES_PER_KB ? '✔' : '✘'}`);
+    lines.push(
+      `| ${r.expectedBackend} | ${kb(r.weight.firstFrame.gzipBytes)} | ${within(r.weight.firstFrame.gzipBytes, budget.firstFrame)} ` +
+        `| ${kb(r.weight.firstTenSecs.gzipBytes)} | ${within(r.weight.firstTenSecs.gzipBytes, budget.firstTenSecs)} |`,
+    );
+  }
+  lines.push('');
+  for (const r of runs) {
+    const before = new Set(r.weight.firstFrame.files.map((f) => f.path));
+    const files = r.weight.firstTenSecs.files.map((f) => `${f.path} ${kb(f.gzipBytes)}${before.has(f.path) ? '' : ' (after the first frame)'}`);
+    lines.push(`- ${r.expectedBackend}: ${files.join('; ')}`);
+  }
   lines.push('');
   const header = runs.map((r) => r.expectedBackend);
   lines.push(`| measure | ${header.join(' | ')} |`);
   lines.push(`|---|${header.map(() => '---:').join('|')}|`);
   const rowOf = (name, cell) => lines.push(`| ${name} | ${runs.map(cell).join(' | ')} |`);
   rowOf('backend got (/ and bench.html)', (r) => `${[...new Set(r.firstFrame.backends)].join(',')} / ${r.bench.backend}`);
-  rowOf(`navigation → first frame on /, median of ${FIRST_FRAME_LOADS} cold loads, ms`, (r) => ms(r.firstFrame.medianFirstFrameMs, 0));
+  rowOf(`navigation → first frame on /, median of ${FIRST_FRAME_LOADS} cold loads, ms`, (r) => {
+    const budget = FIRST_FRAME_BUDGET_MS[r.expectedBackend];
+    const value = r.firstFrame.medianFirstFrameMs;
+    return `${ms(value, 0)}${budget === null || value === null ? '' : ` (budget ${budget} ${value <= budget ? '✔' : '✘'})`}`;
+  });
   rowOf('… each load, ms', (r) => r.firstFrame.firstFrameMs.map((v) => ms(v, 0)).join(', '));
   rowOf('sim.advance(1/60) mean / median / p95, ms', (r) => triple(r.bench.frameCost?.advance));
   rowOf('renderer.draw mean / median / p95, ms', (r) => triple(r.bench.frameCost?.draw));
@@ -349,7 +415,7 @@ async function main() {
   process.on('SIGTERM', onSignal);
   const runs = [];
   try {
-    for (const run of RUNS) runs.push(await runBrowser(run));
+    for (const run of RUNS) runs.push(await runBrowser(run, sizes));
   } finally {
     stopServer();
   }

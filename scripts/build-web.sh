@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The production site: the wasm package, a strict type check, then Vite into dist/ (static,
-# relative paths, no other host).
+# The production site (what `npm run build` runs): both wasm builds, a strict type check, the
+# icons, then Vite into dist/ (static, relative paths, no other host).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="$PWD/node_modules/.bin:$PATH"

@@ -6,6 +6,15 @@ import { VitePWA } from 'vite-plugin-pwa';
 const webDir = fileURLToPath(new URL('.', import.meta.url));
 const repoRoot = fileURLToPath(new URL('..', import.meta.url));
 
+/** The wasm build (crates/wasm/pkg/<build>/, scripts/build-wasm.sh) a file comes from, if any. */
+function wasmBuildOf(originalFileNames: readonly string[]): 'webgpu' | 'webgl2' | null {
+  for (const name of originalFileNames) {
+    const match = /crates\/wasm\/pkg\/(webgpu|webgl2)\//.exec(name.replaceAll('\\', '/'));
+    if (match !== null) return match[1] as 'webgpu' | 'webgl2';
+  }
+  return null;
+}
+
 export default defineConfig({
   root: webDir,
   // Relative asset paths: the site works from any folder of any static server.
@@ -23,6 +32,14 @@ export default defineConfig({
         index: fileURLToPath(new URL('index.html', import.meta.url)),
         bench: fileURLToPath(new URL('bench.html', import.meta.url)),
       },
+      output: {
+        // Each wasm build's files carry its name (assets/webgpu-HASH.js and .wasm, the same for
+        // webgl2): the service worker keeps the build a browser uses by these names.
+        assetFileNames: (asset) => {
+          const build = wasmBuildOf(asset.originalFileNames);
+          return build === null ? 'assets/[name]-[hash][extname]' : `assets/${build}-[hash][extname]`;
+        },
+      },
     },
   },
   plugins: [
@@ -36,7 +53,6 @@ export default defineConfig({
       // src/offline.ts registers it: no injected script at all (inline would break the CSP).
       injectRegister: false,
       manifestFilename: 'manifest.webmanifest',
-      includeManifestIcons: true,
       manifest: {
         name: 'TwoLinks',
         short_name: 'TwoLinks',
@@ -55,13 +71,26 @@ export default defineConfig({
           { src: 'icons/icon-maskable-512.png', sizes: '512x512', type: 'image/png', purpose: 'maskable' },
         ],
       },
+      // The PNG icons are the manifest's, fetched by a browser that installs the app; they are not
+      // precached (a visit does not need them).
+      includeManifestIcons: false,
       workbox: {
-        // Everything the app needs, the wasm included (the manifest's icons are added by
-        // includeManifestIcons); not the benchmark page nor its chunks.
-        globPatterns: ['**/*.{html,js,css,wasm,svg}'],
-        globIgnores: ['bench.html', 'assets/bench-*.js', 'assets/bench-*.css'],
-        // The wasm is ~2.1 MB (Workbox's default limit is 2 MiB).
-        maximumFileSizeToCacheInBytes: 8 * 1024 * 1024,
+        // The app shell: the page, its JS and CSS (the plots' chunk included, so they work
+        // offline), the favicon and the manifest. Not the benchmark page nor its chunks, and not
+        // the two wasm builds: the page puts the one it loaded into the `twolinks-build` runtime
+        // cache below (src/offline.ts), so a browser never fetches the build it does not use.
+        globPatterns: ['**/*.{html,js,css,svg}'],
+        globIgnores: ['bench.html', 'assets/bench-*.js', 'assets/bench-*.css', 'assets/webgpu-*', 'assets/webgl2-*'],
+        runtimeCaching: [
+          {
+            // Content-hashed (one URL, one content): served from the cache once there.
+            urlPattern: /\/assets\/(webgpu|webgl2)-[^/]*\.(js|wasm)$/,
+            handler: 'CacheFirst',
+            // src/offline.ts BUILD_CACHE. ignoreVary: a host's `Vary: Origin` would otherwise
+            // miss the module chunk (its request carries an Origin, the page's cache.add did not).
+            options: { cacheName: 'twolinks-build', matchOptions: { ignoreVary: true } },
+          },
+        ],
         // Navigations (any query, e.g. ?renderer=webgl2) get the precached index.html; the
         // benchmark page goes to the network.
         navigateFallback: 'index.html',

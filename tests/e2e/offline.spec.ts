@@ -1,6 +1,6 @@
-// Issue 4 §4 "Offline and installable": the web app manifest (name, icons that are real,
-// non-blank PNGs of their sizes) and the service worker serving the whole app, wasm included,
-// with the network off after one visit.
+// Offline and installable: the web app manifest (name, icons that are real, non-blank PNGs of
+// their sizes) and the service worker serving the whole app, the wasm build this browser uses
+// included, with the network off after one visit.
 import type { Page } from '@playwright/test';
 import { expect, openApp, test, type Backend } from './fixtures';
 import { colourStats, decodePng } from './png';
@@ -22,6 +22,8 @@ async function waitForControl(page: Page): Promise<void> {
     .then(() => true, () => false);
   if (!controlled) await page.reload();
   expect(await page.evaluate(() => navigator.serviceWorker.controller?.scriptURL ?? null), 'controller').toMatch(/\/sw\.js$/);
+  // The page has put its wasm build into the worker's cache.
+  await expect(page.locator('html')).toHaveAttribute('data-offline', 'ready');
 }
 
 async function expectRunning(page: Page, backend: Backend): Promise<void> {
@@ -86,9 +88,13 @@ test('after one visit the service worker serves the app offline', async ({ app, 
   });
   await page.reload();
   await expectRunning(page, expectedBackend);
-  // Everything came from the worker's precache, the wasm included; nothing from the network.
+  // Everything came from the worker's caches, this backend's wasm build included; nothing from
+  // the network.
   expect(network, 'responses from the network while offline').toEqual([]);
-  expect(fromWorker.some((p) => p.endsWith('.wasm')), `the wasm from the worker (${fromWorker.join(', ')})`).toBe(true);
+  expect(
+    fromWorker.some((p) => new RegExp(`/assets/${expectedBackend}-[^/]*\\.wasm$`).test(p)),
+    `the ${expectedBackend} wasm from the worker (${fromWorker.join(', ')})`,
+  ).toBe(true);
   expect(fromWorker.some((p) => p.endsWith('/') || p.endsWith('/index.html')), 'the page from the worker').toBe(true);
   // The network really is off: a URL the worker does not hold fails.
   const uncached = await page.evaluate(() =>

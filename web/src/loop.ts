@@ -1,12 +1,14 @@
 // The requestAnimationFrame loop: apply queued input, steer gravity, advance, draw, report.
 // Every wasm call runs inside a guard: a Rust panic stops the loop and says so in #fatal;
-// any other error is shown as a notice and the loop goes on.
+// any other error is shown as a notice and the loop goes on. The optional parts (plots, icon,
+// storage, wake lock) run inside their own guards (optional.ts): one that throws stops alone.
 import type { CommandQueue, Command } from './commands';
-import { LowPass2, tiltToGravity } from './gravity';
+import { LowPass2, TiltSignCheck, chosenTiltGravity, type TiltChoice } from './gravity';
 import { screenAngleDeg, type TiltInput } from './input/tilt';
 import type { PointerInput } from './input/pointer';
 import type { IconView } from './icon';
 import type { Interaction } from './interaction';
+import type { OptionalParts } from './optional';
 import { panicMessage, type Renderer } from './loader';
 import { errorMessage } from './model';
 import { presetById } from './presets';
@@ -34,15 +36,16 @@ export interface LoopParts {
   readonly pointer: PointerInput;
   readonly interaction: Interaction;
   readonly tilt: TiltInput;
-  readonly wakeLock: WakeLockKeeper;
+  /** Null when it could not start (optional.ts). */
+  readonly wakeLock: WakeLockKeeper | null;
   readonly controls: Controls;
   readonly paramsPanel: ParamsPanel;
   readonly status: StatusView;
   readonly trajectory: Trajectory;
-  /** Live plots (optional: bench pages run without). */
-  readonly plots?: Plots;
-  /** The icon view and its exports. */
-  readonly icon: IconView;
+  /** The icon view and its exports; null when it could not start. */
+  readonly icon: IconView | null;
+  /** The guards of the optional parts. */
+  readonly optional: OptionalParts;
   readonly store: SettingsStore;
   /** Called once, after the first frame has been drawn. */
   readonly onFirstFrame: () => void;
@@ -57,8 +60,16 @@ export class FrameLoop {
   private tiltSeen = false;
   private shownFault: string | undefined;
   private readonly tiltFilter = new LowPass2(TILT_TAU_SECS);
+  private readonly tiltCheck = new TiltSignCheck();
+  private tiltChoice: TiltChoice | null = null;
+  /** Live plots: attached after the first frame, when their chunk has arrived (main.ts). */
+  private plots: Plots | null = null;
 
   constructor(private readonly parts: LoopParts) {}
+
+  attachPlots(plots: Plots): void {
+    this.plots = plots;
+  }
 
   start(): void {
     requestAnimationFrame(this.frame);
@@ -83,7 +94,9 @@ export class FrameLoop {
       this.parts.trajectory.record(session.sim);
     });
     this.guard(() => {
-      const iconDrawn = session.view === 'icon' && this.parts.icon.draw(renderer, session, nowMs);
+      const { icon, optional } = this.parts;
+      let iconDrawn = false;
+      if (session.view === 'icon' && icon !== null) optional.run('icon', () => (iconDrawn = icon.draw(renderer, session, nowMs)));
       if (!iconDrawn) renderer.draw(session.sim);
       this.frames += 1;
       if (this.frames === 1) {
@@ -92,7 +105,8 @@ export class FrameLoop {
         this.parts.onFirstFrame();
       }
     });
-    this.guard(() => this.parts.plots?.update(session.sim, nowMs));
+    const plots = this.plots;
+    if (plots !== null) this.parts.optional.run('plots', () => plots.update(session.sim, nowMs));
     this.guard(() => {
       const state = session.sim.state();
       const g = session.sim.gravity();
@@ -107,10 +121,11 @@ export class FrameLoop {
         nowMs,
       );
     });
-    this.guard(() => this.parts.store.maybeSave(() => session.settings(), nowMs));
-    this.parts.controls.sync(session, this.tiltSeen);
-    this.parts.icon.panel.sync(session, this.parts.icon.markers);
-    this.parts.wakeLock.want(session.source === 'tilt');
+    const { optional, store, icon, wakeLock } = this.parts;
+    optional.run('storage', () => store.maybeSave(() => session.settings(), nowMs));
+    this.parts.controls.sync(session, this.tiltSeen, this.tiltChoice);
+    if (icon !== null) optional.run('icon', () => icon.panel.sync(session, icon.markers));
+    if (wakeLock !== null) optional.run('wake-lock', () => wakeLock.want(session.source === 'tilt'));
     if (!this.stopped) requestAnimationFrame(this.frame);
   };
 
@@ -186,6 +201,7 @@ export class FrameLoop {
         break;
       case 'view':
         if (command.view === 'icon') {
+          if (icon === null || this.parts.optional.hasFailed('icon')) break;
           // The links are not on screen: let go of any grab.
           interaction.forget();
           if (session.sim.grabbed() !== undefined) session.sim.release();
@@ -197,10 +213,10 @@ export class FrameLoop {
         this.apply({ kind: 'view', view: session.view === 'icon' ? 'live' : 'icon' }, nowMs);
         break;
       case 'iconDuration':
-        icon.setDuration(renderer, session, command.secs, nowMs);
+        if (icon !== null) this.parts.optional.run('icon', () => icon.setDuration(renderer, session, command.secs, nowMs));
         break;
       case 'exportIcon':
-        icon.export(renderer, session, command.sidePx, nowMs);
+        if (icon !== null) this.parts.optional.run('icon', () => icon.export(renderer, session, command.sidePx, nowMs));
         break;
     }
   }
@@ -215,7 +231,7 @@ export class FrameLoop {
   /** A new simulation: a new recording, the panel shows its values. */
   private startedOver(): void {
     this.shownFault = undefined;
-    this.parts.icon.invalidate();
+    this.parts.icon?.invalidate();
     this.parts.trajectory.clear();
     this.parts.paramsPanel.refresh();
   }
@@ -225,25 +241,34 @@ export class FrameLoop {
    * present state; its size is passed to the plots, so their drift stays the integrator's.
    */
   private steerGravity(nowMs: number): void {
-    const { session, plots } = this.parts;
+    const { session } = this.parts;
+    const plots = this.plots;
     const gravity = session.gravity();
     const applied = session.sim.gravity();
     if (applied[0] === gravity.x && applied[1] === gravity.y) return;
     const beforeJ = session.sim.energy();
     session.sim.setGravity(gravity.x, gravity.y);
-    plots?.gravityWork(session.sim.energy() - beforeJ, nowMs);
+    const workJ = session.sim.energy() - beforeJ;
+    if (plots !== null) this.parts.optional.run('plots', () => plots.gravityWork(workJ, nowMs));
   }
 
-  /** Latest tilt sample → filtered gravity; the first real sample hands steering to tilt. */
+  /**
+   * Latest tilt samples → filtered gravity; the first real sample (motion or orientation)
+   * hands steering to tilt. The sign check (gravity.ts) picks the source and motion's sign.
+   */
   private readTilt(wallDtSecs: number): void {
-    const sample = this.parts.tilt.sample();
-    if (sample === null) return;
-    const { session } = this.parts;
+    const { tilt, session } = this.parts;
+    const motion = tilt.sample();
+    const orientation = tilt.orientation();
+    const choice = this.tiltCheck.update(motion, orientation);
+    this.tiltChoice = choice;
+    if (choice === null) return;
+    const raw = chosenTiltGravity(choice, motion, orientation, screenAngleDeg(), session.invertAxes);
+    if (raw === null) return;
     if (!this.tiltSeen) {
       this.tiltSeen = true;
       session.source = 'tilt';
     }
-    const raw = tiltToGravity(sample.axMps2, sample.ayMps2, screenAngleDeg(), session.invertAxes, 1);
     session.tiltGravity = this.tiltFilter.update(raw, wallDtSecs);
   }
 

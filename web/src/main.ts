@@ -1,5 +1,6 @@
-// Bootstrap: load the wasm, build the seed's scenario, start the renderer and the loop.
-// Anything that stops the app before the first frame is said in words in #fatal.
+// Bootstrap: pick and load the wasm build, start the renderer, build the scenario, start the
+// loop; then the optional parts, each in its own guard (optional.ts). Anything that stops the
+// pendulum before its first frame is said in words in #fatal, within READY_TIMEOUT_MS.
 import './style.css';
 import { CommandQueue } from './commands';
 import { listenToKeyboard } from './input/keyboard';
@@ -7,9 +8,10 @@ import { PointerInput } from './input/pointer';
 import { TiltInput } from './input/tilt';
 import { IconView } from './icon';
 import { Interaction } from './interaction';
-import { Renderer, loadWasm } from './loader';
+import { Renderer, chooseBuild, loadWasm, loadedBuild } from './loader';
 import { FrameLoop } from './loop';
 import { errorMessage } from './model';
+import { OptionalParts, faultInjected, type PartName } from './optional';
 import { registerOffline } from './offline';
 import { Session } from './session';
 import { SEED_SETTINGS, type ParsedSettings, type Settings } from './settings';
@@ -22,7 +24,6 @@ import { byId } from './ui/dom';
 import { listenToExports } from './ui/exports';
 import { IconPanel } from './ui/icon-panel';
 import { ParamsPanel } from './ui/params-panel';
-import { Plots } from './ui/plots';
 import { StatusView, showFatal } from './ui/status';
 import { Viewport } from './viewport';
 import { WakeLockKeeper } from './wake-lock';
@@ -30,11 +31,55 @@ import { WakeLockKeeper } from './wake-lock';
 /** Must match the desktop @media query in style.css. */
 const DESKTOP_LAYOUT = '(min-width: 900px) and (min-height: 501px)';
 
+/** However slow the device, the page says within this time whether the pendulum runs. */
+const READY_TIMEOUT_MS = 20_000;
+
 const testApi = installTestApi();
+/** What start-up is doing, for the time-out's message. */
+let startStage = 'loading the page';
 
 function fail(message: string): void {
+  if (testApi.settled()) return;
   showFatal(message);
   testApi.rejectReady(message);
+}
+
+/**
+ * The WebGPU build where the browser gives an adapter, else the WebGL2 build. If the WebGPU
+ * build loads but cannot draw, the WebGL2 build is tried once, on a fresh canvas (a canvas that
+ * gave a WebGPU context can never give a WebGL2 one).
+ */
+async function startGraphics(canvas: HTMLCanvasElement): Promise<{ renderer: Renderer; canvas: HTMLCanvasElement }> {
+  const forced = new URLSearchParams(location.search).get('renderer') === 'webgl2';
+  startStage = 'looking for a WebGPU adapter';
+  const build = await chooseBuild(forced ? 'webgl2' : 'auto');
+  startStage = `loading the ${build} build`;
+  await loadWasm(build);
+  startStage = `starting ${build}`;
+  try {
+    if (build === 'webgpu' && faultInjected('webgpu-renderer')) throw new Error('a fault injected for testing');
+    return { renderer: await Renderer.create(canvas), canvas };
+  } catch (error) {
+    const why = errorMessage(error);
+    if (build !== 'webgpu') {
+      const request = forced ? ' (WebGL2 was requested by ?renderer=webgl2)' : '';
+      throw new Error(`This browser could not start graphics: WebGL2 is not available${request}. Details: ${why}`);
+    }
+    console.warn('TwoLinks: WebGPU could not draw, trying WebGL2:', error);
+    const fresh = canvas.cloneNode(false) as HTMLCanvasElement;
+    canvas.replaceWith(fresh);
+    startStage = 'loading the webgl2 build';
+    await loadWasm('webgl2');
+    startStage = 'starting webgl2';
+    try {
+      return { renderer: await Renderer.create(fresh), canvas: fresh };
+    } catch (glError) {
+      throw new Error(
+        'This browser could not start graphics: neither WebGPU nor WebGL2 is available. ' +
+          `Details: WebGPU: ${why}; WebGL2: ${errorMessage(glError)}`,
+      );
+    }
+  }
 }
 
 /** Says what a link or storage carried that was refused (as text: nothing becomes HTML). */
@@ -43,23 +88,24 @@ function reportProblems(where: string, parsed: ParsedSettings, status: StatusVie
   status.notify(`${where}: refused ${parsed.problems.join('; ')}. Defaults used for those.`);
 }
 
-/** Precedence: the URL's hash, then localStorage, then the seed. */
-function startingSettings(store: SettingsStore, status: StatusView): Settings {
+/** The settings of the link the page was opened with; null when it carries none. */
+function linkSettings(status: StatusView): Settings | null {
   const fromHash = readHash();
-  if (fromHash !== null) {
-    if ('refused' in fromHash) {
-      status.notify(fromHash.refused);
-    } else {
-      reportProblems('Link settings', fromHash, status);
-      return fromHash.settings;
-    }
+  if (fromHash === null) return null;
+  if ('refused' in fromHash) {
+    status.notify(fromHash.refused);
+    return null;
   }
+  reportProblems('Link settings', fromHash, status);
+  return fromHash.settings;
+}
+
+/** The settings saved in this browser; null when there are none. */
+function storedSettings(store: SettingsStore, status: StatusView): Settings | null {
   const stored = store.load();
-  if (stored !== null) {
-    reportProblems('Saved settings', stored, status);
-    return stored.settings;
-  }
-  return SEED_SETTINGS;
+  if (stored === null) return null;
+  reportProblems('Saved settings', stored, status);
+  return stored.settings;
 }
 
 async function main(): Promise<void> {
@@ -67,24 +113,32 @@ async function main(): Promise<void> {
   // On phones the panel overlays the pendulum: start it folded (one tap opens it).
   if (!matchMedia(DESKTOP_LAYOUT).matches) byId('panel', HTMLDetailsElement).open = false;
   const stage = byId('stage', HTMLElement);
-  const canvas = byId('view', HTMLCanvasElement);
   const status = new StatusView();
   // Listeners first, so no early sample or key is missed while the wasm loads.
   const commands = new CommandQueue();
   const tilt = new TiltInput();
-  const pointer = new PointerInput(canvas);
   listenToKeyboard(commands);
   const viewport = new Viewport(stage);
+  const optional = new OptionalParts((name) => hidePart(name, commands));
 
+  let graphics: { renderer: Renderer; canvas: HTMLCanvasElement };
   try {
-    await loadWasm();
+    graphics = await startGraphics(byId('view', HTMLCanvasElement));
   } catch (error) {
     fail(errorMessage(error));
     return;
   }
+  const { renderer, canvas } = graphics;
+  status.setBackend(renderer.backend());
+  const pointer = new PointerInput(canvas);
 
-  const store = new SettingsStore((text) => status.notify(text));
-  const settings = startingSettings(store, status);
+  startStage = 'building the simulation';
+  // Precedence: the URL's hash, then localStorage, then the seed.
+  const store = optional.start('storage', () => new SettingsStore((text) => status.notify(text)));
+  const settings =
+    optional.start('share', () => linkSettings(status)) ??
+    (store === null ? null : optional.start('storage', () => storedSettings(store, status))) ??
+    SEED_SETTINGS;
   let session: Session;
   try {
     session = new Session(settings);
@@ -97,40 +151,27 @@ async function main(): Promise<void> {
       return;
     }
   }
-  store.markApplied(session.settings());
+  const storage = store ?? new SettingsStore(() => undefined);
+  storage.markApplied(session.settings());
   const trajectory = new Trajectory();
-
-  const request = new URLSearchParams(location.search).get('renderer') === 'webgl2' ? 'webgl2' : 'auto';
-  let renderer: Renderer;
-  try {
-    renderer = await Renderer.create(canvas, request);
-  } catch (error) {
-    const forced = request === 'webgl2' ? ' (WebGL2 was requested by ?renderer=webgl2)' : '';
-    fail(
-      `This browser could not start graphics: neither WebGPU nor WebGL2 is available${forced}. ` +
-        `Details: ${errorMessage(error)}`,
-    );
-    return;
-  }
-  status.setBackend(renderer.backend());
 
   const controls = new Controls(commands, tilt, status, app);
   const paramsPanel = new ParamsPanel(byId('params', HTMLElement), () => session);
-  const paramsSection = document.getElementById('params-title')?.parentElement ?? null;
-  const plots = new Plots(paramsSection?.parentElement ?? byId('panel', HTMLElement), paramsSection);
-  listenToExports(commands, () => session, trajectory, store, status);
+  optional.start('exports', () => listenToExports(commands, () => session, trajectory, storage, status));
   // A link pasted into this tab's address bar starts its run (writing the hash uses
   // history.replaceState, which fires no hashchange).
-  window.addEventListener('hashchange', () => {
-    const parsed = readHash();
-    if (parsed === null) return;
-    if ('refused' in parsed) {
-      status.notify(parsed.refused);
-      return;
-    }
-    reportProblems('Link settings', parsed, status);
-    commands.push({ kind: 'applySettings', settings: parsed.settings });
-  });
+  window.addEventListener('hashchange', () =>
+    optional.run('share', () => {
+      const parsed = readHash();
+      if (parsed === null) return;
+      if ('refused' in parsed) {
+        status.notify(parsed.refused);
+        return;
+      }
+      reportProblems('Link settings', parsed, status);
+      commands.push({ kind: 'applySettings', settings: parsed.settings });
+    }),
+  );
   const loop = new FrameLoop({
     session,
     renderer,
@@ -139,19 +180,68 @@ async function main(): Promise<void> {
     pointer,
     interaction: new Interaction(session),
     tilt,
-    wakeLock: new WakeLockKeeper(),
+    wakeLock: optional.start('wake-lock', () => new WakeLockKeeper()),
     controls,
     paramsPanel,
     status,
     trajectory,
-    plots,
-    icon: new IconView(new IconPanel(commands), status),
-    store,
-    onFirstFrame: () => testApi.resolveReady(),
+    icon: optional.start('icon', () => new IconView(new IconPanel(commands), status)),
+    optional,
+    store: storage,
+    onFirstFrame: () => {
+      testApi.resolveReady();
+      // After the first frame: the plots' chunk (uPlot) is not on the way to it.
+      startPlots(loop, optional);
+      optional.start('offline', () => registerOffline(loadedBuild()?.urls ?? [], (error) => optional.fail('offline', error)));
+    },
   });
   testApi.attach({ session, renderer, canvas, trajectory, frames: () => loop.frames });
+  startStage = 'drawing the first frame';
   loop.start();
 }
 
+/** Loads the plots (their chunk holds uPlot) and hands them to the loop. */
+function startPlots(loop: FrameLoop, optional: OptionalParts): void {
+  if (optional.hasFailed('plots')) return;
+  import('./ui/plots').then(
+    ({ Plots }) => {
+      const paramsSection = document.getElementById('params-title')?.parentElement ?? null;
+      const plots = optional.start(
+        'plots',
+        () => new Plots(paramsSection?.parentElement ?? byId('panel', HTMLElement), paramsSection),
+      );
+      if (plots !== null) loop.attachPlots(plots);
+    },
+    (error: unknown) => optional.fail('plots', error),
+  );
+}
+
+/** What a part that failed showed is hidden or disabled, so no control does nothing. */
+function hidePart(name: PartName, commands: CommandQueue): void {
+  const disable = (...ids: string[]): void => {
+    for (const id of ids) {
+      const element = document.getElementById(id);
+      if (element instanceof HTMLButtonElement || element instanceof HTMLInputElement) element.disabled = true;
+    }
+  };
+  switch (name) {
+    case 'plots':
+      document.getElementById('plots')?.setAttribute('hidden', '');
+      break;
+    case 'icon':
+      disable('btn-icon', 'btn-icon-512', 'btn-icon-1024', 'icon-duration');
+      commands.push({ kind: 'view', view: 'live' });
+      break;
+    case 'exports':
+      disable('btn-csv', 'btn-json', 'btn-share', 'btn-reset-seed');
+      break;
+    default:
+      break;
+  }
+}
+
+window.setTimeout(
+  () => fail(`The pendulum did not start within ${READY_TIMEOUT_MS / 1000} s (still ${startStage}). Reload the page to try again.`),
+  READY_TIMEOUT_MS,
+);
 main().catch((error: unknown) => fail(`The page failed to start: ${errorMessage(error)}`));
-registerOffline();

@@ -55,10 +55,13 @@ export interface TestApiHandle {
   attach(app: RunningApp): void;
   resolveReady(): void;
   rejectReady(message: string): void;
+  /** Whether `ready` has resolved or rejected. */
+  settled(): boolean;
 }
 
 export function installTestApi(): TestApiHandle {
   let app: RunningApp | null = null;
+  let settled = false;
   let resolveReady: () => void = () => undefined;
   let rejectReady: (error: Error) => void = () => undefined;
   const ready = new Promise<void>((resolve, reject) => {
@@ -123,7 +126,14 @@ export function installTestApi(): TestApiHandle {
     attach(next) {
       app = next;
     },
-    resolveReady: () => resolveReady(),
-    rejectReady: (message) => rejectReady(new Error(message)),
+    resolveReady: () => {
+      settled = true;
+      resolveReady();
+    },
+    rejectReady: (message) => {
+      settled = true;
+      rejectReady(new Error(message));
+    },
+    settled: () => settled,
   };
 }

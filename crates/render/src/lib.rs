@@ -27,7 +27,7 @@ pub mod view;
 pub use error::RenderError;
 pub use gpu::SceneRenderer;
 pub use scene::Scene;
-pub use surface::{BackendRequest, SurfaceRenderer};
+pub use surface::SurfaceRenderer;
 pub use view::View;
 
 /// Which graphics API a renderer ended up on, as the page reports it.

@@ -12,7 +12,7 @@ use crate::gpu::{SceneRenderer, Viewport};
 use crate::scene::Capsule;
 #[cfg(not(target_arch = "wasm32"))]
 use crate::scene::Scene;
-use crate::surface::{BackendRequest, instance_for, request_device};
+use crate::surface::{built_backends_name, instance, request_device};
 use crate::view::View;
 use futures_channel::oneshot;
 use twolinks_core::trace::TraceRing;
@@ -102,12 +102,12 @@ pub struct Offscreen {
 impl Offscreen {
     /// Any adapter the platform offers (lavapipe counts).
     pub async fn new() -> Result<Self, RenderError> {
-        let instance = instance_for(BackendRequest::Auto).await;
+        let instance = instance().await;
         let adapter = instance
             .request_adapter(&wgpu::RequestAdapterOptions::default())
             .await
             .map_err(|source| RenderError::NoAdapter {
-                backends: "any native backend",
+                backends: built_backends_name(),
                 source,
             })?;
         let (device, queue) = request_device(&adapter, "twolinks offscreen").await?;

@@ -8,39 +8,62 @@ use crate::scene::{Capsule, Scene};
 use crate::view::View;
 use twolinks_core::trace::TraceRing;
 
-/// Which backends to try.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum BackendRequest {
-    /// WebGPU where the browser has an adapter, else WebGL2 (natively: whatever is built in).
-    Auto,
-    /// WebGL2 only (`?renderer=webgl2`).
-    WebGl2,
-}
-
-impl BackendRequest {
-    fn describe(self) -> &'static str {
-        match self {
-            Self::Auto => "WebGPU or WebGL2",
-            Self::WebGl2 => "WebGL2 only",
-        }
-    }
-}
-
-/// The instance for `request`: with WebGPU detection for `Auto`, so a browser that defines
-/// `navigator.gpu` but has no adapter still falls back to WebGL2.
-pub async fn instance_for(request: BackendRequest) -> wgpu::Instance {
+/// The instance for the backends this build carries. A browser build carries one (the page
+/// loads the WebGPU build only where `navigator.gpu` gave an adapter, the WebGL2 build
+/// otherwise); a build with both (`webgpu` and `webgl`) detects WebGPU at run time, so a
+/// browser that defines `navigator.gpu` but has no adapter still gets WebGL2. Natively: every
+/// backend compiled in (Vulkan; lavapipe where there is no GPU).
+pub async fn instance() -> wgpu::Instance {
     let mut descriptor = wgpu::InstanceDescriptor::new_without_display_handle();
-    match request {
-        BackendRequest::Auto => {
-            descriptor.backends = wgpu::Backends::all();
-            wgpu::util::new_instance_with_webgpu_detection(descriptor).await
-        }
-        BackendRequest::WebGl2 => {
-            descriptor.backends = wgpu::Backends::GL;
-            wgpu::Instance::new(descriptor)
-        }
+    descriptor.backends = BUILT_BACKENDS;
+    if descriptor
+        .backends
+        .contains(wgpu::Backends::BROWSER_WEBGPU | wgpu::Backends::GL)
+    {
+        wgpu::util::new_instance_with_webgpu_detection(descriptor).await
+    } else {
+        wgpu::Instance::new(descriptor)
     }
 }
+
+/// The backends of this build, in words for errors.
+pub fn built_backends_name() -> &'static str {
+    match (
+        BUILT_BACKENDS.contains(wgpu::Backends::BROWSER_WEBGPU),
+        BUILT_BACKENDS.contains(wgpu::Backends::GL),
+    ) {
+        _ if !cfg!(target_arch = "wasm32") => "any native backend",
+        (true, true) => "WebGPU or WebGL2",
+        (true, false) => "WebGPU",
+        (false, true) => "WebGL2",
+        (false, false) => "no backend",
+    }
+}
+
+#[cfg(all(
+    target_arch = "wasm32",
+    not(any(feature = "webgpu", feature = "webgl"))
+))]
+compile_error!(
+    "twolinks-render for the browser needs the `webgpu` or the `webgl` feature (or both)"
+);
+
+#[cfg(target_arch = "wasm32")]
+const BUILT_BACKENDS: wgpu::Backends = {
+    let webgpu = if cfg!(feature = "webgpu") {
+        wgpu::Backends::BROWSER_WEBGPU
+    } else {
+        wgpu::Backends::empty()
+    };
+    let webgl = if cfg!(feature = "webgl") {
+        wgpu::Backends::GL
+    } else {
+        wgpu::Backends::empty()
+    };
+    webgpu.union(webgl)
+};
+#[cfg(not(target_arch = "wasm32"))]
+const BUILT_BACKENDS: wgpu::Backends = wgpu::Backends::all();
 
 /// A device on `adapter` with WebGL2's floor of limits, within what the adapter offers: the
 /// same limits wherever the picture is drawn.
@@ -75,10 +98,9 @@ impl SurfaceRenderer {
     /// Creates the surface on `target` (a canvas in the browser) and a device that can draw on it.
     pub async fn new(
         target: impl Into<wgpu::SurfaceTarget<'static>>,
-        request: BackendRequest,
         viewport: Viewport,
     ) -> Result<Self, RenderError> {
-        let instance = instance_for(request).await;
+        let instance = instance().await;
         let surface = instance.create_surface(target)?;
         let adapter = instance
             .request_adapter(&wgpu::RequestAdapterOptions {
@@ -87,7 +109,7 @@ impl SurfaceRenderer {
             })
             .await
             .map_err(|source| RenderError::NoAdapter {
-                backends: request.describe(),
+                backends: built_backends_name(),
                 source,
             })?;
         let (device, queue) = request_device(&adapter, "twolinks").await?;

@@ -13,9 +13,8 @@ export interface ParamsObject {
 }
 /** What a press holds. */
 export type GrabTarget = "b_end" | "a_end" | "link_b" | "link_a";
-/** Which backend a renderer uses, and which it may be asked for. */
+/** Which backend a renderer uses. */
 export type Backend = "webgpu" | "webgl2";
-export type BackendRequest = "auto" | "webgl2";
 "#;
 
 /// `base` with every key of the object `value` applied: keys are the seed's symbols

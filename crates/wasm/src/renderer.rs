@@ -8,7 +8,7 @@ use twolinks_render::icon::{
 };
 use twolinks_render::offscreen::Offscreen;
 use twolinks_render::scene::Capsule;
-use twolinks_render::{BackendRequest, Scene, SurfaceRenderer, View, backend_name};
+use twolinks_render::{Scene, SurfaceRenderer, View, backend_name};
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
@@ -40,27 +40,15 @@ struct IconPicture {
 
 #[wasm_bindgen]
 impl Renderer {
-    /// Starts drawing on `canvas`: `request` is `"auto"` (WebGPU where the browser has an
-    /// adapter, else WebGL2) or `"webgl2"`. Rejects with the reason in words.
-    pub async fn create(
-        canvas: HtmlCanvasElement,
-        #[wasm_bindgen(unchecked_param_type = "BackendRequest")] request: String,
-    ) -> Result<Renderer, JsError> {
-        let request = match request.as_str() {
-            "auto" => BackendRequest::Auto,
-            "webgl2" => BackendRequest::WebGl2,
-            other => {
-                return Err(JsError::new(&format!(
-                    "renderer must be \"auto\" or \"webgl2\" (got \"{other}\")"
-                )));
-            }
-        };
+    /// Starts drawing on `canvas` with this build's backend (WebGPU in the WebGPU build,
+    /// WebGL2 in the WebGL2 build). Rejects with the reason in words.
+    pub async fn create(canvas: HtmlCanvasElement) -> Result<Renderer, JsError> {
         let viewport = Viewport {
             width_px: canvas.width().max(1),
             height_px: canvas.height().max(1),
             device_pixel_ratio: 1.0,
         };
-        let surface = SurfaceRenderer::new(wgpu::SurfaceTarget::Canvas(canvas), request, viewport)
+        let surface = SurfaceRenderer::new(wgpu::SurfaceTarget::Canvas(canvas), viewport)
             .await
             .map_err(|e| JsError::new(&e.to_string()))?;
         let (css_width, css_height) = viewport.css_size();

@@ -2,7 +2,7 @@
 // frame for `advance`, `draw` and the open plots panel, then the icon view's compose and draw. Results go to `window.benchResults` (plain JSON) and a table;
 // `window.benchDone` resolves when it ends. scripts/bench-web.mjs drives it headless.
 import './bench.css';
-import { Renderer, Simulation, loadWasm, rk4Steps } from '../loader';
+import { Renderer, Simulation, chooseBuild, loadWasm, rk4Steps } from '../loader';
 import { errorMessage } from '../model';
 import { SEED_PARAMS, SeedModel, rk4StepsTs } from './rk4';
 import { SEED_ICON_RUN_SECS } from '../settings';
@@ -293,7 +293,7 @@ async function runBench(): Promise<BenchResults> {
   let iconCost: IconCost | null = null;
   try {
     setStatus('Loading WebAssembly…');
-    await loadWasm();
+    await loadWasm(await chooseBuild(request));
     setStatus('Racing RK4 (WASM vs TypeScript)…');
     // Let the status paint before the main thread is busy for a few seconds.
     await nextFrame();
@@ -304,7 +304,7 @@ async function runBench(): Promise<BenchResults> {
     canvas.style.width = `${CANVAS_CSS_WIDTH}px`;
     canvas.style.height = `${CANVAS_CSS_HEIGHT}px`;
     document.getElementById('bench-stage')?.append(canvas);
-    const renderer = await Renderer.create(canvas, request);
+    const renderer = await Renderer.create(canvas);
     backend = renderer.backend();
     renderer.resize(CANVAS_CSS_WIDTH, CANVAS_CSS_HEIGHT, DEVICE_PIXEL_RATIO);
     const sim = new Simulation({}, SEED_STATE[0] ?? NaN, SEED_STATE[1] ?? NaN, 0, 0);

@@ -1,0 +1,89 @@
+// The parts of the page the pendulum does not need: plots, the icon view, exports, shared
+// links, saved settings, the service worker, the wake lock. Each starts and runs inside its own guard: if
+// one throws, the pendulum keeps running, the part stops for good, the page says in words that
+// it is unavailable and why (`#unavailable`, one item per part), and the error is logged once.
+import { errorMessage } from './model';
+
+export type PartName = 'plots' | 'icon' | 'exports' | 'share' | 'storage' | 'offline' | 'wake-lock';
+
+const PART_LABELS: Record<PartName, string> = {
+  plots: 'Plots',
+  icon: 'The icon view',
+  exports: 'Downloads, Copy link and Reset to the seed',
+  share: 'Opening shared links',
+  storage: 'Saved settings',
+  offline: 'Offline use',
+  'wake-lock': 'Keeping the screen awake',
+};
+
+/**
+ * Parts a test asks to fail (`window.twolinksFaults = ['plots', …]`, set before the page's
+ * scripts run, e.g. by Playwright's `addInitScript`). Also `'webgpu-renderer'`: the WebGPU
+ * build's renderer refuses to start, so the page must fall back to the WebGL2 build.
+ */
+export function faultInjected(name: PartName | 'webgpu-renderer'): boolean {
+  const faults: unknown = (window as Window & { twolinksFaults?: unknown }).twolinksFaults;
+  return Array.isArray(faults) && faults.includes(name);
+}
+
+export class OptionalParts {
+  private readonly failed = new Set<PartName>();
+  private list: HTMLUListElement | null = null;
+
+  /** `onFailure` hides or disables what the part showed (called once, after the notice). */
+  constructor(private readonly onFailure: (name: PartName) => void = () => undefined) {}
+
+  /** Starts a part; null if it failed (then it is reported and stays off). */
+  start<T>(name: PartName, start: () => T): T | null {
+    if (this.failed.has(name)) return null;
+    try {
+      if (faultInjected(name)) throw new Error('a fault injected for testing');
+      return start();
+    } catch (error) {
+      this.fail(name, error);
+      return null;
+    }
+  }
+
+  /** Runs a started part's work (per frame or per event); a throw stops the part for good. */
+  run(name: PartName, work: () => void): void {
+    if (this.failed.has(name)) return;
+    try {
+      work();
+    } catch (error) {
+      this.fail(name, error);
+    }
+  }
+
+  /** Whether `name` failed. */
+  hasFailed(name: PartName): boolean {
+    return this.failed.has(name);
+  }
+
+  /** Marks a part as unavailable with the reason (also for failures found asynchronously). */
+  fail(name: PartName, error: unknown): void {
+    if (this.failed.has(name)) return;
+    this.failed.add(name);
+    const reason = errorMessage(error);
+    console.warn(`TwoLinks: ${PART_LABELS[name]} unavailable:`, error);
+    const item = document.createElement('li');
+    item.dataset['part'] = name;
+    item.textContent = `${PART_LABELS[name]} unavailable: ${reason}. The pendulum runs without it.`;
+    this.ensureList().append(item);
+    try {
+      this.onFailure(name);
+    } catch (hideError) {
+      console.warn(`TwoLinks: could not hide ${PART_LABELS[name]}:`, hideError);
+    }
+  }
+
+  private ensureList(): HTMLUListElement {
+    if (this.list === null) {
+      this.list = document.createElement('ul');
+      this.list.id = 'unavailable';
+      this.list.setAttribute('aria-live', 'polite');
+      (document.getElementById('stage') ?? document.body).append(this.list);
+    }
+    return this.list;
+  }
+}
