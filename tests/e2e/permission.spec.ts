@@ -1,7 +1,12 @@
 // §4, iOS 13+: DeviceMotionEvent.requestPermission() is asked only from a click on "Enable tilt";
 // granted → tilt steers; denied (or failing) → a short message, motion ignored, the mouse steers.
+// The button shows only where a motion sensor is plausible: a touch screen or a coarse pointer
+// (these tests run with touch), or an orientation event with real values; not on a desktop
+// with a mouse, though Chromium has requestPermission too.
 import type { Page } from '@playwright/test';
 import { expect, test, SEED } from './fixtures';
+
+test.use({ hasTouch: true });
 
 type Answer = 'granted' | 'denied' | 'throw' | 'absent';
 
@@ -92,4 +97,43 @@ test('no requestPermission (Android, desktop): no button, motion steers at once'
   await app.motion(0, 9.81, 0);
   await expect(page.locator('#gravity-source')).toHaveText('tilt');
   await app.expectGravity({ x: 0, y: -SEED.gMag });
+});
+
+test.describe('a desktop with a mouse (no touch screen, fine pointer)', () => {
+  test.use({ hasTouch: false });
+
+  test('requestPermission exists, no sensor is plausible: no "Enable tilt"', async ({ page, open }) => {
+    await stubPermission(page, 'granted');
+    const app = await open();
+    expect(await page.evaluate(() => matchMedia('(any-pointer: coarse)').matches || navigator.maxTouchPoints > 0)).toBe(false);
+    await app.waitFrames(5);
+    await expect(page.locator('#btn-enable-tilt')).toBeHidden();
+  });
+
+  test('Chromium as it is (no stub): no "Enable tilt" either', async ({ app, page }) => {
+    await app.waitFrames(5);
+    await expect(page.locator('#btn-enable-tilt')).toBeHidden();
+  });
+
+  test('an orientation event with real values makes a sensor plausible: "Enable tilt" shows', async ({ page, open }) => {
+    await stubPermission(page, 'granted');
+    const app = await open();
+    await expect(page.locator('#btn-enable-tilt')).toBeHidden();
+    // Nulls (what desktop Chromium sends without a sensor) do not count…
+    await page.evaluate(() =>
+      window.dispatchEvent(new DeviceOrientationEvent('deviceorientation', { alpha: null, beta: null, gamma: null })),
+    );
+    await app.waitFrames(3);
+    await expect(page.locator('#btn-enable-tilt')).toBeHidden();
+    // …real values do.
+    await page.evaluate(() =>
+      window.dispatchEvent(new DeviceOrientationEvent('deviceorientation', { alpha: 0, beta: 80, gamma: 0, absolute: false })),
+    );
+    const enable = page.locator('#btn-enable-tilt');
+    await expect(enable).toBeVisible();
+    await enable.click();
+    await expect(page.locator('#message')).toContainText('Tilt enabled');
+    await expect(enable).toBeHidden();
+    expect(await permissionCalls(page)).toEqual([{ userActivation: true }]);
+  });
 });

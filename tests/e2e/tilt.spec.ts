@@ -14,6 +14,8 @@ test.describe('tilt steers gravity', () => {
     await app.motion(0, 9.81, 0);
     await expect(page.locator('#gravity-source')).toHaveText('tilt');
     await app.expectGravity({ x: 0, y: -G });
+    // Motion alone: the spec's sign, nothing to check it against (tilt-sign.spec.ts has the rest).
+    await expect(page.locator('#tilt-check')).toHaveAttribute('data-reason', 'unchecked');
   });
 
   test('right edge down: gravity toward +x', async ({ app, page }) => {

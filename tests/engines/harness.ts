@@ -130,6 +130,9 @@ export class App {
   /** How long the first frame may take (WebKit renders in software here, about 7 fps). */
   readonly readyTimeoutMs = 120_000;
 
+  /** Errors recorded by pages this test has already left (see `open`, `beginTest`). */
+  private earlierErrors: string[] = [];
+
   constructor(
     readonly browser: Browser,
     readonly engine: EngineName,
@@ -144,6 +147,8 @@ export class App {
   async open(pathAndHash = '/', wait = true): Promise<void> {
     const current = await this.browser.getUrl().catch(() => '');
     if (current.startsWith(this.base)) {
+      // What the page being left recorded still counts for this test.
+      this.earlierErrors.push(...(await this.errors().catch((error: unknown) => [`(errors unreadable: ${String(error)})`])));
       await this.browser.execute(() => {
         try {
           localStorage.clear();
@@ -155,7 +160,37 @@ export class App {
     }
     await this.browser.url('about:blank');
     await this.browser.url(`${this.base}${pathAndHash}`);
-    if (wait) await this.expectReady();
+    if (wait) {
+      await this.expectReady();
+      await this.settle();
+    }
+  }
+
+  /**
+   * Waits until the layout has settled: the canvas's box and the pivot on screen stay the same
+   * over a few frames. (The panel can change width after the first frame, e.g. when the plots'
+   * chunk arrives; the loop applies the canvas's new size on a later frame. WebKit, slow here,
+   * shows this for seconds.) Positions read before that would be stale by the time they're used.
+   */
+  async settle(): Promise<void> {
+    const layout = (): Promise<string> =>
+      this.browser.execute(() => {
+        const r = document.getElementById('view')?.getBoundingClientRect();
+        const pivot = window.twolinks?.points().pivot;
+        return JSON.stringify([r?.x, r?.y, r?.width, r?.height, pivot?.x, pivot?.y]);
+      });
+    let previous = await layout();
+    await poll(
+      async () => {
+        await this.waitFrames(2);
+        const now = await layout();
+        const same = now === previous;
+        previous = now;
+        return same;
+      },
+      (same) => same,
+      { timeoutMs: 60_000, intervalMs: 0, message: 'the layout settles (canvas box and pivot unchanged over 2 frames)' },
+    );
   }
 
   /** 'ready', 'failed: …' or 'pending' (twolinks.ready has not settled yet), or 'no twolinks'. */
@@ -205,8 +240,15 @@ export class App {
     return errors ?? [];
   }
 
+  /** A new test: errors of the pages before it are its predecessor's. */
+  beginTest(): void {
+    this.earlierErrors = [];
+  }
+
+  /** No error in any page this test opened, the current one included. */
   async expectNoErrors(): Promise<void> {
-    assert.deepEqual(await this.errors(), [], 'uncaught errors, unhandled rejections, CSP violations, failed loads, console.error');
+    const all = [...this.earlierErrors, ...(await this.errors())];
+    assert.deepEqual(all, [], 'uncaught errors, unhandled rejections, CSP violations, failed loads, console.error');
   }
 
   state(): Promise<PendulumState> {

@@ -8,6 +8,7 @@
 #   bash tests/engines/run.sh                  all three suites
 #   ENGINES="firefox" bash tests/engines/run.sh   a subset of: webkit firefox webkit-c
 #   ENGINES_DIST=path/to/dist bash tests/engines/run.sh   another build (default dist/)
+#   ENGINES_GREP="grab|drag" bash tests/engines/run.sh    only the tests whose names match
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 export PATH="$HOME/.cargo/bin:$PATH"
@@ -148,6 +149,8 @@ fi
 say "running ${ENGINES} against $ENGINES_BASE_URL"
 started=$SECONDS
 status=0
-node --test --test-concurrency=1 --test-reporter=spec "${files[@]}" || status=$?
+grep=()
+[ -n "${ENGINES_GREP:-}" ] && grep=(--test-name-pattern="$ENGINES_GREP")
+node --test --test-concurrency=1 --test-reporter=spec "${grep[@]}" "${files[@]}" || status=$?
 say "done in $((SECONDS - started)) s"
 exit "$status"

@@ -30,6 +30,7 @@ const slug = (text: string): string => text.replace(/[^a-z0-9]+/gi, '-').replace
 function check(engineName: string, getApp: () => App, name: string, body: (app: App) => Promise<void>): void {
   it(name, { timeout: TEST_TIMEOUT_MS }, async () => {
     const app = getApp();
+    app.beginTest();
     try {
       await body(app);
       await app.expectNoErrors();
@@ -256,7 +257,11 @@ export function engineSuite(engine: Engine): void {
 
     test('grabbing the outer end: it follows the pointer, and swings free on release', async (app) => {
       await app.open('/');
+      // From the seed's start, held still: both links at 44°, the outer end at full reach.
       await app.pause();
+      await app.click('btn-reset');
+      await poll(() => app.state(), (s) => s.t === 0, { message: 'reset to t = 0' });
+      await app.waitFrames(2);
       const p = await app.points();
       // Where to take it: the outer end turned 30° about the pivot (clockwise on screen) and
       // brought in a little, well inside the pendulum's reach.
@@ -276,7 +281,10 @@ export function engineSuite(engine: Engine): void {
       await app.mouse([{ type: 'move', at: target, durationMs: 400 }]);
       const held = await poll(() => app.points(), (q) => distance(q.bEnd, target) < 12, {
         timeoutMs: 60_000,
-        message: `the outer end follows the pointer to ${JSON.stringify(target)}`,
+        message: `the outer end follows the pointer to ${JSON.stringify(target)} (pressed at ${JSON.stringify(p.bEnd)})`,
+      }).catch(async (error: unknown) => {
+        const context = { source: await app.text('gravity-source'), gravity: await app.gravity(), state: await app.state() };
+        throw new Error(`${String(error)}; then ${JSON.stringify(context)}`);
       });
       await app.waitSimTime(0.3);
       const still = await app.points();

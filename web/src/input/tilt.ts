@@ -1,24 +1,32 @@
-// DeviceMotion tilt: the event handler only stores the latest finite sample; the loop reads it.
+// DeviceMotion and DeviceOrientation tilt: the handlers only store the latest finite sample of
+// each; the loop reads them once per frame (web/src/gravity.ts decides which one steers).
+import type { MotionReading, OrientationReading } from '../gravity';
 
-export interface TiltSample {
-  /** accelerationIncludingGravity in device axes, m/s². */
-  readonly axMps2: number;
-  readonly ayMps2: number;
-  readonly timeMs: number;
-}
+/** accelerationIncludingGravity in device axes, m/s² (azMps2 NaN when the browser gives none). */
+export type TiltSample = MotionReading;
+/** beta and gamma of a `deviceorientation` event with real values, degrees. */
+export type OrientationSample = OrientationReading;
 
 type PermissionState = 'granted' | 'denied';
-interface DeviceMotionEventWithPermission {
+interface EventWithPermission {
   requestPermission?: () => Promise<PermissionState>;
+}
+
+function permissionCtor(name: 'DeviceMotionEvent' | 'DeviceOrientationEvent'): EventWithPermission | undefined {
+  const ctor = (globalThis as unknown as Record<string, unknown>)[name];
+  return typeof ctor === 'function' ? (ctor as unknown as EventWithPermission) : undefined;
 }
 
 export class TiltInput {
   private latest: TiltSample | null = null;
+  private latestOrientation: OrientationSample | null = null;
   /** False after the user (or iOS) refused motion access: samples are then ignored. */
   private allowed = true;
+  private orientationAllowed = true;
 
   constructor(target: Window = window) {
     target.addEventListener('devicemotion', (event) => this.store(event));
+    target.addEventListener('deviceorientation', (event) => this.storeOrientation(event));
   }
 
   private store(event: DeviceMotionEvent): void {
@@ -26,34 +34,80 @@ export class TiltInput {
     const acceleration = event.accelerationIncludingGravity;
     const axMps2 = acceleration?.x;
     const ayMps2 = acceleration?.y;
+    const az = acceleration?.z;
     if (typeof axMps2 !== 'number' || typeof ayMps2 !== 'number') return;
     if (!Number.isFinite(axMps2) || !Number.isFinite(ayMps2)) return;
-    this.latest = { axMps2, ayMps2, timeMs: event.timeStamp };
+    const azMps2 = typeof az === 'number' && Number.isFinite(az) ? az : Number.NaN;
+    this.latest = { axMps2, ayMps2, azMps2, timeMs: event.timeStamp };
   }
 
-  /** The newest finite sample, or null if none has arrived. */
+  /** Only real values count: desktop Chromium sends one event of nulls when it has no sensor. */
+  private storeOrientation(event: DeviceOrientationEvent): void {
+    if (!this.orientationAllowed) return;
+    const { beta, gamma } = event;
+    if (typeof beta !== 'number' || typeof gamma !== 'number') return;
+    if (!Number.isFinite(beta) || !Number.isFinite(gamma)) return;
+    this.latestOrientation = { betaDeg: beta, gammaDeg: gamma, timeMs: event.timeStamp };
+  }
+
+  /** The newest finite motion sample, or null if none has arrived. */
   sample(): TiltSample | null {
     return this.latest;
   }
 
-  /** Whether iOS 13+ needs a user gesture before motion events flow. */
-  static needsPermission(): boolean {
-    if (typeof DeviceMotionEvent === 'undefined') return false;
-    const ctor = DeviceMotionEvent as unknown as DeviceMotionEventWithPermission;
-    return typeof ctor.requestPermission === 'function';
+  /** The newest orientation sample with real beta and gamma, or null if none has arrived. */
+  orientation(): OrientationSample | null {
+    return this.latestOrientation;
   }
 
-  /** Call only from a click handler (iOS requires a user gesture). Resolves true if granted. */
+  /** Whether iOS 13+ (and now Chromium) ask for a permission before motion events flow. */
+  static needsPermission(): boolean {
+    return typeof permissionCtor('DeviceMotionEvent')?.requestPermission === 'function';
+  }
+
+  /**
+   * Whether a motion sensor is plausible before any event says so: a coarse pointer or a touch
+   * screen (phones and tablets; not a desktop with a mouse).
+   */
+  static sensorPlausible(): boolean {
+    const coarse = typeof matchMedia === 'function' && matchMedia('(any-pointer: coarse)').matches;
+    return coarse || navigator.maxTouchPoints > 0;
+  }
+
+  /**
+   * Call only from a click handler (iOS requires a user gesture). Both permissions are asked
+   * at once, before either is awaited, so both requests carry the gesture. Resolves true if
+   * motion was granted; a refusal of motion ignores motion and orientation from then on, one of
+   * orientation ignores orientation.
+   */
   async requestPermission(): Promise<boolean> {
-    const ctor = DeviceMotionEvent as unknown as DeviceMotionEventWithPermission;
-    let granted = false;
-    try {
-      granted = (await ctor.requestPermission?.()) === 'granted';
-    } catch {
-      granted = false;
-    }
+    const ask = (ctor: EventWithPermission | undefined): Promise<boolean> | null => {
+      const request = ctor?.requestPermission;
+      if (typeof request !== 'function') return null;
+      try {
+        return request.call(ctor).then(
+          (answer) => answer === 'granted',
+          () => false,
+        );
+      } catch {
+        return Promise.resolve(false);
+      }
+    };
+    const motion = ask(permissionCtor('DeviceMotionEvent'));
+    const orientation = ask(permissionCtor('DeviceOrientationEvent'));
+    // Orientation's own answer is not waited for (it only ever takes orientation away).
+    void orientation?.then((orientationGranted) => {
+      if (orientationGranted) return;
+      this.orientationAllowed = false;
+      this.latestOrientation = null;
+    });
+    const granted = (await motion) ?? false;
     this.allowed = granted;
-    if (!granted) this.latest = null;
+    if (!granted) {
+      this.latest = null;
+      this.orientationAllowed = false;
+      this.latestOrientation = null;
+    }
     return granted;
   }
 }

@@ -1,6 +1,7 @@
-// The control panel's buttons, slider, checkbox and presets. Handlers queue commands;
-// only fullscreen and the iOS motion permission act at once (both need the click's gesture).
+// The control panel's buttons, slider, switch and presets, and the tilt read-out. Handlers queue
+// commands; only fullscreen and the motion permission act at once (both need the click's gesture).
 import type { CommandQueue } from '../commands';
+import type { TiltChoice, TiltReason } from '../gravity';
 import { TiltInput } from '../input/tilt';
 import { PRESETS } from '../presets';
 import type { Session } from '../session';
@@ -10,6 +11,23 @@ import type { StatusView } from './status';
 /** After permission is granted, this long without a sample means there is no sensor. */
 const NO_SENSOR_AFTER_MS = 3000;
 
+/** The tilt read-out (`#tilt-check`), in words, per automatic decision (gravity.ts TiltReason). */
+export const TILT_REASON_TEXT: Record<TiltReason, string> = {
+  unchecked: 'motion, sign unchecked',
+  checking: 'orientation, checking motion',
+  agrees: 'motion, sign checked',
+  inverted: 'motion, inverted automatically',
+  orientation: 'orientation only',
+};
+
+const TILT_REASON_TITLE: Record<TiltReason, string> = {
+  unchecked: 'Motion steers with the sign the standard gives; no orientation data to check it against.',
+  checking: 'Orientation steers while the sign of the motion samples is checked against it (hold the phone still).',
+  agrees: 'Motion steers; its sign was checked against the orientation and follows the standard.',
+  inverted: 'This browser reports motion the other way round than its orientation says: tilt inverts it automatically.',
+  orientation: 'Only orientation (beta, gamma) is available: it steers gravity.',
+};
+
 export class Controls {
   private readonly play = byId('btn-play', HTMLButtonElement);
   private readonly useTilt = byId('btn-use-tilt', HTMLButtonElement);
@@ -18,11 +36,19 @@ export class Controls {
   private readonly rateOut = byId('time-rate-out', HTMLOutputElement);
   private readonly invert = byId('invert-axes', HTMLInputElement);
   private readonly presets = byId('preset', HTMLSelectElement);
+  private readonly tiltRow = document.getElementById('hud-tilt');
+  private readonly tiltCheck = document.getElementById('tilt-check');
+  /** Where a sensor is plausible before any event (touch screen, coarse pointer). */
+  private readonly sensorPlausible = TiltInput.sensorPlausible();
+  private readonly permissionNeeded = TiltInput.needsPermission();
+  private permissionAsked = false;
+  private shownReason: TiltReason | null = null;
+  private shownManual = false;
 
   constructor(
     commands: CommandQueue,
-    tilt: TiltInput,
-    status: StatusView,
+    private readonly tilt: TiltInput,
+    private readonly status: StatusView,
     private readonly app: HTMLElement,
   ) {
     const on = (id: string, handler: () => void): void =>
@@ -57,12 +83,17 @@ export class Controls {
     this.setUpPermission(tilt, status);
   }
 
-  /** iOS 13+ only: motion events flow after a click grants permission. */
+  /**
+   * iOS 13+: motion events flow after a click grants permission. The button shows only where
+   * `requestPermission` exists and a sensor is plausible (a touch screen or a coarse pointer,
+   * or an orientation event with real values): desktop Chromium has `requestPermission` too.
+   */
   private setUpPermission(tilt: TiltInput, status: StatusView): void {
     const enable = this.enableTilt;
-    enable.hidden = !TiltInput.needsPermission();
+    enable.hidden = !this.enableTiltWanted();
     enable.addEventListener('click', () => {
       enable.disabled = true;
+      this.permissionAsked = true;
       void tilt.requestPermission().then((granted) => {
         enable.hidden = true;
         if (!granted) {
@@ -71,7 +102,9 @@ export class Controls {
         }
         status.notify('Tilt enabled: tilt the phone to steer gravity.');
         window.setTimeout(() => {
-          if (tilt.sample() === null) status.notify('No motion sensor found: drag to steer gravity.');
+          if (tilt.sample() === null && tilt.orientation() === null) {
+            status.notify('No motion sensor found: drag to steer gravity.');
+          }
         }, NO_SENSOR_AFTER_MS);
       });
     });
@@ -85,13 +118,40 @@ export class Controls {
     });
   }
 
+  /** Hidden once asked, or once motion samples flow (e.g. Chrome: requestPermission, no gesture). */
+  private enableTiltWanted(): boolean {
+    if (!this.permissionNeeded || this.permissionAsked || this.tilt.sample() !== null) return false;
+    return this.sensorPlausible || this.tilt.orientation() !== null;
+  }
+
+  /** The automatic tilt decision in words (`#tilt-check`, `data-reason`), and a notice when it inverts. */
+  private showTiltChoice(choice: TiltChoice | null, manualInvert: boolean): void {
+    const reason = choice?.reason ?? null;
+    if (reason === this.shownReason && manualInvert === this.shownManual) return;
+    if (reason === 'inverted' && this.shownReason !== 'inverted') {
+      this.status.notify(
+        'This browser reports motion the other way round than its orientation: tilt axes inverted automatically.',
+      );
+    }
+    this.shownReason = reason;
+    this.shownManual = manualInvert;
+    if (this.tiltRow !== null) this.tiltRow.hidden = reason === null;
+    if (this.tiltCheck === null || reason === null) return;
+    const flipped = manualInvert ? ', flipped by hand' : '';
+    setText(this.tiltCheck, `${TILT_REASON_TEXT[reason]}${flipped}`);
+    this.tiltCheck.dataset['reason'] = reason;
+    this.tiltCheck.dataset['manual'] = manualInvert ? 'inverted' : 'off';
+    this.tiltCheck.title = TILT_REASON_TITLE[reason] + (manualInvert ? ' "Invert tilt axes" flips it on top.' : '');
+  }
+
   /** Reflects the session in the widgets (called by the loop each frame; cheap when unchanged). */
-  sync(session: Session, tiltAvailable: boolean): void {
+  sync(session: Session, tiltAvailable: boolean, tiltChoice: TiltChoice | null = null): void {
     setText(this.play, session.paused ? 'Play' : 'Pause');
     setText(this.rateOut, `${session.timeRate.toFixed(1)}×`);
     this.useTilt.hidden = !tiltAvailable || session.source === 'tilt';
-    // Samples already flow (e.g. Chrome, which has requestPermission but needs no gesture).
-    if (tiltAvailable) this.enableTilt.hidden = true;
+    const enableWanted = this.enableTiltWanted();
+    if (this.enableTilt.hidden === enableWanted) this.enableTilt.hidden = !enableWanted;
+    this.showTiltChoice(tiltChoice, session.invertAxes);
     if (this.presets.value !== session.presetId) this.presets.value = session.presetId;
     // Settings from a link or storage move the widgets too.
     if (Math.abs(Number(this.rate.value) - session.timeRate) > 0.051) this.rate.value = String(session.timeRate);
