@@ -193,11 +193,18 @@ export class App {
     );
   }
 
-  /** 'ready', 'failed: …' or 'pending' (twolinks.ready has not settled yet), or 'no twolinks'. */
+  /**
+   * 'ready', 'failed: …', 'pending' (twolinks.ready has not settled yet) or 'no twolinks' (not
+   * yet; 'failed: …' once the page has loaded with an error and still has none: it never will).
+   */
   readyState(): Promise<string> {
     return this.browser.execute(() => {
       const api = window.twolinks;
-      if (api === undefined) return 'no twolinks';
+      if (api === undefined) {
+        const errors = window.__enginesErrors ?? [];
+        if (document.readyState === 'complete' && errors.length > 0) return `failed: no window.twolinks after ${errors.join('; ')}`;
+        return 'no twolinks';
+      }
       if (window.__enginesReady === undefined) {
         window.__enginesReady = 'pending';
         api.ready.then(

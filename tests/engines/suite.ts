@@ -27,12 +27,15 @@ const slug = (text: string): string => text.replace(/[^a-z0-9]+/gi, '-').replace
  * Declares one test: `body` runs on a fresh session's app, then the page must have recorded no
  * error. On failure a screenshot of the page is kept in test-results/engines/.
  */
-function check(engineName: string, getApp: () => App, name: string, body: (app: App) => Promise<void>): void {
-  it(name, { timeout: TEST_TIMEOUT_MS }, async () => {
+/** Says something worth knowing about the engine (shown by the reporter), not an assertion. */
+type Note = (text: string) => void;
+
+function check(engineName: string, getApp: () => App, name: string, body: (app: App, note: Note) => Promise<void>): void {
+  it(name, { timeout: TEST_TIMEOUT_MS }, async (t) => {
     const app = getApp();
     app.beginTest();
     try {
-      await body(app);
+      await body(app, (text) => t.diagnostic(text));
       await app.expectNoErrors();
     } catch (error) {
       try {
@@ -104,7 +107,7 @@ export function engineSuite(engine: Engine): void {
       if (app === undefined) throw new Error(`no ${engine.name} session`);
       return app;
     };
-    const test = (name: string, body: (app: App) => Promise<void>): void => check(engine.name, getApp, name, body);
+    const test = (name: string, body: (app: App, note: Note) => Promise<void>): void => check(engine.name, getApp, name, body);
 
     before(async () => {
       browser = await startSession(engine);
@@ -114,7 +117,7 @@ export function engineSuite(engine: Engine): void {
       await browser?.deleteSession();
     });
 
-    test('loads with no error: WebGL2, the first frame, frames keep coming', async (app) => {
+    test('loads with no error: WebGL2, the first frame, frames keep coming', async (app, note) => {
       await app.open('/');
       assert.equal(await app.backend(), 'webgl2', 'no WebGPU adapter here: the page picks WebGL2');
       await poll(() => app.text('status-backend'), (t) => t === 'webgl2', { message: '#status-backend reads webgl2' });
@@ -127,6 +130,8 @@ export function engineSuite(engine: Engine): void {
       await poll(() => app.text('status-fps'), (t) => t !== null && /^\d+$/.test(t), { message: '#status-fps' });
       const presets = await app.browser.execute(() => document.querySelectorAll('#preset option').length);
       assert.ok(presets >= 5, `the preset list is filled (${presets})`);
+      await app.waitFrames(10);
+      note(`${await app.browser.execute(() => navigator.userAgent)}; ${await app.text('status-fps')} fps`);
     });
 
     test('the pendulum moves and its energy holds (undamped seed)', async (app) => {
@@ -154,10 +159,11 @@ export function engineSuite(engine: Engine): void {
       await poll(() => app.text('status-energy'), (t) => t !== null && /^0\.2552[89] J$/.test(t), { message: '#status-energy shows E0' });
     });
 
-    test('tilt: synthetic devicemotion steers gravity, or the mouse steers where there is no sensor API', async (app) => {
+    test('tilt: synthetic devicemotion steers gravity, or the mouse steers where there is no sensor API', async (app, note) => {
       await app.open('/');
       const hasMotion = await app.browser.execute(() => typeof DeviceMotionEvent !== 'undefined');
       assert.equal(await app.text('gravity-source'), 'fixed', 'before any input: fixed gravity');
+      note(`DeviceMotionEvent ${hasMotion ? 'exists' : 'does not exist'}`);
       if (!hasMotion) {
         // WebKitGTK: no DeviceMotionEvent at all. Nothing may offer tilt; the mouse steers.
         assert.equal(await app.isHidden('btn-enable-tilt'), true, '"Enable tilt" hidden');
@@ -168,6 +174,7 @@ export function engineSuite(engine: Engine): void {
         assert.equal(await app.text('gravity-source'), 'fixed', 'still fixed: no tilt source appears');
         const g = await app.gravity();
         assert.ok(distance(g, { x: 0, y: -SEED.gMag }) < 1e-9, `gravity unchanged (${JSON.stringify(g)})`);
+        note(`without a sensor API the page says: #message ${(await app.isHidden('message')) ? 'hidden' : JSON.stringify(await app.text('message'))}`);
         return;
       }
       const G = SEED.gMag;
@@ -303,7 +310,7 @@ export function engineSuite(engine: Engine): void {
       assert.ok([s.thetaA, s.thetaB, s.omegaA, s.omegaB, s.energy].every(Number.isFinite), 'finite state after the release');
     });
 
-    test('a shared link round-trips: the hash sets the run, "Copy link" writes it back', async (app) => {
+    test('a shared link round-trips: the hash sets the run, "Copy link" writes it back', async (app, note) => {
       const shared = { l_a: '0.25', m_b: '0.13', theta_a: '1', theta_b: '0.5', g: '3.71', preset: 'mars', rate: '0.5', invert: '1' };
       await app.open(`/#${new URLSearchParams(shared).toString()}`);
       const panel = async (): Promise<Record<string, string | null>> => ({
@@ -326,7 +333,8 @@ export function engineSuite(engine: Engine): void {
       assert.deepEqual([s.omegaA, s.omegaB], [0, 0]);
 
       await app.click('btn-share');
-      await poll(() => app.text('message'), (t) => t !== null && /Link/.test(t), { message: 'a notice about the link' });
+      const notice = await poll(() => app.text('message'), (t) => t !== null && /Link/.test(t), { message: 'a notice about the link' });
+      note(`"Copy link" says: ${JSON.stringify(notice)}`);
       const hash = await app.browser.execute(() => location.hash);
       const written = new URLSearchParams(hash.slice(1));
       for (const [key, value] of Object.entries(shared)) {
@@ -342,7 +350,7 @@ export function engineSuite(engine: Engine): void {
       assert.equal(await app.isHidden('message'), true, 'nothing refused from the written link');
     });
 
-    test('a screenshot shows the starry sky, the links and a rainbow trace', async (app) => {
+    test('a screenshot shows the starry sky, the links and a rainbow trace', async (app, note) => {
       await app.open('/');
       await setRate(app, 2);
       await app.waitSimTime(3, 120_000);
@@ -358,6 +366,7 @@ export function engineSuite(engine: Engine): void {
       assert.ok(cleared.stats.sectors.yellow > 200, `link B (orange) still drawn: ${summary}`);
       const trace = Object.fromEntries(HUE_SECTORS.map((sector) => [sector, drawn.stats.sectors[sector] - cleared.stats.sectors[sector]]));
       const present = HUE_SECTORS.filter((sector) => (trace[sector] ?? 0) >= 100);
+      note(`trace pixels per hue sector: ${JSON.stringify(trace)}`);
       assert.ok(present.length >= 5, `the trace spans the rainbow (sectors with ≥ 100 px: ${present.join(', ')}; ${JSON.stringify(trace)})`);
       assert.ok(cleared.stats.sectors.red + cleared.stats.sectors.green < 60, `"Clear trace" clears it: ${summary}`);
     });
