@@ -196,23 +196,26 @@ export function engineSuite(engine: Engine): void {
         await sensor(app, { x: 0, y: 9.81, z: 0 });
         await app.waitGravity({ x: 0, y: -G }, 0.05, 'upright again');
         await sensor(app, null);
+        // One frame, the flip, then 30 frames: each frame's gravity and rAF time (the loop's clock).
         const path = await app.browser.execute(async () => {
           const api = window.twolinks;
           if (api === undefined) throw new Error('no twolinks');
           const frame = (): Promise<number> => new Promise((resolve) => requestAnimationFrame(resolve));
-          await frame();
+          const samples = [{ tMs: await frame(), y: api.gravity().y }];
           window.dispatchEvent(new DeviceMotionEvent('devicemotion', { accelerationIncludingGravity: { x: 0, y: -9.81, z: 0 }, interval: 16 }));
-          const ys: number[] = [];
-          for (let i = 0; i < 30; i += 1) {
-            await frame();
-            ys.push(api.gravity().y);
-          }
-          return ys;
+          for (let i = 0; i < 30; i += 1) samples.push({ tMs: await frame(), y: api.gravity().y });
+          return samples;
         });
-        const between = path.filter((y) => y > -0.8 * G && y < 0.8 * G);
-        assert.ok(between.length >= 1, `gravity passes through values between −g and +g (${path.map((y) => y.toFixed(2)).join(' ')})`);
+        const shown = path.map((p) => `${p.y.toFixed(2)}@${p.tMs.toFixed(0)}`).join(' ');
+        const onTheWay = path.slice(1).filter((p) => p.y > -G + 0.3 && p.y < G - 0.3);
+        assert.ok(onTheWay.length >= 1, `not one jump: gravity passes through values between −g and +g (${shown})`);
         for (let i = 1; i < path.length; i += 1) {
-          assert.ok((path[i] ?? 0) >= (path[i - 1] ?? 0) - 1e-9, `the filtered flip rises monotonically (${path.join(' ')})`);
+          const before = path[i - 1];
+          const now = path[i];
+          if (before === undefined || now === undefined) continue;
+          // y ← y + (1 − e^(−dt/τ)) (target − y), τ = 0.1 s, per frame (timestamps are rounded: 0.3 m/s² slack).
+          const expected = before.y + (1 - Math.exp(-(now.tMs - before.tMs) / 1000 / 0.1)) * (G - before.y);
+          assert.ok(Math.abs(now.y - expected) < 0.3, `frame ${i} follows the 0.1 s low-pass: ${now.y.toFixed(3)} vs ${expected.toFixed(3)} (${shown})`);
         }
         await app.waitGravity({ x: 0, y: G }, 0.05, 'upside down → (0, +9.8)');
 
