@@ -80,7 +80,7 @@ export async function startSession(engine: Engine): Promise<Browser> {
     port: Number(url.port),
     path: '/',
     capabilities: engine.capabilities,
-    logLevel: 'error',
+    logLevel: 'silent',
     connectionRetryCount: 1,
     connectionRetryTimeout: 180_000,
   });

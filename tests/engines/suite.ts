@@ -3,54 +3,11 @@
 // shared link, and a screenshot of the rainbow trace. Each test opens the app afresh and fails
 // on any error the probe recorded in the page.
 import assert from 'node:assert/strict';
-import { mkdirSync, writeFileSync } from 'node:fs';
-import { join } from 'node:path';
-import { after, before, describe, it } from 'node:test';
+import { describe } from 'node:test';
 import { HUE_SECTORS } from '../e2e/png.js';
-import { App, SEED, angleBetweenDeg, baseUrl, distance, poll, startSession, type Browser, type Engine } from './harness.js';
+import { App, SEED, angleBetweenDeg, distance, poll, type Engine } from './harness.js';
 import type { Vec2 } from './page.js';
-
-/** Generous: WebKit draws about 7 frames a second here (software GL), Firefox about 35. */
-const TEST_TIMEOUT_MS = 240_000;
-const RESULTS_DIR = join(process.cwd(), 'test-results', 'engines');
-
-function saveArtifact(name: string, data: Buffer | string): string {
-  mkdirSync(RESULTS_DIR, { recursive: true });
-  const path = join(RESULTS_DIR, name);
-  writeFileSync(path, data);
-  return path;
-}
-
-const slug = (text: string): string => text.replace(/[^a-z0-9]+/gi, '-').replace(/^-|-$/g, '').toLowerCase();
-
-/**
- * Declares one test: `body` runs on a fresh session's app, then the page must have recorded no
- * error. On failure a screenshot of the page is kept in test-results/engines/.
- */
-/** Says something worth knowing about the engine (shown by the reporter), not an assertion. */
-type Note = (text: string) => void;
-
-function check(engineName: string, getApp: () => App, name: string, body: (app: App, note: Note) => Promise<void>): void {
-  it(name, { timeout: TEST_TIMEOUT_MS }, async (t) => {
-    const app = getApp();
-    app.beginTest();
-    try {
-      await body(app, (text) => t.diagnostic(text));
-      await app.expectNoErrors();
-    } catch (error) {
-      try {
-        const shot = await app.browser.takeScreenshot();
-        const path = saveArtifact(`${engineName}-${slug(name)}-failed.png`, Buffer.from(shot, 'base64'));
-        console.error(`  (screenshot of the failure: ${path})`);
-      } catch {
-        // no screenshot: the session itself may be gone
-      }
-      throw error;
-    } finally {
-      await app.releaseMouse().catch(() => undefined);
-    }
-  });
-}
+import { saveArtifact, sessionTests } from './session.js';
 
 /** Sets the time-rate slider as a user's drag does (an input event). */
 async function setRate(app: App, rate: number): Promise<void> {
@@ -101,21 +58,7 @@ async function sensor(app: App, sample: { x: number; y: number; z: number } | nu
 
 export function engineSuite(engine: Engine): void {
   describe(`${engine.name}: the app through W3C WebDriver`, () => {
-    let browser: Browser | undefined;
-    let app: App | undefined;
-    const getApp = (): App => {
-      if (app === undefined) throw new Error(`no ${engine.name} session`);
-      return app;
-    };
-    const test = (name: string, body: (app: App, note: Note) => Promise<void>): void => check(engine.name, getApp, name, body);
-
-    before(async () => {
-      browser = await startSession(engine);
-      app = new App(browser, engine.name, baseUrl());
-    });
-    after(async () => {
-      await browser?.deleteSession();
-    });
+    const test = sessionTests(engine);
 
     test('loads with no error: WebGL2, the first frame, frames keep coming', async (app, note) => {
       await app.open('/');

@@ -2,24 +2,14 @@
 // `navigator.language` is then "C", which `Intl` refuses ("invalid language tag"). The page must
 // start all the same: ready resolves, the read-outs are filled, the presets are listed.
 import assert from 'node:assert/strict';
-import { after, before, describe, it } from 'node:test';
-import { App, baseUrl, poll, startSession, webkit, type Browser } from './harness.js';
+import { describe } from 'node:test';
+import { poll, webkit } from './harness.js';
+import { sessionTests } from './session.js';
 
 describe('webkit under LANG=C.UTF-8 (navigator.language "C")', () => {
-  let browser: Browser | undefined;
-  let app: App | undefined;
+  const test = sessionTests(webkit('ENGINES_WEBKIT_C_URL'));
 
-  before(async () => {
-    browser = await startSession(webkit('ENGINES_WEBKIT_C_URL'));
-    app = new App(browser, 'webkit', baseUrl());
-  });
-  after(async () => {
-    await browser?.deleteSession();
-  });
-
-  it('the page starts: ready resolves, the status is filled, the preset list is not empty', { timeout: 240_000 }, async () => {
-    if (app === undefined) throw new Error('no session');
-    const page = app;
+  test('the page starts: ready resolves, the status is filled, the preset list is not empty', async (page) => {
     await page.open('/', false);
     const language = await page.browser.execute(() => navigator.language);
     assert.equal(language, 'C', 'the browser runs with the C locale (what this test is about)');
@@ -41,6 +31,5 @@ describe('webkit under LANG=C.UTF-8 (navigator.language "C")', () => {
     const presets = await page.browser.execute(() => document.querySelectorAll('#preset option').length);
     assert.ok(presets > 0, `the preset list is filled (${presets})`);
     await page.waitSimTime(0.5);
-    await page.expectNoErrors();
   });
 });
