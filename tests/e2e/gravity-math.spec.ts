@@ -1,4 +1,5 @@
-// Unit tests of the pure tilt maths (web/src/gravity.ts), run in Node (no page): the attitude → accelerationIncludingGravity formula, the sign verdict,
+// Unit tests of the pure tilt maths (web/src/gravity.ts) and the locale helper (web/src/locale.ts),
+// run in Node (no page): the attitude → accelerationIncludingGravity formula, the sign verdict,
 // the sign check over synthetic sample streams, and how the manual switch combines with it.
 import { expect, test } from '@playwright/test';
 import {
@@ -13,6 +14,7 @@ import {
   type OrientationReading,
   type TiltChoice,
 } from '../../web/src/gravity';
+import { FALLBACK_LOCALE, isValidLocale, safeLocale } from '../../web/src/locale';
 
 // Pure maths: once is enough (the projects differ only in the browser's backend).
 test.beforeEach(({}, info) => test.skip(info.project.name !== 'webgl2', 'pure maths: run in one project'));
@@ -183,4 +185,18 @@ test.describe('TiltSignCheck over synthetic platform streams', () => {
     expect(check.update(motion, { ...UPRIGHT, timeMs: 7000 })).toEqual({ source: 'orientation', platformSign: 1, reason: 'orientation' });
     expect(check.update(null, null)).toBeNull();
   });
+});
+
+test('safeLocale: a valid tag is kept (canonical), anything else is "en"', () => {
+  expect(FALLBACK_LOCALE).toBe('en');
+  expect(safeLocale('de-DE')).toBe('de-DE');
+  expect(safeLocale('en-us')).toBe('en-US');
+  expect(safeLocale('C')).toBe('en');
+  expect(safeLocale('C.UTF-8')).toBe('en');
+  expect(safeLocale('')).toBe('en');
+  expect(safeLocale(null)).toBe('en');
+  expect(safeLocale(42)).toBe('en');
+  expect(isValidLocale('C')).toBe(false);
+  expect(isValidLocale('fr')).toBe(true);
+  expect(() => new Intl.NumberFormat(safeLocale('C')).format(1.5)).not.toThrow();
 });

@@ -83,7 +83,12 @@ test('under tilt, gravity changes every frame and the drift still measures the i
   // Sweep the phone's tilt for 3 s of simulated time: gravity turns every frame (low-pass).
   const start = (await app.state()).t;
   let k = 0;
-  while ((await app.state()).t < start + 3) {
+  // The largest energy change on the way (the end alone can land near the start by chance).
+  let moved = 0;
+  for (;;) {
+    const state = await app.state();
+    moved = Math.max(moved, Math.abs(state.energy - SEED.energyJ) / SEED.energyJ);
+    if (state.t >= start + 3) break;
     const angle = 0.6 * Math.sin(k++ / 4);
     await app.motion(9.81 * Math.sin(angle), 9.81 * Math.cos(angle), 0);
     await app.waitFrames(1);
@@ -91,8 +96,7 @@ test('under tilt, gravity changes every frame and the drift still measures the i
   await expect(page.locator('#gravity-source')).toHaveText('tilt');
   await expect(page.locator(NOTE)).toHaveText('gravity changed: the baseline moved by the work it did');
   // Energy itself moved a lot (the pendulum was driven), but not the drift.
-  const e = await app.state();
-  expect(Math.abs(e.energy - SEED.energyJ) / SEED.energyJ, 'the tilt did work').toBeGreaterThan(0.01);
+  expect(moved, 'the tilt did work').toBeGreaterThan(0.01);
   await poll(async () => Math.abs(await drift(page))).toBeLessThan(0.01);
 });
 

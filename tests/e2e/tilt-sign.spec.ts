@@ -86,28 +86,46 @@ async function stream(page: Page, next: Stream): Promise<number> {
 
 /**
  * Records gravity every frame for `durationMs` from now and returns how long after `t0` it
- * settled within DOWN_TOLERANCE of `target` for good (null if it had not by the end).
+ * settled within DOWN_TOLERANCE of `target` for good (null if it had not by the end), and when
+ * each automatic decision (#tilt-check data-reason) was first shown, ms after `t0`.
  */
-async function settleTime(page: Page, t0: number, target: { x: number; y: number }, durationMs = 1500): Promise<number | null> {
+async function track(
+  page: Page,
+  t0: number,
+  target: { x: number; y: number },
+  durationMs = 1500,
+): Promise<{ settled: number | null; reasons: Record<string, number> }> {
   return page.evaluate(
     async ([t0, target, durationMs, tolerance]) => {
-      const track: { t: number; off: number }[] = [];
+      const samples: { t: number; off: number }[] = [];
+      const reasons: Record<string, number> = {};
       const end = performance.now() + durationMs;
       for (;;) {
         const now = await new Promise<number>((resolve) => requestAnimationFrame(resolve));
         const g = window.twolinks.gravity();
-        track.push({ t: now - t0, off: Math.hypot(g.x - target.x, g.y - target.y) });
+        samples.push({ t: now - t0, off: Math.hypot(g.x - target.x, g.y - target.y) });
+        const reason = document.getElementById('tilt-check')?.dataset['reason'] ?? 'none';
+        reasons[reason] ??= Math.round(now - t0);
         if (now >= end) break;
       }
       let settled: number | null = null;
-      for (const sample of track) {
+      for (const sample of samples) {
         if (sample.off > tolerance) settled = null;
         else settled ??= sample.t;
       }
-      return settled;
+      return { settled, reasons };
     },
     [t0, target, durationMs, DOWN_TOLERANCE] as const,
   );
+}
+
+async function settleTime(page: Page, t0: number, target: { x: number; y: number }, label: string): Promise<number | null> {
+  const { settled, reasons } = await track(page, t0, target);
+  test.info().annotations.push({
+    type: label,
+    description: `gravity down after ${settled?.toFixed(0)} ms; decisions first shown at ${JSON.stringify(reasons)}`,
+  });
+  return settled;
 }
 
 /** Points gravity up and to the right with a tap on the background: a start that is not "down". */
@@ -133,8 +151,7 @@ for (const { platform, decided } of CASES) {
     await expect(page.locator('#hud-tilt')).toBeHidden();
 
     const t0 = await stream(page, streamFor(platform, UPRIGHT));
-    const settled = await settleTime(page, t0, DOWN);
-    test.info().annotations.push({ type: 'time to gravity down', description: `${settled?.toFixed(0)} ms (${platform})` });
+    const settled = await settleTime(page, t0, DOWN, `${platform}: held upright`);
     expect(settled, 'gravity settles down the screen').not.toBeNull();
     expect(settled!).toBeLessThan(1000);
     await expect(page.locator('#gravity-source')).toHaveText('tilt');
@@ -155,8 +172,7 @@ for (const { platform, decided } of CASES) {
       window.dispatchEvent(new Event('orientationchange'));
       return performance.now();
     });
-    const afterTurn = await settleTime(page, turned, DOWN);
-    test.info().annotations.push({ type: 'time to gravity down after rotation', description: `${afterTurn?.toFixed(0)} ms (${platform})` });
+    const afterTurn = await settleTime(page, turned, DOWN, `${platform}: after the screen rotated`);
     expect(afterTurn, 'gravity down the rotated screen').not.toBeNull();
     expect(afterTurn!).toBeLessThan(1000);
     // The decision stands through the rotation.
@@ -169,8 +185,7 @@ test('inverted, motion arriving before orientation: briefly wrong, down within 1
   const t0 = await stream(page, { motion: { x: 0, y: -9.81, z: 0 }, orientation: null });
   await page.waitForTimeout(150);
   await stream(page, streamFor('inverted', UPRIGHT));
-  const settled = await settleTime(page, t0, DOWN);
-  test.info().annotations.push({ type: 'time to gravity down', description: `${settled?.toFixed(0)} ms (inverted, motion first)` });
+  const settled = await settleTime(page, t0, DOWN, 'inverted, motion first');
   expect(settled).not.toBeNull();
   expect(settled!).toBeLessThan(1000);
   await expect(reason(page)).toHaveAttribute('data-reason', 'inverted');

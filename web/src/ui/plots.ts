@@ -13,9 +13,15 @@
 // most every UPDATE_MS and only while the panel is open. Samples live in preallocated
 // Float64Arrays of twice the capacity, slid back with copyWithin when the end is reached, so the
 // window is always one contiguous subarray handed to `setData` without copying.
-import uPlot from 'uplot';
+//
+// Layout: the charts take the section's width (measured, and re-measured when it changes) and a
+// height that grows with it; on the desktop layout the open plots widen the panel (style.css,
+// `#app.plots-open`). The time axis spans the data so far, up to WINDOW_SECS (`timeRange`), so it
+// is not mostly empty at the start. Numbers on the axes are formatted with `safeLocale()`.
+import uPlot from './uplot';
 import 'uplot/dist/uPlot.min.css';
 import type { Simulation } from '../loader';
+import { safeLocale } from '../locale';
 import { PARAM_KEYS } from '../model';
 
 /** Seconds of simulated time shown. */
@@ -28,8 +34,36 @@ const CAPACITY = 4096;
 const NOTE_MS = 4000;
 /** Narrow screens get the panel folded. */
 const DESKTOP_QUERY = '(min-width: 900px) and (min-height: 501px)';
-const CHART_HEIGHT = 140;
-const PHASE_HEIGHT = 180;
+/** The time axis spans at least this much (a run that has just started, or a single sample). */
+export const MIN_TIME_SPAN_SECS = 0.5;
+
+/** Chart heights follow the width: 140–220 px for the time charts, 180–320 px for the phase view. */
+function chartHeight(width: number): number {
+  return Math.round(Math.min(220, Math.max(140, 0.4 * width)));
+}
+function phaseHeight(width: number): number {
+  return Math.round(Math.min(320, Math.max(180, 0.55 * width)));
+}
+
+/**
+ * The time axis for data from `min` to `max` s: the data so far, up to the last WINDOW_SECS, and
+ * at least MIN_TIME_SPAN_SECS wide.
+ */
+export function timeRange(min: number | null, max: number | null): [number, number] {
+  const hi = typeof max === 'number' && Number.isFinite(max) ? max : 0;
+  const first = typeof min === 'number' && Number.isFinite(min) ? min : hi;
+  const lo = Math.max(first, hi - WINDOW_SECS);
+  return [lo, Math.max(hi, lo + MIN_TIME_SPAN_SECS)];
+}
+
+/** Axis numbers in a locale Intl accepts (navigator.language may be 'C'). */
+let numberFormat: Intl.NumberFormat | null = null;
+function formatTick(value: number): string {
+  numberFormat ??= new Intl.NumberFormat(safeLocale(), { maximumFractionDigits: 3 });
+  return numberFormat.format(value);
+}
+const tickValues: uPlot.Axis.DynamicValues = (_u, splits) =>
+  splits.map((value) => (value === null || value === undefined ? '' : formatTick(value)));
 
 export const BASELINE_NOTES = {
   gravity: 'gravity changed: the baseline moved by the work it did',
@@ -130,6 +164,7 @@ export class Plots {
     parent.insertBefore(this.details, before);
     this.details.addEventListener('toggle', () => {
       if (this.details.open) this.lastUpdateMs = -Infinity;
+      this.markOpen();
     });
     this.phaseSelect.addEventListener('change', () => {
       this.phasePair = PHASE_PAIRS.find((pair) => pair.id === this.phaseSelect.value) ?? PHASE_PAIRS[0];
@@ -140,6 +175,24 @@ export class Plots {
     window.addEventListener('resize', () => {
       this.chartWidth = 0;
     });
+    // The section's width also changes without a window resize (the panel widens while the
+    // plots are open, a side panel folds): measure again then.
+    if (typeof ResizeObserver === 'function') {
+      let lastWidth = -1;
+      new ResizeObserver(() => {
+        const width = this.details.clientWidth;
+        if (width === lastWidth) return;
+        lastWidth = width;
+        this.chartWidth = 0;
+        this.lastUpdateMs = -Infinity;
+      }).observe(this.details);
+    }
+    this.markOpen();
+  }
+
+  /** `#app.plots-open` while the plots are open: the desktop layout widens the panel then. */
+  private markOpen(): void {
+    this.details.closest('#app')?.classList.toggle('plots-open', this.details.open);
   }
 
   /** Forget the samples and the energy baseline (a new run). */
@@ -244,9 +297,9 @@ export class Plots {
       this.angles = new uPlot(timeChart(width, 'rad', ['θa', 'θb']), [[], [], []], this.anglesBox);
       this.rates = new uPlot(timeChart(width, 'rad/s', ['ωa', 'ωb']), [[], [], []], this.ratesBox);
     } else if (width !== this.chartWidth) {
-      this.angles.setSize({ width, height: CHART_HEIGHT });
-      this.rates.setSize({ width, height: CHART_HEIGHT });
-      this.phase?.setSize({ width, height: PHASE_HEIGHT });
+      this.angles.setSize({ width, height: chartHeight(width) });
+      this.rates.setSize({ width, height: chartHeight(width) });
+      this.phase?.setSize({ width, height: phaseHeight(width) });
     }
     this.phase ??= new uPlot(phaseChart(width, this.phasePair), [null, [[], []]] as unknown as uPlot.AlignedData, this.phaseBox);
     this.chartWidth = width;
@@ -260,6 +313,10 @@ export class Plots {
     this.phase.setData(phaseData as unknown as uPlot.AlignedData);
     const tMax = t.length > 0 ? (t[t.length - 1] ?? 0) : 0;
     this.details.dataset['tMax'] = tMax.toFixed(3);
+    const [axisMin, axisMax] = timeRange(t.length > 0 ? (t[0] ?? null) : null, t.length > 0 ? tMax : null);
+    this.details.dataset['axisMin'] = axisMin.toFixed(3);
+    this.details.dataset['axisMax'] = axisMax.toFixed(3);
+    this.details.dataset['chartWidth'] = String(width);
     this.details.dataset['samples'] = String(t.length);
     this.phaseBox.dataset['pair'] = this.phasePair.id;
     this.phaseBox.setAttribute('aria-label', `Phase view: ${this.phasePair.yUnit} against ${this.phasePair.xUnit}`);
@@ -275,6 +332,7 @@ function axis(label: string): uPlot.Axis {
     ticks: { stroke: 'rgba(255,255,255,0.15)', width: 1 },
     size: 42,
     labelSize: 16,
+    values: tickValues,
   };
 }
 
@@ -285,14 +343,11 @@ function chartBase(width: number, height: number): Pick<uPlot.Options, 'width' |
 
 function timeChart(width: number, unit: string, labels: readonly [string, string]): uPlot.Options {
   return {
-    ...chartBase(width, CHART_HEIGHT),
+    ...chartBase(width, chartHeight(width)),
     scales: {
       x: {
         time: false,
-        range: (_u, min, max) => {
-          const lo = Math.max(min, max - WINDOW_SECS);
-          return [lo, lo + WINDOW_SECS];
-        },
+        range: (_u, min, max) => timeRange(min, max),
       },
     },
     series: [
@@ -329,7 +384,7 @@ function padded(_u: uPlot, min: number, max: number): uPlot.Range.MinMax {
 function phaseChart(width: number, pair: PhasePair): uPlot.Options {
   return {
     mode: 2,
-    ...chartBase(width, PHASE_HEIGHT),
+    ...chartBase(width, phaseHeight(width)),
     scales: {
       x: { time: false, auto: true, range: padded },
       y: { auto: true, range: padded },
