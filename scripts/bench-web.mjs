@@ -171,7 +171,15 @@ async function firstFrameOnce(browser, expectedBackend, label) {
         await Promise.race([window.twolinks.ready, timeout]);
         const mark = performance.getEntriesByName('twolinks:first-frame')[0];
         const [navigation] = performance.getEntriesByType('navigation');
+        const at = (name) => performance.getEntriesByName(name)[0]?.startTime ?? null;
         return {
+          // Where start-up spends its time (web/src/main.ts marks each stage's end).
+          stagesMs: {
+            scriptStart: navigation?.domInteractive ?? null,
+            buildChosen: at('twolinks:build-chosen'),
+            wasmLoaded: at('twolinks:wasm-loaded'),
+            rendererCreated: at('twolinks:renderer-created'),
+          },
           firstFrameMs: mark === undefined ? null : mark.startTime,
           domContentLoadedMs: navigation?.domContentLoadedEventEnd ?? null,
           backend: window.twolinks.backend,
@@ -298,6 +306,9 @@ async function runBrowser({ expectedBackend, flags }, sizes) {
         firstFrameMs: loads.map((l) => l.firstFrameMs),
         domContentLoadedMs: loads.map((l) => l.domContentLoadedMs),
         medianFirstFrameMs: firstFrames.length > 0 ? median(firstFrames) : null,
+        medianStagesMs: Object.fromEntries(
+          Object.keys(loads[0]?.stagesMs ?? {}).map((key) => [key, median(loads.map((l) => l.stagesMs[key] ?? NaN))]),
+        ),
         backends: loads.map((l) => l.backend),
       },
       bench,
@@ -364,6 +375,9 @@ function markdown(report) {
     return `${ms(value, 0)}${budget === null || value === null ? '' : ` (budget ${budget} ${value <= budget ? '✔' : '✘'})`}`;
   });
   rowOf('… each load, ms', (r) => r.firstFrame.firstFrameMs.map((v) => ms(v, 0)).join(', '));
+  rowOf('… medians: DOM interactive / build chosen / wasm loaded / renderer created, ms', (r) =>
+    Object.values(r.firstFrame.medianStagesMs).map((v) => ms(v, 0)).join(' / '),
+  );
   rowOf('sim.advance(1/60) mean / median / p95, ms', (r) => triple(r.bench.frameCost?.advance));
   rowOf('renderer.draw mean / median / p95, ms', (r) => triple(r.bench.frameCost?.draw));
   rowOf('plots.update (panel open) mean / median / p95, ms', (r) => triple(r.bench.frameCost?.plots));

@@ -53,12 +53,16 @@ async function startGraphics(canvas: HTMLCanvasElement): Promise<{ renderer: Ren
   const forced = new URLSearchParams(location.search).get('renderer') === 'webgl2';
   startStage = 'looking for a WebGPU adapter';
   const build = await chooseBuild(forced ? 'webgl2' : 'auto');
+  performance.mark('twolinks:build-chosen');
   startStage = `loading the ${build} build`;
   await loadWasm(build);
+  performance.mark('twolinks:wasm-loaded');
   startStage = `starting ${build}`;
   try {
     if (build === 'webgpu' && faultInjected('webgpu-renderer')) throw new Error('a fault injected for testing');
-    return { renderer: await Renderer.create(canvas), canvas };
+    const renderer = await Renderer.create(canvas);
+    performance.mark('twolinks:renderer-created');
+    return { renderer, canvas };
   } catch (error) {
     const why = errorMessage(error);
     if (build !== 'webgpu') {
@@ -110,7 +114,7 @@ function storedSettings(store: SettingsStore, status: StatusView): Settings | nu
 
 async function main(): Promise<void> {
   const app = byId('app', HTMLElement);
-  // On phones the panel overlays the pendulum: start it folded (one tap opens it).
+  // On phones the panel shares the screen with the canvas: start it folded (one tap opens it).
   if (!matchMedia(DESKTOP_LAYOUT).matches) byId('panel', HTMLDetailsElement).open = false;
   const stage = byId('stage', HTMLElement);
   const status = new StatusView();
