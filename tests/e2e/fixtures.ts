@@ -218,6 +218,8 @@ export async function openApp(page: Page, expectedBackend: Backend, options: Ope
     ),
   );
   expect(ready, 'window.twolinks.ready').toBe('ready');
+  // The plots' chunk arrives after the first frame: start from a page that has it.
+  await page.evaluate(() => window.twolinks.started);
   const backend = options.backend ?? expectedBackend;
   expect(await page.evaluate(() => window.twolinks.backend), 'renderer backend').toBe(backend);
   await expect(page.locator('#status-backend')).toHaveText(backend);

@@ -48,15 +48,21 @@ test('the picture changes as the pendulum swings and follows a resize', async ({
   const second = await canvas.screenshot();
   expect(first.equals(second), 'frames differ').toBe(false);
 
-  // The drawing buffer follows the element's size × devicePixelRatio.
-  await page.setViewportSize({ width: 1100, height: 700 });
-  await poll(() =>
+  // The drawing buffer follows the element's size × devicePixelRatio (1 here), whatever size
+  // the layout gives the canvas.
+  const size = () =>
     page.evaluate(() => {
       const view = document.getElementById('view') as HTMLCanvasElement;
       const rect = view.getBoundingClientRect();
-      return [view.width, view.height, Math.round(rect.width), Math.round(rect.height)];
-    }),
-  ).toEqual([740, 700, 740, 700]);
+      return { buffer: [view.width, view.height], element: [Math.round(rect.width), Math.round(rect.height)] };
+    });
+  const before = await size();
+  await page.setViewportSize({ width: 1100, height: 700 });
+  await poll(async () => {
+    const now = await size();
+    const followed = now.buffer[0] === now.element[0] && now.buffer[1] === now.element[1];
+    return followed && now.element[1] !== before.element[1];
+  }, { message: 'the drawing buffer matches the resized canvas' }).toBe(true);
   const stats = await app.canvasStats();
   expect(stats.darkFraction).toBeGreaterThan(0.6);
   expect(stats.saturated).toBeGreaterThan(200);

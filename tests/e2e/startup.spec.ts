@@ -155,6 +155,29 @@ test('without a fault, the same saved setting is used (so the storage fault test
   await expect(page.locator('#unavailable')).toHaveCount(0);
 });
 
+test('without DeviceMotionEvent (WebKitGTK) the read-out says dragging steers', async ({ open, page }) => {
+  await page.addInitScript(() => {
+    delete (window as { DeviceMotionEvent?: unknown }).DeviceMotionEvent;
+  });
+  await open();
+  await expect(page.locator('#tilt-check')).toHaveAttribute('data-reason', 'no-sensor');
+  await expect(page.locator('#tilt-check')).toBeVisible();
+  await expect(page.locator('#btn-enable-tilt')).toBeHidden();
+});
+
+test('on a desktop the canvas keeps its size once the plots arrive (room is made before the first frame)', async ({
+  open,
+  page,
+}) => {
+  await page.setViewportSize({ width: 1440, height: 900 });
+  const app = await open();
+  const before = await app.points();
+  await expect(page.locator('#plots')).toHaveAttribute('open', '');
+  await app.waitFrames(5);
+  const after = await app.points();
+  expect(Math.abs(after.pivot.x - before.pivot.x), 'the pivot did not move').toBeLessThan(1);
+});
+
 test('ready rejects with the reason shown in #fatal when the wasm cannot be fetched', async ({ page, pageErrors }) => {
   await page.route(/\/assets\/(webgpu|webgl2)-[^/]*\.wasm$/, (route) => route.fulfill({ status: 404, body: 'gone' }));
   await page.goto('/');

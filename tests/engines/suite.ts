@@ -111,13 +111,16 @@ export function engineSuite(engine: Engine): void {
         // WebKitGTK: no DeviceMotionEvent at all. Nothing may offer tilt; the mouse steers.
         assert.equal(await app.isHidden('btn-enable-tilt'), true, '"Enable tilt" hidden');
         assert.equal(await app.isHidden('btn-use-tilt'), true, '"Use tilt" hidden');
-        const help = await app.browser.execute(() => document.querySelector('.help')?.textContent ?? '');
-        assert.match(help, /Drag the background to steer gravity/, 'the help says the mouse steers');
+        // The read-out says there is no sensor and that dragging steers.
+        assert.equal(await app.isHidden('hud-tilt'), false, 'the tilt row is shown');
+        const reason = await app.browser.execute(() => document.getElementById('tilt-check')?.dataset['reason'] ?? '');
+        assert.equal(reason, 'no-sensor', '#tilt-check data-reason');
+        assert.match((await app.text('tilt-check')) ?? '', /no motion sensor here: drag to steer/, 'the read-out says the mouse steers');
         await app.waitFrames(5);
         assert.equal(await app.text('gravity-source'), 'fixed', 'still fixed: no tilt source appears');
         const g = await app.gravity();
         assert.ok(distance(g, { x: 0, y: -SEED.gMag }) < 1e-9, `gravity unchanged (${JSON.stringify(g)})`);
-        note(`without a sensor API the page says: #message ${(await app.isHidden('message')) ? 'hidden' : JSON.stringify(await app.text('message'))}`);
+        note(`without a sensor API the page says: ${JSON.stringify(await app.text('tilt-check'))}`);
         return;
       }
       const G = SEED.gMag;

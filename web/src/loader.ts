@@ -25,14 +25,19 @@ export interface LoadedBuild {
 
 /** What each build's chunk (wasm/webgpu.ts, wasm/webgl2.ts) gives: the same API. */
 interface BuildModule {
-  init(options: { module_or_path: URL }): Promise<unknown>;
+  init(options: { module_or_path: Promise<Response> }): Promise<unknown>;
   readonly Simulation: typeof Bindings.Simulation;
   readonly Renderer: typeof Bindings.Renderer;
   readonly panicMessage: typeof Bindings.panicMessage;
   readonly rk4Steps: typeof Bindings.rk4Steps;
-  readonly wasmUrl: URL;
   readonly chunkUrl: string;
 }
+
+/** Each build's `.wasm`: known here, so its fetch starts together with its chunk's. */
+const WASM_URLS: Record<Build, URL> = {
+  webgpu: new URL('../../crates/wasm/pkg/webgpu/twolinks_wasm_bg.wasm', import.meta.url),
+  webgl2: new URL('../../crates/wasm/pkg/webgl2/twolinks_wasm_bg.wasm', import.meta.url),
+};
 
 let loaded: LoadedBuild | null = null;
 
@@ -68,9 +73,13 @@ export async function chooseBuild(request: 'auto' | 'webgl2'): Promise<Build> {
 export async function loadWasm(build: Build): Promise<void> {
   if (loaded?.build === build) return;
   let module: BuildModule;
+  const wasmUrl = WASM_URLS[build];
+  // The wasm and the chunk that instantiates it download side by side.
+  const wasm = fetch(wasmUrl);
+  wasm.catch(() => undefined); // a failure is reported by init below, once
   try {
     module = build === 'webgpu' ? await import('./wasm/webgpu') : await import('./wasm/webgl2');
-    await module.init({ module_or_path: module.wasmUrl });
+    await module.init({ module_or_path: wasm });
   } catch (error) {
     throw new Error(
       `Could not load the simulation (WebAssembly, ${build} build): ${errorMessage(error)}. ` +
@@ -81,5 +90,5 @@ export async function loadWasm(build: Build): Promise<void> {
   Renderer = module.Renderer;
   panicMessage = module.panicMessage;
   rk4Steps = module.rk4Steps;
-  loaded = { build, urls: [module.chunkUrl, module.wasmUrl.href] };
+  loaded = { build, urls: [module.chunkUrl, wasmUrl.href] };
 }

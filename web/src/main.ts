@@ -116,6 +116,9 @@ async function main(): Promise<void> {
   const app = byId('app', HTMLElement);
   // On phones the panel shares the screen with the canvas: start it folded (one tap opens it).
   if (!matchMedia(DESKTOP_LAYOUT).matches) byId('panel', HTMLDetailsElement).open = false;
+  // On a desktop the plots open as soon as their chunk arrives (after the first frame) and the
+  // panel widens for them: make room now, so the pendulum does not jump once it is drawn.
+  else app.classList.add('plots-open');
   const stage = byId('stage', HTMLElement);
   const status = new StatusView();
   // Listeners first, so no early sample or key is missed while the wasm loads.
@@ -195,7 +198,7 @@ async function main(): Promise<void> {
     onFirstFrame: () => {
       testApi.resolveReady();
       // After the first frame: the plots' chunk (uPlot) is not on the way to it.
-      startPlots(loop, optional);
+      void startPlots(loop, optional).finally(() => testApi.resolveStarted());
       optional.start('offline', () => registerOffline(loadedBuild()?.urls ?? [], (error) => optional.fail('offline', error)));
     },
   });
@@ -205,9 +208,9 @@ async function main(): Promise<void> {
 }
 
 /** Loads the plots (their chunk holds uPlot) and hands them to the loop. */
-function startPlots(loop: FrameLoop, optional: OptionalParts): void {
-  if (optional.hasFailed('plots')) return;
-  import('./ui/plots').then(
+function startPlots(loop: FrameLoop, optional: OptionalParts): Promise<void> {
+  if (optional.hasFailed('plots')) return Promise.resolve();
+  return import('./ui/plots').then(
     ({ Plots }) => {
       const paramsSection = document.getElementById('params-title')?.parentElement ?? null;
       const plots = optional.start(
@@ -231,6 +234,7 @@ function hidePart(name: PartName, commands: CommandQueue): void {
   switch (name) {
     case 'plots':
       document.getElementById('plots')?.setAttribute('hidden', '');
+      document.getElementById('app')?.classList.remove('plots-open');
       break;
     case 'icon':
       disable('btn-icon', 'btn-icon-512', 'btn-icon-1024', 'icon-duration');

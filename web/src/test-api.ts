@@ -24,6 +24,11 @@ export interface ScreenPoints {
 export interface TwoLinksTestApi {
   /** Resolves after the first frame is drawn; rejects with the page's fatal message. */
   readonly ready: Promise<void>;
+  /**
+   * Resolves once the parts started after the first frame (the plots, whose chunk is fetched
+   * then) have started or failed: from then on start-up puts no more work on the main thread.
+   */
+  readonly started: Promise<void>;
   /** The renderer's backend; null until the renderer exists. */
   readonly backend: Backend | null;
   /** Seconds, radians from +x counter-clockwise, rad/s, joules (as the CLI). */
@@ -54,6 +59,8 @@ const POINT_B_END = 5;
 export interface TestApiHandle {
   attach(app: RunningApp): void;
   resolveReady(): void;
+  /** Everything deferred past the first frame has started (or failed). */
+  resolveStarted(): void;
   rejectReady(message: string): void;
   /** Whether `ready` has resolved or rejected. */
   settled(): boolean;
@@ -69,6 +76,10 @@ export function installTestApi(): TestApiHandle {
     rejectReady = reject;
   });
   ready.catch(() => undefined); // the page shows the message itself; no unhandled rejection
+  let resolveStarted: () => void = () => undefined;
+  const started = new Promise<void>((resolve) => {
+    resolveStarted = resolve;
+  });
 
   const running = (): RunningApp => {
     if (app === null) throw new Error('twolinks is not running yet: await window.twolinks.ready');
@@ -77,6 +88,7 @@ export function installTestApi(): TestApiHandle {
 
   const api: TwoLinksTestApi = Object.freeze({
     ready,
+    started,
     get backend(): Backend | null {
       if (app === null) return null;
       const backend = app.renderer.backend();
@@ -135,5 +147,6 @@ export function installTestApi(): TestApiHandle {
       rejectReady(new Error(message));
     },
     settled: () => settled,
+    resolveStarted: () => resolveStarted(),
   };
 }

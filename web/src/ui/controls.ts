@@ -20,6 +20,10 @@ export const TILT_REASON_TEXT: Record<TiltReason, string> = {
   orientation: 'orientation only',
 };
 
+/** Where this browser has no motion sensor API at all. */
+const NO_SENSOR_TEXT = 'no motion sensor here: drag to steer';
+const NO_SENSOR_TITLE = 'This browser has no motion sensor (no DeviceMotionEvent): the mouse or a finger steers gravity.';
+
 const TILT_REASON_TITLE: Record<TiltReason, string> = {
   unchecked: 'Motion steers with the sign the standard gives; no orientation data to check it against.',
   checking: 'Orientation steers while the sign of the motion samples is checked against it (hold the phone still).',
@@ -42,7 +46,9 @@ export class Controls {
   private readonly sensorPlausible = TiltInput.sensorPlausible();
   private readonly permissionNeeded = TiltInput.needsPermission();
   private permissionAsked = false;
-  private shownReason: TiltReason | null = null;
+  /** No DeviceMotionEvent at all (WebKitGTK, some desktop browsers): said until orientation data comes. */
+  private readonly motionApiMissing = !('DeviceMotionEvent' in window);
+  private shownReason: TiltReason | 'no-sensor' | null = null;
   private shownManual = false;
 
   constructor(
@@ -126,7 +132,7 @@ export class Controls {
 
   /** The automatic tilt decision in words (`#tilt-check`, `data-reason`), and a notice when it inverts. */
   private showTiltChoice(choice: TiltChoice | null, manualInvert: boolean): void {
-    const reason = choice?.reason ?? null;
+    const reason = choice?.reason ?? (this.motionApiMissing ? 'no-sensor' : null);
     if (reason === this.shownReason && manualInvert === this.shownManual) return;
     if (reason === 'inverted' && this.shownReason !== 'inverted') {
       this.status.notify(
@@ -137,9 +143,14 @@ export class Controls {
     this.shownManual = manualInvert;
     if (this.tiltRow !== null) this.tiltRow.hidden = reason === null;
     if (this.tiltCheck === null || reason === null) return;
+    this.tiltCheck.dataset['reason'] = reason;
+    if (reason === 'no-sensor') {
+      setText(this.tiltCheck, NO_SENSOR_TEXT);
+      this.tiltCheck.title = NO_SENSOR_TITLE;
+      return;
+    }
     const flipped = manualInvert ? ', flipped by hand' : '';
     setText(this.tiltCheck, `${TILT_REASON_TEXT[reason]}${flipped}`);
-    this.tiltCheck.dataset['reason'] = reason;
     this.tiltCheck.dataset['manual'] = manualInvert ? 'inverted' : 'off';
     this.tiltCheck.title = TILT_REASON_TITLE[reason] + (manualInvert ? ' "Invert tilt axes" flips it on top.' : '');
   }

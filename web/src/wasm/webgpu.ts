@@ -3,6 +3,5 @@
 export * from '../../../crates/wasm/pkg/webgpu/twolinks_wasm.js';
 export { default as init } from '../../../crates/wasm/pkg/webgpu/twolinks_wasm.js';
 
-/** This build's files: its `.wasm` and this chunk (what the service worker keeps for offline). */
-export const wasmUrl = new URL('../../../crates/wasm/pkg/webgpu/twolinks_wasm_bg.wasm', import.meta.url);
+/** This chunk's URL (the service worker keeps it for offline use, with the build's `.wasm`). */
 export const chunkUrl = import.meta.url;
