@@ -143,12 +143,7 @@ async function releaseVelocity(app: TwoLinks, page: Page, startM: Point, pxPerMs
   return outerEndVelocity(page);
 }
 
-// FIXME: fails on this machine's Chromium (156.0.8078.149, Debian, 2026-12-15) even at the last
-// landed commit (aec51e0, checked by rebuilding it): the release velocity comes out at 40–80 px/s
-// instead of ~400. The CDP sweep's timestamps do reach the page (checked); what changed is not
-// yet known. Kept as fixme, not loosened, until that is found: the hand's physics is still
-// covered natively (crates/core/tests/grab.rs: release velocity within 10 % of the hand's).
-test.fixme('grabbing the outer end: it follows the pointer, and a fling carries its velocity', async ({ app, page }) => {
+test('grabbing the outer end: it follows the pointer, and a fling carries its velocity', async ({ app, page }) => {
   // From below left of the pivot, a flick to the right at 0.4 px/ms (400 px/s).
   const v = await releaseVelocity(app, page, { x: -0.08, y: 0.19 }, 0.4);
   test.info().annotations.push({ type: 'release velocity (px/s)', description: JSON.stringify(v) });

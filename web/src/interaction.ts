@@ -42,7 +42,7 @@ export class Interaction {
     const view = readView(renderer);
     for (const sample of samples) this.handle(sample, view, canGrab);
     // Keep the grabbed point live every frame, even while the pointer rests.
-    if (this.pointerId !== null && this.mode === 'grab') this.moveGrab(nowMs);
+    if (this.pointerId !== null && this.mode === 'grab') this.moveGrab(nowMs, samples.length > 0);
   }
 
   /** Forget a grab without touching the simulation (it was replaced). */
@@ -73,7 +73,7 @@ export class Interaction {
     this.history.push({ xM, yM, timeMs: sample.timeMs });
     if (sample.type === 'up') {
       // Last position and velocity first, so the release carries the pointer's velocity.
-      this.moveGrab(sample.timeMs);
+      this.moveGrab(sample.timeMs, true);
       sim.release();
       this.forget();
     }
@@ -85,7 +85,14 @@ export class Interaction {
     if (gravity !== null) this.session.steerByPointer(gravity);
   }
 
-  private moveGrab(nowMs: number): void {
+  /**
+   * Holds the grabbed point at the pointer, moving at the pointer's velocity over the last
+   * VELOCITY_WINDOW_MS. `moved`: samples came this frame. A pointer in motion sends samples every
+   * frame (browsers align them to frames), each up to a frame old, so at a low frame rate the
+   * latest can be older than the window while the hand still moves: it rests only when a frame
+   * brought nothing and its last sample is older than the window.
+   */
+  private moveGrab(nowMs: number, moved: boolean): void {
     const latest = this.history[this.history.length - 1];
     if (latest === undefined) return;
     // Drop samples older than the window (keep the latest even if it is old).
@@ -95,8 +102,7 @@ export class Interaction {
     }
     const oldest = this.history[0] ?? latest;
     const spanSecs = (latest.timeMs - oldest.timeMs) / 1000;
-    // A pointer that has not moved for a window is at rest.
-    const resting = nowMs - latest.timeMs > VELOCITY_WINDOW_MS || !(spanSecs > 0);
+    const resting = (!moved && nowMs - latest.timeMs > VELOCITY_WINDOW_MS) || !(spanSecs > 0);
     const vxMps = resting ? 0 : (latest.xM - oldest.xM) / spanSecs;
     const vyMps = resting ? 0 : (latest.yM - oldest.yM) / spanSecs;
     this.session.sim.moveGrab(latest.xM, latest.yM, vxMps, vyMps);
