@@ -50,6 +50,11 @@ interface GpuLike {
   requestAdapter(): Promise<unknown>;
 }
 
+/** What the page's URL asks for: `?renderer=webgl2` forces the WebGL2 build. */
+export function requestedRenderer(): 'auto' | 'webgl2' {
+  return new URLSearchParams(location.search).get('renderer') === 'webgl2' ? 'webgl2' : 'auto';
+}
+
 /**
  * The build for this browser: WebGL2 when asked for (`?renderer=webgl2`), else WebGPU if the
  * browser gives an adapter (a `navigator.gpu` without one, as in Chromium on many Linux

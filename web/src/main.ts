@@ -8,7 +8,7 @@ import { PointerInput } from './input/pointer';
 import { TiltInput } from './input/tilt';
 import { IconView } from './icon';
 import { Interaction } from './interaction';
-import { Renderer, chooseBuild, loadWasm, loadedBuild } from './loader';
+import { Renderer, chooseBuild, loadWasm, loadedBuild, requestedRenderer } from './loader';
 import { FrameLoop } from './loop';
 import { errorMessage } from './model';
 import { OptionalParts, faultInjected, type PartName } from './optional';
@@ -50,9 +50,10 @@ function fail(message: string): void {
  * gave a WebGPU context can never give a WebGL2 one).
  */
 async function startGraphics(canvas: HTMLCanvasElement): Promise<{ renderer: Renderer; canvas: HTMLCanvasElement }> {
-  const forced = new URLSearchParams(location.search).get('renderer') === 'webgl2';
+  const request = requestedRenderer();
+  const forced = request === 'webgl2';
   startStage = 'looking for a WebGPU adapter';
-  const build = await chooseBuild(forced ? 'webgl2' : 'auto');
+  const build = await chooseBuild(request);
   performance.mark('twolinks:build-chosen');
   startStage = `loading the ${build} build`;
   await loadWasm(build);

@@ -2,7 +2,7 @@
 // frame for `advance`, `draw` and the open plots panel, then the icon view's compose and draw. Results go to `window.benchResults` (plain JSON) and a table;
 // `window.benchDone` resolves when it ends. scripts/bench-web.mjs drives it headless.
 import './bench.css';
-import { Renderer, Simulation, chooseBuild, loadWasm, rk4Steps } from '../loader';
+import { Renderer, Simulation, chooseBuild, loadWasm, requestedRenderer, rk4Steps } from '../loader';
 import { errorMessage } from '../model';
 import { SEED_PARAMS, SeedModel, rk4StepsTs } from './rk4';
 import { SEED_ICON_RUN_SECS } from '../settings';
@@ -286,14 +286,13 @@ function showTable(results: BenchResults): void {
 }
 
 async function runBench(): Promise<BenchResults> {
-  const request = new URLSearchParams(location.search).get('renderer') === 'webgl2' ? 'webgl2' : 'auto';
   let backend: BenchResults['backend'] = null;
   let rk4: Rk4Race | null = null;
   let frameCost: FrameCost | null = null;
   let iconCost: IconCost | null = null;
   try {
     setStatus('Loading WebAssembly…');
-    await loadWasm(await chooseBuild(request));
+    await loadWasm(await chooseBuild(requestedRenderer()));
     setStatus('Racing RK4 (WASM vs TypeScript)…');
     // Let the status paint before the main thread is busy for a few seconds.
     await nextFrame();
