@@ -15,29 +15,14 @@ pub enum Format {
 }
 
 /// The CSV columns, also the JSON keys of each sample.
-pub const COLUMNS: [&str; 10] = [
-    "t", "theta_a", "theta_b", "omega_a", "omega_b", "energy", "xa_end", "ya_end", "xb_end",
-    "yb_end",
-];
+pub use twolinks_core::TRAJECTORY_COLUMNS as COLUMNS;
 
 /// One output row: t, the state, E, then a′ and b′.
 pub struct Sample([f64; 10]);
 
 impl Sample {
     pub fn new(model: &Model, t_secs: f64, x: &State) -> Self {
-        let (a_end, b_end) = model.ends(x);
-        Self([
-            t_secs,
-            x[0],
-            x[1],
-            x[2],
-            x[3],
-            model.energy(x),
-            a_end.x,
-            a_end.y,
-            b_end.x,
-            b_end.y,
-        ])
+        Self(twolinks_core::trajectory_row(model, t_secs, x))
     }
 }
 

@@ -42,12 +42,14 @@ pub mod params;
 pub mod realtime;
 pub mod scalar;
 pub mod trace;
+pub mod trajectory;
 pub mod trig;
 
 pub use error::{ParamError, ParamRule, StateError};
 pub use model::{JointDamping, LinkPoints, Model};
 pub use params::{Params, SEED_DURATION_SECS, SEED_INITIAL_STATE, validate_state};
 pub use scalar::Real;
+pub use trajectory::{TRAJECTORY_COLUMNS, trajectory_row};
 
 /// Full state in the seed's order `(θa, θb, ωa, ωb)`: rad, rad, rad/s, rad/s.
 pub type State<S = f64> = [S; 4];
