@@ -1,7 +1,8 @@
 // Playwright end-to-end tests of the production build (dist/, served by `npm run preview`),
 // run twice: with WebGPU (SwiftShader) and with WebGL2 only. Each project names the backend it
 // must get; tests/e2e/fixtures.ts asserts it, so a silent WebGPU → WebGL2 fallback fails.
-// Chromium is Debian's (/usr/bin/chromium); see shared/TOOLCHAIN.md "Browser tests".
+// Chromium is Debian's (/usr/bin/chromium): Playwright cannot download its own build here
+// (docs/DEVELOPING.md, "Browser tests").
 import { defineConfig } from '@playwright/test';
 import chromiumLaunch from './tests/chromium.json' with { type: 'json' };
 import type { TwoLinksOptions } from './tests/e2e/fixtures';

@@ -1,18 +1,15 @@
 #!/usr/bin/env bash
 # Installs everything this project needs on a fresh Debian 12 machine (root, package registries
 # only). Idempotent: each step checks first and stays quiet when its tool is already present.
-# See ../shared/TOOLCHAIN.md for why each fallback exists.
+# docs/DEVELOPING.md says why each fallback exists.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-# The CLI must equal the crate: read the one pin, in Cargo.toml's [workspace.dependencies].
-WASM_BINDGEN_VERSION=$(sed -n 's/^wasm-bindgen = "=\([0-9.]*\)".*/\1/p' Cargo.toml)
 WEB_TOOLCHAIN=twolinks-web   # Debian's rustc-web 1.96 (sysroot /usr), linked into rustup
 WASM_LIB=/usr/lib/rustlib/wasm32-unknown-unknown/lib
 
 say() { printf 'setup: %s\n' "$*"; }
 fail() { printf 'setup: error: %s\n' "$*" >&2; exit 1; }
-[ -n "$WASM_BINDGEN_VERSION" ] || fail "no wasm-bindgen = \"=X.Y.Z\" pin found in Cargo.toml"
 export PATH="$HOME/.cargo/bin:$PATH"
 
 apt_updated=0
@@ -29,6 +26,34 @@ apt_install() { # apt_install PACKAGE... : installs the ones that are missing
 
 # --- Native Rust (rustup's stable) -----------------------------------------------------------
 command -v cargo >/dev/null || fail "cargo not found: install Rust with rustup first"
+
+# The wasm-bindgen CLI must equal the crate, so read the one pin (`wasm-bindgen = "=X.Y.Z"` in
+# Cargo.toml's [workspace.dependencies]) as cargo itself reads the manifests. `--no-deps` needs
+# neither the network nor the registry index, so this works offline on a fresh machine; a full
+# `cargo metadata` would download every dependency first.
+wasm_bindgen_pin() {
+  local metadata
+  metadata=$(cargo metadata --format-version 1 --no-deps --offline --quiet) || return 1
+  printf '%s' "$metadata" | python3 -c '
+import json, re, sys
+pins = set()
+for package in json.load(sys.stdin)["packages"]:
+    for dep in package["dependencies"]:
+        if dep["name"] != "wasm-bindgen":
+            continue
+        name, req = package["name"], dep["req"]
+        match = re.fullmatch(r"=(\d+\.\d+\.\d+)", req)
+        if match is None:
+            sys.exit(f"{name} asks for wasm-bindgen {req}, not an exact =X.Y.Z pin")
+        pins.add(match.group(1))
+if len(pins) != 1:
+    found = ", ".join(sorted(pins)) or "none"
+    sys.exit(f"expected one wasm-bindgen pin in the workspace, found {found}")
+print(pins.pop())
+'
+}
+WASM_BINDGEN_VERSION=$(wasm_bindgen_pin) \
+  || fail "could not read the wasm-bindgen pin (wasm-bindgen = \"=X.Y.Z\" in Cargo.toml) with cargo metadata"
 
 # --- Rust for wasm32-unknown-unknown ---------------------------------------------------------
 have_wasm_target() {

@@ -1,4 +1,4 @@
-// §7: a main thread blocked for seconds (as after a hidden tab: one frame with a huge dt)
+// A main thread blocked for seconds (as after a hidden tab: one frame with a huge dt)
 // leaves the state finite, and the simulation carries on.
 import { expect, isFiniteState, poll, test } from './fixtures';
 

@@ -1,4 +1,4 @@
-// §3: play/pause, single step, reset, time rate, presets, and the keyboard (space pause,
+// The controls: play/pause, single step, reset, time rate, presets, and the keyboard (space pause,
 // r reset, c clear, ←/→ turn gravity by 5°). The Clear trace button: render.spec.ts.
 import type { Page } from '@playwright/test';
 import type { ColourStats } from './png';

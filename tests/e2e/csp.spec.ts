@@ -1,4 +1,4 @@
-// Issue 4 §4: the built site's strict Content-Security-Policy. The page carries it, nothing the
+// The built site's strict Content-Security-Policy. The page carries it, nothing the
 // app does violates it (load, running, a download), and it is enforced: an injected inline
 // script does not run.
 import { readFile } from 'node:fs/promises';

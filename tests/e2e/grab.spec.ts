@@ -1,4 +1,4 @@
-// §5: a press within 24 CSS px of the outer end grabs the pendulum; the end follows the pointer
+// Grabbing: a press within 24 CSS px of the outer end grabs the pendulum; the end follows the pointer
 // live; on release the pendulum carries the pointer's velocity.
 import type { CDPSession, Page } from '@playwright/test';
 import { expect, poll, test, type TwoLinks } from './fixtures';

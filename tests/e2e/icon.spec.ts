@@ -1,4 +1,4 @@
-// Issue 4 §2 "The icon picture", in the page: the icon view draws the seed notebook's last
+// The icon picture, in the page: the icon view draws the seed notebook's last
 // figure for this run (starfield, pale yellow inner path, the moon's shadow at the pivot, the
 // outer path in rainbow colours growing with time), "PNG 512" and "PNG 1024" save it as real
 // PNGs (the same picture `twolinks icon` renders natively for the app's own icons), the run's

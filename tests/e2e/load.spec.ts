@@ -1,4 +1,4 @@
-// §7: the page loads with no console errors, on the project's backend, and keeps drawing.
+// Loading: the page loads with no console errors, on the project's backend, and keeps drawing.
 import { expect, isFiniteState, test, SEED } from './fixtures';
 
 test('loads on the expected backend with no console errors and keeps drawing frames', async ({ app, page, expectedBackend }) => {

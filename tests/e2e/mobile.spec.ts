@@ -1,4 +1,4 @@
-// §3: a phone screen, portrait and landscape: the canvas and the control panel share the screen
+// A phone screen, portrait and landscape: the canvas and the control panel share the screen
 // without overlapping (portrait: the panel is a bar below the canvas; landscape: a column beside
 // it), so the pendulum's whole reach is never under the panel, folded or open; the folded panel
 // opens with a tap and its controls are reachable with ≥ 44 px targets; a rotation keeps the

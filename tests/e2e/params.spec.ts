@@ -1,4 +1,4 @@
-// §3: every model constant has an input with inline validation; a refused value shows a message
+// The parameter panel: every model constant has an input with inline validation; a refused value shows a message
 // naming the field, and the simulation keeps running with its last valid parameters.
 import { expect, isFiniteState, test, SEED } from './fixtures';
 

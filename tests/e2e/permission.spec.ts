@@ -1,4 +1,4 @@
-// §4, iOS 13+: DeviceMotionEvent.requestPermission() is asked only from a click on "Enable tilt";
+// The motion permission on iOS 13+: DeviceMotionEvent.requestPermission() is asked only from a click on "Enable tilt";
 // granted → tilt steers; denied (or failing) → a short message, motion ignored, the mouse steers.
 // The button shows only where a motion sensor is plausible: a touch screen or a coarse pointer
 // (these tests run with touch), or an orientation event with real values; not on a desktop

@@ -1,4 +1,4 @@
-// §3, §7: the seed scenario starts as specified, the pendulum moves, and energy holds under
+// Physics in the page: the seed scenario starts as specified, the pendulum moves, and energy holds under
 // constant gravity (the real-time integrator keeps |ΔE|/E near 1e-9; 1e-4 still catches a
 // broken step, a wrong sub-step or a frame dt applied twice).
 import { expect, isFiniteState, test, SEED } from './fixtures';

@@ -1,4 +1,4 @@
-// Issue 4 §1: live plots. The panel is there (open on the desktop layout), has two uPlot charts
+// Live plots. The panel is there (open on the desktop layout), has two uPlot charts
 // whose time window moves on and a phase view whose pair can be chosen; the energy drift
 // read-out is near zero under constant gravity and stays so while tilt keeps turning gravity
 // (the baseline moves by the work of each change, with a note); holding the pendulum or

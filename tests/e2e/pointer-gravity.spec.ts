@@ -1,4 +1,4 @@
-// §5: dragging on the background points gravity from the pivot toward the pointer, |g| unchanged;
+// Pointer steering: dragging on the background points gravity from the pivot toward the pointer, |g| unchanged;
 // it stays after release; "Gravity down" restores (0, −|g|).
 import { expect, test, SEED } from './fixtures';
 

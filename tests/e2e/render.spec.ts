@@ -1,4 +1,4 @@
-// §2, §7: a screenshot of the canvas is not blank: a dark starry sky, the links, and the outer
+// Rendering: a screenshot of the canvas is not blank: a dark starry sky, the links, and the outer
 // end's trace in rainbow hues (matplotlib's 'rainbow': purple, blue, cyan, green, yellow, red).
 import { expect, test, poll } from './fixtures';
 import { HUE_SECTORS } from './png';

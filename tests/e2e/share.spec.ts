@@ -1,4 +1,4 @@
-// Issue 4 §3 "Keep and share": the trajectory downloads (the CLI's CSV columns and JSON shape,
+// Keep and share: the trajectory downloads (the CLI's CSV columns and JSON shape,
 // round-tripping to the page's own numbers), a shared link reproducing the run, a hostile hash
 // refused without injecting anything, settings kept across reloads, and "Reset to the seed".
 import { readFile } from 'node:fs/promises';

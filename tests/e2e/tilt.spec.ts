@@ -1,4 +1,4 @@
-// §4: synthetic devicemotion events steer gravity. gravity = −accelerationIncludingGravity (x, y),
+// Tilt: synthetic devicemotion events steer gravity. gravity = −accelerationIncludingGravity (x, y),
 // rotated by screen.orientation.angle, × −1 when inverted, × |g| / 9.81, low-pass filtered.
 import { expect, test, SEED } from './fixtures';
 
