@@ -4,18 +4,20 @@
 // fetches, the service worker's included, up to the first frame and in the first 10 s), the
 // time from navigation to the first frame on `/`, and bench.html's figures (RK4 WASM vs
 // TypeScript, ms per frame).
-// Prints a markdown table, writes the same numbers to target/bench-web.json.
+// Prints a markdown table, writes the same numbers to target/bench-web.json, and puts the table
+// into its dated block of docs/BENCHMARKS.md (scripts/bench-record.mjs; BENCH_RECORD=0 skips it).
 // Exits non-zero only when something broke (wrong backend, RK4 implementations disagree, a
 // page error), never because a figure missed its budget.
 //
 //   npm run bench:web            (builds dist/ first if it is missing)
 import { spawn, spawnSync } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync, readdirSync, statSync, writeFileSync } from 'node:fs';
-import { cpus, loadavg } from 'node:os';
+import { loadavg } from 'node:os';
 import { join, relative } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { gzipSync } from 'node:zlib';
 import { chromium } from '@playwright/test';
+import { machineDescription, recordRun } from './bench-record.mjs';
 // Chromium's path and flags, shared with playwright.config.ts.
 const { executablePath: CHROMIUM_PATH, quietArgs: QUIET_FLAGS, webgpuArgs: WEBGPU_FLAGS } = JSON.parse(
   readFileSync(new URL('../tests/chromium.json', import.meta.url), 'utf8'),
@@ -325,11 +327,10 @@ const ms = (value, digits = 2) => (typeof value === 'number' && Number.isFinite(
 const mSteps = (stepsPerSec) => (Number.isFinite(stepsPerSec) ? `${(stepsPerSec / 1e6).toFixed(2)} M` : '—');
 const triple = (s) => (s ? `${ms(s.meanMs, 3)} / ${ms(s.medianMs, 3)} / ${ms(s.p95Ms, 3)}` : '—');
 
+/** The report's tables, without a heading (printed under one, and written into docs/BENCHMARKS.md). */
 function markdown(report) {
   const { sizes, runs } = report;
   const lines = [];
-  lines.push(`## Browser benchmark (${report.date})`);
-  lines.push('');
   lines.push(
     `Headless Chromium ${runs[0]?.browserVersion ?? '?'} on ${report.machine}; ` +
       `1-min load average ${report.loadAverage1Min.before.toFixed(2)} before, ${report.loadAverage1Min.after.toFixed(2)} after.`,
@@ -415,9 +416,17 @@ function markdown(report) {
   return lines.join('\n');
 }
 
+/** The command a reader can run again: bench.sh passes its own, npm gives its script's name. */
+function commandLine() {
+  if (process.env.BENCH_COMMAND) return process.env.BENCH_COMMAND;
+  if (process.env.npm_lifecycle_event === 'bench:web') return 'npm run bench:web';
+  return 'node scripts/bench-web.mjs';
+}
+
 async function main() {
   // Other work on the machine skews every timing: keep the load beside the figures.
-  const loadAverageBefore = loadavg()[0];
+  const loadBefore = loadavg();
+  const loadAverageBefore = loadBefore[0];
   ensureBuilt();
   const sizes = measureSizes();
   const stopServer = await startServer();
@@ -433,23 +442,40 @@ async function main() {
   } finally {
     stopServer();
   }
-  const cpu = cpus();
+  const date = new Date();
+  const loadAfter = loadavg();
   const report = {
-    date: new Date().toISOString(),
-    machine: `${cpu.length} × ${cpu[0]?.model.trim() ?? 'unknown CPU'}`,
-    loadAverage1Min: { before: loadAverageBefore, after: loadavg()[0] },
+    date: date.toISOString(),
+    command: commandLine(),
+    machine: machineDescription(),
+    loadAverage1Min: { before: loadAverageBefore, after: loadAfter[0] },
+    loadAverage: { before: loadBefore, after: loadAfter },
     sizes,
     runs,
     failures,
   };
   mkdirSync(join(repoRoot, 'target'), { recursive: true });
   writeFileSync(jsonPath, `${JSON.stringify(report, null, 2)}\n`);
-  process.stdout.write(`${markdown(report)}\n`);
+  const tables = markdown(report);
+  process.stdout.write(`## Browser benchmark (${report.date})\n\n${tables}\n`);
   log(`wrote ${relative(repoRoot, jsonPath)} (${statSync(jsonPath).size} bytes)`);
   if (failures.length > 0) {
-    log(`FAILED: ${failures.length} thing(s) broke`);
+    // A broken run's figures would replace good ones: the JSON keeps them, the docs do not.
+    log(`FAILED: ${failures.length} thing(s) broke; docs/BENCHMARKS.md left as it was`);
     process.exitCode = 1;
+    return;
   }
+  const written = recordRun({
+    name: 'bench-web',
+    title: 'Browser benchmark, last run',
+    command: report.command,
+    body: tables,
+    loadBefore,
+    loadAfter,
+    date,
+    machine: report.machine,
+  });
+  log(written === null ? 'BENCH_RECORD=0: docs/BENCHMARKS.md left as it was' : `wrote the bench-web block of ${relative(repoRoot, written)}`);
 }
 
 main().catch((error) => {

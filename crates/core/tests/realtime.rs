@@ -56,7 +56,8 @@ fn energy_holds_under_constant_gravity_over_a_minute_of_frames() {
         stepper.advance(dt).expect("finite dt");
         worst = worst.max((stepper.energy() - energy_0).abs() / energy_0);
     }
-    // gl4 at 0.5 ms: the error stays bounded near 1e-6 on this violent scenario (README figures).
+    // gl4 at 0.5 ms: the error stays bounded near 1e-6 on this violent scenario (the drift table
+    // in docs/BENCHMARKS.md).
     assert!(worst < 3e-6, "relative energy error reached {worst:e}");
 }
 
