@@ -5,6 +5,9 @@ import { test as base, expect, type ConsoleMessage, type Page } from '@playwrigh
 import type { PendulumState, ScreenPoints } from '../../web/src/test-api';
 import type { Vec2 } from '../../web/src/gravity';
 import { colourStats, decodePng, type ColourStats, type Rect } from './png';
+import { RUST } from './rust-constants';
+
+export { RUST };
 
 export type Backend = 'webgpu' | 'webgl2';
 
@@ -21,13 +24,21 @@ export interface TwoLinksOptions {
  */
 const HARMLESS_ERRORS: readonly RegExp[] = [];
 
-/** The seed scenario (web/src/model.ts, presets.ts): 44°/44° at rest, gravity (0, −9.8). */
+/** The seed scenario, from Rust's constants: its angles, |g| and energy at rest. */
 export const SEED = Object.freeze({
-  thetaRad: (44 * Math.PI) / 180,
-  gMag: 9.8,
+  thetaRad: RUST.seedState.theta_a,
+  thetaBRad: RUST.seedState.theta_b,
+  gMag: Math.hypot(RUST.seedParams.g_x, RUST.seedParams.g_y),
   /** E = g (m_a x_a + m_b x_p) sin θa + g m_b x_b sin θb, at rest (J, pivot as zero). */
-  energyJ: 9.8 * (0.1 * 0.1 + 0.1 * 0.2 + 0.1 * 0.075) * Math.sin((44 * Math.PI) / 180),
+  energyJ: seedEnergyJ(),
 });
+
+function seedEnergyJ(): number {
+  const p = RUST.seedParams;
+  const g = Math.hypot(p.g_x, p.g_y);
+  const s = RUST.seedState;
+  return g * (p.m_a * p.x_a + p.m_b * p.x_p) * Math.sin(s.theta_a) + g * p.m_b * p.x_b * Math.sin(s.theta_b);
+}
 
 export interface OpenOptions {
   /** Path and query to open; '/' by default. */

@@ -1,5 +1,6 @@
 // User intents from buttons and keys. Handlers only queue them; the loop applies them in order.
-import type { Settings } from './settings';
+import type { ModeName } from './modes/mode';
+import type { Settings } from './settings/schema';
 
 export type Command =
   | { readonly kind: 'togglePause' }
@@ -16,16 +17,14 @@ export type Command =
   | { readonly kind: 'applySettings'; readonly settings: Settings }
   /** "Reset to the seed": the seed scenario, default view, gravity down. */
   | { readonly kind: 'resetToSeed' }
-  /** The canvas shows the live pendulum or the seed's icon figure of this run. */
-  | { readonly kind: 'view'; readonly view: CanvasView }
-  /** The other view than the one shown (the Icon button, the I key). */
-  | { readonly kind: 'toggleView' }
+  /** What the canvas shows. */
+  | { readonly kind: 'mode'; readonly mode: ModeName }
+  /** The icon if the live pendulum shows, else the live pendulum (the Icon button, the I key). */
+  | { readonly kind: 'toggleIcon' }
   /** A new length for the icon's run, s (checked by the renderer; refused values change nothing). */
   | { readonly kind: 'iconDuration'; readonly secs: number }
   /** Save the icon as a `sidePx` square PNG. */
   | { readonly kind: 'exportIcon'; readonly sidePx: number };
-
-export type CanvasView = 'live' | 'icon';
 
 export class CommandQueue {
   private queue: Command[] = [];

@@ -2,29 +2,18 @@
 // a press near the links grabs them; a press elsewhere drags the direction of gravity.
 import { pointerGravity } from './gravity';
 import type { PointerSample } from './input/pointer';
-import type { Renderer } from './loader';
 import type { Session } from './session';
+import type { Framing } from './wasm/renderer';
 
 /** A press within this many CSS px of a link grabs it. */
 const GRAB_RADIUS_CSS = 24;
 /** The pointer's velocity is estimated over this much recent motion. */
 const VELOCITY_WINDOW_MS = 50;
 
-interface ViewTransform {
-  readonly originXCss: number;
-  readonly originYCss: number;
-  readonly pxPerM: number;
-}
-
 interface TimedPointM {
   readonly xM: number;
   readonly yM: number;
   readonly timeMs: number;
-}
-
-export function readView(renderer: Renderer): ViewTransform {
-  const view = renderer.view();
-  return { originXCss: view[0] ?? 0, originYCss: view[1] ?? 0, pxPerM: view[2] ?? 1 };
 }
 
 export class Interaction {
@@ -35,12 +24,11 @@ export class Interaction {
   constructor(private readonly session: Session) {}
 
   /**
-   * Applies queued pointer samples; `nowMs` is the frame's timestamp. Without `canGrab` (the
-   * canvas shows no links) every press steers gravity.
+   * Applies queued pointer samples; `nowMs` is the frame's timestamp, `framing` where the canvas
+   * shows the pivot. Without `canGrab` (the canvas shows no links) every press steers gravity.
    */
-  apply(samples: readonly PointerSample[], renderer: Renderer, nowMs: number, canGrab = true): void {
-    const view = readView(renderer);
-    for (const sample of samples) this.handle(sample, view, canGrab);
+  apply(samples: readonly PointerSample[], framing: Framing, nowMs: number, canGrab: boolean): void {
+    for (const sample of samples) this.handle(sample, framing, canGrab);
     // Keep the grabbed point live every frame, even while the pointer rests.
     if (this.pointerId !== null && this.mode === 'grab') this.moveGrab(nowMs, samples.length > 0);
   }
@@ -51,22 +39,22 @@ export class Interaction {
     this.history = [];
   }
 
-  private handle(sample: PointerSample, view: ViewTransform, canGrab: boolean): void {
-    const xM = (sample.xCss - view.originXCss) / view.pxPerM;
-    const yM = (view.originYCss - sample.yCss) / view.pxPerM;
-    const sim = this.session.sim;
+  private handle(sample: PointerSample, framing: Framing, canGrab: boolean): void {
+    const xM = (sample.xCss - framing.originCss.x) / framing.pxPerMCss;
+    const yM = (framing.originCss.y - sample.yCss) / framing.pxPerMCss;
+    const pendulum = this.session.pendulum;
     if (sample.type === 'down') {
       if (this.pointerId !== null) return; // one pointer at a time
       this.pointerId = sample.pointerId;
       this.history = [{ xM, yM, timeMs: sample.timeMs }];
-      const target = canGrab ? sim.grab(xM, yM, GRAB_RADIUS_CSS / view.pxPerM) : undefined;
+      const target = canGrab ? pendulum.grab({ x: xM, y: yM }, GRAB_RADIUS_CSS / framing.pxPerMCss) : undefined;
       this.mode = target === undefined ? 'gravity' : 'grab';
-      if (this.mode === 'gravity') this.steer(sample, view);
+      if (this.mode === 'gravity') this.steer(sample, framing);
       return;
     }
     if (sample.pointerId !== this.pointerId) return;
     if (this.mode === 'gravity') {
-      this.steer(sample, view);
+      this.steer(sample, framing);
       if (sample.type === 'up') this.forget();
       return;
     }
@@ -74,14 +62,13 @@ export class Interaction {
     if (sample.type === 'up') {
       // Last position and velocity first, so the release carries the pointer's velocity.
       this.moveGrab(sample.timeMs, true);
-      sim.release();
+      pendulum.release();
       this.forget();
     }
   }
 
-  private steer(sample: PointerSample, view: ViewTransform): void {
-    const pivotCss = { x: view.originXCss, y: view.originYCss };
-    const gravity = pointerGravity(pivotCss, { x: sample.xCss, y: sample.yCss }, this.session.gMagMps2);
+  private steer(sample: PointerSample, framing: Framing): void {
+    const gravity = pointerGravity(framing.originCss, { x: sample.xCss, y: sample.yCss }, this.session.gMagMps2);
     if (gravity !== null) this.session.steerByPointer(gravity);
   }
 
@@ -105,6 +92,6 @@ export class Interaction {
     const resting = (!moved && nowMs - latest.timeMs > VELOCITY_WINDOW_MS) || !(spanSecs > 0);
     const vxMps = resting ? 0 : (latest.xM - oldest.xM) / spanSecs;
     const vyMps = resting ? 0 : (latest.yM - oldest.yM) / spanSecs;
-    this.session.sim.moveGrab(latest.xM, latest.yM, vxMps, vyMps);
+    this.session.pendulum.moveGrab({ x: latest.xM, y: latest.yM }, { x: vxMps, y: vyMps });
   }
 }

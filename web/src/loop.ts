@@ -1,26 +1,30 @@
-// The requestAnimationFrame loop: apply queued input, steer gravity, advance, draw, report.
-// Every wasm call runs inside a guard: a Rust panic stops the loop and says so in #fatal;
-// any other error is shown as a notice and the loop goes on. The optional parts (plots, icon,
-// storage, wake lock) run inside their own guards (optional.ts): one that throws stops alone.
+// The requestAnimationFrame loop: apply queued input, steer gravity, advance, let the canvas's
+// mode draw, report. Every wasm call runs inside a guard: a Rust panic stops the loop and says
+// so in #fatal; any other error is shown as a notice and the loop goes on. The optional parts
+// (plots, icon, storage, wake lock) run inside their own guards (optional.ts): one that throws
+// stops alone.
 import type { CommandQueue, Command } from './commands';
+import { errorMessage } from './errors';
 import { LowPass2, TiltSignCheck, chosenTiltGravity, type TiltChoice } from './gravity';
 import { screenAngleDeg, type TiltInput } from './input/tilt';
 import type { PointerInput } from './input/pointer';
-import type { IconView } from './icon';
 import type { Interaction } from './interaction';
+import type { IconMode } from './modes/icon';
+import type { CanvasModes } from './modes/mode';
 import type { OptionalParts } from './optional';
-import { panicMessage, type Renderer } from './loader';
-import { errorMessage } from './model';
 import { presetById } from './presets';
 import type { Session } from './session';
-import { SEED_SETTINGS, TIME_RATE_MAX, TIME_RATE_MIN, type Settings } from './settings';
-import type { SettingsStore } from './settings-store';
+import { TIME_RATE_MAX, TIME_RATE_MIN, seedSettings, type Settings } from './settings/schema';
+import type { SettingsStore } from './settings/store';
 import type { Trajectory } from './trajectory';
 import type { Controls } from './ui/controls';
 import type { ParamsPanel } from './ui/params-panel';
 import type { Plots } from './ui/plots';
 import { showFatal, type StatusView } from './ui/status';
 import type { Viewport } from './viewport';
+import { panicMessage } from './wasm/loader';
+import type { PendulumSnapshot } from './wasm/pendulum';
+import type { Renderer } from './wasm/renderer';
 import type { WakeLockKeeper } from './wake-lock';
 
 /** A single step advances one 60 Hz frame of simulated time. */
@@ -42,8 +46,10 @@ export interface LoopParts {
   readonly paramsPanel: ParamsPanel;
   readonly status: StatusView;
   readonly trajectory: Trajectory;
-  /** The icon view and its exports; null when it could not start. */
-  readonly icon: IconView | null;
+  /** What the canvas can show. */
+  readonly modes: CanvasModes;
+  /** The icon mode and its exports; null when it could not start. */
+  readonly icon: IconMode | null;
   /** The guards of the optional parts. */
   readonly optional: OptionalParts;
   readonly store: SettingsStore;
@@ -79,25 +85,25 @@ export class FrameLoop {
     if (this.stopped) return;
     const wallDtSecs = this.lastFrameMs === null ? 0 : Math.max(0, (nowMs - this.lastFrameMs) / 1000);
     this.lastFrameMs = nowMs;
-    const { session, renderer, status } = this.parts;
+    const { session, renderer, status, modes, optional } = this.parts;
 
     this.guard(() => this.applyCommands(nowMs));
     this.guard(() => {
       const size = this.parts.viewport.takeChange();
-      if (size !== null) renderer.resize(size.cssWidth, size.cssHeight, size.devicePixelRatio);
+      if (size !== null) renderer.resize(size);
     });
+    let snapshot: PendulumSnapshot | null = null;
     this.guard(() => {
       this.readTilt(wallDtSecs);
-      this.parts.interaction.apply(this.parts.pointer.drain(), renderer, nowMs, session.view !== 'icon');
+      const grabs = modes.current(session).grabs;
+      this.parts.interaction.apply(this.parts.pointer.drain(), renderer.framing(), nowMs, grabs);
       this.steerGravity(nowMs);
       this.advance(wallDtSecs);
-      this.parts.trajectory.record(session.sim);
+      snapshot = session.pendulum.snapshot();
+      this.parts.trajectory.record(snapshot);
     });
     this.guard(() => {
-      const { icon, optional } = this.parts;
-      let iconDrawn = false;
-      if (session.view === 'icon' && icon !== null) optional.run('icon', () => (iconDrawn = icon.draw(renderer, session, nowMs)));
-      if (!iconDrawn) renderer.draw(session.sim);
+      modes.current(session).draw(renderer, session, nowMs);
       this.frames += 1;
       if (this.frames === 1) {
         // Navigation → first frame, for scripts/bench-web.mjs (startTime: ms since navigation).
@@ -106,25 +112,13 @@ export class FrameLoop {
       }
     });
     const plots = this.plots;
-    if (plots !== null) this.parts.optional.run('plots', () => plots.update(session.sim, nowMs));
-    this.guard(() => {
-      const state = session.sim.state();
-      const g = session.sim.gravity();
-      status.update(
-        {
-          source: session.source,
-          gravity: { x: g[0] ?? 0, y: g[1] ?? 0 },
-          energyJ: session.sim.energy(),
-          tSecs: state[0] ?? 0,
-          paused: session.paused,
-        },
-        nowMs,
-      );
-    });
-    const { optional, store, icon, wakeLock } = this.parts;
+    const shown = snapshot as PendulumSnapshot | null;
+    if (plots !== null && shown !== null) optional.run('plots', () => plots.update(session.pendulum, shown, nowMs));
+    if (shown !== null) status.update({ source: session.source, snapshot: shown, paused: session.paused }, nowMs);
+    const { store, icon, wakeLock } = this.parts;
     optional.run('storage', () => store.maybeSave(() => session.settings(), nowMs));
     this.parts.controls.sync(session, this.tiltSeen, this.tiltChoice);
-    if (icon !== null) optional.run('icon', () => icon.panel.sync(session, icon.markers));
+    if (icon !== null) optional.run('icon', () => icon.panel.sync(session, modes.get('icon')?.readout() ?? ''));
     if (wakeLock !== null) optional.run('wake-lock', () => wakeLock.want(session.source === 'tilt'));
     if (!this.stopped) requestAnimationFrame(this.frame);
   };
@@ -141,7 +135,7 @@ export class FrameLoop {
         showFatal(`The simulation stopped after an internal error: ${panic}`);
         return;
       }
-      this.parts.status.notify(errorMessage(error));
+      this.parts.status.notify(errorMessage(error), 'error');
     }
   }
 
@@ -149,8 +143,15 @@ export class FrameLoop {
     for (const command of this.parts.commands.drain()) this.apply(command, nowMs);
   }
 
+  /** Drops any grab: the pointer's and the pendulum's. */
+  private letGo(): void {
+    const { session, interaction } = this.parts;
+    interaction.forget();
+    if (session.pendulum.grabbed() !== undefined) session.pendulum.release();
+  }
+
   private apply(command: Command, nowMs: number): void {
-    const { session, interaction, icon, renderer } = this.parts;
+    const { session, icon, renderer, modes, optional } = this.parts;
     switch (command.kind) {
       case 'togglePause':
         session.paused = !session.paused;
@@ -160,13 +161,12 @@ export class FrameLoop {
         this.stepPending = true;
         break;
       case 'reset':
-        interaction.forget();
-        if (session.sim.grabbed() !== undefined) session.sim.release();
-        session.sim.reset();
+        this.letGo();
+        session.pendulum.reset();
         this.parts.trajectory.clear();
         break;
       case 'clearTrace':
-        session.sim.clearTrace();
+        session.pendulum.clearTrace();
         break;
       case 'gravityDown':
         session.gravityDown();
@@ -186,7 +186,7 @@ export class FrameLoop {
       case 'preset': {
         const preset = presetById(command.id);
         if (preset === undefined) break;
-        interaction.forget();
+        this.parts.interaction.forget();
         session.applyPreset(preset);
         this.startedOver();
         break;
@@ -195,28 +195,21 @@ export class FrameLoop {
         this.applySettings(command.settings);
         break;
       case 'resetToSeed':
-        this.applySettings(SEED_SETTINGS);
+        this.applySettings(seedSettings());
         session.gravityDown();
         session.paused = false;
         break;
-      case 'view':
-        if (command.view === 'icon') {
-          if (icon === null || this.parts.optional.hasFailed('icon')) break;
-          // The links are not on screen: let go of any grab.
-          interaction.forget();
-          if (session.sim.grabbed() !== undefined) session.sim.release();
-          icon.invalidate();
-        }
-        session.view = command.view;
+      case 'mode':
+        modes.switchTo(command.mode, session);
         break;
-      case 'toggleView':
-        this.apply({ kind: 'view', view: session.view === 'icon' ? 'live' : 'icon' }, nowMs);
+      case 'toggleIcon':
+        modes.switchTo(session.mode === 'icon' ? 'live' : 'icon', session);
         break;
       case 'iconDuration':
-        if (icon !== null) this.parts.optional.run('icon', () => icon.setDuration(renderer, session, command.secs, nowMs));
+        if (icon !== null) optional.run('icon', () => icon.setDuration(renderer, session, command.secs, nowMs));
         break;
       case 'exportIcon':
-        if (icon !== null) this.parts.optional.run('icon', () => icon.export(renderer, session, command.sidePx, nowMs));
+        if (icon !== null) optional.run('icon', () => icon.export(renderer, session, command.sidePx, nowMs));
         break;
     }
   }
@@ -244,11 +237,10 @@ export class FrameLoop {
     const { session } = this.parts;
     const plots = this.plots;
     const gravity = session.gravity();
-    const applied = session.sim.gravity();
-    if (applied[0] === gravity.x && applied[1] === gravity.y) return;
-    const beforeJ = session.sim.energy();
-    session.sim.setGravity(gravity.x, gravity.y);
-    const workJ = session.sim.energy() - beforeJ;
+    const before = session.pendulum.snapshot();
+    if (before.gravity.x === gravity.x && before.gravity.y === gravity.y) return;
+    session.pendulum.setGravity(gravity);
+    const workJ = session.pendulum.snapshot().energy.totalJ - before.energy.totalJ;
     if (plots !== null) this.parts.optional.run('plots', () => plots.gravityWork(workJ, nowMs));
   }
 
@@ -279,11 +271,11 @@ export class FrameLoop {
       this.stepPending = false;
       simDtSecs = SINGLE_STEP_SECS;
     }
-    if (simDtSecs > 0) session.sim.advance(simDtSecs);
-    const fault = session.sim.lastFault();
+    if (simDtSecs > 0) session.pendulum.advance(simDtSecs);
+    const fault = session.pendulum.lastFault();
     if (fault !== undefined && fault !== this.shownFault) {
       this.shownFault = fault;
-      this.parts.status.notify(`Step undone: ${fault}`);
+      this.parts.status.notify(`Step undone: ${fault}`, 'step-undone');
     }
   }
 }

@@ -6,17 +6,18 @@ import { CommandQueue } from './commands';
 import { listenToKeyboard } from './input/keyboard';
 import { PointerInput } from './input/pointer';
 import { TiltInput } from './input/tilt';
-import { IconView } from './icon';
+import { errorMessage } from './errors';
 import { Interaction } from './interaction';
-import { Renderer, chooseBuild, loadWasm, loadedBuild, requestedRenderer } from './loader';
 import { FrameLoop } from './loop';
-import { errorMessage } from './model';
+import { IconMode } from './modes/icon';
+import { liveMode } from './modes/live';
+import { CanvasModes, guardedMode, type CanvasMode } from './modes/mode';
 import { OptionalParts, faultInjected, type PartName } from './optional';
 import { registerOffline } from './offline';
 import { Session } from './session';
-import { SEED_SETTINGS, type ParsedSettings, type Settings } from './settings';
-import { SettingsStore } from './settings-store';
-import { readHash } from './share';
+import { seedSettings, type ParsedSettings, type Settings } from './settings/schema';
+import { readHash } from './settings/share';
+import { SettingsStore } from './settings/store';
 import { Trajectory } from './trajectory';
 import { installTestApi } from './test-api';
 import { Controls } from './ui/controls';
@@ -24,12 +25,12 @@ import { byId } from './ui/dom';
 import { listenToExports } from './ui/exports';
 import { IconPanel } from './ui/icon-panel';
 import { ParamsPanel } from './ui/params-panel';
+import { isDesktopLayout } from './ui/layout';
 import { StatusView, showFatal } from './ui/status';
 import { Viewport } from './viewport';
+import { chooseBuild, loadWasm, loadedBuild, requestedRenderer } from './wasm/loader';
+import { Renderer } from './wasm/renderer';
 import { WakeLockKeeper } from './wake-lock';
-
-/** Must match the desktop @media query in style.css. */
-const DESKTOP_LAYOUT = '(min-width: 900px) and (min-height: 501px)';
 
 /** However slow the device, the page says within this time whether the pendulum runs. */
 const READY_TIMEOUT_MS = 20_000;
@@ -90,7 +91,7 @@ async function startGraphics(canvas: HTMLCanvasElement): Promise<{ renderer: Ren
 /** Says what a link or storage carried that was refused (as text: nothing becomes HTML). */
 function reportProblems(where: string, parsed: ParsedSettings, status: StatusView): void {
   if (parsed.problems.length === 0) return;
-  status.notify(`${where}: refused ${parsed.problems.join('; ')}. Defaults used for those.`);
+  status.notify(`${where}: refused ${parsed.problems.join('; ')}. Defaults used for those.`, 'settings-refused');
 }
 
 /** The settings of the link the page was opened with; null when it carries none. */
@@ -98,7 +99,7 @@ function linkSettings(status: StatusView): Settings | null {
   const fromHash = readHash();
   if (fromHash === null) return null;
   if ('refused' in fromHash) {
-    status.notify(fromHash.refused);
+    status.notify(fromHash.refused, 'link-too-long');
     return null;
   }
   reportProblems('Link settings', fromHash, status);
@@ -116,7 +117,7 @@ function storedSettings(store: SettingsStore, status: StatusView): Settings | nu
 async function main(): Promise<void> {
   const app = byId('app', HTMLElement);
   // On phones the panel shares the screen with the canvas: start it folded (one tap opens it).
-  if (!matchMedia(DESKTOP_LAYOUT).matches) byId('panel', HTMLDetailsElement).open = false;
+  if (!isDesktopLayout()) byId('panel', HTMLDetailsElement).open = false;
   // On a desktop the plots open as soon as their chunk arrives (after the first frame) and the
   // panel widens for them: make room now, so the pendulum does not jump once it is drawn.
   else app.classList.add('plots-open');
@@ -142,18 +143,18 @@ async function main(): Promise<void> {
 
   startStage = 'building the simulation';
   // Precedence: the URL's hash, then localStorage, then the seed.
-  const store = optional.start('storage', () => new SettingsStore((text) => status.notify(text)));
+  const store = optional.start('storage', () => new SettingsStore((text, reason) => status.notify(text, reason)));
   const settings =
     optional.start('share', () => linkSettings(status)) ??
     (store === null ? null : optional.start('storage', () => storedSettings(store, status))) ??
-    SEED_SETTINGS;
+    seedSettings();
   let session: Session;
   try {
     session = new Session(settings);
   } catch (error) {
     try {
       session = new Session();
-      status.notify(`The given settings could not start (${errorMessage(error)}): the seed is used.`);
+      status.notify(`The given settings could not start (${errorMessage(error)}): the seed is used.`, 'settings-refused');
     } catch (seedError) {
       fail(`The simulation could not start: ${errorMessage(seedError)}`);
       return;
@@ -173,27 +174,36 @@ async function main(): Promise<void> {
       const parsed = readHash();
       if (parsed === null) return;
       if ('refused' in parsed) {
-        status.notify(parsed.refused);
+        status.notify(parsed.refused, 'link-too-long');
         return;
       }
       reportProblems('Link settings', parsed, status);
       commands.push({ kind: 'applySettings', settings: parsed.settings });
     }),
   );
+  const interaction = new Interaction(session);
+  const icon = optional.start('icon', () => new IconMode(new IconPanel(commands), status));
+  const modes: CanvasMode[] = [liveMode];
+  if (icon !== null) modes.push(guardedMode(icon, (work) => optional.run('icon', work), liveMode));
+  const canvasModes = new CanvasModes(modes, () => {
+    interaction.forget();
+    if (session.pendulum.grabbed() !== undefined) session.pendulum.release();
+  });
   const loop = new FrameLoop({
     session,
     renderer,
     viewport,
     commands,
     pointer,
-    interaction: new Interaction(session),
+    interaction,
     tilt,
     wakeLock: optional.start('wake-lock', () => new WakeLockKeeper()),
     controls,
     paramsPanel,
     status,
     trajectory,
-    icon: optional.start('icon', () => new IconView(new IconPanel(commands), status)),
+    modes: canvasModes,
+    icon,
     optional,
     store: storage,
     onFirstFrame: () => {
@@ -239,7 +249,7 @@ function hidePart(name: PartName, commands: CommandQueue): void {
       break;
     case 'icon':
       disable('btn-icon', 'btn-icon-512', 'btn-icon-1024', 'icon-duration');
-      commands.push({ kind: 'view', view: 'live' });
+      commands.push({ kind: 'mode', mode: 'live' });
       break;
     case 'exports':
       disable('btn-csv', 'btn-json', 'btn-share', 'btn-reset-seed');

@@ -2,7 +2,7 @@
 // links, saved settings, the service worker, the wake lock. Each starts and runs inside its own guard: if
 // one throws, the pendulum keeps running, the part stops for good, the page says in words that
 // it is unavailable and why (`#unavailable`, one item per part), and the error is logged once.
-import { errorMessage } from './model';
+import { errorMessage } from './errors';
 
 export type PartName = 'plots' | 'icon' | 'exports' | 'share' | 'storage' | 'offline' | 'wake-lock';
 
@@ -45,13 +45,18 @@ export class OptionalParts {
     }
   }
 
-  /** Runs a started part's work (per frame or per event); a throw stops the part for good. */
-  run(name: PartName, work: () => void): void {
-    if (this.failed.has(name)) return;
+  /**
+   * Runs a started part's work (per frame or per event); a throw stops the part for good.
+   * False when the part has failed (now or before).
+   */
+  run(name: PartName, work: () => void): boolean {
+    if (this.failed.has(name)) return false;
     try {
       work();
+      return true;
     } catch (error) {
       this.fail(name, error);
+      return false;
     }
   }
 

@@ -1,20 +1,20 @@
-// What the page is doing right now: the current simulation and how gravity is steered.
-// Only the loop (and the params panel's synchronous validation) call into it.
+// What the page is doing right now: the current pendulum, what the canvas shows and how
+// gravity is steered. Only the loop (and the params panel's synchronous validation) call into it.
 import { DOWN, STANDARD_GRAVITY_MPS2, rotateVec, unitOr, type Vec2 } from './gravity';
-import { Simulation } from './loader';
-import { readLinkParams, type LinkParams } from './model';
-import type { CanvasView } from './commands';
+import type { ModeName } from './modes/mode';
 import type { Preset } from './presets';
-import { SEED_ICON_RUN_SECS, SEED_SETTINGS, settingsFromPreset, type Settings } from './settings';
+import { seedSettings, settingsFromPreset, type Settings } from './settings/schema';
+import type { LinkParams, StartState } from './wasm/constants';
+import { Pendulum } from './wasm/pendulum';
 
 export type GravitySource = 'tilt' | 'pointer' | 'fixed';
 
 export class Session {
-  sim: Simulation;
+  pendulum: Pendulum;
   /** The preset the run started from (its id is shared and saved). */
   presetId: string;
-  /** What `reset` returns to: θa, θb (rad), ωa, ωb (rad/s). */
-  initialState: readonly [number, number, number, number];
+  /** What `reset` returns to. */
+  initialState: StartState;
   paused = false;
   /** Simulated seconds per wall-clock second, 0.1–2. */
   timeRate = 1;
@@ -29,45 +29,40 @@ export class Session {
   dampingA = 0;
   dampingB = 0;
   /** What the canvas shows. */
-  view: CanvasView = 'live';
+  mode: ModeName = 'live';
   /** The icon's run length the renderer last accepted, s. */
-  iconRunSecs = SEED_ICON_RUN_SECS;
+  iconRunSecs: number;
 
-  constructor(settings: Settings = SEED_SETTINGS) {
+  constructor(settings: Settings = seedSettings()) {
     this.presetId = settings.presetId;
     this.gMagMps2 = settings.gMagMps2;
     this.initialState = Session.stateOf(settings);
-    this.sim = Session.build(settings, this.gravity());
-    this.adoptView(settings);
+    this.iconRunSecs = settings.iconRunSecs;
+    this.pendulum = Session.build(settings, this.gravity());
+    this.adoptViewSettings(settings);
   }
 
-  private static stateOf(s: Settings): readonly [number, number, number, number] {
-    return [s.thetaARad, s.thetaBRad, s.omegaARadps, s.omegaBRadps];
+  private static stateOf(s: Settings): StartState {
+    return { thetaARad: s.thetaARad, thetaBRad: s.thetaBRad, omegaARadps: s.omegaARadps, omegaBRadps: s.omegaBRadps };
   }
 
-  private static build(settings: Settings, gravity: Vec2): Simulation {
-    const sim = new Simulation(
-      { ...settings.links, g_x: gravity.x, g_y: gravity.y },
-      settings.thetaARad,
-      settings.thetaBRad,
-      settings.omegaARadps,
-      settings.omegaBRadps,
-    );
+  private static build(settings: Settings, gravity: Vec2): Pendulum {
+    const pendulum = new Pendulum({ ...settings.links, g_x: gravity.x, g_y: gravity.y }, Session.stateOf(settings));
     try {
-      sim.setDamping(settings.dampingA, settings.dampingB);
+      pendulum.setDamping({ cA: settings.dampingA, cB: settings.dampingB });
     } catch (error) {
-      sim.free();
+      pendulum.free();
       throw error;
     }
-    return sim;
+    return pendulum;
   }
 
-  private adoptView(settings: Settings): void {
+  private adoptViewSettings(settings: Settings): void {
     this.dampingA = settings.dampingA;
     this.dampingB = settings.dampingB;
     this.timeRate = settings.timeRate;
     this.invertAxes = settings.invertAxes;
-    this.view = settings.view;
+    this.mode = settings.mode;
     this.iconRunSecs = settings.iconRunSecs;
   }
 
@@ -81,25 +76,21 @@ export class Session {
   }
 
   linkParams(): LinkParams {
-    return readLinkParams(this.sim.params());
+    return this.pendulum.linkParams();
   }
 
   /** What a link or storage would carry now: live constants, the run's start, view settings. */
   settings(): Settings {
-    const [thetaARad, thetaBRad, omegaARadps, omegaBRadps] = this.initialState;
     return {
       presetId: this.presetId,
       links: this.linkParams(),
       gMagMps2: this.gMagMps2,
-      thetaARad,
-      thetaBRad,
-      omegaARadps,
-      omegaBRadps,
+      ...this.initialState,
       dampingA: this.dampingA,
       dampingB: this.dampingB,
       timeRate: this.timeRate,
       invertAxes: this.invertAxes,
-      view: this.view,
+      mode: this.mode,
       iconRunSecs: this.iconRunSecs,
     };
   }
@@ -113,18 +104,18 @@ export class Session {
   applySettings(settings: Settings): void {
     const previousGMag = this.gMagMps2;
     this.gMagMps2 = settings.gMagMps2;
-    let next: Simulation;
+    let next: Pendulum;
     try {
       next = Session.build(settings, this.gravity());
     } catch (error) {
       this.gMagMps2 = previousGMag;
       throw error;
     }
-    const previous = this.sim;
-    this.sim = next;
+    const previous = this.pendulum;
+    this.pendulum = next;
     this.presetId = settings.presetId;
     this.initialState = Session.stateOf(settings);
-    this.adoptView(settings);
+    this.adoptViewSettings(settings);
     previous.free();
   }
 

@@ -1,10 +1,12 @@
 // `window.twolinks`: a read-only view of the running app for browser tests (see the README).
 import type { Vec2 } from './gravity';
-import type { Renderer } from './loader';
+import type { ModeName } from './modes/mode';
 import type { Session } from './session';
 import type { Trajectory } from './trajectory';
+import { constants, type Constants } from './wasm/constants';
+import type { Backend, Renderer } from './wasm/renderer';
 
-export type Backend = 'webgpu' | 'webgl2';
+export type { Backend, Constants, ModeName };
 
 export interface PendulumState {
   readonly t: number;
@@ -39,6 +41,10 @@ export interface TwoLinksTestApi {
   points(): ScreenPoints;
   /** Frames drawn so far. */
   readonly frames: number;
+  /** What the canvas shows. */
+  readonly mode: ModeName | null;
+  /** The numbers Rust owns (the seed's scenario, limits, columns), as the page read them. */
+  constants(): Constants;
   /** The recording the downloads hold: rows in the CLI's columns (trajectory.ts), oldest first. */
   trajectory(): number[][];
 }
@@ -50,11 +56,6 @@ export interface RunningApp {
   readonly trajectory: Trajectory;
   frames(): number;
 }
-
-/** Indices of x in `Simulation.points()` ([O, a_start, a′, p, b_start, b′] as x,y pairs). */
-const POINT_O = 0;
-const POINT_A_END = 2;
-const POINT_B_END = 5;
 
 export interface TestApiHandle {
   attach(app: RunningApp): void;
@@ -95,40 +96,41 @@ export function installTestApi(): TestApiHandle {
       return backend === 'webgpu' || backend === 'webgl2' ? backend : null;
     },
     state(): PendulumState {
-      const sim = running().session.sim;
-      const s = sim.state();
+      const s = running().session.pendulum.snapshot();
       return {
-        t: s[0] ?? NaN,
-        thetaA: s[1] ?? NaN,
-        thetaB: s[2] ?? NaN,
-        omegaA: s[3] ?? NaN,
-        omegaB: s[4] ?? NaN,
-        energy: sim.energy(),
+        t: s.tSecs,
+        thetaA: s.thetaARad,
+        thetaB: s.thetaBRad,
+        omegaA: s.omegaARadps,
+        omegaB: s.omegaBRadps,
+        energy: s.energy.totalJ,
       };
     },
     gravity(): Vec2 {
-      const g = running().session.sim.gravity();
-      return { x: g[0] ?? NaN, y: g[1] ?? NaN };
+      return running().session.pendulum.snapshot().gravity;
     },
     points(): ScreenPoints {
       const { session, renderer, canvas } = running();
-      const p = session.sim.points();
-      const view = renderer.view();
+      const p = session.pendulum.snapshot().points;
+      const { originCss, pxPerMCss } = renderer.framing();
       const rect = canvas.getBoundingClientRect();
-      const originXCss = rect.left + (view[0] ?? NaN);
-      const originYCss = rect.top + (view[1] ?? NaN);
-      const pxPerM = view[2] ?? NaN;
-      const toViewport = (index: number): Vec2 => ({
-        x: originXCss + (p[2 * index] ?? NaN) * pxPerM,
-        y: originYCss - (p[2 * index + 1] ?? NaN) * pxPerM,
+      const toViewport = (m: Vec2): Vec2 => ({
+        x: rect.left + originCss.x + m.x * pxPerMCss,
+        y: rect.top + originCss.y - m.y * pxPerMCss,
       });
-      return { pivot: toViewport(POINT_O), aEnd: toViewport(POINT_A_END), bEnd: toViewport(POINT_B_END) };
+      return { pivot: toViewport(p.pivot), aEnd: toViewport(p.aEnd), bEnd: toViewport(p.bEnd) };
     },
     trajectory(): number[][] {
       return running().trajectory.rows();
     },
     get frames(): number {
       return app?.frames() ?? 0;
+    },
+    get mode(): ModeName | null {
+      return app?.session.mode ?? null;
+    },
+    constants(): Constants {
+      return constants();
     },
   });
 

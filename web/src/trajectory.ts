@@ -1,33 +1,44 @@
-// The run so far, one row per drawn frame, in the CLI's columns and units (crates/cli/src/output.rs):
-// t s, θa θb rad, ωa ωb rad/s, E J, a′ and b′ in m from O (y up). Only the newest
-// TRAJECTORY_MAX_ROWS rows are kept; a reset, preset or new settings start a new recording.
-import type { Simulation } from './loader';
+// The run so far, one row per drawn frame, in the CLI's columns and units (Rust's
+// `TRAJECTORY_COLUMNS`, read through wasm/constants.ts): t s, θa θb rad, ωa ωb rad/s, E J, a′ and
+// b′ in m from O (y up). Only the newest TRAJECTORY_MAX_ROWS rows are kept; a reset, preset or
+// new settings start a new recording.
+import { constants } from './wasm/constants';
+import type { PendulumSnapshot } from './wasm/pendulum';
 
-export const TRAJECTORY_COLUMNS = [
-  't',
-  'theta_a',
-  'theta_b',
-  'omega_a',
-  'omega_b',
-  'energy',
-  'xa_end',
-  'ya_end',
-  'xb_end',
-  'yb_end',
-] as const;
-export type TrajectoryColumn = (typeof TRAJECTORY_COLUMNS)[number];
+/** How each of Rust's columns reads from a snapshot. */
+const COLUMN_VALUES: Readonly<Record<string, (s: PendulumSnapshot) => number>> = {
+  t: (s) => s.tSecs,
+  theta_a: (s) => s.thetaARad,
+  theta_b: (s) => s.thetaBRad,
+  omega_a: (s) => s.omegaARadps,
+  omega_b: (s) => s.omegaBRadps,
+  energy: (s) => s.energy.totalJ,
+  xa_end: (s) => s.points.aEnd.x,
+  ya_end: (s) => s.points.aEnd.y,
+  xb_end: (s) => s.points.bEnd.x,
+  yb_end: (s) => s.points.bEnd.y,
+};
+
+/** The columns and their readers; throws naming a column the page cannot fill. */
+function columns(): { readonly names: readonly string[]; readonly values: ((s: PendulumSnapshot) => number)[] } {
+  const names = constants().trajectoryColumns;
+  const values = names.map((name) => {
+    const value = COLUMN_VALUES[name];
+    if (value === undefined) throw new Error(`the trajectory column "${name}" has no reader`);
+    return value;
+  });
+  return { names, values };
+}
 
 /** About 2 h at 30 fps; 16 MB of float64 at most. */
 export const TRAJECTORY_MAX_ROWS = 200_000;
-const WIDTH = TRAJECTORY_COLUMNS.length;
 const INITIAL_ROWS = 4096;
-/** Indices of a′ and b′ (x) in `Simulation.points()` ([O, a_start, a′, p, b_start, b′] as x,y pairs). */
-const A_END_X = 4;
-const B_END_X = 10;
 
 export class Trajectory {
+  private readonly columns = columns();
+  private readonly width = this.columns.names.length;
   /** Ring buffer of rows; `start` is the oldest, `count` rows are valid. */
-  private data = new Float64Array(INITIAL_ROWS * WIDTH);
+  private data = new Float64Array(INITIAL_ROWS * this.width);
   private start = 0;
   private count = 0;
   /** Rows dropped from the front since the recording began. */
@@ -45,24 +56,13 @@ export class Trajectory {
     this.dropped = 0;
   }
 
-  /** Records the simulation's current state unless time has not moved since the last row. */
-  record(sim: Simulation): void {
-    const state = sim.state();
-    const tSecs = state[0] ?? NaN;
-    if (this.count > 0 && !(tSecs > this.lastT())) return;
-    const points = sim.points();
+  /** Records the pendulum as it is now unless time has not moved since the last row. */
+  record(snapshot: PendulumSnapshot): void {
+    if (this.count > 0 && !(snapshot.tSecs > this.lastT())) return;
     const row = this.nextSlot();
-    const d = this.data;
-    d[row] = tSecs;
-    d[row + 1] = state[1] ?? NaN;
-    d[row + 2] = state[2] ?? NaN;
-    d[row + 3] = state[3] ?? NaN;
-    d[row + 4] = state[4] ?? NaN;
-    d[row + 5] = sim.energy();
-    d[row + 6] = points[A_END_X] ?? NaN;
-    d[row + 7] = points[A_END_X + 1] ?? NaN;
-    d[row + 8] = points[B_END_X] ?? NaN;
-    d[row + 9] = points[B_END_X + 1] ?? NaN;
+    this.columns.values.forEach((value, i) => {
+      this.data[row + i] = value(snapshot);
+    });
   }
 
   /** Rows oldest first (copies). */
@@ -73,42 +73,42 @@ export class Trajectory {
   }
 
   toCsv(): string {
-    const lines: string[] = [TRAJECTORY_COLUMNS.join(',')];
+    const lines: string[] = [this.columns.names.join(',')];
     this.forEachRow((row) => lines.push(Array.from(row, formatNumber).join(',')));
     return `${lines.join('\n')}\n`;
   }
 
   /** The CLI's JSON shape: params, initial state, duration, samples keyed by column. */
   toJson(params: object, initialState: readonly number[]): string {
-    const samples: Record<TrajectoryColumn, number>[] = [];
+    const samples: Record<string, number>[] = [];
     this.forEachRow((row) => {
-      const sample = {} as Record<TrajectoryColumn, number>;
-      TRAJECTORY_COLUMNS.forEach((key, index) => {
+      const sample: Record<string, number> = {};
+      this.columns.names.forEach((key, index) => {
         sample[key] = row[index] ?? NaN;
       });
       samples.push(sample);
     });
-    const durationSecs = this.count > 0 ? this.lastT() - (this.data[this.start * WIDTH] ?? 0) : 0;
+    const durationSecs = this.count > 0 ? this.lastT() - (this.data[this.start * this.width] ?? 0) : 0;
     return `${JSON.stringify({ params, state: initialState, duration: durationSecs, samples })}\n`;
   }
 
   private lastT(): number {
     const last = (this.start + this.count - 1) % this.capacityRows();
-    return this.data[last * WIDTH] ?? NaN;
+    return this.data[last * this.width] ?? NaN;
   }
 
   private capacityRows(): number {
-    return this.data.length / WIDTH;
+    return this.data.length / this.width;
   }
 
   /** Index of the slot for a new row: grows the buffer up to the cap, then overwrites the oldest. */
   private nextSlot(): number {
     if (this.count === this.capacityRows() && this.count < this.maxRows) {
-      const grown = new Float64Array(Math.min(this.maxRows, this.count * 2) * WIDTH);
+      const grown = new Float64Array(Math.min(this.maxRows, this.count * 2) * this.width);
       let offset = 0;
       this.forEachRow((row) => {
         grown.set(row, offset);
-        offset += WIDTH;
+        offset += this.width;
       });
       this.data = grown;
       this.start = 0;
@@ -117,19 +117,19 @@ export class Trajectory {
     if (this.count < capacity) {
       const slot = (this.start + this.count) % capacity;
       this.count += 1;
-      return slot * WIDTH;
+      return slot * this.width;
     }
     const slot = this.start;
     this.start = (this.start + 1) % capacity;
     this.dropped += 1;
-    return slot * WIDTH;
+    return slot * this.width;
   }
 
   private forEachRow(visit: (row: Float64Array) => void): void {
     const capacity = this.capacityRows();
     for (let i = 0; i < this.count; i += 1) {
       const slot = (this.start + i) % capacity;
-      visit(this.data.subarray(slot * WIDTH, slot * WIDTH + WIDTH));
+      visit(this.data.subarray(slot * this.width, slot * this.width + this.width));
     }
   }
 }

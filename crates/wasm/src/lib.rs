@@ -4,13 +4,16 @@
 //! words the CLI prints. The boundary is documented in this crate's README.
 
 mod bench;
+mod constants;
 mod panic;
 mod params;
 #[cfg(target_arch = "wasm32")]
 mod renderer;
 mod simulation;
+pub mod snapshot;
 
 pub use bench::rk4_steps;
+pub use constants::constants;
 pub use panic::panic_message;
 #[cfg(target_arch = "wasm32")]
 pub use renderer::Renderer;

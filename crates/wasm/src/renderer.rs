@@ -101,9 +101,9 @@ impl Renderer {
         self.surface.render(&self.view, &scene);
     }
 
-    /// `[origin_x_css, origin_y_css, px_per_m_css]` of the last frame: O's place on the canvas
-    /// (CSS px from its top-left, y down) and the scale.
-    pub fn view(&self) -> Vec<f64> {
+    /// Where the last frame put the pivot O and at what scale, as the numbers
+    /// `constants().framingFields` names (CSS px from the canvas's top-left, y down; px per m).
+    pub fn framing(&self) -> Vec<f64> {
         vec![
             self.view.origin_css.x,
             self.view.origin_css.y,

@@ -2,16 +2,20 @@
 // frame for `advance`, `draw` and the open plots panel, then the icon view's compose and draw. Results go to `window.benchResults` (plain JSON) and a table;
 // `window.benchDone` resolves when it ends. scripts/bench-web.mjs drives it headless.
 import './bench.css';
-import { Renderer, Simulation, chooseBuild, loadWasm, requestedRenderer, rk4Steps } from '../loader';
-import { errorMessage } from '../model';
-import { SEED_PARAMS, SeedModel, rk4StepsTs } from './rk4';
-import { SEED_ICON_RUN_SECS } from '../settings';
+import { errorMessage } from '../errors';
+import { SeedModel, rk4StepsTs } from './rk4';
 import { Plots } from '../ui/plots';
+import { constants } from '../wasm/constants';
+import { chooseBuild, loadWasm, requestedRenderer } from '../wasm/loader';
+import { Pendulum, rk4Steps } from '../wasm/pendulum';
+import { Renderer } from '../wasm/renderer';
 import type { BenchResults, FrameCost, IconCost, MsStats, Rk4Check, Rk4Race, Rk4Timing } from './results';
 
-const DEG_TO_RAD = Math.PI / 180;
-/** The seed's initial state: 44°, 44°, at rest. */
-const SEED_STATE: readonly number[] = [44 * DEG_TO_RAD, 44 * DEG_TO_RAD, 0, 0];
+/** The seed's initial state [θa, θb, ωa, ωb], as Rust gives it. */
+function seedState(): number[] {
+  const s = constants().seedState;
+  return [s.thetaARad, s.thetaBRad, s.omegaARadps, s.omegaBRadps];
+}
 
 const CHECK_STEPS = 1000;
 const CHECK_DT_SECS = 1e-3;
@@ -70,7 +74,7 @@ function checkAgreement(wasm: StepRunner, ts: StepRunner): Rk4Check {
   return {
     steps: CHECK_STEPS,
     dtSecs: CHECK_DT_SECS,
-    initialState: SEED_STATE,
+    initialState: seedState(),
     wasmFinalState: wasmFinal,
     tsFinalState: tsFinal,
     maxAngleDiffRad,
@@ -118,9 +122,10 @@ function summarize(stepsPerTrial: number, trialMs: readonly number[]): Rk4Timing
 }
 
 function raceRk4(): Rk4Race {
-  const model = new SeedModel(SEED_PARAMS);
-  const initial = Float64Array.from(SEED_STATE);
-  // `{}`: the wasm takes the seed's values for missing keys, the same SEED_PARAMS as the TS side.
+  const { seedLinks, seedGravity } = constants();
+  const model = new SeedModel({ ...seedLinks, g_x: seedGravity.x, g_y: seedGravity.y });
+  const initial = Float64Array.from(seedState());
+  // `{}`: the wasm takes the seed's values for missing keys, the same as the TS side's.
   // One call runs all `steps` inside wasm, so the JS↔wasm boundary is crossed once per trial.
   const wasm: StepRunner = (steps) => rk4Steps({}, initial, steps, BENCH_DT_SECS);
   const ts: StepRunner = (steps) => rk4StepsTs(model, initial, steps, BENCH_DT_SECS);
@@ -168,7 +173,7 @@ function nextFrame(): Promise<number> {
   return new Promise((resolve) => requestAnimationFrame(resolve));
 }
 
-async function measureFrames(renderer: Renderer, sim: Simulation, plots: Plots): Promise<FrameCost> {
+async function measureFrames(renderer: Renderer, sim: Pendulum, plots: Plots): Promise<FrameCost> {
   const advanceMs: number[] = [];
   const drawMs: number[] = [];
   const plotsMs: number[] = [];
@@ -183,7 +188,7 @@ async function measureFrames(renderer: Renderer, sim: Simulation, plots: Plots):
     const t1 = performance.now();
     renderer.draw(sim);
     const t2 = performance.now();
-    plots.update(sim, rafMs);
+    plots.update(sim, sim.snapshot(), rafMs);
     const t3 = performance.now();
     if (frame >= WARMUP_FRAMES) {
       advanceMs.push(t1 - t0);
@@ -212,16 +217,16 @@ async function measureFrames(renderer: Renderer, sim: Simulation, plots: Plots):
   };
 }
 
-async function measureIcon(renderer: Renderer, sim: Simulation): Promise<IconCost> {
+async function measureIcon(renderer: Renderer, sim: Pendulum): Promise<IconCost> {
   const composeMs: number[] = [];
   const drawMs: number[] = [];
   let markers = 0;
   for (let i = 0; i < ICON_COMPOSES; i++) {
     // A new gravity each time: the icon is recomposed, as while the phone tilts.
     const angleRad = -Math.PI / 2 + 0.01 * (i + 1);
-    sim.setGravity(9.8 * Math.cos(angleRad), 9.8 * Math.sin(angleRad));
+    sim.setGravity({ x: 9.8 * Math.cos(angleRad), y: 9.8 * Math.sin(angleRad) });
     const t0 = performance.now();
-    markers = renderer.composeIcon(sim, SEED_ICON_RUN_SECS);
+    markers = renderer.composeIcon(sim, constants().seedRunSecs);
     composeMs.push(performance.now() - t0);
   }
   for (let frame = 0; frame < ICON_DRAWS; frame++) {
@@ -305,8 +310,8 @@ async function runBench(): Promise<BenchResults> {
     document.getElementById('bench-stage')?.append(canvas);
     const renderer = await Renderer.create(canvas);
     backend = renderer.backend();
-    renderer.resize(CANVAS_CSS_WIDTH, CANVAS_CSS_HEIGHT, DEVICE_PIXEL_RATIO);
-    const sim = new Simulation({}, SEED_STATE[0] ?? NaN, SEED_STATE[1] ?? NaN, 0, 0);
+    renderer.resize({ cssWidth: CANVAS_CSS_WIDTH, cssHeight: CANVAS_CSS_HEIGHT, devicePixelRatio: DEVICE_PIXEL_RATIO });
+    const sim = new Pendulum({}, constants().seedState);
     const plots = new Plots(document.getElementById('bench-plots') ?? document.body);
     plots.details.open = true;
     frameCost = await measureFrames(renderer, sim, plots);

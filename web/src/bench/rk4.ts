@@ -3,10 +3,7 @@
 // crates/core/src/integrate/rk4.rs (`rk4_step`), so the benchmark races the same work.
 // Math.sin/Math.cos stand in for the core's fdlibm-style `sin_cos`; both are within an ulp,
 // which is why the page checks agreement to 1e-9 rad rather than bit-for-bit.
-import { SEED_LINKS, type ParamsObject } from '../model';
-
-/** The seed notebook's constants with Earth's gravity (y up), as `Params::SEED`. */
-export const SEED_PARAMS: Readonly<ParamsObject> = Object.freeze({ ...SEED_LINKS, g_x: 0, g_y: -9.8 });
+import type { ParamsObject } from '../wasm/constants';
 
 /** The constant groups of the equations, precomputed once as in `Model::new`. */
 export class SeedModel {
@@ -23,7 +20,7 @@ export class SeedModel {
   readonly gXMps2: number;
   readonly gYMps2: number;
 
-  constructor(p: Readonly<ParamsObject> = SEED_PARAMS) {
+  constructor(p: Readonly<ParamsObject>) {
     this.mAa = p.I_a + p.m_a * p.x_a * p.x_a + p.m_b * p.x_p * p.x_p;
     this.mBb = p.I_b + p.m_b * p.x_b * p.x_b;
     this.kAb = p.m_b * p.x_p * p.x_b;

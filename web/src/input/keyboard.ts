@@ -10,8 +10,8 @@ const COMMANDS: Readonly<Record<string, Command>> = {
   R: { kind: 'reset' },
   c: { kind: 'clearTrace' },
   C: { kind: 'clearTrace' },
-  i: { kind: 'toggleView' },
-  I: { kind: 'toggleView' },
+  i: { kind: 'toggleIcon' },
+  I: { kind: 'toggleIcon' },
   // Left swings gravity toward −x (clockwise from "down"), right toward +x.
   ArrowLeft: { kind: 'rotateGravity', angleDeg: -ROTATE_STEP_DEG },
   ArrowRight: { kind: 'rotateGravity', angleDeg: ROTATE_STEP_DEG },

@@ -3,7 +3,7 @@
 import type { CommandQueue } from '../commands';
 import type { TiltChoice, TiltReason } from '../gravity';
 import { TiltInput } from '../input/tilt';
-import { PRESETS } from '../presets';
+import { presets } from '../presets';
 import type { Session } from '../session';
 import { byId, setText } from './dom';
 import type { StatusView } from './status';
@@ -78,7 +78,7 @@ export class Controls {
       commands.push({ kind: 'invertAxes', invert: this.invert.checked }),
     );
 
-    for (const preset of PRESETS) {
+    for (const preset of presets()) {
       const option = document.createElement('option');
       option.value = preset.id;
       option.textContent = preset.label;
@@ -103,13 +103,13 @@ export class Controls {
       void tilt.requestPermission().then((granted) => {
         enable.hidden = true;
         if (!granted) {
-          status.notify('Tilt not allowed: drag on the background to steer gravity.');
+          status.notify('Tilt not allowed: drag on the background to steer gravity.', 'tilt-refused');
           return;
         }
-        status.notify('Tilt enabled: tilt the phone to steer gravity.');
+        status.notify('Tilt enabled: tilt the phone to steer gravity.', 'tilt-enabled');
         window.setTimeout(() => {
           if (tilt.sample() === null && tilt.orientation() === null) {
-            status.notify('No motion sensor found: drag to steer gravity.');
+            status.notify('No motion sensor found: drag to steer gravity.', 'no-sensor');
           }
         }, NO_SENSOR_AFTER_MS);
       });
@@ -120,7 +120,7 @@ export class Controls {
     const request =
       document.fullscreenElement === null ? this.app.requestFullscreen() : document.exitFullscreen();
     request.catch((error: unknown) => {
-      status.notify(`Fullscreen refused: ${error instanceof Error ? error.message : String(error)}`);
+      status.notify(`Fullscreen refused: ${error instanceof Error ? error.message : String(error)}`, 'fullscreen-refused');
     });
   }
 
@@ -137,6 +137,7 @@ export class Controls {
     if (reason === 'inverted' && this.shownReason !== 'inverted') {
       this.status.notify(
         'This browser reports motion the other way round than its orientation: tilt axes inverted automatically.',
+        'tilt-inverted',
       );
     }
     this.shownReason = reason;

@@ -1,6 +1,6 @@
 // The "Icon" section: show the seed notebook's last figure for this run on the canvas, choose
 // how long a run it draws, and save it as a PNG at 512 or 1024 px. Handlers queue commands;
-// the loop composes, draws and exports (web/src/icon.ts). What is shown and the run length are
+// the loop composes, draws and exports (web/src/modes/icon.ts). What is shown and the run length are
 // the session's (they are shared and saved with the other settings); this reflects them.
 import type { CommandQueue } from '../commands';
 import type { Session } from '../session';
@@ -19,7 +19,7 @@ export class IconPanel {
   private shownSecs: number | null = null;
 
   constructor(commands: CommandQueue) {
-    this.toggle.addEventListener('click', () => commands.push({ kind: 'toggleView' }));
+    this.toggle.addEventListener('click', () => commands.push({ kind: 'toggleIcon' }));
     this.duration.addEventListener('change', () => {
       // An empty or non-numeric field reaches the renderer as NaN and is refused by name.
       const text = this.duration.value.trim();
@@ -56,9 +56,9 @@ export class IconPanel {
     for (const button of this.exportButtons) button.disabled = disabled;
   }
 
-  /** Reflects the session in the widgets (each frame; cheap when unchanged). */
-  sync(session: Session, markersPerPath: number | null): void {
-    const showing = session.view === 'icon';
+  /** Reflects the session in the widgets (each frame; cheap when unchanged); `readout` is the icon mode's. */
+  sync(session: Session, readout: string): void {
+    const showing = session.mode === 'icon';
     setText(this.toggle, showing ? 'Back to live' : 'Show icon');
     const pressed = String(showing);
     if (this.toggle.getAttribute('aria-pressed') !== pressed) this.toggle.setAttribute('aria-pressed', pressed);
@@ -69,6 +69,6 @@ export class IconPanel {
       this.accepted();
     }
     // Only the shown picture's count: in the live view it could be an older run's.
-    setText(this.markers, !showing || markersPerPath === null ? '' : `${markersPerPath} steps`);
+    setText(this.markers, showing ? readout : '');
   }
 }

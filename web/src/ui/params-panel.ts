@@ -1,8 +1,9 @@
 // One numeric input per model constant, |g| and the joint damping. A refused value shows the
 // simulation's own message next to its field; the simulation keeps its last valid parameters.
-import { panicMessage } from '../loader';
-import { errorMessage, type ParamKey } from '../model';
+import { errorMessage } from '../errors';
 import type { Session } from '../session';
+import type { ParamKey } from '../wasm/constants';
+import { panicMessage } from '../wasm/loader';
 import { showFatal } from './status';
 
 type FieldKey = ParamKey | 'g' | 'c_a' | 'c_b';
@@ -137,15 +138,15 @@ export class ParamsPanel {
         session.gMagMps2 = value; // the loop applies it to the current direction
         return null;
       case 'c_a':
-        session.sim.setDamping(value, session.dampingB);
+        session.pendulum.setDamping({ cA: value, cB: session.dampingB });
         session.dampingA = value;
         return null;
       case 'c_b':
-        session.sim.setDamping(session.dampingA, value);
+        session.pendulum.setDamping({ cA: session.dampingA, cB: value });
         session.dampingB = value;
         return null;
       default:
-        session.sim.setParams({ [key]: value });
+        session.pendulum.setParams({ [key]: value });
         return null;
     }
   }

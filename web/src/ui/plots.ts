@@ -1,4 +1,4 @@
-// Live plots (issue 4 §1): the seed's two-panel figure — angles θa, θb (rad) and rates ωa, ωb
+// Live plots: the seed's two-panel figure — angles θa, θb (rad) and rates ωa, ωb
 // (rad/s) against time over the last WINDOW_SECS — a phase view (θb against θa, or ω against θ
 // for one link, selectable) over the same window, and an energy read-out (total, kinetic,
 // potential, drift from the start in percent). uPlot draws; this module keeps the samples.
@@ -20,9 +20,9 @@
 // is not mostly empty at the start. Numbers on the axes are formatted with `safeLocale()`.
 import uPlot from './uplot';
 import 'uplot/dist/uPlot.min.css';
-import type { Simulation } from '../loader';
 import { safeLocale } from '../locale';
-import { PARAM_KEYS } from '../model';
+import { isDesktopLayout } from './layout';
+import type { Pendulum, PendulumSnapshot } from '../wasm/pendulum';
 
 /** Seconds of simulated time shown. */
 export const WINDOW_SECS = 10;
@@ -32,8 +32,6 @@ const UPDATE_MS = 100;
 const CAPACITY = 4096;
 /** How long a baseline note stays up. */
 const NOTE_MS = 4000;
-/** Narrow screens get the panel folded. */
-const DESKTOP_QUERY = '(min-width: 900px) and (min-height: 501px)';
 /** The time axis spans at least this much (a run that has just started, or a single sample). */
 export const MIN_TIME_SPAN_SECS = 0.5;
 
@@ -101,9 +99,8 @@ class Column {
 }
 
 /** The link constants and damping, to notice an edit (gravity is left out: it is accounted for as work). */
-function linkKey(params: unknown, damping: ArrayLike<number>): string {
-  const record = (typeof params === 'object' && params !== null ? params : {}) as Record<string, unknown>;
-  return `${PARAM_KEYS.map((key) => String(record[key])).join(',')}|${Array.from(damping).join(',')}`;
+function linkKey(pendulum: Pendulum, snapshot: PendulumSnapshot): string {
+  return `${Object.values(pendulum.linkParams()).join(',')}|${snapshot.damping.cA},${snapshot.damping.cB}`;
 }
 
 export class Plots {
@@ -128,12 +125,12 @@ export class Plots {
   private lastUpdateMs = -Infinity;
   private baselineJ: number | null = null;
   private noteUntilMs = -Infinity;
-  private paramsSim: Simulation | null = null;
+  private paramsSim: Pendulum | null = null;
   private linkParams = '';
 
   constructor(parent: HTMLElement, before: Node | null = null) {
     this.details = el('details', { id: 'plots' });
-    if (window.matchMedia(DESKTOP_QUERY).matches) this.details.open = true;
+    if (isDesktopLayout()) this.details.open = true;
     this.details.append(el('summary', {}, 'Plots'));
     const body = el('div', { class: 'plots-body' });
     this.anglesBox = el('div', { class: 'plot', id: 'plot-angles', 'aria-label': 'θa, θb (rad) against time' });
@@ -214,26 +211,25 @@ export class Plots {
   }
 
   /** Called once per frame after drawing: records a sample, redraws at most every UPDATE_MS. */
-  update(sim: Simulation, nowMs: number): void {
-    const state = sim.state();
-    const tSecs = state[0] ?? NaN;
+  update(sim: Pendulum, snapshot: PendulumSnapshot, nowMs: number): void {
+    const tSecs = snapshot.tSecs;
     if (sim !== this.paramsSim) {
       this.paramsSim = sim;
-      this.linkParams = linkKey(sim.params(), sim.damping());
+      this.linkParams = linkKey(sim, snapshot);
       this.clear();
     }
     if (this.end > this.begin && tSecs < this.t.data[this.end - 1]!) this.clear();
     // The hand does work on the pendulum: energy is not the integrator's while it holds.
     if (sim.grabbed() !== undefined) this.restart('held', nowMs);
-    if (this.baselineJ === null) this.baselineJ = sim.energy();
+    if (this.baselineJ === null) this.baselineJ = snapshot.energy.totalJ;
 
-    if (this.end === 0 || tSecs > this.t.data[this.end - 1]!) this.push(state);
+    if (this.end === 0 || tSecs > this.t.data[this.end - 1]!) this.push(snapshot);
 
     if (!this.details.open || nowMs - this.lastUpdateMs < UPDATE_MS) return;
     this.lastUpdateMs = nowMs;
-    const damping = sim.damping();
-    const [energyJ = NaN, kineticJ = NaN, potentialJ = NaN] = sim.energies();
-    const links = linkKey(sim.params(), damping);
+    const damping = [snapshot.damping.cA, snapshot.damping.cB];
+    const { totalJ: energyJ, kineticJ, potentialJ } = snapshot.energy;
+    const links = linkKey(sim, snapshot);
     if (links !== this.linkParams) {
       this.linkParams = links;
       this.restart('params', nowMs);
@@ -268,7 +264,7 @@ export class Plots {
     this.note.dataset['reason'] = reason;
   }
 
-  private push(state: ArrayLike<number>): void {
+  private push(snapshot: PendulumSnapshot): void {
     const all = [this.t, this.columns.θa, this.columns.θb, this.columns.ωa, this.columns.ωb];
     if (this.end === CAPACITY * 2) {
       // Slide the newest window back to the front.
@@ -279,10 +275,11 @@ export class Plots {
       this.end = keep;
     }
     const i = this.end++;
+    const values = [snapshot.tSecs, snapshot.thetaARad, snapshot.thetaBRad, snapshot.omegaARadps, snapshot.omegaBRadps];
     all.forEach((column, k) => {
-      column.data[i] = state[k] ?? NaN;
+      column.data[i] = values[k] ?? NaN;
     });
-    const oldest = (state[0] ?? NaN) - WINDOW_SECS;
+    const oldest = snapshot.tSecs - WINDOW_SECS;
     while (this.begin < this.end - 1 && this.t.data[this.begin]! < oldest) this.begin++;
     if (this.end - this.begin > CAPACITY) this.begin = this.end - CAPACITY;
   }

@@ -1,6 +1,6 @@
 // The status read-out (backend, gravity source and vector, energy, time, fps) and notices.
-import type { Vec2 } from '../gravity';
 import type { GravitySource } from '../session';
+import type { PendulumSnapshot } from '../wasm/pendulum';
 import { byId, setText } from './dom';
 
 const MESSAGE_SHOWN_MS = 8000;
@@ -8,9 +8,7 @@ const FPS_WINDOW_MS = 500;
 
 export interface StatusSnapshot {
   readonly source: GravitySource;
-  readonly gravity: Vec2;
-  readonly energyJ: number;
-  readonly tSecs: number;
+  readonly snapshot: PendulumSnapshot;
   readonly paused: boolean;
 }
 
@@ -30,9 +28,13 @@ export class StatusView {
     setText(this.backend, backend);
   }
 
-  /** A short notice; it fades after a few seconds. */
-  notify(text: string): void {
+  /**
+   * A short notice; it fades after a few seconds. `reason` names what happened in
+   * `#message[data-reason]` (for tests and styles), whatever the words.
+   */
+  notify(text: string, reason: string): void {
     setText(this.message, text);
+    this.message.dataset['reason'] = reason;
     this.message.hidden = false;
     window.clearTimeout(this.messageTimer);
     this.messageTimer = window.setTimeout(() => {
@@ -42,9 +44,10 @@ export class StatusView {
 
   update(snapshot: StatusSnapshot, nowMs: number): void {
     setText(this.source, snapshot.source);
-    setText(this.gravity, `(${snapshot.gravity.x.toFixed(2)}, ${snapshot.gravity.y.toFixed(2)}) m/s²`);
-    setText(this.energy, `${snapshot.energyJ.toFixed(5)} J`);
-    setText(this.time, `${snapshot.tSecs.toFixed(2)} s${snapshot.paused ? ' (paused)' : ''}`);
+    const { gravity, energy, tSecs } = snapshot.snapshot;
+    setText(this.gravity, `(${gravity.x.toFixed(2)}, ${gravity.y.toFixed(2)}) m/s²`);
+    setText(this.energy, `${energy.totalJ.toFixed(5)} J`);
+    setText(this.time, `${tSecs.toFixed(2)} s${snapshot.paused ? ' (paused)' : ''}`);
     this.fpsFrames += 1;
     if (this.fpsWindowStartMs === null) {
       this.fpsWindowStartMs = nowMs;

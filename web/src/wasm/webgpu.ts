@@ -1,5 +1,5 @@
 // The WebGPU build of the bindings (wgpu's WebGPU backend only): a chunk of its own, fetched
-// only where the browser gave a WebGPU adapter. Imported by ../loader.ts alone.
+// only where the browser gave a WebGPU adapter. Imported by loader.ts alone.
 export * from '../../../crates/wasm/pkg/webgpu/twolinks_wasm.js';
 export { default as init } from '../../../crates/wasm/pkg/webgpu/twolinks_wasm.js';
 

@@ -1,12 +1,13 @@
-// The icon view inside the frame loop: compose the seed's icon figure for the running
-// simulation (at most every RECOMPOSE_MS while its gravity or parameters move), draw it on
-// the canvas, and save it as a PNG drawn offscreen by the same renderer.
-import type { Renderer } from './loader';
-import { errorMessage } from './model';
-import { download } from './ui/download';
-import type { Session } from './session';
-import type { IconPanel } from './ui/icon-panel';
-import type { StatusView } from './ui/status';
+// The icon mode: the seed's icon figure for the running simulation (recomposed at most every
+// RECOMPOSE_MS while its gravity or parameters move), drawn on the canvas, and saved as a PNG
+// drawn offscreen by the same renderer. A press steers gravity (no links are on screen).
+import { errorMessage } from '../errors';
+import type { Session } from '../session';
+import { download } from '../ui/download';
+import type { IconPanel } from '../ui/icon-panel';
+import type { StatusView } from '../ui/status';
+import type { Renderer } from '../wasm/renderer';
+import type { CanvasMode } from './mode';
 
 /** Steering gravity reshapes the icon; recomposing ten times a second keeps that live and cheap. */
 const RECOMPOSE_MS = 100;
@@ -30,9 +31,11 @@ export function encodePng(pixels: Uint8Array, sidePx: number): Promise<Blob> {
   );
 }
 
-export class IconView {
+export class IconMode implements CanvasMode {
+  readonly name = 'icon';
+  readonly grabs = false;
   /** Markers per path of the composed picture; null before the first. */
-  markers: number | null = null;
+  private markers: number | null = null;
   private lastComposeMs = -Infinity;
   private shownError: string | null = null;
 
@@ -41,24 +44,36 @@ export class IconView {
     private readonly status: StatusView,
   ) {}
 
-  /** Draws the icon, recomposed if due; false if there is no picture to draw (the caller draws live). */
-  draw(renderer: Renderer, session: Session, nowMs: number): boolean {
-    if (this.markers === null || nowMs - this.lastComposeMs >= RECOMPOSE_MS) this.compose(renderer, session, nowMs);
-    if (this.markers === null) return false;
-    renderer.drawIcon();
+  enter(): boolean {
+    this.invalidate();
     return true;
+  }
+
+  leave(): void {
+    // The picture stays composed: coming back shows it at once.
+  }
+
+  /** Draws the icon, recomposed if due; the live picture while there is none yet. */
+  draw(renderer: Renderer, session: Session, nowMs: number): void {
+    if (this.markers === null || nowMs - this.lastComposeMs >= RECOMPOSE_MS) this.compose(renderer, session, nowMs);
+    if (this.markers === null) renderer.draw(session.pendulum);
+    else renderer.drawIcon();
+  }
+
+  readout(): string {
+    return this.markers === null ? '' : `${this.markers} steps`;
   }
 
   /** A new run length: kept if the renderer composes with it, refused with a notice otherwise. */
   setDuration(renderer: Renderer, session: Session, secs: number, nowMs: number): void {
     try {
-      this.markers = renderer.composeIcon(session.sim, secs);
+      this.markers = renderer.composeIcon(session.pendulum, secs);
       this.lastComposeMs = nowMs;
       session.iconRunSecs = secs;
       this.panel.accepted();
     } catch (error) {
       this.panel.refused(session.iconRunSecs);
-      this.status.notify(`Icon run refused: ${errorMessage(error)}. Still ${session.iconRunSecs} s.`);
+      this.status.notify(`Icon run refused: ${errorMessage(error)}. Still ${session.iconRunSecs} s.`, 'icon-run-refused');
     }
   }
 
@@ -66,7 +81,7 @@ export class IconView {
   export(renderer: Renderer, session: Session, sidePx: number, nowMs: number): void {
     if (!this.compose(renderer, session, nowMs)) {
       // Never save an older run's picture as this one.
-      this.status.notify(`Not saved: ${this.shownError ?? 'the icon could not be composed'}`);
+      this.status.notify(`Not saved: ${this.shownError ?? 'the icon could not be composed'}`, 'icon-not-saved');
       this.panel.exportDone();
       return;
     }
@@ -74,7 +89,7 @@ export class IconView {
     try {
       pending = renderer.exportIcon(sidePx);
     } catch (error) {
-      this.status.notify(`The icon could not be saved: ${errorMessage(error)}`);
+      this.status.notify(`The icon could not be saved: ${errorMessage(error)}`, 'icon-not-saved');
       this.panel.exportDone();
       return;
     }
@@ -82,9 +97,9 @@ export class IconView {
       .then((pixels) => encodePng(pixels, sidePx))
       .then((png) => {
         download(png, iconFileName(sidePx));
-        this.status.notify(`Saved ${iconFileName(sidePx)} (${sidePx}×${sidePx} px).`);
+        this.status.notify(`Saved ${iconFileName(sidePx)} (${sidePx}×${sidePx} px).`, 'icon-saved');
       })
-      .catch((error: unknown) => this.status.notify(`The icon could not be saved: ${errorMessage(error)}`))
+      .catch((error: unknown) => this.status.notify(`The icon could not be saved: ${errorMessage(error)}`, 'icon-not-saved'))
       .finally(() => this.panel.exportDone());
   }
 
@@ -97,13 +112,13 @@ export class IconView {
   private compose(renderer: Renderer, session: Session, nowMs: number): boolean {
     this.lastComposeMs = nowMs;
     try {
-      this.markers = renderer.composeIcon(session.sim, session.iconRunSecs);
+      this.markers = renderer.composeIcon(session.pendulum, session.iconRunSecs);
       this.shownError = null;
       return true;
     } catch (error) {
       // Said once; the last good picture (if any) stays on the canvas.
       const message = `The icon could not be composed: ${errorMessage(error)}`;
-      if (message !== this.shownError) this.status.notify(message);
+      if (message !== this.shownError) this.status.notify(message, 'icon-not-composed');
       this.shownError = message;
       return false;
     }

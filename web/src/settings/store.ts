@@ -1,7 +1,7 @@
 // Settings kept across reloads in localStorage (`twolinks.settings.v1`, the flat record of
 // settings.ts as JSON), read back through the same strict validator. Saved at most every
 // SAVE_EVERY_MS, and only when something changed since the last save or apply.
-import { parseSettings, toRecord, type ParsedSettings, type Settings } from './settings';
+import { parseSettings, toRecord, type ParsedSettings, type Settings } from './schema';
 
 export const STORAGE_KEY = 'twolinks.settings.v1';
 const SAVE_EVERY_MS = 300;
@@ -12,7 +12,7 @@ export class SettingsStore {
   private lastCheckMs = -Infinity;
   private failed = false;
 
-  constructor(private readonly notify: (text: string) => void) {}
+  constructor(private readonly notify: (text: string, reason: string) => void) {}
 
   /** The stored settings; null when none. A corrupt or unreadable entry is said and dropped. */
   load(): ParsedSettings | null {
@@ -20,7 +20,7 @@ export class SettingsStore {
     try {
       text = localStorage.getItem(STORAGE_KEY);
     } catch {
-      this.notify('Saved settings are not available here (storage blocked): the seed is used.');
+      this.notify('Saved settings are not available here (storage blocked): the seed is used.', 'storage-blocked');
       return null;
     }
     if (text === null) return null;
@@ -32,7 +32,7 @@ export class SettingsStore {
       value = undefined;
     }
     if (typeof value !== 'object' || value === null || Array.isArray(value)) {
-      this.notify('Saved settings were unreadable and have been discarded: the seed is used.');
+      this.notify('Saved settings were unreadable and have been discarded: the seed is used.', 'storage-unreadable');
       this.clear();
       return null;
     }
@@ -55,7 +55,7 @@ export class SettingsStore {
       this.lastJson = json;
     } catch {
       this.failed = true;
-      this.notify('Settings cannot be saved here (storage blocked or full).');
+      this.notify('Settings cannot be saved here (storage blocked or full).', 'storage-full');
     }
   }
 

@@ -1,0 +1,71 @@
+//! The numbers and names Rust owns and the page asks for once, when the module has loaded: the
+//! seed's scenario, the icon run's limit, the trajectory's columns and the layouts of the
+//! arrays the page reads each frame.
+
+use crate::params::params_to_js;
+use crate::snapshot::{FRAMING_FIELDS, SNAPSHOT_FIELDS};
+use js_sys::{Array, Object, Reflect};
+use twolinks_core::{
+    Params, SEED_DURATION_SECS, SEED_INITIAL_STATE, STATE_NAMES, TRAJECTORY_COLUMNS,
+};
+use wasm_bindgen::prelude::*;
+
+#[wasm_bindgen(typescript_custom_section)]
+const CONSTANTS_OBJECT_TS: &str = r#"
+/** What `constants()` returns: values in SI units, names as the seed spells them. */
+export interface ConstantsObject {
+  /** The seed notebook's constants. */
+  seedParams: ParamsObject;
+  /** The seed's initial state, keyed theta_a, theta_b (rad), omega_a, omega_b (rad/s). */
+  seedState: Record<"theta_a" | "theta_b" | "omega_a" | "omega_b", number>;
+  /** The seed's run, s. */
+  seedRunSecs: number;
+  /** The longest icon run the renderer composes, s. */
+  iconRunMaxSecs: number;
+  /** The trajectory's columns, as the CLI prints them. */
+  trajectoryColumns: string[];
+  /** The names of `Simulation.snapshot()`'s numbers, in order. */
+  snapshotFields: string[];
+  /** The names of `Renderer.framing()`'s numbers, in order. */
+  framingFields: string[];
+}
+"#;
+
+fn set(object: &Object, key: &str, value: &JsValue) {
+    // Setting a data property on a fresh plain object cannot fail.
+    let _ = Reflect::set(object, &JsValue::from_str(key), value);
+}
+
+fn names(list: &[&str]) -> JsValue {
+    list.iter()
+        .map(|name| JsValue::from_str(name))
+        .collect::<Array>()
+        .into()
+}
+
+/// The constants the page reads from Rust rather than restating them.
+#[wasm_bindgen(unchecked_return_type = "ConstantsObject")]
+pub fn constants() -> JsValue {
+    let object = Object::new();
+    set(&object, "seedParams", &params_to_js(&Params::SEED));
+    let seed_state = Object::new();
+    for (name, value) in STATE_NAMES.iter().zip(SEED_INITIAL_STATE) {
+        set(&seed_state, name, &JsValue::from_f64(value));
+    }
+    set(&object, "seedState", &seed_state);
+    set(
+        &object,
+        "seedRunSecs",
+        &JsValue::from_f64(SEED_DURATION_SECS),
+    );
+    #[cfg(target_arch = "wasm32")]
+    set(
+        &object,
+        "iconRunMaxSecs",
+        &JsValue::from_f64(twolinks_render::icon::ICON_MAX_DURATION_SECS),
+    );
+    set(&object, "trajectoryColumns", &names(&TRAJECTORY_COLUMNS));
+    set(&object, "snapshotFields", &names(&SNAPSHOT_FIELDS));
+    set(&object, "framingFields", &names(&FRAMING_FIELDS));
+    object.into()
+}

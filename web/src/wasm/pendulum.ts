@@ -1,0 +1,210 @@
+// `Pendulum`: the page's typed handle on one simulated pendulum, wrapping the generated
+// `Simulation` (as rapier.js wraps its Raw* types). Values in and out are named objects in SI
+// units and physics axes (m from the pivot O, y up; rad from +x counter-clockwise). A refused
+// input throws an Error naming the field, and nothing changes.
+import type { GrabTarget, Simulation as RawSimulation } from '../../../crates/wasm/pkg/webgpu/twolinks_wasm.js';
+import type { Vec2 } from '../gravity';
+import { constants, layoutIndices, type LinkParams, type ParamsObject, type StartState } from './constants';
+import { bindings } from './loader';
+
+export type { GrabTarget };
+
+/** Joint damping, N·m·s/rad: `cA` at O, `cB` at p. */
+export interface Damping {
+  readonly cA: number;
+  readonly cB: number;
+}
+
+export interface Energies {
+  readonly totalJ: number;
+  readonly kineticJ: number;
+  /** With the pivot O as zero. */
+  readonly potentialJ: number;
+}
+
+/** The links' points, m from O (y up). */
+export interface LinkPointsM {
+  readonly pivot: Vec2;
+  readonly aStart: Vec2;
+  /** a′, the outer end of link A. */
+  readonly aEnd: Vec2;
+  /** p, the second pivot. */
+  readonly p: Vec2;
+  readonly bStart: Vec2;
+  /** b′, the outer end of link B (the trace follows it). */
+  readonly bEnd: Vec2;
+}
+
+/** The pendulum at one moment. */
+export interface PendulumSnapshot extends StartState {
+  readonly tSecs: number;
+  /** m/s², y up. */
+  readonly gravity: Vec2;
+  readonly damping: Damping;
+  readonly energy: Energies;
+  readonly points: LinkPointsM;
+}
+
+const SNAPSHOT_NAMES = [
+  't_secs',
+  'theta_a_rad',
+  'theta_b_rad',
+  'omega_a_radps',
+  'omega_b_radps',
+  'g_x_mps2',
+  'g_y_mps2',
+  'c_a_nms',
+  'c_b_nms',
+  'total_j',
+  'kinetic_j',
+  'potential_j',
+  'a_start_x_m',
+  'a_start_y_m',
+  'a_end_x_m',
+  'a_end_y_m',
+  'p_x_m',
+  'p_y_m',
+  'b_start_x_m',
+  'b_start_y_m',
+  'b_end_x_m',
+  'b_end_y_m',
+] as const;
+type SnapshotName = (typeof SNAPSHOT_NAMES)[number];
+
+let indices: { readonly layout: readonly string[]; readonly at: Record<SnapshotName, number> } | null = null;
+
+/** Where each named number sits in the build's snapshot (looked up once per build). */
+function snapshotIndices(): Record<SnapshotName, number> {
+  const layout = constants().snapshotFields;
+  if (indices?.layout !== layout) indices = { layout, at: layoutIndices(layout, SNAPSHOT_NAMES) };
+  return indices.at;
+}
+
+/** The handles behind the wrappers, for renderer.ts. */
+const raws = new WeakMap<Pendulum, RawSimulation>();
+
+export function rawSimulation(pendulum: Pendulum): RawSimulation {
+  const raw = raws.get(pendulum);
+  if (raw === undefined) throw new Error('this pendulum was freed');
+  return raw;
+}
+
+export class Pendulum {
+  private readonly raw: RawSimulation;
+
+  /** A pendulum with `params` (the seed's for missing keys) at `start`, t = 0, undamped. */
+  constructor(params: Partial<ParamsObject>, start: StartState) {
+    this.raw = new (bindings().Simulation)(
+      params,
+      start.thetaARad,
+      start.thetaBRad,
+      start.omegaARadps,
+      start.omegaBRadps,
+    );
+    raws.set(this, this.raw);
+  }
+
+  /** Advances one animation frame of simulated time, s; returns the sub-steps taken. */
+  advance(frameDtSecs: number): number {
+    return this.raw.advance(frameDtSecs);
+  }
+
+  snapshot(): PendulumSnapshot {
+    const v = this.raw.snapshot();
+    const at = snapshotIndices();
+    const get = (name: SnapshotName): number => v[at[name]] ?? Number.NaN;
+    const point = (x: SnapshotName, y: SnapshotName): Vec2 => ({ x: get(x), y: get(y) });
+    return {
+      tSecs: get('t_secs'),
+      thetaARad: get('theta_a_rad'),
+      thetaBRad: get('theta_b_rad'),
+      omegaARadps: get('omega_a_radps'),
+      omegaBRadps: get('omega_b_radps'),
+      gravity: point('g_x_mps2', 'g_y_mps2'),
+      damping: { cA: get('c_a_nms'), cB: get('c_b_nms') },
+      energy: { totalJ: get('total_j'), kineticJ: get('kinetic_j'), potentialJ: get('potential_j') },
+      points: {
+        pivot: { x: 0, y: 0 },
+        aStart: point('a_start_x_m', 'a_start_y_m'),
+        aEnd: point('a_end_x_m', 'a_end_y_m'),
+        p: point('p_x_m', 'p_y_m'),
+        bStart: point('b_start_x_m', 'b_start_y_m'),
+        bEnd: point('b_end_x_m', 'b_end_y_m'),
+      },
+    };
+  }
+
+  /** The constants in use, gravity included. */
+  params(): ParamsObject {
+    return this.raw.params();
+  }
+
+  /** The link constants in use. */
+  linkParams(): LinkParams {
+    const { g_x: _gX, g_y: _gY, ...links } = this.raw.params();
+    return links;
+  }
+
+  /** Replaces the keys given; state, time and trace go on. */
+  setParams(params: Partial<ParamsObject>): void {
+    this.raw.setParams(params);
+  }
+
+  /** m/s², y up; effective from the next sub-step. */
+  setGravity(gravity: Vec2): void {
+    this.raw.setGravity(gravity.x, gravity.y);
+  }
+
+  setDamping(damping: Damping): void {
+    this.raw.setDamping(damping.cA, damping.cB);
+  }
+
+  /** Jumps to `state`; time and trace go on. */
+  setState(state: StartState): void {
+    this.raw.setState(state.thetaARad, state.thetaBRad, state.omegaARadps, state.omegaBRadps);
+  }
+
+  /** Back to the start at t = 0 with an empty trace; lets go of a grab. */
+  reset(): void {
+    this.raw.reset();
+  }
+
+  clearTrace(): void {
+    this.raw.clearTrace();
+  }
+
+  /** Holds what lies within `radiusM` of `pointM`; undefined for the background. */
+  grab(pointM: Vec2, radiusM: number): GrabTarget | undefined {
+    return this.raw.grab(pointM.x, pointM.y, radiusM);
+  }
+
+  /** Moves the hand to `pointM`, moving at `velocityMps`. */
+  moveGrab(pointM: Vec2, velocityMps: Vec2): void {
+    this.raw.moveGrab(pointM.x, pointM.y, velocityMps.x, velocityMps.y);
+  }
+
+  /** Lets go: the pendulum keeps the velocity the hand gave it. */
+  release(): void {
+    this.raw.release();
+  }
+
+  grabbed(): GrabTarget | undefined {
+    return this.raw.grabbed();
+  }
+
+  /** The message of the last sub-step that went non-finite and was undone. */
+  lastFault(): string | undefined {
+    return this.raw.lastFault();
+  }
+
+  /** Frees the wasm memory; the pendulum is unusable afterwards. */
+  free(): void {
+    raws.delete(this);
+    this.raw.free();
+  }
+}
+
+/** The benchmark page's RK4 run in wasm: the final (θa, θb, ωa, ωb) after `steps` steps. */
+export function rk4Steps(params: Partial<ParamsObject>, state: Float64Array, steps: number, dtSecs: number): Float64Array {
+  return bindings().rk4Steps(params, state, steps, dtSecs);
+}
