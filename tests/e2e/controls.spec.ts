@@ -163,7 +163,7 @@ test('presets: Moon, Mars, long links, near-chaotic start, back to the seed', as
   await preset.selectOption('long');
   await expect(page.locator('#param-l_a')).toHaveValue('0.4');
   await expect(page.locator('#param-l_b')).toHaveValue('0.35');
-  await app.expectGravity({ x: 0, y: -9.8 }, 1e-9);
+  await app.expectGravity({ x: 0, y: -SEED.gMag }, 1e-9);
 
   await preset.selectOption('chaotic');
   await poll(async () => (await app.state()).thetaA).toBeCloseTo(100 * DEG, 12);

@@ -168,7 +168,7 @@ export class TwoLinks {
     // out: the loop keeps rewriting the read-outs (and a notice can show or fade) between the
     // round trips, so one read could miss the box the picture was taken with.
     const before = await this.overlayRects(exclude);
-    const png = await this.page.locator('#view').screenshot();
+    const png = await this.page.locator('#canvas').screenshot();
     const after = await this.overlayRects([]);
     return colourStats(decodePng(png), before.concat(after));
   }
@@ -176,7 +176,7 @@ export class TwoLinks {
   /** `extra` and the visible read-out and notice overlays, in canvas CSS px. */
   private overlayRects(extra: readonly Rect[]): Promise<Rect[]> {
     return this.page.evaluate((extra) => {
-      const view = document.getElementById('view')?.getBoundingClientRect();
+      const view = document.getElementById('canvas')?.getBoundingClientRect();
       const toCanvas = (r: { x: number; y: number; width: number; height: number }) => ({
         x: r.x - (view?.x ?? 0),
         y: r.y - (view?.y ?? 0),
@@ -199,7 +199,7 @@ export class TwoLinks {
     const length = Math.hypot(direction.x, direction.y);
     const distance = reach + 50;
     const point = { x: p.pivot.x + (direction.x / length) * distance, y: p.pivot.y + (direction.y / length) * distance };
-    const box = await this.page.locator('#view').boundingBox();
+    const box = await this.page.locator('#canvas').boundingBox();
     expect(box, 'the canvas has a box').not.toBeNull();
     const inside = box !== null && point.x > box.x && point.x < box.x + box.width && point.y > box.y && point.y < box.y + box.height;
     expect(inside, `background point ${JSON.stringify(point)} inside the canvas`).toBe(true);

@@ -48,17 +48,17 @@ test.describe('orientationToAccIncG: the spec attitude → what the sensor repor
 
   test('through tiltToGravity: upright gives gravity down the screen; right edge down gives +x', () => {
     const upright = orientationToAccIncG(90, 0);
-    expectVec(tiltToGravity(upright.x, upright.y, 0, false, 1), { x: 0, y: -G });
+    expectVec(tiltToGravity(upright.x, upright.y, 0, false), { x: 0, y: -G });
     const right = orientationToAccIncG(0, 90);
-    expectVec(tiltToGravity(right.x, right.y, 0, false, 1), { x: G, y: 0 });
+    expectVec(tiltToGravity(right.x, right.y, 0, false), { x: G, y: 0 });
     // Landscape-primary (screen angle 90): the phone's left edge is down; gravity down the screen.
     const landscape = orientationToAccIncG(0, -90);
-    expectVec(tiltToGravity(landscape.x, landscape.y, 90, false, 1), { x: 0, y: -G });
+    expectVec(tiltToGravity(landscape.x, landscape.y, 90, false), { x: 0, y: -G });
     // Upright, rolled 30° clockwise (right edge down) is β = 60°, γ = 90° in the spec's angles:
     // gravity leans 30° toward +x.
     const rolled = orientationToAccIncG(60, 90);
     expectVec(rolled, { x: -G / 2, y: G * Math.cos(Math.PI / 6), z: 0 });
-    expectVec(tiltToGravity(rolled.x, rolled.y, 0, false, 1), { x: G / 2, y: -G * Math.cos(Math.PI / 6) });
+    expectVec(tiltToGravity(rolled.x, rolled.y, 0, false), { x: G / 2, y: -G * Math.cos(Math.PI / 6) });
   });
 });
 

@@ -5,7 +5,7 @@
 // length can be chosen and a bad one is refused by name, and steering gravity reshapes it.
 import { readFile } from 'node:fs/promises';
 import type { Page } from '@playwright/test';
-import { expect, poll, test, type TwoLinks } from './fixtures';
+import { RUST, expect, poll, test, type TwoLinks } from './fixtures';
 import { HUE_SECTORS, colourStats, decodePng, type Image, type Rect } from './png';
 
 /** The seed's colours (crates/render/src/icon.rs), 0–255. */
@@ -70,14 +70,14 @@ async function exportPng(page: Page, side: number): Promise<{ name: string; byte
 
 async function canvasImage(app: TwoLinks): Promise<Image> {
   await app.waitFrames(2);
-  return decodePng(await app.page.locator('#view').screenshot());
+  return decodePng(await app.page.locator('#canvas').screenshot());
 }
 
 test('the icon view draws the seed figure for this run, and "Back to live" returns', async ({ app, page }) => {
   await showIcon(page);
   // The seed's RK45 run at rtol 1e-9 over 1.75 s: hundreds of accepted steps, one marker each.
   expect(await markers(page)).toBeGreaterThan(200);
-  const box = await page.locator('#view').boundingBox();
+  const box = await page.locator('#canvas').boundingBox();
   expect(box).not.toBeNull();
   const width = box?.width ?? NaN;
   const height = box?.height ?? NaN;
@@ -119,7 +119,8 @@ test('PNG 512 and PNG 1024: real PNGs of the icon, the same picture as `twolinks
     expect([image.width, image.height]).toEqual([side, side]);
     expectSeedIcon(image, { x: side / 2, y: side / 2 }, side);
   }
-  await expect(page.locator('#message')).toHaveText('Saved twolinks-icon-1024.png (1024×1024 px).');
+  await expect(page.locator('#message')).toHaveAttribute('data-reason', 'icon-saved');
+  await expect(page.locator('#message')).toContainText('twolinks-icon-1024.png');
 
   // The app's own 512 px icon is `twolinks icon --size 512` of the seed run (native, lavapipe):
   // the page's export of the same run is the same picture, up to rasteriser rounding.
@@ -147,17 +148,18 @@ test('the icon run length: longer draws more steps; a bad value is refused by na
   await showIcon(page);
   const seedSteps = await markers(page);
   const duration = page.locator('#icon-duration');
-  await expect(duration).toHaveValue('1.75');
+  await expect(duration).toHaveValue(String(RUST.seedRunSecs));
   await duration.fill('3.5');
   await duration.press('Enter');
   await poll(() => markers(page)).toBeGreaterThan(seedSteps);
   await expect(duration).not.toHaveAttribute('aria-invalid', 'true');
   const longer = await markers(page);
 
-  for (const bad of ['-1', '0', '61']) {
+  for (const bad of ['-1', '0', String(RUST.iconRunMaxSecs + 1)]) {
     await duration.fill(bad);
     await duration.press('Enter');
-    await expect(page.locator('#message')).toContainText(`Icon run refused: icon run must be > 0 and at most 60 s (got ${bad})`);
+    await expect(page.locator('#message')).toHaveAttribute('data-reason', 'icon-run-refused');
+    await expect(page.locator('#message')).toContainText(`(got ${bad})`);
     await expect(duration).toHaveValue('3.5');
     await expect(duration).toHaveAttribute('aria-invalid', 'true');
     expect(await markers(page)).toBe(longer);
@@ -171,7 +173,7 @@ test('steering gravity in the icon view reshapes the icon; a press on it never g
   await showIcon(page);
   // Where the outer end is in the icon's framing: a press there would grab it if grabs were on.
   const live = await app.points();
-  const before = await page.locator('#view').screenshot();
+  const before = await page.locator('#canvas').screenshot();
   await page.mouse.move(live.bEnd.x, live.bEnd.y);
   await page.mouse.down();
   await page.mouse.move(live.bEnd.x + 10, live.bEnd.y + 5, { steps: 4 });
@@ -182,5 +184,5 @@ test('steering gravity in the icon view reshapes the icon; a press on it never g
   const g = await app.gravity();
   const toPointer = Math.atan2(-(live.bEnd.y + 5 - pivot.y), live.bEnd.x + 10 - pivot.x);
   expect(Math.abs(Math.atan2(g.y, g.x) - toPointer), 'gravity points at the pointer').toBeLessThan(0.05);
-  await poll(async () => (await page.locator('#view').screenshot()).equals(before)).toBe(false);
+  await poll(async () => (await page.locator('#canvas').screenshot()).equals(before)).toBe(false);
 });

@@ -99,7 +99,7 @@ test.describe('the plots', () => {
       page.evaluate(() => ({
         panel: document.getElementById('panel')?.getBoundingClientRect().width ?? NaN,
         chart: Number(document.getElementById('plots')?.dataset['chartWidth']),
-        canvas: document.getElementById('view')?.getBoundingClientRect().width ?? NaN,
+        canvas: document.getElementById('canvas')?.getBoundingClientRect().width ?? NaN,
       }));
     const narrow = await width();
     await page.setViewportSize({ width: 1600, height: 900 });

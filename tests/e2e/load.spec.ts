@@ -3,7 +3,7 @@ import { expect, isFiniteState, test, SEED } from './fixtures';
 
 test('loads on the expected backend with no console errors and keeps drawing frames', async ({ app, page, expectedBackend }) => {
   await expect(page).toHaveTitle(/TwoLinks/);
-  await expect(page.locator('#view')).toBeVisible();
+  await expect(page.locator('#canvas')).toBeVisible();
   await expect(page.locator('#fatal')).toBeHidden();
   expect(await page.evaluate(() => window.twolinks.backend)).toBe(expectedBackend);
 

@@ -17,7 +17,7 @@ interface Box {
 
 function boxes(page: Page): Promise<{ canvas: Box; panel: Box; backing: [number, number] }> {
   return page.evaluate(() => {
-    const view = document.getElementById('view') as HTMLCanvasElement;
+    const view = document.getElementById('canvas') as HTMLCanvasElement;
     const box = (r: DOMRect) => ({ x: r.x, y: r.y, width: r.width, height: r.height });
     return {
       canvas: box(view.getBoundingClientRect()),

@@ -40,7 +40,7 @@ test('granted: "Enable tilt" asks once, from the click, then tilt steers gravity
   expect(await permissionCalls(page)).toEqual([]); // never asked without a gesture
 
   await enable.click();
-  await expect(page.locator('#message')).toContainText('Tilt enabled');
+  await expect(page.locator('#message')).toHaveAttribute('data-reason', 'tilt-enabled');
   await expect(enable).toBeHidden();
   expect(await permissionCalls(page)).toEqual([{ userActivation: true }]);
 
@@ -53,8 +53,8 @@ test('granted but no sensor: says so after a while', async ({ page, open }) => {
   await stubPermission(page, 'granted');
   await open();
   await page.locator('#btn-enable-tilt').click();
-  await expect(page.locator('#message')).toContainText('Tilt enabled');
-  await expect(page.locator('#message')).toContainText('No motion sensor found');
+  await expect(page.locator('#message')).toHaveAttribute('data-reason', 'tilt-enabled');
+  await expect(page.locator('#message')).toHaveAttribute('data-reason', 'no-sensor');
   await expect(page.locator('#gravity-source')).toHaveText('fixed');
 });
 
@@ -65,8 +65,7 @@ for (const answer of ['denied', 'throw'] as const) {
     const enable = page.locator('#btn-enable-tilt');
     await enable.click();
     await expect(page.locator('#message')).toBeVisible();
-    await expect(page.locator('#message')).toContainText('Tilt not allowed');
-    await expect(page.locator('#message')).toContainText('drag');
+    await expect(page.locator('#message')).toHaveAttribute('data-reason', 'tilt-refused');
     await expect(enable).toBeHidden();
     expect(await permissionCalls(page)).toHaveLength(1);
 
@@ -132,7 +131,7 @@ test.describe('a desktop with a mouse (no touch screen, fine pointer)', () => {
     const enable = page.locator('#btn-enable-tilt');
     await expect(enable).toBeVisible();
     await enable.click();
-    await expect(page.locator('#message')).toContainText('Tilt enabled');
+    await expect(page.locator('#message')).toHaveAttribute('data-reason', 'tilt-enabled');
     await expect(enable).toBeHidden();
     expect(await permissionCalls(page)).toEqual([{ userActivation: true }]);
   });

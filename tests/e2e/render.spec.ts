@@ -42,7 +42,7 @@ test('the canvas shows a dark starry sky, the links, and a rainbow trace that cl
 });
 
 test('the picture changes as the pendulum swings and follows a resize', async ({ app, page }) => {
-  const canvas = page.locator('#view');
+  const canvas = page.locator('#canvas');
   const first = await canvas.screenshot();
   await app.waitSimTime(0.5);
   const second = await canvas.screenshot();
@@ -52,7 +52,7 @@ test('the picture changes as the pendulum swings and follows a resize', async ({
   // the layout gives the canvas.
   const size = () =>
     page.evaluate(() => {
-      const view = document.getElementById('view') as HTMLCanvasElement;
+      const view = document.getElementById('canvas') as HTMLCanvasElement;
       const rect = view.getBoundingClientRect();
       return { buffer: [view.width, view.height], element: [Math.round(rect.width), Math.round(rect.height)] };
     });

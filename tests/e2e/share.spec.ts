@@ -3,9 +3,10 @@
 // refused without injecting anything, settings kept across reloads, and "Reset to the seed".
 import { readFile } from 'node:fs/promises';
 import type { Download, Page } from '@playwright/test';
-import { SEED, expect, openApp, poll, test, type TwoLinks } from './fixtures';
+import { RUST, SEED, expect, openApp, poll, test, type TwoLinks } from './fixtures';
 
-const CLI_COLUMNS = ['t', 'theta_a', 'theta_b', 'omega_a', 'omega_b', 'energy', 'xa_end', 'ya_end', 'xb_end', 'yb_end'];
+/** The CLI's columns, as Rust defines them. */
+const CLI_COLUMNS = RUST.trajectoryColumns;
 const PARAM_IDS = ['l_a', 'l_b', 'm_a', 'm_b', 'I_a', 'I_b', 'x_a', 'x_b', 'x_p', 'g', 'c_a', 'c_b'];
 const STORAGE_KEY = 'twolinks.settings.v1';
 
@@ -77,7 +78,7 @@ test('CSV and JSON downloads: the CLI columns, round-trip to the page numbers, t
   };
   expect(Object.keys(doc.params).sort()).toEqual(['I_a', 'I_b', 'g_x', 'g_y', 'l_a', 'l_b', 'm_a', 'm_b', 'x_a', 'x_b', 'x_p'].sort());
   expect(doc.params.l_a).toBe(0.2);
-  expect(doc.params.g_y).toBe(-9.8);
+  expect(doc.params.g_y).toBe(RUST.seedParams.g_y);
   expect(doc.state).toEqual([SEED.thetaRad, SEED.thetaRad, 0, 0]);
   expect(doc.duration).toBe(now.t);
   expect(doc.samples.map((sample) => CLI_COLUMNS.map((key) => sample[key]))).toEqual(rows);
@@ -94,7 +95,7 @@ test('a shared link opened in a fresh page reproduces the run', async ({ app, pa
   await app.waitSimTime(0.3);
 
   await page.locator('#btn-share').click();
-  await expect(page.locator('#message')).toContainText('Link');
+  await expect(page.locator('#message')).toHaveAttribute('data-reason', /^link-(copied|in-address-bar)$/);
   const hash = await page.evaluate(() => location.hash);
   expect(hash).toContain('m_b=0.13');
   expect(hash).toContain('preset=moon');
@@ -178,16 +179,16 @@ test('a hostile hash is refused with a notice, nothing is injected, the defaults
     path: '/#rate=5&g=Infinity&omega_a=1e9&theta_a=0x10&preset=pluto&view=%3Cb%3Eicon%3C%2Fb%3E&icon_run=99',
   });
   for (const key of ['rate', 'g', 'omega_a', 'theta_a', 'preset']) await expect(message).toContainText(key);
-  await expect(message).toContainText('view: must be live or icon');
-  await expect(message).toContainText('icon_run: must be > 0 and at most 60 s (got 99)');
+  await expect(message).toHaveAttribute('data-reason', 'settings-refused');
+  for (const key of ['view', 'icon_run']) await expect(message).toContainText(`${key}:`);
   expect(await page.locator('#message *').count()).toBe(0);
   await expect(page.locator('#time-rate')).toHaveValue('1');
   await expect(page.locator('#btn-icon')).toHaveAttribute('aria-pressed', 'false');
-  await expect(page.locator('#icon-duration')).toHaveValue('1.75');
+  await expect(page.locator('#icon-duration')).toHaveValue(String(RUST.seedRunSecs));
   await ranged.resetPausedToSeed();
   await page.goto('about:blank');
   await open({ path: `/#l_a=0.3&${'x'.repeat(2100)}` });
-  await expect(message).toContainText('too long');
+  await expect(message).toHaveAttribute('data-reason', 'link-too-long');
   await expect(page.locator('#param-l_a')).toHaveValue('0.2');
   await page.waitForTimeout(300);
   expect(dialogs).toEqual([]);
@@ -240,6 +241,6 @@ test('settings survive a reload; "Reset to the seed" restores the seed and clear
   // Corrupt storage: a notice, and the seed.
   await page.evaluate((key) => localStorage.setItem(key, '{not json'), STORAGE_KEY);
   await open();
-  await expect(page.locator('#message')).toContainText('unreadable');
+  await expect(page.locator('#message')).toHaveAttribute('data-reason', 'storage-unreadable');
   await expect(page.locator('#param-m_b')).toHaveValue('0.1');
 });

@@ -101,7 +101,7 @@ test('a WebGPU build that cannot draw falls back to the WebGL2 build once, on a 
   expect(buildFiles(assets, 'webgpu').filter((p) => p.endsWith('.wasm')), 'the WebGPU build was tried').toHaveLength(1);
   expect(buildFiles(assets, 'webgl2').filter((p) => p.endsWith('.wasm')), 'the WebGL2 build was loaded once').toHaveLength(1);
   expect(warnings.some((w) => /WebGPU could not draw, trying WebGL2/.test(w)), 'the fallback is logged').toBe(true);
-  expect(await page.locator('canvas#view').count(), 'one canvas').toBe(1);
+  expect(await page.locator('canvas#canvas').count(), 'one canvas').toBe(1);
   // The pointer follows the new canvas: dragging the background steers gravity.
   const target = await app.backgroundPoint({ x: 1, y: 1 }); // below right of the pivot
   await page.mouse.move(target.x, target.y);

@@ -159,7 +159,7 @@ for (const { platform, decided } of CASES) {
     await expect(page.locator('#hud-tilt')).toBeVisible();
     if (platform === 'inverted') {
       await expect(reason(page)).toHaveText('motion, inverted automatically');
-      await expect(page.locator('#message')).toContainText('inverted automatically');
+      await expect(page.locator('#message')).toHaveAttribute('data-reason', 'tilt-inverted');
     }
 
     // Mid-session rotation: the phone turns a quarter counter-clockwise (gravity now points to
@@ -231,7 +231,7 @@ test('motion only, even data that looks inverted: nothing is inverted automatica
   await expect(reason(page)).toHaveAttribute('data-reason', 'unchecked');
   await expect(reason(page)).toHaveText('motion, sign unchecked');
   await app.expectGravity({ x: 0, y: G }, DOWN_TOLERANCE);
-  await expect(page.locator('#message')).not.toContainText('inverted automatically');
+  await expect(page.locator('#message')).not.toHaveAttribute('data-reason', 'tilt-inverted');
 });
 
 test('orientation events of nulls (a desktop without a sensor) change nothing', async ({ app, page }) => {

@@ -175,7 +175,7 @@ export class App {
   async settle(): Promise<void> {
     const layout = (): Promise<string> =>
       this.browser.execute(() => {
-        const r = document.getElementById('view')?.getBoundingClientRect();
+        const r = document.getElementById('canvas')?.getBoundingClientRect();
         const pivot = window.twolinks?.points().pivot;
         return JSON.stringify([r?.x, r?.y, r?.width, r?.height, pivot?.x, pivot?.y]);
       });
@@ -354,7 +354,7 @@ export class App {
       x: Math.round(p.pivot.x + (direction.x / length) * (reach + margin)),
       y: Math.round(p.pivot.y + (direction.y / length) * (reach + margin)),
     };
-    const box = await this.rect('view');
+    const box = await this.rect('canvas');
     const inside = point.x > box.x && point.x < box.x + box.width && point.y > box.y && point.y < box.y + box.height;
     assert.ok(inside, `background point ${JSON.stringify(point)} inside the canvas ${JSON.stringify(box)}`);
     return point;
@@ -392,12 +392,12 @@ export class App {
    */
   async canvasStats(exclude: readonly Rect[] = []): Promise<{ stats: ColourStats; png: Buffer }> {
     const before = await this.overlayRects(exclude);
-    const element = await this.browser.findElement('css selector', '#view');
+    const element = await this.browser.findElement('css selector', '#canvas');
     const base64 = await this.browser.takeElementScreenshot(element[ELEMENT]);
     const after = await this.overlayRects([]);
     const png = Buffer.from(base64, 'base64');
     const image = decodePng(png);
-    const view = await this.rect('view');
+    const view = await this.rect('canvas');
     // Screenshots are in device pixels: scale the CSS-px rectangles to the image.
     const scale = image.width / view.width;
     const scaled = before.concat(after).map((r) => ({ x: r.x * scale, y: r.y * scale, width: r.width * scale, height: r.height * scale }));
@@ -407,7 +407,7 @@ export class App {
   /** `extra` and the visible overlays, in canvas CSS px. */
   private overlayRects(extra: readonly Rect[]): Promise<Rect[]> {
     return this.browser.execute((extraRects: Rect[]) => {
-      const view = document.getElementById('view')?.getBoundingClientRect();
+      const view = document.getElementById('canvas')?.getBoundingClientRect();
       const toCanvas = (r: { x: number; y: number; width: number; height: number }) => ({
         x: r.x - (view?.x ?? 0),
         y: r.y - (view?.y ?? 0),

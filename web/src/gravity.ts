@@ -15,15 +15,9 @@ const DEG_TO_RAD = Math.PI / 180;
  * Gravity in physics (screen) axes from a DeviceMotion `accelerationIncludingGravity` sample.
  * The sensor reports the reaction to gravity, so gravity is its negation in device axes;
  * rotating by +screenAngleDeg (counter-clockwise, y up) takes device axes to screen axes.
- * `gScale` = |g| / 9.81 scales an Earth reading to the chosen planet.
+ * The result is at the reading's own scale (1× Earth); the session scales it to the planet.
  */
-export function tiltToGravity(
-  axMps2: number,
-  ayMps2: number,
-  screenAngleDeg: number,
-  invert: boolean,
-  gScale: number,
-): Vec2 {
+export function tiltToGravity(axMps2: number, ayMps2: number, screenAngleDeg: number, invert: boolean): Vec2 {
   const angleRad = screenAngleDeg * DEG_TO_RAD;
   const cos = Math.cos(angleRad);
   const sin = Math.sin(angleRad);
@@ -31,8 +25,8 @@ export function tiltToGravity(
   const gy = -ayMps2;
   const sign = invert ? -1 : 1;
   return {
-    x: sign * gScale * (gx * cos - gy * sin),
-    y: sign * gScale * (gx * sin + gy * cos),
+    x: sign * (gx * cos - gy * sin),
+    y: sign * (gx * sin + gy * cos),
   };
 }
 
@@ -249,15 +243,18 @@ export function chosenTiltGravity(
   if (choice.source === 'motion') {
     if (motion === null) return null;
     const s = choice.platformSign;
-    return tiltToGravity(s * motion.axMps2, s * motion.ayMps2, screenAngleDeg, manualInvert, 1);
+    return tiltToGravity(s * motion.axMps2, s * motion.ayMps2, screenAngleDeg, manualInvert);
   }
   if (orientation === null) return null;
   const acc = orientationToAccIncG(orientation.betaDeg, orientation.gammaDeg);
-  return tiltToGravity(acc.x, acc.y, screenAngleDeg, manualInvert, 1);
+  return tiltToGravity(acc.x, acc.y, screenAngleDeg, manualInvert);
 }
 
-/** First-order low-pass filter with a time constant, stepped by the frame's dt (not per event). */
-export class LowPass2 {
+/**
+ * A first-order low-pass filter of a 2-D vector (each component filtered alike) with a time
+ * constant, stepped by the frame's dt (not per event).
+ */
+export class LowPassVec2 {
   private value: Vec2 | null = null;
 
   constructor(private readonly tauSecs: number) {}

@@ -5,7 +5,7 @@
 // stops alone.
 import type { CommandQueue, Command } from './commands';
 import { errorMessage } from './errors';
-import { LowPass2, TiltSignCheck, chosenTiltGravity, type TiltChoice } from './gravity';
+import { LowPassVec2, TiltSignCheck, chosenTiltGravity, type TiltChoice } from './gravity';
 import { screenAngleDeg, type TiltInput } from './input/tilt';
 import type { PointerInput } from './input/pointer';
 import type { Interaction } from './interaction';
@@ -21,7 +21,7 @@ import type { Controls } from './ui/controls';
 import type { ParamsPanel } from './ui/params-panel';
 import type { Plots } from './ui/plots';
 import { showFatal, type StatusView } from './ui/status';
-import type { Viewport } from './viewport';
+import type { CanvasSizeTracker } from './canvas-size';
 import { panicMessage } from './wasm/loader';
 import type { PendulumSnapshot } from './wasm/pendulum';
 import type { Renderer } from './wasm/renderer';
@@ -35,7 +35,7 @@ const TILT_TAU_SECS = 0.1;
 export interface LoopParts {
   readonly session: Session;
   readonly renderer: Renderer;
-  readonly viewport: Viewport;
+  readonly canvasSize: CanvasSizeTracker;
   readonly commands: CommandQueue;
   readonly pointer: PointerInput;
   readonly interaction: Interaction;
@@ -65,7 +65,7 @@ export class FrameLoop {
   private stepPending = false;
   private tiltSeen = false;
   private shownFault: string | undefined;
-  private readonly tiltFilter = new LowPass2(TILT_TAU_SECS);
+  private readonly tiltFilter = new LowPassVec2(TILT_TAU_SECS);
   private readonly tiltCheck = new TiltSignCheck();
   private tiltChoice: TiltChoice | null = null;
   /** Live plots: attached after the first frame, when their chunk has arrived (main.ts). */
@@ -89,7 +89,7 @@ export class FrameLoop {
 
     this.guard(() => this.applyCommands(nowMs));
     this.guard(() => {
-      const size = this.parts.viewport.takeChange();
+      const size = this.parts.canvasSize.takeChange();
       if (size !== null) renderer.resize(size);
     });
     let snapshot: PendulumSnapshot | null = null;

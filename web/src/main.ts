@@ -19,6 +19,7 @@ import { seedSettings, type ParsedSettings, type Settings } from './settings/sch
 import { readHash } from './settings/share';
 import { SettingsStore } from './settings/store';
 import { Trajectory } from './trajectory';
+import { CanvasSizeTracker } from './canvas-size';
 import { installTestApi } from './test-api';
 import { Controls } from './ui/controls';
 import { byId } from './ui/dom';
@@ -27,7 +28,6 @@ import { IconPanel } from './ui/icon-panel';
 import { ParamsPanel } from './ui/params-panel';
 import { isDesktopLayout } from './ui/layout';
 import { StatusView, showFatal } from './ui/status';
-import { Viewport } from './viewport';
 import { chooseBuild, loadWasm, loadedBuild, requestedRenderer } from './wasm/loader';
 import { Renderer } from './wasm/renderer';
 import { WakeLockKeeper } from './wake-lock';
@@ -127,12 +127,12 @@ async function main(): Promise<void> {
   const commands = new CommandQueue();
   const tilt = new TiltInput();
   listenToKeyboard(commands);
-  const viewport = new Viewport(stage);
+  const canvasSize = new CanvasSizeTracker(stage);
   const optional = new OptionalParts((name) => hidePart(name, commands));
 
   let graphics: { renderer: Renderer; canvas: HTMLCanvasElement };
   try {
-    graphics = await startGraphics(byId('view', HTMLCanvasElement));
+    graphics = await startGraphics(byId('canvas', HTMLCanvasElement));
   } catch (error) {
     fail(errorMessage(error));
     return;
@@ -192,7 +192,7 @@ async function main(): Promise<void> {
   const loop = new FrameLoop({
     session,
     renderer,
-    viewport,
+    canvasSize,
     commands,
     pointer,
     interaction,

@@ -1,15 +1,10 @@
 // Tracks the canvas container's size (CSS px) and devicePixelRatio; the loop applies changes.
+import type { CanvasSize } from './wasm/renderer';
 
-export interface ViewportSize {
-  readonly cssWidth: number;
-  readonly cssHeight: number;
-  readonly devicePixelRatio: number;
-}
-
-export class Viewport {
+export class CanvasSizeTracker {
   private cssWidth: number;
   private cssHeight: number;
-  private applied: ViewportSize | null = null;
+  private applied: CanvasSize | null = null;
 
   constructor(container: HTMLElement) {
     const rect = container.getBoundingClientRect();
@@ -31,8 +26,8 @@ export class Viewport {
   }
 
   /** The size to apply if it changed since the last call, else null. */
-  takeChange(): ViewportSize | null {
-    const size: ViewportSize = {
+  takeChange(): CanvasSize | null {
+    const size: CanvasSize = {
       cssWidth: Math.max(1, this.cssWidth),
       cssHeight: Math.max(1, this.cssHeight),
       devicePixelRatio: window.devicePixelRatio || 1,
