@@ -167,6 +167,14 @@ impl HeldModel<'_> {
     }
 }
 
+impl HeldModel<'_> {
+    /// Power of the hand at `x`, W: `Q·ω`, its generalised forces dotted with `(ωa, ωb)`.
+    pub fn hand_power(&self, x: &State) -> f64 {
+        let [q_a, q_b] = self.hand_forces(x);
+        q_a * x[2] + q_b * x[3]
+    }
+}
+
 impl Rhs for HeldModel<'_> {
     #[inline]
     fn eval(&self, x: &State) -> State {

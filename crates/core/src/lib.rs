@@ -34,6 +34,7 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+pub mod energy;
 pub mod error;
 pub mod grab;
 pub mod integrate;
@@ -45,6 +46,7 @@ pub mod trace;
 pub mod trajectory;
 pub mod trig;
 
+pub use energy::EnergyLedger;
 pub use error::{ParamError, ParamRule, StateError};
 pub use model::{JointDamping, LinkPoints, Model};
 pub use params::{Params, SEED_DURATION_SECS, SEED_INITIAL_STATE, validate_state};

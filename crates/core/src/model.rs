@@ -258,6 +258,14 @@ impl Model {
         -(self.q_a * g.dot(DVec2::new(cos_a, sin_a)) + self.q_b * g.dot(DVec2::new(cos_b, sin_b)))
     }
 
+    /// Power of the joint damping torques at `x`, W (≤ 0): `−c_a·ωa² − c_b·(ωb − ωa)²`, their
+    /// generalised forces dotted with `(ωa, ωb)`.
+    pub fn damping_power(&self, x: &State) -> f64 {
+        let [_, _, omega_a, omega_b] = *x;
+        let relative = omega_b - omega_a;
+        -self.damping.c_a * omega_a * omega_a - self.damping.c_b * relative * relative
+    }
+
     /// Total energy `E = T + V`, J; constant under constant gravity without damping.
     pub fn energy(&self, x: &State) -> f64 {
         self.kinetic_energy(x) + self.potential_energy(x)

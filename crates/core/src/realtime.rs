@@ -1,8 +1,11 @@
 //! The stepper the browser calls once per animation frame: a fixed internal sub-step fed by
 //! an accumulator, a cap on long frames, gravity and damping settable between frames, a guard
-//! against non-finite steps, and the outer end's trace in a ring buffer. No allocation per frame.
+//! against non-finite steps, the outer end's trace in a ring buffer, and an energy ledger
+//! (the work of the hand, the damping and gravity changes, each integrated by the stepping
+//! method's own quadrature). No allocation per frame.
 
 use crate::State;
+use crate::energy::EnergyLedger;
 use crate::error::{ParamError, StateError};
 use crate::grab::{GrabPoint, Hand, HeldModel, pick};
 use crate::integrate::FixedMethod;
@@ -105,6 +108,8 @@ pub struct RealtimeStepper {
     /// Simulated time since the hand last moved, s: the target is carried on at the hand's
     /// velocity for up to [`HAND_EXTRAPOLATION_SECS`] between pointer samples.
     secs_since_hand_moved: f64,
+    /// E₀ and the work done since; the parts of the energy now are filled in when read.
+    ledger: EnergyLedger,
 }
 
 /// How long a held point is carried on at the hand's last velocity without a new sample, s.
@@ -160,8 +165,10 @@ impl RealtimeStepper {
             trace: TraceRing::new(config.trace_capacity),
             hand: None,
             secs_since_hand_moved: 0.0,
+            ledger: EnergyLedger::default(),
         };
         stepper.record_trace_point();
+        stepper.restart_energy_ledger();
         Ok(stepper)
     }
 
@@ -182,15 +189,29 @@ impl RealtimeStepper {
         while self.accumulator_secs >= h {
             self.accumulator_secs -= h;
             let last_good = self.state;
-            match self.hand_now() {
+            let method = self.config.method;
+            let model = &self.model;
+            // The work of each sub-step, by the method's own quadrature at its stage points.
+            let (work_hand_j, work_damping_j) = match self.hand_now() {
                 Some(hand) => {
-                    let held = HeldModel {
-                        model: &self.model,
-                        hand,
-                    };
-                    self.config.method.step(&held, &mut self.state, h)
+                    let held = HeldModel { model, hand };
+                    let (_, [hand_j, damping_j]) =
+                        method.step_with_quadrature(&held, &mut self.state, h, |y| {
+                            [held.hand_power(y), model.damping_power(y)]
+                        });
+                    (hand_j, damping_j)
                 }
-                None => self.config.method.step(&self.model, &mut self.state, h),
+                None if model.damping() != JointDamping::default() => {
+                    let (_, [damping_j]) =
+                        method.step_with_quadrature(model, &mut self.state, h, |y| {
+                            [model.damping_power(y)]
+                        });
+                    (0.0, damping_j)
+                }
+                None => {
+                    method.step(model, &mut self.state, h);
+                    (0.0, 0.0)
+                }
             };
             self.secs_since_hand_moved += h;
             if !self.state.iter().all(|v| v.is_finite()) {
@@ -201,6 +222,8 @@ impl RealtimeStepper {
                 });
                 break;
             }
+            self.ledger.work_hand_j += work_hand_j;
+            self.ledger.work_damping_j += work_damping_j;
             self.t_secs += h;
             report.substeps += 1;
             self.substeps_since_trace_point += 1;
@@ -272,9 +295,13 @@ impl RealtimeStepper {
         self.trace.push(b_end, self.t_secs);
     }
 
-    /// Sets gravity, m/s² in the inertial frame (y up); effective from the next sub-step.
+    /// Sets gravity, m/s² in the inertial frame (y up); effective from the next sub-step. The
+    /// jump of the potential energy at the state now is booked as gravity's work.
     pub fn set_gravity(&mut self, gravity: DVec2) -> Result<(), ParamError> {
-        self.model.set_gravity(gravity)
+        let before_j = self.model.potential_energy(&self.state);
+        self.model.set_gravity(gravity)?;
+        self.ledger.work_gravity_j += self.model.potential_energy(&self.state) - before_j;
+        Ok(())
     }
 
     /// Sets the joint damping.
@@ -282,25 +309,28 @@ impl RealtimeStepper {
         self.model.set_damping(damping)
     }
 
-    /// Replaces the model constants (gravity included), keeping state, time and trace. On
-    /// error nothing changes.
+    /// Replaces the model constants (gravity included), keeping state, time and trace; the
+    /// energy ledger restarts (new constants are not work). On error nothing changes.
     pub fn set_params(&mut self, params: Params) -> Result<(), ParamError> {
         let damping = self.model.damping();
         let mut model = Model::new(params)?;
         model.set_damping(damping)?;
         self.model = model;
+        self.restart_energy_ledger();
         Ok(())
     }
 
-    /// Jumps to `state` (time and trace go on). On error nothing changes.
+    /// Jumps to `state` (time and trace go on; the energy ledger restarts). On error nothing
+    /// changes.
     pub fn set_state(&mut self, state: State) -> Result<(), StateError> {
         validate_state(&state)?;
         self.state = state;
+        self.restart_energy_ledger();
         Ok(())
     }
 
-    /// Back to the initial state at t = 0 with an empty trace, let go; model and gravity are
-    /// kept.
+    /// Back to the initial state at t = 0 with an empty trace and a new energy ledger, let go;
+    /// model and gravity are kept.
     pub fn reset(&mut self) {
         self.hand = None;
         self.state = self.initial_state;
@@ -308,6 +338,28 @@ impl RealtimeStepper {
         self.accumulator_secs = 0.0;
         self.trace.clear();
         self.record_trace_point();
+        self.restart_energy_ledger();
+    }
+
+    /// Starts the energy ledger afresh: E₀ = E now, no work done.
+    fn restart_energy_ledger(&mut self) {
+        self.ledger = EnergyLedger {
+            initial_j: self.model.energy(&self.state),
+            ..EnergyLedger::default()
+        };
+    }
+
+    /// The energy now, E₀ and the work done since the ledger started (at construction,
+    /// `reset`, `set_state`, `set_params` or a pose); see [`EnergyLedger::drift_j`].
+    pub fn energy_ledger(&self) -> EnergyLedger {
+        let kinetic_j = self.model.kinetic_energy(&self.state);
+        let potential_j = self.model.potential_energy(&self.state);
+        EnergyLedger {
+            total_j: kinetic_j + potential_j,
+            kinetic_j,
+            potential_j,
+            ..self.ledger
+        }
     }
 
     /// Empties the trace, keeping the current point as its start.

@@ -24,11 +24,25 @@ pub const GL4_MAX_ITERATIONS: u32 = 40;
 /// component's size, reaches round-off or stops shrinking.
 #[inline]
 pub fn gauss_legendre_step<S: Real>(f: &impl Rhs<S>, x: &mut State<S>, h_secs: f64) -> u32 {
+    gauss_legendre_step_with_stages(f, x, h_secs).0
+}
+
+/// [`gauss_legendre_step`], also returning the two stage points `Y₁, Y₂` the final stage
+/// derivatives were evaluated at. A quantity `W' = P(x)` stepped with the state is then
+/// `W ← W + h/2·(P(Y₁) + P(Y₂))`: the same method applied to `(x, W)`, as if `W` were a fifth
+/// component.
+#[inline]
+pub fn gauss_legendre_step_with_stages<S: Real>(
+    f: &impl Rhs<S>,
+    x: &mut State<S>,
+    h_secs: f64,
+) -> (u32, [State<S>; 2]) {
     let h = S::splat(h_secs);
     let (a11, a12, a21, a22) = (S::splat(A11), S::splat(A12), S::splat(A21), S::splat(A22));
     let one = S::splat(1.0);
     let mut k1 = f.eval(x);
     let mut k2 = k1;
+    let (mut stage1, mut stage2) = (*x, *x);
     let mut previous_change = f64::INFINITY;
     let mut iterations = 0;
     while iterations < GL4_MAX_ITERATIONS {
@@ -44,6 +58,7 @@ pub fn gauss_legendre_step<S: Real>(f: &impl Rhs<S>, x: &mut State<S>, h_secs: f
                 .max((h * (next2[i] - k2[i]) / scale).max_abs());
         }
         (k1, k2) = (next1, next2);
+        (stage1, stage2) = (y1, y2);
         let converged = change <= 2.0 * f64::EPSILON;
         // Round-off has been reached once the update stops shrinking at this size.
         let stalled = change >= previous_change && change <= 1e-13;
@@ -55,5 +70,5 @@ pub fn gauss_legendre_step<S: Real>(f: &impl Rhs<S>, x: &mut State<S>, h_secs: f
     let half_h = S::splat(0.5 * h_secs);
     let sum: State<S> = std::array::from_fn(|i| k1[i] + k2[i]);
     *x = axpy(x, half_h, &sum);
-    iterations
+    (iterations, [stage1, stage2])
 }

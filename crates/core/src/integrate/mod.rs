@@ -21,8 +21,10 @@ mod sample;
 pub use adaptive::{Adaptive, AdaptivePair, IntegrationError, StepStats, Tolerances};
 pub use dop853::Dop853;
 pub use dopri5::Dopri5;
-pub use gauss_legendre::{GL4_MAX_ITERATIONS, gauss_legendre_step};
-pub use rk4::{rk4_step, rk4_step_batch};
+pub use gauss_legendre::{
+    GL4_MAX_ITERATIONS, gauss_legendre_step, gauss_legendre_step_with_stages,
+};
+pub use rk4::{rk4_step, rk4_step_batch, rk4_step_with_stages};
 pub use sample::{Method, MethodSettings, SolveError, sample_trajectory};
 
 use crate::State;
@@ -69,6 +71,38 @@ impl FixedMethod {
                 4
             }
             Self::Gl4 => 1 + 2 * gauss_legendre_step(f, x, h_secs),
+        }
+    }
+
+    /// [`step`](Self::step), also integrating `W' = P(x)` over the step by the method's own
+    /// quadrature at its stage points (as if `W` were more state components), so `W` is as
+    /// accurate as the state. Returns `(RHS evaluations, ∫P dt)`.
+    #[inline]
+    pub fn step_with_quadrature<const N: usize>(
+        self,
+        f: &impl Rhs,
+        x: &mut State,
+        h_secs: f64,
+        power: impl Fn(&State) -> [f64; N],
+    ) -> (u32, [f64; N]) {
+        match self {
+            Self::Rk4 => {
+                let [y1, y2, y3, y4] = rk4_step_with_stages(f, x, h_secs);
+                let (p1, p2, p3, p4) = (power(&y1), power(&y2), power(&y3), power(&y4));
+                let sixth_h = h_secs / 6.0;
+                let integral =
+                    std::array::from_fn(|i| sixth_h * (p1[i] + 2.0 * (p2[i] + p3[i]) + p4[i]));
+                (4, integral)
+            }
+            Self::Gl4 => {
+                let (iterations, [y1, y2]) = gauss_legendre_step_with_stages(f, x, h_secs);
+                let (p1, p2) = (power(&y1), power(&y2));
+                let half_h = 0.5 * h_secs;
+                (
+                    1 + 2 * iterations,
+                    std::array::from_fn(|i| half_h * (p1[i] + p2[i])),
+                )
+            }
         }
     }
 
