@@ -82,6 +82,76 @@ impl GrabPoint {
     }
 }
 
+impl GrabPoint {
+    /// The link angles `(θa, θb)` that put this point at `target_m`, or, out of reach, at the
+    /// reachable point nearest it (the links stretched or folded toward it): inverse
+    /// kinematics from the pose `x`. Of the two solutions for a point of link B, the one
+    /// nearer `x`'s angles is taken, so a small move of the target never flips the elbow; for
+    /// a point of link A, θb stays. Angles come back within π of `x`'s, so they do not jump
+    /// by turns. `target_m` must be finite.
+    pub fn pose_toward(self, params: &Params, x: &State, target_m: DVec2) -> [f64; 2] {
+        let [theta_a_0, theta_b_0, ..] = *x;
+        let (on_b, s_m) = self.link_offset(params);
+        // The pivot p itself is a point of link A at x_p.
+        let (on_b, s_m) = if on_b && s_m == 0.0 {
+            (false, params.x_p)
+        } else {
+            (on_b, s_m)
+        };
+        let near = |angle_rad: f64, old_rad: f64| old_rad + wrap_rad(angle_rad - old_rad);
+        if !on_b {
+            // A circle of radius |s| about O: point Â (or −Â for s < 0) at the target.
+            let toward = target_m * s_m.signum();
+            if s_m == 0.0 || toward == DVec2::ZERO {
+                return [theta_a_0, theta_b_0];
+            }
+            return [near(toward.y.atan2(toward.x), theta_a_0), theta_b_0];
+        }
+        // Two links from O: x_p along Â, then |s| along û = sign(s)·B̂. Reachable: the
+        // annulus |x_p − |s|| ≤ d ≤ x_p + |s|.
+        let (l_1, l_2) = (params.x_p, s_m.abs());
+        let (r_0, _) = self.kinematics(params, x);
+        let distance_m = target_m.length();
+        let direction = if distance_m > 0.0 {
+            target_m / distance_m
+        } else {
+            r_0.normalize_or(DVec2::new(theta_a_0.cos(), theta_a_0.sin()))
+        };
+        let reach_m = distance_m.clamp((l_1 - l_2).abs(), l_1 + l_2);
+        let reached_m = reach_m * direction;
+        let psi_rad = direction.y.atan2(direction.x);
+        // Law of cosines at O: the angle between Â and the target.
+        let alpha_rad = if reach_m > 0.0 {
+            ((l_1 * l_1 + reach_m * reach_m - l_2 * l_2) / (2.0 * l_1 * reach_m))
+                .clamp(-1.0, 1.0)
+                .acos()
+        } else {
+            // |s| = x_p and the target at O: any θa folds the point onto O; keep θa.
+            psi_rad - theta_a_0
+        };
+        let b_offset_rad = if s_m < 0.0 { std::f64::consts::PI } else { 0.0 };
+        let solution = |theta_a_rad: f64| {
+            let theta_a_rad = near(theta_a_rad, theta_a_0);
+            let along_b = reached_m - l_1 * DVec2::new(theta_a_rad.cos(), theta_a_rad.sin());
+            let theta_b_rad = near(along_b.y.atan2(along_b.x) - b_offset_rad, theta_b_0);
+            [theta_a_rad, theta_b_rad]
+        };
+        let (first, second) = (solution(psi_rad + alpha_rad), solution(psi_rad - alpha_rad));
+        let moved = |[a, b]: [f64; 2]| (a - theta_a_0).powi(2) + (b - theta_b_0).powi(2);
+        if moved(second) < moved(first) {
+            second
+        } else {
+            first
+        }
+    }
+}
+
+/// `angle_rad` wrapped into [−π, π).
+fn wrap_rad(angle_rad: f64) -> f64 {
+    use std::f64::consts::{PI, TAU};
+    (angle_rad + PI).rem_euclid(TAU) - PI
+}
+
 /// Finds what a press at `position_m` within `radius_m` holds: the nearer link end first
 /// (b′ wins a tie), else the nearer link body; `None` when the press is on the background.
 pub fn pick(model: &Model, x: &State, position_m: DVec2, radius_m: f64) -> Option<GrabPoint> {

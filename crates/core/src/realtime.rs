@@ -279,6 +279,30 @@ impl RealtimeStepper {
         Ok(())
     }
 
+    /// Poses the pendulum (while paused, typically) by inverse kinematics: θa, θb are set so
+    /// the held point is at `target_m` (m, from O), or as near as it reaches (see
+    /// [`GrabPoint::pose_toward`]), at rest; time goes on from where it was, the hand holds
+    /// the point where it now is, and the trace and the energy ledger restart at the pose.
+    /// On error nothing changes.
+    pub fn pose_held(&mut self, target_m: DVec2) -> Result<(), HandError> {
+        for (field, value) in [("x_m", target_m.x), ("y_m", target_m.y)] {
+            if !value.is_finite() {
+                return Err(HandError::NotFinite { field, value });
+            }
+        }
+        let hand = self.hand.as_mut().ok_or(HandError::NotHeld)?;
+        let params = self.model.params();
+        let [theta_a, theta_b] = hand.point.pose_toward(params, &self.state, target_m);
+        self.state = [theta_a, theta_b, 0.0, 0.0];
+        let (at_m, _) = hand.point.kinematics(params, &self.state);
+        hand.target_m = at_m;
+        hand.target_velocity_mps = DVec2::ZERO;
+        self.secs_since_hand_moved = 0.0;
+        self.clear_trace();
+        self.restart_energy_ledger();
+        Ok(())
+    }
+
     /// Lets go: the pendulum swings on with the velocity the hand gave it.
     pub fn release(&mut self) {
         self.hand = None;
@@ -350,7 +374,7 @@ impl RealtimeStepper {
     }
 
     /// The energy now, E₀ and the work done since the ledger started (at construction,
-    /// `reset`, `set_state`, `set_params` or a pose); see [`EnergyLedger::drift_j`].
+    /// `reset`, `set_state`, `set_params` or `pose_held`); see [`EnergyLedger::drift_j`].
     pub fn energy_ledger(&self) -> EnergyLedger {
         let kinetic_j = self.model.kinetic_energy(&self.state);
         let potential_j = self.model.potential_energy(&self.state);
