@@ -7,10 +7,9 @@
 use crate::CliError;
 use crate::simulate_args::Flags;
 use std::path::PathBuf;
+use twolinks_core::scenario::seed_run;
 use twolinks_core::{Model, Params, SEED_DURATION_SECS, State};
-use twolinks_render::icon::{
-    ICON_MAX_DURATION_SECS, icon_capsules, icon_view, icon_viewport, seed_run,
-};
+use twolinks_render::icon::{ICON_MAX_DURATION_SECS, icon_capsules, icon_view, icon_viewport};
 use twolinks_render::offscreen::Offscreen;
 
 const FLAGS: [&str; 5] = ["--params", "--state", "--duration", "--size", "--out"];

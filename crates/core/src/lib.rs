@@ -11,6 +11,7 @@
 //!   DOP853 with dense output, and [`integrate::sample_trajectory`] that ties them to sample times.
 //! - [`realtime`]: the per-animation-frame stepper the browser calls, with its trace buffer,
 //!   and [`grab`]: a hand holding a point of the pendulum.
+//! - [`scenario`]: the seed's icon run, the solver's own steps as its figure plots them.
 //!
 //! No web, rendering or wasm-bindgen code lives here; the crate builds and tests natively.
 //!
@@ -42,6 +43,7 @@ pub mod model;
 pub mod params;
 pub mod realtime;
 pub mod scalar;
+pub mod scenario;
 pub mod trace;
 pub mod trajectory;
 pub mod trig;

@@ -8,14 +8,15 @@
 //! `scatter(inner, s=42*(0.2 - y_inner), c=(252, 229, 112)/255)`,
 //! `scatter(0, 0, s=5.3e4, c=(0.03, 0.07, 0.05))`,
 //! `scatter(outer, s=8*t*3.14, c=t, cmap='rainbow')`.
+//!
+//! The run itself is the core's ([`twolinks_core::scenario::seed_run`]); this module draws it.
 
 use crate::colour::{Rgba, rainbow};
 use crate::gpu::Viewport;
 use crate::scene::Capsule;
 use crate::view::View;
 use glam::DVec2;
-use twolinks_core::integrate::{Adaptive, Dopri5, IntegrationError, Tolerances};
-use twolinks_core::{Model, State};
+use twolinks_core::scenario::EndsSample;
 
 /// Half the side of the square the seed frames, m (`xlim = ylim = [-0.4, 0.4]`).
 pub const ICON_HALF_SIDE_M: f64 = 0.4;
@@ -35,17 +36,6 @@ pub const INNER_PATH: Rgba = [252.0 / 255.0, 229.0 / 255.0, 112.0 / 255.0, 1.0];
 /// The moon's shadow at the pivot, (0.03, 0.07, 0.05).
 pub const MOON_SHADOW: Rgba = [0.03, 0.07, 0.05, 1.0];
 
-/// One sample of the run the icon draws.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct IconSample {
-    /// Simulated time, s.
-    pub t_secs: f64,
-    /// a′, the inner link's end, m.
-    pub a_end_m: DVec2,
-    /// b′, the outer link's end, m.
-    pub b_end_m: DVec2,
-}
-
 /// Longest run drawn, s: markers beyond a minute pile up into a solid disk.
 pub const ICON_MAX_DURATION_SECS: f64 = 60.0;
 /// The starfield is sized for a 512 CSS px canvas: bigger pictures scale it up.
@@ -58,37 +48,6 @@ pub fn icon_viewport(side_px: u32) -> Viewport {
         height_px: side_px,
         device_pixel_ratio: f64::from(side_px) / STARFIELD_CSS_SIDE_PX,
     }
-}
-
-/// The seed's `solve_ivp(ode, [0, 1.75], q0 + u0, rtol=1e-9)`, atol at scipy's default.
-pub const SEED_TOLERANCES: Tolerances = Tolerances {
-    rtol: 1e-9,
-    atol: 1e-6,
-};
-
-/// The link ends at every accepted step of the seed's run from `state` (initial state
-/// included): `solve_ivp` RK45 with no `t_eval`, so the markers sit at the solver's steps, as
-/// in the seed's scatter plots. Our dopri5 is a port of scipy's driver and takes the same steps.
-pub fn seed_run(
-    model: &Model,
-    state: State,
-    duration_secs: f64,
-) -> Result<Vec<IconSample>, IntegrationError> {
-    let sample = |t_secs: f64, x: &State| {
-        let (a_end_m, b_end_m) = model.ends(x);
-        IconSample {
-            t_secs,
-            a_end_m,
-            b_end_m,
-        }
-    };
-    let mut solver = Adaptive::<Dopri5, _>::new(model, 0.0, state, duration_secs, SEED_TOLERANCES);
-    let mut samples = vec![sample(0.0, &state)];
-    while !solver.finished() {
-        solver.step()?;
-        samples.push(sample(solver.t(), solver.y()));
-    }
-    Ok(samples)
 }
 
 /// The icon's framing on a `width_px × height_px` target: the seed's square (±0.4 m across
@@ -104,7 +63,7 @@ pub fn icon_view(width_px: u32, height_px: u32) -> View {
 /// The markers of the three scatter calls, in drawing order, for a `width_px × height_px`
 /// target (the seed's square centred in it; markers scale with the square).
 #[allow(clippy::cast_possible_truncation)] // pixel values fit f32
-pub fn icon_capsules(samples: &[IconSample], width_px: u32, height_px: u32) -> Vec<Capsule> {
+pub fn icon_capsules(samples: &[EndsSample], width_px: u32, height_px: u32) -> Vec<Capsule> {
     let view = icon_view(width_px, height_px);
     let side_px = width_px.min(height_px);
     let px_per_pt = PX_PER_PT_AT_SEED_SIZE * f64::from(side_px) / SEED_FIGURE_PX;
@@ -150,12 +109,12 @@ mod tests {
     #[test]
     fn markers_follow_the_seeds_sizes_and_order() {
         let samples = [
-            IconSample {
+            EndsSample {
                 t_secs: 0.0,
                 a_end_m: DVec2::new(0.0, -0.2),
                 b_end_m: DVec2::new(0.1, -0.3),
             },
-            IconSample {
+            EndsSample {
                 t_secs: 1.75,
                 a_end_m: DVec2::new(0.0, 0.2),
                 b_end_m: DVec2::new(-0.1, -0.3),
@@ -178,7 +137,7 @@ mod tests {
 
     #[test]
     fn a_wide_target_centres_the_seeds_square() {
-        let samples = [IconSample {
+        let samples = [EndsSample {
             t_secs: 1.0,
             a_end_m: DVec2::new(0.0, -0.2),
             b_end_m: DVec2::new(0.3, 0.0),

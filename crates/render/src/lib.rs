@@ -12,7 +12,8 @@
 //! - [`scene`]: what one frame shows, and the capsules it becomes.
 //! - [`gpu`]: pipelines and buffers, target-agnostic ([`gpu::SceneRenderer`]).
 //! - [`surface`]: a presentable surface (a browser canvas, WebGPU or WebGL2).
-//! - [`icon`]: the seed notebook's icon figure: its run (`seed_run`) and its capsules.
+//! - [`icon`]: the seed notebook's icon figure: the capsules of its run (the core's
+//!   `scenario::seed_run`).
 //! - [`offscreen`]: render to memory, for tests, files and the page's exported pictures.
 
 pub mod colour;

@@ -1,11 +1,10 @@
 //! `Renderer`: the picture of a `Simulation` on a canvas, through WebGPU or WebGL2.
 
 use crate::simulation::Simulation;
+use twolinks_core::scenario::{EndsSample, seed_run};
 use twolinks_core::{JointDamping, Params, State};
 use twolinks_render::gpu::Viewport;
-use twolinks_render::icon::{
-    ICON_MAX_DURATION_SECS, IconSample, icon_capsules, icon_view, icon_viewport, seed_run,
-};
+use twolinks_render::icon::{ICON_MAX_DURATION_SECS, icon_capsules, icon_view, icon_viewport};
 use twolinks_render::offscreen::Offscreen;
 use twolinks_render::scene::Capsule;
 use twolinks_render::{Scene, SurfaceRenderer, View, backend_name};
@@ -32,7 +31,7 @@ struct IconPicture {
     damping: JointDamping,
     initial_state: State,
     duration_secs: f64,
-    samples: Vec<IconSample>,
+    samples: Vec<EndsSample>,
     /// Markers for the canvas at `capsules_size_px`.
     capsules: Vec<Capsule>,
     capsules_size_px: (u32, u32),
