@@ -16,7 +16,9 @@ use crate::gpu::Viewport;
 use crate::scene::Capsule;
 use crate::view::View;
 use glam::DVec2;
-use twolinks_core::scenario::EndsSample;
+use thiserror::Error;
+use twolinks_core::scenario::{EndsSample, SeedRunError, seed_run};
+use twolinks_core::{JointDamping, Model, Params, State};
 
 /// Half the side of the square the seed frames, m (`xlim = ylim = [-0.4, 0.4]`).
 pub const ICON_HALF_SIDE_M: f64 = 0.4;
@@ -102,6 +104,131 @@ pub fn icon_capsules(samples: &[EndsSample], width_px: u32, height_px: u32) -> V
     capsules
 }
 
+/// Exported icon sides, px: from a favicon to twice the seed's figure.
+pub const EXPORT_MIN_SIDE_PX: u32 = 16;
+/// See [`EXPORT_MIN_SIDE_PX`].
+pub const EXPORT_MAX_SIDE_PX: u32 = 2048;
+
+/// Why the icon could not be composed, drawn or exported (the page shows these words).
+#[derive(Clone, Copy, Debug, PartialEq, Error)]
+pub enum IconError {
+    /// The run's length is out of range.
+    #[error("icon run must be > 0 and at most {max} s (got {0})", max = ICON_MAX_DURATION_SECS)]
+    Duration(f64),
+    /// The seed's run did not integrate.
+    #[error("the icon's run failed: {0}")]
+    Run(#[from] SeedRunError),
+    /// Drawing before anything was composed.
+    #[error("no icon to draw: composeIcon first")]
+    NothingToDraw,
+    /// Exporting before anything was composed.
+    #[error("no icon to export: composeIcon first")]
+    NothingToExport,
+    /// The exported side is out of range.
+    #[error(
+        "icon side must be {min} to {max} px (got {0})",
+        min = EXPORT_MIN_SIDE_PX,
+        max = EXPORT_MAX_SIDE_PX
+    )]
+    ExportSide(u32),
+}
+
+/// What a composed icon was made from: the run is redone only when one of these changed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct IconKey {
+    params: Params,
+    damping: JointDamping,
+    initial_state: State,
+    duration_secs: f64,
+}
+
+/// The seed's icon run as last composed, and its markers for the last target size.
+#[derive(Clone, Debug)]
+struct IconPicture {
+    key: IconKey,
+    samples: Vec<EndsSample>,
+    capsules: Vec<Capsule>,
+    /// The `(width, height)` the capsules are for; `(0, 0)` before the first draw.
+    capsules_size_px: (u32, u32),
+}
+
+/// The icon figure of a pendulum: its run, composed when the pendulum's constants, damping,
+/// initial state or the run's length change, and its markers, kept for one target size.
+#[derive(Clone, Debug, Default)]
+pub struct IconComposer {
+    picture: Option<IconPicture>,
+}
+
+impl IconComposer {
+    /// Nothing composed yet.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Composes the seed's icon run for `model` (its constants, gravity and damping now)
+    /// from `initial_state` over `duration_secs` (RK45, rtol 1e-9, as the seed integrates),
+    /// unless the last picture was made from the same; returns its samples per path. On error
+    /// the last picture stays.
+    pub fn compose(
+        &mut self,
+        model: &Model,
+        initial_state: State,
+        duration_secs: f64,
+    ) -> Result<usize, IconError> {
+        let key = IconKey {
+            params: *model.params(),
+            damping: model.damping(),
+            initial_state,
+            duration_secs,
+        };
+        if let Some(picture) = &self.picture
+            && picture.key == key
+        {
+            return Ok(picture.samples.len());
+        }
+        if !(duration_secs > 0.0 && duration_secs <= ICON_MAX_DURATION_SECS) {
+            return Err(IconError::Duration(duration_secs));
+        }
+        let samples = seed_run(model, initial_state, duration_secs)?;
+        let count = samples.len();
+        self.picture = Some(IconPicture {
+            key,
+            samples,
+            capsules: Vec::new(),
+            capsules_size_px: (0, 0),
+        });
+        Ok(count)
+    }
+
+    /// The composed run's samples, if any.
+    pub fn samples(&self) -> Option<&[EndsSample]> {
+        self.picture
+            .as_ref()
+            .map(|picture| picture.samples.as_slice())
+    }
+
+    /// The markers for a `width_px × height_px` target, made again only when the size changed.
+    pub fn capsules_for(&mut self, width_px: u32, height_px: u32) -> Result<&[Capsule], IconError> {
+        let picture = self.picture.as_mut().ok_or(IconError::NothingToDraw)?;
+        let size = (width_px, height_px);
+        if picture.capsules_size_px != size {
+            picture.capsules = icon_capsules(&picture.samples, width_px, height_px);
+            picture.capsules_size_px = size;
+        }
+        Ok(&picture.capsules)
+    }
+
+    /// The markers for an exported `side_px` square, side in
+    /// [`EXPORT_MIN_SIDE_PX`]..=[`EXPORT_MAX_SIDE_PX`].
+    pub fn export_capsules(&self, side_px: u32) -> Result<Vec<Capsule>, IconError> {
+        if !(EXPORT_MIN_SIDE_PX..=EXPORT_MAX_SIDE_PX).contains(&side_px) {
+            return Err(IconError::ExportSide(side_px));
+        }
+        let picture = self.picture.as_ref().ok_or(IconError::NothingToExport)?;
+        Ok(icon_capsules(&picture.samples, side_px, side_px))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -149,5 +276,115 @@ mod tests {
             assert_eq!(w.p0_px[1], s.p0_px[1]);
             assert_eq!(w.radius_px, s.radius_px);
         }
+    }
+
+    fn seed_model() -> Model {
+        Model::new(Params::SEED).expect("seed")
+    }
+
+    #[test]
+    fn the_composer_runs_again_only_when_its_inputs_change() {
+        let mut composer = IconComposer::new();
+        let model = seed_model();
+        let state = twolinks_core::SEED_INITIAL_STATE;
+        let count = composer.compose(&model, state, 1.75).expect("composes");
+        assert_eq!(composer.samples().map(<[_]>::len), Some(count));
+        let first = composer.samples().expect("composed").as_ptr();
+        assert_eq!(composer.compose(&model, state, 1.75), Ok(count));
+        assert_eq!(composer.samples().expect("composed").as_ptr(), first);
+        // Each input, changed, composes again.
+        let mut damped = model;
+        damped
+            .set_damping(JointDamping {
+                c_a: 0.01,
+                c_b: 0.0,
+            })
+            .expect("valid");
+        let mut tilted = model;
+        tilted.set_gravity(DVec2::new(1.0, -9.8)).expect("finite");
+        for (model, state, duration_secs) in [
+            (damped, state, 1.75),
+            (tilted, state, 1.75),
+            (model, [0.5, 0.5, 0.0, 0.0], 1.75),
+            (model, state, 1.0),
+        ] {
+            let before = composer.samples().expect("composed").to_vec();
+            composer
+                .compose(&model, state, duration_secs)
+                .expect("composes");
+            assert_ne!(composer.samples().expect("composed"), before.as_slice());
+        }
+    }
+
+    #[test]
+    fn a_bad_run_length_is_refused_in_the_pages_words_and_the_last_picture_stays() {
+        let mut composer = IconComposer::new();
+        let model = seed_model();
+        let state = twolinks_core::SEED_INITIAL_STATE;
+        let count = composer.compose(&model, state, 1.75).expect("composes");
+        for duration_secs in [0.0, -1.0, 61.0, f64::NAN, f64::INFINITY] {
+            let error = composer
+                .compose(&model, state, duration_secs)
+                .expect_err("out of range");
+            assert_eq!(
+                error.to_string(),
+                format!("icon run must be > 0 and at most 60 s (got {duration_secs})")
+            );
+        }
+        assert_eq!(composer.samples().map(<[_]>::len), Some(count));
+        let error = composer
+            .compose(&model, [f64::NAN, 0.0, 0.0, 0.0], 1.0)
+            .expect_err("NaN state");
+        assert!(
+            error.to_string().starts_with("the icon's run failed: "),
+            "{error}"
+        );
+    }
+
+    #[test]
+    fn capsules_are_kept_per_size_and_exports_are_checked() {
+        let mut composer = IconComposer::new();
+        assert_eq!(
+            composer.capsules_for(100, 100),
+            Err(IconError::NothingToDraw)
+        );
+        assert_eq!(
+            composer.export_capsules(512).map(|c| c.len()),
+            Err(IconError::NothingToExport)
+        );
+        assert_eq!(
+            IconError::NothingToDraw.to_string(),
+            "no icon to draw: composeIcon first"
+        );
+        assert_eq!(
+            IconError::NothingToExport.to_string(),
+            "no icon to export: composeIcon first"
+        );
+        let count = composer
+            .compose(&seed_model(), twolinks_core::SEED_INITIAL_STATE, 1.75)
+            .expect("composes");
+        let small = composer.capsules_for(300, 200).expect("composed").to_vec();
+        assert_eq!(small.len(), 2 * count + 1);
+        let kept = composer.capsules_for(300, 200).expect("composed").as_ptr();
+        assert_eq!(
+            composer.capsules_for(300, 200).expect("composed").as_ptr(),
+            kept
+        );
+        let large = composer.capsules_for(600, 400).expect("composed").to_vec();
+        assert_ne!(large, small);
+        let samples = composer.samples().expect("composed").to_vec();
+        assert_eq!(large, icon_capsules(&samples, 600, 400));
+        for side_px in [0, 15, 2049] {
+            let error = composer.export_capsules(side_px).expect_err("out of range");
+            assert_eq!(
+                error.to_string(),
+                format!("icon side must be 16 to 2048 px (got {side_px})")
+            );
+        }
+        assert_eq!(
+            composer.export_capsules(16).expect("in range"),
+            icon_capsules(&samples, 16, 16)
+        );
+        assert!(composer.export_capsules(2048).is_ok());
     }
 }

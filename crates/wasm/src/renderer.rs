@@ -1,40 +1,21 @@
 //! `Renderer`: the picture of a `Simulation` on a canvas, through WebGPU or WebGL2.
 
 use crate::simulation::Simulation;
-use twolinks_core::scenario::{EndsSample, seed_run};
-use twolinks_core::{JointDamping, Params, State};
 use twolinks_render::gpu::Viewport;
-use twolinks_render::icon::{ICON_MAX_DURATION_SECS, icon_capsules, icon_view, icon_viewport};
+use twolinks_render::icon::{IconComposer, icon_view, icon_viewport};
 use twolinks_render::offscreen::Offscreen;
-use twolinks_render::scene::Capsule;
 use twolinks_render::{Scene, SurfaceRenderer, View, backend_name};
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
-
-/// Exported icon sides, px: from a favicon to twice the seed's figure.
-const EXPORT_MIN_SIDE_PX: u32 = 16;
-const EXPORT_MAX_SIDE_PX: u32 = 2048;
 
 /// Draws a simulation on one canvas.
 #[wasm_bindgen]
 pub struct Renderer {
     surface: SurfaceRenderer,
     view: View,
-    icon: Option<IconPicture>,
+    icon: IconComposer,
     /// Created at the first export (its pipelines cost a few ms).
     offscreen: Option<Offscreen>,
-}
-
-/// The seed's icon run as last composed, and what it was composed from.
-struct IconPicture {
-    params: Params,
-    damping: JointDamping,
-    initial_state: State,
-    duration_secs: f64,
-    samples: Vec<EndsSample>,
-    /// Markers for the canvas at `capsules_size_px`.
-    capsules: Vec<Capsule>,
-    capsules_size_px: (u32, u32),
 }
 
 #[wasm_bindgen]
@@ -54,7 +35,7 @@ impl Renderer {
         Ok(Self {
             surface,
             view: View::fit(css_width, css_height, 1.0),
-            icon: None,
+            icon: IconComposer::new(),
             offscreen: None,
         })
     }
@@ -121,35 +102,9 @@ impl Renderer {
         #[wasm_bindgen(js_name = durationSecs)] duration_secs: f64,
     ) -> Result<usize, JsError> {
         let stepper = simulation.stepper();
-        let params = *stepper.model().params();
-        let damping = stepper.model().damping();
-        let initial_state = *stepper.initial_state();
-        if let Some(icon) = &self.icon
-            && icon.params == params
-            && icon.damping == damping
-            && icon.initial_state == initial_state
-            && icon.duration_secs == duration_secs
-        {
-            return Ok(icon.samples.len());
-        }
-        if !(duration_secs > 0.0 && duration_secs <= ICON_MAX_DURATION_SECS) {
-            return Err(JsError::new(&format!(
-                "icon run must be > 0 and at most {ICON_MAX_DURATION_SECS} s (got {duration_secs})"
-            )));
-        }
-        let samples = seed_run(stepper.model(), initial_state, duration_secs)
-            .map_err(|e| JsError::new(&format!("the icon's run failed: {e}")))?;
-        let count = samples.len();
-        self.icon = Some(IconPicture {
-            params,
-            damping,
-            initial_state,
-            duration_secs,
-            samples,
-            capsules: Vec::new(),
-            capsules_size_px: (0, 0),
-        });
-        Ok(count)
+        self.icon
+            .compose(stepper.model(), *stepper.initial_state(), duration_secs)
+            .map_err(|e| JsError::new(&e.to_string()))
     }
 
     /// Draws the composed icon on the canvas: the seed's square, as large as fits, centred.
@@ -157,13 +112,10 @@ impl Renderer {
     pub fn draw_icon(&mut self) -> Result<(), JsError> {
         let viewport = self.surface.viewport();
         let size = (viewport.width_px, viewport.height_px);
-        let Some(icon) = self.icon.as_mut() else {
-            return Err(JsError::new("no icon to draw: composeIcon first"));
-        };
-        if icon.capsules_size_px != size {
-            icon.capsules = icon_capsules(&icon.samples, size.0, size.1);
-            icon.capsules_size_px = size;
-        }
+        let capsules = self
+            .icon
+            .capsules_for(size.0, size.1)
+            .map_err(|e| JsError::new(&e.to_string()))?;
         // The capsules are in device px; the view is kept in CSS px, as `view()` reports it,
         // so pointer steering aims at the icon's pivot.
         let view_px = icon_view(size.0, size.1);
@@ -172,7 +124,7 @@ impl Renderer {
             origin_css: view_px.origin_css / dpr,
             px_per_m_css: view_px.px_per_m_css / dpr,
         };
-        self.surface.render_layers(&self.view, &icon.capsules, None);
+        self.surface.render_layers(&self.view, capsules, None);
         Ok(())
     }
 
@@ -184,15 +136,10 @@ impl Renderer {
         &mut self,
         #[wasm_bindgen(js_name = sidePx)] side_px: u32,
     ) -> Result<js_sys::Promise, JsError> {
-        if !(EXPORT_MIN_SIDE_PX..=EXPORT_MAX_SIDE_PX).contains(&side_px) {
-            return Err(JsError::new(&format!(
-                "icon side must be {EXPORT_MIN_SIDE_PX} to {EXPORT_MAX_SIDE_PX} px (got {side_px})"
-            )));
-        }
-        let Some(icon) = self.icon.as_ref() else {
-            return Err(JsError::new("no icon to export: composeIcon first"));
-        };
-        let capsules = icon_capsules(&icon.samples, side_px, side_px);
+        let capsules = self
+            .icon
+            .export_capsules(side_px)
+            .map_err(|e| JsError::new(&e.to_string()))?;
         let surface = &self.surface;
         let offscreen = self.offscreen.get_or_insert_with(|| surface.offscreen());
         let pending = offscreen.start_layers(
