@@ -131,11 +131,6 @@ impl Offscreen {
         self.backend
     }
 
-    /// The scene renderer, to change its style.
-    pub fn scene_renderer_mut(&mut self) -> &mut SceneRenderer {
-        &mut self.scene_renderer
-    }
-
     /// Draws `scene` at `viewport` and returns its pixels (native: blocks until done).
     #[cfg(not(target_arch = "wasm32"))]
     pub fn render(
