@@ -13,6 +13,9 @@ pub trait Real:
     + Div<Output = Self>
     + Neg<Output = Self>
 {
+    /// The type's machine epsilon (the gap from 1 to the next number), as `f64`: where an
+    /// iteration in this type has reached round-off.
+    const EPSILON: f64;
     /// The same value in every lane.
     fn splat(value: f64) -> Self;
     /// `(sin x, cos x)`.
@@ -32,6 +35,7 @@ pub trait Real:
 }
 
 impl Real for f64 {
+    const EPSILON: f64 = f64::EPSILON;
     #[inline(always)]
     fn splat(value: f64) -> Self {
         value
@@ -59,6 +63,7 @@ impl Real for f64 {
 }
 
 impl Real for f32 {
+    const EPSILON: f64 = f32::EPSILON as f64;
     #[inline(always)]
     #[allow(clippy::cast_possible_truncation)] // f32 lanes are chosen for speed over precision
     fn splat(value: f64) -> Self {

@@ -1,8 +1,8 @@
 //! Each integrator on problems whose answers are known, and energy under constant gravity.
 
 use twolinks_core::integrate::{
-    Adaptive, Dop853, Dopri5, FixedMethod, MethodSettings, Rhs, Tolerances, gauss_legendre_step,
-    rk4_step, sample_trajectory,
+    Adaptive, Dop853, Dopri5, FixedMethod, GL4_MAX_ITERATIONS, MethodSettings, Rhs, Tolerances,
+    gauss_legendre_step, rk4_step, sample_trajectory,
 };
 use twolinks_core::{Model, Params, SEED_INITIAL_STATE, State};
 
@@ -166,12 +166,28 @@ fn batch_and_f32_lanes_step_like_the_single_f64_path() {
     let mut single = SEED_INITIAL_STATE;
     rk4_step(&model, &mut single, 1e-3);
     assert!(batch.iter().all(|x| *x == single));
-    #[allow(clippy::cast_possible_truncation)]
-    let mut lanes: [f32; 4] = SEED_INITIAL_STATE.map(|v| v as f32);
-    gauss_legendre_step(&model, &mut lanes, 1e-3);
-    let mut reference = SEED_INITIAL_STATE;
-    gauss_legendre_step(&model, &mut reference, 1e-3);
-    for (lane, value) in lanes.iter().zip(reference) {
-        assert!((f64::from(*lane) - value).abs() < 1e-5, "{lane} vs {value}");
+    // gl4 in f32 lanes, one step from each state of a 4 s f64 run: converged at f32's
+    // round-off in a few iterations (a threshold at f64's kept some running to the cap), and
+    // as near the f64 step as f32 can be.
+    let mut x = SEED_INITIAL_STATE;
+    let (mut worst_iterations, mut worst_error) = (0, 0.0_f64);
+    for _ in 0..4000 {
+        #[allow(clippy::cast_possible_truncation)] // f32 lanes are the point
+        let mut lanes: [f32; 4] = x.map(|v| v as f32);
+        let start = lanes.map(f64::from);
+        worst_iterations = worst_iterations.max(gauss_legendre_step(&model, &mut lanes, 1e-3));
+        let mut reference = start;
+        gauss_legendre_step(&model, &mut reference, 1e-3);
+        for (lane, value) in lanes.iter().zip(reference) {
+            let error = (f64::from(*lane) - value).abs() / (1.0 + value.abs());
+            worst_error = worst_error.max(error / f64::from(f32::EPSILON));
+        }
+        gauss_legendre_step(&model, &mut x, 1e-3);
     }
+    println!("f32 lanes: at most {worst_iterations} iterations, {worst_error} f32 epsilons off");
+    assert!(
+        worst_iterations <= GL4_MAX_ITERATIONS / 4,
+        "f32 lanes took {worst_iterations} iterations"
+    );
+    assert!(worst_error < 16.0, "f32 lanes {worst_error} epsilons off");
 }

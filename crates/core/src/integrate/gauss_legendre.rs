@@ -14,6 +14,10 @@ const A12: f64 = 0.25 - SQRT3_OVER_6;
 const A21: f64 = 0.25 + SQRT3_OVER_6;
 const A22: f64 = 0.25;
 
+/// Below this many epsilons of the number type, an update that stops shrinking is round-off
+/// (about 1e-13 in `f64`).
+const STALL_EPSILONS: f64 = 450.0;
+
 /// Fixed-point iterations allowed per step before the last iterate is taken as it is.
 pub const GL4_MAX_ITERATIONS: u32 = 40;
 
@@ -21,7 +25,7 @@ pub const GL4_MAX_ITERATIONS: u32 = 40;
 ///
 /// Solves `k₁ = f(x + h(a₁₁k₁ + a₁₂k₂))`, `k₂ = f(x + h(a₂₁k₁ + a₂₂k₂))`, then
 /// `x ← x + h/2·(k₁ + k₂)`. Iteration stops when the stage update, relative to each
-/// component's size, reaches round-off or stops shrinking.
+/// component's size, reaches round-off of `S` ([`Real::EPSILON`]) or stops shrinking.
 #[inline]
 pub fn gauss_legendre_step<S: Real>(f: &impl Rhs<S>, x: &mut State<S>, h_secs: f64) -> u32 {
     gauss_legendre_step_with_stages(f, x, h_secs).0
@@ -59,9 +63,10 @@ pub fn gauss_legendre_step_with_stages<S: Real>(
         }
         (k1, k2) = (next1, next2);
         (stage1, stage2) = (y1, y2);
-        let converged = change <= 2.0 * f64::EPSILON;
+        // Thresholds in the lanes' own precision: f32 never gets to f64's round-off.
+        let converged = change <= 2.0 * S::EPSILON;
         // Round-off has been reached once the update stops shrinking at this size.
-        let stalled = change >= previous_change && change <= 1e-13;
+        let stalled = change >= previous_change && change <= STALL_EPSILONS * S::EPSILON;
         if converged || stalled || !all_finite4(&k1) {
             break;
         }
