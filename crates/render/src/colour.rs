@@ -3,16 +3,47 @@
 /// An sRGB colour with straight alpha, components in 0..=1.
 pub type Rgba = [f32; 4];
 
+/// The rainbow map's constants: red `|RED_SLOPE·u + RED_OFFSET|`, green `sin(GREEN_RATE·u)`,
+/// blue `cos(BLUE_RATE·u)`, each clamped to 0..=1. The shader's copy is generated from these.
+const RAINBOW_RED_SLOPE: f32 = 2.0;
+const RAINBOW_RED_OFFSET: f32 = -0.5;
+const RAINBOW_GREEN_RATE_RAD: f32 = std::f32::consts::PI;
+const RAINBOW_BLUE_RATE_RAD: f32 = std::f32::consts::FRAC_PI_2;
+
 /// matplotlib's `rainbow` map, which the seed's trace uses (`cmap='rainbow'`): purple at 0,
-/// through blue, cyan, green and yellow, to red at 1. (The same formula is in the shader.)
+/// through blue, cyan, green and yellow, to red at 1. The shader's `rainbow` is
+/// [`rainbow_wgsl`], written from the same constants.
 pub fn rainbow(x: f32) -> [f32; 3] {
     let u = x.clamp(0.0, 1.0);
-    let pi = std::f32::consts::PI;
     [
-        (2.0 * u - 0.5).abs().min(1.0),
-        (pi * u).sin().clamp(0.0, 1.0),
-        (0.5 * pi * u).cos().clamp(0.0, 1.0),
+        (RAINBOW_RED_SLOPE * u + RAINBOW_RED_OFFSET).abs(),
+        (RAINBOW_GREEN_RATE_RAD * u).sin(),
+        (RAINBOW_BLUE_RATE_RAD * u).cos(),
     ]
+    .map(|c| c.clamp(0.0, 1.0))
+}
+
+/// The WGSL `fn rainbow(x: f32) -> vec3<f32>`, the same map as [`rainbow`] with its
+/// constants written out (`{:?}` prints an `f32` exactly, so the shader gets the same ones).
+pub fn rainbow_wgsl() -> String {
+    format!(
+        "// Generated from colour.rs: matplotlib's 'rainbow' colour map (the seed's cmap).
+const RAINBOW_RED_SLOPE: f32 = {RAINBOW_RED_SLOPE:?};
+const RAINBOW_RED_OFFSET: f32 = {RAINBOW_RED_OFFSET:?};
+const RAINBOW_GREEN_RATE_RAD: f32 = {RAINBOW_GREEN_RATE_RAD:?};
+const RAINBOW_BLUE_RATE_RAD: f32 = {RAINBOW_BLUE_RATE_RAD:?};
+
+fn rainbow(x: f32) -> vec3<f32> {{
+    let u = clamp(x, 0.0, 1.0);
+    let c = vec3<f32>(
+        abs(RAINBOW_RED_SLOPE * u + RAINBOW_RED_OFFSET),
+        sin(RAINBOW_GREEN_RATE_RAD * u),
+        cos(RAINBOW_BLUE_RATE_RAD * u),
+    );
+    return clamp(c, vec3<f32>(0.0), vec3<f32>(1.0));
+}}
+"
+    )
 }
 
 /// Link A, the inner link: pale steel.
@@ -41,5 +72,33 @@ mod tests {
         ));
         assert!(close(rainbow(1.0), [1.0, 0.0, 0.0]));
         assert_eq!(rainbow(-3.0), rainbow(0.0));
+    }
+
+    #[test]
+    fn the_shaders_rainbow_is_written_from_the_same_constants() {
+        let wgsl = super::rainbow_wgsl();
+        // Each constant as the shader reads it parses back to the Rust value, bit for bit.
+        for (name, value) in [
+            ("RAINBOW_RED_SLOPE", super::RAINBOW_RED_SLOPE),
+            ("RAINBOW_RED_OFFSET", super::RAINBOW_RED_OFFSET),
+            ("RAINBOW_GREEN_RATE_RAD", super::RAINBOW_GREEN_RATE_RAD),
+            ("RAINBOW_BLUE_RATE_RAD", super::RAINBOW_BLUE_RATE_RAD),
+        ] {
+            let line = wgsl
+                .lines()
+                .find(|line| line.starts_with(&format!("const {name}: f32 = ")))
+                .unwrap_or_else(|| panic!("{name} missing from the shader"));
+            let literal = line
+                .rsplit(' ')
+                .next()
+                .and_then(|l| l.strip_suffix(';'))
+                .expect("a literal");
+            let parsed: f32 = literal.parse().expect("a number");
+            assert_eq!(parsed.to_bits(), value.to_bits(), "{name}");
+        }
+        // The hand-written shader no longer has its own copy.
+        let scene = include_str!("shaders/scene.wgsl");
+        assert!(!scene.contains("fn rainbow(") && !scene.contains("3.14159"));
+        assert!(scene.contains("rainbow(age)"));
     }
 }

@@ -80,7 +80,10 @@ pub struct SceneRenderer {
 impl SceneRenderer {
     /// Builds the pipelines for targets of `format`.
     pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat) -> Self {
-        let shader = device.create_shader_module(wgpu::include_wgsl!("shaders/scene.wgsl"));
+        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("scene.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(scene_shader_source().into()),
+        });
         let bind_group_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("frame uniform"),
             entries: &[wgpu::BindGroupLayoutEntry {
@@ -385,4 +388,9 @@ fn write_trace_points(
         first_index as u64 * TRACE_POINT_BYTES,
         bytemuck::cast_slice(scratch),
     );
+}
+
+/// The scene shader: the rainbow map written from the Rust one, then `scene.wgsl`.
+pub fn scene_shader_source() -> String {
+    crate::colour::rainbow_wgsl() + include_str!("shaders/scene.wgsl")
 }

@@ -157,11 +157,8 @@ struct TraceIn {
     @location(1) p1: vec3<f32>,
 };
 
-// matplotlib's 'rainbow' colour map (the seed's cmap): purple, blue, green, yellow, red.
-fn rainbow(x: f32) -> vec3<f32> {
-    let u = clamp(x, 0.0, 1.0);
-    return clamp(vec3<f32>(abs(2.0 * u - 0.5), sin(3.14159265 * u), cos(1.5707963 * u)), vec3<f32>(0.0), vec3<f32>(1.0));
-}
+// `rainbow(x)`, matplotlib's 'rainbow' colour map, is prepended to this source from the Rust
+// map's constants (colour.rs, `rainbow_wgsl`), so the two cannot drift apart.
 
 fn metres_to_px(p_m: vec2<f32>) -> vec2<f32> {
     return frame.origin_px + vec2<f32>(p_m.x, -p_m.y) * frame.px_per_m;
