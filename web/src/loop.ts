@@ -97,7 +97,7 @@ export class FrameLoop {
       this.readTilt(wallDtSecs);
       const grabs = modes.current(session).grabs;
       this.parts.interaction.apply(this.parts.pointer.drain(), renderer.framing(), nowMs, grabs);
-      this.steerGravity(nowMs);
+      this.steerGravity();
       this.advance(wallDtSecs);
       snapshot = session.pendulum.snapshot();
       this.parts.trajectory.record(snapshot);
@@ -229,19 +229,12 @@ export class FrameLoop {
     this.parts.paramsPanel.refresh();
   }
 
-  /**
-   * Hands the session's gravity to the simulation. A change is a step in the potential at the
-   * present state; its size is passed to the plots, so their drift stays the integrator's.
-   */
-  private steerGravity(nowMs: number): void {
+  /** Hands the session's gravity to the simulation (its ledger books the change as work). */
+  private steerGravity(): void {
     const { session } = this.parts;
-    const plots = this.plots;
     const gravity = session.gravity();
-    const before = session.pendulum.snapshot();
-    if (before.gravity.x === gravity.x && before.gravity.y === gravity.y) return;
-    session.pendulum.setGravity(gravity);
-    const workJ = session.pendulum.snapshot().energy.totalJ - before.energy.totalJ;
-    if (plots !== null) this.parts.optional.run('plots', () => plots.gravityWork(workJ, nowMs));
+    const applied = session.pendulum.snapshot().gravity;
+    if (applied.x !== gravity.x || applied.y !== gravity.y) session.pendulum.setGravity(gravity);
   }
 
   /**

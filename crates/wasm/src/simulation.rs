@@ -71,6 +71,11 @@ impl Simulation {
         Some(point.name())
     }
 
+    /// Poses the pendulum by the held point (inverse kinematics), at rest; time stays.
+    pub fn pose_hand(&mut self, target_m: DVec2) -> Result<(), HandError> {
+        self.stepper.pose_held(target_m)
+    }
+
     /// Moves the hand to `target_m` moving at `velocity_mps`.
     pub fn move_hand(&mut self, target_m: DVec2, velocity_mps: DVec2) -> Result<(), HandError> {
         self.stepper.move_hand(target_m, velocity_mps)
@@ -182,6 +187,14 @@ impl Simulation {
     ) -> Result<(), JsError> {
         self.move_hand(DVec2::new(x_m, y_m), DVec2::new(vx_mps, vy_mps))
             .map_err(js_error)
+    }
+
+    /// Poses the pendulum while time stands still: θa, θb are set so the held point is at
+    /// `(x_m, y_m)` (or as near as the links reach), the pose nearest the one before, at rest;
+    /// `t` does not change. Throws if nothing is held or a number is not finite.
+    #[wasm_bindgen(js_name = poseGrab)]
+    pub fn pose_grab(&mut self, x_m: f64, y_m: f64) -> Result<(), JsError> {
+        self.pose_hand(DVec2::new(x_m, y_m)).map_err(js_error)
     }
 
     /// Lets go: the pendulum keeps the velocity the hand gave it.

@@ -6,7 +6,7 @@ use twolinks_core::JointDamping;
 use twolinks_core::realtime::RealtimeStepper;
 
 /// How many numbers a snapshot holds.
-pub const SNAPSHOT_LEN: usize = 22;
+pub const SNAPSHOT_LEN: usize = 27;
 
 /// The name of each number of [`snapshot_values`], in order.
 pub const SNAPSHOT_FIELDS: [&str; SNAPSHOT_LEN] = [
@@ -22,6 +22,11 @@ pub const SNAPSHOT_FIELDS: [&str; SNAPSHOT_LEN] = [
     "total_j",
     "kinetic_j",
     "potential_j",
+    "initial_j",
+    "work_gravity_j",
+    "work_hand_j",
+    "work_damping_j",
+    "drift_j",
     "a_start_x_m",
     "a_start_y_m",
     "a_end_x_m",
@@ -34,16 +39,16 @@ pub const SNAPSHOT_FIELDS: [&str; SNAPSHOT_LEN] = [
     "b_end_y_m",
 ];
 
-/// The pendulum now: time, state, gravity, damping, energies and the links' points (m from O,
-/// y up), in [`SNAPSHOT_FIELDS`] order.
+/// The pendulum now: time, state, gravity, damping, energies with the work ledger (E₀ and the
+/// work of gravity changes, the hand and damping since it started), and the links' points (m
+/// from O, y up), in [`SNAPSHOT_FIELDS`] order.
 pub fn snapshot_values(stepper: &RealtimeStepper) -> [f64; SNAPSHOT_LEN] {
     let model = stepper.model();
     let x = stepper.state();
     let [theta_a, theta_b, omega_a, omega_b] = *x;
     let gravity = model.params().gravity();
     let JointDamping { c_a, c_b } = model.damping();
-    let kinetic_j = model.kinetic_energy(x);
-    let potential_j = model.potential_energy(x);
+    let ledger = stepper.energy_ledger();
     let p = model.points(x);
     [
         stepper.t_secs(),
@@ -55,9 +60,14 @@ pub fn snapshot_values(stepper: &RealtimeStepper) -> [f64; SNAPSHOT_LEN] {
         gravity.y,
         c_a,
         c_b,
-        kinetic_j + potential_j,
-        kinetic_j,
-        potential_j,
+        ledger.total_j,
+        ledger.kinetic_j,
+        ledger.potential_j,
+        ledger.initial_j,
+        ledger.work_gravity_j,
+        ledger.work_hand_j,
+        ledger.work_damping_j,
+        ledger.drift_j(),
         p.a_start.x,
         p.a_start.y,
         p.a_end.x,

@@ -62,6 +62,14 @@ fn the_snapshot_holds_each_named_quantity_where_its_name_says() {
     assert_eq!(field(&values, "c_a_nms"), 1e-4);
     assert_eq!(field(&values, "c_b_nms"), 2e-4);
     assert_eq!(field(&values, "total_j"), model.energy(x));
+    let ledger = stepper.energy_ledger();
+    assert_eq!(field(&values, "initial_j"), ledger.initial_j);
+    assert_eq!(field(&values, "work_gravity_j"), ledger.work_gravity_j);
+    assert_eq!(field(&values, "work_hand_j"), ledger.work_hand_j);
+    assert_eq!(field(&values, "work_damping_j"), ledger.work_damping_j);
+    assert_eq!(field(&values, "drift_j"), ledger.drift_j());
+    assert!(ledger.work_gravity_j != 0.0, "the gravity change did work");
+    assert!(ledger.work_damping_j < 0.0, "damping took energy");
     assert_eq!(field(&values, "kinetic_j"), model.kinetic_energy(x));
     assert_eq!(field(&values, "potential_j"), model.potential_energy(x));
     let p = model.points(x);
@@ -128,4 +136,28 @@ fn a_press_on_the_outer_end_holds_it_and_a_press_elsewhere_holds_nothing() {
         .move_hand(DVec2::new(f64::NAN, 0.0), DVec2::ZERO)
         .expect_err("NaN target");
     assert!(error.to_string().starts_with("x_m "), "{error}");
+}
+
+#[test]
+fn posing_while_paused_puts_the_held_end_at_the_pointer_at_rest_and_keeps_time() {
+    let mut sim = seed();
+    sim.advance_frame(0.05).expect("a frame");
+    let t_secs = sim.stepper().t_secs();
+    let b_end = sim.stepper().model().points(sim.stepper().state()).b_end;
+    assert_eq!(sim.grab_at(b_end, 0.01), Some("b_end"));
+    // Toward O: within reach (the seed's links reach 0.35 m).
+    let target = b_end + DVec2::new(-0.03, -0.04);
+    sim.pose_hand(target).expect("pose");
+    let values = sim.snapshot();
+    let posed = DVec2::new(field(&values, "b_end_x_m"), field(&values, "b_end_y_m"));
+    assert!(
+        (posed - target).length() < 1e-9,
+        "b′ at {posed}, not {target}"
+    );
+    assert_eq!(field(&values, "t_secs"), t_secs);
+    assert_eq!(field(&values, "omega_a_radps"), 0.0);
+    assert_eq!(field(&values, "omega_b_radps"), 0.0);
+    sim.release();
+    let error = sim.pose_hand(target).expect_err("nothing held");
+    assert_eq!(error.to_string(), "nothing is held: grab a point first");
 }

@@ -1,13 +1,14 @@
 // Live plots: the seed's two-panel figure — angles θa, θb (rad) and rates ωa, ωb
 // (rad/s) against time over the last WINDOW_SECS — a phase view (θb against θa, or ω against θ
 // for one link, selectable) over the same window, and an energy read-out (total, kinetic,
-// potential, drift from the start in percent). uPlot draws; this module keeps the samples.
+// potential, the work W done on the pendulum, and the drift). uPlot draws; this module keeps
+// the samples.
 //
-// The drift says whether the integrator is honest, so only what the integrator did moves it:
-// a change of gravity adds or takes exactly the potential energy of the step (measured by the
-// loop, `gravityWork`), and the baseline moves by that amount; holding the pendulum or editing
-// its constants or damping restarts the baseline. Each is said in a note, and so is damping
-// while it is on (then the drift includes what it dissipates).
+// The drift says whether the integrator is honest, so only the integrator moves it: the core
+// keeps the ledger (`Energies`), E₀ and the work W of gravity changes, the hand and damping since
+// it started, and the drift is (E − E₀ − W) / |E₀|. It stays meaningful while the pendulum is
+// held, steered or damped; the note says what W holds. Editing a constant, setting or posing
+// the state starts the ledger over (those are not work), and the note says so for a moment.
 //
 // Cost: `update` runs every frame (a few array writes); the charts and read-out are redrawn at
 // most every UPDATE_MS and only while the panel is open. Samples live in preallocated
@@ -30,7 +31,7 @@ export const WINDOW_SECS = 10;
 const UPDATE_MS = 100;
 /** Samples kept: 10 s at up to ~400 frames/s. */
 const CAPACITY = 4096;
-/** How long a baseline note stays up. */
+/** How long a restart note stays up. */
 const NOTE_MS = 4000;
 /** The time axis spans at least this much (a run that has just started, or a single sample). */
 export const MIN_TIME_SPAN_SECS = 0.5;
@@ -63,13 +64,18 @@ function formatTick(value: number): string {
 const tickValues: uPlot.Axis.DynamicValues = (_u, splits) =>
   splits.map((value) => (value === null || value === undefined ? '' : formatTick(value)));
 
-export const BASELINE_NOTES = {
-  gravity: 'gravity changed: the baseline moved by the work it did',
-  held: 'baseline restarted: the pendulum was held',
-  params: 'baseline restarted: the constants changed',
-  damped: 'damping is on: the drift includes what it dissipates',
+/** What the note says, by its `data-reason`. */
+export const ENERGY_NOTES = {
+  params: 'the ledger started over: the constants changed',
+  jump: 'the ledger started over: the state was set or posed',
 } as const;
-type BaselineReason = keyof typeof BASELINE_NOTES;
+type RestartReason = keyof typeof ENERGY_NOTES;
+
+/** "W holds …": each kind of work done since the ledger started, J. */
+function workNote(e: PendulumSnapshot['energy']): string {
+  const j = (value: number): string => `${value >= 0 ? '+' : ''}${value.toFixed(5)} J`;
+  return `W holds the work of gravity changes ${j(e.workGravityJ)}, the hand ${j(e.workHandJ)}, damping ${j(e.workDampingJ)}`;
+}
 
 /** The phase view's pairs: [id, label, x column, y column, x unit, y unit]. */
 const PHASE_PAIRS = [
@@ -109,7 +115,7 @@ export class Plots {
   private readonly ratesBox: HTMLDivElement;
   private readonly phaseBox: HTMLDivElement;
   private readonly phaseSelect: HTMLSelectElement;
-  private readonly out: Record<'total' | 'kinetic' | 'potential' | 'drift', HTMLElement>;
+  private readonly out: Record<'total' | 'kinetic' | 'potential' | 'work' | 'drift', HTMLElement>;
   private readonly note: HTMLElement;
   private angles: uPlot | null = null;
   private rates: uPlot | null = null;
@@ -123,8 +129,9 @@ export class Plots {
   private end = 0;
 
   private lastUpdateMs = -Infinity;
-  private baselineJ: number | null = null;
-  private noteUntilMs = -Infinity;
+  /** E₀ of the ledger last seen, to notice a restart. */
+  private ledgerStartJ: number | null = null;
+  private restart: { readonly reason: RestartReason; readonly untilMs: number } | null = null;
   private paramsSim: Pendulum | null = null;
   private linkParams = '';
 
@@ -152,9 +159,10 @@ export class Plots {
       total: row('E total', 'energy-total'),
       kinetic: row('kinetic', 'energy-kinetic'),
       potential: row('potential', 'energy-potential'),
-      drift: row('drift', 'energy-drift'),
+      work: row('work W', 'energy-work'),
+      drift: row('drift E − E₀ − W', 'energy-drift'),
     };
-    this.note = el('p', { id: 'energy-baseline-note', class: 'note' });
+    this.note = el('p', { id: 'energy-note', class: 'note' });
     this.note.hidden = true;
     body.append(this.anglesBox, this.ratesBox, phaseRow, this.phaseBox, energy, this.note);
     this.details.append(body);
@@ -192,22 +200,12 @@ export class Plots {
     this.details.closest('#app')?.classList.toggle('plots-open', this.details.open);
   }
 
-  /** Forget the samples and the energy baseline (a new run). */
+  /** Forget the samples (a new run). */
   clear(): void {
     this.begin = 0;
     this.end = 0;
-    this.baselineJ = null;
-    this.noteUntilMs = -Infinity;
-  }
-
-  /**
-   * Gravity was changed by the loop, which changed the energy by exactly `deltaJ` (the
-   * potential of the same state under the new gravity): the baseline follows.
-   */
-  gravityWork(deltaJ: number, nowMs: number): void {
-    if (this.baselineJ === null || !Number.isFinite(deltaJ)) return;
-    this.baselineJ += deltaJ;
-    this.say('gravity', nowMs);
+    this.ledgerStartJ = null;
+    this.restart = null;
   }
 
   /** Called once per frame after drawing: records a sample, redraws at most every UPDATE_MS. */
@@ -219,49 +217,37 @@ export class Plots {
       this.clear();
     }
     if (this.end > this.begin && tSecs < this.t.data[this.end - 1]!) this.clear();
-    // The hand does work on the pendulum: energy is not the integrator's while it holds.
-    if (sim.grabbed() !== undefined) this.restart('held', nowMs);
-    if (this.baselineJ === null) this.baselineJ = snapshot.energy.totalJ;
+    const energy = snapshot.energy;
+    const links = linkKey(sim, snapshot);
+    if (this.ledgerStartJ !== null && energy.initialJ !== this.ledgerStartJ) {
+      this.restart = { reason: links !== this.linkParams ? 'params' : 'jump', untilMs: nowMs + NOTE_MS };
+    }
+    this.ledgerStartJ = energy.initialJ;
+    this.linkParams = links;
 
     if (this.end === 0 || tSecs > this.t.data[this.end - 1]!) this.push(snapshot);
 
     if (!this.details.open || nowMs - this.lastUpdateMs < UPDATE_MS) return;
     this.lastUpdateMs = nowMs;
-    const damping = [snapshot.damping.cA, snapshot.damping.cB];
-    const { totalJ: energyJ, kineticJ, potentialJ } = snapshot.energy;
-    const links = linkKey(sim, snapshot);
-    if (links !== this.linkParams) {
-      this.linkParams = links;
-      this.restart('params', nowMs);
-      this.baselineJ = energyJ;
-    }
     this.draw();
-    this.out.total.textContent = `${energyJ.toFixed(5)} J`;
-    this.out.kinetic.textContent = `${kineticJ.toFixed(5)} J`;
-    this.out.potential.textContent = `${potentialJ.toFixed(5)} J`;
-    const base = this.baselineJ;
-    const drift = base !== null && Math.abs(base) > 1e-12 ? ((energyJ - base) / Math.abs(base)) * 100 : NaN;
-    this.out.drift.textContent = formatDrift(drift);
-    const noted = nowMs < this.noteUntilMs;
-    // Damping takes energy on purpose: say so for as long as it is on (other notes first).
-    if (!noted && damping.some((c) => c !== 0)) this.showNote('damped');
-    this.note.hidden = !noted && damping.every((c) => c === 0);
+    this.out.total.textContent = `${energy.totalJ.toFixed(5)} J`;
+    this.out.kinetic.textContent = `${energy.kineticJ.toFixed(5)} J`;
+    this.out.potential.textContent = `${energy.potentialJ.toFixed(5)} J`;
+    const workJ = energy.workGravityJ + energy.workHandJ + energy.workDampingJ;
+    this.out.work.textContent = `${workJ.toFixed(5)} J`;
+    const scaleJ = Math.abs(energy.initialJ);
+    this.out.drift.textContent = formatDrift(scaleJ > 1e-12 ? (energy.driftJ / scaleJ) * 100 : NaN);
+    this.showNote(energy, nowMs);
   }
 
-  private restart(reason: BaselineReason, nowMs: number): void {
-    this.baselineJ = null;
-    this.say(reason, nowMs);
-  }
-
-  /** Shows `reason`'s note for NOTE_MS. */
-  private say(reason: BaselineReason, nowMs: number): void {
-    this.showNote(reason);
-    this.noteUntilMs = nowMs + NOTE_MS;
-  }
-
-  private showNote(reason: BaselineReason): void {
-    this.note.textContent = BASELINE_NOTES[reason];
-    this.note.dataset['reason'] = reason;
+  /** A restart for a moment, else what W holds (hidden while W is still zero). */
+  private showNote(energy: PendulumSnapshot['energy'], nowMs: number): void {
+    const restart = this.restart !== null && nowMs < this.restart.untilMs ? this.restart.reason : null;
+    const worked = energy.workGravityJ !== 0 || energy.workHandJ !== 0 || energy.workDampingJ !== 0;
+    this.note.hidden = restart === null && !worked;
+    if (this.note.hidden) return;
+    this.note.textContent = restart === null ? workNote(energy) : ENERGY_NOTES[restart];
+    this.note.dataset['reason'] = restart ?? 'work';
   }
 
   private push(snapshot: PendulumSnapshot): void {

@@ -15,11 +15,24 @@ export interface Damping {
   readonly cB: number;
 }
 
+/**
+ * The energy and its ledger: since the ledger started (t = 0, or the last jump: constants
+ * changed, state set or posed), the work W done on the pendulum by gravity changes, the hand and
+ * damping. `driftJ` = E − E₀ − W is then the integrator's own error, held or damped alike.
+ */
 export interface Energies {
   readonly totalJ: number;
   readonly kineticJ: number;
   /** With the pivot O as zero. */
   readonly potentialJ: number;
+  /** E₀: the energy when the ledger started. */
+  readonly initialJ: number;
+  readonly workGravityJ: number;
+  readonly workHandJ: number;
+  /** ≤ 0: damping only takes energy. */
+  readonly workDampingJ: number;
+  /** E − E₀ − W. */
+  readonly driftJ: number;
 }
 
 /** The links' points, m from O (y up). */
@@ -58,6 +71,11 @@ const SNAPSHOT_NAMES = [
   'total_j',
   'kinetic_j',
   'potential_j',
+  'initial_j',
+  'work_gravity_j',
+  'work_hand_j',
+  'work_damping_j',
+  'drift_j',
   'a_start_x_m',
   'a_start_y_m',
   'a_end_x_m',
@@ -78,6 +96,19 @@ function snapshotIndices(): Record<SnapshotName, number> {
   const layout = constants().snapshotFields;
   if (indices?.layout !== layout) indices = { layout, at: layoutIndices(layout, SNAPSHOT_NAMES) };
   return indices.at;
+}
+
+function energies(get: (name: SnapshotName) => number): Energies {
+  return {
+    totalJ: get('total_j'),
+    kineticJ: get('kinetic_j'),
+    potentialJ: get('potential_j'),
+    initialJ: get('initial_j'),
+    workGravityJ: get('work_gravity_j'),
+    workHandJ: get('work_hand_j'),
+    workDampingJ: get('work_damping_j'),
+    driftJ: get('drift_j'),
+  };
 }
 
 /** The handles behind the wrappers, for renderer.ts. */
@@ -122,7 +153,7 @@ export class Pendulum {
       omegaBRadps: get('omega_b_radps'),
       gravity: point('g_x_mps2', 'g_y_mps2'),
       damping: { cA: get('c_a_nms'), cB: get('c_b_nms') },
-      energy: { totalJ: get('total_j'), kineticJ: get('kinetic_j'), potentialJ: get('potential_j') },
+      energy: energies(get),
       points: {
         pivot: { x: 0, y: 0 },
         aStart: point('a_start_x_m', 'a_start_y_m'),
@@ -181,6 +212,14 @@ export class Pendulum {
   /** Moves the hand to `pointM`, moving at `velocityMps`. */
   moveGrab(pointM: Vec2, velocityMps: Vec2): void {
     this.raw.moveGrab(pointM.x, pointM.y, velocityMps.x, velocityMps.y);
+  }
+
+  /**
+   * Poses the pendulum by the held point while time stands still: the links turn so it is at
+   * `pointM` (or as near as they reach), nearest the pose before, at rest; `t` stays.
+   */
+  poseGrab(pointM: Vec2): void {
+    this.raw.poseGrab(pointM.x, pointM.y);
   }
 
   /** Lets go: the pendulum keeps the velocity the hand gave it. */
