@@ -3,6 +3,7 @@
 //! lines; this command adds the accuracy and energy-drift figures that need long runs.
 
 use crate::CliError;
+use clap::Args;
 use std::hint::black_box;
 use std::time::{Duration, Instant};
 use twolinks_core::integrate::{
@@ -99,53 +100,65 @@ struct SeedPipeline {
     angle_error_rad: f64,
 }
 
-fn parse_args(args: &[String]) -> Result<(bool, Option<SeedPipeline>), CliError> {
-    let mut quick = false;
-    let (mut secs, mut error) = (None, None);
-    let mut rest = args.iter();
-    while let Some(flag) = rest.next() {
-        let mut value = |name: &str| -> Result<f64, CliError> {
-            let text = rest
-                .next()
-                .ok_or_else(|| CliError::new(name, "missing value"))?;
-            match text.parse::<f64>() {
-                Ok(v) if v.is_finite() && v > 0.0 => Ok(v),
-                _ => Err(CliError::new(
-                    name,
-                    format!("must be a number > 0 (got {text})"),
-                )),
-            }
-        };
-        match flag.as_str() {
-            "--quick" => quick = true,
-            "--seed-pipeline-secs" => secs = Some(value("--seed-pipeline-secs")?),
-            "--seed-pipeline-error" => error = Some(value("--seed-pipeline-error")?),
-            other => {
-                return Err(CliError::new(
-                    other,
-                    "unknown bench flag (expected --quick, --seed-pipeline-secs S, --seed-pipeline-error E)",
-                ));
-            }
-        }
-    }
-    let seed = match (secs, error) {
-        (Some(secs), Some(angle_error_rad)) => Some(SeedPipeline {
-            secs,
-            angle_error_rad,
-        }),
-        (None, None) => None,
-        _ => {
-            return Err(CliError::new(
-                "--seed-pipeline-secs",
-                "give both --seed-pipeline-secs and --seed-pipeline-error",
-            ));
-        }
-    };
-    Ok((quick, seed))
+/// `twolinks bench`'s flags as given; repeating one keeps its last value.
+#[derive(Args)]
+#[command(args_override_self = true)]
+pub struct BenchArgs {
+    /// Short runs: 20,000 steps instead of 1,000,000, 60 s of drift instead of an hour
+    #[arg(long)]
+    quick: bool,
+    /// The seed pipeline's time for the seed scenario, s (with --seed-pipeline-error)
+    ///
+    /// Measured by scripts/bench.sh; adds a comparison to each method's line.
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
+    seed_pipeline_secs: Option<String>,
+    /// The seed pipeline's angle error, rad (with --seed-pipeline-secs)
+    ///
+    /// Against scipy's DOP853 at rtol = atol = 1e-13, as scripts/bench.sh measures it.
+    #[arg(long, value_name = "E", allow_hyphen_values = true)]
+    seed_pipeline_error: Option<String>,
 }
 
-pub fn run(args: &[String]) -> Result<(), CliError> {
-    let (quick, seed_pipeline) = parse_args(args)?;
+fn seed_pipeline_value(flag: &str, text: &str) -> Result<f64, CliError> {
+    match text.parse::<f64>() {
+        Ok(v) if v.is_finite() && v > 0.0 => Ok(v),
+        _ => Err(CliError::new(
+            flag,
+            format!("must be a number > 0 (got {text})"),
+        )),
+    }
+}
+
+impl BenchArgs {
+    fn seed_pipeline(&self) -> Result<Option<SeedPipeline>, CliError> {
+        let secs = self
+            .seed_pipeline_secs
+            .as_deref()
+            .map(|text| seed_pipeline_value("--seed-pipeline-secs", text))
+            .transpose()?;
+        let error = self
+            .seed_pipeline_error
+            .as_deref()
+            .map(|text| seed_pipeline_value("--seed-pipeline-error", text))
+            .transpose()?;
+        match (secs, error) {
+            (Some(secs), Some(angle_error_rad)) => Ok(Some(SeedPipeline {
+                secs,
+                angle_error_rad,
+            })),
+            (None, None) => Ok(None),
+            _ => Err(CliError::new(
+                "--seed-pipeline-secs",
+                "give both --seed-pipeline-secs and --seed-pipeline-error",
+            )),
+        }
+    }
+}
+
+/// Checks the flags, then measures and prints as it goes.
+pub fn run(args: &BenchArgs) -> Result<(), CliError> {
+    let quick = args.quick;
+    let seed_pipeline = args.seed_pipeline()?;
     let model = Model::new(Params::SEED).map_err(|error| CliError::new("bench", error))?;
     let (step_count, repeats, drift_secs) = if quick {
         (20_000, 3, 60.0)

@@ -5,7 +5,9 @@
 //! `t_eval`, so the markers sit at the solver's steps. The page's icon view draws the same.
 
 use crate::CliError;
-use crate::simulate_args::Flags;
+use crate::args::{ScenarioArgs, positive_or};
+use clap::Args;
+use clap::builder::{OsStringValueParser, TypedValueParser};
 use std::path::PathBuf;
 use twolinks_core::{Model, Params, SEED_DURATION_SECS, State};
 use twolinks_render::icon::{
@@ -13,11 +15,31 @@ use twolinks_render::icon::{
 };
 use twolinks_render::offscreen::Offscreen;
 
-const FLAGS: [&str; 5] = ["--params", "--state", "--duration", "--size", "--out"];
 /// The seed's figure: 6.4 in at 160 dpi.
 const DEFAULT_SIZE_PX: u32 = 1024;
 const MIN_SIZE_PX: u32 = 16;
 const MAX_SIZE_PX: u32 = 8192;
+
+/// `twolinks icon`'s flags as given, each checked by [`IconArgs::check`].
+#[derive(Args)]
+pub struct IconArgs {
+    #[command(flatten)]
+    scenario: ScenarioArgs,
+    /// Seconds simulated, 0 < T ≤ 60 [default: 1.75, the seed's]
+    #[arg(long = "duration", value_name = "T", allow_hyphen_values = true)]
+    duration_secs: Option<String>,
+    /// Side of the square image, 16 to 8192 pixels [default: 1024, the seed's 6.4 in at 160 dpi]
+    #[arg(long = "size", value_name = "PX", allow_hyphen_values = true)]
+    size_px: Option<String>,
+    /// Where to write the PNG (required)
+    #[arg(
+        long,
+        value_name = "FILE.png",
+        allow_hyphen_values = true,
+        value_parser = OsStringValueParser::new().map(PathBuf::from)
+    )]
+    out: Option<PathBuf>,
+}
 
 /// A fully checked `icon` invocation.
 pub struct IconRun {
@@ -28,43 +50,48 @@ pub struct IconRun {
     out: PathBuf,
 }
 
-/// Checks every flag; nothing runs until all are good.
-pub fn parse(args: &[String]) -> Result<IconRun, CliError> {
-    let flags = Flags::parse(args, &FLAGS)?;
-    let params = flags.params()?;
-    let state = flags.state()?;
-    let duration_secs = flags.positive_or("--duration", SEED_DURATION_SECS)?;
-    if duration_secs > ICON_MAX_DURATION_SECS {
-        return Err(CliError::new(
+impl IconArgs {
+    /// Checks every flag; nothing runs until all are good.
+    pub fn check(&self) -> Result<IconRun, CliError> {
+        let params = self.scenario.params()?;
+        let state = self.scenario.state()?;
+        let duration_secs = positive_or(
             "--duration",
-            format!("must be at most {ICON_MAX_DURATION_SECS} s (got {duration_secs})"),
-        ));
+            self.duration_secs.as_deref(),
+            SEED_DURATION_SECS,
+        )?;
+        if duration_secs > ICON_MAX_DURATION_SECS {
+            return Err(CliError::new(
+                "--duration",
+                format!("must be at most {ICON_MAX_DURATION_SECS} s (got {duration_secs})"),
+            ));
+        }
+        let side_px = match self.size_px.as_deref() {
+            None => DEFAULT_SIZE_PX,
+            Some(text) => text
+                .trim()
+                .parse::<u32>()
+                .ok()
+                .filter(|px| (MIN_SIZE_PX..=MAX_SIZE_PX).contains(px))
+                .ok_or_else(|| {
+                    CliError::new(
+                        "--size",
+                        format!("must be a whole number of pixels from {MIN_SIZE_PX} to {MAX_SIZE_PX} (got {text})"),
+                    )
+                })?,
+        };
+        let out = self
+            .out
+            .clone()
+            .ok_or_else(|| CliError::new("--out", "missing: where to write the PNG"))?;
+        Ok(IconRun {
+            params,
+            state,
+            duration_secs,
+            side_px,
+            out,
+        })
     }
-    let side_px = match flags.get("--size") {
-        None => DEFAULT_SIZE_PX,
-        Some(text) => text
-            .trim()
-            .parse::<u32>()
-            .ok()
-            .filter(|px| (MIN_SIZE_PX..=MAX_SIZE_PX).contains(px))
-            .ok_or_else(|| {
-                CliError::new(
-                    "--size",
-                    format!("must be a whole number of pixels from {MIN_SIZE_PX} to {MAX_SIZE_PX} (got {text})"),
-                )
-            })?,
-    };
-    let out = flags
-        .get("--out")
-        .map(PathBuf::from)
-        .ok_or_else(|| CliError::new("--out", "missing: where to write the PNG"))?;
-    Ok(IconRun {
-        params,
-        state,
-        duration_secs,
-        side_px,
-        out,
-    })
 }
 
 impl IconRun {

@@ -5,38 +5,20 @@
 //!                   [--method dop853|dopri5|rk4|gl4] [--rtol R] [--atol A] [--dt H]
 //!                   [--samples N] [--format csv|json]
 //! twolinks icon [--params FILE.json] [--state θa,θb,ωa,ωb] [--duration T] [--size PX] --out FILE.png
-//! twolinks bench [--quick]
+//! twolinks bench [--quick] [--seed-pipeline-secs S --seed-pipeline-error E]
 //! ```
-//! Bad input exits with status 2 and one line on stderr naming the flag and the reason.
+//! `twolinks <COMMAND> --help` explains each flag (the parsing is clap's, in `args`). Bad
+//! input exits with status 2 and one line on stderr naming the flag and the reason.
 
+mod args;
 mod bench;
 mod icon;
 mod output;
-mod simulate_args;
+mod simulate;
 
+use args::{Command, Parsed};
 use std::io::Write;
 use std::process::ExitCode;
-
-const USAGE: &str = "\
-usage: twolinks simulate [--params FILE.json] [--state θa,θb,ωa,ωb] [--duration T]
-                         [--method dop853|dopri5|rk4|gl4] [--rtol R] [--atol A] [--dt H]
-                         [--samples N] [--format csv|json]
-       twolinks icon [--params FILE.json] [--state θa,θb,ωa,ωb] [--duration T] [--size PX]
-                     --out FILE.png
-       twolinks bench [--quick]
-
-simulate   integrates the seed notebook's double pendulum and prints N samples evenly spaced
-           over [0, T], both ends included. With no flags: the seed's scenario (its constants,
-           44°/44° at rest, g = (0, -9.8), 1.75 s, 101 samples, dop853 at rtol = atol = 1e-12).
-           --params   JSON object with any of l_a l_b m_a m_b I_a I_b x_a x_b x_p g_x g_y
-                      (SI units); a missing key takes the seed's value
-           --state    initial θa,θb,ωa,ωb in rad and rad/s, angles from +x counter-clockwise
-           --rtol --atol  tolerances of dop853 and dopri5 (default 1e-12 each)
-           --dt       largest step of rk4 and gl4, s (default 1e-4)
-icon       renders the seed notebook's icon figure (the link ends' paths over a starfield,
-           ±0.4 m) to a square PNG, natively and offscreen; --size default 1024, --duration
-           default 1.75 s, markers at the seed's RK45 (rtol 1e-9) steps
-bench      measures the core on this machine and prints the figures (--quick: shorter runs)";
 
 /// A command-line error: the flag (or file) it concerns and what was wrong, on one line.
 #[derive(Debug, thiserror::Error)]
@@ -56,32 +38,23 @@ impl CliError {
 }
 
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let result = match args.first().map(String::as_str) {
-        Some("simulate") => simulate_args::parse(&args[1..]).and_then(|run| {
+    let result = args::parse(std::env::args_os().collect()).and_then(|parsed| match parsed {
+        Parsed::Print(text) => {
+            write_stdout(&text);
+            Ok(())
+        }
+        Parsed::Run(Command::Simulate(args)) => args.check().and_then(|run| {
             let text = run.execute()?;
             write_stdout(&text);
             Ok(())
         }),
-        Some("icon") => icon::parse(&args[1..]).and_then(|run| {
+        Parsed::Run(Command::Icon(args)) => args.check().and_then(|run| {
             let summary = run.execute()?;
             write_stdout(&format!("{summary}\n"));
             Ok(())
         }),
-        Some("bench") => bench::run(&args[1..]),
-        Some("-h" | "--help" | "help") => {
-            println!("{USAGE}");
-            Ok(())
-        }
-        Some(other) => Err(CliError::new(
-            other,
-            "unknown command (expected simulate, icon or bench; see --help)",
-        )),
-        None => Err(CliError::new(
-            "command",
-            "missing command (expected simulate, icon or bench; see --help)",
-        )),
-    };
+        Parsed::Run(Command::Bench(args)) => bench::run(&args),
+    });
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(error) => {

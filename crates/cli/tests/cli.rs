@@ -521,3 +521,115 @@ fn runs_that_could_never_finish_are_refused_up_front() {
         assert!(stderr.contains(flag), "{stderr}");
     }
 }
+
+#[test]
+fn help_of_each_command_exits_0_and_lists_its_flags() {
+    let cases: &[(&[&str], &[&str])] = &[
+        (
+            &["--help"],
+            &["simulate", "icon", "bench", "--help", "--version"],
+        ),
+        (&["help"], &["simulate", "icon", "bench"]),
+        (
+            &["simulate", "--help"],
+            &[
+                "--params",
+                "--state",
+                "--duration",
+                "--method",
+                "--rtol",
+                "--atol",
+                "--dt",
+                "--samples",
+                "--format",
+            ],
+        ),
+        (
+            &["icon", "--help"],
+            &["--params", "--state", "--duration", "--size", "--out"],
+        ),
+        (
+            &["bench", "--help"],
+            &["--quick", "--seed-pipeline-secs", "--seed-pipeline-error"],
+        ),
+        // The short form and the help command list the same flags.
+        (&["simulate", "-h"], &["--duration", "--method", "--format"]),
+        (&["help", "icon"], &["--size", "--out"]),
+    ];
+    for (args, flags) in cases {
+        let stdout = twolinks_ok(args);
+        for flag in *flags {
+            assert!(
+                stdout.contains(flag),
+                "twolinks {} does not list {flag}:\n{stdout}",
+                args.join(" ")
+            );
+        }
+    }
+    // The long help keeps the value formats and defaults the flags have always had.
+    let simulate = twolinks_ok(&["simulate", "--help"]);
+    for text in [
+        "θa,θb,ωa,ωb",
+        "dop853|dopri5|rk4|gl4",
+        "csv|json",
+        "1e-12",
+        "101",
+    ] {
+        assert!(
+            simulate.contains(text),
+            "simulate --help names {text}:\n{simulate}"
+        );
+    }
+}
+
+#[test]
+fn version_goes_to_stdout_with_status_0() {
+    let stdout = twolinks_ok(&["--version"]);
+    assert!(stdout.starts_with("twolinks "), "{stdout}");
+}
+
+#[test]
+fn each_command_names_the_flag_of_an_unknown_flag_a_missing_value_and_a_bad_value() {
+    let cases: &[(&[&str], &str)] = &[
+        (&["--nope"], "--nope"),
+        (&["simulate", "--nope"], "--nope"),
+        (&["simulate", "--nope=1"], "--nope"),
+        (&["simulate", "--samples"], "--samples"),
+        (&["simulate", "--samples", "many"], "--samples"),
+        (&["icon", "--nope", "--out", "never.png"], "--nope"),
+        (&["icon", "--size"], "--size"),
+        (&["icon", "--out"], "--out"),
+        (&["icon", "--size", "big", "--out", "never.png"], "--size"),
+        (&["bench", "--nope"], "--nope"),
+        (&["bench", "--seed-pipeline-secs"], "--seed-pipeline-secs"),
+        (
+            &[
+                "bench",
+                "--seed-pipeline-secs",
+                "slow",
+                "--seed-pipeline-error",
+                "1e-6",
+            ],
+            "--seed-pipeline-secs",
+        ),
+        (&["bench", "--quick=yes"], "--quick"),
+        (&["bench", "--quick", "--quick=yes"], "--quick"),
+    ];
+    let mut failures = Vec::new();
+    for (args, name) in cases {
+        let problems = bad_input_problems(args, name, None);
+        if !problems.is_empty() {
+            failures.push(format!(
+                "twolinks {}: {}",
+                args.join(" "),
+                problems.join("; ")
+            ));
+        }
+    }
+    assert!(
+        failures.is_empty(),
+        "{} case(s) misbehaved:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
+}
