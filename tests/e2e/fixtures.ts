@@ -2,7 +2,7 @@
 // exception, the app opened and asserted on the project's backend, and helpers that read
 // `window.twolinks` (web/src/test-api.ts) and feed synthetic sensor input.
 import { test as base, expect, type ConsoleMessage, type Page } from '@playwright/test';
-import type { PendulumState, ScreenPoints } from '../../web/src/test-api';
+import type { Energies, PendulumState, ScreenPoints } from '../../web/src/test-api';
 import type { Vec2 } from '../../web/src/gravity';
 import { colourStats, decodePng, type ColourStats, type Rect } from './png';
 import { RUST } from './rust-constants';
@@ -56,6 +56,10 @@ export class TwoLinks {
 
   gravity(): Promise<Vec2> {
     return this.page.evaluate(() => window.twolinks.gravity());
+  }
+
+  energy(): Promise<Energies> {
+    return this.page.evaluate(() => window.twolinks.energy());
   }
 
   points(): Promise<ScreenPoints> {

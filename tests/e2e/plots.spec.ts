@@ -1,8 +1,8 @@
 // Live plots. The panel is there (open on the desktop layout), has two uPlot charts
 // whose time window moves on and a phase view whose pair can be chosen; the energy drift
-// read-out is near zero under constant gravity and stays so while tilt keeps turning gravity
-// (the baseline moves by the work of each change, with a note); holding the pendulum or
-// editing a constant restarts the baseline, with a note.
+// E − E₀ − W read-out is near zero under constant gravity and stays so while tilt keeps turning
+// gravity, while the pendulum is held and while it is damped (the core books each as work W,
+// and the note says what W holds); editing a constant starts the ledger over, with a note.
 import { SEED, expect, poll, test } from './fixtures';
 
 test('the plots panel shows two live uPlot charts and an honest energy drift', async ({ app, page }) => {
@@ -41,41 +41,39 @@ test('the plots panel shows two live uPlot charts and an honest energy drift', a
   const drift = await page.locator('#energy-drift').textContent();
   expect(drift).toMatch(/^[+-]\d+\.\d{4} %$/);
   expect(Math.abs(Number.parseFloat(drift ?? ''))).toBeLessThan(0.01);
-  await expect(page.locator('#energy-baseline-note')).toBeHidden();
+  // No work done yet: no note.
+  await expect(page.locator('#energy-note')).toBeHidden();
 });
 
-const NOTE = '#energy-baseline-note';
+const NOTE = '#energy-note';
 
 async function drift(page: import('@playwright/test').Page): Promise<number> {
   return Number.parseFloat((await page.locator('#energy-drift').textContent()) ?? '');
 }
 
-test('turning gravity moves the energy baseline by its work and says so; the drift stays honest', async ({ app, page }) => {
+test('turning gravity is booked as work: the note says what W holds and the drift stays the integrator\'s', async ({ app, page }) => {
   await expect(page.locator('#plots .uplot')).toHaveCount(3);
   await app.waitSimTime(1);
   await expect(page.locator(NOTE)).toBeHidden();
   await app.blur();
   await page.keyboard.press('ArrowRight');
-  await expect(page.locator(NOTE)).toBeVisible();
-  await expect(page.locator(NOTE)).toHaveText('gravity changed: the baseline moved by the work it did');
+  await expect(page.locator(NOTE)).toHaveAttribute('data-reason', 'work');
+  await poll(async () => (await app.energy()).workGravityJ).not.toBe(0);
   await app.waitSimTime(1);
   expect(Math.abs(await drift(page))).toBeLessThan(0.01);
 });
 
-test('a gravity change moves the baseline, never restarts it: the loss so far stays in the drift', async ({ app, page }) => {
+test('damping takes energy and the ledger books it: the energy falls, the drift does not', async ({ app, page }) => {
   await expect(page.locator('#plots .uplot')).toHaveCount(3);
-  // Damping makes a drift that a restart would wipe out and a moved baseline keeps.
   await page.locator('#param-c_a').fill('0.002');
-  await poll(() => drift(page), { timeout: 15_000 }).toBeLessThan(-0.1);
-  // Paused, energy stands still: only the gravity step can move the read-out (redrawn at 10 Hz).
-  await app.pause();
-  await app.waitFrames(10);
-  const before = await drift(page);
-  await app.blur();
-  await page.keyboard.press('ArrowRight');
-  await expect(page.locator(NOTE)).toHaveText('gravity changed: the baseline moved by the work it did');
-  await app.waitFrames(10);
-  expect(await drift(page), 'the loss so far stays').toBeLessThan(before / 2);
+  const start = await app.energy();
+  await app.waitSimTime(2);
+  const later = await app.energy();
+  expect(later.workDampingJ, 'damping did negative work').toBeLessThan(0);
+  expect(start.initialJ - later.totalJ, 'the energy fell').toBeGreaterThan(0.001 * Math.abs(start.initialJ));
+  expect(Math.abs(later.driftJ) / Math.abs(later.initialJ), 'the drift stays the integrator\'s').toBeLessThan(1e-4);
+  await poll(async () => Math.abs(await drift(page))).toBeLessThan(0.01);
+  await expect(page.locator(NOTE), 'then it says what W holds').toHaveAttribute('data-reason', 'work', { timeout: 10_000 });
 });
 
 test('under tilt, gravity changes every frame and the drift still measures the integrator alone', async ({ app, page }) => {
@@ -94,37 +92,40 @@ test('under tilt, gravity changes every frame and the drift still measures the i
     await app.waitFrames(1);
   }
   await expect(page.locator('#gravity-source')).toHaveText('tilt');
-  await expect(page.locator(NOTE)).toHaveText('gravity changed: the baseline moved by the work it did');
+  await expect(page.locator(NOTE)).toHaveAttribute('data-reason', 'work');
   // Energy itself moved a lot (the pendulum was driven), but not the drift.
   expect(moved, 'the tilt did work').toBeGreaterThan(0.01);
   await poll(async () => Math.abs(await drift(page))).toBeLessThan(0.01);
 });
 
-test('holding the pendulum or editing a constant restarts the baseline, with a note', async ({ app, page }) => {
+test('holding the pendulum is work too: no restart, the drift stays small; editing a constant starts over', async ({ app, page }) => {
   await expect(page.locator('#plots .uplot')).toHaveCount(3);
   await app.waitSimTime(0.5);
-  // Hold the outer end for a moment (paused first, so the press lands on it).
+  // Press on the outer end while paused (so the press lands on it), let time run while holding,
+  // then drag it about: the hand does the work.
   await app.pause();
   const p = await app.points();
   await page.mouse.move(p.bEnd.x, p.bEnd.y);
   await page.mouse.down();
+  await app.waitFrames(2);
+  await app.blur();
+  await page.keyboard.press(' ');
+  await expect(page.locator('#btn-play')).toHaveText('Pause');
+  const before = await app.energy();
   await page.mouse.move(p.bEnd.x + 30, p.bEnd.y - 20, { steps: 5 });
-  await expect(page.locator(NOTE)).toHaveText('baseline restarted: the pendulum was held');
+  await app.waitSimTime(0.5);
   await page.mouse.up();
-  await app.resume();
-  await app.waitSimTime(1);
-  expect(Math.abs(await drift(page)), 'after letting go, a fresh baseline').toBeLessThan(0.01);
+  await app.waitSimTime(0.5);
+  const after = await app.energy();
+  expect(after.initialJ, 'the ledger did not restart').toBe(before.initialJ);
+  expect(after.workHandJ, 'the hand did work').not.toBe(0);
+  expect(Math.abs(after.driftJ) / Math.abs(after.initialJ)).toBeLessThan(1e-3);
+  await expect(page.locator(NOTE)).toHaveAttribute('data-reason', 'work');
 
   await page.locator('#param-m_b').fill('0.12');
-  await expect(page.locator(NOTE)).toHaveText('baseline restarted: the constants changed');
+  await expect(page.locator(NOTE)).toHaveAttribute('data-reason', 'params');
   await app.waitSimTime(1);
   expect(Math.abs(await drift(page))).toBeLessThan(0.01);
-
-  // Damping takes energy on purpose: the note says so for as long as it is on, and the drift
-  // shows the loss.
-  await page.locator('#param-c_a').fill('0.002');
-  await expect(page.locator(NOTE)).toHaveText('damping is on: the drift includes what it dissipates', { timeout: 15_000 });
-  await poll(() => drift(page), { timeout: 15_000 }).toBeLessThan(-0.1);
 });
 
 test('the phase view: θb against θa by default, and ω against θ for either link', async ({ app, page }) => {

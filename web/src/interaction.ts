@@ -1,5 +1,8 @@
 // What a pointer does to the pendulum, applied by the loop from queued samples:
-// a press near the links grabs them; a press elsewhere drags the direction of gravity.
+// a press near the links grabs them; a press elsewhere drags the direction of gravity. A grab
+// that starts while time is paused poses the pendulum instead: the held point follows the
+// pointer by inverse kinematics, at rest, and t stays; once time runs, the hand holds it from
+// that pose. (A grab that started while time ran keeps its hand's velocity through a pause.)
 import { pointerGravity } from './gravity';
 import type { PointerSample } from './input/pointer';
 import type { Session } from './session';
@@ -20,6 +23,8 @@ export class Interaction {
   private pointerId: number | null = null;
   private mode: 'grab' | 'gravity' = 'gravity';
   private history: TimedPointM[] = [];
+  /** The grab started while paused and time has not run since: moves pose the pendulum. */
+  private posing = false;
 
   constructor(private readonly session: Session) {}
 
@@ -29,13 +34,16 @@ export class Interaction {
    */
   apply(samples: readonly PointerSample[], framing: Framing, nowMs: number, canGrab: boolean): void {
     for (const sample of samples) this.handle(sample, framing, canGrab);
+    if (this.pointerId === null || this.mode !== 'grab') return;
+    if (this.posing && !this.session.paused) this.posing = false;
     // Keep the grabbed point live every frame, even while the pointer rests.
-    if (this.pointerId !== null && this.mode === 'grab') this.moveGrab(nowMs, samples.length > 0);
+    if (!this.posing) this.moveGrab(nowMs, samples.length > 0);
   }
 
   /** Forget a grab without touching the simulation (it was replaced). */
   forget(): void {
     this.pointerId = null;
+    this.posing = false;
     this.history = [];
   }
 
@@ -49,6 +57,7 @@ export class Interaction {
       this.history = [{ xM, yM, timeMs: sample.timeMs }];
       const target = canGrab ? pendulum.grab({ x: xM, y: yM }, GRAB_RADIUS_CSS / framing.pxPerMCss) : undefined;
       this.mode = target === undefined ? 'gravity' : 'grab';
+      this.posing = this.mode === 'grab' && this.session.paused;
       if (this.mode === 'gravity') this.steer(sample, framing);
       return;
     }
@@ -59,6 +68,14 @@ export class Interaction {
       return;
     }
     this.history.push({ xM, yM, timeMs: sample.timeMs });
+    if (this.posing) {
+      pendulum.poseGrab({ x: xM, y: yM });
+      if (sample.type === 'up') {
+        pendulum.release();
+        this.forget();
+      }
+      return;
+    }
     if (sample.type === 'up') {
       // Last position and velocity first, so the release carries the pointer's velocity.
       this.moveGrab(sample.timeMs, true);
@@ -66,6 +83,7 @@ export class Interaction {
       this.forget();
     }
   }
+
 
   private steer(sample: PointerSample, framing: Framing): void {
     const gravity = pointerGravity(framing.originCss, { x: sample.xCss, y: sample.yCss }, this.session.gMagMps2);

@@ -4,9 +4,10 @@ import type { ModeName } from './modes/mode';
 import type { Session } from './session';
 import type { Trajectory } from './trajectory';
 import { constants, type Constants } from './wasm/constants';
+import type { Energies } from './wasm/pendulum';
 import type { Backend, Renderer } from './wasm/renderer';
 
-export type { Backend, Constants, ModeName };
+export type { Backend, Constants, Energies, ModeName };
 
 export interface PendulumState {
   readonly t: number;
@@ -37,6 +38,8 @@ export interface TwoLinksTestApi {
   state(): PendulumState;
   /** Gravity applied to the simulation, m/s², physics axes (y up). */
   gravity(): Vec2;
+  /** The energy and its ledger, J: E₀, the work of gravity changes, the hand and damping, the drift E − E₀ − W. */
+  energy(): Energies;
   /** O, a′ and b′ in CSS px of the viewport (y down). */
   points(): ScreenPoints;
   /** Frames drawn so far. */
@@ -108,6 +111,9 @@ export function installTestApi(): TestApiHandle {
     },
     gravity(): Vec2 {
       return running().session.pendulum.snapshot().gravity;
+    },
+    energy(): Energies {
+      return running().session.pendulum.snapshot().energy;
     },
     points(): ScreenPoints {
       const { session, renderer, canvas } = running();
