@@ -167,25 +167,10 @@ async function main(): Promise<void> {
   const controls = new Controls(commands, tilt, status, app);
   const paramsPanel = new ParamsPanel(byId('params', HTMLElement), () => session);
   optional.start('exports', () => listenToExports(commands, () => session, trajectory, storage, status));
-  // A link pasted into this tab's address bar starts its run (writing the hash uses
-  // history.replaceState, which fires no hashchange).
-  window.addEventListener('hashchange', () =>
-    optional.run('share', () => {
-      const parsed = readHash();
-      if (parsed === null) return;
-      if ('refused' in parsed) {
-        status.notify(parsed.refused, 'link-too-long');
-        return;
-      }
-      reportProblems('Link settings', parsed, status);
-      commands.push({ kind: 'applySettings', settings: parsed.settings });
-    }),
-  );
+  optional.run('share', () => listenToLinks(commands, status, optional));
   const interaction = new Interaction(session);
   const icon = optional.start('icon', () => new IconMode(new IconPanel(commands), status));
-  const modes: CanvasMode[] = [liveMode];
-  if (icon !== null) modes.push(guardedMode(icon, (work) => optional.run('icon', work), liveMode));
-  const canvasModes = new CanvasModes(modes, () => {
+  const canvasModes = canvasModesOf(icon, optional, () => {
     interaction.forget();
     if (session.pendulum.grabbed() !== undefined) session.pendulum.release();
   });
@@ -216,6 +201,32 @@ async function main(): Promise<void> {
   testApi.attach({ session, renderer, canvas, trajectory, frames: () => loop.frames });
   startStage = 'drawing the first frame';
   loop.start();
+}
+
+/**
+ * A link pasted into this tab's address bar starts its run (writing the hash uses
+ * history.replaceState, which fires no hashchange).
+ */
+function listenToLinks(commands: CommandQueue, status: StatusView, optional: OptionalParts): void {
+  window.addEventListener('hashchange', () =>
+    optional.run('share', () => {
+      const parsed = readHash();
+      if (parsed === null) return;
+      if ('refused' in parsed) {
+        status.notify(parsed.refused, 'link-too-long');
+        return;
+      }
+      reportProblems('Link settings', parsed, status);
+      commands.push({ kind: 'applySettings', settings: parsed.settings });
+    }),
+  );
+}
+
+/** What the canvas can show: the live pendulum always, the icon while its part works. */
+function canvasModesOf(icon: IconMode | null, optional: OptionalParts, letGo: () => void): CanvasModes {
+  const modes: CanvasMode[] = [liveMode];
+  if (icon !== null) modes.push(guardedMode(icon, (work) => optional.run('icon', work), liveMode));
+  return new CanvasModes(modes, letGo);
 }
 
 /** Loads the plots (their chunk holds uPlot) and hands them to the loop. */
