@@ -21,7 +21,7 @@ pub struct RealtimeConfig {
     /// The integrator of each sub-step.
     pub method: FixedMethod,
     /// Internal sub-step, s. The default, 0.5 ms with `gl4`, was chosen by measurement
-    /// (`twolinks bench`, README "Benchmarks"): on the seed's violent scenario its energy error
+    /// (`twolinks bench`, docs/BENCHMARKS.md): on the seed's violent scenario its energy error
     /// stays bounded below 1e-6 over an hour (1 ms: ~1e-5; rk4 at 0.5 ms drifts to ~5e-3) for
     /// about 0.6 ms of CPU per simulated second natively.
     pub substep_secs: f64,
