@@ -15,8 +15,11 @@
 //! - [`icon`]: the seed notebook's icon figure: the capsules of its run (the core's
 //!   `scenario::seed_run`).
 //! - [`offscreen`]: render to memory, for tests, files and the page's exported pictures.
+//! - [`ensemble`]: many pendulums stepped in a compute shader (WebGPU and Vulkan, not WebGL2),
+//!   with each link's first flip time.
 
 pub mod colour;
+pub mod ensemble;
 pub mod error;
 pub mod gpu;
 pub mod icon;

@@ -131,6 +131,21 @@ impl Offscreen {
         self.backend
     }
 
+    /// Whether this device can run the compute ensemble (not on WebGL2).
+    pub fn supports_compute(&self) -> bool {
+        crate::surface::supports_compute(&self.device.limits())
+    }
+
+    /// The device, to share with other GPU work (the ensemble).
+    pub fn device(&self) -> &wgpu::Device {
+        &self.device
+    }
+
+    /// The device's queue.
+    pub fn queue(&self) -> &wgpu::Queue {
+        &self.queue
+    }
+
     /// Draws `scene` at `viewport` and returns its pixels (native: blocks until done).
     #[cfg(not(target_arch = "wasm32"))]
     pub fn render(

@@ -65,22 +65,50 @@ const BUILT_BACKENDS: wgpu::Backends = {
 #[cfg(not(target_arch = "wasm32"))]
 const BUILT_BACKENDS: wgpu::Backends = wgpu::Backends::all();
 
-/// A device on `adapter` with WebGL2's floor of limits, within what the adapter offers: the
-/// same limits wherever the picture is drawn.
+/// The limits a device on `adapter` asks for: on GL (WebGL2), WebGL2's floor, so the picture
+/// is drawn under the same limits in every browser; elsewhere (WebGPU, Vulkan) the best of
+/// WebGPU's defaults and wgpu's downlevel defaults that the adapter meets, which bring storage
+/// buffers and compute (the ensemble), or WebGL2's floor where it meets neither. The texture
+/// sizes are always the adapter's own.
+pub fn device_limits(adapter: &wgpu::Adapter) -> wgpu::Limits {
+    let offered = adapter.limits();
+    let webgl2 = wgpu::Limits::downlevel_webgl2_defaults();
+    let chosen = if adapter.get_info().backend == wgpu::Backend::Gl {
+        webgl2
+    } else {
+        [wgpu::Limits::defaults(), wgpu::Limits::downlevel_defaults()]
+            .into_iter()
+            .find(|tier| tier.check_limits(&offered))
+            .unwrap_or(webgl2)
+    };
+    chosen.using_resolution(offered)
+}
+
+/// A device on `adapter` with [`device_limits`].
 pub async fn request_device(
     adapter: &wgpu::Adapter,
     label: &str,
 ) -> Result<(wgpu::Device, wgpu::Queue), RenderError> {
-    let required_limits =
-        wgpu::Limits::downlevel_webgl2_defaults().using_resolution(adapter.limits());
     let device = adapter
         .request_device(&wgpu::DeviceDescriptor {
             label: Some(label),
-            required_limits,
+            required_limits: device_limits(adapter),
             ..Default::default()
         })
         .await?;
     Ok(device)
+}
+
+/// Whether a device with `limits` can run the compute ensemble
+/// ([`crate::ensemble::GpuEnsemble`]): a storage buffer in the compute stage and workgroups of
+/// its size. False under WebGL2's limits.
+pub fn supports_compute(limits: &wgpu::Limits) -> bool {
+    let workgroup = crate::ensemble::WORKGROUP_SIZE;
+    limits.max_storage_buffers_per_shader_stage >= 1
+        && limits.max_storage_buffer_binding_size >= u64::from(crate::ensemble::PENDULUM_BYTES)
+        && limits.max_compute_workgroup_size_x >= workgroup
+        && limits.max_compute_invocations_per_workgroup >= workgroup
+        && limits.max_compute_workgroups_per_dimension >= 1
 }
 
 /// Draws scenes into a presentable surface.
@@ -137,6 +165,21 @@ impl SurfaceRenderer {
     /// The backend in use.
     pub fn backend(&self) -> wgpu::Backend {
         self.backend
+    }
+
+    /// Whether this renderer's device can run the compute ensemble (not on WebGL2).
+    pub fn supports_compute(&self) -> bool {
+        supports_compute(&self.device.limits())
+    }
+
+    /// The device, to share with other GPU work (the ensemble).
+    pub fn device(&self) -> &wgpu::Device {
+        &self.device
+    }
+
+    /// The device's queue.
+    pub fn queue(&self) -> &wgpu::Queue {
+        &self.queue
     }
 
     /// The drawing size.

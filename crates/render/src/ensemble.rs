@@ -1,0 +1,712 @@
+//! Many pendulums of one model stepped on the GPU in a compute shader (`ensemble.wgsl`): fixed-step
+//! RK4 in f32, the core's `rk4_step::<f32>` on `Model::derivative::<f32>` operation for operation,
+//! and the first time each link flips, for flip-time maps.
+//!
+//! # The storage buffer
+//!
+//! An array of [`GpuPendulum`], 32 bytes each (array of structures, so one pendulum is one
+//! contiguous read for a picked point or a picture):
+//!
+//! | bytes | field | meaning |
+//! |---|---|---|
+//! | 0..16 | `state: vec4<f32>` | θa, θb (rad, not wrapped), ωa, ωb (rad/s) |
+//! | 16..24 | `flip_secs: vec2<f32>` | first flip time of link A, link B (s); [`NO_FLIP`] until then |
+//! | 24..32 | `phi_offset_rad: vec2<f32>` | whole turns added to `θ − θ_down` (see below) |
+//!
+//! # Flips
+//!
+//! A link's angle from straight down is `φ = (θ − θ_down) + offset` with
+//! `θ_down = atan2(g_y, g_x)` (θb is link B's absolute angle), where `offset` is the multiple of
+//! 2π that puts the starting `φ` into (−π, π] ([`phi_offset_rad`]); it is followed continuously
+//! from there because θ is never wrapped. A link flips in the first step `[t, t + h]` whose end
+//! has `|φ₁| ≥ π`. Within the step, `φ` is the cubic Hermite `H(s)`, `s ∈ [0, 1]`, through
+//! `φ₀, φ₁` with slopes `h·ω₀, h·ω₁` (θ and ω at both ends of the step), and the flip time is
+//! `t + s*·h`, where `s*` is the upper end of the bracket after [`FLIP_BISECTIONS`] halvings of
+//! `[0, 1]` on `side·H(s) ≥ π` (`side` the sign of φ₁). [`flip_in_step`] is the same in Rust,
+//! in f32 with the same operations. Step times are `t = t_start + f32(i)·h` within one
+//! dispatch, `t_start` the ensemble's time rounded to f32. Gravity changed by
+//! [`GpuEnsemble::set_gravity`] moves `θ_down`; the offsets keep their start's turns.
+
+use crate::error::RenderError;
+use bytemuck::{Pod, Zeroable};
+use futures_channel::oneshot;
+use std::ops::Range;
+use thiserror::Error;
+use twolinks_core::{Model, State};
+
+/// Invocations per workgroup of the kernel.
+pub const WORKGROUP_SIZE: u32 = 64;
+/// Bytes of one [`GpuPendulum`] in the storage buffer.
+pub const PENDULUM_BYTES: u32 = 32;
+/// Bisection halvings that place a flip within its step (2⁻²⁴ of a step: f32's resolution).
+pub const FLIP_BISECTIONS: u32 = 24;
+/// The flip time of a link that has not flipped, s.
+pub const NO_FLIP: f32 = -1.0;
+/// Steps one dispatch takes at most, unless [`GpuEnsemble::steps_per_dispatch`] says otherwise:
+/// a browser's GPU watchdog ends long dispatches.
+pub const DEFAULT_STEPS_PER_DISPATCH: u32 = 256;
+
+/// An ensemble that cannot be built or stepped.
+#[derive(Debug, Error)]
+pub enum EnsembleError {
+    /// The device lacks compute shaders or storage buffers (WebGL2's limits).
+    #[error(
+        "the GPU device cannot run the ensemble: it needs compute shaders and storage buffers \
+         (max_storage_buffers_per_shader_stage = {storage_buffers}, \
+         max_compute_invocations_per_workgroup = {invocations}, {WORKGROUP_SIZE} needed)"
+    )]
+    NoCompute {
+        /// The device's storage buffers per shader stage.
+        storage_buffers: u32,
+        /// The device's invocations per workgroup.
+        invocations: u32,
+    },
+    /// No pendulums were given.
+    #[error("the ensemble needs at least one pendulum")]
+    Empty,
+    /// More pendulums than one storage binding or the dispatch grid holds.
+    #[error(
+        "{count} pendulums need {bytes} bytes of storage; the device binds at most {limit_bytes} \
+         and dispatches at most {max_count}"
+    )]
+    TooLarge {
+        /// Pendulums asked for.
+        count: usize,
+        /// Bytes they need.
+        bytes: u64,
+        /// The device's `max_storage_buffer_binding_size`.
+        limit_bytes: u64,
+        /// The most pendulums the device's dispatch grid reaches.
+        max_count: u64,
+    },
+    /// A gravity component, step or starting state was not finite.
+    #[error("{field} must be finite (got {value})")]
+    NotFinite {
+        /// Which value.
+        field: &'static str,
+        /// What it was.
+        value: f64,
+    },
+    /// The step was not positive.
+    #[error("dt must be > 0 s (got {0} s)")]
+    StepNotPositive(f64),
+    /// A read-back range outside the ensemble.
+    #[error("pendulums {start}..{end} asked for, the ensemble has {len}")]
+    OutOfRange {
+        /// First index asked for.
+        start: usize,
+        /// One past the last.
+        end: usize,
+        /// Pendulums in the ensemble.
+        len: usize,
+    },
+    /// Copying the pendulums back from the GPU failed.
+    #[error("reading the ensemble back from the GPU failed: {0}")]
+    Readback(String),
+}
+
+impl From<EnsembleError> for RenderError {
+    fn from(error: EnsembleError) -> Self {
+        RenderError::Readback(error.to_string())
+    }
+}
+
+/// The model's constant groups, computed as `Model::new` computes them (f64; the kernel gets
+/// them rounded to f32, as `S::splat` rounds them for `derivative::<f32>`), and gravity.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ModelConstants {
+    /// `m_aa = I_a + m_a x_a² + m_b x_p²`, kg·m².
+    pub m_aa: f64,
+    /// `m_bb = I_b + m_b x_b²`, kg·m².
+    pub m_bb: f64,
+    /// `k_ab = m_b x_p x_b`, kg·m².
+    pub k_ab: f64,
+    /// `q_a = m_a x_a + m_b x_p`, kg·m.
+    pub q_a: f64,
+    /// `q_b = m_b x_b`, kg·m.
+    pub q_b: f64,
+    /// Joint damping at O, N·m·s/rad.
+    pub c_a: f64,
+    /// Joint damping at p (on ωb − ωa), N·m·s/rad.
+    pub c_b: f64,
+    /// Gravity `(g_x, g_y)`, m/s².
+    pub gravity_mps2: [f64; 2],
+}
+
+impl ModelConstants {
+    /// The constants of `model` (its gravity and damping included).
+    pub fn of(model: &Model) -> Self {
+        let p = model.params();
+        let damping = model.damping();
+        Self {
+            m_aa: p.i_a + p.m_a * p.x_a * p.x_a + p.m_b * p.x_p * p.x_p,
+            m_bb: p.i_b + p.m_b * p.x_b * p.x_b,
+            k_ab: p.m_b * p.x_p * p.x_b,
+            q_a: p.m_a * p.x_a + p.m_b * p.x_p,
+            q_b: p.m_b * p.x_b,
+            c_a: damping.c_a,
+            c_b: damping.c_b,
+            gravity_mps2: [p.g_x, p.g_y],
+        }
+    }
+
+    /// `θ_down = atan2(g_y, g_x)`, rad: the direction of straight down.
+    pub fn theta_down_rad(&self) -> f64 {
+        self.gravity_mps2[1].atan2(self.gravity_mps2[0])
+    }
+}
+
+/// One pendulum as the storage buffer holds it (see the module's table).
+#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
+#[repr(C)]
+pub struct GpuPendulum {
+    /// θa, θb (rad), ωa, ωb (rad/s).
+    pub state: State<f32>,
+    /// First flip time of link A and link B, s; [`NO_FLIP`] until then.
+    pub flip_secs: [f32; 2],
+    /// The whole turns added to `θ − θ_down` for each link, rad ([`phi_offset_rad`]).
+    pub phi_offset_rad: [f32; 2],
+}
+
+impl GpuPendulum {
+    /// A pendulum starting at `state` that has not flipped, its φ offsets for `theta_down_rad`.
+    pub fn start(state: State<f32>, theta_down_rad: f64) -> Self {
+        Self {
+            state,
+            flip_secs: [NO_FLIP; 2],
+            phi_offset_rad: [0, 1].map(|i| phi_offset_rad(f64::from(state[i]), theta_down_rad)),
+        }
+    }
+
+    /// The first flip of either link, s.
+    pub fn first_flip_secs(&self) -> Option<f32> {
+        self.flip_secs
+            .into_iter()
+            .filter(|t| *t >= 0.0)
+            .min_by(f32::total_cmp)
+    }
+}
+
+/// The multiple of 2π that puts `φ₀ = θ₀ − θ_down` into (−π, π], rad, rounded to f32.
+#[allow(clippy::cast_possible_truncation)] // an f32 offset, as the kernel adds it
+pub fn phi_offset_rad(theta_0_rad: f64, theta_down_rad: f64) -> f32 {
+    use std::f64::consts::{PI, TAU};
+    let phi = theta_0_rad - theta_down_rad;
+    let turns = ((phi - PI) / TAU).ceil();
+    (-turns * TAU) as f32
+}
+
+/// The cubic Hermite through `φ(0) = p0`, `φ(1) = p1` with slopes `m0`, `m1` (per unit `s`), at
+/// `s`: the kernel's `hermite`, the same f32 operations.
+pub fn hermite(p0: f32, p1: f32, m0: f32, m1: f32, s: f32) -> f32 {
+    let s2 = s * s;
+    let s3 = s2 * s;
+    (2.0 * s3 - 3.0 * s2 + 1.0) * p0
+        + (s3 - 2.0 * s2 + s) * m0
+        + (3.0 * s2 - 2.0 * s3) * p1
+        + (s3 - s2) * m1
+}
+
+/// Where in a step `|φ|` reaches π given `|p1| ≥ π`, as a fraction of the step: the kernel's
+/// `flip_fraction` (bisection, [`FLIP_BISECTIONS`] halvings, the bracket's upper end).
+pub fn flip_fraction(p0: f32, p1: f32, m0: f32, m1: f32) -> f32 {
+    use std::f32::consts::PI;
+    let side = if p1 >= 0.0 { 1.0 } else { -1.0 };
+    let (mut lo, mut hi) = (0.0_f32, 1.0_f32);
+    for _ in 0..FLIP_BISECTIONS {
+        let s = 0.5 * (lo + hi);
+        if side * hermite(p0, p1, m0, m1, s) >= PI {
+            hi = s;
+        } else {
+            lo = s;
+        }
+    }
+    hi
+}
+
+/// The kernel's flip rule for one step `[t_secs, t_secs + h_secs]` from `x0` to `x1`, in Rust:
+/// updates `flip_secs` (see the module's documentation) for each link that had not flipped.
+pub fn flip_in_step(
+    pendulum_flip_secs: &mut [f32; 2],
+    phi_offset_rad: [f32; 2],
+    theta_down_rad: f32,
+    x0: &State<f32>,
+    x1: &State<f32>,
+    t_secs: f32,
+    h_secs: f32,
+) {
+    for link in 0..2 {
+        if pendulum_flip_secs[link] >= 0.0 {
+            continue;
+        }
+        let phi1 = (x1[link] - theta_down_rad) + phi_offset_rad[link];
+        if phi1.abs() < std::f32::consts::PI {
+            continue;
+        }
+        let phi0 = (x0[link] - theta_down_rad) + phi_offset_rad[link];
+        let (omega0, omega1) = (x0[link + 2], x1[link + 2]);
+        pendulum_flip_secs[link] =
+            t_secs + flip_fraction(phi0, phi1, h_secs * omega0, h_secs * omega1) * h_secs;
+    }
+}
+
+/// The kernel's uniform block (`Kernel` in `ensemble.wgsl`), 64 bytes.
+#[derive(Clone, Copy, Debug, Default, Pod, Zeroable)]
+#[repr(C)]
+struct KernelUniform {
+    m_aa: f32,
+    m_bb: f32,
+    k_ab: f32,
+    q_a: f32,
+    q_b: f32,
+    c_a: f32,
+    c_b: f32,
+    theta_down_rad: f32,
+    g_x: f32,
+    g_y: f32,
+    h_secs: f32,
+    half_h_secs: f32,
+    sixth_h_secs: f32,
+    t_start_secs: f32,
+    steps: u32,
+    count: u32,
+}
+
+/// The kernel's source: its constants written from Rust's, then `ensemble.wgsl`.
+pub fn ensemble_shader_source() -> String {
+    format!(
+        "// Generated from ensemble.rs.
+const WORKGROUP_SIZE: u32 = {WORKGROUP_SIZE}u;
+const FLIP_BISECTIONS: u32 = {FLIP_BISECTIONS}u;
+const PI_F32: f32 = {:?};
+",
+        std::f32::consts::PI
+    ) + include_str!("shaders/ensemble.wgsl")
+}
+
+/// Whether `device` can run the ensemble, as [`EnsembleError::NoCompute`] if not.
+fn check_compute(device: &wgpu::Device) -> Result<wgpu::Limits, EnsembleError> {
+    let limits = device.limits();
+    if crate::surface::supports_compute(&limits) {
+        Ok(limits)
+    } else {
+        Err(EnsembleError::NoCompute {
+            storage_buffers: limits.max_storage_buffers_per_shader_stage,
+            invocations: limits.max_compute_invocations_per_workgroup,
+        })
+    }
+}
+
+/// Pendulums of one model on the GPU, stepped together.
+pub struct GpuEnsemble {
+    device: wgpu::Device,
+    queue: wgpu::Queue,
+    pipeline: wgpu::ComputePipeline,
+    bind_group: wgpu::BindGroup,
+    uniform: wgpu::Buffer,
+    pendulums: wgpu::Buffer,
+    len: u32,
+    /// Workgroups per row of the dispatch grid, and rows.
+    groups: [u32; 2],
+    constants: ModelConstants,
+    time_secs: f64,
+    /// Steps one dispatch takes at most; [`Self::step`] splits longer runs.
+    pub steps_per_dispatch: u32,
+}
+
+impl GpuEnsemble {
+    /// Uploads `states` (θa, θb, ωa, ωb) as pendulums at t = 0 that have not flipped, under
+    /// `constants`, on a device that has compute ([`crate::surface::supports_compute`]).
+    pub fn new(
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        constants: &ModelConstants,
+        states: &[State<f32>],
+    ) -> Result<Self, EnsembleError> {
+        let limits = check_compute(device)?;
+        check_gravity(constants.gravity_mps2)?;
+        if states.is_empty() {
+            return Err(EnsembleError::Empty);
+        }
+        if let Some(value) = states.iter().flatten().find(|v| !v.is_finite()) {
+            return Err(EnsembleError::NotFinite {
+                field: "a starting state",
+                value: f64::from(*value),
+            });
+        }
+        let bytes = states.len() as u64 * u64::from(PENDULUM_BYTES);
+        let max_groups = u64::from(limits.max_compute_workgroups_per_dimension);
+        let max_count = max_groups * max_groups * u64::from(WORKGROUP_SIZE);
+        let len = u32::try_from(states.len())
+            .ok()
+            .filter(|_| bytes <= limits.max_storage_buffer_binding_size)
+            .filter(|&n| u64::from(n) <= max_count)
+            .ok_or(EnsembleError::TooLarge {
+                count: states.len(),
+                bytes,
+                limit_bytes: limits.max_storage_buffer_binding_size,
+                max_count,
+            })?;
+        let theta_down = constants.theta_down_rad();
+        let start: Vec<GpuPendulum> = states
+            .iter()
+            .map(|&x| GpuPendulum::start(x, theta_down))
+            .collect();
+        let pendulums = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("ensemble pendulums"),
+            size: bytes,
+            usage: wgpu::BufferUsages::STORAGE
+                | wgpu::BufferUsages::COPY_SRC
+                | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        queue.write_buffer(&pendulums, 0, bytemuck::cast_slice(&start));
+        let uniform = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("ensemble kernel uniform"),
+            size: std::mem::size_of::<KernelUniform>() as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("ensemble.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(ensemble_shader_source().into()),
+        });
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("ensemble"),
+            entries: &[
+                wgpu::BindGroupLayoutEntry {
+                    binding: 0,
+                    visibility: wgpu::ShaderStages::COMPUTE,
+                    ty: wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Uniform,
+                        has_dynamic_offset: false,
+                        min_binding_size: None,
+                    },
+                    count: None,
+                },
+                wgpu::BindGroupLayoutEntry {
+                    binding: 1,
+                    visibility: wgpu::ShaderStages::COMPUTE,
+                    ty: wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Storage { read_only: false },
+                        has_dynamic_offset: false,
+                        min_binding_size: None,
+                    },
+                    count: None,
+                },
+            ],
+        });
+        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("ensemble"),
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        });
+        let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+            label: Some("ensemble step"),
+            layout: Some(&pipeline_layout),
+            module: &shader,
+            entry_point: Some("step_ensemble"),
+            compilation_options: wgpu::PipelineCompilationOptions::default(),
+            cache: None,
+        });
+        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("ensemble"),
+            layout: &layout,
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: uniform.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: pendulums.as_entire_binding(),
+                },
+            ],
+        });
+        let groups_needed = len.div_ceil(WORKGROUP_SIZE);
+        let per_row = groups_needed.min(limits.max_compute_workgroups_per_dimension);
+        Ok(Self {
+            device: device.clone(),
+            queue: queue.clone(),
+            pipeline,
+            bind_group,
+            uniform,
+            pendulums,
+            len,
+            groups: [per_row, groups_needed.div_ceil(per_row)],
+            constants: *constants,
+            time_secs: 0.0,
+            steps_per_dispatch: DEFAULT_STEPS_PER_DISPATCH,
+        })
+    }
+
+    /// Pendulums in the ensemble.
+    pub fn len(&self) -> usize {
+        self.len as usize
+    }
+
+    /// Always false: an ensemble has at least one pendulum.
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// Simulated time, s: the sum of the steps taken.
+    pub fn time_secs(&self) -> f64 {
+        self.time_secs
+    }
+
+    /// The constants the kernel steps with (gravity as last set).
+    pub fn constants(&self) -> &ModelConstants {
+        &self.constants
+    }
+
+    /// The storage buffer of [`GpuPendulum`]s, for drawing from it.
+    pub fn pendulum_buffer(&self) -> &wgpu::Buffer {
+        &self.pendulums
+    }
+
+    /// Replaces gravity, m/s², from the next step on.
+    pub fn set_gravity(&mut self, gravity_mps2: [f64; 2]) -> Result<(), EnsembleError> {
+        check_gravity(gravity_mps2)?;
+        self.constants.gravity_mps2 = gravity_mps2;
+        Ok(())
+    }
+
+    /// Submits `steps` RK4 steps of `dt_secs` for every pendulum, in dispatches of at most
+    /// [`Self::steps_per_dispatch`] steps; returns without waiting for the GPU.
+    #[allow(clippy::cast_possible_truncation)] // the kernel works in f32
+    pub fn step(&mut self, steps: u32, dt_secs: f64) -> Result<(), EnsembleError> {
+        if !dt_secs.is_finite() {
+            return Err(EnsembleError::NotFinite {
+                field: "dt",
+                value: dt_secs,
+            });
+        }
+        if dt_secs <= 0.0 {
+            return Err(EnsembleError::StepNotPositive(dt_secs));
+        }
+        let c = &self.constants;
+        let mut left = steps;
+        while left > 0 {
+            let chunk = left.min(self.steps_per_dispatch.max(1));
+            let uniform = KernelUniform {
+                m_aa: c.m_aa as f32,
+                m_bb: c.m_bb as f32,
+                k_ab: c.k_ab as f32,
+                q_a: c.q_a as f32,
+                q_b: c.q_b as f32,
+                c_a: c.c_a as f32,
+                c_b: c.c_b as f32,
+                theta_down_rad: c.theta_down_rad() as f32,
+                g_x: c.gravity_mps2[0] as f32,
+                g_y: c.gravity_mps2[1] as f32,
+                // Rounded from f64 each, as rk4_step splats h, h/2 and h/6.
+                h_secs: dt_secs as f32,
+                half_h_secs: (0.5 * dt_secs) as f32,
+                sixth_h_secs: (dt_secs / 6.0) as f32,
+                t_start_secs: self.time_secs as f32,
+                steps: chunk,
+                count: self.len,
+            };
+            // Each submit sees the uniform written before it.
+            self.queue
+                .write_buffer(&self.uniform, 0, bytemuck::bytes_of(&uniform));
+            let mut encoder = self
+                .device
+                .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                    label: Some("ensemble step"),
+                });
+            {
+                let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+                    label: Some("ensemble step"),
+                    timestamp_writes: None,
+                });
+                pass.set_pipeline(&self.pipeline);
+                pass.set_bind_group(0, &self.bind_group, &[]);
+                pass.dispatch_workgroups(self.groups[0], self.groups[1], 1);
+            }
+            self.queue.submit([encoder.finish()]);
+            self.time_secs += f64::from(chunk) * dt_secs;
+            left -= chunk;
+        }
+        Ok(())
+    }
+
+    /// Starts copying every pendulum back.
+    pub fn read_back(&self) -> PendingPendulums {
+        self.start_read(0..self.len())
+            .expect("the whole ensemble is in range")
+    }
+
+    /// Starts copying pendulums `range` back (one picked pendulum: `i..i + 1`).
+    pub fn start_read(&self, range: Range<usize>) -> Result<PendingPendulums, EnsembleError> {
+        if range.start >= range.end || range.end > self.len() {
+            return Err(EnsembleError::OutOfRange {
+                start: range.start,
+                end: range.end,
+                len: self.len(),
+            });
+        }
+        let offset = range.start as u64 * u64::from(PENDULUM_BYTES);
+        let size = (range.end - range.start) as u64 * u64::from(PENDULUM_BYTES);
+        let readback = self.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("ensemble readback"),
+            size,
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
+        let mut encoder = self
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("ensemble readback"),
+            });
+        encoder.copy_buffer_to_buffer(&self.pendulums, offset, &readback, 0, size);
+        self.queue.submit([encoder.finish()]);
+        let (sender, mapped) = oneshot::channel();
+        readback
+            .slice(..)
+            .map_async(wgpu::MapMode::Read, move |result| {
+                // A dropped receiver means nobody wants the pendulums any more.
+                let _ = sender.send(result);
+            });
+        Ok(PendingPendulums {
+            #[cfg(not(target_arch = "wasm32"))]
+            device: self.device.clone(),
+            readback,
+            mapped,
+        })
+    }
+}
+
+fn check_gravity(gravity_mps2: [f64; 2]) -> Result<(), EnsembleError> {
+    for (field, value) in [("g_x", gravity_mps2[0]), ("g_y", gravity_mps2[1])] {
+        if !value.is_finite() {
+            return Err(EnsembleError::NotFinite { field, value });
+        }
+    }
+    Ok(())
+}
+
+type MapResult = Result<(), wgpu::BufferAsyncError>;
+
+/// Pendulums being copied back from the GPU.
+pub struct PendingPendulums {
+    /// Polled while waiting natively; the browser drives the map itself.
+    #[cfg(not(target_arch = "wasm32"))]
+    device: wgpu::Device,
+    readback: wgpu::Buffer,
+    mapped: oneshot::Receiver<MapResult>,
+}
+
+impl PendingPendulums {
+    /// The pendulums once the copy is done (the browser: the map resolves on its own).
+    /// Natively nothing drives the map while this waits: use [`Self::wait`].
+    pub async fn pendulums(self) -> Result<Vec<GpuPendulum>, EnsembleError> {
+        match self.mapped.await {
+            Ok(result) => result.map_err(|e| EnsembleError::Readback(e.to_string()))?,
+            Err(oneshot::Canceled) => {
+                return Err(EnsembleError::Readback(
+                    "the copy was dropped by the GPU".into(),
+                ));
+            }
+        }
+        Self::copy_out(&self.readback)
+    }
+
+    /// Blocks until the copy is done (native only: the browser cannot block).
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn wait(mut self) -> Result<Vec<GpuPendulum>, EnsembleError> {
+        self.device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map_err(|e| EnsembleError::Readback(e.to_string()))?;
+        match self.mapped.try_recv() {
+            Ok(Some(result)) => result.map_err(|e| EnsembleError::Readback(e.to_string()))?,
+            Ok(None) | Err(oneshot::Canceled) => {
+                return Err(EnsembleError::Readback(
+                    "the GPU finished without mapping the copy".into(),
+                ));
+            }
+        }
+        Self::copy_out(&self.readback)
+    }
+
+    fn copy_out(readback: &wgpu::Buffer) -> Result<Vec<GpuPendulum>, EnsembleError> {
+        let mapped = readback
+            .slice(..)
+            .get_mapped_range()
+            .map_err(|e| EnsembleError::Readback(e.to_string()))?;
+        // The mapping's alignment is not promised to suit f32: copy rather than cast in place.
+        let pendulums = bytemuck::pod_collect_to_vec(&mapped);
+        drop(mapped);
+        readback.unmap();
+        Ok(pendulums)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f32::consts::PI;
+
+    #[test]
+    fn the_uniform_and_a_pendulum_have_the_shaders_sizes() {
+        assert_eq!(std::mem::size_of::<KernelUniform>(), 64);
+        assert_eq!(std::mem::size_of::<GpuPendulum>(), PENDULUM_BYTES as usize);
+        let source = ensemble_shader_source();
+        assert!(source.contains("const WORKGROUP_SIZE: u32 = 64u;"));
+        assert!(source.contains(&format!("const PI_F32: f32 = {PI:?};")));
+    }
+
+    #[test]
+    fn the_constants_are_the_models() {
+        let model = Model::new(twolinks_core::Params::SEED).expect("seed");
+        let c = ModelConstants::of(&model);
+        let [[m_aa, k_ab], [_, m_bb]] = model.speed_mass_matrix(&[0.3, 0.3, 0.0, 0.0]);
+        assert_eq!([c.m_aa, c.k_ab, c.m_bb], [m_aa, k_ab, m_bb]);
+        // V at θa = θb = 0 under g = (−1, 0) is q_a + q_b; at θb = π under (−1, 0), q_a − q_b.
+        let mut tilted = model;
+        tilted
+            .set_gravity(glam::DVec2::new(-1.0, 0.0))
+            .expect("finite");
+        let v_0 = tilted.potential_energy(&[0.0, 0.0, 0.0, 0.0]);
+        let v_pi = tilted.potential_energy(&[0.0, std::f64::consts::PI, 0.0, 0.0]);
+        assert!((v_0 - (c.q_a + c.q_b)).abs() < 1e-15);
+        assert!((v_pi - (c.q_a - c.q_b)).abs() < 1e-15);
+        assert!((c.theta_down_rad() + std::f64::consts::FRAC_PI_2).abs() < 1e-15);
+    }
+
+    #[test]
+    fn phi_starts_wrapped_into_minus_pi_to_pi() {
+        let down = -std::f64::consts::FRAC_PI_2;
+        for theta in [-7.0, -3.0, -1.0, 0.0, 1.0, 1.5, 2.0, 4.0, 10.0] {
+            let offset = f64::from(phi_offset_rad(theta, down));
+            let phi = theta - down + offset;
+            assert!(phi > -std::f64::consts::PI - 1e-6 && phi <= std::f64::consts::PI + 1e-6);
+        }
+        // Hanging straight down is φ = 0; straight up is φ = π, not −π.
+        assert_eq!(phi_offset_rad(down, down), 0.0);
+        assert_eq!(phi_offset_rad(std::f64::consts::FRAC_PI_2, down), 0.0);
+        assert_eq!(
+            phi_offset_rad(std::f64::consts::FRAC_PI_2 + 1e-9, down),
+            -2.0 * PI
+        );
+    }
+
+    #[test]
+    fn a_flip_is_placed_where_the_hermite_reaches_pi() {
+        // φ linear from 3.0 to 3.3 over the step, slopes matching: crosses π at s = (π − 3)/0.3.
+        let s = flip_fraction(3.0, 3.3, 0.3, 0.3);
+        assert!((s - (PI - 3.0) / 0.3).abs() < 1e-5, "{s}");
+        // The same downward through −π.
+        let s = flip_fraction(-3.0, -3.3, -0.3, -0.3);
+        assert!((s - (PI - 3.0) / 0.3).abs() < 1e-5, "{s}");
+        let mut flips = [NO_FLIP; 2];
+        let down = -std::f32::consts::FRAC_PI_2;
+        // Link A goes over the top at θa = π/2 (φ = π); link B stays.
+        let x0 = [PI / 2.0 - 0.1, 0.0, 2.0, 0.0];
+        let x1 = [PI / 2.0 + 0.1, 0.0, 2.0, 0.0];
+        flip_in_step(&mut flips, [0.0; 2], down, &x0, &x1, 1.0, 0.1);
+        assert!((flips[0] - 1.05).abs() < 1e-4, "{flips:?}");
+        assert_eq!(flips[1], NO_FLIP);
+    }
+}
