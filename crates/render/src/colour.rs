@@ -46,6 +46,57 @@ fn rainbow(x: f32) -> vec3<f32> {{
     )
 }
 
+/// Horner coefficients `c₀…c₆` (per sRGB channel) of Matt Zucker's public-domain degree-6 fit
+/// of matplotlib's `viridis`, within about one 8-bit step of the table everywhere.
+const VIRIDIS_COEFFS: [[f32; 3]; 7] = [
+    [0.277_727_33, 0.005_407_344_5, 0.334_099_8],
+    [0.105_093_04, 1.404_613_5, 1.384_590_1],
+    [-0.330_861_83, 0.214_847_56, 0.095_095_165],
+    [-4.634_230_6, -5.799_101, -19.332_441],
+    [6.228_27, 14.179_933, 56.690_55],
+    [4.776_385, -13.745_145, -65.353_035],
+    [-5.435_456, 4.645_852_6, 26.312_435],
+];
+
+/// matplotlib's `viridis`, perceptually uniform (dark purple at 0, through blue and green, to
+/// yellow at 1), sRGB; the flip-time map's colours. The shader's `viridis` is [`viridis_wgsl`].
+pub fn viridis(x: f32) -> [f32; 3] {
+    let u = x.clamp(0.0, 1.0);
+    std::array::from_fn(|c| {
+        VIRIDIS_COEFFS
+            .iter()
+            .rev()
+            .fold(0.0, |acc, row| acc * u + row[c])
+            .clamp(0.0, 1.0)
+    })
+}
+
+/// The WGSL `fn viridis(x: f32) -> vec3<f32>`, the same polynomial as [`viridis`] with its
+/// coefficients written out.
+pub fn viridis_wgsl() -> String {
+    let rows: Vec<String> = VIRIDIS_COEFFS
+        .iter()
+        .map(|[r, g, b]| format!("    vec3<f32>({r:?}, {g:?}, {b:?}),"))
+        .collect();
+    format!(
+        "// Generated from colour.rs: matplotlib's 'viridis' as a degree-6 polynomial.
+const VIRIDIS_COEFFS = array<vec3<f32>, 7>(
+{}
+);
+
+fn viridis(x: f32) -> vec3<f32> {{
+    let u = clamp(x, 0.0, 1.0);
+    var c = vec3<f32>(0.0);
+    for (var i = 6; i >= 0; i--) {{
+        c = c * u + VIRIDIS_COEFFS[i];
+    }}
+    return clamp(c, vec3<f32>(0.0), vec3<f32>(1.0));
+}}
+",
+        rows.join("\n")
+    )
+}
+
 /// Link A, the inner link: pale steel.
 pub const LINK_A: Rgba = [0.78, 0.82, 0.9, 1.0];
 /// Link B, the outer link: warm amber.
@@ -59,7 +110,22 @@ pub const GRAVITY_ARROW: Rgba = [0.55, 0.85, 1.0, 0.9];
 
 #[cfg(test)]
 mod tests {
-    use super::rainbow;
+    use super::{rainbow, viridis};
+
+    #[test]
+    fn viridis_runs_from_purple_through_teal_to_yellow_like_matplotlib() {
+        let close = |a: [f32; 3], b: [f32; 3]| a.iter().zip(b).all(|(x, y)| (x - y).abs() < 0.02);
+        // matplotlib's table at entries 0, 128 and 255.
+        assert!(close(viridis(0.0), [0.267_004, 0.004_874, 0.329_415]));
+        assert!(close(
+            viridis(128.0 / 255.0),
+            [0.127_568, 0.566_949, 0.550_556]
+        ));
+        assert!(close(viridis(1.0), [0.993_248, 0.906_157, 0.143_936]));
+        assert_eq!(viridis(2.0), viridis(1.0));
+        let wgsl = super::viridis_wgsl();
+        assert!(wgsl.contains("fn viridis(") && wgsl.contains("26.312435"));
+    }
 
     #[test]
     fn rainbow_runs_from_purple_through_green_to_red_like_matplotlib() {

@@ -100,6 +100,16 @@ pub enum EnsembleError {
         /// Pendulums in the ensemble.
         len: usize,
     },
+    /// A flip map's grid that does not hold the ensemble's pendulums.
+    #[error("a {columns} × {rows} flip map does not fit an ensemble of {len} pendulums")]
+    GridMismatch {
+        /// Cells across.
+        columns: u32,
+        /// Cells down.
+        rows: u32,
+        /// Pendulums in the ensemble.
+        len: usize,
+    },
     /// Copying the pendulums back from the GPU failed.
     #[error("reading the ensemble back from the GPU failed: {0}")]
     Readback(String),
@@ -272,6 +282,9 @@ struct KernelUniform {
     count: u32,
 }
 
+/// The WGSL `struct Pendulum`, [`GpuPendulum`]'s layout, for every shader that reads the buffer.
+pub const PENDULUM_WGSL: &str = include_str!("shaders/pendulum.wgsl");
+
 /// The kernel's source: its constants written from Rust's, then `ensemble.wgsl`.
 pub fn ensemble_shader_source() -> String {
     format!(
@@ -281,7 +294,8 @@ const FLIP_BISECTIONS: u32 = {FLIP_BISECTIONS}u;
 const PI_F32: f32 = {:?};
 ",
         std::f32::consts::PI
-    ) + include_str!("shaders/ensemble.wgsl")
+    ) + PENDULUM_WGSL
+        + include_str!("shaders/ensemble.wgsl")
 }
 
 /// Whether `device` can run the ensemble, as [`EnsembleError::NoCompute`] if not.

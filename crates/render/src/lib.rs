@@ -16,11 +16,12 @@
 //!   `scenario::seed_run`).
 //! - [`offscreen`]: render to memory, for tests, files and the page's exported pictures.
 //! - [`ensemble`]: many pendulums stepped in a compute shader (WebGPU and Vulkan, not WebGL2),
-//!   with each link's first flip time.
+//!   with each link's first flip time, and [`flipmap`]: those times drawn as a picture.
 
 pub mod colour;
 pub mod ensemble;
 pub mod error;
+pub mod flipmap;
 pub mod gpu;
 pub mod icon;
 pub mod offscreen;

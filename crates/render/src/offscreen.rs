@@ -100,6 +100,9 @@ pub struct Offscreen {
 }
 
 impl Offscreen {
+    /// The texture format of the pictures: 8-bit sRGB, straight RGBA bytes out.
+    pub const FORMAT: wgpu::TextureFormat = FORMAT;
+
     /// Any adapter the platform offers (lavapipe counts).
     pub async fn new() -> Result<Self, RenderError> {
         let instance = instance().await;
@@ -183,6 +186,26 @@ impl Offscreen {
         capsules: &[Capsule],
         trace: Option<&TraceRing>,
     ) -> PendingPicture {
+        self.scene_renderer.prepare_layers(
+            &self.device,
+            &self.queue,
+            viewport,
+            view,
+            capsules,
+            trace,
+        );
+        let renderer = &self.scene_renderer;
+        self.start_drawing(viewport, |encoder, target| renderer.encode(encoder, target))
+    }
+
+    /// Lets `draw` record into a new texture of `viewport`'s size (this picture format,
+    /// [`Self::FORMAT`]), and starts copying it back: any renderer's pictures, the flip map's
+    /// included.
+    pub fn start_drawing(
+        &self,
+        viewport: Viewport,
+        draw: impl FnOnce(&mut wgpu::CommandEncoder, &wgpu::TextureView),
+    ) -> PendingPicture {
         let (width, height) = (viewport.width_px.max(1), viewport.height_px.max(1));
         let texture = self.device.create_texture(&wgpu::TextureDescriptor {
             label: Some("offscreen"),
@@ -199,14 +222,6 @@ impl Offscreen {
             view_formats: &[],
         });
         let target = texture.create_view(&wgpu::TextureViewDescriptor::default());
-        self.scene_renderer.prepare_layers(
-            &self.device,
-            &self.queue,
-            viewport,
-            view,
-            capsules,
-            trace,
-        );
         let padded_row = (width * 4).div_ceil(ROW_ALIGNMENT) * ROW_ALIGNMENT;
         let readback = self.device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("readback"),
@@ -219,7 +234,7 @@ impl Offscreen {
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("offscreen"),
             });
-        self.scene_renderer.encode(&mut encoder, &target);
+        draw(&mut encoder, &target);
         encoder.copy_texture_to_buffer(
             texture.as_image_copy(),
             wgpu::TexelCopyBufferInfo {

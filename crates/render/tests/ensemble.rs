@@ -5,9 +5,12 @@ use std::f32::consts::PI;
 use std::time::Instant;
 use twolinks_core::integrate::rk4_step;
 use twolinks_core::{Model, Params, State};
+use twolinks_render::colour::viridis;
 use twolinks_render::ensemble::{
     EnsembleError, GpuEnsemble, GpuPendulum, ModelConstants, NO_FLIP, flip_in_step,
 };
+use twolinks_render::flipmap::FlipMapRenderer;
+use twolinks_render::gpu::Viewport;
 use twolinks_render::offscreen::Offscreen;
 
 /// The step of every run here, s: twice the page's real-time substep.
@@ -264,6 +267,82 @@ fn a_device_without_compute_is_refused_by_name() {
         error
             .to_string()
             .contains("compute shaders and storage buffers")
+    );
+}
+
+#[test]
+#[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // colour bytes
+fn the_flip_map_draws_each_pendulums_first_flip_in_viridis_and_black_where_none() {
+    let Some(offscreen) = offscreen() else { return };
+    let model = Model::new(Params::SEED).expect("seed is valid");
+    let side = 32;
+    let starts = grid(side);
+    let mut gpu = GpuEnsemble::new(
+        offscreen.device(),
+        offscreen.queue(),
+        &ModelConstants::of(&model),
+        &starts,
+    )
+    .expect("ensemble");
+    gpu.step(1500, DT_SECS).expect("steps");
+    let t_max_secs = 1.5;
+    let cells = u32::try_from(side).expect("small");
+    let map = FlipMapRenderer::new(
+        offscreen.device(),
+        Offscreen::FORMAT,
+        &gpu,
+        [cells, cells],
+        t_max_secs,
+    )
+    .expect("map");
+    let wrong = FlipMapRenderer::new(offscreen.device(), Offscreen::FORMAT, &gpu, [3, 5], 1.0);
+    assert!(matches!(wrong, Err(EnsembleError::GridMismatch { .. })));
+    // Two pixels per cell, so each cell's pixels are its own.
+    let viewport = Viewport {
+        width_px: 2 * cells,
+        height_px: 2 * cells,
+        device_pixel_ratio: 1.0,
+    };
+    map.prepare(offscreen.queue(), viewport);
+    let pixels = offscreen
+        .start_drawing(viewport, |encoder, target| map.encode(encoder, target))
+        .wait()
+        .expect("picture");
+    // Kept under target/ for a person to look at (best effort: the checks below are the test).
+    let mut ppm = format!("P6 {0} {0} 255\n", 2 * cells).into_bytes();
+    ppm.extend(pixels.chunks(4).flat_map(|p| [p[0], p[1], p[2]]));
+    let _ = std::fs::write(
+        std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("flip-map.ppm"),
+        ppm,
+    );
+    let pendulums = gpu.read_back().wait().expect("read back");
+    let (mut black, mut coloured) = (0, 0);
+    for (k, p) in pendulums.iter().enumerate() {
+        let (column, row) = (k % side, k / side);
+        let wanted = match p.first_flip_secs() {
+            Some(t) => {
+                coloured += 1;
+                viridis(t / t_max_secs).map(|c| (c * 255.0).round() as u8)
+            }
+            None => {
+                black += 1;
+                [0, 0, 0]
+            }
+        };
+        for (dx, dy) in [(0, 0), (1, 0), (0, 1), (1, 1)] {
+            let i = 4 * ((2 * row + dy) * 2 * side + 2 * column + dx);
+            let got = &pixels[i..i + 3];
+            assert!(
+                got.iter().zip(wanted).all(|(&g, w)| g.abs_diff(w) <= 2),
+                "cell ({column}, {row}), flip {:?} s: drawn {got:?}, viridis {wanted:?}",
+                p.flip_secs
+            );
+        }
+    }
+    eprintln!("flip map: {coloured} cells flipped, {black} black");
+    assert!(
+        coloured > 100 && black > 100,
+        "{coloured} flipped, {black} not"
     );
 }
 

@@ -1,17 +1,7 @@
 // Many pendulums of the seed model at once: one invocation per pendulum, fixed-step RK4 in f32
 // with the operations in the order of the core's `rk4_step::<f32>` on `Model::derivative::<f32>`,
-// and the first flip time of each link. WORKGROUP_SIZE, PI_F32 and FLIP_BISECTIONS are written
-// in front of this file by ensemble.rs.
-
-// One pendulum, 32 bytes (an array of these is the storage buffer).
-struct Pendulum {
-    // θa, θb (rad, from +x counter-clockwise, not wrapped), ωa, ωb (rad/s).
-    state: vec4<f32>,
-    // First flip time of link A and link B, s; negative while it has not flipped.
-    flip_secs: vec2<f32>,
-    // Whole turns (a multiple of 2π, rad) that make φ = (θ − θ_down) + offset start in (−π, π].
-    phi_offset_rad: vec2<f32>,
-};
+// and the first flip time of each link. WORKGROUP_SIZE, PI_F32, FLIP_BISECTIONS and the
+// Pendulum struct (pendulum.wgsl) are written in front of this file by ensemble.rs.
 
 // The model's constant groups (as model.rs computes them, in f64 then rounded), gravity and
 // the step; 64 bytes.

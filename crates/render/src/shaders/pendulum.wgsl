@@ -1,0 +1,11 @@
+// One pendulum of the ensemble, 32 bytes; the storage buffer is an array of these
+// (ensemble.rs documents the layout).
+struct Pendulum {
+    // θa, θb (rad, from +x counter-clockwise, not wrapped), ωa, ωb (rad/s).
+    state: vec4<f32>,
+    // First flip time of link A and link B, s; negative while it has not flipped.
+    flip_secs: vec2<f32>,
+    // Whole turns (a multiple of 2π, rad) that make φ = (θ − θ_down) + offset start in (−π, π].
+    phi_offset_rad: vec2<f32>,
+};
+
