@@ -27,7 +27,6 @@
 //! dispatch, `t_start` the ensemble's time rounded to f32. Gravity changed by
 //! [`GpuEnsemble::set_gravity`] moves `θ_down`; the offsets keep their start's turns.
 
-use crate::error::RenderError;
 use bytemuck::{Pod, Zeroable};
 use futures_channel::oneshot;
 use std::ops::Range;
@@ -113,12 +112,6 @@ pub enum EnsembleError {
     /// Copying the pendulums back from the GPU failed.
     #[error("reading the ensemble back from the GPU failed: {0}")]
     Readback(String),
-}
-
-impl From<EnsembleError> for RenderError {
-    fn from(error: EnsembleError) -> Self {
-        RenderError::Readback(error.to_string())
-    }
 }
 
 /// The model's constant groups, computed as `Model::new` computes them (f64; the kernel gets
