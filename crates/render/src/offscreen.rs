@@ -100,6 +100,9 @@ pub struct Offscreen {
 }
 
 impl Offscreen {
+    /// The texture format of the pictures: 8-bit sRGB, straight RGBA bytes out.
+    pub const FORMAT: wgpu::TextureFormat = FORMAT;
+
     /// Any adapter the platform offers (lavapipe counts).
     pub async fn new() -> Result<Self, RenderError> {
         let instance = instance().await;
@@ -129,6 +132,21 @@ impl Offscreen {
     /// The backend in use.
     pub fn backend(&self) -> wgpu::Backend {
         self.backend
+    }
+
+    /// Whether this device can run the compute ensemble (not on WebGL2).
+    pub fn supports_compute(&self) -> bool {
+        crate::surface::supports_compute(&self.device.limits())
+    }
+
+    /// The device, to share with other GPU work (the ensemble).
+    pub fn device(&self) -> &wgpu::Device {
+        &self.device
+    }
+
+    /// The device's queue.
+    pub fn queue(&self) -> &wgpu::Queue {
+        &self.queue
     }
 
     /// Draws `scene` at `viewport` and returns its pixels (native: blocks until done).
@@ -168,6 +186,26 @@ impl Offscreen {
         capsules: &[Capsule],
         trace: Option<&TraceRing>,
     ) -> PendingPicture {
+        self.scene_renderer.prepare_layers(
+            &self.device,
+            &self.queue,
+            viewport,
+            view,
+            capsules,
+            trace,
+        );
+        let renderer = &self.scene_renderer;
+        self.start_drawing(viewport, |encoder, target| renderer.encode(encoder, target))
+    }
+
+    /// Lets `draw` record into a new texture of `viewport`'s size (this picture format,
+    /// [`Self::FORMAT`]), and starts copying it back: any renderer's pictures, the flip map's
+    /// included.
+    pub fn start_drawing(
+        &self,
+        viewport: Viewport,
+        draw: impl FnOnce(&mut wgpu::CommandEncoder, &wgpu::TextureView),
+    ) -> PendingPicture {
         let (width, height) = (viewport.width_px.max(1), viewport.height_px.max(1));
         let texture = self.device.create_texture(&wgpu::TextureDescriptor {
             label: Some("offscreen"),
@@ -184,14 +222,6 @@ impl Offscreen {
             view_formats: &[],
         });
         let target = texture.create_view(&wgpu::TextureViewDescriptor::default());
-        self.scene_renderer.prepare_layers(
-            &self.device,
-            &self.queue,
-            viewport,
-            view,
-            capsules,
-            trace,
-        );
         let padded_row = (width * 4).div_ceil(ROW_ALIGNMENT) * ROW_ALIGNMENT;
         let readback = self.device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("readback"),
@@ -204,7 +234,7 @@ impl Offscreen {
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("offscreen"),
             });
-        self.scene_renderer.encode(&mut encoder, &target);
+        draw(&mut encoder, &target);
         encoder.copy_texture_to_buffer(
             texture.as_image_copy(),
             wgpu::TexelCopyBufferInfo {
