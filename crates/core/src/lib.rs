@@ -36,9 +36,11 @@
 //! ```
 
 pub mod energy;
+
 pub mod error;
 pub mod grab;
 pub mod integrate;
+pub mod lanes;
 pub mod model;
 pub mod params;
 pub mod realtime;

@@ -1,6 +1,11 @@
 //! The number type the right-hand side and the fixed-step integrators are generic over, so the
-//! same code steps one pendulum in `f64` or many at once in SIMD lanes (a later issue adds
-//! lane types). Monomorphised for `f64`, it costs nothing over plain `f64` code.
+//! same code steps one pendulum in `f64` or many at once in SIMD lanes (the lane types are in
+//! [`crate::lanes`]). Monomorphised for `f64`, it costs nothing over plain `f64` code.
+//!
+//! Lanes are moved in and out of a `Real` through slices of `f64` ([`Real::load`],
+//! [`Real::store`]) rather than a fixed-size array, so code generic over `Real` can gather
+//! from structure-of-arrays storage without knowing the width; [`Real::lt`] and
+//! [`Real::select`] give lane-wise branches without leaving the lanes.
 
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
@@ -32,6 +37,19 @@ pub trait Real:
     fn max_abs(self) -> f64;
     /// Whether every lane is finite.
     fn all_finite(self) -> bool;
+
+    /// How many numbers one value carries (1 for `f64` and `f32`).
+    const LANES: usize;
+    /// The lane-wise truth of a comparison.
+    type Mask: Copy;
+    /// The first [`Self::LANES`] values of `values` (the caller's slice is at least that long).
+    fn load(values: &[f64]) -> Self;
+    /// Writes the lanes into the first [`Self::LANES`] slots of `out`.
+    fn store(self, out: &mut [f64]);
+    /// `self < other`, lane-wise (false where either is NaN).
+    fn lt(self, other: Self) -> Self::Mask;
+    /// `if mask { a } else { b }`, lane-wise.
+    fn select(mask: Self::Mask, a: Self, b: Self) -> Self;
 }
 
 impl Real for f64 {
@@ -60,6 +78,24 @@ impl Real for f64 {
     fn all_finite(self) -> bool {
         self.is_finite()
     }
+    const LANES: usize = 1;
+    type Mask = bool;
+    #[inline(always)]
+    fn load(values: &[f64]) -> Self {
+        values[0]
+    }
+    #[inline(always)]
+    fn store(self, out: &mut [f64]) {
+        out[0] = self;
+    }
+    #[inline(always)]
+    fn lt(self, other: Self) -> bool {
+        self < other
+    }
+    #[inline(always)]
+    fn select(mask: bool, a: Self, b: Self) -> Self {
+        if mask { a } else { b }
+    }
 }
 
 impl Real for f32 {
@@ -84,6 +120,25 @@ impl Real for f32 {
     #[inline(always)]
     fn all_finite(self) -> bool {
         self.is_finite()
+    }
+    const LANES: usize = 1;
+    type Mask = bool;
+    #[inline(always)]
+    #[allow(clippy::cast_possible_truncation)] // as `splat`
+    fn load(values: &[f64]) -> Self {
+        values[0] as f32
+    }
+    #[inline(always)]
+    fn store(self, out: &mut [f64]) {
+        out[0] = f64::from(self);
+    }
+    #[inline(always)]
+    fn lt(self, other: Self) -> bool {
+        self < other
+    }
+    #[inline(always)]
+    fn select(mask: bool, a: Self, b: Self) -> Self {
+        if mask { a } else { b }
     }
 }
 

@@ -1,0 +1,303 @@
+//! Lane types: several pendulums stepped in lock-step through one [`Real`].
+//!
+//! - [`Lanes<N>`]: `N` values in a plain array, every operation a loop over the lanes that the
+//!   compiler auto-vectorises on native targets (SSE2/AVX/NEON).
+//! - [`F64x2`]: two lanes; wasm's `simd128` intrinsics when the build enables that feature
+//!   (`target_arch = "wasm32"`, `target_feature = "simd128"`), otherwise `Lanes<2>`.
+//! - [`F64x4`]: four lanes, `Lanes<4>`, the native default of [`crate::ensemble`].
+//!
+//! `sin_cos` goes through [`crate::trig::sin_cos_lanes`], the same kernel as the scalar path, so
+//! each lane computes exactly what `f64` would: lanes agree with scalar code to round-off.
+
+use crate::scalar::Real;
+use std::ops::{Add, Div, Mul, Neg, Sub};
+
+/// `N` `f64` lanes in an array; the portable lane type.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Lanes<const N: usize>(pub [f64; N]);
+
+/// Four `f64` lanes (portable; vectorised by the compiler).
+pub type F64x4 = Lanes<4>;
+
+#[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+/// Two `f64` lanes; `simd128` registers on wasm builds with that feature.
+pub type F64x2 = Lanes<2>;
+
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+pub use simd128::{F64x2, Mask2};
+
+impl<const N: usize> Lanes<N> {
+    /// The lanes from an array.
+    #[inline(always)]
+    pub fn from_array(values: [f64; N]) -> Self {
+        Self(values)
+    }
+
+    /// The lanes as an array.
+    #[inline(always)]
+    pub fn to_array(self) -> [f64; N] {
+        self.0
+    }
+}
+
+macro_rules! lanewise_op {
+    ($trait:ident, $method:ident, $op:tt) => {
+        impl<const N: usize> $trait for Lanes<N> {
+            type Output = Self;
+            #[inline(always)]
+            fn $method(self, other: Self) -> Self {
+                Self(std::array::from_fn(|i| self.0[i] $op other.0[i]))
+            }
+        }
+    };
+}
+
+lanewise_op!(Add, add, +);
+lanewise_op!(Sub, sub, -);
+lanewise_op!(Mul, mul, *);
+lanewise_op!(Div, div, /);
+
+impl<const N: usize> Neg for Lanes<N> {
+    type Output = Self;
+    #[inline(always)]
+    fn neg(self) -> Self {
+        Self(self.0.map(|x| -x))
+    }
+}
+
+impl<const N: usize> Real for Lanes<N> {
+    const EPSILON: f64 = f64::EPSILON;
+    const LANES: usize = N;
+    type Mask = [bool; N];
+
+    #[inline(always)]
+    fn splat(value: f64) -> Self {
+        Self([value; N])
+    }
+    #[inline(always)]
+    fn sin_cos(self) -> (Self, Self) {
+        let (sin, cos) = crate::trig::sin_cos_lanes(self.0);
+        (Self(sin), Self(cos))
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        Self(self.0.map(f64::abs))
+    }
+    #[inline(always)]
+    fn max_abs(self) -> f64 {
+        // `f64::max` skips a NaN operand.
+        self.0.iter().fold(0.0, |acc, x| acc.max(x.abs()))
+    }
+    #[inline(always)]
+    fn all_finite(self) -> bool {
+        self.0.iter().all(|x| x.is_finite())
+    }
+    #[inline(always)]
+    fn load(values: &[f64]) -> Self {
+        Self(std::array::from_fn(|i| values[i]))
+    }
+    #[inline(always)]
+    fn store(self, out: &mut [f64]) {
+        out[..N].copy_from_slice(&self.0);
+    }
+    #[inline(always)]
+    fn lt(self, other: Self) -> [bool; N] {
+        std::array::from_fn(|i| self.0[i] < other.0[i])
+    }
+    #[inline(always)]
+    fn select(mask: [bool; N], a: Self, b: Self) -> Self {
+        Self(std::array::from_fn(
+            |i| if mask[i] { a.0[i] } else { b.0[i] },
+        ))
+    }
+}
+
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+mod simd128 {
+    use crate::scalar::Real;
+    use core::arch::wasm32::{
+        f64x2, f64x2_abs, f64x2_add, f64x2_div, f64x2_extract_lane, f64x2_lt, f64x2_mul, f64x2_neg,
+        f64x2_splat, f64x2_sub, i64x2_all_true, v128, v128_bitselect,
+    };
+    use std::ops::{Add, Div, Mul, Neg, Sub};
+
+    /// Two `f64` lanes in one `simd128` register.
+    #[derive(Clone, Copy, Debug)]
+    pub struct F64x2(v128);
+
+    /// The lane-wise truth of an `F64x2` comparison: all ones or all zeros per lane.
+    #[derive(Clone, Copy, Debug)]
+    pub struct Mask2(v128);
+
+    impl F64x2 {
+        /// The lanes from an array.
+        #[inline(always)]
+        pub fn from_array(values: [f64; 2]) -> Self {
+            Self(f64x2(values[0], values[1]))
+        }
+
+        /// The lanes as an array.
+        #[inline(always)]
+        pub fn to_array(self) -> [f64; 2] {
+            [
+                f64x2_extract_lane::<0>(self.0),
+                f64x2_extract_lane::<1>(self.0),
+            ]
+        }
+    }
+
+    macro_rules! simd_op {
+        ($trait:ident, $method:ident, $intrinsic:ident) => {
+            impl $trait for F64x2 {
+                type Output = Self;
+                #[inline(always)]
+                fn $method(self, other: Self) -> Self {
+                    Self($intrinsic(self.0, other.0))
+                }
+            }
+        };
+    }
+
+    simd_op!(Add, add, f64x2_add);
+    simd_op!(Sub, sub, f64x2_sub);
+    simd_op!(Mul, mul, f64x2_mul);
+    simd_op!(Div, div, f64x2_div);
+
+    impl Neg for F64x2 {
+        type Output = Self;
+        #[inline(always)]
+        fn neg(self) -> Self {
+            Self(f64x2_neg(self.0))
+        }
+    }
+
+    impl Real for F64x2 {
+        const EPSILON: f64 = f64::EPSILON;
+        const LANES: usize = 2;
+        type Mask = Mask2;
+
+        #[inline(always)]
+        fn splat(value: f64) -> Self {
+            Self(f64x2_splat(value))
+        }
+        #[inline(always)]
+        fn sin_cos(self) -> (Self, Self) {
+            let (sin, cos) = crate::trig::sin_cos_lanes(self.to_array());
+            (Self::from_array(sin), Self::from_array(cos))
+        }
+        #[inline(always)]
+        fn sin_cos_pair(x: [Self; 2]) -> ([Self; 2], [Self; 2]) {
+            // Both angles of both pendulums through one four-lane kernel.
+            let ([a0, a1], [b0, b1]) = (x[0].to_array(), x[1].to_array());
+            let (s, c) = crate::trig::sin_cos_lanes([a0, a1, b0, b1]);
+            (
+                [
+                    Self::from_array([s[0], s[1]]),
+                    Self::from_array([s[2], s[3]]),
+                ],
+                [
+                    Self::from_array([c[0], c[1]]),
+                    Self::from_array([c[2], c[3]]),
+                ],
+            )
+        }
+        #[inline(always)]
+        fn abs(self) -> Self {
+            Self(f64x2_abs(self.0))
+        }
+        #[inline(always)]
+        fn max_abs(self) -> f64 {
+            let [a, b] = self.to_array();
+            a.abs().max(b.abs()).max(0.0)
+        }
+        #[inline(always)]
+        fn all_finite(self) -> bool {
+            // |x| < ∞ is false for NaN and ±∞ alike.
+            i64x2_all_true(f64x2_lt(f64x2_abs(self.0), f64x2_splat(f64::INFINITY)))
+        }
+        #[inline(always)]
+        fn load(values: &[f64]) -> Self {
+            Self(f64x2(values[0], values[1]))
+        }
+        #[inline(always)]
+        fn store(self, out: &mut [f64]) {
+            out[..2].copy_from_slice(&self.to_array());
+        }
+        #[inline(always)]
+        fn lt(self, other: Self) -> Mask2 {
+            Mask2(f64x2_lt(self.0, other.0))
+        }
+        #[inline(always)]
+        fn select(mask: Mask2, a: Self, b: Self) -> Self {
+            Self(v128_bitselect(a.0, b.0, mask.0))
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{F64x2, F64x4};
+    use crate::integrate::rk4_step;
+    use crate::scalar::Real;
+    use crate::{Model, Params, State};
+
+    #[test]
+    fn lanes_step_exactly_as_scalar() {
+        let model = Model::new(Params::SEED).expect("the seed's params are valid");
+        let starts: [State; 4] = [
+            [0.3, -1.2, 0.5, 2.0],
+            [2.9, 3.1, -4.0, 0.1],
+            [-1.0, 0.7, 0.0, 0.0],
+            [1.5, -2.5, 9.0, -7.0],
+        ];
+        let mut scalar = starts;
+        let mut x4: State<F64x4> =
+            std::array::from_fn(|k| F64x4::from_array(std::array::from_fn(|i| starts[i][k])));
+        let mut x2: State<F64x2> =
+            std::array::from_fn(|k| F64x2::from_array([starts[0][k], starts[1][k]]));
+        for _ in 0..2000 {
+            for x in &mut scalar {
+                rk4_step(&model, x, 1e-3);
+            }
+            rk4_step(&model, &mut x4, 1e-3);
+            rk4_step(&model, &mut x2, 1e-3);
+        }
+        for k in 0..4 {
+            let lanes4 = x4[k].to_array();
+            let lanes2 = x2[k].to_array();
+            for i in 0..4 {
+                assert!(
+                    (lanes4[i] - scalar[i][k]).abs() <= 1e-12,
+                    "lane {i}, component {k}"
+                );
+            }
+            for i in 0..2 {
+                assert!(
+                    (lanes2[i] - scalar[i][k]).abs() <= 1e-12,
+                    "lane {i}, component {k}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn compare_select_load_store() {
+        let a = F64x4::from_array([1.0, 5.0, f64::NAN, -2.0]);
+        let b = F64x4::splat(0.0);
+        assert_eq!(a.lt(b), [false, false, false, true]);
+        let chosen = F64x4::select(a.lt(b), b, a);
+        assert_eq!(chosen.to_array()[3], 0.0);
+        assert_eq!(chosen.to_array()[1], 5.0);
+        let mut out = [0.0; 5];
+        F64x4::load(&[1.0, 2.0, 3.0, 4.0, 9.0]).store(&mut out);
+        assert_eq!(out, [1.0, 2.0, 3.0, 4.0, 0.0]);
+        assert_eq!(a.max_abs(), 5.0);
+        assert!(!a.all_finite());
+        let two = F64x2::load(&[3.0, -4.0]);
+        assert_eq!(two.abs().max_abs(), 4.0);
+        assert_eq!(
+            F64x2::select(two.lt(F64x2::splat(0.0)), F64x2::splat(0.0), two).to_array(),
+            [3.0, 0.0]
+        );
+    }
+}
