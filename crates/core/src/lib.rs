@@ -11,6 +11,8 @@
 //!   DOP853 with dense output, and [`integrate::sample_trajectory`] that ties them to sample times.
 //! - [`realtime`]: the per-animation-frame stepper the browser calls, with its trace buffer,
 //!   and [`grab`]: a hand holding a point of the pendulum.
+//! - [`ensemble`]: many pendulums stepped together in SIMD lanes ([`lanes`]), each watched
+//!   for its first flip, with the energy bound that rules flips out.
 //! - [`scenario`]: the seed's icon run, the solver's own steps as its figure plots them.
 //!
 //! No web, rendering or wasm-bindgen code lives here; the crate builds and tests natively.
@@ -36,6 +38,7 @@
 //! ```
 
 pub mod energy;
+pub mod ensemble;
 
 pub mod error;
 pub mod grab;

@@ -1,0 +1,400 @@
+//! Many pendulums under one gravity, stepped together through SIMD lanes, each watched for the
+//! first time a link passes over its pivot (a "flip").
+//!
+//! States live in structure-of-arrays form (`θa`, `θb`, `ωa`, `ωb` each a `Vec<f64>`); a step
+//! gathers [`Real::LANES`] pendulums into one lane value, takes one RK4 step of `dt_secs`
+//! with [`rk4_step`], and scatters them back; a scalar `rk4_step::<f64>` takes the tail. Every
+//! lane computes exactly what the scalar step would.
+//!
+//! # Flips
+//!
+//! "Down" is the direction of the gravity in force, at angle `δ = atan2(g_y, g_x)`; a link's
+//! angle from down is `φ = θ − δ` (`θa` for link A, the absolute `θb` for link B). Each `φ` is
+//! followed continuously: it starts wrapped into (−π, π] and then moves with `θ`, which the
+//! integrator never wraps. A link flips when `|φ|` reaches π. The time within the step is found
+//! on the cubic Hermite interpolant of `θ` through `(θ, ω)` at both ends of the step (`ω = θ̇`),
+//! by bisection to round-off, so it is not rounded to the step.
+//!
+//! When gravity turns, `δ` is taken to turn the short way (by the change of direction wrapped
+//! into (−π, π]), and every `φ` shifts by minus that turn at once: `φ` stays continuous in the
+//! pendulum's motion and follows the direction of gravity continuously for turns under π. A
+//! shift that takes `|φ|` to π or beyond is a flip at the time of the change (link A is
+//! reported if both cross). Zero gravity has no direction: `δ` keeps its last value.
+
+mod bound;
+
+pub use bound::{can_flip, flip_energy_threshold};
+
+use crate::error::{ParamError, StateError};
+use crate::integrate::rk4_step;
+use crate::params::validate_state;
+use crate::scalar::Real;
+use crate::{Model, State};
+use glam::DVec2;
+use std::f64::consts::{PI, TAU};
+use thiserror::Error;
+
+/// The lane type [`Ensemble::step`] uses: two `simd128` lanes on wasm with that feature, four
+/// auto-vectorised lanes otherwise.
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+pub type NativeLanes = crate::lanes::F64x2;
+/// The lane type [`Ensemble::step`] uses: two `simd128` lanes on wasm with that feature, four
+/// auto-vectorised lanes otherwise.
+#[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+pub type NativeLanes = crate::lanes::F64x4;
+
+/// Widest lane type the gather buffers hold; wider types are stepped one pendulum at a time.
+const MAX_LANES: usize = 16;
+/// Bisection halvings of the step when locating a flip: past `f64` resolution of a step.
+const FLIP_BISECTIONS: u32 = 64;
+
+/// One of the two links.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Link {
+    /// Link A, about the fixed pivot O.
+    A,
+    /// Link B, about the pivot p.
+    B,
+}
+
+/// The first flip of one pendulum.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Flip {
+    /// When `|φ|` of the link reached π, s from the ensemble's start.
+    pub time_secs: f64,
+    /// Which link flipped first.
+    pub link: Link,
+}
+
+/// What an ensemble refuses.
+#[derive(Clone, Copy, Debug, PartialEq, Error)]
+pub enum EnsembleError {
+    /// The time step is not a finite number > 0.
+    #[error("dt_secs must be a finite number > 0 (got {0})")]
+    TimeStep(f64),
+    /// A start state has a non-finite component.
+    #[error("start {index}: {error}")]
+    State {
+        /// Which start, from 0.
+        index: usize,
+        /// The component and its value.
+        error: StateError,
+    },
+    /// A gravity component is not finite.
+    #[error(transparent)]
+    Gravity(#[from] ParamError),
+    /// Gravity changed after [`Ensemble::retire_unreachable`], whose proof assumed it constant.
+    #[error("gravity cannot change after pendulums were retired by the energy bound")]
+    GravityAfterEnergyRetire,
+}
+
+/// N pendulums under one model, stepped together by fixed-step RK4, with their first flips.
+#[derive(Clone, Debug)]
+pub struct Ensemble {
+    model: Model,
+    dt_secs: f64,
+    t_secs: f64,
+    theta_a: Vec<f64>,
+    theta_b: Vec<f64>,
+    omega_a: Vec<f64>,
+    omega_b: Vec<f64>,
+    /// `φ = θ − down_rad + offset`: the offsets put each start's `φ` in (−π, π].
+    offset_a: Vec<f64>,
+    offset_b: Vec<f64>,
+    /// δ, followed continuously across gravity changes.
+    down_rad: f64,
+    flips: Vec<Option<Flip>>,
+    /// Indices of the pendulums still stepped, in increasing order.
+    live: Vec<usize>,
+    energy_retired: bool,
+}
+
+/// `x` wrapped into (−π, π].
+fn wrap_pi(x: f64) -> f64 {
+    let r = x - TAU * ((x + PI) / TAU).floor();
+    if r <= -PI { r + TAU } else { r }
+}
+
+/// The direction of gravity, or `None` for zero gravity.
+fn down_angle(gravity: DVec2) -> Option<f64> {
+    (gravity != DVec2::ZERO).then(|| gravity.y.atan2(gravity.x))
+}
+
+/// Where within a step of `h_secs` the Hermite interpolant of `θ` takes `φ` to ±π, as a
+/// fraction of the step, given `φ = θ + shift`; `None` when `|φ|` stays below π at the end.
+fn flip_fraction(theta: [f64; 2], omega: [f64; 2], shift: f64, h_secs: f64) -> Option<f64> {
+    let (phi_0, phi_1) = (theta[0] + shift, theta[1] + shift);
+    if phi_1.abs() < PI {
+        return None;
+    }
+    if phi_0.abs() >= PI {
+        return Some(0.0);
+    }
+    let target = PI.copysign(phi_1);
+    let gap = |s: f64| {
+        let (s2, s3) = (s * s, s * s * s);
+        let h00 = 2.0 * s3 - 3.0 * s2 + 1.0;
+        let h10 = s3 - 2.0 * s2 + s;
+        let h01 = -2.0 * s3 + 3.0 * s2;
+        let h11 = s3 - s2;
+        h00 * theta[0] + h10 * h_secs * omega[0] + h01 * theta[1] + h11 * h_secs * omega[1] + shift
+            - target
+    };
+    // gap(0) and gap(1) have opposite signs (or gap(1) = 0): bisect the bracket.
+    let (mut lo, mut hi) = (0.0, 1.0);
+    let lo_sign = gap(0.0) < 0.0;
+    for _ in 0..FLIP_BISECTIONS {
+        let mid = 0.5 * (lo + hi);
+        if (gap(mid) < 0.0) == lo_sign {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Some(0.5 * (lo + hi))
+}
+
+impl Ensemble {
+    /// Starts every state in `starts` at t = 0 under `model`, to be stepped by `dt_secs`.
+    pub fn new(model: Model, starts: &[State], dt_secs: f64) -> Result<Self, EnsembleError> {
+        if !(dt_secs.is_finite() && dt_secs > 0.0) {
+            return Err(EnsembleError::TimeStep(dt_secs));
+        }
+        for (index, start) in starts.iter().enumerate() {
+            validate_state(start).map_err(|error| EnsembleError::State { index, error })?;
+        }
+        let down_rad = down_angle(model.params().gravity()).unwrap_or(-0.5 * PI);
+        let offset = |theta: f64| wrap_pi(theta - down_rad) - (theta - down_rad);
+        Ok(Self {
+            model,
+            dt_secs,
+            t_secs: 0.0,
+            theta_a: starts.iter().map(|x| x[0]).collect(),
+            theta_b: starts.iter().map(|x| x[1]).collect(),
+            omega_a: starts.iter().map(|x| x[2]).collect(),
+            omega_b: starts.iter().map(|x| x[3]).collect(),
+            offset_a: starts.iter().map(|x| offset(x[0])).collect(),
+            offset_b: starts.iter().map(|x| offset(x[1])).collect(),
+            down_rad,
+            flips: vec![None; starts.len()],
+            live: (0..starts.len()).collect(),
+            energy_retired: false,
+        })
+    }
+
+    /// Number of pendulums.
+    pub fn len(&self) -> usize {
+        self.theta_a.len()
+    }
+
+    /// Whether the ensemble has no pendulums.
+    pub fn is_empty(&self) -> bool {
+        self.theta_a.is_empty()
+    }
+
+    /// The model, with the gravity in force.
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    /// Time stepped so far, s.
+    pub fn t_secs(&self) -> f64 {
+        self.t_secs
+    }
+
+    /// The fixed step, s.
+    pub fn dt_secs(&self) -> f64 {
+        self.dt_secs
+    }
+
+    /// θa of every pendulum, rad.
+    pub fn theta_a(&self) -> &[f64] {
+        &self.theta_a
+    }
+
+    /// θb of every pendulum, rad.
+    pub fn theta_b(&self) -> &[f64] {
+        &self.theta_b
+    }
+
+    /// ωa of every pendulum, rad/s.
+    pub fn omega_a(&self) -> &[f64] {
+        &self.omega_a
+    }
+
+    /// ωb of every pendulum, rad/s.
+    pub fn omega_b(&self) -> &[f64] {
+        &self.omega_b
+    }
+
+    /// Pendulum `index`'s state `(θa, θb, ωa, ωb)`, or `None` past the end.
+    pub fn state(&self, index: usize) -> Option<State> {
+        (index < self.len()).then(|| {
+            [
+                self.theta_a[index],
+                self.theta_b[index],
+                self.omega_a[index],
+                self.omega_b[index],
+            ]
+        })
+    }
+
+    /// Pendulum `index`'s unwrapped angles from down `(φa, φb)`, rad, or `None` past the end.
+    pub fn phi(&self, index: usize) -> Option<[f64; 2]> {
+        (index < self.len()).then(|| {
+            [
+                self.theta_a[index] - self.down_rad + self.offset_a[index],
+                self.theta_b[index] - self.down_rad + self.offset_b[index],
+            ]
+        })
+    }
+
+    /// The first flip of every pendulum, `None` where none has happened.
+    pub fn flips(&self) -> &[Option<Flip>] {
+        &self.flips
+    }
+
+    /// Indices of the pendulums still stepped (all, until one of the `retire_*` calls).
+    pub fn live(&self) -> &[usize] {
+        &self.live
+    }
+
+    /// Stops stepping the pendulums that have flipped: their states stay as they were at the
+    /// end of the step that found the flip, and the rest step on faster.
+    pub fn retire_flipped(&mut self) {
+        let flips = &self.flips;
+        self.live.retain(|&i| flips[i].is_none());
+    }
+
+    /// Stops stepping the pendulums the energy bound proves can never flip ([`can_flip`]).
+    /// The proof needs constant gravity, so [`Self::set_gravity`] is refused afterwards.
+    pub fn retire_unreachable(&mut self) {
+        let before = self.live.len();
+        let live = std::mem::take(&mut self.live);
+        self.live = live
+            .into_iter()
+            .filter(|&i| self.flips[i].is_some() || can_flip(&self.model, &self.state_unchecked(i)))
+            .collect();
+        self.energy_retired |= self.live.len() < before;
+    }
+
+    fn state_unchecked(&self, i: usize) -> State {
+        [
+            self.theta_a[i],
+            self.theta_b[i],
+            self.omega_a[i],
+            self.omega_b[i],
+        ]
+    }
+
+    /// Replaces gravity for the steps to come, m/s². States are unchanged; the angles from down
+    /// shift as the module describes, and a shift that brings a link over is a flip now.
+    pub fn set_gravity(&mut self, gravity: DVec2) -> Result<(), EnsembleError> {
+        if self.energy_retired && gravity != self.model.params().gravity() {
+            return Err(EnsembleError::GravityAfterEnergyRetire);
+        }
+        self.model.set_gravity(gravity)?;
+        if let Some(down) = down_angle(gravity) {
+            self.down_rad += wrap_pi(down - self.down_rad);
+        }
+        for &i in &self.live {
+            if self.flips[i].is_some() {
+                continue;
+            }
+            let phi_a = self.theta_a[i] - self.down_rad + self.offset_a[i];
+            let phi_b = self.theta_b[i] - self.down_rad + self.offset_b[i];
+            let link = if phi_a.abs() >= PI {
+                Some(Link::A)
+            } else if phi_b.abs() >= PI {
+                Some(Link::B)
+            } else {
+                None
+            };
+            self.flips[i] = link.map(|link| Flip {
+                time_secs: self.t_secs,
+                link,
+            });
+        }
+        Ok(())
+    }
+
+    /// One RK4 step of `dt_secs` for every live pendulum, [`NativeLanes`] at a time.
+    pub fn step(&mut self) {
+        self.step_lanes::<NativeLanes>();
+    }
+
+    /// [`Self::step`] through the lane type `L` (any [`Real`]; `f64` steps one at a time).
+    pub fn step_lanes<L: Real>(&mut self) {
+        let live = std::mem::take(&mut self.live);
+        let width = L::LANES;
+        let lane_count = if width <= MAX_LANES { width } else { 1 };
+        let mut chunks = live.chunks_exact(lane_count);
+        for chunk in &mut chunks {
+            if lane_count == 1 {
+                self.step_one(chunk[0]);
+                continue;
+            }
+            let mut old = [[0.0; MAX_LANES]; 4];
+            for (lane, &i) in chunk.iter().enumerate() {
+                old[0][lane] = self.theta_a[i];
+                old[1][lane] = self.theta_b[i];
+                old[2][lane] = self.omega_a[i];
+                old[3][lane] = self.omega_b[i];
+            }
+            let mut x: State<L> = std::array::from_fn(|k| L::load(&old[k]));
+            rk4_step(&self.model, &mut x, self.dt_secs);
+            let mut new = [[0.0; MAX_LANES]; 4];
+            for k in 0..4 {
+                x[k].store(&mut new[k]);
+            }
+            for (lane, &i) in chunk.iter().enumerate() {
+                let before = [old[0][lane], old[1][lane], old[2][lane], old[3][lane]];
+                let after = [new[0][lane], new[1][lane], new[2][lane], new[3][lane]];
+                self.finish_step(i, &before, &after);
+            }
+        }
+        for &i in chunks.remainder() {
+            self.step_one(i);
+        }
+        self.live = live;
+        self.t_secs += self.dt_secs;
+    }
+
+    /// The scalar step of pendulum `i`.
+    fn step_one(&mut self, i: usize) {
+        let before = self.state_unchecked(i);
+        let mut after = before;
+        rk4_step::<f64>(&self.model, &mut after, self.dt_secs);
+        self.finish_step(i, &before, &after);
+    }
+
+    /// Stores the stepped state of pendulum `i` and looks for its first flip in the step.
+    fn finish_step(&mut self, i: usize, before: &State, after: &State) {
+        self.theta_a[i] = after[0];
+        self.theta_b[i] = after[1];
+        self.omega_a[i] = after[2];
+        self.omega_b[i] = after[3];
+        if self.flips[i].is_some() {
+            return;
+        }
+        let h = self.dt_secs;
+        let shift_a = self.offset_a[i] - self.down_rad;
+        let shift_b = self.offset_b[i] - self.down_rad;
+        let flip_a = flip_fraction([before[0], after[0]], [before[2], after[2]], shift_a, h);
+        let flip_b = flip_fraction([before[1], after[1]], [before[3], after[3]], shift_b, h);
+        let (fraction, link) = match (flip_a, flip_b) {
+            (None, None) => return,
+            (Some(a), None) => (a, Link::A),
+            (None, Some(b)) => (b, Link::B),
+            (Some(a), Some(b)) if a <= b => (a, Link::A),
+            (Some(_), Some(b)) => (b, Link::B),
+        };
+        self.flips[i] = Some(Flip {
+            time_secs: self.t_secs + fraction * h,
+            link,
+        });
+    }
+}
+
+#[cfg(test)]
+mod tests;
