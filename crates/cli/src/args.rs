@@ -8,6 +8,7 @@
 use crate::CliError;
 use crate::bench::BenchArgs;
 use crate::icon::IconArgs;
+use crate::map::MapArgs;
 use crate::simulate::SimulateArgs;
 use clap::error::{ContextKind, ContextValue, ErrorKind};
 use clap::{Args, Parser, Subcommand};
@@ -53,6 +54,17 @@ pub enum Command {
     Icon(IconArgs),
     /// Measure the core on this machine and print the figures
     Bench(BenchArgs),
+    /// Map the first flip time over a grid of starts at rest, θa₀ by θb₀
+    ///
+    /// Column i starts at θa₀ = -π + (i + ½)·2π/N, row j at θb₀ = -π + (j + ½)·2π/N. RK4 at
+    /// 1 ms; a flip is a link passing over its pivot. CSV: i,j,theta_a0,theta_b0,flip_time (s,
+    /// empty when none within T). PNG: flip time on viridis, black for none, θb₀ up.
+    /// `--tile I,J,K` computes one tile of K×K (CSV); `--join TILE.csv...` stitches them.
+    #[command(
+        verbatim_doc_comment,
+        override_usage = "twolinks map --size N [OPTIONS] --out FILE\n       twolinks map --join TILE.csv... --out FILE"
+    )]
+    Map(MapArgs),
 }
 
 /// What the command line asked for.
@@ -224,6 +236,11 @@ fn parse_state(text: &str) -> Result<State, CliError> {
     }
     validate_state(&state).map_err(|error| CliError::new("--state", error))?;
     Ok(state)
+}
+
+/// `--params FILE.json` when given, else the seed's constants.
+pub fn read_params_or_seed(path: Option<&str>) -> Result<Params, CliError> {
+    path.map_or(Ok(Params::SEED), read_params)
 }
 
 fn read_params(path: &str) -> Result<Params, CliError> {

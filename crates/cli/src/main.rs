@@ -5,6 +5,9 @@
 //!                   [--method dop853|dopri5|rk4|gl4] [--rtol R] [--atol A] [--dt H]
 //!                   [--samples N] [--format csv|json]
 //! twolinks icon [--params FILE.json] [--state θa,θb,ωa,ωb] [--duration T] [--size PX] --out FILE.png
+//! twolinks map --size N [--duration T] [--params FILE.json] [--gravity GX,GY]
+//!              [--format png|csv] [--tile I,J,K] --out FILE
+//! twolinks map --join TILE.csv... [--format png|csv] --out FILE
 //! twolinks bench [--quick] [--seed-pipeline-secs S --seed-pipeline-error E]
 //! ```
 //! `twolinks <COMMAND> --help` explains each flag (the parsing is clap's, in `args`). Bad
@@ -13,6 +16,7 @@
 mod args;
 mod bench;
 mod icon;
+mod map;
 mod output;
 mod simulate;
 
@@ -54,6 +58,9 @@ fn main() -> ExitCode {
             Ok(())
         }),
         Parsed::Run(Command::Bench(args)) => bench::run(&args),
+        Parsed::Run(Command::Map(args)) => args.run().map(|summary| {
+            write_stdout(&format!("{summary}\n"));
+        }),
     });
     match result {
         Ok(()) => ExitCode::SUCCESS,
