@@ -4,7 +4,7 @@
 # rustc-web toolchain where rustup has no wasm32 standard library (scripts/setup.sh):
 #   webgpu  wgpu's WebGPU backend only: no wgpu-core and no naga (the browser compiles WGSL)
 #   webgl2  wgpu's WebGL2 backend: wgpu-core and naga translate the WGSL to GLSL in the page
-# The page loads one of them (web/src/loader.ts). Warnings in the bindings fail the build.
+# The page loads one of them (web/src/wasm/loader.ts). Warnings in the bindings fail the build.
 # Usage: build-wasm.sh [webgpu|webgl2]...   (both by default)
 set -euo pipefail
 cd "$(dirname "$0")/.."
