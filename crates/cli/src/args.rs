@@ -216,6 +216,23 @@ pub fn positive_or(flag: &str, text: Option<&str>, default: f64) -> Result<f64, 
     text.map_or(Ok(default), |text| positive(flag, text))
 }
 
+/// A duration flag: positive, `default_secs` when absent, and at most `max_secs`.
+pub fn duration_or(
+    flag: &str,
+    text: Option<&str>,
+    default_secs: f64,
+    max_secs: f64,
+) -> Result<f64, CliError> {
+    let duration_secs = positive_or(flag, text, default_secs)?;
+    if duration_secs > max_secs {
+        return Err(CliError::new(
+            flag,
+            format!("must be at most {max_secs} s (got {duration_secs})"),
+        ));
+    }
+    Ok(duration_secs)
+}
+
 fn parse_state(text: &str) -> Result<State, CliError> {
     let parts: Vec<&str> = text.split(',').collect();
     if parts.len() != 4 {

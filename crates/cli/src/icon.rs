@@ -5,7 +5,7 @@
 //! `t_eval`, so the markers sit at the solver's steps. The page's icon view draws the same.
 
 use crate::CliError;
-use crate::args::{ScenarioArgs, positive_or};
+use crate::args::{ScenarioArgs, duration_or};
 use clap::Args;
 use clap::builder::{OsStringValueParser, TypedValueParser};
 use std::path::PathBuf;
@@ -54,17 +54,12 @@ impl IconArgs {
     pub fn check(&self) -> Result<IconRun, CliError> {
         let params = self.scenario.params()?;
         let state = self.scenario.state()?;
-        let duration_secs = positive_or(
+        let duration_secs = duration_or(
             "--duration",
             self.duration_secs.as_deref(),
             SEED_DURATION_SECS,
+            ICON_MAX_DURATION_SECS,
         )?;
-        if duration_secs > ICON_MAX_DURATION_SECS {
-            return Err(CliError::new(
-                "--duration",
-                format!("must be at most {ICON_MAX_DURATION_SECS} s (got {duration_secs})"),
-            ));
-        }
         let side_px = match self.size_px.as_deref() {
             None => DEFAULT_SIZE_PX,
             Some(text) => text

@@ -1,7 +1,7 @@
 //! `twolinks simulate`: its flags, checked before anything runs.
 
 use crate::CliError;
-use crate::args::{ScenarioArgs, positive_or};
+use crate::args::{ScenarioArgs, duration_or, positive_or};
 use crate::output::{Format, Sample};
 use clap::Args;
 use twolinks_core::integrate::{
@@ -71,17 +71,12 @@ impl SimulateArgs {
     pub fn check(&self) -> Result<SimulateRun, CliError> {
         let params = self.scenario.params()?;
         let state = self.scenario.state()?;
-        let duration_secs = positive_or(
+        let duration_secs = duration_or(
             "--duration",
             self.duration_secs.as_deref(),
             SEED_DURATION_SECS,
+            MAX_DURATION_SECS,
         )?;
-        if duration_secs > MAX_DURATION_SECS {
-            return Err(CliError::new(
-                "--duration",
-                format!("must be at most {MAX_DURATION_SECS:e} s (got {duration_secs:e})"),
-            ));
-        }
         let method = match self.method.as_deref() {
             None => Method::Dop853,
             Some(name) => Method::from_name(name).ok_or_else(|| {
