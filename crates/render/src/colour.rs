@@ -3,12 +3,7 @@
 /// An sRGB colour with straight alpha, components in 0..=1.
 pub type Rgba = [f32; 4];
 
-/// The rainbow map's constants: red `|RED_SLOPE·u + RED_OFFSET|`, green `sin(GREEN_RATE·u)`,
-/// blue `cos(BLUE_RATE·u)`, each clamped to 0..=1. The shader's copy is generated from these.
-const RAINBOW_RED_SLOPE: f32 = 2.0;
-const RAINBOW_RED_OFFSET: f32 = -0.5;
-const RAINBOW_GREEN_RATE_RAD: f32 = std::f32::consts::PI;
-const RAINBOW_BLUE_RATE_RAD: f32 = std::f32::consts::FRAC_PI_2;
+include!("colour_maps.rs");
 
 /// matplotlib's `rainbow` map, which the seed's trace uses (`cmap='rainbow'`): purple at 0,
 /// through blue, cyan, green and yellow, to red at 1. The shader's `rainbow` is
@@ -23,40 +18,11 @@ pub fn rainbow(x: f32) -> [f32; 3] {
     .map(|c| c.clamp(0.0, 1.0))
 }
 
-/// The WGSL `fn rainbow(x: f32) -> vec3<f32>`, the same map as [`rainbow`] with its
-/// constants written out (`{:?}` prints an `f32` exactly, so the shader gets the same ones).
-pub fn rainbow_wgsl() -> String {
-    format!(
-        "// Generated from colour.rs: matplotlib's 'rainbow' colour map (the seed's cmap).
-const RAINBOW_RED_SLOPE: f32 = {RAINBOW_RED_SLOPE:?};
-const RAINBOW_RED_OFFSET: f32 = {RAINBOW_RED_OFFSET:?};
-const RAINBOW_GREEN_RATE_RAD: f32 = {RAINBOW_GREEN_RATE_RAD:?};
-const RAINBOW_BLUE_RATE_RAD: f32 = {RAINBOW_BLUE_RATE_RAD:?};
-
-fn rainbow(x: f32) -> vec3<f32> {{
-    let u = clamp(x, 0.0, 1.0);
-    let c = vec3<f32>(
-        abs(RAINBOW_RED_SLOPE * u + RAINBOW_RED_OFFSET),
-        sin(RAINBOW_GREEN_RATE_RAD * u),
-        cos(RAINBOW_BLUE_RATE_RAD * u),
-    );
-    return clamp(c, vec3<f32>(0.0), vec3<f32>(1.0));
-}}
-"
-    )
+/// The WGSL `fn rainbow(x: f32) -> vec3<f32>`, the same map as [`rainbow`], written by
+/// build.rs from the same constants (`{:?}` prints an `f32` exactly).
+pub fn rainbow_wgsl() -> &'static str {
+    include_str!(concat!(env!("OUT_DIR"), "/rainbow.wgsl"))
 }
-
-/// Horner coefficients `c₀…c₆` (per sRGB channel) of Matt Zucker's public-domain degree-6 fit
-/// of matplotlib's `viridis`, within about one 8-bit step of the table everywhere.
-const VIRIDIS_COEFFS: [[f32; 3]; 7] = [
-    [0.277_727_33, 0.005_407_344_5, 0.334_099_8],
-    [0.105_093_04, 1.404_613_5, 1.384_590_1],
-    [-0.330_861_83, 0.214_847_56, 0.095_095_165],
-    [-4.634_230_6, -5.799_101, -19.332_441],
-    [6.228_27, 14.179_933, 56.690_55],
-    [4.776_385, -13.745_145, -65.353_035],
-    [-5.435_456, 4.645_852_6, 26.312_435],
-];
 
 /// matplotlib's `viridis`, perceptually uniform (dark purple at 0, through blue and green, to
 /// yellow at 1), sRGB; the flip-time map's colours. The shader's `viridis` is [`viridis_wgsl`].
@@ -71,30 +37,10 @@ pub fn viridis(x: f32) -> [f32; 3] {
     })
 }
 
-/// The WGSL `fn viridis(x: f32) -> vec3<f32>`, the same polynomial as [`viridis`] with its
-/// coefficients written out.
-pub fn viridis_wgsl() -> String {
-    let rows: Vec<String> = VIRIDIS_COEFFS
-        .iter()
-        .map(|[r, g, b]| format!("    vec3<f32>({r:?}, {g:?}, {b:?}),"))
-        .collect();
-    format!(
-        "// Generated from colour.rs: matplotlib's 'viridis' as a degree-6 polynomial.
-const VIRIDIS_COEFFS = array<vec3<f32>, 7>(
-{}
-);
-
-fn viridis(x: f32) -> vec3<f32> {{
-    let u = clamp(x, 0.0, 1.0);
-    var c = vec3<f32>(0.0);
-    for (var i = 6; i >= 0; i--) {{
-        c = c * u + VIRIDIS_COEFFS[i];
-    }}
-    return clamp(c, vec3<f32>(0.0), vec3<f32>(1.0));
-}}
-",
-        rows.join("\n")
-    )
+/// The WGSL `fn viridis(x: f32) -> vec3<f32>`, the same polynomial as [`viridis`], written by
+/// build.rs from the same coefficients.
+pub fn viridis_wgsl() -> &'static str {
+    include_str!(concat!(env!("OUT_DIR"), "/viridis.wgsl"))
 }
 
 /// Link A, the inner link: pale steel.

@@ -174,5 +174,10 @@ impl FlipMapRenderer {
 
 /// The map's shader: viridis written from the Rust one, the pendulum struct, `flipmap.wgsl`.
 pub fn flip_map_shader_source() -> String {
-    crate::colour::viridis_wgsl() + PENDULUM_WGSL + include_str!("shaders/flipmap.wgsl")
+    [
+        crate::colour::viridis_wgsl(),
+        PENDULUM_WGSL,
+        include_str!("shaders/flipmap.wgsl"),
+    ]
+    .concat()
 }

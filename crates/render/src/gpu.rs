@@ -392,5 +392,9 @@ fn write_trace_points(
 
 /// The scene shader: the rainbow map written from the Rust one, then `scene.wgsl`.
 pub fn scene_shader_source() -> String {
-    crate::colour::rainbow_wgsl() + include_str!("shaders/scene.wgsl")
+    [
+        crate::colour::rainbow_wgsl(),
+        include_str!("shaders/scene.wgsl"),
+    ]
+    .concat()
 }

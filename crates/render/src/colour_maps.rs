@@ -1,0 +1,27 @@
+// The colour maps' constants: the one definition, read by colour.rs and by build.rs, which
+// writes the shaders' copies of the maps from them (so the wasm needs no float formatting).
+
+// The rainbow map: red `|RED_SLOPE·u + RED_OFFSET|`, green `sin(GREEN_RATE·u)`, blue
+// `cos(BLUE_RATE·u)`, each clamped to 0..=1.
+
+/// The rainbow's red: `|RED_SLOPE·u + RED_OFFSET|`.
+pub const RAINBOW_RED_SLOPE: f32 = 2.0;
+/// The rainbow's red offset.
+pub const RAINBOW_RED_OFFSET: f32 = -0.5;
+/// The rainbow's green: `sin(GREEN_RATE·u)`.
+pub const RAINBOW_GREEN_RATE_RAD: f32 = std::f32::consts::PI;
+/// The rainbow's blue: `cos(BLUE_RATE·u)`.
+pub const RAINBOW_BLUE_RATE_RAD: f32 = std::f32::consts::FRAC_PI_2;
+
+/// Horner coefficients `c₀…c₆` (per sRGB channel) of Matt Zucker's public-domain degree-6 fit
+/// of matplotlib's `viridis`, within about one 8-bit step of the table everywhere.
+pub const VIRIDIS_COEFFS: [[f32; 3]; 7] = [
+    [0.277_727_33, 0.005_407_344_5, 0.334_099_8],
+    [0.105_093_04, 1.404_613_5, 1.384_590_1],
+    [-0.330_861_83, 0.214_847_56, 0.095_095_165],
+    [-4.634_230_6, -5.799_101, -19.332_441],
+    [6.228_27, 14.179_933, 56.690_55],
+    [4.776_385, -13.745_145, -65.353_035],
+    [-5.435_456, 4.645_852_6, 26.312_435],
+];
+
