@@ -375,3 +375,90 @@ fn throughput() {
         starts.len()
     );
 }
+
+/// The first flip of each start of `starts` (f64) by the core's ensemble, the CPU map's stepper.
+fn core_first_flips(model: &Model, starts: &[State], steps: u32) -> Vec<Option<f64>> {
+    let mut ensemble =
+        twolinks_core::ensemble::Ensemble::new(*model, starts, DT_SECS).expect("ensemble");
+    for _ in 0..steps {
+        ensemble.step();
+    }
+    ensemble
+        .flips()
+        .iter()
+        .map(|flip| flip.map(|f| f.time_secs))
+        .collect()
+}
+
+#[test]
+#[allow(clippy::cast_possible_truncation)] // the kernel's f32 starts
+fn gpu_first_flips_match_the_cores_f64_map_where_the_flip_is_robust() {
+    let Some(offscreen) = offscreen() else { return };
+    let model = Model::new(Params::SEED).expect("seed is valid");
+    let side = 16;
+    let steps = 2000; // 2 s
+    // The map's grid in f64 (the CLI's), and the same starts in f32 for the kernel.
+    let at = |i: usize| {
+        #[allow(clippy::cast_precision_loss)] // small grid indices
+        let (i, n) = (i as f64, side as f64);
+        -std::f64::consts::PI + 2.0 * std::f64::consts::PI * (i + 0.5) / n
+    };
+    let starts: Vec<State> = (0..side * side)
+        .map(|k| [at(k % side), at(k / side), 0.0, 0.0])
+        .collect();
+    let starts_f32: Vec<State<f32>> = starts.iter().map(|x| x.map(|v| v as f32)).collect();
+    let mut gpu = GpuEnsemble::new(
+        offscreen.device(),
+        offscreen.queue(),
+        &ModelConstants::of(&model),
+        &starts_f32,
+    )
+    .expect("ensemble");
+    gpu.step(steps, DT_SECS).expect("steps");
+    let read = gpu.read_back().wait().expect("read back");
+
+    let cpu = core_first_flips(&model, &starts, steps);
+    // Robust: nudging the start by ±1e-5 rad (far above f32's rounding of it) moves the first
+    // flip by less than a step, or leaves it absent.
+    let nudged: Vec<Vec<Option<f64>>> = [1e-5, -1e-5]
+        .iter()
+        .map(|d| {
+            let moved: Vec<State> = starts
+                .iter()
+                .map(|x| [x[0] + d, x[1] + d, 0.0, 0.0])
+                .collect();
+            core_first_flips(&model, &moved, steps)
+        })
+        .collect();
+    let same = |a: Option<f64>, b: Option<f64>, tolerance_secs: f64| match (a, b) {
+        (None, None) => true,
+        (Some(a), Some(b)) => (a - b).abs() <= tolerance_secs,
+        _ => false,
+    };
+    let (mut robust, mut robust_flips) = (0, 0);
+    let mut worst_gap_secs: f64 = 0.0;
+    for (k, (g, c)) in read.iter().zip(&cpu).enumerate() {
+        if !nudged.iter().all(|n| same(n[k], *c, DT_SECS)) {
+            continue;
+        }
+        robust += 1;
+        let gpu_first = g.first_flip_secs().map(f64::from);
+        // Half a step: a flip time rounded to the step, not located within it, would fail.
+        assert!(
+            same(gpu_first, *c, 0.5 * DT_SECS),
+            "start {:?}: GPU's first flip {gpu_first:?} s, the core's {c:?} s",
+            starts[k]
+        );
+        if let (Some(g), Some(c)) = (gpu_first, c) {
+            robust_flips += 1;
+            worst_gap_secs = worst_gap_secs.max((g - c).abs());
+        }
+    }
+    eprintln!(
+        "GPU (f32) against the core's map (f64): {robust} of {} starts robust, {robust_flips} of \
+         them flip; worst gap {worst_gap_secs:e} s",
+        starts.len()
+    );
+    assert!(robust > starts.len() / 2, "only {robust} robust starts");
+    assert!(robust_flips >= 20, "only {robust_flips} robust starts flip");
+}
