@@ -18,6 +18,13 @@ cargo build --release --quiet -p twolinks-cli
 python3 -m pytest -q -p no:cacheprovider tests/reference
 echo "== production build (wasm, tsc, vite)"
 bash scripts/build-web.sh
+echo "== one boundary: only web/src/wasm/ imports the generated bindings; the tests type-check"
+outside=$(grep -rl --include='*.ts' 'crates/wasm/pkg' web/src | grep -v '^web/src/wasm/' || true)
+if [ -n "$outside" ]; then
+  printf 'these import the generated bindings directly (use web/src/wasm/ instead):\n%s\n' "$outside" >&2
+  exit 1
+fi
+npx tsc -p tests/e2e/tsconfig.json
 echo "== browser tests (Playwright: webgpu and webgl2 projects)"
 CI=1 npx playwright test
 echo "== browser tests on WebKit and Firefox (W3C WebDriver: tests/engines)"
