@@ -201,16 +201,13 @@ impl RealtimeStepper {
                         });
                     (hand_j, damping_j)
                 }
-                None if model.damping() != JointDamping::default() => {
+                // Undamped, the power is exactly 0: one path for both keeps the wasm small.
+                None => {
                     let (_, [damping_j]) =
                         method.step_with_quadrature(model, &mut self.state, h, |y| {
                             [model.damping_power(y)]
                         });
                     (0.0, damping_j)
-                }
-                None => {
-                    method.step(model, &mut self.state, h);
-                    (0.0, 0.0)
                 }
             };
             self.secs_since_hand_moved += h;
