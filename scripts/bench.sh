@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Benchmarks on this machine, in one run: Criterion benches of the core, `twolinks bench`
 # (step costs, the seed scenario per method with its angle error, energy drift over 1 h
-# simulated), the seed notebook's own pipeline timed beside them, with the ratios, and the
+# simulated, pendulum-steps per second of the map's ensemble by scalar step, lanes and GPU
+# kernel), the seed notebook's own pipeline timed beside them, with the ratios, and the
 # browser benchmark (sizes, per-frame costs, WASM against TypeScript RK4, first frame) in
 # headless Chromium on both backends.
 # Each part writes its figures into its dated block of docs/BENCHMARKS.md (`bench` here,

@@ -1,6 +1,9 @@
 //! `twolinks bench`: the core's figures on this machine, for a person to read. Criterion
 //! (`cargo bench -p twolinks-core`) gives the statistically careful versions of the first
-//! lines; this command adds the accuracy and energy-drift figures that need long runs.
+//! lines; this command adds the accuracy and energy-drift figures that need long runs, and the
+//! ensemble's pendulum-steps per second by path (scalar, lanes, GPU kernel).
+
+mod ensemble;
 
 use crate::CliError;
 use clap::Args;
@@ -104,7 +107,8 @@ struct SeedPipeline {
 #[derive(Args)]
 #[command(args_override_self = true)]
 pub struct BenchArgs {
-    /// Short runs: 20,000 steps instead of 1,000,000, 60 s of drift instead of an hour
+    /// Short runs: 20,000 steps instead of 1,000,000, 60 s of drift instead of an hour,
+    /// 4,096 pendulums for 0.3 s instead of 16,384 for 1 s
     #[arg(long)]
     quick: bool,
     /// The seed pipeline's time for the seed scenario, s (with --seed-pipeline-error)
@@ -165,6 +169,8 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
     } else {
         (1_000_000, 9, 3600.0)
     };
+    // Pixels along the map's side, and the least time each ensemble figure is measured over.
+    let (ensemble_side, ensemble_min_secs) = if quick { (64, 0.3) } else { (128, 1.0) };
 
     println!(
         "twolinks bench: the seed's model on this machine{}",
@@ -296,5 +302,5 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
             cpu_per_sim * 1e3
         );
     }
-    Ok(())
+    ensemble::run(&model, ensemble_side, ensemble_min_secs)
 }

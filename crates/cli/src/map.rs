@@ -75,7 +75,7 @@ struct Pixel {
 }
 
 /// The start angle of grid index `k` of `n`, rad.
-fn grid_angle(k: usize, n: usize) -> f64 {
+pub(crate) fn grid_angle(k: usize, n: usize) -> f64 {
     #[allow(clippy::cast_precision_loss)] // k, n ≤ 4096
     let (k, n) = (k as f64, n as f64);
     -PI + (k + 0.5) * 2.0 * PI / n

@@ -461,7 +461,15 @@ fn help_mentions_both_commands() {
 
 #[test]
 fn quick_bench_prints_its_figures() {
-    let stdout = twolinks_ok(&["bench", "--quick"]);
+    // The GPU figure opens a native adapter; lavapipe prints a harmless XDG_RUNTIME_DIR line.
+    let output = twolinks(&["bench", "--quick"]);
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(0), "stderr:\n{stderr}");
+    assert!(
+        stderr.lines().all(|line| line.contains("XDG_RUNTIME_DIR")),
+        "nothing on stderr but lavapipe's line:\n{stderr}"
+    );
+    let stdout = String::from_utf8(output.stdout).expect("stdout is UTF-8");
     assert!(
         stdout.lines().any(|line| line.contains("rk4 step")),
         "a line with `rk4 step`:\n{stdout}"
@@ -470,6 +478,19 @@ fn quick_bench_prints_its_figures() {
         stdout.lines().any(|line| line.contains("drift")),
         "a line with `drift`:\n{stdout}"
     );
+    for path in [
+        "scalar rk4_step::<f64>",
+        "ensemble f64 lanes",
+        "ensemble F64x2 lanes",
+        "ensemble F64x4 lanes",
+        "gpu kernel f32",
+    ] {
+        assert!(
+            stdout.lines().any(|line| line.contains(path)
+                && (line.contains("pendulum-steps/s") || line.contains("skipped: "))),
+            "a figure (or a reason to skip) for `{path}`:\n{stdout}"
+        );
+    }
 }
 
 #[test]

@@ -96,6 +96,8 @@ pub struct Offscreen {
     device: wgpu::Device,
     queue: wgpu::Queue,
     backend: wgpu::Backend,
+    /// The adapter [`Offscreen::new`] picked; `None` on a shared device.
+    adapter_info: Option<wgpu::AdapterInfo>,
     scene_renderer: SceneRenderer,
 }
 
@@ -114,7 +116,12 @@ impl Offscreen {
                 source,
             })?;
         let (device, queue) = request_device(&adapter, "twolinks offscreen").await?;
-        Ok(Self::sharing(device, queue, adapter.get_info().backend))
+        let info = adapter.get_info();
+        let backend = info.backend;
+        Ok(Self {
+            adapter_info: Some(info),
+            ..Self::sharing(device, queue, backend)
+        })
     }
 
     /// Pictures on an existing device (the canvas renderer's, so the browser needs no second
@@ -125,6 +132,7 @@ impl Offscreen {
             device,
             queue,
             backend,
+            adapter_info: None,
             scene_renderer,
         }
     }
@@ -132,6 +140,12 @@ impl Offscreen {
     /// The backend in use.
     pub fn backend(&self) -> wgpu::Backend {
         self.backend
+    }
+
+    /// The adapter's name, driver and kind, where this offscreen requested its own device
+    /// (which GPU, or lavapipe, a benchmark ran on).
+    pub fn adapter_info(&self) -> Option<&wgpu::AdapterInfo> {
+        self.adapter_info.as_ref()
     }
 
     /// Whether this device can run the compute ensemble (not on WebGL2).
