@@ -108,7 +108,7 @@ struct SeedPipeline {
 #[command(args_override_self = true)]
 pub struct BenchArgs {
     /// Short runs: 20,000 steps instead of 1,000,000, 60 s of drift instead of an hour,
-    /// 4,096 pendulums for 0.3 s instead of 16,384 for 1 s
+    /// 4,096 pendulums in runs of 0.3 s instead of 16,384 in runs of 1 s
     #[arg(long)]
     quick: bool,
     /// The seed pipeline's time for the seed scenario, s (with --seed-pipeline-error)
@@ -169,8 +169,9 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
     } else {
         (1_000_000, 9, 3600.0)
     };
-    // Pixels along the map's side, and the least time each ensemble figure is measured over.
-    let (ensemble_side, ensemble_min_secs) = if quick { (64, 0.3) } else { (128, 1.0) };
+    // The ensemble: pixels along the map's side, the least time of a timed run, and runs.
+    let (ensemble_side, ensemble_min_secs, ensemble_repeats) =
+        if quick { (64, 0.3, 3) } else { (128, 1.0, 5) };
 
     println!(
         "twolinks bench: the seed's model on this machine{}",
@@ -302,5 +303,5 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
             cpu_per_sim * 1e3
         );
     }
-    ensemble::run(&model, ensemble_side, ensemble_min_secs)
+    ensemble::run(&model, ensemble_side, ensemble_min_secs, ensemble_repeats)
 }

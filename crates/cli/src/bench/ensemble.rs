@@ -31,23 +31,36 @@ fn map_starts(side: usize) -> Vec<State> {
         .collect()
 }
 
-/// Runs `run(steps)` with steps growing until one run lasts `min_secs`; that run's steps per
-/// second. The calibrating runs also warm the caches and the GPU.
-fn steps_per_sec<E>(min_secs: f64, mut run: impl FnMut(u32) -> Result<(), E>) -> Result<f64, E> {
-    let mut steps = 4_u32;
-    loop {
+/// Runs `run(steps)` with steps growing until one run lasts `min_secs`, then `repeats − 1`
+/// more runs of as many steps; the median run's steps per second (the machine is shared).
+/// The calibrating runs also warm the caches and the GPU.
+fn steps_per_sec<E>(
+    min_secs: f64,
+    repeats: usize,
+    mut run: impl FnMut(u32) -> Result<(), E>,
+) -> Result<f64, E> {
+    let mut timed = |steps: u32| -> Result<f64, E> {
         let start = Instant::now();
         run(steps)?;
-        let secs = start.elapsed().as_secs_f64();
+        Ok(start.elapsed().as_secs_f64())
+    };
+    let mut steps = 4_u32;
+    let mut rates = loop {
+        let secs = timed(steps)?;
         if secs >= min_secs {
-            return Ok(f64::from(steps) / secs);
+            break vec![f64::from(steps) / secs];
         }
-        // A quarter over the estimate, so the next run is most likely the last.
+        // A quarter over the estimate, so the next run is most likely long enough.
         let grow = (1.25 * min_secs / secs.max(1e-9)).ceil().clamp(2.0, 1000.0);
         #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // within 2..=1000
         let grow = grow as u32;
         steps = steps.saturating_mul(grow);
+    };
+    for _ in 1..repeats {
+        rates.push(f64::from(steps) / timed(steps)?);
     }
+    rates.sort_by(f64::total_cmp);
+    Ok(rates[rates.len() / 2])
 }
 
 /// Largest gap between two lists of states, over every component; infinite where a value is
@@ -74,7 +87,7 @@ fn ensemble_figure<L: Real>(
     model: &Model,
     starts: &[State],
     reference: &[State],
-    min_secs: f64,
+    (min_secs, repeats): (f64, usize),
     scalar_per_sec: f64,
 ) -> Result<(), CliError> {
     let mut ensemble =
@@ -103,7 +116,7 @@ fn ensemble_figure<L: Real>(
             ),
         ));
     }
-    let per_sec = steps_per_sec(min_secs, |steps| {
+    let per_sec = steps_per_sec(min_secs, repeats, |steps| {
         for _ in 0..steps {
             step(&mut ensemble);
         }
@@ -127,7 +140,7 @@ fn gpu_figure(
     model: &Model,
     starts: &[State],
     reference: &[State],
-    min_secs: f64,
+    (min_secs, repeats): (f64, usize),
 ) -> Result<(f64, f64, String), String> {
     let offscreen =
         pollster::block_on(Offscreen::new()).map_err(|e| format!("no adapter ({e})"))?;
@@ -166,7 +179,7 @@ fn gpu_figure(
         ));
     }
     // The read-back waits for the GPU, so each timed run ends with its steps done.
-    let per_sec = steps_per_sec(min_secs, |steps| {
+    let per_sec = steps_per_sec(min_secs, repeats, |steps| {
         gpu.step(steps, DT_SECS)?;
         gpu.read_back().wait().map(|_| ())
     })
@@ -175,25 +188,29 @@ fn gpu_figure(
     Ok((per_sec * starts.len() as f64, gap, adapter))
 }
 
-/// Measures and prints the section: `side × side` pendulums, each figure from a run of at
-/// least `min_secs`.
-pub fn run(model: &Model, side: usize, min_secs: f64) -> Result<(), CliError> {
+/// One scalar step of every pendulum, one pendulum at a time.
+fn scalar_step_all(model: &Model, states: &mut [State]) {
+    for x in states {
+        rk4_step::<f64>(model, x, DT_SECS);
+    }
+}
+
+/// Measures and prints the section: `side × side` pendulums, each figure the median of
+/// `repeats` runs of at least `min_secs`.
+pub fn run(model: &Model, side: usize, min_secs: f64, repeats: usize) -> Result<(), CliError> {
+    let timing = (min_secs, repeats);
     let starts = map_starts(side);
     println!(
         "ensemble: {} starts at rest over [-π, π]² ({side}x{side}, as twolinks map builds them), rk4 h = 1 ms, each path checked against the scalar one after {CHECK_STEPS} steps:",
         starts.len()
     );
     let mut scalar = starts.clone();
-    let step_all = |states: &mut [State]| {
-        for x in states.iter_mut() {
-            rk4_step::<f64>(model, x, DT_SECS);
-        }
-    };
+    let step_all = |states: &mut [State]| scalar_step_all(model, states);
     for _ in 0..CHECK_STEPS {
         step_all(&mut scalar);
     }
     let reference = scalar.clone();
-    let scalar_per_sec = steps_per_sec(min_secs, |steps| {
+    let scalar_per_sec = steps_per_sec(min_secs, repeats, |steps| {
         for _ in 0..steps {
             step_all(black_box(&mut scalar));
         }
@@ -209,12 +226,12 @@ pub fn run(model: &Model, side: usize, min_secs: f64) -> Result<(), CliError> {
     );
     let (starts, reference) = (starts.as_slice(), reference.as_slice());
     let name = "ensemble f64 lanes, 1 thread";
-    ensemble_figure::<f64>(name, model, starts, reference, min_secs, scalar_per_sec)?;
+    ensemble_figure::<f64>(name, model, starts, reference, timing, scalar_per_sec)?;
     let name = "ensemble F64x2 lanes, 1 thread";
-    ensemble_figure::<F64x2>(name, model, starts, reference, min_secs, scalar_per_sec)?;
+    ensemble_figure::<F64x2>(name, model, starts, reference, timing, scalar_per_sec)?;
     let name = "ensemble F64x4 lanes, 1 thread";
-    ensemble_figure::<F64x4>(name, model, starts, reference, min_secs, scalar_per_sec)?;
-    match gpu_figure(model, starts, reference, min_secs) {
+    ensemble_figure::<F64x4>(name, model, starts, reference, timing, scalar_per_sec)?;
+    match gpu_figure(model, starts, reference, timing) {
         Ok((per_sec, gap, adapter)) => {
             figure_line(
                 "gpu kernel f32",
