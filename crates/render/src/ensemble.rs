@@ -27,8 +27,8 @@
 //! dispatch, `t_start` the ensemble's time rounded to f32. Gravity changed by
 //! [`GpuEnsemble::set_gravity`] moves `θ_down`; the offsets keep their start's turns.
 
+use crate::readback::Readback;
 use bytemuck::{Pod, Zeroable};
-use futures_channel::oneshot;
 use std::ops::Range;
 use thiserror::Error;
 use twolinks_core::{Model, State};
@@ -569,18 +569,8 @@ impl GpuEnsemble {
             });
         encoder.copy_buffer_to_buffer(&self.pendulums, offset, &readback, 0, size);
         self.queue.submit([encoder.finish()]);
-        let (sender, mapped) = oneshot::channel();
-        readback
-            .slice(..)
-            .map_async(wgpu::MapMode::Read, move |result| {
-                // A dropped receiver means nobody wants the pendulums any more.
-                let _ = sender.send(result);
-            });
         Ok(PendingPendulums {
-            #[cfg(not(target_arch = "wasm32"))]
-            device: self.device.clone(),
-            readback,
-            mapped,
+            readback: Readback::start(&self.device, readback),
         })
     }
 }
@@ -594,47 +584,28 @@ fn check_gravity(gravity_mps2: [f64; 2]) -> Result<(), EnsembleError> {
     Ok(())
 }
 
-type MapResult = Result<(), wgpu::BufferAsyncError>;
-
 /// Pendulums being copied back from the GPU.
 pub struct PendingPendulums {
-    /// Polled while waiting natively; the browser drives the map itself.
-    #[cfg(not(target_arch = "wasm32"))]
-    device: wgpu::Device,
-    readback: wgpu::Buffer,
-    mapped: oneshot::Receiver<MapResult>,
+    readback: Readback,
 }
 
 impl PendingPendulums {
     /// The pendulums once the copy is done (the browser: the map resolves on its own).
     /// Natively nothing drives the map while this waits: use [`Self::wait`].
     pub async fn pendulums(self) -> Result<Vec<GpuPendulum>, EnsembleError> {
-        match self.mapped.await {
-            Ok(result) => result.map_err(|e| EnsembleError::Readback(e.to_string()))?,
-            Err(oneshot::Canceled) => {
-                return Err(EnsembleError::Readback(
-                    "the copy was dropped by the GPU".into(),
-                ));
-            }
-        }
-        Self::copy_out(&self.readback)
+        let buffer = self
+            .readback
+            .mapped()
+            .await
+            .map_err(EnsembleError::Readback)?;
+        Self::copy_out(&buffer)
     }
 
     /// Blocks until the copy is done (native only: the browser cannot block).
     #[cfg(not(target_arch = "wasm32"))]
-    pub fn wait(mut self) -> Result<Vec<GpuPendulum>, EnsembleError> {
-        self.device
-            .poll(wgpu::PollType::wait_indefinitely())
-            .map_err(|e| EnsembleError::Readback(e.to_string()))?;
-        match self.mapped.try_recv() {
-            Ok(Some(result)) => result.map_err(|e| EnsembleError::Readback(e.to_string()))?,
-            Ok(None) | Err(oneshot::Canceled) => {
-                return Err(EnsembleError::Readback(
-                    "the GPU finished without mapping the copy".into(),
-                ));
-            }
-        }
-        Self::copy_out(&self.readback)
+    pub fn wait(self) -> Result<Vec<GpuPendulum>, EnsembleError> {
+        let buffer = self.readback.wait().map_err(EnsembleError::Readback)?;
+        Self::copy_out(&buffer)
     }
 
     fn copy_out(readback: &wgpu::Buffer) -> Result<Vec<GpuPendulum>, EnsembleError> {

@@ -25,6 +25,7 @@ pub mod flipmap;
 pub mod gpu;
 pub mod icon;
 pub mod offscreen;
+mod readback;
 pub mod scene;
 pub mod surface;
 pub mod view;

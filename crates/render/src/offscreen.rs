@@ -9,12 +9,12 @@
 
 use crate::error::RenderError;
 use crate::gpu::{SceneRenderer, Viewport};
+use crate::readback::Readback;
 use crate::scene::Capsule;
 #[cfg(not(target_arch = "wasm32"))]
 use crate::scene::Scene;
 use crate::surface::{built_backends_name, instance, request_device};
 use crate::view::View;
-use futures_channel::oneshot;
 use twolinks_core::trace::TraceRing;
 
 /// The texture format of offscreen pictures: 8-bit sRGB, straight RGBA bytes out.
@@ -22,15 +22,9 @@ const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
 /// Row pitch the GPU copies with.
 const ROW_ALIGNMENT: u32 = wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
 
-type MapResult = Result<(), wgpu::BufferAsyncError>;
-
 /// A picture submitted to the GPU and being copied back.
 pub struct PendingPicture {
-    /// Polled while waiting natively; the browser drives the map itself.
-    #[cfg(not(target_arch = "wasm32"))]
-    device: wgpu::Device,
-    readback: wgpu::Buffer,
-    mapped: oneshot::Receiver<MapResult>,
+    readback: Readback,
     width_px: u32,
     padded_row_bytes: u32,
 }
@@ -41,33 +35,19 @@ impl PendingPicture {
     /// submit (WebGL2, which the canvas's frames provide; in a hidden tab it waits for them).
     /// Natively nothing drives the map while this waits: use [`Self::wait`].
     pub async fn pixels(self) -> Result<Vec<u8>, RenderError> {
-        let mapped = self.mapped;
-        match mapped.await {
-            Ok(result) => result.map_err(|e| RenderError::Readback(e.to_string()))?,
-            Err(oneshot::Canceled) => {
-                return Err(RenderError::Readback(
-                    "the copy was dropped by the GPU".into(),
-                ));
-            }
-        }
-        Self::unpad(&self.readback, self.width_px, self.padded_row_bytes)
+        let buffer = self
+            .readback
+            .mapped()
+            .await
+            .map_err(RenderError::Readback)?;
+        Self::unpad(&buffer, self.width_px, self.padded_row_bytes)
     }
 
     /// Blocks until the copy is done (native only: the browser cannot block).
     #[cfg(not(target_arch = "wasm32"))]
-    pub fn wait(mut self) -> Result<Vec<u8>, RenderError> {
-        self.device
-            .poll(wgpu::PollType::wait_indefinitely())
-            .map_err(|e| RenderError::Readback(e.to_string()))?;
-        match self.mapped.try_recv() {
-            Ok(Some(result)) => result.map_err(|e| RenderError::Readback(e.to_string()))?,
-            Ok(None) | Err(oneshot::Canceled) => {
-                return Err(RenderError::Readback(
-                    "the GPU finished without mapping the copy".into(),
-                ));
-            }
-        }
-        Self::unpad(&self.readback, self.width_px, self.padded_row_bytes)
+    pub fn wait(self) -> Result<Vec<u8>, RenderError> {
+        let buffer = self.readback.wait().map_err(RenderError::Readback)?;
+        Self::unpad(&buffer, self.width_px, self.padded_row_bytes)
     }
 
     fn unpad(
@@ -266,18 +246,8 @@ impl Offscreen {
             },
         );
         self.queue.submit([encoder.finish()]);
-        let (sender, mapped) = oneshot::channel();
-        readback
-            .slice(..)
-            .map_async(wgpu::MapMode::Read, move |result| {
-                // A dropped receiver means nobody wants the picture any more.
-                let _ = sender.send(result);
-            });
         PendingPicture {
-            #[cfg(not(target_arch = "wasm32"))]
-            device: self.device.clone(),
-            readback,
-            mapped,
+            readback: Readback::start(&self.device, readback),
             width_px: width,
             padded_row_bytes: padded_row,
         }
