@@ -233,7 +233,7 @@ export class FrameLoop {
   private steerGravity(): void {
     const { session } = this.parts;
     const gravity = session.gravity();
-    const applied = session.pendulum.snapshot().gravity;
+    const applied = session.pendulum.gravity();
     if (applied.x !== gravity.x || applied.y !== gravity.y) session.pendulum.setGravity(gravity);
   }
 

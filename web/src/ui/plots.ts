@@ -104,9 +104,9 @@ class Column {
   readonly data = new Float64Array(CAPACITY * 2);
 }
 
-/** The link constants and damping, to notice an edit (gravity is left out: it is accounted for as work). */
-function linkKey(pendulum: Pendulum, snapshot: PendulumSnapshot): string {
-  return `${Object.values(pendulum.linkParams()).join(',')}|${snapshot.damping.cA},${snapshot.damping.cB}`;
+/** The link constants, to tell an edit of them from a jump of the state (both restart the ledger). */
+function linkKey(pendulum: Pendulum): string {
+  return Object.values(pendulum.linkParams()).join(',');
 }
 
 export class Plots {
@@ -213,17 +213,18 @@ export class Plots {
     const tSecs = snapshot.tSecs;
     if (sim !== this.paramsSim) {
       this.paramsSim = sim;
-      this.linkParams = linkKey(sim, snapshot);
+      this.linkParams = linkKey(sim);
       this.clear();
     }
     if (this.end > this.begin && tSecs < this.t.data[this.end - 1]!) this.clear();
     const energy = snapshot.energy;
-    const links = linkKey(sim, snapshot);
+    // The constants are read only when the ledger restarted: only an edit of them or a jump does that.
     if (this.ledgerStartJ !== null && energy.initialJ !== this.ledgerStartJ) {
+      const links = linkKey(sim);
       this.restart = { reason: links !== this.linkParams ? 'params' : 'jump', untilMs: nowMs + NOTE_MS };
+      this.linkParams = links;
     }
     this.ledgerStartJ = energy.initialJ;
-    this.linkParams = links;
 
     if (this.end === 0 || tSecs > this.t.data[this.end - 1]!) this.push(snapshot);
 

@@ -65,7 +65,7 @@ export function constants(): Constants {
 }
 
 /** The index of each of `names` in a Rust layout; throws naming the one Rust does not give. */
-export function layoutIndices<const K extends string>(layout: readonly string[], names: readonly K[]): Record<K, number> {
+function layoutIndices<const K extends string>(layout: readonly string[], names: readonly K[]): Record<K, number> {
   const out = {} as Record<K, number>;
   for (const name of names) {
     const index = layout.indexOf(name);
@@ -73,4 +73,20 @@ export function layoutIndices<const K extends string>(layout: readonly string[],
     out[name] = index;
   }
   return out;
+}
+
+/**
+ * Where each of `names` sits in the layout `layoutOf` picks from the loaded build's constants:
+ * looked up once per build, then read from the cache (the per-frame arrays use it every frame).
+ */
+export function layoutReader<const K extends string>(
+  layoutOf: (c: Constants) => readonly string[],
+  names: readonly K[],
+): () => Record<K, number> {
+  let cached: { readonly layout: readonly string[]; readonly at: Record<K, number> } | null = null;
+  return () => {
+    const layout = layoutOf(constants());
+    if (cached?.layout !== layout) cached = { layout, at: layoutIndices(layout, names) };
+    return cached.at;
+  };
 }

@@ -4,7 +4,7 @@
 // input throws an Error naming the field, and nothing changes.
 import type { GrabTarget, Simulation as RawSimulation } from '../../../crates/wasm/pkg/webgpu/twolinks_wasm.js';
 import type { Vec2 } from '../gravity';
-import { constants, layoutIndices, type LinkParams, type ParamsObject, type StartState } from './constants';
+import { layoutReader, type LinkParams, type ParamsObject, type StartState } from './constants';
 import { bindings } from './loader';
 
 export type { GrabTarget };
@@ -89,13 +89,11 @@ const SNAPSHOT_NAMES = [
 ] as const;
 type SnapshotName = (typeof SNAPSHOT_NAMES)[number];
 
-let indices: { readonly layout: readonly string[]; readonly at: Record<SnapshotName, number> } | null = null;
+/** Where each named number sits in the build's snapshot. */
+const snapshotIndices = layoutReader((c) => c.snapshotFields, SNAPSHOT_NAMES);
 
-/** Where each named number sits in the build's snapshot (looked up once per build). */
-function snapshotIndices(): Record<SnapshotName, number> {
-  const layout = constants().snapshotFields;
-  if (indices?.layout !== layout) indices = { layout, at: layoutIndices(layout, SNAPSHOT_NAMES) };
-  return indices.at;
+function gravityOf(params: ParamsObject): Vec2 {
+  return { x: params.g_x, y: params.g_y };
 }
 
 function energies(get: (name: SnapshotName) => number): Energies {
@@ -122,6 +120,8 @@ export function rawSimulation(pendulum: Pendulum): RawSimulation {
 
 export class Pendulum {
   private readonly raw: RawSimulation;
+  /** The gravity last handed to the simulation (the loop compares it every frame). */
+  private appliedGravity: Vec2;
 
   /** A pendulum with `params` (the seed's for missing keys) at `start`, t = 0, undamped. */
   constructor(params: Partial<ParamsObject>, start: StartState) {
@@ -133,6 +133,7 @@ export class Pendulum {
       start.omegaBRadps,
     );
     raws.set(this, this.raw);
+    this.appliedGravity = gravityOf(this.raw.params());
   }
 
   /** Advances one animation frame of simulated time, s; returns the sub-steps taken. */
@@ -179,11 +180,18 @@ export class Pendulum {
   /** Replaces the keys given; state, time and trace go on. */
   setParams(params: Partial<ParamsObject>): void {
     this.raw.setParams(params);
+    if ('g_x' in params || 'g_y' in params) this.appliedGravity = gravityOf(this.raw.params());
   }
 
   /** m/s², y up; effective from the next sub-step. */
   setGravity(gravity: Vec2): void {
     this.raw.setGravity(gravity.x, gravity.y);
+    this.appliedGravity = { x: gravity.x, y: gravity.y };
+  }
+
+  /** The gravity in use, m/s² (y up), without a snapshot. */
+  gravity(): Vec2 {
+    return this.appliedGravity;
   }
 
   setDamping(damping: Damping): void {

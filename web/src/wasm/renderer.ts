@@ -2,7 +2,7 @@
 // generated `Renderer` (WebGPU or WebGL2, whichever build is loaded).
 import type { Backend, Renderer as RawRenderer } from '../../../crates/wasm/pkg/webgpu/twolinks_wasm.js';
 import type { Vec2 } from '../gravity';
-import { constants, layoutIndices } from './constants';
+import { layoutReader } from './constants';
 import { bindings } from './loader';
 import { rawSimulation, type Pendulum } from './pendulum';
 
@@ -21,7 +21,8 @@ export interface CanvasSize {
   readonly devicePixelRatio: number;
 }
 
-const FRAMING_NAMES = ['origin_x_css', 'origin_y_css', 'px_per_m_css'] as const;
+/** Where each named number sits in the build's framing. */
+const framingIndices = layoutReader((c) => c.framingFields, ['origin_x_css', 'origin_y_css', 'px_per_m_css']);
 
 export class Renderer {
   private constructor(private readonly raw: RawRenderer) {}
@@ -47,7 +48,7 @@ export class Renderer {
 
   framing(): Framing {
     const v = this.raw.framing();
-    const at = layoutIndices(constants().framingFields, FRAMING_NAMES);
+    const at = framingIndices();
     return {
       originCss: { x: v[at.origin_x_css] ?? Number.NaN, y: v[at.origin_y_css] ?? Number.NaN },
       pxPerMCss: v[at.px_per_m_css] ?? Number.NaN,
