@@ -11,10 +11,10 @@ use clap::builder::{OsStringValueParser, TypedValueParser};
 use indicatif::ProgressBar;
 use rayon::prelude::*;
 use std::collections::BTreeMap;
-use std::f64::consts::PI;
 use std::io::IsTerminal;
 use std::path::PathBuf;
-use twolinks_core::ensemble::Ensemble;
+use twolinks_colour::flip_time_srgb8;
+use twolinks_core::ensemble::{Ensemble, MapGrid, MapWindow};
 use twolinks_core::{Model, State};
 
 /// The largest `--size`: 4096² pixels of 10 s is already hours of one core.
@@ -72,13 +72,6 @@ struct Pixel {
     theta_a0: f64,
     theta_b0: f64,
     flip_time_secs: Option<f64>,
-}
-
-/// The start angle of grid index `k` of `n`, rad.
-pub(crate) fn grid_angle(k: usize, n: usize) -> f64 {
-    #[allow(clippy::cast_precision_loss)] // k, n ≤ 4096
-    let (k, n) = (k as f64, n as f64);
-    -PI + (k + 0.5) * 2.0 * PI / n
 }
 
 impl MapArgs {
@@ -207,6 +200,10 @@ fn compute(
     columns: std::ops::Range<usize>,
     rows: std::ops::Range<usize>,
 ) -> Vec<Pixel> {
+    // The size was checked against MAX_SIZE; the full window is valid.
+    let Ok(grid) = MapGrid::new(size, MapWindow::FULL, 1..=MAX_SIZE) else {
+        return Vec::new();
+    };
     let progress = std::io::stderr()
         .is_terminal()
         .then(|| ProgressBar::new(rows.len() as u64));
@@ -215,11 +212,7 @@ fn compute(
     let rows: Vec<Vec<Pixel>> = rows
         .into_par_iter()
         .map(|j| {
-            let theta_b0 = grid_angle(j, size);
-            let starts: Vec<State> = columns
-                .clone()
-                .map(|i| [grid_angle(i, size), theta_b0, 0.0, 0.0])
-                .collect();
+            let starts: Vec<State> = columns.clone().map(|i| grid.start(i, j)).collect();
             let row = flip_times(model, &starts, steps, duration_secs);
             if let Some(bar) = &progress {
                 bar.inc(1);
@@ -281,44 +274,13 @@ fn csv(pixels: &[Pixel]) -> String {
     text
 }
 
-/// Viridis at eleven even stops (matplotlib's table, sRGB).
-const VIRIDIS: [[u8; 3]; 11] = [
-    [68, 1, 84],
-    [72, 36, 117],
-    [65, 68, 135],
-    [53, 95, 141],
-    [42, 120, 142],
-    [33, 145, 140],
-    [34, 168, 132],
-    [68, 191, 112],
-    [122, 209, 81],
-    [189, 223, 38],
-    [253, 231, 37],
-];
-
-fn viridis(fraction: f64) -> [u8; 3] {
-    let x = fraction.clamp(0.0, 1.0) * 10.0;
-    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // 0 ≤ x ≤ 10
-    let k = (x.floor() as usize).min(9);
-    #[allow(clippy::cast_precision_loss)]
-    let w = x - k as f64;
-    std::array::from_fn(|c| {
-        let (a, b) = (f64::from(VIRIDIS[k][c]), f64::from(VIRIDIS[k + 1][c]));
-        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // within 0..=255
-        let v = (a + w * (b - a)).round() as u8;
-        v
-    })
-}
-
 /// The map as an RGB PNG: column i left to right, row j bottom to top (θb₀ up), flip time
-/// over [0, T] on viridis, black where no flip.
+/// over [0, T] on viridis, black where no flip: the page's colouring (twolinks-colour).
 fn png_bytes(size: usize, duration_secs: f64, pixels: &[Pixel]) -> Result<Vec<u8>, String> {
     let mut rgb = vec![0_u8; 3 * size * size];
     for p in pixels {
-        if let Some(t) = p.flip_time_secs {
-            let offset = 3 * ((size - 1 - p.j) * size + p.i);
-            rgb[offset..offset + 3].copy_from_slice(&viridis(t / duration_secs));
-        }
+        let offset = 3 * ((size - 1 - p.j) * size + p.i);
+        rgb[offset..offset + 3].copy_from_slice(&flip_time_srgb8(p.flip_time_secs, duration_secs));
     }
     let side = u32::try_from(size).map_err(|e| e.to_string())?;
     let mut bytes = Vec::new();

@@ -3,38 +3,12 @@
 /// An sRGB colour with straight alpha, components in 0..=1.
 pub type Rgba = [f32; 4];
 
-include!("colour_maps.rs");
+pub use twolinks_colour::*;
 
-/// matplotlib's `rainbow` map, which the seed's trace uses (`cmap='rainbow'`): purple at 0,
-/// through blue, cyan, green and yellow, to red at 1. The shader's `rainbow` is
-/// [`rainbow_wgsl`], written from the same constants.
-pub fn rainbow(x: f32) -> [f32; 3] {
-    let u = x.clamp(0.0, 1.0);
-    [
-        (RAINBOW_RED_SLOPE * u + RAINBOW_RED_OFFSET).abs(),
-        (RAINBOW_GREEN_RATE_RAD * u).sin(),
-        (RAINBOW_BLUE_RATE_RAD * u).cos(),
-    ]
-    .map(|c| c.clamp(0.0, 1.0))
-}
-
-/// The WGSL `fn rainbow(x: f32) -> vec3<f32>`, the same map as [`rainbow`], written by
+/// The WGSL `fn rainbow(x: f32) -> vec3<f32>`, the same map as [`rainbow`] (twolinks-colour), written by
 /// build.rs from the same constants (`{:?}` prints an `f32` exactly).
 pub fn rainbow_wgsl() -> &'static str {
     include_str!(concat!(env!("OUT_DIR"), "/rainbow.wgsl"))
-}
-
-/// matplotlib's `viridis`, perceptually uniform (dark purple at 0, through blue and green, to
-/// yellow at 1), sRGB; the flip-time map's colours. The shader's `viridis` is [`viridis_wgsl`].
-pub fn viridis(x: f32) -> [f32; 3] {
-    let u = x.clamp(0.0, 1.0);
-    std::array::from_fn(|c| {
-        VIRIDIS_COEFFS
-            .iter()
-            .rev()
-            .fold(0.0, |acc, row| acc * u + row[c])
-            .clamp(0.0, 1.0)
-    })
 }
 
 /// The WGSL `fn viridis(x: f32) -> vec3<f32>`, the same polynomial as [`viridis`], written by

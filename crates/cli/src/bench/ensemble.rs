@@ -4,10 +4,10 @@
 //! scalar one after a few steps, so the race is the same work.
 
 use crate::CliError;
-use crate::map::grid_angle;
 use std::hint::black_box;
 use std::time::Instant;
 use twolinks_core::ensemble::{Ensemble, NativeLanes};
+use twolinks_core::ensemble::{MapGrid, MapWindow};
 use twolinks_core::integrate::rk4_step;
 use twolinks_core::lanes::{F64x2, F64x4};
 use twolinks_core::{Model, Real, State};
@@ -26,9 +26,9 @@ const GPU_TOLERANCE: f64 = 1e-4;
 
 /// The map's starts for `side × side` pixels: θa₀ along the columns, θb₀ along the rows.
 fn map_starts(side: usize) -> Vec<State> {
-    (0..side)
-        .flat_map(|j| (0..side).map(move |i| [grid_angle(i, side), grid_angle(j, side), 0.0, 0.0]))
-        .collect()
+    MapGrid::new(side, MapWindow::FULL, 1..=side.max(1))
+        .map(|grid| grid.starts())
+        .unwrap_or_default()
 }
 
 /// Runs `run(steps)` with steps growing until one run lasts `min_secs`, then `repeats − 1`

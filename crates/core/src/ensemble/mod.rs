@@ -22,8 +22,10 @@
 //! reported if both cross). Zero gravity has no direction: `δ` keeps its last value.
 
 mod bound;
+mod grid;
 
 pub use bound::{can_flip, flip_energy_threshold};
+pub use grid::{F32_RESOLVED_ULPS, GridError, MapGrid, MapWindow};
 
 use crate::error::{ParamError, StateError};
 use crate::integrate::rk4_step;

@@ -1,5 +1,5 @@
-// The colour maps' constants: the one definition, read by colour.rs and by build.rs, which
-// writes the shaders' copies of the maps from them (so the wasm needs no float formatting).
+// The colour maps' constants: the one definition, read by lib.rs and by the renderer's build.rs,
+// which writes the shaders' copies of the maps from them (so the wasm needs no float formatting).
 
 // The rainbow map: red `|RED_SLOPE·u + RED_OFFSET|`, green `sin(GREEN_RATE·u)`, blue
 // `cos(BLUE_RATE·u)`, each clamped to 0..=1.
