@@ -41,6 +41,9 @@ pub const PENDULUM_BYTES: u32 = 32;
 pub const FLIP_BISECTIONS: u32 = 24;
 /// The flip time of a link that has not flipped, s.
 pub const NO_FLIP: f32 = -1.0;
+/// The flip times of a pendulum the energy bound proves can never flip
+/// (`twolinks_core::ensemble::can_flip`): the kernel skips it, the map draws it black.
+pub const NEVER_FLIPS: f32 = -2.0;
 /// Steps one dispatch takes at most, unless [`GpuEnsemble::steps_per_dispatch`] says otherwise:
 /// a browser's GPU watchdog ends long dispatches.
 pub const DEFAULT_STEPS_PER_DISPATCH: u32 = 256;
@@ -181,6 +184,15 @@ impl GpuPendulum {
         }
     }
 
+    /// A pendulum at `state` that the kernel never steps ([`NEVER_FLIPS`]).
+    pub fn never_flipping(state: State<f32>) -> Self {
+        Self {
+            state,
+            flip_secs: [NEVER_FLIPS; 2],
+            phi_offset_rad: [0.0; 2],
+        }
+    }
+
     /// The first flip of either link, s.
     pub fn first_flip_secs(&self) -> Option<f32> {
         self.flip_secs
@@ -275,8 +287,11 @@ struct KernelUniform {
     count: u32,
 }
 
-/// The WGSL `struct Pendulum`, [`GpuPendulum`]'s layout, for every shader that reads the buffer.
-pub const PENDULUM_WGSL: &str = include_str!("shaders/pendulum.wgsl");
+/// The WGSL `struct Pendulum`, [`GpuPendulum`]'s layout, with [`NEVER_FLIPS`], for every shader
+/// that reads the buffer.
+pub fn pendulum_wgsl() -> String {
+    format!("const NEVER_FLIPS: f32 = {NEVER_FLIPS:?};\n") + include_str!("shaders/pendulum.wgsl")
+}
 
 /// The kernel's source: its constants written from Rust's, then `ensemble.wgsl`.
 pub fn ensemble_shader_source() -> String {
@@ -287,7 +302,7 @@ const FLIP_BISECTIONS: u32 = {FLIP_BISECTIONS}u;
 const PI_F32: f32 = {:?};
 ",
         std::f32::consts::PI
-    ) + PENDULUM_WGSL
+    ) + &pendulum_wgsl()
         + include_str!("shaders/ensemble.wgsl")
 }
 
@@ -312,6 +327,8 @@ pub struct GpuEnsemble {
     bind_group: wgpu::BindGroup,
     uniform: wgpu::Buffer,
     pendulums: wgpu::Buffer,
+    /// One `u32`: pendulums with a flip of either link.
+    flipped_count: wgpu::Buffer,
     len: u32,
     /// Workgroups per row of the dispatch grid, and rows.
     groups: [u32; 2],
@@ -330,8 +347,25 @@ impl GpuEnsemble {
         constants: &ModelConstants,
         states: &[State<f32>],
     ) -> Result<Self, EnsembleError> {
+        let theta_down = constants.theta_down_rad();
+        let start: Vec<GpuPendulum> = states
+            .iter()
+            .map(|&x| GpuPendulum::start(x, theta_down))
+            .collect();
+        Self::from_pendulums(device, queue, constants, &start)
+    }
+
+    /// Uploads `start` as the pendulums at t = 0 ([`GpuPendulum::start`] or
+    /// [`GpuPendulum::never_flipping`] each), counting those that have flipped already.
+    pub fn from_pendulums(
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        constants: &ModelConstants,
+        start: &[GpuPendulum],
+    ) -> Result<Self, EnsembleError> {
         let limits = check_compute(device)?;
         check_gravity(constants.gravity_mps2)?;
+        let states: Vec<State<f32>> = start.iter().map(|p| p.state).collect();
         if states.is_empty() {
             return Err(EnsembleError::Empty);
         }
@@ -354,11 +388,6 @@ impl GpuEnsemble {
                 limit_bytes: limits.max_storage_buffer_binding_size,
                 max_count,
             })?;
-        let theta_down = constants.theta_down_rad();
-        let start: Vec<GpuPendulum> = states
-            .iter()
-            .map(|&x| GpuPendulum::start(x, theta_down))
-            .collect();
         let pendulums = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("ensemble pendulums"),
             size: bytes,
@@ -367,7 +396,23 @@ impl GpuEnsemble {
                 | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
-        queue.write_buffer(&pendulums, 0, bytemuck::cast_slice(&start));
+        queue.write_buffer(&pendulums, 0, bytemuck::cast_slice(start));
+        let flipped = u32::try_from(
+            start
+                .iter()
+                .filter(|p| p.first_flip_secs().is_some())
+                .count(),
+        )
+        .unwrap_or(u32::MAX);
+        let flipped_count = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("ensemble flipped count"),
+            size: 4,
+            usage: wgpu::BufferUsages::STORAGE
+                | wgpu::BufferUsages::COPY_SRC
+                | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        queue.write_buffer(&flipped_count, 0, bytemuck::bytes_of(&flipped));
         let uniform = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("ensemble kernel uniform"),
             size: std::mem::size_of::<KernelUniform>() as u64,
@@ -391,16 +436,8 @@ impl GpuEnsemble {
                     },
                     count: None,
                 },
-                wgpu::BindGroupLayoutEntry {
-                    binding: 1,
-                    visibility: wgpu::ShaderStages::COMPUTE,
-                    ty: wgpu::BindingType::Buffer {
-                        ty: wgpu::BufferBindingType::Storage { read_only: false },
-                        has_dynamic_offset: false,
-                        min_binding_size: None,
-                    },
-                    count: None,
-                },
+                storage_entry(1),
+                storage_entry(2),
             ],
         });
         let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
@@ -428,6 +465,10 @@ impl GpuEnsemble {
                     binding: 1,
                     resource: pendulums.as_entire_binding(),
                 },
+                wgpu::BindGroupEntry {
+                    binding: 2,
+                    resource: flipped_count.as_entire_binding(),
+                },
             ],
         });
         let groups_needed = len.div_ceil(WORKGROUP_SIZE);
@@ -439,6 +480,7 @@ impl GpuEnsemble {
             bind_group,
             uniform,
             pendulums,
+            flipped_count,
             len,
             groups: [per_row, groups_needed.div_ceil(per_row)],
             constants: *constants,
@@ -539,6 +581,26 @@ impl GpuEnsemble {
         Ok(())
     }
 
+    /// Starts copying back how many pendulums have flipped so far (four bytes).
+    pub fn start_flipped_count_read(&self) -> PendingCount {
+        let readback = self.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("flipped count readback"),
+            size: 4,
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
+        let mut encoder = self
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("flipped count readback"),
+            });
+        encoder.copy_buffer_to_buffer(&self.flipped_count, 0, &readback, 0, 4);
+        self.queue.submit([encoder.finish()]);
+        PendingCount {
+            readback: Readback::start(&self.device, readback),
+        }
+    }
+
     /// Starts copying every pendulum back.
     pub fn read_back(&self) -> PendingPendulums {
         self.start_read(0..self.len())
@@ -582,6 +644,55 @@ fn check_gravity(gravity_mps2: [f64; 2]) -> Result<(), EnsembleError> {
         }
     }
     Ok(())
+}
+
+/// A read-write storage binding of the kernel.
+fn storage_entry(binding: u32) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::COMPUTE,
+        ty: wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Storage { read_only: false },
+            has_dynamic_offset: false,
+            min_binding_size: None,
+        },
+        count: None,
+    }
+}
+
+/// The flipped count being copied back from the GPU.
+pub struct PendingCount {
+    readback: Readback,
+}
+
+impl PendingCount {
+    /// The count once the copy is done (the browser).
+    pub async fn count(self) -> Result<u32, EnsembleError> {
+        let buffer = self
+            .readback
+            .mapped()
+            .await
+            .map_err(EnsembleError::Readback)?;
+        copy_count(&buffer)
+    }
+
+    /// Blocks until the copy is done (native only).
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn wait(self) -> Result<u32, EnsembleError> {
+        let buffer = self.readback.wait().map_err(EnsembleError::Readback)?;
+        copy_count(&buffer)
+    }
+}
+
+fn copy_count(readback: &wgpu::Buffer) -> Result<u32, EnsembleError> {
+    let mapped = readback
+        .slice(..)
+        .get_mapped_range()
+        .map_err(|e| EnsembleError::Readback(e.to_string()))?;
+    let count: u32 = bytemuck::pod_read_unaligned(&mapped[..4]);
+    drop(mapped);
+    readback.unmap();
+    Ok(count)
 }
 
 /// Pendulums being copied back from the GPU.

@@ -1,21 +1,64 @@
-//! The flip-time map drawn straight from the ensemble's storage buffer: one cell per pendulum
-//! of a `columns × rows` grid (row 0 at the top), coloured by the first flip of either link
-//! through [`crate::colour::viridis`] from 0 to [`FlipMapRenderer::t_max_secs`], black where
-//! neither link has flipped. Nothing is copied back to the CPU.
+//! The chaos map drawn straight from the ensemble's storage buffer: one cell per pendulum of a
+//! `columns × rows` grid, row 0 at the bottom (θb₀ up, like `twolinks map`'s PNG), placed in a
+//! square of the target ([`MapPlacement`]). [`MapColouring::FlipTime`] colours the first flip
+//! of either link through viridis from 0 to [`FlipMapRenderer::t_max_secs`], black where
+//! neither link has flipped or the energy bound says none ever will;
+//! [`MapColouring::Angles`] colours the links' present angles from down
+//! (`twolinks_colour::angle_colour`). Nothing is copied back to the CPU.
+//!
+//! [`GpuFlipMap`] is the whole map: the grid of starts, its ensemble and this drawing.
 
-use crate::ensemble::{EnsembleError, GpuEnsemble, PENDULUM_WGSL};
+use crate::ensemble::{EnsembleError, GpuEnsemble, GpuPendulum, ModelConstants, pendulum_wgsl};
+use crate::ensemble::{PendingCount, PendingPendulums};
 use crate::gpu::Viewport;
 use bytemuck::{Pod, Zeroable};
+use twolinks_core::Model;
+use twolinks_core::ensemble::{MapGrid, can_flip};
 
-/// The uniform block of `flipmap.wgsl` (`Map`), 32 bytes.
+/// Where the map lies on the target: a square, device px from the top-left.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MapPlacement {
+    /// The square's top-left corner, px.
+    pub origin_px: [f32; 2],
+    /// Its side, px.
+    pub side_px: f32,
+}
+
+impl MapPlacement {
+    /// The largest square centred in `viewport`.
+    #[allow(clippy::cast_precision_loss)] // pixel sizes fit f32
+    pub fn centred(viewport: Viewport) -> Self {
+        let (w, h) = (viewport.width_px as f32, viewport.height_px as f32);
+        let side_px = w.min(h);
+        Self {
+            origin_px: [0.5 * (w - side_px), 0.5 * (h - side_px)],
+            side_px,
+        }
+    }
+}
+
+/// What the map's colours say.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MapColouring {
+    /// Time to the first flip, viridis; black for none.
+    FlipTime,
+    /// The links' present angles from down.
+    Angles,
+}
+
+/// The uniform block of `flipmap.wgsl` (`Map`), 48 bytes.
 #[derive(Clone, Copy, Debug, Default, Pod, Zeroable)]
 #[repr(C)]
 struct MapUniform {
     grid: [u32; 2],
-    viewport_px: [f32; 2],
+    origin_px: [f32; 2],
+    side_px: f32,
     t_max_secs: f32,
     target_is_srgb: f32,
-    _pad: [f32; 2],
+    /// 0 flip time, 1 angles.
+    colouring: u32,
+    theta_down_rad: f32,
+    _pad: [f32; 3],
 }
 
 /// Draws an ensemble's flip times into textures of one format.
@@ -135,20 +178,33 @@ impl FlipMapRenderer {
         })
     }
 
-    /// Uploads the frame's uniform for a target of `viewport`.
-    #[allow(clippy::cast_precision_loss)] // pixel sizes fit f32
-    pub fn prepare(&self, queue: &wgpu::Queue, viewport: Viewport) {
+    /// Uploads the frame's uniform: the map in `placement`, coloured by `colouring`, with
+    /// straight down along `theta_down_rad` (for the angles).
+    #[allow(clippy::cast_possible_truncation)] // an angle in f32, as the kernel has it
+    pub fn prepare(
+        &self,
+        queue: &wgpu::Queue,
+        placement: MapPlacement,
+        colouring: MapColouring,
+        theta_down_rad: f64,
+    ) {
         let uniform = MapUniform {
             grid: self.grid,
-            viewport_px: [viewport.width_px as f32, viewport.height_px as f32],
+            origin_px: placement.origin_px,
+            side_px: placement.side_px,
             t_max_secs: self.t_max_secs,
             target_is_srgb: if self.target_is_srgb { 1.0 } else { 0.0 },
-            _pad: [0.0; 2],
+            colouring: match colouring {
+                MapColouring::FlipTime => 0,
+                MapColouring::Angles => 1,
+            },
+            theta_down_rad: theta_down_rad as f32,
+            _pad: [0.0; 3],
         };
         queue.write_buffer(&self.uniform, 0, bytemuck::bytes_of(&uniform));
     }
 
-    /// Records the map's draw into `target`, covering all of it.
+    /// Records the map's draw into `target`: the placed square, the rest cleared to black.
     pub fn encode(&self, encoder: &mut wgpu::CommandEncoder, target: &wgpu::TextureView) {
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("flip map"),
@@ -176,8 +232,137 @@ impl FlipMapRenderer {
 pub fn flip_map_shader_source() -> String {
     [
         crate::colour::viridis_wgsl(),
-        PENDULUM_WGSL,
+        &pendulum_wgsl(),
+        MAP_COMMON_WGSL,
         include_str!("shaders/flipmap.wgsl"),
     ]
     .concat()
+}
+
+/// What both map shaders (this one and [`crate::picture`]'s) share: the triangle over the
+/// target, sRGB decoding and the angle colouring.
+pub const MAP_COMMON_WGSL: &str = include_str!("shaders/map-common.wgsl");
+
+/// The chaos map on the GPU: an `N × N` grid of starts at rest ([`MapGrid`]), integrated by
+/// the compute kernel, drawn by [`FlipMapRenderer`]. Starts the energy bound proves can never
+/// flip under the map's gravity are not integrated at all; gravity is constant for one map
+/// (the page starts a new map when it moves).
+pub struct GpuFlipMap {
+    ensemble: GpuEnsemble,
+    renderer: FlipMapRenderer,
+    grid: MapGrid,
+    never_flipping: usize,
+    dt_secs: f64,
+}
+
+impl GpuFlipMap {
+    /// The map of `grid` under `model` (its gravity), stepped by `dt_secs`, for targets of
+    /// `format`, flip times coloured up to `t_max_secs`.
+    pub fn new(
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        format: wgpu::TextureFormat,
+        model: &Model,
+        grid: MapGrid,
+        dt_secs: f64,
+        t_max_secs: f32,
+    ) -> Result<Self, EnsembleError> {
+        if !dt_secs.is_finite() {
+            return Err(EnsembleError::NotFinite {
+                field: "dt",
+                value: dt_secs,
+            });
+        }
+        if dt_secs <= 0.0 {
+            return Err(EnsembleError::StepNotPositive(dt_secs));
+        }
+        let constants = ModelConstants::of(model);
+        let theta_down = constants.theta_down_rad();
+        let mut never_flipping = 0;
+        let start: Vec<GpuPendulum> = grid
+            .starts()
+            .iter()
+            .map(|x| {
+                #[allow(clippy::cast_possible_truncation)] // the kernel's f32
+                let state = x.map(|v| v as f32);
+                if can_flip(model, x) {
+                    GpuPendulum::start(state, theta_down)
+                } else {
+                    never_flipping += 1;
+                    GpuPendulum::never_flipping(state)
+                }
+            })
+            .collect();
+        let ensemble = GpuEnsemble::from_pendulums(device, queue, &constants, &start)?;
+        let side = u32::try_from(grid.size()).unwrap_or(u32::MAX);
+        let renderer = FlipMapRenderer::new(device, format, &ensemble, [side, side], t_max_secs)?;
+        Ok(Self {
+            ensemble,
+            renderer,
+            grid,
+            never_flipping,
+            dt_secs,
+        })
+    }
+
+    /// The grid of starts.
+    pub fn grid(&self) -> MapGrid {
+        self.grid
+    }
+
+    /// Map time, s.
+    pub fn time_secs(&self) -> f64 {
+        self.ensemble.time_secs()
+    }
+
+    /// The fixed step, s.
+    pub fn dt_secs(&self) -> f64 {
+        self.dt_secs
+    }
+
+    /// Starts the energy bound proves can never flip (drawn black, never integrated).
+    pub fn never_flipping(&self) -> usize {
+        self.never_flipping
+    }
+
+    /// Submits `steps` steps of every pendulum that can flip.
+    pub fn step(&mut self, steps: u32) -> Result<(), EnsembleError> {
+        self.ensemble.step(steps, self.dt_secs)
+    }
+
+    /// Starts reading back pixel `(i, j)`'s pendulum (column i, row j).
+    pub fn start_pixel_read(&self, i: usize, j: usize) -> Result<PendingPendulums, EnsembleError> {
+        let size = self.grid.size();
+        if i >= size || j >= size {
+            return Err(EnsembleError::OutOfRange {
+                start: j * size + i,
+                end: j * size + i + 1,
+                len: size * size,
+            });
+        }
+        let index = j * size + i;
+        self.ensemble.start_read(index..index + 1)
+    }
+
+    /// Starts reading back how many pixels have flipped.
+    pub fn start_flipped_count_read(&self) -> PendingCount {
+        self.ensemble.start_flipped_count_read()
+    }
+
+    /// Uploads this frame's drawing parameters.
+    pub fn prepare(&self, queue: &wgpu::Queue, placement: MapPlacement, colouring: MapColouring) {
+        let theta_down = self.ensemble.constants().theta_down_rad();
+        self.renderer
+            .prepare(queue, placement, colouring, theta_down);
+    }
+
+    /// Records the map's draw into `target`.
+    pub fn encode(&self, encoder: &mut wgpu::CommandEncoder, target: &wgpu::TextureView) {
+        self.renderer.encode(encoder, target);
+    }
+
+    /// The ensemble (tests read it back whole).
+    pub fn ensemble(&self) -> &GpuEnsemble {
+        &self.ensemble
+    }
 }

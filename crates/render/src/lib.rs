@@ -16,8 +16,11 @@
 //!   `scenario::seed_run`).
 //! - [`offscreen`]: render to memory, for tests, files and the page's exported pictures.
 //! - [`ensemble`]: many pendulums stepped in a compute shader (WebGPU and Vulkan, not WebGL2),
-//!   with each link's first flip time, and [`flipmap`]: those times drawn as a picture.
+//!   with each link's first flip time, and [`flipmap`]: those times drawn as the chaos map
+//!   ([`flipmap::GpuFlipMap`]); [`picture`]: a map coloured on the CPU, for WebGL2.
+//! - [`butterfly`]: the butterfly's copies and their short traces as capsules.
 
+pub mod butterfly;
 pub mod colour;
 pub mod ensemble;
 pub mod error;
@@ -25,6 +28,7 @@ pub mod flipmap;
 pub mod gpu;
 pub mod icon;
 pub mod offscreen;
+pub mod picture;
 mod readback;
 pub mod scene;
 pub mod surface;

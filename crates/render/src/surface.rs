@@ -217,20 +217,9 @@ impl SurfaceRenderer {
     /// Draws and presents the starfield, an optional trace and `capsules` (device px, in
     /// order); a frame the surface cannot take now is skipped.
     pub fn render_layers(&mut self, view: &View, capsules: &[Capsule], trace: Option<&TraceRing>) {
-        let texture = match self.surface.get_current_texture() {
-            wgpu::CurrentSurfaceTexture::Success(texture)
-            | wgpu::CurrentSurfaceTexture::Suboptimal(texture) => texture,
-            wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
-                self.surface.configure(&self.device, &self.config);
-                return;
-            }
-            wgpu::CurrentSurfaceTexture::Timeout
-            | wgpu::CurrentSurfaceTexture::Occluded
-            | wgpu::CurrentSurfaceTexture::Validation => return,
+        let Some(texture) = self.next_texture() else {
+            return;
         };
-        let target = texture
-            .texture
-            .create_view(&wgpu::TextureViewDescriptor::default());
         self.scene_renderer.prepare_layers(
             &self.device,
             &self.queue,
@@ -239,12 +228,57 @@ impl SurfaceRenderer {
             capsules,
             trace,
         );
+        let scene_renderer = &self.scene_renderer;
+        self.present(texture, |encoder, target| {
+            scene_renderer.encode(encoder, target)
+        });
+    }
+
+    /// Draws and presents whatever `encode` records into the frame's texture (the chaos map);
+    /// a frame the surface cannot take now is skipped.
+    pub fn render_with(
+        &mut self,
+        encode: impl FnOnce(&mut wgpu::CommandEncoder, &wgpu::TextureView),
+    ) {
+        if let Some(texture) = self.next_texture() {
+            self.present(texture, encode);
+        }
+    }
+
+    /// The texture formats frames are drawn in.
+    pub fn format(&self) -> wgpu::TextureFormat {
+        self.config.format
+    }
+
+    /// The frame's texture, or None (reconfigured) when the surface cannot give one now.
+    fn next_texture(&mut self) -> Option<wgpu::SurfaceTexture> {
+        match self.surface.get_current_texture() {
+            wgpu::CurrentSurfaceTexture::Success(texture)
+            | wgpu::CurrentSurfaceTexture::Suboptimal(texture) => Some(texture),
+            wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
+                self.surface.configure(&self.device, &self.config);
+                None
+            }
+            wgpu::CurrentSurfaceTexture::Timeout
+            | wgpu::CurrentSurfaceTexture::Occluded
+            | wgpu::CurrentSurfaceTexture::Validation => None,
+        }
+    }
+
+    fn present(
+        &self,
+        texture: wgpu::SurfaceTexture,
+        encode: impl FnOnce(&mut wgpu::CommandEncoder, &wgpu::TextureView),
+    ) {
+        let target = texture
+            .texture
+            .create_view(&wgpu::TextureViewDescriptor::default());
         let mut encoder = self
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("frame"),
             });
-        self.scene_renderer.encode(&mut encoder, &target);
+        encode(&mut encoder, &target);
         self.queue.submit([encoder.finish()]);
         self.queue.present(texture);
     }

@@ -9,7 +9,7 @@ use twolinks_render::colour::viridis;
 use twolinks_render::ensemble::{
     EnsembleError, GpuEnsemble, GpuPendulum, ModelConstants, NO_FLIP, flip_in_step,
 };
-use twolinks_render::flipmap::FlipMapRenderer;
+use twolinks_render::flipmap::{FlipMapRenderer, GpuFlipMap, MapColouring, MapPlacement};
 use twolinks_render::gpu::Viewport;
 use twolinks_render::offscreen::Offscreen;
 
@@ -303,7 +303,12 @@ fn the_flip_map_draws_each_pendulums_first_flip_in_viridis_and_black_where_none(
         height_px: 2 * cells,
         device_pixel_ratio: 1.0,
     };
-    map.prepare(offscreen.queue(), viewport);
+    map.prepare(
+        offscreen.queue(),
+        MapPlacement::centred(viewport),
+        MapColouring::FlipTime,
+        gpu.constants().theta_down_rad(),
+    );
     let pixels = offscreen
         .start_drawing(viewport, |encoder, target| map.encode(encoder, target))
         .wait()
@@ -330,7 +335,8 @@ fn the_flip_map_draws_each_pendulums_first_flip_in_viridis_and_black_where_none(
             }
         };
         for (dx, dy) in [(0, 0), (1, 0), (0, 1), (1, 1)] {
-            let i = 4 * ((2 * row + dy) * 2 * side + 2 * column + dx);
+            // Row 0 at the bottom.
+            let i = 4 * ((2 * (side - 1 - row) + dy) * 2 * side + 2 * column + dx);
             let got = &pixels[i..i + 3];
             assert!(
                 got.iter().zip(wanted).all(|(&g, w)| g.abs_diff(w) <= 2),
@@ -461,4 +467,150 @@ fn gpu_first_flips_match_the_cores_f64_map_where_the_flip_is_robust() {
     );
     assert!(robust > starts.len() / 2, "only {robust} robust starts");
     assert!(robust_flips >= 20, "only {robust_flips} robust starts flip");
+}
+
+#[test]
+#[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // colour bytes
+fn the_gpu_map_skips_starts_that_cannot_flip_counts_flips_and_reads_back_one_pixel() {
+    use twolinks_core::ensemble::{MapGrid, MapWindow, can_flip};
+    let Some(offscreen) = offscreen() else { return };
+    let model = Model::new(Params::SEED).expect("seed is valid");
+    let side = 24;
+    let grid = MapGrid::new(side, MapWindow::FULL, 16..=2048).expect("grid");
+    let mut map = GpuFlipMap::new(
+        offscreen.device(),
+        offscreen.queue(),
+        Offscreen::FORMAT,
+        &model,
+        grid,
+        DT_SECS,
+        2.0,
+    )
+    .expect("map");
+    let never = grid
+        .starts()
+        .iter()
+        .filter(|x| !can_flip(&model, x))
+        .count();
+    assert_eq!(map.never_flipping(), never);
+    assert!(
+        never > 0 && never < side * side,
+        "{never} of the seed's starts never flip"
+    );
+    assert_eq!(map.start_flipped_count_read().wait().expect("count"), 0);
+    map.step(1500).expect("steps");
+    let pendulums = map.ensemble().read_back().wait().expect("read back");
+    let flipped = pendulums
+        .iter()
+        .filter(|p| p.first_flip_secs().is_some())
+        .count();
+    assert_eq!(
+        map.start_flipped_count_read().wait().expect("count") as usize,
+        flipped
+    );
+    assert!(flipped > 50, "{flipped} flipped in 1.5 s");
+    for (k, p) in pendulums.iter().enumerate() {
+        let start = grid.starts()[k];
+        if !can_flip(&model, &start) {
+            // Never integrated: still at its start, at rest.
+            assert_eq!(p.state, start.map(|v| v as f32), "pixel {k}");
+            assert!(p.first_flip_secs().is_none());
+        }
+    }
+    // One pixel back, by (i, j): column i, row j.
+    let (i, j) = (5, 17);
+    let one = map
+        .start_pixel_read(i, j)
+        .expect("in range")
+        .wait()
+        .expect("pixel");
+    assert_eq!(one, vec![pendulums[j * side + i]]);
+    assert!(map.start_pixel_read(side, 0).is_err());
+
+    // The angle colouring: the shader's formula is twolinks_colour::angle_colour.
+    let viewport = Viewport {
+        width_px: u32::try_from(side).expect("small"),
+        height_px: u32::try_from(side).expect("small"),
+        device_pixel_ratio: 1.0,
+    };
+    map.prepare(
+        offscreen.queue(),
+        MapPlacement::centred(viewport),
+        MapColouring::Angles,
+    );
+    let pixels = offscreen
+        .start_drawing(viewport, |encoder, target| map.encode(encoder, target))
+        .wait()
+        .expect("picture");
+    let theta_down = ModelConstants::of(&model).theta_down_rad() as f32;
+    for (k, p) in pendulums.iter().enumerate().step_by(37) {
+        let (column, row) = (k % side, k / side);
+        let phi = [0, 1].map(|l| p.state[l] - theta_down + p.phi_offset_rad[l]);
+        let wanted = twolinks_colour::to_srgb8(twolinks_colour::angle_colour(phi[0], phi[1]));
+        let at = 4 * ((side - 1 - row) * side + column);
+        let got = &pixels[at..at + 3];
+        assert!(
+            got.iter().zip(wanted).all(|(&g, w)| g.abs_diff(w) <= 3),
+            "cell ({column}, {row}): drawn {got:?}, angle colour {wanted:?}"
+        );
+    }
+}
+
+#[test]
+fn a_cpu_picture_is_drawn_cell_for_cell_with_its_top_row_at_the_top() {
+    use twolinks_render::picture::{PictureError, PictureRenderer};
+    let Some(offscreen) = offscreen() else { return };
+    let mut picture = PictureRenderer::new(offscreen.device(), Offscreen::FORMAT);
+    let side = 4_u32;
+    // Texel (x, y) from the top-left: red = 60·x, green = 60·y.
+    let rgba: Vec<u8> = (0..side * side)
+        .flat_map(|k| {
+            let (x, y) = (k % side, k / side);
+            [
+                u8::try_from(60 * x).expect("small"),
+                u8::try_from(60 * y).expect("small"),
+                7,
+                255,
+            ]
+        })
+        .collect();
+    let short = picture.upload(offscreen.device(), offscreen.queue(), side, &rgba[..8]);
+    assert_eq!(
+        short,
+        Err(PictureError::Length {
+            side,
+            expected: 64,
+            got: 8
+        })
+    );
+    picture
+        .upload(offscreen.device(), offscreen.queue(), side, &rgba)
+        .expect("upload");
+    // A wide target: the square in the middle, black either side.
+    let viewport = Viewport {
+        width_px: 16,
+        height_px: 8,
+        device_pixel_ratio: 1.0,
+    };
+    picture.prepare(offscreen.queue(), MapPlacement::centred(viewport));
+    let pixels = offscreen
+        .start_drawing(viewport, |encoder, target| picture.encode(encoder, target))
+        .wait()
+        .expect("picture");
+    let at = |x: usize, y: usize| &pixels[4 * (y * 16 + x)..4 * (y * 16 + x) + 3];
+    assert_eq!(at(0, 0), [0, 0, 0], "left of the square");
+    assert_eq!(at(15, 7), [0, 0, 0], "right of the square");
+    for (x, y) in [(0_usize, 0_usize), (3, 0), (0, 3), (2, 1)] {
+        // Texel (x, y) covers target pixels 4 + 2x.., 2y..
+        let got = at(4 + 2 * x + 1, 2 * y + 1);
+        let wanted = [
+            u8::try_from(60 * x).expect("small"),
+            u8::try_from(60 * y).expect("small"),
+            7,
+        ];
+        assert!(
+            got.iter().zip(wanted).all(|(&g, w)| g.abs_diff(w) <= 1),
+            "texel ({x}, {y}): drawn {got:?}, uploaded {wanted:?}"
+        );
+    }
 }

@@ -1,7 +1,7 @@
 // Many pendulums of the seed model at once: one invocation per pendulum, fixed-step RK4 in f32
 // with the operations in the order of the core's `rk4_step::<f32>` on `Model::derivative::<f32>`,
-// and the first flip time of each link. WORKGROUP_SIZE, PI_F32, FLIP_BISECTIONS and the
-// Pendulum struct (pendulum.wgsl) are written in front of this file by ensemble.rs.
+// and the first flip time of each link. WORKGROUP_SIZE, PI_F32, FLIP_BISECTIONS, NEVER_FLIPS and
+// the Pendulum struct (pendulum.wgsl) are written in front of this file by ensemble.rs.
 
 // The model's constant groups (as model.rs computes them, in f64 then rounded), gravity and
 // the step; 64 bytes.
@@ -29,6 +29,8 @@ struct Kernel {
 
 @group(0) @binding(0) var<uniform> kernel: Kernel;
 @group(0) @binding(1) var<storage, read_write> pendulums: array<Pendulum>;
+// How many pendulums have flipped (either link): four bytes the page reads back now and then.
+@group(0) @binding(2) var<storage, read_write> flipped_count: atomic<u32>;
 
 // ẋ = M⁻¹·F, term by term as Model::derivative_forced and speed_forcing write it.
 fn derivative(x: vec4<f32>) -> vec4<f32> {
@@ -121,8 +123,13 @@ fn step_ensemble(
     if index >= kernel.count {
         return;
     }
-    var x = pendulums[index].state;
     var flip = pendulums[index].flip_secs;
+    // Proved by the energy bound never to flip: not integrated at all.
+    if flip.x == NEVER_FLIPS {
+        return;
+    }
+    let had_flipped = flip.x >= 0.0 || flip.y >= 0.0;
+    var x = pendulums[index].state;
     let offset = pendulums[index].phi_offset_rad;
     for (var i = 0u; i < kernel.steps; i++) {
         let t = kernel.t_start_secs + f32(i) * kernel.h_secs;
@@ -133,4 +140,7 @@ fn step_ensemble(
     }
     pendulums[index].state = x;
     pendulums[index].flip_secs = flip;
+    if !had_flipped && (flip.x >= 0.0 || flip.y >= 0.0) {
+        atomicAdd(&flipped_count, 1u);
+    }
 }

@@ -1,16 +1,24 @@
-// The flip-time map: one cell per pendulum of the ensemble's grid (row 0 at the top), coloured
-// by the first flip of either link through viridis, black where neither has flipped. The
-// Pendulum struct and viridis are written in front of this file by flipmap.rs.
+// The chaos map: one cell per pendulum of the ensemble's grid (row 0 at the bottom) in a placed
+// square, coloured by the first flip of either link through viridis (black where neither has
+// flipped, or never will), or by the links' present angles. viridis, the Pendulum struct with
+// NEVER_FLIPS and map-common.wgsl are written in front of this file by flipmap.rs.
 
 struct Map {
     // Cells across and down; the ensemble holds columns × rows pendulums, row by row.
     grid: vec2<u32>,
-    viewport_px: vec2<f32>,
+    origin_px: vec2<f32>,
+    side_px: f32,
     // The flip time drawn at the top of the colour map, s.
     t_max_secs: f32,
     // 1 when the target stores sRGB (the hardware encodes), 0 when we must encode.
     target_is_srgb: f32,
-    _pad: vec2<f32>,
+    // 0: flip time; 1: angles.
+    colouring: u32,
+    // atan2(g_y, g_x), rad.
+    theta_down_rad: f32,
+    _pad0: f32,
+    _pad1: f32,
+    _pad2: f32,
 };
 
 @group(0) @binding(0) var<uniform> map: Map;
@@ -18,28 +26,29 @@ struct Map {
 
 @vertex
 fn map_vs(@builtin(vertex_index) i: u32) -> @builtin(position) vec4<f32> {
-    // One triangle over the whole target.
-    let xy = vec2<f32>(f32((i << 1u) & 2u), f32(i & 2u)) * 2.0 - 1.0;
-    return vec4<f32>(xy, 0.0, 1.0);
-}
-
-fn srgb_to_linear(c: vec3<f32>) -> vec3<f32> {
-    let low = c / 12.92;
-    let high = pow((c + 0.055) / 1.055, vec3<f32>(2.4));
-    return select(high, low, c <= vec3<f32>(0.04045));
+    return fullscreen_vertex(i);
 }
 
 @fragment
 fn map_fs(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
-    let grid = vec2<f32>(map.grid);
-    let cell = min(vec2<u32>(position.xy / map.viewport_px * grid), map.grid - vec2<u32>(1u));
-    let flip = pendulums[cell.y * map.grid.x + cell.x].flip_secs;
-    // The earlier of the links' flips; a negative time is no flip.
-    let first_secs = select(flip.x, flip.y, flip.x < 0.0 || (flip.y >= 0.0 && flip.y < flip.x));
-    if first_secs < 0.0 {
+    let cell = map_cell(position.xy, map.origin_px, map.side_px, map.grid.x);
+    if cell.x < 0 {
         return vec4<f32>(0.0, 0.0, 0.0, 1.0);
     }
-    var rgb = viridis(first_secs / map.t_max_secs);
+    let p = pendulums[u32(cell.y) * map.grid.x + u32(cell.x)];
+    var rgb = vec3<f32>(0.0);
+    if map.colouring == 1u {
+        let phi = p.state.xy - vec2<f32>(map.theta_down_rad) + p.phi_offset_rad;
+        rgb = angle_colour(phi.x, phi.y);
+    } else {
+        // The earlier of the links' flips; a negative time is no flip.
+        let flip = p.flip_secs;
+        let first_secs = select(flip.x, flip.y, flip.x < 0.0 || (flip.y >= 0.0 && flip.y < flip.x));
+        if first_secs < 0.0 {
+            return vec4<f32>(0.0, 0.0, 0.0, 1.0);
+        }
+        rgb = viridis(first_secs / map.t_max_secs);
+    }
     if map.target_is_srgb > 0.5 {
         rgb = srgb_to_linear(rgb);
     }
