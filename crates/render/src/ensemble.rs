@@ -284,7 +284,10 @@ struct KernelUniform {
     sixth_h_secs: f32,
     t_start_secs: f32,
     steps: u32,
-    count: u32,
+    /// Pendulums `first..end` are stepped by this dispatch.
+    first: u32,
+    end: u32,
+    _pad: [u32; 3],
 }
 
 /// The WGSL `struct Pendulum`, [`GpuPendulum`]'s layout, with [`NEVER_FLIPS`], for every shader
@@ -330,8 +333,8 @@ pub struct GpuEnsemble {
     /// One `u32`: pendulums with a flip of either link.
     flipped_count: wgpu::Buffer,
     len: u32,
-    /// Workgroups per row of the dispatch grid, and rows.
-    groups: [u32; 2],
+    /// The most workgroups along one dimension of a dispatch.
+    max_groups_per_dimension: u32,
     constants: ModelConstants,
     time_secs: f64,
     /// Steps one dispatch takes at most; [`Self::step`] splits longer runs.
@@ -471,8 +474,6 @@ impl GpuEnsemble {
                 },
             ],
         });
-        let groups_needed = len.div_ceil(WORKGROUP_SIZE);
-        let per_row = groups_needed.min(limits.max_compute_workgroups_per_dimension);
         Ok(Self {
             device: device.clone(),
             queue: queue.clone(),
@@ -482,7 +483,7 @@ impl GpuEnsemble {
             pendulums,
             flipped_count,
             len,
-            groups: [per_row, groups_needed.div_ceil(per_row)],
+            max_groups_per_dimension: limits.max_compute_workgroups_per_dimension,
             constants: *constants,
             time_secs: 0.0,
             steps_per_dispatch: DEFAULT_STEPS_PER_DISPATCH,
@@ -523,8 +524,23 @@ impl GpuEnsemble {
 
     /// Submits `steps` RK4 steps of `dt_secs` for every pendulum, in dispatches of at most
     /// [`Self::steps_per_dispatch`] steps; returns without waiting for the GPU.
-    #[allow(clippy::cast_possible_truncation)] // the kernel works in f32
     pub fn step(&mut self, steps: u32, dt_secs: f64) -> Result<(), EnsembleError> {
+        self.step_range(0..self.len, steps, dt_secs, self.time_secs)?;
+        self.time_secs += f64::from(steps) * dt_secs;
+        Ok(())
+    }
+
+    /// Submits `steps` steps of `dt_secs` for pendulums `range` only, which are at
+    /// `t_start_secs` (a map stepped in bands keeps each band's time; [`Self::time_secs`] is
+    /// not moved). Returns without waiting for the GPU.
+    #[allow(clippy::cast_possible_truncation)] // the kernel works in f32
+    pub fn step_range(
+        &mut self,
+        range: Range<u32>,
+        steps: u32,
+        dt_secs: f64,
+        t_start_secs: f64,
+    ) -> Result<(), EnsembleError> {
         if !dt_secs.is_finite() {
             return Err(EnsembleError::NotFinite {
                 field: "dt",
@@ -534,10 +550,20 @@ impl GpuEnsemble {
         if dt_secs <= 0.0 {
             return Err(EnsembleError::StepNotPositive(dt_secs));
         }
+        if range.start >= range.end || range.end > self.len {
+            return Err(EnsembleError::OutOfRange {
+                start: range.start as usize,
+                end: range.end as usize,
+                len: self.len(),
+            });
+        }
+        let groups_needed = (range.end - range.start).div_ceil(WORKGROUP_SIZE);
+        let per_row = groups_needed.min(self.max_groups_per_dimension);
+        let groups = [per_row, groups_needed.div_ceil(per_row)];
         let c = &self.constants;
-        let mut left = steps;
-        while left > 0 {
-            let chunk = left.min(self.steps_per_dispatch.max(1));
+        let mut done = 0;
+        while done < steps {
+            let chunk = (steps - done).min(self.steps_per_dispatch.max(1));
             let uniform = KernelUniform {
                 m_aa: c.m_aa as f32,
                 m_bb: c.m_bb as f32,
@@ -553,9 +579,11 @@ impl GpuEnsemble {
                 h_secs: dt_secs as f32,
                 half_h_secs: (0.5 * dt_secs) as f32,
                 sixth_h_secs: (dt_secs / 6.0) as f32,
-                t_start_secs: self.time_secs as f32,
+                t_start_secs: (t_start_secs + f64::from(done) * dt_secs) as f32,
                 steps: chunk,
-                count: self.len,
+                first: range.start,
+                end: range.end,
+                _pad: [0; 3],
             };
             // Each submit sees the uniform written before it.
             self.queue
@@ -572,11 +600,10 @@ impl GpuEnsemble {
                 });
                 pass.set_pipeline(&self.pipeline);
                 pass.set_bind_group(0, &self.bind_group, &[]);
-                pass.dispatch_workgroups(self.groups[0], self.groups[1], 1);
+                pass.dispatch_workgroups(groups[0], groups[1], 1);
             }
             self.queue.submit([encoder.finish()]);
-            self.time_secs += f64::from(chunk) * dt_secs;
-            left -= chunk;
+            done += chunk;
         }
         Ok(())
     }
@@ -739,7 +766,7 @@ mod tests {
 
     #[test]
     fn the_uniform_and_a_pendulum_have_the_shaders_sizes() {
-        assert_eq!(std::mem::size_of::<KernelUniform>(), 64);
+        assert_eq!(std::mem::size_of::<KernelUniform>(), 80);
         assert_eq!(std::mem::size_of::<GpuPendulum>(), PENDULUM_BYTES as usize);
         let source = ensemble_shader_source();
         assert!(source.contains("const WORKGROUP_SIZE: u32 = 64u;"));

@@ -253,7 +253,24 @@ pub struct GpuFlipMap {
     grid: MapGrid,
     never_flipping: usize,
     dt_secs: f64,
+    /// Bands of whole rows (pendulum ranges) and each one's time, s.
+    bands: Vec<(std::ops::Range<u32>, f64)>,
 }
+
+/// Whole rows of a `side`-cell map in bands of at most `pendulums` (one row at least).
+fn bands(side: u32, pendulums: u32) -> Vec<(std::ops::Range<u32>, f64)> {
+    let rows_per_band = (pendulums / side).max(1);
+    (0..side.div_ceil(rows_per_band))
+        .map(|b| {
+            let rows = b * rows_per_band..((b + 1) * rows_per_band).min(side);
+            (rows.start * side..rows.end * side, 0.0)
+        })
+        .collect()
+}
+
+/// Pendulums per band at most: a software GPU steps one band in a few ms, so a frame's budget
+/// can be kept however large the map.
+pub const BAND_PENDULUMS: u32 = 65_536;
 
 impl GpuFlipMap {
     /// The map of `grid` under `model` (its gravity), stepped by `dt_secs`, for targets of
@@ -302,6 +319,7 @@ impl GpuFlipMap {
             grid,
             never_flipping,
             dt_secs,
+            bands: bands(side, BAND_PENDULUMS),
         })
     }
 
@@ -310,9 +328,26 @@ impl GpuFlipMap {
         self.grid
     }
 
-    /// Map time, s.
+    /// Map time, s: every pixel has reached it (bands may be up to one frame's steps ahead).
     pub fn time_secs(&self) -> f64 {
-        self.ensemble.time_secs()
+        self.bands
+            .iter()
+            .map(|(_, t)| *t)
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    /// Bands the map is stepped in.
+    pub fn bands(&self) -> usize {
+        self.bands.len()
+    }
+
+    /// Steps the map in bands of at most `pendulums` (whole rows, at least one) instead of
+    /// [`BAND_PENDULUMS`]; only before the first step, since bands keep their own times.
+    pub fn set_band_pendulums(&mut self, pendulums: u32) {
+        if self.bands.iter().all(|(_, t)| *t == 0.0) {
+            let side = u32::try_from(self.grid.size()).unwrap_or(u32::MAX);
+            self.bands = bands(side, pendulums);
+        }
     }
 
     /// The fixed step, s.
@@ -325,9 +360,47 @@ impl GpuFlipMap {
         self.never_flipping
     }
 
-    /// Submits `steps` steps of every pendulum that can flip.
-    pub fn step(&mut self, steps: u32) -> Result<(), EnsembleError> {
-        self.ensemble.step(steps, self.dt_secs)
+    /// Brings the map towards `target_secs` within `budget` pendulum-steps (the frame's share
+    /// of the GPU): the band furthest behind first, each by as many steps as it needs or the
+    /// budget affords. At least one step of one band is taken while any is behind, so a tiny
+    /// budget still moves. Returns the pendulum-steps submitted.
+    pub fn advance(&mut self, budget: u64, target_secs: f64) -> Result<u64, EnsembleError> {
+        let mut left = budget;
+        let mut done = 0_u64;
+        loop {
+            let Some((band, (range, t))) = self
+                .bands
+                .iter()
+                .enumerate()
+                .min_by(|a, b| a.1.1.total_cmp(&b.1.1))
+                .map(|(k, band)| (k, band.clone()))
+            else {
+                return Ok(done);
+            };
+            let behind_steps = ((target_secs - t) / self.dt_secs - 0.5).ceil();
+            if behind_steps < 1.0 {
+                return Ok(done);
+            }
+            let len = u64::from(range.end - range.start);
+            #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // ≥ 1, capped
+            let needed = behind_steps.min(f64::from(u32::MAX)) as u64;
+            let affordable = if done == 0 {
+                (left / len).max(1)
+            } else {
+                left / len
+            };
+            let steps = needed.min(affordable);
+            if steps == 0 {
+                return Ok(done);
+            }
+            let steps = u32::try_from(steps).unwrap_or(u32::MAX);
+            self.ensemble
+                .step_range(range.clone(), steps, self.dt_secs, t)?;
+            self.bands[band].1 = t + f64::from(steps) * self.dt_secs;
+            let cost = u64::from(steps) * len;
+            done += cost;
+            left = left.saturating_sub(cost);
+        }
     }
 
     /// Starts reading back pixel `(i, j)`'s pendulum (column i, row j).

@@ -245,6 +245,11 @@ impl SurfaceRenderer {
         }
     }
 
+    /// The look of the drawn parts.
+    pub fn style(&self) -> crate::scene::Style {
+        self.scene_renderer.style
+    }
+
     /// The texture formats frames are drawn in.
     pub fn format(&self) -> wgpu::TextureFormat {
         self.config.format

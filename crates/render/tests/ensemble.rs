@@ -483,7 +483,7 @@ fn the_gpu_map_skips_starts_that_cannot_flip_counts_flips_and_reads_back_one_pix
         Offscreen::FORMAT,
         &model,
         grid,
-        DT_SECS,
+        2.0 * DT_SECS,
         2.0,
     )
     .expect("map");
@@ -498,7 +498,25 @@ fn the_gpu_map_skips_starts_that_cannot_flip_counts_flips_and_reads_back_one_pix
         "{never} of the seed's starts never flip"
     );
     assert_eq!(map.start_flipped_count_read().wait().expect("count"), 0);
-    map.step(1500).expect("steps");
+    map.set_band_pendulums(4 * 24);
+    assert_eq!(map.bands(), 6);
+    // A budget of a third of the map per call: bands move in turn, the map's time is the
+    // slowest band's.
+    let cells = (side * side) as u64;
+    let mut calls = 0;
+    while map.time_secs() < 1.5 - 1e-9 {
+        let done = map.advance(cells * 100 / 3, 1.5).expect("steps");
+        assert!(
+            done > 0 && done <= cells * 100 / 3 + cells,
+            "{done} pendulum-steps"
+        );
+        calls += 1;
+    }
+    assert!(
+        calls >= 22,
+        "{calls} calls of a third of 100 steps of the map each, for 750 steps"
+    );
+    assert_eq!(map.advance(cells, 1.5).expect("nothing to do"), 0);
     let pendulums = map.ensemble().read_back().wait().expect("read back");
     let flipped = pendulums
         .iter()

@@ -28,6 +28,11 @@ export interface ConstantsObject {
   snapshotFields: string[];
   /** The names of `Renderer.framing()`'s numbers, in order. */
   framingFields: string[];
+  /** The chaos map: sizes (cells a side), its step and the top of its colour map, s. */
+  map: {
+    sizeMin: number; sizeMax: number; sizeGpuDefault: number; sizeCpuDefault: number;
+    dtSecs: number; tMaxSecs: number;
+  };
 }
 "#;
 
@@ -41,6 +46,26 @@ fn names(list: &[&str]) -> JsValue {
         .map(|name| JsValue::from_str(name))
         .collect::<Array>()
         .into()
+}
+
+#[allow(clippy::cast_precision_loss)] // sizes of a few thousand
+fn map_constants() -> JsValue {
+    use twolinks_core::ensemble::{
+        MAP_DT_SECS, MAP_SIZE_CPU_DEFAULT, MAP_SIZE_GPU_DEFAULT, MAP_SIZE_MAX, MAP_SIZE_MIN,
+        MAP_T_MAX_SECS,
+    };
+    let map = Object::new();
+    for (key, value) in [
+        ("sizeMin", MAP_SIZE_MIN as f64),
+        ("sizeMax", MAP_SIZE_MAX as f64),
+        ("sizeGpuDefault", MAP_SIZE_GPU_DEFAULT as f64),
+        ("sizeCpuDefault", MAP_SIZE_CPU_DEFAULT as f64),
+        ("dtSecs", MAP_DT_SECS),
+        ("tMaxSecs", MAP_T_MAX_SECS),
+    ] {
+        set(&map, key, &JsValue::from_f64(value));
+    }
+    map.into()
 }
 
 /// The constants the page reads from Rust rather than restating them.
@@ -67,5 +92,6 @@ pub fn constants() -> JsValue {
     set(&object, "trajectoryColumns", &names(&TRAJECTORY_COLUMNS));
     set(&object, "snapshotFields", &names(&SNAPSHOT_FIELDS));
     set(&object, "framingFields", &names(&FRAMING_FIELDS));
+    set(&object, "map", &map_constants());
     object.into()
 }

@@ -5,6 +5,8 @@
 
 mod bench;
 mod constants;
+#[cfg(target_arch = "wasm32")]
+mod many;
 mod panic;
 mod params;
 #[cfg(target_arch = "wasm32")]

@@ -1,9 +1,12 @@
 //! `Renderer`: the picture of a `Simulation` on a canvas, through WebGPU or WebGL2.
 
 use crate::simulation::Simulation;
+use twolinks_render::butterfly::ButterflyCopies;
+use twolinks_render::flipmap::GpuFlipMap;
 use twolinks_render::gpu::Viewport;
 use twolinks_render::icon::{IconComposer, icon_view, icon_viewport};
 use twolinks_render::offscreen::Offscreen;
+use twolinks_render::picture::PictureRenderer;
 use twolinks_render::{Scene, SurfaceRenderer, View, backend_name};
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
@@ -11,11 +14,17 @@ use web_sys::HtmlCanvasElement;
 /// Draws a simulation on one canvas.
 #[wasm_bindgen]
 pub struct Renderer {
-    surface: SurfaceRenderer,
-    view: View,
+    pub(crate) surface: SurfaceRenderer,
+    pub(crate) view: View,
     icon: IconComposer,
     /// Created at the first export (its pipelines cost a few ms).
     offscreen: Option<Offscreen>,
+    /// The butterfly's copies, while it shows (many.rs).
+    pub(crate) butterfly: Option<ButterflyCopies>,
+    /// The CPU map's picture renderer, from its first picture.
+    pub(crate) picture: Option<PictureRenderer>,
+    /// The chaos map on the GPU, while one runs.
+    pub(crate) gpu_map: Option<GpuFlipMap>,
 }
 
 #[wasm_bindgen]
@@ -37,6 +46,9 @@ impl Renderer {
             view: View::fit(css_width, css_height, 1.0),
             icon: IconComposer::new(),
             offscreen: None,
+            butterfly: None,
+            picture: None,
+            gpu_map: None,
         })
     }
 

@@ -25,7 +25,10 @@ mod bound;
 mod grid;
 
 pub use bound::{can_flip, flip_energy_threshold};
-pub use grid::{F32_RESOLVED_ULPS, GridError, MapGrid, MapWindow};
+pub use grid::{
+    F32_RESOLVED_ULPS, GridError, MAP_DT_SECS, MAP_SIZE_CPU_DEFAULT, MAP_SIZE_GPU_DEFAULT,
+    MAP_SIZE_MAX, MAP_SIZE_MIN, MAP_T_MAX_SECS, MapGrid, MapWindow,
+};
 
 use crate::error::{ParamError, StateError};
 use crate::integrate::rk4_step;

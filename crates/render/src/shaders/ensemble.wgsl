@@ -4,7 +4,7 @@
 // the Pendulum struct (pendulum.wgsl) are written in front of this file by ensemble.rs.
 
 // The model's constant groups (as model.rs computes them, in f64 then rounded), gravity and
-// the step; 64 bytes.
+// the step, and the pendulums stepped; 80 bytes.
 struct Kernel {
     m_aa: f32,
     m_bb: f32,
@@ -24,7 +24,12 @@ struct Kernel {
     // Time at the start of this dispatch, s.
     t_start_secs: f32,
     steps: u32,
-    count: u32,
+    // This dispatch steps pendulums first..end (a map may be stepped in bands).
+    first: u32,
+    end: u32,
+    _pad0: u32,
+    _pad1: u32,
+    _pad2: u32,
 };
 
 @group(0) @binding(0) var<uniform> kernel: Kernel;
@@ -119,8 +124,8 @@ fn step_ensemble(
     @builtin(num_workgroups) groups: vec3<u32>,
 ) {
     // Rows of workgroups when one row of them cannot hold the ensemble.
-    let index = id.x + id.y * groups.x * WORKGROUP_SIZE;
-    if index >= kernel.count {
+    let index = kernel.first + id.x + id.y * groups.x * WORKGROUP_SIZE;
+    if index >= kernel.end {
         return;
     }
     var flip = pendulums[index].flip_secs;

@@ -1,0 +1,257 @@
+//! The many-pendulum views on the renderer: the butterfly's copies drawn with the main
+//! pendulum, the chaos map computed and drawn on the GPU (WebGPU), and a CPU-coloured map
+//! drawn as a picture (WebGL2, from the worker).
+
+use crate::renderer::Renderer;
+use crate::simulation::Simulation;
+use twolinks_core::ensemble::{MAP_SIZE_MAX, MAP_SIZE_MIN, MapGrid, MapWindow};
+use twolinks_render::butterfly::ButterflyCopies;
+use twolinks_render::ensemble::GpuPendulum;
+use twolinks_render::flipmap::{GpuFlipMap, MapColouring, MapPlacement};
+use twolinks_render::picture::PictureRenderer;
+use twolinks_render::{Scene, View};
+use wasm_bindgen::prelude::*;
+
+fn js_error(error: impl std::fmt::Display) -> JsError {
+    JsError::new(&error.to_string())
+}
+
+fn colouring(name: &str) -> Result<MapColouring, JsError> {
+    match name {
+        "flip" => Ok(MapColouring::FlipTime),
+        "angles" => Ok(MapColouring::Angles),
+        other => Err(JsError::new(&format!(
+            "the map's colouring must be \"flip\" or \"angles\" (got \"{other}\")"
+        ))),
+    }
+}
+
+/// Pixel `(i, j)` of the GPU map as `[θa, θb, ωa, ωb, flip_a_secs, flip_b_secs]` (negative
+/// flip times: none yet).
+fn pixel_numbers(p: &GpuPendulum) -> Vec<f64> {
+    p.state
+        .iter()
+        .chain(&p.flip_secs)
+        .map(|&v| f64::from(v))
+        .collect()
+}
+
+#[wasm_bindgen]
+impl Renderer {
+    /// Whether this renderer's device can compute the chaos map (WebGPU: yes; WebGL2: no).
+    #[wasm_bindgen(js_name = supportsCompute)]
+    pub fn supports_compute(&self) -> bool {
+        self.surface.supports_compute()
+    }
+
+    /// Draws `simulation` with the butterfly's copies under it: `anglesRad` holds θa, θb of
+    /// each copy (rad). A different count of copies starts their traces over.
+    #[wasm_bindgen(js_name = drawButterfly)]
+    pub fn draw_butterfly(
+        &mut self,
+        simulation: &Simulation,
+        #[wasm_bindgen(js_name = anglesRad)] angles_rad: &[f64],
+    ) -> Result<(), JsError> {
+        let copies = angles_rad.len() / 2;
+        let stepper = simulation.stepper();
+        let model = stepper.model();
+        let butterfly = match &mut self.butterfly {
+            Some(b) if b.len() == copies => b,
+            slot => slot.insert(ButterflyCopies::new(copies)),
+        };
+        butterfly.update(model, angles_rad).map_err(js_error)?;
+        let params = model.params();
+        let viewport = self.surface.viewport();
+        let (css_width, css_height) = viewport.css_size();
+        self.view = View::fit(css_width, css_height, params.reach_m());
+        let scene = Scene {
+            points: model.points(stepper.state()),
+            gravity_mps2: params.gravity(),
+            reach_m: params.reach_m(),
+            trace: stepper.trace(),
+        };
+        let style = self.surface.style();
+        let dpr = viewport.device_pixel_ratio;
+        let mut capsules = butterfly.capsules(&self.view, dpr, &style);
+        capsules.extend(scene.capsules(&self.view, dpr, &style));
+        self.surface
+            .render_layers(&self.view, &capsules, Some(stepper.trace()));
+        Ok(())
+    }
+
+    /// Forgets the copies' traces (the butterfly started over).
+    #[wasm_bindgen(js_name = clearButterfly)]
+    pub fn clear_butterfly(&mut self) {
+        if let Some(butterfly) = &mut self.butterfly {
+            butterfly.clear();
+        }
+    }
+
+    /// The square the maps are drawn in, CSS px: `[left, top, side]`.
+    #[wasm_bindgen(js_name = mapPlacement)]
+    pub fn map_placement(&self) -> Vec<f64> {
+        let viewport = self.surface.viewport();
+        let placement = MapPlacement::centred(viewport);
+        let dpr = viewport.device_pixel_ratio;
+        [
+            placement.origin_px[0],
+            placement.origin_px[1],
+            placement.side_px,
+        ]
+        .map(|px| f64::from(px) / dpr)
+        .to_vec()
+    }
+
+    /// Draws a CPU-coloured map: `size × size` RGBA8 sRGB pixels, top row first (the
+    /// largest θb₀), in the map's square.
+    #[wasm_bindgen(js_name = drawPicture)]
+    pub fn draw_picture(&mut self, size: u32, rgba: &[u8]) -> Result<(), JsError> {
+        let format = self.surface.format();
+        let device = self.surface.device().clone();
+        let queue = self.surface.queue().clone();
+        let picture = self
+            .picture
+            .get_or_insert_with(|| PictureRenderer::new(&device, format));
+        picture
+            .upload(&device, &queue, size, rgba)
+            .map_err(js_error)?;
+        picture.prepare(&queue, MapPlacement::centred(self.surface.viewport()));
+        let picture = &*picture;
+        self.surface
+            .render_with(|encoder, target| picture.encode(encoder, target));
+        Ok(())
+    }
+
+    /// Starts a chaos map on the GPU for `simulation`'s model and gravity now: `size × size`
+    /// starts at rest over θa ∈ [aMin, aMax], θb ∈ [bMin, bMax] (rad), stepped by `dtSecs`,
+    /// flip times coloured up to `tMaxSecs`. Replaces any map. Throws, naming the problem,
+    /// when the device has no compute, the map does not fit it, or an argument is wrong.
+    #[allow(clippy::too_many_arguments)] // the grid's four edges, one JS call
+    #[wasm_bindgen(js_name = startGpuMap)]
+    pub fn start_gpu_map(
+        &mut self,
+        simulation: &Simulation,
+        size: usize,
+        #[wasm_bindgen(js_name = aMinRad)] a_min_rad: f64,
+        #[wasm_bindgen(js_name = aMaxRad)] a_max_rad: f64,
+        #[wasm_bindgen(js_name = bMinRad)] b_min_rad: f64,
+        #[wasm_bindgen(js_name = bMaxRad)] b_max_rad: f64,
+        #[wasm_bindgen(js_name = dtSecs)] dt_secs: f64,
+        #[wasm_bindgen(js_name = tMaxSecs)] t_max_secs: f32,
+    ) -> Result<(), JsError> {
+        let window = MapWindow {
+            theta_a_rad: [a_min_rad, a_max_rad],
+            theta_b_rad: [b_min_rad, b_max_rad],
+        };
+        let grid = MapGrid::new(size, window, MAP_SIZE_MIN..=MAP_SIZE_MAX).map_err(js_error)?;
+        self.gpu_map = None;
+        let map = GpuFlipMap::new(
+            self.surface.device(),
+            self.surface.queue(),
+            self.surface.format(),
+            simulation.stepper().model(),
+            grid,
+            dt_secs,
+            t_max_secs,
+        )
+        .map_err(js_error)?;
+        self.gpu_map = Some(map);
+        Ok(())
+    }
+
+    /// Drops the GPU map (its buffers go with it).
+    #[wasm_bindgen(js_name = stopGpuMap)]
+    pub fn stop_gpu_map(&mut self) {
+        self.gpu_map = None;
+    }
+
+    /// Brings the GPU map towards `targetSecs` within `budget` pendulum-steps (this frame's
+    /// share of the GPU); returns the pendulum-steps submitted.
+    #[wasm_bindgen(js_name = advanceGpuMap)]
+    pub fn advance_gpu_map(
+        &mut self,
+        budget: f64,
+        #[wasm_bindgen(js_name = targetSecs)] target_secs: f64,
+    ) -> Result<f64, JsError> {
+        if !(budget.is_finite() && budget >= 1.0) {
+            return Err(JsError::new(&format!(
+                "the map's step budget must be at least 1 pendulum-step (got {budget})"
+            )));
+        }
+        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // ≥ 1, finite
+        let budget = budget.min(1e15) as u64;
+        let map = self.gpu_map_mut()?;
+        #[allow(clippy::cast_precision_loss)] // counts far below 2⁵³
+        let done = map.advance(budget, target_secs).map_err(js_error)? as f64;
+        Ok(done)
+    }
+
+    /// The GPU map's time, s.
+    #[wasm_bindgen(js_name = gpuMapTimeSecs)]
+    pub fn gpu_map_time_secs(&self) -> Result<f64, JsError> {
+        Ok(self.gpu_map_ref()?.time_secs())
+    }
+
+    /// Starts the energy bound proves can never flip (black, not integrated).
+    #[wasm_bindgen(js_name = gpuMapNeverFlipping)]
+    pub fn gpu_map_never_flipping(&self) -> Result<usize, JsError> {
+        Ok(self.gpu_map_ref()?.never_flipping())
+    }
+
+    /// Draws the GPU map in the map's square, coloured `"flip"` or `"angles"`.
+    #[wasm_bindgen(js_name = drawGpuMap)]
+    pub fn draw_gpu_map(&mut self, colouring_name: &str) -> Result<(), JsError> {
+        let colouring = colouring(colouring_name)?;
+        let placement = MapPlacement::centred(self.surface.viewport());
+        let map = self.gpu_map.as_ref().ok_or_else(no_gpu_map)?;
+        map.prepare(self.surface.queue(), placement, colouring);
+        self.surface
+            .render_with(|encoder, target| map.encode(encoder, target));
+        Ok(())
+    }
+
+    /// Reads back pixel `(i, j)` (column, row): resolves to `[θa, θb, ωa, ωb, flipASecs,
+    /// flipBSecs]`, negative flip times where that link has not flipped.
+    #[wasm_bindgen(js_name = gpuMapPixel, unchecked_return_type = "Promise<Float64Array>")]
+    pub fn gpu_map_pixel(&self, i: usize, j: usize) -> Result<js_sys::Promise, JsError> {
+        let pending = self
+            .gpu_map_ref()?
+            .start_pixel_read(i, j)
+            .map_err(js_error)?;
+        Ok(wasm_bindgen_futures::future_to_promise(async move {
+            let pendulums = pending
+                .pendulums()
+                .await
+                .map_err(|e| JsValue::from(js_error(e)))?;
+            let numbers: Vec<f64> = pendulums.first().map(pixel_numbers).unwrap_or_default();
+            Ok(js_sys::Float64Array::from(numbers.as_slice()).into())
+        }))
+    }
+
+    /// Reads back how many of the GPU map's pixels have flipped: resolves to a number.
+    #[wasm_bindgen(js_name = gpuMapFlippedCount, unchecked_return_type = "Promise<number>")]
+    pub fn gpu_map_flipped_count(&self) -> Result<js_sys::Promise, JsError> {
+        let pending = self.gpu_map_ref()?.start_flipped_count_read();
+        Ok(wasm_bindgen_futures::future_to_promise(async move {
+            let count = pending
+                .count()
+                .await
+                .map_err(|e| JsValue::from(js_error(e)))?;
+            Ok(JsValue::from_f64(f64::from(count)))
+        }))
+    }
+}
+
+fn no_gpu_map() -> JsError {
+    JsError::new("no GPU map has been started")
+}
+
+impl Renderer {
+    fn gpu_map_ref(&self) -> Result<&GpuFlipMap, JsError> {
+        self.gpu_map.as_ref().ok_or_else(no_gpu_map)
+    }
+
+    fn gpu_map_mut(&mut self) -> Result<&mut GpuFlipMap, JsError> {
+        self.gpu_map.as_mut().ok_or_else(no_gpu_map)
+    }
+}
