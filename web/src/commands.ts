@@ -1,6 +1,7 @@
 // User intents from buttons and keys. Handlers only queue them; the loop applies them in order.
 import type { ModeName } from './modes/mode';
 import type { Settings } from './settings/schema';
+import type { MapColouring } from './wasm/renderer';
 
 export type Command =
   | { readonly kind: 'togglePause' }
@@ -24,7 +25,19 @@ export type Command =
   /** A new length for the icon's run, s (checked by the renderer; refused values change nothing). */
   | { readonly kind: 'iconDuration'; readonly secs: number }
   /** Save the icon as a `sidePx` square PNG. */
-  | { readonly kind: 'exportIcon'; readonly sidePx: number };
+  | { readonly kind: 'exportIcon'; readonly sidePx: number }
+  /** `mode` if another one shows, else the live pendulum (the mode buttons, their keys). */
+  | { readonly kind: 'toggleMode'; readonly mode: ModeName }
+  /** A start opened from the map: the live view swings it, and the link carries it. */
+  | { readonly kind: 'openStart'; readonly thetaARad: number; readonly thetaBRad: number }
+  /** The butterfly's copies and spread (checked by the worker; refused values change nothing). */
+  | { readonly kind: 'butterflySpec'; readonly copies: number; readonly epsilonRad: number }
+  | { readonly kind: 'butterflyRestart' }
+  /** The map's cells a side (NaN: refused by name), or its colouring. */
+  | { readonly kind: 'mapSize'; readonly size: number }
+  | { readonly kind: 'mapColouring'; readonly colouring: MapColouring }
+  | { readonly kind: 'mapRestart' }
+  | { readonly kind: 'mapZoomOut' };
 
 export class CommandQueue {
   private queue: Command[] = [];

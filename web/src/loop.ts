@@ -9,21 +9,26 @@ import { LowPassVec2, TiltSignCheck, chosenTiltGravity, type TiltChoice } from '
 import { screenAngleDeg, type TiltInput } from './input/tilt';
 import type { PointerInput } from './input/pointer';
 import type { Interaction } from './interaction';
+import type { ButterflyMode } from './modes/butterfly';
 import type { IconMode } from './modes/icon';
+import type { MapMode } from './modes/map';
 import type { CanvasModes } from './modes/mode';
 import type { OptionalParts } from './optional';
 import { presetById } from './presets';
 import type { Session } from './session';
 import { TIME_RATE_MAX, TIME_RATE_MIN, seedSettings, type Settings } from './settings/schema';
+import { writeHash } from './settings/share';
 import type { SettingsStore } from './settings/store';
 import type { Trajectory } from './trajectory';
 import type { Controls } from './ui/controls';
+import type { ManyPanel } from './ui/many-panel';
 import type { ParamsPanel } from './ui/params-panel';
 import type { Plots } from './ui/plots';
 import { showFatal, type StatusView } from './ui/status';
 import type { CanvasSizeTracker } from './canvas-size';
 import { panicMessage } from './wasm/loader';
 import type { PendulumSnapshot } from './wasm/pendulum';
+import { constants } from './wasm/constants';
 import type { Renderer } from './wasm/renderer';
 import type { WakeLockKeeper } from './wake-lock';
 
@@ -50,6 +55,10 @@ export interface LoopParts {
   readonly modes: CanvasModes;
   /** The icon mode and its exports; null when it could not start. */
   readonly icon: IconMode | null;
+  /** The many-pendulum modes and their panel; null when they could not start. */
+  readonly butterfly: ButterflyMode | null;
+  readonly map: MapMode | null;
+  readonly manyPanel: ManyPanel | null;
   /** The guards of the optional parts. */
   readonly optional: OptionalParts;
   readonly store: SettingsStore;
@@ -95,8 +104,10 @@ export class FrameLoop {
     let snapshot: PendulumSnapshot | null = null;
     this.guard(() => {
       this.readTilt(wallDtSecs);
-      const grabs = modes.current(session).grabs;
-      this.parts.interaction.apply(this.parts.pointer.drain(), renderer.framing(), nowMs, grabs);
+      const mode = modes.current(session);
+      const samples = this.parts.pointer.drain();
+      if (mode.takePointer !== undefined) mode.takePointer(samples, renderer, session, nowMs);
+      else this.parts.interaction.apply(samples, renderer.framing(), nowMs, mode.grabs);
       this.steerGravity();
       this.advance(wallDtSecs);
       snapshot = session.pendulum.snapshot();
@@ -119,6 +130,15 @@ export class FrameLoop {
     optional.run('storage', () => store.maybeSave(() => session.settings(), nowMs));
     this.parts.controls.sync(session, this.tiltSeen, this.tiltChoice);
     if (icon !== null) optional.run('icon', () => icon.panel.sync(session, modes.get('icon')?.readout() ?? ''));
+    const { manyPanel, map } = this.parts;
+    if (manyPanel !== null) {
+      optional.run('many', () =>
+        manyPanel.sync(session, map?.sizeInUse() ?? null, map?.colouring ?? 'flip', {
+          butterfly: modes.get('butterfly')?.readout() ?? '',
+          map: modes.get('map')?.readout() ?? '',
+        }),
+      );
+    }
     if (wakeLock !== null) optional.run('wake-lock', () => wakeLock.want(session.source === 'tilt'));
     if (!this.stopped) requestAnimationFrame(this.frame);
   };
@@ -205,6 +225,30 @@ export class FrameLoop {
       case 'toggleIcon':
         modes.switchTo(session.mode === 'icon' ? 'live' : 'icon', session);
         break;
+      case 'toggleMode':
+        modes.switchTo(session.mode === command.mode ? 'live' : command.mode, session);
+        break;
+      case 'openStart':
+        this.openStart(command.thetaARad, command.thetaBRad);
+        break;
+      case 'butterflySpec':
+        this.setButterflySpec(command.copies, command.epsilonRad);
+        break;
+      case 'butterflyRestart':
+        this.parts.butterfly?.restart();
+        break;
+      case 'mapSize':
+        this.setMapSize(command.size);
+        break;
+      case 'mapColouring':
+        if (this.parts.map !== null) this.parts.map.colouring = command.colouring;
+        break;
+      case 'mapRestart':
+        this.parts.map?.restart();
+        break;
+      case 'mapZoomOut':
+        this.parts.map?.zoomOut();
+        break;
       case 'iconDuration':
         if (icon !== null) optional.run('icon', () => icon.setDuration(renderer, session, command.secs, nowMs));
         break;
@@ -212,6 +256,38 @@ export class FrameLoop {
         if (icon !== null) optional.run('icon', () => icon.export(renderer, session, command.sidePx, nowMs));
         break;
     }
+  }
+
+  /** A start picked on the map, at rest: a new run in the live view, and the address bar's link carries it. */
+  private openStart(thetaARad: number, thetaBRad: number): void {
+    const { session, optional } = this.parts;
+    this.applySettings({ ...session.settings(), thetaARad, thetaBRad, omegaARadps: 0, omegaBRadps: 0, mode: 'live' });
+    optional.run('share', () => void writeHash(session.settings()));
+  }
+
+  private setButterflySpec(copies: number, epsilonRad: number): void {
+    const { butterfly, session, manyPanel } = this.parts;
+    if (butterfly === null) return;
+    void butterfly.setSpec(session, { copies, epsilonRad }).then((accepted) => {
+      if (!accepted) manyPanel?.refused(copies !== session.butterflyCopies ? 'copies' : 'epsilon');
+    });
+  }
+
+  private setMapSize(size: number): void {
+    const { map, session, status, manyPanel } = this.parts;
+    if (map === null) return;
+    const { sizeMin, sizeMax } = constants().map;
+    if (!Number.isInteger(size) || size < sizeMin || size > sizeMax) {
+      const inUse = map.sizeInUse() ?? session.mapSize;
+      status.notify(
+        `Map size refused: it must be a whole number from ${sizeMin} to ${sizeMax} (got ${size}).${inUse === null ? '' : ` Still ${inUse}.`}`,
+        'map-size-refused',
+      );
+      manyPanel?.refused('map-size');
+      return;
+    }
+    session.mapSize = size;
+    map.restart(size);
   }
 
   private applySettings(settings: Settings): void {

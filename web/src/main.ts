@@ -9,7 +9,9 @@ import { TiltInput } from './input/tilt';
 import { errorMessage } from './errors';
 import { Interaction } from './interaction';
 import { FrameLoop } from './loop';
+import { ButterflyMode } from './modes/butterfly';
 import { IconMode } from './modes/icon';
+import { MapMode } from './modes/map';
 import { liveMode } from './modes/live';
 import { CanvasModes, guardedMode, type CanvasMode } from './modes/mode';
 import { OptionalParts, faultInjected, type PartName } from './optional';
@@ -25,12 +27,14 @@ import { Controls } from './ui/controls';
 import { byId } from './ui/dom';
 import { listenToExports } from './ui/exports';
 import { IconPanel } from './ui/icon-panel';
+import { ManyPanel } from './ui/many-panel';
 import { ParamsPanel } from './ui/params-panel';
 import { isDesktopLayout } from './ui/layout';
 import { StatusView, showFatal } from './ui/status';
 import { chooseBuild, loadWasm, loadedBuild, requestedRenderer } from './wasm/loader';
 import { Renderer } from './wasm/renderer';
 import { WakeLockKeeper } from './wake-lock';
+import { EnsembleClient } from './worker/ensemble-client';
 
 /** However slow the device, the page says within this time whether the pendulum runs. */
 const READY_TIMEOUT_MS = 20_000;
@@ -170,7 +174,19 @@ async function main(): Promise<void> {
   optional.run('share', () => listenToLinks(commands, status, optional));
   const interaction = new Interaction(session);
   const icon = optional.start('icon', () => new IconMode(new IconPanel(commands), status));
-  const canvasModes = canvasModesOf(icon, optional, () => {
+  const cpuClient = lazyEnsembleClient();
+  const many = optional.start('many', () => ({
+    panel: new ManyPanel(commands),
+    butterfly: new ButterflyMode(cpuClient, status),
+    map: new MapMode({
+      canvas,
+      renderer,
+      status,
+      cpuClient,
+      openStart: (thetaARad, thetaBRad) => commands.push({ kind: 'openStart', thetaARad, thetaBRad }),
+    }),
+  }));
+  const canvasModes = canvasModesOf(icon, many, optional, () => {
     interaction.forget();
     if (session.pendulum.grabbed() !== undefined) session.pendulum.release();
   });
@@ -189,6 +205,9 @@ async function main(): Promise<void> {
     trajectory,
     modes: canvasModes,
     icon,
+    butterfly: many?.butterfly ?? null,
+    map: many?.map ?? null,
+    manyPanel: many?.panel ?? null,
     optional,
     store: storage,
     onFirstFrame: () => {
@@ -198,7 +217,15 @@ async function main(): Promise<void> {
       optional.start('offline', () => registerOffline(loadedBuild()?.urls ?? [], (error) => optional.fail('offline', error)));
     },
   });
-  testApi.attach({ session, renderer, canvas, trajectory, frames: () => loop.frames });
+  testApi.attach({
+    session,
+    renderer,
+    canvas,
+    trajectory,
+    frames: () => loop.frames,
+    butterfly: many?.butterfly ?? null,
+    map: many?.map ?? null,
+  });
   startStage = 'drawing the first frame';
   loop.start();
 }
@@ -222,11 +249,32 @@ function listenToLinks(commands: CommandQueue, status: StatusView, optional: Opt
   );
 }
 
-/** What the canvas can show: the live pendulum always, the icon while its part works. */
-function canvasModesOf(icon: IconMode | null, optional: OptionalParts, letGo: () => void): CanvasModes {
+/** What the canvas can show: the live pendulum always, the other modes while their parts work. */
+function canvasModesOf(
+  icon: IconMode | null,
+  many: { butterfly: ButterflyMode; map: MapMode } | null,
+  optional: OptionalParts,
+  letGo: () => void,
+): CanvasModes {
   const modes: CanvasMode[] = [liveMode];
   if (icon !== null) modes.push(guardedMode(icon, (work) => optional.run('icon', work), liveMode));
+  if (many !== null) {
+    for (const mode of [many.butterfly, many.map]) modes.push(guardedMode(mode, (work) => optional.run('many', work), liveMode));
+  }
   return new CanvasModes(modes, letGo);
+}
+
+/** The worker of the CPU path, started once, when a mode first needs it. */
+function lazyEnsembleClient(): () => Promise<EnsembleClient> {
+  let client: Promise<EnsembleClient> | null = null;
+  return () => {
+    if (client !== null) return client;
+    const starting = EnsembleClient.start();
+    // A worker that failed to start may be tried again next time.
+    starting.catch(() => (client = null));
+    client = starting;
+    return starting;
+  };
 }
 
 /** Loads the plots (their chunk holds uPlot) and hands them to the loop. */
@@ -260,6 +308,10 @@ function hidePart(name: PartName, commands: CommandQueue): void {
       break;
     case 'icon':
       disable('btn-icon', 'btn-icon-512', 'btn-icon-1024', 'icon-duration');
+      commands.push({ kind: 'mode', mode: 'live' });
+      break;
+    case 'many':
+      disable('btn-mode-butterfly', 'btn-mode-map', 'butterfly-copies', 'butterfly-epsilon', 'map-size');
       commands.push({ kind: 'mode', mode: 'live' });
       break;
     case 'exports':

@@ -32,12 +32,19 @@ export class Session {
   mode: ModeName = 'live';
   /** The icon's run length the renderer last accepted, s. */
   iconRunSecs: number;
+  /** The chaos map's cells a side; null for the engine's default. */
+  mapSize: number | null = null;
+  /** The butterfly's copies and their spread ε, rad, as the worker last accepted them. */
+  butterflyCopies: number;
+  butterflyEpsilonRad: number;
 
   constructor(settings: Settings = seedSettings()) {
     this.presetId = settings.presetId;
     this.gMagMps2 = settings.gMagMps2;
     this.initialState = Session.stateOf(settings);
     this.iconRunSecs = settings.iconRunSecs;
+    this.butterflyCopies = settings.butterflyCopies;
+    this.butterflyEpsilonRad = settings.butterflyEpsilonRad;
     this.pendulum = Session.build(settings, this.gravity());
     this.adoptViewSettings(settings);
   }
@@ -64,6 +71,9 @@ export class Session {
     this.invertAxes = settings.invertAxes;
     this.mode = settings.mode;
     this.iconRunSecs = settings.iconRunSecs;
+    this.mapSize = settings.mapSize;
+    this.butterflyCopies = settings.butterflyCopies;
+    this.butterflyEpsilonRad = settings.butterflyEpsilonRad;
   }
 
   /** The gravity the simulation should have now, m/s², physics axes. */
@@ -92,6 +102,9 @@ export class Session {
       invertAxes: this.invertAxes,
       mode: this.mode,
       iconRunSecs: this.iconRunSecs,
+      mapSize: this.mapSize,
+      butterflyCopies: this.butterflyCopies,
+      butterflyEpsilonRad: this.butterflyEpsilonRad,
     };
   }
 

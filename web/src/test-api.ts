@@ -1,5 +1,8 @@
 // `window.twolinks`: a read-only view of the running app for browser tests (see the README).
 import type { Vec2 } from './gravity';
+import type { ButterflyMode } from './modes/butterfly';
+import type { MapMode, MapPixelReport } from './modes/map';
+import type { EnsembleEngine } from './modes/map-engine';
 import type { ModeName } from './modes/mode';
 import type { Session } from './session';
 import type { Trajectory } from './trajectory';
@@ -7,7 +10,23 @@ import { constants, type Constants } from './wasm/constants';
 import type { Energies } from './wasm/pendulum';
 import type { Backend, Renderer } from './wasm/renderer';
 
-export type { Backend, Constants, Energies, ModeName };
+export type { Backend, Constants, EnsembleEngine, Energies, MapPixelReport, ModeName };
+
+/** The chaos map now: its cells a side, its time (s) and the share of pixels that have flipped. */
+export interface MapNow {
+  readonly width: number;
+  readonly height: number;
+  readonly t: number;
+  readonly flippedFraction: number;
+}
+
+/** The many pendulums of the mode showing: how many, who computes them, the butterfly's spread (rad). */
+export interface EnsembleNow {
+  readonly count: number;
+  readonly engine: EnsembleEngine;
+  /** The butterfly's largest angle distance from the main pendulum's twin; null for the map. */
+  readonly spreadRad: number | null;
+}
 
 export interface PendulumState {
   readonly t: number;
@@ -50,6 +69,15 @@ export interface TwoLinksTestApi {
   constants(): Constants;
   /** The recording the downloads hold: rows in the CLI's columns (trajectory.ts), oldest first. */
   trajectory(): number[][];
+  /** The chaos map while it shows and runs; null otherwise. */
+  map(): MapNow | null;
+  /**
+   * Pixel (i, j) of the running map (column i: θa₀, row j: θb₀, `twolinks map`'s grid while not
+   * zoomed): its start and first flip so far (null: none yet). A promise: the GPU reads it back.
+   */
+  mapPixel(i: number, j: number): Promise<MapPixelReport>;
+  /** The butterfly's or the map's pendulums while one shows and runs; null otherwise. */
+  ensemble(): EnsembleNow | null;
 }
 
 export interface RunningApp {
@@ -58,6 +86,8 @@ export interface RunningApp {
   readonly canvas: HTMLCanvasElement;
   readonly trajectory: Trajectory;
   frames(): number;
+  readonly butterfly: ButterflyMode | null;
+  readonly map: MapMode | null;
 }
 
 export interface TestApiHandle {
@@ -137,6 +167,29 @@ export function installTestApi(): TestApiHandle {
     },
     constants(): Constants {
       return constants();
+    },
+    map(): MapNow | null {
+      const { session, map } = running();
+      const report = session.mode === 'map' ? (map?.report() ?? null) : null;
+      if (report === null) return null;
+      return { width: report.width, height: report.height, t: report.t, flippedFraction: report.flippedFraction };
+    },
+    mapPixel(i: number, j: number): Promise<MapPixelReport> {
+      const { session, map } = running();
+      if (session.mode !== 'map' || map === null) return Promise.reject(new Error('the map is not showing'));
+      return map.pixel(i, j);
+    },
+    ensemble(): EnsembleNow | null {
+      const { session, map, butterfly } = running();
+      if (session.mode === 'butterfly') {
+        const report = butterfly?.report() ?? null;
+        return report === null ? null : { count: report.count, engine: report.engine, spreadRad: report.spreadRad };
+      }
+      if (session.mode === 'map') {
+        const report = map?.report() ?? null;
+        return report === null ? null : { count: report.width * report.height, engine: report.engine, spreadRad: null };
+      }
+      return null;
     },
   });
 

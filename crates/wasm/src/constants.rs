@@ -33,6 +33,11 @@ export interface ConstantsObject {
     sizeMin: number; sizeMax: number; sizeGpuDefault: number; sizeCpuDefault: number;
     dtSecs: number; tMaxSecs: number;
   };
+  /** The butterfly: copies (the CPU's limit and the default), their spread ε (rad), their step (s). */
+  butterfly: {
+    copiesMax: number; copiesDefault: number; epsilonMaxRad: number; epsilonDefaultRad: number;
+    dtSecs: number;
+  };
 }
 "#;
 
@@ -68,6 +73,25 @@ fn map_constants() -> JsValue {
     map.into()
 }
 
+#[allow(clippy::cast_precision_loss)] // counts of a few thousand
+fn butterfly_constants() -> JsValue {
+    use twolinks_core::ensemble::{
+        BUTTERFLY_DEFAULT_COPIES, BUTTERFLY_DEFAULT_EPSILON_RAD, BUTTERFLY_DT_SECS,
+        BUTTERFLY_MAX_COPIES_CPU, BUTTERFLY_MAX_EPSILON_RAD,
+    };
+    let butterfly = Object::new();
+    for (key, value) in [
+        ("copiesMax", BUTTERFLY_MAX_COPIES_CPU as f64),
+        ("copiesDefault", BUTTERFLY_DEFAULT_COPIES as f64),
+        ("epsilonMaxRad", BUTTERFLY_MAX_EPSILON_RAD),
+        ("epsilonDefaultRad", BUTTERFLY_DEFAULT_EPSILON_RAD),
+        ("dtSecs", BUTTERFLY_DT_SECS),
+    ] {
+        set(&butterfly, key, &JsValue::from_f64(value));
+    }
+    butterfly.into()
+}
+
 /// The constants the page reads from Rust rather than restating them.
 #[wasm_bindgen(unchecked_return_type = "ConstantsObject")]
 pub fn constants() -> JsValue {
@@ -93,5 +117,6 @@ pub fn constants() -> JsValue {
     set(&object, "snapshotFields", &names(&SNAPSHOT_FIELDS));
     set(&object, "framingFields", &names(&FRAMING_FIELDS));
     set(&object, "map", &map_constants());
+    set(&object, "butterfly", &butterfly_constants());
     object.into()
 }

@@ -7,6 +7,7 @@ mod bench;
 mod constants;
 #[cfg(target_arch = "wasm32")]
 mod many;
+mod map_grid;
 mod panic;
 mod params;
 #[cfg(target_arch = "wasm32")]
@@ -16,6 +17,7 @@ pub mod snapshot;
 
 pub use bench::rk4_steps;
 pub use constants::constants;
+pub use map_grid::{map_cell_start, map_window_resolves};
 pub use panic::panic_message;
 #[cfg(target_arch = "wasm32")]
 pub use renderer::Renderer;

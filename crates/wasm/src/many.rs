@@ -122,6 +122,20 @@ impl Renderer {
         Ok(())
     }
 
+    /// Draws the last CPU picture again (nothing new from the worker this frame).
+    #[wasm_bindgen(js_name = redrawPicture)]
+    pub fn redraw_picture(&mut self) {
+        let Some(picture) = &self.picture else {
+            return;
+        };
+        picture.prepare(
+            self.surface.queue(),
+            MapPlacement::centred(self.surface.viewport()),
+        );
+        self.surface
+            .render_with(|encoder, target| picture.encode(encoder, target));
+    }
+
     /// Starts a chaos map on the GPU for `simulation`'s model and gravity now: `size × size`
     /// starts at rest over θa ∈ [aMin, aMax], θb ∈ [bMin, bMax] (rad), stepped by `dtSecs`,
     /// flip times coloured up to `tMaxSecs`. Replaces any map. Throws, naming the problem,

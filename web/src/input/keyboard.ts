@@ -12,6 +12,10 @@ const COMMANDS: Readonly<Record<string, Command>> = {
   C: { kind: 'clearTrace' },
   i: { kind: 'toggleIcon' },
   I: { kind: 'toggleIcon' },
+  b: { kind: 'toggleMode', mode: 'butterfly' },
+  B: { kind: 'toggleMode', mode: 'butterfly' },
+  m: { kind: 'toggleMode', mode: 'map' },
+  M: { kind: 'toggleMode', mode: 'map' },
   // Left swings gravity toward −x (clockwise from "down"), right toward +x.
   ArrowLeft: { kind: 'rotateGravity', angleDeg: -ROTATE_STEP_DEG },
   ArrowRight: { kind: 'rotateGravity', angleDeg: ROTATE_STEP_DEG },

@@ -1,10 +1,14 @@
-// What the canvas shows is a mode: the live pendulum, the seed's icon figure of its run, and
-// next the many-pendulum views. Each is one module behind this interface; the frame loop asks
-// the current mode to draw and whether a press may grab, and knows no mode by name.
+// What the canvas shows is a mode: the live pendulum, the seed's icon figure of its run, the
+// butterfly of copies and the chaos map. Each is one module behind this interface; the frame
+// loop asks the current mode to draw and what the pointer does, and knows no mode by name.
+// The session's `mode` says which one shows; CanvasModes enters it when that changes.
+import type { PointerSample } from '../input/pointer';
 import type { Session } from '../session';
 import type { Renderer } from '../wasm/renderer';
 
-export type ModeName = 'live' | 'icon';
+export type ModeName = 'live' | 'icon' | 'butterfly' | 'map';
+/** Every mode, in the order the page lists them. */
+export const MODE_NAMES: readonly ModeName[] = ['live', 'icon', 'butterfly', 'map'];
 
 export interface CanvasMode {
   readonly name: ModeName;
@@ -18,6 +22,11 @@ export interface CanvasMode {
   draw(renderer: Renderer, session: Session, nowMs: number): void;
   /** What the mode's read-out says now ('' for nothing). */
   readout(): string;
+  /**
+   * A mode that handles the pointer itself (the map: pick, zoom, pan) takes every sample here;
+   * without it, presses grab or steer gravity.
+   */
+  takePointer?(samples: readonly PointerSample[], renderer: Renderer, session: Session, nowMs: number): void;
 }
 
 /**
@@ -30,9 +39,16 @@ export function guardedMode(mode: CanvasMode, run: (work: () => void) => boolean
     failed ||= !run(work);
     return !failed;
   };
+  const takePointer = mode.takePointer?.bind(mode);
   return {
     name: mode.name,
     grabs: mode.grabs,
+    ...(takePointer === undefined
+      ? {}
+      : {
+          takePointer: (samples, renderer, session, nowMs) =>
+            void guard(() => takePointer(samples, renderer, session, nowMs)),
+        }),
     enter: (session) => {
       let entered = false;
       return guard(() => (entered = mode.enter(session))) && entered;
@@ -52,6 +68,8 @@ export function guardedMode(mode: CanvasMode, run: (work: () => void) => boolean
 /** The modes the page has, and which one shows. */
 export class CanvasModes {
   private readonly modes = new Map<ModeName, CanvasMode>();
+  /** The mode last entered. */
+  private shown: CanvasMode | null = null;
 
   /** `letGo` drops any grab: called when a mode that does not grab is entered. */
   constructor(
@@ -61,33 +79,55 @@ export class CanvasModes {
     for (const mode of modes) this.modes.set(mode.name, mode);
   }
 
-  /** The mode the session shows (live when that one is not available). */
+  /**
+   * The mode the session shows, entered if it is not yet (the session's mode may come from a
+   * link or settings); live when that one is not available or cannot be entered now.
+   */
   current(session: Session): CanvasMode {
-    return this.modes.get(session.mode) ?? this.live();
+    const wanted = this.modes.get(session.mode) ?? this.live();
+    if (wanted === this.shown) return wanted;
+    if (this.enter(wanted, session)) return wanted;
+    session.mode = 'live';
+    const live = this.live();
+    if (this.shown !== live) this.enter(live, session);
+    return live;
   }
 
   get(name: ModeName): CanvasMode | undefined {
     return this.modes.get(name);
   }
 
+  /** Whether `name` can be shown in this page. */
+  has(name: ModeName): boolean {
+    return this.modes.has(name);
+  }
+
   /** Shows `name` if it is available and can be entered; the session remembers it. */
   switchTo(name: ModeName, session: Session): void {
     const next = this.modes.get(name);
-    if (next === undefined) return;
-    const previous = this.current(session);
-    if (!next.enter(session)) return;
-    if (!next.grabs) this.letGo();
-    if (previous !== next) previous.leave();
-    session.mode = name;
+    if (next === undefined || next === this.shown) return;
+    if (this.enter(next, session)) session.mode = name;
   }
 
   /** A mode that stopped working is dropped; the canvas goes back to live if it showed it. */
   remove(name: ModeName, session: Session): void {
     if (name === 'live') return;
-    const wasShown = session.mode === name;
-    this.modes.get(name)?.leave();
+    const mode = this.modes.get(name);
+    if (mode !== undefined && mode === this.shown) {
+      mode.leave();
+      this.shown = null;
+    }
     this.modes.delete(name);
-    if (wasShown) session.mode = 'live';
+    if (session.mode === name) session.mode = 'live';
+  }
+
+  private enter(next: CanvasMode, session: Session): boolean {
+    if (!next.enter(session)) return false;
+    if (!next.grabs) this.letGo();
+    const previous = this.shown;
+    this.shown = next;
+    if (previous !== null && previous !== next) previous.leave();
+    return true;
   }
 
   private live(): CanvasMode {

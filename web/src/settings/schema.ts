@@ -5,7 +5,7 @@
 // the rest against the ranges below. A refused entry is dropped and reported by key.
 // (A schema library such as valibot would add bytes and still need the simulation's own checks
 // and the strict decimal reading below: the table is shorter.)
-import type { ModeName } from '../modes/mode';
+import { MODE_NAMES, type ModeName } from '../modes/mode';
 import { errorMessage } from '../errors';
 import { presetById, seedPreset, type Preset } from '../presets';
 import { constants, type LinkParams, type ParamKey, type StartState } from '../wasm/constants';
@@ -30,6 +30,11 @@ export interface Settings {
   readonly mode: ModeName;
   /** How long a run the icon draws, s. */
   readonly iconRunSecs: number;
+  /** The chaos map's cells a side; null for the engine's default (1024 on the GPU, 256 on the CPU). */
+  readonly mapSize: number | null;
+  /** The butterfly's copies and how far from the pendulum they start, rad. */
+  readonly butterflyCopies: number;
+  readonly butterflyEpsilonRad: number;
 }
 
 type Mutable<T> = { -readonly [K in keyof T]: T[K] };
@@ -44,8 +49,12 @@ export const G_MAG_MAX_MPS2 = 50;
 export const OMEGA_MAX_RADPS = 1000;
 /** Angles only need to be finite; this keeps them out of float64's coarse range. */
 export const THETA_MAX_RAD = 1e6;
-/** The modes a link may open. */
-export const SHAREABLE_MODES: readonly ModeName[] = ['live', 'icon'];
+/** The modes a link may open: all of them. */
+export const SHAREABLE_MODES: readonly ModeName[] = MODE_NAMES;
+/** Keys older links used, and the key each became. */
+const RENAMED_KEYS: ReadonlyMap<string, string> = new Map([['view', 'mode']]);
+/** A plain whole number: no sign, point or exponent. */
+const WHOLE = /^\d{1,9}$/;
 /** No number needs more characters than this. */
 const VALUE_MAX_CHARS = 40;
 /** A plain decimal: no hex, no "Infinity", no spaces. */
@@ -54,7 +63,8 @@ const DECIMAL = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i;
 /** One setting: its key, how it is written, and how an untrusted value is read into a draft. */
 interface Entry {
   readonly key: string;
-  write(settings: Settings): number | string;
+  /** Undefined: not written (the setting is at its default). */
+  write(settings: Settings): number | string | undefined;
   /**
    * Takes `raw` into `draft` (built on the preset's values, `base`); returns why not, or null.
    * Each value is checked alone, against the preset's.
@@ -71,6 +81,13 @@ function readNumber(raw: unknown): number | string {
   if (raw.length > VALUE_MAX_CHARS || !DECIMAL.test(raw)) return 'not a number';
   const value = Number(raw);
   return Number.isFinite(value) ? value : 'not a finite number';
+}
+
+/** A whole number from a JSON integer or a string of digits; otherwise why not. */
+function readWhole(raw: unknown): number | string {
+  if (typeof raw === 'number') return Number.isInteger(raw) ? raw : 'not a whole number';
+  if (typeof raw !== 'string' || !WHOLE.test(raw)) return 'not a whole number';
+  return Number(raw);
 }
 
 /** A number checked by `check` (null: accepted) and stored in `field`. */
@@ -158,15 +175,44 @@ function entries(): readonly Entry[] {
       },
     },
     {
-      key: 'view',
+      key: 'mode',
       write: (s) => s.mode,
       read(raw, draft) {
         const mode = SHAREABLE_MODES.find((name) => name === raw);
-        if (mode === undefined) return `must be ${SHAREABLE_MODES.join(' or ')}`;
+        if (mode === undefined) return `must be ${SHAREABLE_MODES.join(', ')}`;
         draft.mode = mode;
         return null;
       },
     },
+    {
+      key: 'map_size',
+      write: (s) => s.mapSize ?? undefined,
+      read(raw, draft) {
+        const size = readWhole(raw);
+        if (typeof size === 'string') return size;
+        const { sizeMin, sizeMax } = c.map;
+        if (size < sizeMin || size > sizeMax) return `must be a whole number from ${sizeMin} to ${sizeMax} (got ${size})`;
+        draft.mapSize = size;
+        return null;
+      },
+    },
+    {
+      key: 'copies',
+      write: (s) => s.butterflyCopies,
+      read(raw, draft) {
+        const copies = readWhole(raw);
+        if (typeof copies === 'string') return copies;
+        const max = c.butterfly.copiesMax;
+        if (copies < 1 || copies > max) return `must be a whole number from 1 to ${max} (got ${copies})`;
+        draft.butterflyCopies = copies;
+        return null;
+      },
+    },
+    numeric('epsilon', 'butterflyEpsilonRad', (value) =>
+      value > 0 && value <= c.butterfly.epsilonMaxRad
+        ? null
+        : `must be > 0 and at most ${c.butterfly.epsilonMaxRad} rad (got ${value})`,
+    ),
     numeric('icon_run', 'iconRunSecs', (value) =>
       value > 0 && value <= c.iconRunMaxSecs ? null : `must be > 0 and at most ${c.iconRunMaxSecs} s (got ${value})`,
     ),
@@ -195,6 +241,9 @@ export function settingsFromPreset(preset: Preset, base?: Settings): Settings {
     invertAxes: base?.invertAxes ?? false,
     mode: base?.mode ?? 'live',
     iconRunSecs: base?.iconRunSecs ?? constants().seedRunSecs,
+    mapSize: base?.mapSize ?? null,
+    butterflyCopies: base?.butterflyCopies ?? constants().butterfly.copiesDefault,
+    butterflyEpsilonRad: base?.butterflyEpsilonRad ?? constants().butterfly.epsilonDefaultRad,
   };
 }
 
@@ -205,7 +254,10 @@ export function seedSettings(): Settings {
 
 export function toRecord(settings: Settings): SettingsRecord {
   const record: SettingsRecord = {};
-  for (const entry of entries()) record[entry.key] = entry.write(settings);
+  for (const entry of entries()) {
+    const value = entry.write(settings);
+    if (value !== undefined) record[entry.key] = value;
+  }
   return record;
 }
 
@@ -223,7 +275,8 @@ export function parseSettings(given: ReadonlyArray<readonly [string, unknown]>):
   const problems: string[] = [];
   const byKey = new Map(entries().map((entry) => [entry.key, entry]));
   const taken = new Map<string, unknown>();
-  for (const [key, raw] of given) {
+  for (const [givenKey, raw] of given) {
+    const key = RENAMED_KEYS.get(givenKey) ?? givenKey;
     if (!byKey.has(key)) problems.push(`${shortKey(key)}: unknown key, ignored`);
     else if (taken.has(key)) problems.push(`${key}: given twice, the first kept`);
     else taken.set(key, raw);
@@ -247,8 +300,11 @@ export function parseSettings(given: ReadonlyArray<readonly [string, unknown]>):
   const whole = tryPendulum(draft.links, draft, (p) => p.setDamping({ cA: draft.dampingA, cB: draft.dampingB }));
   if (whole !== null) {
     problems.push(`model constants and state together: ${whole}; the preset's used`);
-    const { timeRate, invertAxes, gMagMps2, mode, iconRunSecs } = draft;
-    return { settings: { ...base, timeRate, invertAxes, gMagMps2, mode, iconRunSecs }, problems };
+    const { timeRate, invertAxes, gMagMps2, mode, iconRunSecs, mapSize, butterflyCopies, butterflyEpsilonRad } = draft;
+    return {
+      settings: { ...base, timeRate, invertAxes, gMagMps2, mode, iconRunSecs, mapSize, butterflyCopies, butterflyEpsilonRad },
+      problems,
+    };
   }
   return { settings: draft, problems };
 }

@@ -34,6 +34,10 @@ export interface Constants {
   readonly trajectoryColumns: readonly string[];
   readonly snapshotFields: readonly string[];
   readonly framingFields: readonly string[];
+  /** The chaos map: sizes (cells a side), its step and the top of its colour map, s. */
+  readonly map: Readonly<ConstantsObject['map']>;
+  /** The butterfly: its copies (CPU limit and default), their spread ε (rad) and step (s). */
+  readonly butterfly: Readonly<ConstantsObject['butterfly']>;
 }
 
 let read: Constants | null = null;
@@ -51,6 +55,8 @@ function fromRust(raw: ConstantsObject): Constants {
     trajectoryColumns: Object.freeze([...raw.trajectoryColumns]),
     snapshotFields: Object.freeze([...raw.snapshotFields]),
     framingFields: Object.freeze([...raw.framingFields]),
+    map: Object.freeze({ ...raw.map }),
+    butterfly: Object.freeze({ ...raw.butterfly }),
   });
 }
 

@@ -1,7 +1,7 @@
 // Loads the wasm bindings. There are two builds with the same API (scripts/build-wasm.sh): the
 // WebGPU build (~100 KB gzipped) for browsers that give a WebGPU adapter, and the WebGL2 build
 // (wgpu-core and naga, ~700 KB more) for the rest. Each is a chunk of its own, fetched only when
-// chosen. Only the wrappers beside this file (pendulum.ts, renderer.ts, constants.ts) use the
+// chosen. Only the wrappers beside this file (pendulum.ts, renderer.ts, constants.ts, map-grid.ts) use the
 // generated classes, through `bindings()`; the rest of the page imports the wrappers.
 import type * as Bindings from '../../../crates/wasm/pkg/webgpu/twolinks_wasm.js';
 import { errorMessage } from '../errors';
@@ -10,7 +10,7 @@ import { errorMessage } from '../errors';
 export type Build = 'webgpu' | 'webgl2';
 
 /** The generated API, the same in both builds. */
-export type RawBindings = Pick<typeof Bindings, 'Simulation' | 'Renderer' | 'panicMessage' | 'rk4Steps' | 'constants'>;
+export type RawBindings = Pick<typeof Bindings, 'Simulation' | 'Renderer' | 'panicMessage' | 'rk4Steps' | 'constants' | 'mapCellStart' | 'mapWindowResolves'>;
 
 /** The build in use and its files (the service worker keeps these for offline use). */
 export interface LoadedBuild {

@@ -21,6 +21,37 @@ export interface CanvasSize {
   readonly devicePixelRatio: number;
 }
 
+/** The square the maps are drawn in, CSS px from the canvas's top-left. */
+export interface MapSquare {
+  readonly leftCss: number;
+  readonly topCss: number;
+  readonly sideCss: number;
+}
+
+/** How the map is coloured: by time to the first flip, or by the links' present angles. */
+export type MapColouring = 'flip' | 'angles';
+
+/** A GPU map's start: its cells a side, the window of start angles (rad), its step and colour scale. */
+export interface GpuMapStart {
+  readonly size: number;
+  readonly thetaAMinRad: number;
+  readonly thetaAMaxRad: number;
+  readonly thetaBMinRad: number;
+  readonly thetaBMaxRad: number;
+  readonly dtSecs: number;
+  readonly tMaxSecs: number;
+}
+
+/** One pixel of the GPU map read back: its pendulum now and each link's first flip (null: none yet). */
+export interface GpuMapPixel {
+  readonly thetaARad: number;
+  readonly thetaBRad: number;
+  readonly omegaARadps: number;
+  readonly omegaBRadps: number;
+  readonly flipASecs: number | null;
+  readonly flipBSecs: number | null;
+}
+
 /** Where each named number sits in the build's framing. */
 const framingIndices = layoutReader((c) => c.framingFields, ['origin_x_css', 'origin_y_css', 'px_per_m_css']);
 
@@ -71,6 +102,93 @@ export class Renderer {
   /** The composed icon as a `sidePx` square: RGBA8 rows, top to bottom. */
   exportIcon(sidePx: number): Promise<Uint8Array> {
     return this.raw.exportIcon(sidePx);
+  }
+
+  /** Whether this renderer can compute the chaos map (WebGPU). */
+  supportsCompute(): boolean {
+    return this.raw.supportsCompute();
+  }
+
+  /** Draws the pendulum with the butterfly's copies under it (θa, θb per copy, rad). */
+  drawButterfly(pendulum: Pendulum, anglesRad: Float64Array): void {
+    this.raw.drawButterfly(rawSimulation(pendulum), anglesRad);
+  }
+
+  /** Forgets the copies' traces. */
+  clearButterfly(): void {
+    this.raw.clearButterfly();
+  }
+
+  /** Where the maps are drawn. */
+  mapSquare(): MapSquare {
+    const [leftCss = Number.NaN, topCss = Number.NaN, sideCss = Number.NaN] = this.raw.mapPlacement();
+    return { leftCss, topCss, sideCss };
+  }
+
+  /** Draws a CPU-coloured map: `size × size` RGBA8 sRGB pixels, top row first. */
+  drawPicture(size: number, rgba: Uint8Array): void {
+    this.raw.drawPicture(size, rgba);
+  }
+
+  /** Draws the last CPU map picture again. */
+  redrawPicture(): void {
+    this.raw.redrawPicture();
+  }
+
+  /** Starts a chaos map on the GPU for the pendulum's model and gravity now; throws, naming the problem. */
+  startGpuMap(pendulum: Pendulum, start: GpuMapStart): void {
+    this.raw.startGpuMap(
+      rawSimulation(pendulum),
+      start.size,
+      start.thetaAMinRad,
+      start.thetaAMaxRad,
+      start.thetaBMinRad,
+      start.thetaBMaxRad,
+      start.dtSecs,
+      start.tMaxSecs,
+    );
+  }
+
+  stopGpuMap(): void {
+    this.raw.stopGpuMap();
+  }
+
+  /** Steps the GPU map towards `targetSecs` within `budget` pendulum-steps; the pendulum-steps submitted. */
+  advanceGpuMap(budget: number, targetSecs: number): number {
+    return this.raw.advanceGpuMap(budget, targetSecs);
+  }
+
+  /** The GPU map's time, s (every pixel has reached it). */
+  gpuMapTimeSecs(): number {
+    return this.raw.gpuMapTimeSecs();
+  }
+
+  /** Pixels the energy bound proves never flip (black, not integrated). */
+  gpuMapNeverFlipping(): number {
+    return this.raw.gpuMapNeverFlipping();
+  }
+
+  drawGpuMap(colouring: MapColouring): void {
+    this.raw.drawGpuMap(colouring);
+  }
+
+  /** Reads pixel (i, j) back from the GPU. */
+  async gpuMapPixel(i: number, j: number): Promise<GpuMapPixel> {
+    const [thetaARad, thetaBRad, omegaARadps, omegaBRadps, flipA, flipB] = await this.raw.gpuMapPixel(i, j);
+    const flip = (t: number | undefined): number | null => (t === undefined || t < 0 ? null : t);
+    return {
+      thetaARad: thetaARad ?? Number.NaN,
+      thetaBRad: thetaBRad ?? Number.NaN,
+      omegaARadps: omegaARadps ?? Number.NaN,
+      omegaBRadps: omegaBRadps ?? Number.NaN,
+      flipASecs: flip(flipA),
+      flipBSecs: flip(flipB),
+    };
+  }
+
+  /** Reads back how many pixels of the GPU map have flipped. */
+  gpuMapFlippedCount(): Promise<number> {
+    return this.raw.gpuMapFlippedCount();
   }
 
   free(): void {

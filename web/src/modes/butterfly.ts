@@ -1,0 +1,177 @@
+// The butterfly: K copies of the present pendulum, each started within ε of it, swinging under
+// the same gravity as it (tilt and the mouse steer all of them), drawn under it in rainbow
+// colours by index with short traces, until chaos pulls them apart. A worker steps them on the
+// CPU (wasm, SIMD where the browser has it); the page reads out their spread — the largest
+// angle distance from the main pendulum's unperturbed twin, which swings as the main one does
+// until a hand holds it — and the finite-time Lyapunov exponent its growth gives.
+// Grabbing holds the main pendulum only: the copies swing on.
+import { errorMessage } from '../errors';
+import type { Session } from '../session';
+import type { StatusView } from '../ui/status';
+import type { CpuButterflyFrame, CpuEngine, EnsembleClient } from '../worker/ensemble-client';
+import { constants } from '../wasm/constants';
+import type { Pendulum } from '../wasm/pendulum';
+import type { Renderer } from '../wasm/renderer';
+import type { CanvasMode } from './mode';
+
+/** Worker time per update, ms: the copies keep real time where the CPU allows it. */
+const BUDGET_MS = 12;
+
+export interface ButterflyReport {
+  readonly count: number;
+  readonly engine: CpuEngine;
+  readonly spreadRad: number;
+  readonly ftlePerSec: number | null;
+  /** The butterfly's time since its copies started, s. */
+  readonly tSecs: number;
+}
+
+export interface ButterflySpec {
+  readonly copies: number;
+  readonly epsilonRad: number;
+}
+
+export class ButterflyMode implements CanvasMode {
+  readonly name = 'butterfly';
+  readonly grabs = true;
+  private client: EnsembleClient | null = null;
+  private shown = false;
+  private run = 0;
+  private starting = false;
+  private restartDue = false;
+  private inFlight = false;
+  private latest: CpuButterflyFrame | null = null;
+  /** The main pendulum and its time when the copies started. */
+  private startedWith: { pendulum: Pendulum; tSecs: number } | null = null;
+  private spec: ButterflySpec | null = null;
+  private failure: string | null = null;
+
+  constructor(
+    private readonly cpuClient: () => Promise<EnsembleClient>,
+    private readonly status: StatusView,
+  ) {}
+
+  enter(session: Session): boolean {
+    this.shown = true;
+    this.restartDue = true;
+    this.spec = { copies: session.butterflyCopies, epsilonRad: session.butterflyEpsilonRad };
+    return true;
+  }
+
+  leave(): void {
+    this.shown = false;
+    this.run += 1;
+    this.latest = null;
+    this.startedWith = null;
+  }
+
+  /** Starts the copies over around the main pendulum's present state. */
+  restart(): void {
+    this.restartDue = true;
+  }
+
+  /**
+   * New copies and spread: kept if the worker accepts them (the session then remembers them),
+   * refused with a notice naming the problem otherwise, and the running copies go on.
+   */
+  setSpec(session: Session, spec: ButterflySpec): Promise<boolean> {
+    return this.startRun(session, spec).then(
+      () => {
+        session.butterflyCopies = spec.copies;
+        session.butterflyEpsilonRad = spec.epsilonRad;
+        this.spec = spec;
+        return true;
+      },
+      (error: unknown) => {
+        const was = this.spec ?? { copies: session.butterflyCopies, epsilonRad: session.butterflyEpsilonRad };
+        this.status.notify(
+          `Butterfly refused: ${errorMessage(error)}. Still ${was.copies} copies within ${was.epsilonRad} rad.`,
+          'butterfly-refused',
+        );
+        return false;
+      },
+    );
+  }
+
+  draw(renderer: Renderer, session: Session, _nowMs: number): void {
+    const pendulum = session.pendulum;
+    const tSecs = pendulum.snapshot().tSecs;
+    const started = this.startedWith;
+    // A new simulation (preset, settings) or a reset starts the copies over.
+    if (started !== null && (started.pendulum !== pendulum || tSecs < started.tSecs)) this.restartDue = true;
+    if (this.restartDue && !this.starting && this.spec !== null) {
+      this.restartDue = false;
+      void this.startRun(session, this.spec).catch((error: unknown) => this.fail(errorMessage(error)));
+    }
+    const latest = this.latest;
+    if (latest !== null) renderer.drawButterfly(pendulum, latest.angles.subarray(2));
+    else renderer.draw(pendulum);
+    if (this.startedWith !== null && !this.inFlight && !this.starting) this.request(session, tSecs - this.startedWith.tSecs);
+  }
+
+  readout(): string {
+    const report = this.report();
+    if (report === null) return this.shown ? 'starting…' : '';
+    const ftle = report.ftlePerSec === null ? '—' : `${report.ftlePerSec.toFixed(2)} /s`;
+    return `${report.count} copies on ${report.engine === 'cpu-simd' ? 'the CPU (SIMD)' : 'the CPU'} · spread ${report.spreadRad.toExponential(2)} rad · λ ${ftle}`;
+  }
+
+  report(): ButterflyReport | null {
+    const latest = this.latest;
+    if (latest === null || this.client === null || this.spec === null) return null;
+    return {
+      count: this.spec.copies,
+      engine: this.client.engine,
+      spreadRad: latest.spreadRad,
+      ftlePerSec: latest.ftlePerSec,
+      tSecs: latest.tSecs,
+    };
+  }
+
+  private async startRun(session: Session, spec: ButterflySpec): Promise<void> {
+    this.starting = true;
+    try {
+      const client = (this.client ??= await this.cpuClient());
+      const pendulum = session.pendulum;
+      const snapshot = pendulum.snapshot();
+      const gravity = pendulum.gravity();
+      await client.startButterfly({
+        start: {
+          thetaARad: snapshot.thetaARad,
+          thetaBRad: snapshot.thetaBRad,
+          omegaARadps: snapshot.omegaARadps,
+          omegaBRadps: snapshot.omegaBRadps,
+        },
+        params: { ...pendulum.linkParams(), g_x: gravity.x, g_y: gravity.y },
+        copies: spec.copies,
+        epsilonRad: spec.epsilonRad,
+        dtSecs: constants().butterfly.dtSecs,
+      });
+      this.run += 1;
+      this.latest = null;
+      this.failure = null;
+      this.startedWith = { pendulum, tSecs: snapshot.tSecs };
+    } finally {
+      this.starting = false;
+    }
+  }
+
+  private request(session: Session, toTSecs: number): void {
+    const client = this.client;
+    if (client === null) return;
+    this.inFlight = true;
+    const run = this.run;
+    client
+      .stepButterfly(toTSecs, session.pendulum.gravity(), BUDGET_MS)
+      .then((frame) => {
+        if (run === this.run && this.shown) this.latest = frame;
+      })
+      .catch((error: unknown) => this.fail(errorMessage(error)))
+      .finally(() => (this.inFlight = false));
+  }
+
+  private fail(message: string): void {
+    if (message !== this.failure) this.status.notify(`The butterfly stopped: ${message}`, 'butterfly-error');
+    this.failure = message;
+  }
+}

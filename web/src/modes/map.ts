@@ -1,0 +1,436 @@
+// The chaos map: one pendulum per pixel, started at rest over a window of (θa, θb) (all of
+// [−π, π]² until zoomed), coloured by the time to its first flip (or by its present angles).
+// WebGPU computes it where the renderer has compute; otherwise a worker on the CPU does.
+//
+// Gravity: a map is the flip-time map of one gravity. When gravity moves (tilt, keys, the
+// gravity buttons) by more than RESTART_TURN_RAD or RESTART_G_FRACTION, the map starts over under
+// the new gravity at most every RESTART_MIN_MS, so tilting reshapes it live and each picture
+// means exactly "flip times under the gravity shown" (the energy bound that skips pixels needs
+// a constant gravity too). The restart button starts it over at once.
+//
+// Pointer: a click (a press that hardly moves) opens that pixel's start in the live view; a
+// drag pans, the wheel and a pinch zoom, down to where f32 stops telling the starts apart.
+import type { PointerSample } from '../input/pointer';
+import type { Session } from '../session';
+import type { StatusView } from '../ui/status';
+import type { EnsembleClient } from '../worker/ensemble-client';
+import { constants } from '../wasm/constants';
+import { FULL_WINDOW, cellStart, windowResolves, type MapWindow } from '../wasm/map-grid';
+import type { MapColouring, Renderer } from '../wasm/renderer';
+import { errorMessage } from '../errors';
+import { CpuMapEngine, GpuMapEngine, type EnsembleEngine, type MapEngine, type MapRun } from './map-engine';
+import type { CanvasMode } from './mode';
+
+/** Gravity turned by more than this starts a new map, rad (half a degree). */
+const RESTART_TURN_RAD = (0.5 * Math.PI) / 180;
+/** |g| changed by more than this fraction starts a new map. */
+const RESTART_G_FRACTION = 0.005;
+/** New maps start at most this often while gravity keeps moving, ms. */
+const RESTART_MIN_MS = 150;
+/** A zoom or pan starts its new map once it has rested this long, ms. */
+const SETTLE_MS = 200;
+/** A press that moves less than this, CSS px, is a click. */
+const CLICK_SLOP_CSS = 6;
+/** Map time may fall this far behind real time before the rest is dropped, s. */
+const MAX_LAG_SECS = 0.25;
+/** Zoom per wheel notch (100 px of deltaY). */
+const WHEEL_ZOOM_PER_NOTCH = 1.25;
+
+/** What the test API and the panel read. */
+export interface MapReport {
+  readonly width: number;
+  readonly height: number;
+  /** The map's simulated time, s. */
+  readonly t: number;
+  readonly flippedFraction: number;
+  readonly engine: EnsembleEngine;
+  /** Map seconds per wall second, recently. */
+  readonly rate: number;
+}
+
+/** One pixel, as the test API reports it. */
+export interface MapPixelReport {
+  readonly thetaA0: number;
+  readonly thetaB0: number;
+  readonly flipTimeSecs: number | null;
+}
+
+export interface MapModeParts {
+  readonly canvas: HTMLCanvasElement;
+  readonly renderer: Renderer;
+  readonly status: StatusView;
+  /** The worker, started on first use (the CPU path). */
+  readonly cpuClient: () => Promise<EnsembleClient>;
+  /** Opens a start in the live view (a clicked pixel). */
+  readonly openStart: (thetaARad: number, thetaBRad: number) => void;
+}
+
+interface Gesture {
+  readonly startX: number;
+  readonly startY: number;
+  lastX: number;
+  lastY: number;
+  moved: boolean;
+}
+
+export class MapMode implements CanvasMode {
+  readonly name = 'map';
+  readonly grabs = false;
+  colouring: MapColouring = 'flip';
+  private engine: MapEngine | null = null;
+  private gpuRefused: string | null = null;
+  private window: MapWindow = FULL_WINDOW;
+  private size = 0;
+  private shown = false;
+  /** The gravity and model the running map was started under. */
+  private runGravity: { x: number; y: number } | null = null;
+  private runModelKey = '';
+  private lastStartMs = -Infinity;
+  private restartDue = false;
+  private settleUntilMs: number | null = null;
+  private starting = false;
+  /** Where map time should be now: it follows real time (× the time rate) from the map's start. */
+  private targetSecs: number | null = null;
+  private lastFrameMs: number | null = null;
+  private frameIntervalMs = 16;
+  private lastRateT = 0;
+  private lastRateMs: number | null = null;
+  private rate = 0;
+  private readonly gestures = new Map<number, Gesture>();
+  private pinchDistance: number | null = null;
+  private depthNoticeShown = false;
+
+  constructor(private readonly parts: MapModeParts) {
+    parts.canvas.addEventListener(
+      'wheel',
+      (event) => {
+        if (!this.shown) return;
+        event.preventDefault();
+        const rect = parts.canvas.getBoundingClientRect();
+        const factor = WHEEL_ZOOM_PER_NOTCH ** (event.deltaY / 100);
+        this.zoomAt(event.clientX - rect.left, event.clientY - rect.top, factor, performance.now());
+      },
+      { passive: false },
+    );
+  }
+
+  enter(session: Session): boolean {
+    this.shown = true;
+    this.restartDue = true;
+    this.size = session.mapSize ?? 0;
+    return true;
+  }
+
+  leave(): void {
+    this.shown = false;
+    this.engine?.stop();
+    this.gestures.clear();
+  }
+
+  /** Starts the map over now (the restart button), with `size` cells a side if given. */
+  restart(size?: number): void {
+    if (size !== undefined) this.size = size;
+    this.restartDue = true;
+  }
+
+  /** Back to every start, [−π, π]². */
+  zoomOut(): void {
+    this.window = FULL_WINDOW;
+    this.restartDue = true;
+  }
+
+  draw(renderer: Renderer, session: Session, nowMs: number): void {
+    if (this.lastFrameMs !== null) this.frameIntervalMs = nowMs - this.lastFrameMs;
+    this.lastFrameMs = nowMs;
+    this.watchGravityAndModel(session, nowMs);
+    if (this.settleUntilMs !== null && nowMs >= this.settleUntilMs) {
+      this.settleUntilMs = null;
+      this.restartDue = true;
+    }
+    if (this.restartDue && !this.starting) this.start(session, nowMs);
+    const engine = this.engine;
+    if (engine === null || this.targetSecs === null) {
+      renderer.drawPicture(1, BLACK);
+      return;
+    }
+    // A device that cannot keep up owes at most MAX_LAG_SECS: it runs as fast as it can, not
+    // in bursts after a pause or a slow spell.
+    const wallDtSecs = Math.min(this.frameIntervalMs, 100) / 1000;
+    if (!session.paused) this.targetSecs = Math.min(this.targetSecs + wallDtSecs * session.timeRate, engine.tSecs + MAX_LAG_SECS);
+    engine.frame(renderer, this.targetSecs, this.colouring, this.frameIntervalMs, nowMs);
+    this.measureRate(engine.tSecs, nowMs);
+  }
+
+  readout(): string {
+    const report = this.report();
+    if (report === null) return this.gpuRefused === null ? 'starting…' : 'starting on the CPU…';
+    const zoom = (2 * Math.PI) / (this.window.thetaAMaxRad - this.window.thetaAMinRad);
+    const parts = [
+      `${report.width}² on ${engineLabel(report.engine)}`,
+      `t ${report.t.toFixed(2)} s`,
+      `${(100 * report.flippedFraction).toFixed(1)} % flipped`,
+      `${report.rate.toFixed(report.rate < 0.1 ? 3 : 2)}× real time`,
+    ];
+    if (zoom > 1.001) parts.push(`zoom ×${zoom < 100 ? zoom.toFixed(1) : zoom.toExponential(1)}`);
+    return parts.join(' · ');
+  }
+
+  /** The running map's numbers; null before it has started. */
+  report(): MapReport | null {
+    const engine = this.engine;
+    if (engine === null || this.starting || this.targetSecs === null) return null;
+    return {
+      width: this.size,
+      height: this.size,
+      t: engine.tSecs,
+      flippedFraction: engine.flippedCount / (this.size * this.size),
+      engine: engine.kind,
+      rate: this.rate,
+    };
+  }
+
+  /** Pixel (i, j) of the running map: its start and its first flip so far. */
+  async pixel(i: number, j: number): Promise<MapPixelReport> {
+    const engine = this.engine;
+    if (engine === null || this.starting) throw new Error('the map is not running');
+    if (!Number.isInteger(i) || !Number.isInteger(j) || i < 0 || j < 0 || i >= this.size || j >= this.size) {
+      throw new Error(`pixel (${i}, ${j}) is outside the ${this.size} × ${this.size} map`);
+    }
+    const start = cellStart(this.size, this.window, i, j);
+    return { ...start, flipTimeSecs: await engine.pixelFlipSecs(i, j) };
+  }
+
+  /** The running map's cells a side, or null before one runs. */
+  sizeInUse(): number | null {
+    return this.size > 0 && this.engine !== null ? this.size : null;
+  }
+
+  /** The engine of the running map, or null. */
+  engineKind(): EnsembleEngine | null {
+    return this.engine?.kind ?? null;
+  }
+
+  takePointer(samples: readonly PointerSample[], renderer: Renderer, _session: Session, nowMs: number): void {
+    for (const sample of samples) {
+      if (sample.type === 'down') {
+        this.gestures.set(sample.pointerId, {
+          startX: sample.xCss,
+          startY: sample.yCss,
+          lastX: sample.xCss,
+          lastY: sample.yCss,
+          moved: false,
+        });
+        this.pinchDistance = null;
+        continue;
+      }
+      const gesture = this.gestures.get(sample.pointerId);
+      if (gesture === undefined) continue;
+      if (sample.type === 'move') {
+        if (Math.hypot(sample.xCss - gesture.startX, sample.yCss - gesture.startY) > CLICK_SLOP_CSS) gesture.moved = true;
+        if (this.gestures.size >= 2) this.pinch(sample, gesture, renderer, nowMs);
+        else if (gesture.moved) this.pan(sample.xCss - gesture.lastX, sample.yCss - gesture.lastY, renderer, nowMs);
+        gesture.lastX = sample.xCss;
+        gesture.lastY = sample.yCss;
+        continue;
+      }
+      // 'up': a press that did not move, with no other finger down, is a click.
+      const wasPinch = this.gestures.size >= 2;
+      this.gestures.delete(sample.pointerId);
+      this.pinchDistance = null;
+      if (!gesture.moved && !wasPinch) this.pick(sample.xCss, sample.yCss, renderer);
+    }
+  }
+
+  private pick(xCss: number, yCss: number, renderer: Renderer): void {
+    const cell = this.cellAt(xCss, yCss, renderer);
+    if (cell === null) return;
+    const start = cellStart(this.size, this.window, cell.i, cell.j);
+    this.parts.openStart(start.thetaA0, start.thetaB0);
+  }
+
+  /** The cell under a point of the canvas (CSS px), or null outside the map. */
+  private cellAt(xCss: number, yCss: number, renderer: Renderer): { i: number; j: number } | null {
+    if (this.size === 0) return null;
+    const square = renderer.mapSquare();
+    const u = (xCss - square.leftCss) / square.sideCss;
+    const v = 1 - (yCss - square.topCss) / square.sideCss;
+    if (!(u >= 0 && u < 1 && v >= 0 && v < 1)) return null;
+    return { i: Math.floor(u * this.size), j: Math.floor(v * this.size) };
+  }
+
+  /** The start angles under a point of the canvas, rad (outside the square too). */
+  private anglesAt(xCss: number, yCss: number, renderer: Renderer): { a: number; b: number } {
+    const square = renderer.mapSquare();
+    const w = this.window;
+    const u = (xCss - square.leftCss) / square.sideCss;
+    const v = 1 - (yCss - square.topCss) / square.sideCss;
+    return {
+      a: w.thetaAMinRad + u * (w.thetaAMaxRad - w.thetaAMinRad),
+      b: w.thetaBMinRad + v * (w.thetaBMaxRad - w.thetaBMinRad),
+    };
+  }
+
+  private pan(dxCss: number, dyCss: number, renderer: Renderer, nowMs: number): void {
+    const side = renderer.mapSquare().sideCss;
+    const w = this.window;
+    const da = (-dxCss / side) * (w.thetaAMaxRad - w.thetaAMinRad);
+    const db = (dyCss / side) * (w.thetaBMaxRad - w.thetaBMinRad);
+    this.setWindow(
+      { thetaAMinRad: w.thetaAMinRad + da, thetaAMaxRad: w.thetaAMaxRad + da, thetaBMinRad: w.thetaBMinRad + db, thetaBMaxRad: w.thetaBMaxRad + db },
+      nowMs,
+    );
+  }
+
+  private pinch(sample: PointerSample, gesture: Gesture, renderer: Renderer, nowMs: number): void {
+    const other = [...this.gestures.entries()].find(([id]) => id !== sample.pointerId)?.[1];
+    if (other === undefined) return;
+    const distance = Math.hypot(sample.xCss - other.lastX, sample.yCss - other.lastY);
+    const midX = (sample.xCss + other.lastX) / 2;
+    const midY = (sample.yCss + other.lastY) / 2;
+    if (this.pinchDistance !== null && distance > 0) {
+      this.zoomAt(midX, midY, this.pinchDistance / distance, nowMs);
+      this.pan((sample.xCss - gesture.lastX) / 2, (sample.yCss - gesture.lastY) / 2, renderer, nowMs);
+    }
+    this.pinchDistance = distance;
+  }
+
+  /** Scales the window by `factor` (< 1 zooms in) about the point under (x, y). */
+  private zoomAt(xCss: number, yCss: number, factor: number, nowMs: number): void {
+    if (!Number.isFinite(factor) || factor <= 0 || this.size === 0) return;
+    const renderer = this.parts.renderer;
+    const p = this.anglesAt(xCss, yCss, renderer);
+    const w = this.window;
+    const halfWidth = Math.min(Math.PI, ((w.thetaAMaxRad - w.thetaAMinRad) / 2) * factor);
+    const scale = halfWidth / ((w.thetaAMaxRad - w.thetaAMinRad) / 2);
+    const centreA = p.a + ((w.thetaAMinRad + w.thetaAMaxRad) / 2 - p.a) * scale;
+    const centreB = p.b + ((w.thetaBMinRad + w.thetaBMaxRad) / 2 - p.b) * scale;
+    this.setWindow(
+      { thetaAMinRad: centreA - halfWidth, thetaAMaxRad: centreA + halfWidth, thetaBMinRad: centreB - halfWidth, thetaBMaxRad: centreB + halfWidth },
+      nowMs,
+    );
+  }
+
+  private setWindow(next: MapWindow, nowMs: number): void {
+    if (!windowResolves(this.size, next)) {
+      if (!this.depthNoticeShown) {
+        const cellRad = (this.window.thetaAMaxRad - this.window.thetaAMinRad) / this.size;
+        this.parts.status.notify(
+          `The map is as deep as f32 tells its starts apart (cells of ${cellRad.toExponential(1)} rad): zoom out to go on.`,
+          'map-depth',
+        );
+      }
+      this.depthNoticeShown = true;
+      return;
+    }
+    this.depthNoticeShown = false;
+    this.window = next;
+    this.settleUntilMs = nowMs + SETTLE_MS;
+  }
+
+  private watchGravityAndModel(session: Session, nowMs: number): void {
+    const gravity = session.pendulum.gravity();
+    const modelKey = JSON.stringify(session.pendulum.linkParams());
+    if (modelKey !== this.runModelKey && this.runGravity !== null) this.restartDue = true;
+    const run = this.runGravity;
+    if (run === null || nowMs - this.lastStartMs < RESTART_MIN_MS) return;
+    const turn = Math.abs(Math.atan2(run.x * gravity.y - run.y * gravity.x, run.x * gravity.x + run.y * gravity.y));
+    const runMag = Math.hypot(run.x, run.y);
+    const magChange = Math.abs(Math.hypot(gravity.x, gravity.y) - runMag) / Math.max(runMag, 1e-9);
+    if (turn > RESTART_TURN_RAD || magChange > RESTART_G_FRACTION) this.restartDue = true;
+  }
+
+  /** Starts a map under the pendulum's model and gravity now, on the GPU if it can. */
+  private start(session: Session, nowMs: number): void {
+    this.restartDue = false;
+    this.lastStartMs = nowMs;
+    const pendulum = session.pendulum;
+    const gravity = pendulum.gravity();
+    this.runGravity = gravity;
+    this.runModelKey = JSON.stringify(pendulum.linkParams());
+    const c = constants().map;
+    const useGpu = this.gpuRefused === null && this.parts.renderer.supportsCompute();
+    const size = this.size > 0 ? this.size : useGpu ? c.sizeGpuDefault : c.sizeCpuDefault;
+    const run = {
+      size,
+      window: windowResolves(size, this.window) ? this.window : FULL_WINDOW,
+      pendulum,
+      params: { ...pendulum.linkParams(), g_x: gravity.x, g_y: gravity.y },
+      dtSecs: c.dtSecs,
+      tMaxSecs: c.tMaxSecs,
+    };
+    this.window = run.window;
+    if (useGpu) {
+      try {
+        if (!(this.engine instanceof GpuMapEngine)) {
+          this.engine?.stop();
+          this.engine = new GpuMapEngine(this.parts.renderer);
+        }
+        void this.engine.start(run, this.colouring);
+        this.started(size);
+        return;
+      } catch (error) {
+        // A refused limit or a map too large for this GPU: the CPU computes it instead.
+        this.gpuRefused = errorMessage(error);
+        this.engine?.stop();
+        this.engine = null;
+        this.parts.status.notify(`The GPU cannot compute this map (${this.gpuRefused}): the CPU does.`, 'map-gpu-refused');
+      }
+    }
+    this.startOnCpu({ ...run, size: this.size > 0 ? this.size : c.sizeCpuDefault });
+  }
+
+  private startOnCpu(run: MapRun): void {
+    this.starting = true;
+    const previous = this.engine;
+    const onError = (message: string): void => this.parts.status.notify(`The map stopped: ${message}`, 'map-error');
+    this.parts
+      .cpuClient()
+      .then(async (client) => {
+        const engine = previous instanceof CpuMapEngine ? previous : new CpuMapEngine(client, onError);
+        if (engine !== previous) previous?.stop();
+        this.engine = engine;
+        await engine.start(run, this.colouring);
+        if (this.shown) this.started(run.size);
+      })
+      .catch((error: unknown) => {
+        this.engine = null;
+        this.parts.status.notify(`The map could not start: ${errorMessage(error)}`, 'map-error');
+      })
+      .finally(() => (this.starting = false));
+  }
+
+  private started(size: number): void {
+    this.size = size;
+    this.targetSecs = 0;
+    this.lastRateMs = null;
+    this.rate = 0;
+  }
+
+  private measureRate(tSecs: number, nowMs: number): void {
+    if (this.lastRateMs === null || tSecs < this.lastRateT) {
+      this.lastRateMs = nowMs;
+      this.lastRateT = tSecs;
+      return;
+    }
+    const elapsedMs = nowMs - this.lastRateMs;
+    if (elapsedMs >= 500) {
+      this.rate = ((tSecs - this.lastRateT) * 1000) / elapsedMs;
+      this.lastRateMs = nowMs;
+      this.lastRateT = tSecs;
+    }
+  }
+}
+
+function engineLabel(engine: EnsembleEngine): string {
+  switch (engine) {
+    case 'gpu':
+      return 'the GPU';
+    case 'cpu-simd':
+      return 'the CPU (SIMD)';
+    case 'cpu':
+      return 'the CPU';
+  }
+}
+
+/** Drawn while the first map starts. */
+const BLACK = new Uint8Array([0, 0, 0, 255]);
