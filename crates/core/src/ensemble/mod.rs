@@ -22,9 +22,16 @@
 //! reported if both cross). Zero gravity has no direction: `δ` keeps its last value.
 
 mod bound;
+mod butterfly;
+mod flipmap;
 mod grid;
 
 pub use bound::{can_flip, flip_energy_threshold};
+pub use butterfly::{
+    BUTTERFLY_DEFAULT_COPIES, BUTTERFLY_DEFAULT_EPSILON_RAD, BUTTERFLY_MAX_COPIES_CPU,
+    BUTTERFLY_MAX_EPSILON_RAD, Butterfly, ButterflyAdvance, ButterflyError, ButterflySpec,
+};
+pub use flipmap::{Colouring, FlipMap, FlipMapError};
 pub use grid::{F32_RESOLVED_ULPS, GridError, MapGrid, MapWindow};
 
 use crate::error::{ParamError, StateError};
