@@ -60,6 +60,13 @@ impl MapWindow {
     }
 }
 
+/// The smallest map the page draws, cells a side (the hash's `map_size` range, issue 10).
+pub const MAP_SIZE_MIN: usize = 16;
+/// The largest map the page draws, cells a side.
+pub const MAP_SIZE_MAX: usize = 2048;
+/// The CPU map's size when nothing else is asked (the worker's path, without WebGPU).
+pub const MAP_SIZE_DEFAULT_CPU: usize = 256;
+
 /// Cells closer than this many `f32` units in the last place are not told apart (the map
 /// stops zooming there).
 pub const F32_RESOLVED_ULPS: f64 = 4.0;

@@ -32,7 +32,10 @@ pub use butterfly::{
     BUTTERFLY_MAX_EPSILON_RAD, Butterfly, ButterflyAdvance, ButterflyError, ButterflySpec,
 };
 pub use flipmap::{Colouring, FlipMap, FlipMapError};
-pub use grid::{F32_RESOLVED_ULPS, GridError, MapGrid, MapWindow};
+pub use grid::{
+    F32_RESOLVED_ULPS, GridError, MAP_SIZE_DEFAULT_CPU, MAP_SIZE_MAX, MAP_SIZE_MIN, MapGrid,
+    MapWindow,
+};
 
 use crate::error::{ParamError, StateError};
 use crate::integrate::rk4_step;

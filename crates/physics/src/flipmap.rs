@@ -1,0 +1,197 @@
+//! `FlipMapRun`: one chaos map run on the CPU (a grid of starts at rest, gravity held).
+
+use crate::params::params_from_js;
+use crate::{js_error, whole_in};
+use twolinks_core::ensemble::{Colouring, FlipMap, MAP_SIZE_MAX, MAP_SIZE_MIN, MapGrid, MapWindow};
+use twolinks_core::{Model, Params};
+use wasm_bindgen::prelude::*;
+
+/// One map run: create a new one to change the window, size, parameters or gravity.
+#[wasm_bindgen]
+pub struct FlipMapRun {
+    map: FlipMap,
+}
+
+/// The Rust side of each binding, callable natively.
+impl FlipMapRun {
+    /// A `size`² map over the window under `params` (gravity included), stepped by `dt_secs`.
+    pub fn with_params(
+        params: Params,
+        size: f64,
+        theta_a_rad: [f64; 2],
+        theta_b_rad: [f64; 2],
+        dt_secs: f64,
+    ) -> Result<Self, String> {
+        let size = whole_in("the map size", size, MAP_SIZE_MIN..=MAP_SIZE_MAX)?;
+        let window = MapWindow {
+            theta_a_rad,
+            theta_b_rad,
+        };
+        let grid =
+            MapGrid::new(size, window, MAP_SIZE_MIN..=MAP_SIZE_MAX).map_err(|e| e.to_string())?;
+        let model = Model::new(params).map_err(|e| e.to_string())?;
+        let map = FlipMap::new(model, grid, dt_secs).map_err(|e| e.to_string())?;
+        Ok(Self { map })
+    }
+
+    /// The map.
+    pub fn map(&self) -> &FlipMap {
+        &self.map
+    }
+
+    /// Colours into `rgba` by `colouring` (`flip` or `angles`).
+    pub fn colour_into(
+        &self,
+        rgba: &mut [u8],
+        colouring: &str,
+        t_max_secs: f64,
+    ) -> Result<(), String> {
+        let colouring = match colouring {
+            "flip" => Colouring::FlipTime { t_max_secs },
+            "angles" => Colouring::Angles,
+            other => {
+                return Err(format!(
+                    "the map's colouring must be \"flip\" or \"angles\" (got \"{other}\")"
+                ));
+            }
+        };
+        self.map.colour(colouring, rgba).map_err(|e| e.to_string())
+    }
+}
+
+#[wasm_bindgen]
+impl FlipMapRun {
+    /// Seed parameters for missing keys; unknown keys, non-numbers, a size outside 16..=2048
+    /// or not whole, an empty window and a bad step are refused with the rule named.
+    #[wasm_bindgen(constructor)]
+    #[allow(clippy::too_many_arguments)] // the JS constructor's positional numbers
+    pub fn new(
+        #[wasm_bindgen(unchecked_param_type = "Partial<ParamsObject>")] params: &JsValue,
+        size: f64,
+        #[wasm_bindgen(js_name = thetaAMin)] theta_a_min: f64,
+        #[wasm_bindgen(js_name = thetaAMax)] theta_a_max: f64,
+        #[wasm_bindgen(js_name = thetaBMin)] theta_b_min: f64,
+        #[wasm_bindgen(js_name = thetaBMax)] theta_b_max: f64,
+        #[wasm_bindgen(js_name = dtSecs)] dt_secs: f64,
+    ) -> Result<FlipMapRun, JsError> {
+        let params = params_from_js(params, Params::SEED)?;
+        Self::with_params(
+            params,
+            size,
+            [theta_a_min, theta_a_max],
+            [theta_b_min, theta_b_max],
+            dt_secs,
+        )
+        .map_err(js_error)
+    }
+
+    /// Takes `steps` steps of dt for every cell the energy bound did not skip.
+    pub fn advance(&mut self, steps: u32) {
+        self.map.advance(u64::from(steps));
+    }
+
+    /// Map time so far, s.
+    #[wasm_bindgen(getter, js_name = tSecs)]
+    pub fn t_secs(&self) -> f64 {
+        self.map.t_secs()
+    }
+
+    /// Cells a side.
+    #[wasm_bindgen(getter)]
+    pub fn size(&self) -> usize {
+        self.map.grid().size()
+    }
+
+    /// Cells in all.
+    #[wasm_bindgen(getter)]
+    pub fn len(&self) -> usize {
+        self.map.len()
+    }
+
+    /// Whether the map has no cells (never).
+    #[wasm_bindgen(getter, js_name = isEmpty)]
+    pub fn is_empty(&self) -> bool {
+        self.map.is_empty()
+    }
+
+    /// Cells stepped per step (those not skipped).
+    #[wasm_bindgen(getter, js_name = liveCount)]
+    pub fn live_count(&self) -> usize {
+        self.map.live_count()
+    }
+
+    /// Cells that have flipped.
+    #[wasm_bindgen(getter, js_name = flippedCount)]
+    pub fn flipped_count(&self) -> usize {
+        self.map.flipped_count()
+    }
+
+    /// Cells the energy bound proved never flip (not integrated, black).
+    #[wasm_bindgen(getter, js_name = skippedCount)]
+    pub fn skipped_count(&self) -> usize {
+        self.map.skipped_count()
+    }
+
+    /// The picture into `rgbaOut` (`size²·4` bytes, top row = largest θb): `colouring` is
+    /// `"flip"` (viridis over [0, tMaxSecs], black for no flip) or `"angles"`.
+    pub fn colour(
+        &self,
+        #[wasm_bindgen(js_name = rgbaOut)] rgba_out: &mut [u8],
+        #[wasm_bindgen(unchecked_param_type = "\"flip\" | \"angles\"")] colouring: &str,
+        #[wasm_bindgen(js_name = tMaxSecs)] t_max_secs: f64,
+    ) -> Result<(), JsError> {
+        self.colour_into(rgba_out, colouring, t_max_secs)
+            .map_err(js_error)
+    }
+
+    /// Every cell's first flip time (s) into `out` at `j·size + i`, NaN where none.
+    #[wasm_bindgen(js_name = flipTimes)]
+    pub fn flip_times(&self, out: &mut [f32]) -> Result<(), JsError> {
+        self.map.flip_times_f32(out).map_err(js_error)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::PI;
+
+    fn run(size: f64) -> Result<FlipMapRun, String> {
+        FlipMapRun::with_params(Params::SEED, size, [-PI, PI], [-PI, PI], 1e-3)
+    }
+
+    #[test]
+    fn a_map_steps_and_colours() {
+        let mut run = run(16.0).expect("valid");
+        run.advance(1500);
+        assert!(run.flipped_count() > 0);
+        assert!((run.t_secs() - 1.5).abs() < 1e-9);
+        let mut rgba = vec![0_u8; 16 * 16 * 4];
+        run.colour_into(&mut rgba, "flip", 10.0).expect("ok");
+        run.colour_into(&mut rgba, "angles", 10.0).expect("ok");
+        let refused = run
+            .colour_into(&mut rgba, "hue", 10.0)
+            .expect_err("unknown");
+        assert!(refused.contains("\"hue\""), "{refused}");
+    }
+
+    #[test]
+    fn bad_input_is_named() {
+        assert_eq!(
+            run(20.5).err().as_deref(),
+            Some("the map size must be a whole number from 16 to 2048 (got 20.5)")
+        );
+        assert!(run(8.0).is_err());
+        assert!(run(f64::NAN).is_err());
+        let flat = FlipMapRun::with_params(Params::SEED, 16.0, [1.0, 1.0], [-PI, PI], 1e-3);
+        assert!(flat.err().unwrap_or_default().contains("θa"));
+        let dt = FlipMapRun::with_params(Params::SEED, 16.0, [-PI, PI], [-PI, PI], -1.0);
+        assert!(dt.err().unwrap_or_default().contains("dt_secs"));
+        let params = Params {
+            m_b: 0.0,
+            ..Params::SEED
+        };
+        let bad = FlipMapRun::with_params(params, 16.0, [-PI, PI], [-PI, PI], 1e-3);
+        assert_eq!(bad.err().as_deref(), Some("m_b must be > 0 (got 0)"));
+    }
+}

@@ -1,0 +1,52 @@
+//! The worker's handle on TwoLinks' many-pendulum CPU path: the chaos map ([`FlipMapRun`]) and
+//! the butterfly ([`ButterflyRun`]) over `twolinks-core`'s ensembles, plus the limits the page
+//! validates against and a stepping loop for the benchmark page. No wgpu: this wasm is small
+//! and is built twice (`scripts/build-wasm.sh`): `physics-simd` with `+simd128` (the core's
+//! f64x2 lanes) and `physics-scalar` for browsers without wasm SIMD.
+//!
+//! Each JavaScript method is a thin shim over a Rust method that returns a `String` error, so
+//! the boundary is tested natively; the shims turn those into JS `Error`s with the same words.
+
+mod butterfly;
+mod flipmap;
+mod limits;
+
+// The JS parameter object's parser and the panic hook are the app's own (crates/wasm), shared
+// by path so both wasm builds read parameters and report panics the same way.
+#[path = "../../wasm/src/panic.rs"]
+mod panic;
+#[allow(dead_code)] // params_to_js is the app's; the worker only reads parameters
+#[path = "../../wasm/src/params.rs"]
+mod params;
+
+pub use butterfly::ButterflyRun;
+pub use flipmap::FlipMapRun;
+pub use limits::{ensemble_steps, ensemble_steps_native, physics_limits};
+pub use panic::panic_message;
+
+use wasm_bindgen::JsError;
+
+/// A Rust error as a JS `Error` with the same message.
+fn js_error(message: impl std::fmt::Display) -> JsError {
+    JsError::new(&message.to_string())
+}
+
+/// `value` as a whole number in `range`, or the message naming `what`.
+fn whole_in(
+    what: &str,
+    value: f64,
+    range: std::ops::RangeInclusive<usize>,
+) -> Result<usize, String> {
+    #[allow(clippy::cast_precision_loss)] // small limits, exact
+    let (min, max) = (*range.start() as f64, *range.end() as f64);
+    if value.fract() == 0.0 && (min..=max).contains(&value) {
+        // Whole and within a usize range (checked just above).
+        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+        return Ok(value as usize);
+    }
+    Err(format!(
+        "{what} must be a whole number from {} to {} (got {value})",
+        range.start(),
+        range.end()
+    ))
+}
