@@ -235,6 +235,7 @@ mod tests {
     }
 
     #[test]
+    #[allow(clippy::cast_possible_truncation)] // colours in f32, as the map computes them
     fn the_image_has_theta_b_up_and_matches_the_colour_maps() {
         let mut map = small_map();
         map.advance(1500);
