@@ -4,8 +4,13 @@
 # rustc-web toolchain where rustup has no wasm32 standard library (scripts/setup.sh):
 #   webgpu  wgpu's WebGPU backend only: no wgpu-core and no naga (the browser compiles WGSL)
 #   webgl2  wgpu's WebGL2 backend: wgpu-core and naga translate the WGSL to GLSL in the page
-# The page loads one of them (web/src/wasm/loader.ts). Warnings in the bindings fail the build.
-# Usage: build-wasm.sh [webgpu|webgl2]...   (both by default)
+# The page loads one of them (web/src/wasm/loader.ts). And crates/physics (no wgpu) twice, into
+# crates/physics/pkg/<build>/, for the many-pendulum worker (web/src/worker/):
+#   physics-simd    -C target-feature=+simd128: the core's f64x2 lanes (scripts/check-simd.mjs
+#                   proves the f64x2 opcodes are there)
+#   physics-scalar  no SIMD, for browsers without wasm simd128 (wasm-feature-detect decides)
+# Warnings in the bindings fail the build.
+# Usage: build-wasm.sh [webgpu|webgl2|physics-simd|physics-scalar]...   (all four by default)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="$PWD/node_modules/.bin:$HOME/.cargo/bin:$PATH"
@@ -15,20 +20,39 @@ else
   toolchain=twolinks-web
 fi
 builds=("$@")
-[ ${#builds[@]} -gt 0 ] || builds=(webgpu webgl2)
+[ ${#builds[@]} -gt 0 ] || builds=(webgpu webgl2 physics-simd physics-scalar)
+# Rust 1.96 emits bulk-memory, sign-ext, non-trapping float-to-int and multivalue by default.
+wasm_features=(--enable-bulk-memory --enable-bulk-memory-opt --enable-nontrapping-float-to-int
+  --enable-sign-ext --enable-mutable-globals --enable-reference-types --enable-multivalue)
 for build in "${builds[@]}"; do
   case "$build" in
     webgpu) feature=webgpu ;;
     webgl2) feature=webgl ;;
-    *) printf 'build-wasm: unknown build "%s" (expected webgpu or webgl2)\n' "$build" >&2; exit 2 ;;
+    physics-simd | physics-scalar)
+      rustflags="-D warnings"
+      opt_features=("${wasm_features[@]}")
+      # Other RUSTFLAGS recompile everything: the SIMD build keeps a target folder of its own
+      # so that alternating builds do not rebuild each other.
+      target_dir=${CARGO_TARGET_DIR:-$PWD/target}
+      if [ "$build" = physics-simd ]; then
+        rustflags="$rustflags -C target-feature=+simd128"
+        opt_features+=(--enable-simd)
+        target_dir=$target_dir/simd128
+      fi
+      CARGO_TARGET_DIR=$target_dir RUSTUP_TOOLCHAIN=$toolchain RUSTFLAGS="$rustflags" \
+        wasm-pack --log-level warn build crates/physics --target web --profile web-release --no-pack --no-opt \
+        --out-dir "pkg/$build"
+      # -O3, not -Oz: this build is small and its whole point is speed.
+      wasm="crates/physics/pkg/$build/twolinks_physics_bg.wasm"
+      wasm-opt "$wasm" -O3 -o "$wasm" "${opt_features[@]}"
+      continue
+      ;;
+    *) printf 'build-wasm: unknown build "%s" (expected webgpu, webgl2, physics-simd or physics-scalar)\n' "$build" >&2; exit 2 ;;
   esac
   RUSTUP_TOOLCHAIN=$toolchain RUSTFLAGS="-D warnings" \
     wasm-pack --log-level warn build crates/wasm --target web --profile web-release --no-pack --no-opt \
     --out-dir "pkg/$build" -- --features "$feature"
-  # wasm-pack ignores its wasm-opt settings for custom profiles, so size-optimise here. Rust
-  # 1.96 emits bulk-memory, sign-ext, non-trapping float-to-int and multivalue by default.
+  # wasm-pack ignores its wasm-opt settings for custom profiles, so size-optimise here.
   wasm="crates/wasm/pkg/$build/twolinks_wasm_bg.wasm"
-  wasm-opt "$wasm" -Oz -o "$wasm" --enable-bulk-memory --enable-bulk-memory-opt \
-    --enable-nontrapping-float-to-int --enable-sign-ext --enable-mutable-globals \
-    --enable-reference-types --enable-multivalue
+  wasm-opt "$wasm" -Oz -o "$wasm" "${wasm_features[@]}"
 done

@@ -18,8 +18,10 @@ cargo build --release --quiet -p twolinks-cli
 python3 -m pytest -q -p no:cacheprovider tests/reference
 echo "== production build (wasm, tsc, vite)"
 bash scripts/build-web.sh
+echo "== the physics builds: SIMD opcodes in the SIMD build's ensemble code, none in the scalar build"
+node scripts/check-simd.mjs
 echo "== one boundary: only web/src/wasm/ imports the generated bindings; the tests type-check"
-outside=$(grep -rl --include='*.ts' 'crates/wasm/pkg' web/src | grep -v '^web/src/wasm/' || true)
+outside=$(grep -rlE --include='*.ts' 'crates/(wasm|physics)/pkg' web/src | grep -v '^web/src/wasm/' || true)
 if [ -n "$outside" ]; then
   printf 'these import the generated bindings directly (use web/src/wasm/ instead):\n%s\n' "$outside" >&2
   exit 1
