@@ -4,8 +4,8 @@
 use js_sys::{Object, Reflect};
 use twolinks_core::ensemble::{
     BUTTERFLY_DEFAULT_COPIES, BUTTERFLY_DEFAULT_EPSILON_RAD, BUTTERFLY_MAX_COPIES_CPU,
-    BUTTERFLY_MAX_EPSILON_RAD, Ensemble, MAP_SIZE_DEFAULT_CPU, MAP_SIZE_MAX, MAP_SIZE_MIN, MapGrid,
-    MapWindow,
+    BUTTERFLY_MAX_EPSILON_RAD, Ensemble, MAP_DT_SECS, MAP_SIZE_CPU_DEFAULT, MAP_SIZE_MAX,
+    MAP_SIZE_MIN, MAP_T_MAX_SECS, MapGrid, MapWindow,
 };
 use twolinks_core::{Model, Params};
 use wasm_bindgen::prelude::*;
@@ -21,6 +21,10 @@ export interface PhysicsLimits {
   mapSizeMin: number;
   mapSizeMax: number;
   mapSizeDefault: number;
+  /** The map's RK4 step, s. */
+  mapDtSecs: number;
+  /** The flip time at the top of the map's viridis, s. */
+  mapTMaxSecs: number;
   /** Whether this build steps two f64 lanes per wasm simd128 instruction. */
   simd: boolean;
 }
@@ -54,7 +58,9 @@ pub fn physics_limits() -> JsValue {
     );
     set(&object, "mapSizeMin", MAP_SIZE_MIN as f64);
     set(&object, "mapSizeMax", MAP_SIZE_MAX as f64);
-    set(&object, "mapSizeDefault", MAP_SIZE_DEFAULT_CPU as f64);
+    set(&object, "mapSizeDefault", MAP_SIZE_CPU_DEFAULT as f64);
+    set(&object, "mapDtSecs", MAP_DT_SECS);
+    set(&object, "mapTMaxSecs", MAP_T_MAX_SECS);
     let simd = cfg!(all(target_arch = "wasm32", target_feature = "simd128"));
     let _ = Reflect::set(
         &object,

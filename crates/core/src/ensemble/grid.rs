@@ -60,12 +60,18 @@ impl MapWindow {
     }
 }
 
-/// The smallest map the page draws, cells a side (the hash's `map_size` range, issue 10).
+/// The smallest map the page draws, cells a side.
 pub const MAP_SIZE_MIN: usize = 16;
-/// The largest map the page draws, cells a side.
+/// The largest map the page draws, cells a side (`twolinks map` goes further, offline).
 pub const MAP_SIZE_MAX: usize = 2048;
-/// The CPU map's size when nothing else is asked (the worker's path, without WebGPU).
-pub const MAP_SIZE_DEFAULT_CPU: usize = 256;
+/// The page's map size where WebGPU computes it.
+pub const MAP_SIZE_GPU_DEFAULT: usize = 1024;
+/// The page's map size where the CPU (a worker) computes it.
+pub const MAP_SIZE_CPU_DEFAULT: usize = 256;
+/// The page's map step, s: RK4 at 2 ms keeps early flips within a few 1e-5 s of 1 ms steps.
+pub const MAP_DT_SECS: f64 = 2e-3;
+/// The flip time at the top of the page's viridis (yellow), s: `twolinks map`'s default T.
+pub const MAP_T_MAX_SECS: f64 = 10.0;
 
 /// Cells closer than this many `f32` units in the last place are not told apart (the map
 /// stops zooming there).

@@ -33,8 +33,8 @@ pub use butterfly::{
 };
 pub use flipmap::{Colouring, FlipMap, FlipMapError};
 pub use grid::{
-    F32_RESOLVED_ULPS, GridError, MAP_SIZE_DEFAULT_CPU, MAP_SIZE_MAX, MAP_SIZE_MIN, MapGrid,
-    MapWindow,
+    F32_RESOLVED_ULPS, GridError, MAP_DT_SECS, MAP_SIZE_CPU_DEFAULT, MAP_SIZE_GPU_DEFAULT,
+    MAP_SIZE_MAX, MAP_SIZE_MIN, MAP_T_MAX_SECS, MapGrid, MapWindow,
 };
 
 use crate::error::{ParamError, StateError};
