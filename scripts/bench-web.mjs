@@ -103,7 +103,8 @@ function measureSizes() {
     gzipBytes: list.reduce((sum, f) => sum + f.gzipBytes, 0),
   });
   const wasmOf = (build) => files.filter((f) => f.path.startsWith(`assets/${build}-`) && f.path.endsWith('.wasm'));
-  for (const build of ['webgpu', 'webgl2']) {
+  const builds = ['webgpu', 'webgl2', 'physics-simd', 'physics-scalar'];
+  for (const build of builds) {
     if (wasmOf(build).length !== 1) failures.push(`expected one assets/${build}-*.wasm in dist/, found ${wasmOf(build).length}`);
   }
   // Files only bench.html needs (Vite names an entry's own chunks after it).
@@ -112,7 +113,7 @@ function measureSizes() {
     kbIs: `${BYTES_PER_KB} bytes`,
     gzip: 'node:zlib gzip, level 9, each file on its own',
     wasm: Object.fromEntries(
-      ['webgpu', 'webgl2'].map((build) => [build, { ...total(wasmOf(build)), paths: wasmOf(build).map((f) => f.path) }]),
+      builds.map((build) => [build, { ...total(wasmOf(build)), paths: wasmOf(build).map((f) => f.path) }]),
     ),
     site: total(files),
     benchPageOnly: { ...total(benchOnly), paths: benchOnly.map((f) => f.path) },
@@ -396,6 +397,26 @@ function markdown(report) {
   rowOf('RK4 agreement after 1000 × 1 ms: max \\|Δθ\\|, rad', (r) =>
     r.bench.rk4 ? r.bench.rk4.check.maxAngleDiffRad.toExponential(2) : '—',
   );
+  const cpu = (r) => r.bench.cpuEnsemble ?? null;
+  rowOf('ensemble, scalar physics wasm, pendulum-steps/s (median of 3)', (r) => mSteps(cpu(r)?.scalar.medianPendulumStepsPerSec ?? NaN));
+  rowOf('ensemble, SIMD physics wasm, pendulum-steps/s (median of 3)', (r) => mSteps(cpu(r)?.simd.medianPendulumStepsPerSec ?? NaN));
+  rowOf('SIMD / scalar (target ≥ 1.7×)', (r) => {
+    const ratio = cpu(r)?.simdOverScalar;
+    return ratio === undefined ? '—' : `${ratio.toFixed(2)}× ${ratio >= 1.7 ? '✔' : '✘'}`;
+  });
+  for (const [k, dtSecs] of (runs[0]?.bench.cpuEnsemble?.butterfly ?? []).map((b, k) => [k, b.dtSecs])) {
+    rowOf(`butterfly 10⁴ copies, worker ms per 1/60 s frame, dt ${dtSecs * 1000} ms, mean / median / p95 (target ≤ 8)`, (r) =>
+      triple(cpu(r)?.butterfly[k]?.workMs),
+    );
+  }
+  rowOf('map 256², updates/s with a 25 ms budget (target ≥ 30)', (r) => {
+    const map = cpu(r)?.map;
+    return map ? `${map.updatesPerSec.toFixed(1)} ${map.updatesPerSec >= 30 ? '✔' : '✘'}` : '—';
+  });
+  rowOf('… map worker ms per update mean / median / p95; map s per s', (r) => {
+    const map = cpu(r)?.map;
+    return map ? `${triple(map.workMs)}; ${map.mapSecsPerSec.toFixed(3)}` : '—';
+  });
   lines.push('');
   const sample = runs[0]?.bench;
   if (sample?.frameCost && sample.rk4) {
@@ -406,6 +427,17 @@ function markdown(report) {
         `RK4: ${sample.rk4.trials} interleaved trials per implementation, aimed at ≥ ${sample.rk4.minTrialMs} ms each ` +
         `(shortest: ${runs.map((r) => ms(r.bench.rk4?.shortestTrialMs, 0)).join(' / ')} ms), dt = 1 ms; ` +
         'one rk4Steps call per trial, so the JS↔WASM boundary cost is negligible.',
+    );
+  }
+  const cpuSample = sample?.cpuEnsemble;
+  if (cpuSample) {
+    lines.push('');
+    lines.push(
+      `CPU many-pendulum path: ensembleSteps on ${cpuSample.simd.pendulums} pendulums of the map's grid (seed, at rest, RK4 at 1 ms, ` +
+        'none retired), both physics builds in bench.html, 3 interleaved trials of ≥ 0.5 s each; the butterfly (10⁴ copies ' +
+        'and the twin at (2, 2.5) rad, gravity turning) and the 256² map (RK4 at 2 ms, unreachable cells skipped, ' +
+        `flip colouring, stepMap(1 s, 25 ms) back to back for 3 s) through the worker (${cpuSample.workerEngine}); ` +
+        'worker time per frame includes colouring and copying out.',
     );
   }
   if (report.failures.length > 0) {

@@ -6,13 +6,24 @@ import { VitePWA } from 'vite-plugin-pwa';
 const webDir = fileURLToPath(new URL('.', import.meta.url));
 const repoRoot = fileURLToPath(new URL('..', import.meta.url));
 
-/** The wasm build (crates/wasm/pkg/<build>/, scripts/build-wasm.sh) a file comes from, if any. */
-function wasmBuildOf(originalFileNames: readonly string[]): 'webgpu' | 'webgl2' | null {
+type WasmBuild = 'webgpu' | 'webgl2' | 'physics-simd' | 'physics-scalar';
+
+/**
+ * The wasm build (crates/wasm/pkg/<build>/ or crates/physics/pkg/<build>/, scripts/build-wasm.sh)
+ * a file comes from, if any.
+ */
+function wasmBuildOf(originalFileNames: readonly string[]): WasmBuild | null {
   for (const name of originalFileNames) {
-    const match = /crates\/wasm\/pkg\/(webgpu|webgl2)\//.exec(name.replaceAll('\\', '/'));
-    if (match !== null) return match[1] as 'webgpu' | 'webgl2';
+    const match = /crates\/(?:wasm|physics)\/pkg\/(webgpu|webgl2|physics-simd|physics-scalar)\//.exec(name.replaceAll('\\', '/'));
+    if (match !== null) return match[1] as WasmBuild;
   }
   return null;
+}
+
+/** Each wasm build's files carry its name (assets/webgpu-HASH.wasm, assets/physics-simd-HASH.wasm…). */
+function assetFileNames(asset: { originalFileNames: readonly string[] }): string {
+  const build = wasmBuildOf(asset.originalFileNames);
+  return build === null ? 'assets/[name]-[hash][extname]' : `assets/${build}-[hash][extname]`;
 }
 
 export default defineConfig({
@@ -35,12 +46,15 @@ export default defineConfig({
       output: {
         // Each wasm build's files carry its name (assets/webgpu-HASH.js and .wasm, the same for
         // webgl2): the service worker keeps the build a browser uses by these names.
-        assetFileNames: (asset) => {
-          const build = wasmBuildOf(asset.originalFileNames);
-          return build === null ? 'assets/[name]-[hash][extname]' : `assets/${build}-[hash][extname]`;
-        },
+        assetFileNames,
       },
     },
+  },
+  // The many-pendulum worker (src/worker/ensemble.worker.ts) is a module worker: it loads one of
+  // the two physics builds as a chunk of its own (src/wasm/physics.ts), named like the others.
+  worker: {
+    format: 'es',
+    rolldownOptions: { output: { assetFileNames } },
   },
   plugins: [
     // Installable and offline (web/README.md "Offline and installable"). The icons are made by
@@ -79,7 +93,10 @@ export default defineConfig({
         // offline), the favicon and the manifest. Not the benchmark page nor its chunks, and not
         // the two wasm builds: the page puts the one it loaded into the `twolinks-build` runtime
         // cache below (src/offline.ts), so a browser never fetches the build it does not use.
-        globPatterns: ['**/*.{html,js,css,svg}'],
+        // The many-pendulum worker's physics builds are precached, both of them (about 45 KB
+        // gzipped each): the map and the butterfly then work offline whichever one the
+        // browser picks, even if they were never opened online.
+        globPatterns: ['**/*.{html,js,css,svg}', 'assets/physics-simd-*.wasm', 'assets/physics-scalar-*.wasm'],
         globIgnores: ['bench.html', 'assets/bench-*.js', 'assets/bench-*.css', 'assets/webgpu-*', 'assets/webgl2-*'],
         runtimeCaching: [
           {

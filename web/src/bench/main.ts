@@ -1,5 +1,7 @@
 // bench.html: RK4 steps/s in WASM against the same RK4 in TypeScript, then main-thread ms per
-// frame for `advance`, `draw` and the open plots panel, then the icon view's compose and draw. Results go to `window.benchResults` (plain JSON) and a table;
+// frame for `advance`, `draw` and the open plots panel, then the icon view's compose and draw,
+// then the CPU many-pendulum path (ensemble.ts: scalar vs SIMD physics wasm, the worker's
+// butterfly and map). Results go to `window.benchResults` (plain JSON) and a table;
 // `window.benchDone` resolves when it ends. scripts/bench-web.mjs drives it headless.
 import './bench.css';
 import { errorMessage } from '../errors';
@@ -9,7 +11,8 @@ import { constants } from '../wasm/constants';
 import { chooseBuild, loadWasm, requestedRenderer } from '../wasm/loader';
 import { Pendulum, rk4Steps } from '../wasm/pendulum';
 import { Renderer } from '../wasm/renderer';
-import type { BenchResults, FrameCost, IconCost, MsStats, Rk4Check, Rk4Race, Rk4Timing } from './results';
+import { measureCpuEnsemble } from './ensemble';
+import type { BenchResults, CpuEnsembleCost, FrameCost, IconCost, MsStats, Rk4Check, Rk4Race, Rk4Timing } from './results';
 
 /** The seed's initial state [θa, θb, ωa, ωb], as Rust gives it. */
 function seedState(): number[] {
@@ -288,6 +291,23 @@ function showTable(results: BenchResults): void {
     row(body, ['renderer.composeIcon (new gravity)', line(iconCost.compose), `${iconCost.markers} markers per path`]);
     row(body, ['renderer.drawIcon', line(iconCost.draw), '']);
   }
+  const { cpuEnsemble: cpu } = results;
+  if (cpu !== null) {
+    const rate = (r: CpuEnsembleCost['simd']): string => `${(r.medianPendulumStepsPerSec / 1e6).toFixed(2)} M pendulum-steps/s`;
+    const trials = (r: CpuEnsembleCost['simd']): string => `median of ${r.trialMs.length} × ${r.pendulums} pendulums × ${r.stepsPerTrial} steps`;
+    row(body, ['ensemble, scalar physics wasm', rate(cpu.scalar), trials(cpu.scalar)]);
+    row(body, ['ensemble, SIMD physics wasm', rate(cpu.simd), trials(cpu.simd)]);
+    row(body, ['SIMD / scalar', `${cpu.simdOverScalar.toFixed(2)}×`, 'target ≥ 1.7×']);
+    for (const b of cpu.butterfly) {
+      row(body, [`butterfly ${b.copies} copies, 1/60 s, dt ${b.dtSecs * 1000} ms (${cpu.workerEngine})`, line(b.workMs), 'worker time; target ≤ 8 ms']);
+    }
+    const { map } = cpu;
+    row(body, [
+      `map ${map.size}², ${map.budgetMs} ms budget (${cpu.workerEngine})`,
+      `${map.updatesPerSec.toFixed(1)} updates/s`,
+      `worker ${line(map.workMs)}; ${map.mapSecsPerSec.toFixed(3)} map s per s; target ≥ 30 updates/s`,
+    ]);
+  }
 }
 
 async function runBench(): Promise<BenchResults> {
@@ -295,6 +315,7 @@ async function runBench(): Promise<BenchResults> {
   let rk4: Rk4Race | null = null;
   let frameCost: FrameCost | null = null;
   let iconCost: IconCost | null = null;
+  let cpuEnsemble: CpuEnsembleCost | null = null;
   try {
     setStatus('Loading WebAssembly…');
     await loadWasm(await chooseBuild(requestedRenderer()));
@@ -319,16 +340,19 @@ async function runBench(): Promise<BenchResults> {
     iconCost = await measureIcon(renderer, sim);
     sim.free();
     renderer.free();
+    setStatus('Measuring the CPU many-pendulum path (physics wasm, worker)…');
+    await nextFrame();
+    cpuEnsemble = await measureCpuEnsemble();
     setStatus('Done.');
     if (rk4.shortestTrialMs < MIN_TRIAL_MS) {
       console.warn(`an RK4 trial took ${rk4.shortestTrialMs} ms, under ${MIN_TRIAL_MS} ms`);
     }
-    return { ok: true, error: null, backend, crossOriginIsolated, userAgent: navigator.userAgent, rk4, frameCost, iconCost };
+    return { ok: true, error: null, backend, crossOriginIsolated, userAgent: navigator.userAgent, rk4, frameCost, iconCost, cpuEnsemble };
   } catch (error) {
     const message = errorMessage(error);
     console.error(`bench failed: ${message}`);
     setStatus(`BENCH FAILED: ${message}`, true);
-    return { ok: false, error: message, backend, crossOriginIsolated, userAgent: navigator.userAgent, rk4, frameCost, iconCost };
+    return { ok: false, error: message, backend, crossOriginIsolated, userAgent: navigator.userAgent, rk4, frameCost, iconCost, cpuEnsemble };
   }
 }
 

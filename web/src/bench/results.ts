@@ -90,4 +90,35 @@ export interface BenchResults {
   readonly rk4: Rk4Race | null;
   readonly frameCost: FrameCost | null;
   readonly iconCost: IconCost | null;
+  readonly cpuEnsemble: CpuEnsembleCost | null;
+}
+
+/** Pendulum-steps/s of one physics build on the benchmark ensemble (ensembleSteps). */
+export interface EnsembleStepRate {
+  readonly pendulums: number;
+  readonly stepsPerTrial: number;
+  readonly trialMs: readonly number[];
+  readonly medianPendulumStepsPerSec: number;
+}
+
+/** The CPU many-pendulum path (web/src/bench/ensemble.ts). */
+export interface CpuEnsembleCost {
+  readonly scalar: EnsembleStepRate;
+  readonly simd: EnsembleStepRate;
+  readonly simdOverScalar: number;
+  /** The build the worker picked. */
+  readonly workerEngine: 'cpu-simd' | 'cpu';
+  /** Worker ms per frame of 1/60 s, per step size. */
+  readonly butterfly: readonly { dtSecs: number; copies: number; workMs: MsStats; stepsPerFrame: number }[];
+  readonly map: {
+    size: number;
+    dtSecs: number;
+    budgetMs: number;
+    updatesPerSec: number;
+    workMs: MsStats;
+    /** Map time gained per wall-clock second. */
+    mapSecsPerSec: number;
+    pendulumStepsPerSec: number;
+    skippedCells: number;
+  };
 }

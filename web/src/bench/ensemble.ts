@@ -1,0 +1,160 @@
+// bench.html's CPU many-pendulum figures (issue 10 §8): pendulum-steps/s of the scalar and the
+// SIMD physics wasm on the same ensemble in this page, then, through the real worker
+// (EnsembleClient), the worker time per frame of the 10⁴-copy butterfly advancing 1/60 s and the
+// 256² map's update rate with a 25 ms stepping budget per update.
+import { loadPhysics, type PhysicsBuild } from '../wasm/physics';
+import { EnsembleClient } from '../worker/ensemble-client';
+import type { CpuEnsembleCost, EnsembleStepRate, MsStats } from './results';
+
+const STEP_COUNT = 4096;
+const MIN_TRIAL_MS = 500;
+const STEP_TRIALS = 3;
+const BUTTERFLY_COPIES = 10_000;
+const BUTTERFLY_DT_SECS = [1e-3, 2e-3] as const;
+const BUTTERFLY_WARMUP_FRAMES = 10;
+const BUTTERFLY_FRAMES = 60;
+const FRAME_DT_SECS = 1 / 60;
+const MAP_SIZE = 256;
+const MAP_BUDGET_MS = 25;
+const MAP_RUN_MS = 3000;
+const MAP_WARMUP_UPDATES = 3;
+
+function median(values: readonly number[]): number {
+  const sorted = [...values].sort((a, b) => a - b);
+  const mid = sorted.length >> 1;
+  if (sorted.length === 0) return NaN;
+  return sorted.length % 2 === 1 ? (sorted[mid] ?? NaN) : ((sorted[mid - 1] ?? NaN) + (sorted[mid] ?? NaN)) / 2;
+}
+
+function stats(valuesMs: readonly number[]): MsStats {
+  const sorted = [...valuesMs].sort((a, b) => a - b);
+  const p95Index = Math.min(sorted.length - 1, Math.ceil(0.95 * sorted.length) - 1);
+  return {
+    meanMs: sorted.reduce((sum, v) => sum + v, 0) / sorted.length,
+    medianMs: median(sorted),
+    p95Ms: sorted[p95Index] ?? NaN,
+    maxMs: sorted[sorted.length - 1] ?? NaN,
+  };
+}
+
+/** Pendulum-steps/s of both builds, trials interleaved so a slow patch hits both alike. */
+async function stepRates(): Promise<Record<PhysicsBuild, EnsembleStepRate>> {
+  const builds: PhysicsBuild[] = ['physics-scalar', 'physics-simd'];
+  const modules = await Promise.all(builds.map((build) => loadPhysics(build)));
+  const stepsPerTrial = modules.map((module) => {
+    // Calibrate (this also warms the module up): aim a trial at 1.25 × MIN_TRIAL_MS.
+    let steps = 4;
+    for (;;) {
+      const startMs = performance.now();
+      module.ensembleSteps(STEP_COUNT, steps);
+      const elapsedMs = performance.now() - startMs;
+      if (elapsedMs >= MIN_TRIAL_MS) return steps;
+      steps = Math.ceil((steps * 1.25 * MIN_TRIAL_MS) / Math.max(elapsedMs, 1));
+    }
+  });
+  const trialRates: number[][] = builds.map(() => []);
+  const trialMs: number[][] = builds.map(() => []);
+  for (let trial = 0; trial < STEP_TRIALS; trial++) {
+    modules.forEach((module, b) => {
+      const steps = stepsPerTrial[b] ?? 1;
+      const startMs = performance.now();
+      const pendulumSteps = module.ensembleSteps(STEP_COUNT, steps);
+      const ms = performance.now() - startMs;
+      trialMs[b]?.push(ms);
+      trialRates[b]?.push(pendulumSteps / (ms / 1000));
+    });
+  }
+  const rate = (b: number): EnsembleStepRate => ({
+    pendulums: STEP_COUNT,
+    stepsPerTrial: stepsPerTrial[b] ?? NaN,
+    trialMs: trialMs[b] ?? [],
+    medianPendulumStepsPerSec: median(trialRates[b] ?? []),
+  });
+  return { 'physics-scalar': rate(0), 'physics-simd': rate(1) };
+}
+
+/** Worker ms per frame for the 10⁴-copy butterfly advancing 1/60 s, under slowly turning gravity. */
+async function butterflyFrames(client: EnsembleClient, dtSecs: number): Promise<{ workMs: MsStats; stepsPerFrame: number }> {
+  await client.startButterfly({
+    start: { thetaARad: 2.0, thetaBRad: 2.5, omegaARadps: 0, omegaBRadps: 0 },
+    params: { l_a: 0.2, l_b: 0.15, m_a: 0.1, m_b: 0.1, I_a: 5e-6, I_b: 5e-6, x_a: 0.1, x_b: 0.075, x_p: 0.2, g_x: 0, g_y: -9.8 },
+    copies: BUTTERFLY_COPIES,
+    epsilonRad: 1e-6,
+    dtSecs,
+  });
+  const workMs: number[] = [];
+  const steps: number[] = [];
+  for (let frame = 0; frame < BUTTERFLY_WARMUP_FRAMES + BUTTERFLY_FRAMES; frame++) {
+    const angleRad = -Math.PI / 2 + 0.002 * frame;
+    const gravity = { x: 9.8 * Math.cos(angleRad), y: 9.8 * Math.sin(angleRad) };
+    // A generous budget: the figure is what one frame's 1/60 s costs, not what a budget allows.
+    const result = await client.stepButterfly((frame + 1) * FRAME_DT_SECS, gravity, 1000);
+    if (frame >= BUTTERFLY_WARMUP_FRAMES) {
+      workMs.push(result.workMs);
+      steps.push(result.steps);
+    }
+  }
+  return { workMs: stats(workMs), stepsPerFrame: median(steps) };
+}
+
+/** Updates per second of the 256² map, each one stepMap with a 25 ms budget, as a page would. */
+async function mapRate(client: EnsembleClient): Promise<CpuEnsembleCost['map']> {
+  const dtSecs = 2e-3;
+  await client.startMap({
+    size: MAP_SIZE,
+    window: { thetaAMinRad: -Math.PI, thetaAMaxRad: Math.PI, thetaBMinRad: -Math.PI, thetaBMaxRad: Math.PI },
+    params: { l_a: 0.2, l_b: 0.15, m_a: 0.1, m_b: 0.1, I_a: 5e-6, I_b: 5e-6, x_a: 0.1, x_b: 0.075, x_p: 0.2, g_x: 0, g_y: -9.8 },
+    dtSecs,
+    tMaxSecs: 10,
+    colouring: 'flip',
+  });
+  for (let i = 0; i < MAP_WARMUP_UPDATES; i++) await client.stepMap(1, MAP_BUDGET_MS);
+  const workMs: number[] = [];
+  let updates = 0;
+  let pendulumSteps = 0;
+  let firstT = NaN;
+  let lastT = NaN;
+  let skipped = 0;
+  const startMs = performance.now();
+  while (performance.now() - startMs < MAP_RUN_MS) {
+    // maxSimSecs of a whole second: the budget is what limits each update.
+    const frame = await client.stepMap(1, MAP_BUDGET_MS);
+    if (updates === 0) firstT = frame.tSecs;
+    lastT = frame.tSecs;
+    updates += 1;
+    workMs.push(frame.workMs);
+    pendulumSteps += frame.pendulumSteps;
+    skipped = frame.skippedCount;
+  }
+  const elapsedSecs = (performance.now() - startMs) / 1000;
+  return {
+    size: MAP_SIZE,
+    dtSecs,
+    budgetMs: MAP_BUDGET_MS,
+    updatesPerSec: updates / elapsedSecs,
+    workMs: stats(workMs),
+    mapSecsPerSec: (lastT - firstT) / elapsedSecs,
+    pendulumStepsPerSec: pendulumSteps / elapsedSecs,
+    skippedCells: skipped,
+  };
+}
+
+export async function measureCpuEnsemble(): Promise<CpuEnsembleCost> {
+  const rates = await stepRates();
+  const client = await EnsembleClient.start();
+  try {
+    const butterfly = [];
+    for (const dtSecs of BUTTERFLY_DT_SECS) butterfly.push({ dtSecs, copies: BUTTERFLY_COPIES, ...(await butterflyFrames(client, dtSecs)) });
+    const map = await mapRate(client);
+    return {
+      scalar: rates['physics-scalar'],
+      simd: rates['physics-simd'],
+      simdOverScalar: rates['physics-simd'].medianPendulumStepsPerSec / rates['physics-scalar'].medianPendulumStepsPerSec,
+      workerEngine: client.engine,
+      butterfly,
+      map,
+    };
+  } finally {
+    client.terminate();
+  }
+}
