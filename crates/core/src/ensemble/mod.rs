@@ -344,25 +344,12 @@ impl Ensemble {
         for chunk in &mut chunks {
             if lane_count == 1 {
                 self.step_one(chunk[0]);
-                continue;
-            }
-            let mut old = [[0.0; MAX_LANES]; 4];
-            for (lane, &i) in chunk.iter().enumerate() {
-                old[0][lane] = self.theta_a[i];
-                old[1][lane] = self.theta_b[i];
-                old[2][lane] = self.omega_a[i];
-                old[3][lane] = self.omega_b[i];
-            }
-            let mut x: State<L> = std::array::from_fn(|k| L::load(&old[k]));
-            rk4_step(&self.model, &mut x, self.dt_secs);
-            let mut new = [[0.0; MAX_LANES]; 4];
-            for k in 0..4 {
-                x[k].store(&mut new[k]);
-            }
-            for (lane, &i) in chunk.iter().enumerate() {
-                let before = [old[0][lane], old[1][lane], old[2][lane], old[3][lane]];
-                let after = [new[0][lane], new[1][lane], new[2][lane], new[3][lane]];
-                self.finish_step(i, &before, &after);
+            } else if chunk[lane_count - 1] - chunk[0] == lane_count - 1 {
+                // Consecutive pendulums (all of them, unless some were retired): straight from
+                // and to the arrays, no gather.
+                self.step_run::<L>(chunk[0]);
+            } else {
+                self.step_gathered::<L>(chunk);
             }
         }
         for &i in chunks.remainder() {
@@ -370,6 +357,79 @@ impl Ensemble {
         }
         self.live = live;
         self.t_secs += self.dt_secs;
+    }
+
+    /// One step of the `L::LANES` pendulums from `first` on, loaded from and stored to the
+    /// arrays directly; the per-lane flip search runs only if some lane reached |φ| ≥ π.
+    fn step_run<L: Real>(&mut self, first: usize) {
+        let range = first..first + L::LANES;
+        let old: State<L> = [
+            L::load(&self.theta_a[range.clone()]),
+            L::load(&self.theta_b[range.clone()]),
+            L::load(&self.omega_a[range.clone()]),
+            L::load(&self.omega_b[range.clone()]),
+        ];
+        let mut x = old;
+        rk4_step(&self.model, &mut x, self.dt_secs);
+        x[0].store(&mut self.theta_a[range.clone()]);
+        x[1].store(&mut self.theta_b[range.clone()]);
+        x[2].store(&mut self.omega_a[range.clone()]);
+        x[3].store(&mut self.omega_b[range.clone()]);
+        // The same sums as `finish_step` (φ = θ + (offset − δ)), so the test agrees bit for bit.
+        let down = L::splat(self.down_rad);
+        let shift_a = L::load(&self.offset_a[range.clone()]) - down;
+        let shift_b = L::load(&self.offset_b[range.clone()]) - down;
+        let (pi, zero, one) = (L::splat(PI), L::splat(0.0), L::splat(1.0));
+        let reached = L::select((x[0] + shift_a).abs().lt(pi), zero, one)
+            + L::select((x[1] + shift_b).abs().lt(pi), zero, one);
+        // 0 only when every lane of both links stays below π (NaN counts as reached).
+        if reached.max_abs() == 0.0 {
+            return;
+        }
+        let mut before = [[0.0; MAX_LANES]; 4];
+        let mut after = [[0.0; MAX_LANES]; 4];
+        for k in 0..4 {
+            old[k].store(&mut before[k]);
+            x[k].store(&mut after[k]);
+        }
+        for (lane, i) in range.enumerate() {
+            let b = [
+                before[0][lane],
+                before[1][lane],
+                before[2][lane],
+                before[3][lane],
+            ];
+            let a = [
+                after[0][lane],
+                after[1][lane],
+                after[2][lane],
+                after[3][lane],
+            ];
+            self.finish_step(i, &b, &a);
+        }
+    }
+
+    /// One step of the pendulums `chunk` (`L::LANES` of them, not consecutive), gathered into
+    /// lanes and scattered back.
+    fn step_gathered<L: Real>(&mut self, chunk: &[usize]) {
+        let mut old = [[0.0; MAX_LANES]; 4];
+        for (lane, &i) in chunk.iter().enumerate() {
+            old[0][lane] = self.theta_a[i];
+            old[1][lane] = self.theta_b[i];
+            old[2][lane] = self.omega_a[i];
+            old[3][lane] = self.omega_b[i];
+        }
+        let mut x: State<L> = std::array::from_fn(|k| L::load(&old[k]));
+        rk4_step(&self.model, &mut x, self.dt_secs);
+        let mut new = [[0.0; MAX_LANES]; 4];
+        for k in 0..4 {
+            x[k].store(&mut new[k]);
+        }
+        for (lane, &i) in chunk.iter().enumerate() {
+            let before = [old[0][lane], old[1][lane], old[2][lane], old[3][lane]];
+            let after = [new[0][lane], new[1][lane], new[2][lane], new[3][lane]];
+            self.finish_step(i, &before, &after);
+        }
     }
 
     /// The scalar step of pendulum `i`.
