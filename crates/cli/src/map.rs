@@ -14,7 +14,7 @@ use std::collections::BTreeMap;
 use std::io::IsTerminal;
 use std::path::PathBuf;
 use twolinks_colour::flip_time_srgb8;
-use twolinks_core::ensemble::{Ensemble, MapGrid, MapWindow};
+use twolinks_core::ensemble::{Ensemble, MapGrid, MapWindow, image_row};
 use twolinks_core::{Model, State};
 
 /// The largest `--size`: 4096² pixels of 10 s is already hours of one core.
@@ -274,12 +274,13 @@ fn csv(pixels: &[Pixel]) -> String {
     text
 }
 
-/// The map as an RGB PNG: column i left to right, row j bottom to top (θb₀ up), flip time
-/// over [0, T] on viridis, black where no flip: the page's colouring (twolinks-colour).
+/// The map as an RGB PNG: column i left to right, row j bottom to top (θb₀ up, the CPU map's
+/// `image_row`), flip time over [0, T] on viridis, black where no flip: the page's colouring
+/// (twolinks-colour, as `FlipMap::colour`).
 fn png_bytes(size: usize, duration_secs: f64, pixels: &[Pixel]) -> Result<Vec<u8>, String> {
     let mut rgb = vec![0_u8; 3 * size * size];
     for p in pixels {
-        let offset = 3 * ((size - 1 - p.j) * size + p.i);
+        let offset = 3 * (image_row(size, p.j) * size + p.i);
         rgb[offset..offset + 3].copy_from_slice(&flip_time_srgb8(p.flip_time_secs, duration_secs));
     }
     let side = u32::try_from(size).map_err(|e| e.to_string())?;

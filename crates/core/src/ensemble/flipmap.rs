@@ -12,6 +12,12 @@ use super::{Ensemble, EnsembleError, MapGrid};
 use crate::Model;
 use thiserror::Error;
 
+/// The image row of grid row `j` in an `size`-row picture: θb up, so the top row (0) is the
+/// largest θb₀. The CPU map's RGBA and `twolinks map`'s PNG both place rows by it.
+pub fn image_row(size: usize, j: usize) -> usize {
+    size - 1 - j
+}
+
 /// How the map's cells are coloured.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Colouring {
@@ -160,8 +166,9 @@ impl FlipMap {
             return Err(FlipMapError::TimeMax(t_max_secs));
         }
         let flips = self.ensemble.flips();
-        for (image_row, out_row) in rgba.chunks_exact_mut(4 * size).enumerate() {
-            let j = size - 1 - image_row;
+        for (row, out_row) in rgba.chunks_exact_mut(4 * size).enumerate() {
+            // image_row is its own inverse.
+            let j = image_row(size, row);
             for (i, pixel) in out_row.chunks_exact_mut(4).enumerate() {
                 let index = j * size + i;
                 let rgb = if self.skipped[index] {
