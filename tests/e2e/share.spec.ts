@@ -140,7 +140,7 @@ test('a link carries the view: the icon view and its run length open as shared',
   await expect(page.locator('#icon-markers')).toHaveText(/^\d+ steps$/);
   await page.locator('#btn-share').click();
   const hash = await page.evaluate(() => location.hash);
-  expect(hash).toContain('view=icon');
+  expect(hash).toContain('mode=icon');
   expect(hash).toContain('icon_run=2.5');
 
   const fresh = await context.newPage();
@@ -152,6 +152,13 @@ test('a link carries the view: the icon view and its run length open as shared',
   await expect(fresh.locator('#icon-markers')).toHaveText((await page.locator('#icon-markers').textContent()) ?? '');
   await expect(fresh.locator('#message')).toBeHidden();
   await fresh.close();
+});
+
+test('an older link's view= still opens its view (now mode=)', async ({ open, page }) => {
+  await open({ path: '/#view=icon' });
+  await expect(page.locator('#btn-icon')).toHaveAttribute('aria-pressed', 'true');
+  expect(await page.evaluate(() => window.twolinks.mode)).toBe('icon');
+  await expect(page.locator('#message')).toBeHidden();
 });
 
 test('a hostile hash is refused with a notice, nothing is injected, the defaults are used', async ({ open, page }) => {
@@ -180,7 +187,7 @@ test('a hostile hash is refused with a notice, nothing is injected, the defaults
   });
   for (const key of ['rate', 'g', 'omega_a', 'theta_a', 'preset']) await expect(message).toContainText(key);
   await expect(message).toHaveAttribute('data-reason', 'settings-refused');
-  for (const key of ['view', 'icon_run']) await expect(message).toContainText(`${key}:`);
+  for (const key of ['mode', 'icon_run']) await expect(message).toContainText(`${key}:`);
   expect(await page.locator('#message *').count()).toBe(0);
   await expect(page.locator('#time-rate')).toHaveValue('1');
   await expect(page.locator('#btn-icon')).toHaveAttribute('aria-pressed', 'false');

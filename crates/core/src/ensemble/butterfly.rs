@@ -25,7 +25,7 @@ pub const BUTTERFLY_MAX_EPSILON_RAD: f64 = 0.1;
 /// The copies' distance from the twin when nothing else is asked, rad.
 pub const BUTTERFLY_DEFAULT_EPSILON_RAD: f64 = 1e-6;
 /// The page's RK4 step for the copies, s: 2 ms keeps 10⁴ copies within a frame's worker time,
-/// and its error (~1e-9 rad a step) stays far below the default ε.
+/// and every copy and the twin share it, so the spread measures chaos, not the step.
 pub const BUTTERFLY_DT_SECS: f64 = 2e-3;
 
 /// How many copies and how far from the twin they start.

@@ -1,0 +1,206 @@
+// The many-pendulum modes as a user meets them: the chaos map fills and agrees with
+// `twolinks map`, a click opens a pixel's start live, tilt reshapes the map; the butterfly's
+// copies spread from ε; hostile links and controls are refused by name. On the webgpu project
+// the map runs on the GPU, on webgl2 in the worker on the CPU (wasm SIMD in Chromium).
+import { execFileSync } from 'node:child_process';
+import { mkdtempSync, readFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import type { Page } from '@playwright/test';
+import { expect, poll, test, SEED } from './fixtures';
+
+const CLI = join(process.cwd(), 'target', 'release', 'twolinks');
+
+/** A small map keeps SwiftShader and the CPU path quick. */
+const SIZE = 32;
+
+interface MapNow {
+  width: number;
+  height: number;
+  t: number;
+  flippedFraction: number;
+}
+
+function mapNow(page: Page): Promise<MapNow | null> {
+  return page.evaluate(() => window.twolinks.map());
+}
+
+function mapPixel(page: Page, i: number, j: number): Promise<{ thetaA0: number; thetaB0: number; flipTimeSecs: number | null }> {
+  return page.evaluate(([i, j]) => window.twolinks.mapPixel(i, j), [i, j] as const);
+}
+
+/** Waits until the map has run `secs` of map time. */
+async function waitMapTime(page: Page, secs: number): Promise<MapNow> {
+  await poll(async () => (await mapNow(page))?.t ?? -1, { timeout: 45_000, message: `map time → ${secs} s` }).toBeGreaterThanOrEqual(secs);
+  const now = await mapNow(page);
+  if (now === null) throw new Error('the map stopped');
+  return now;
+}
+
+/** `twolinks map`'s first flip per pixel, s (null: none within T), keyed "i,j". */
+function cliFlips(size: number, durationSecs: number, gravity?: string): Map<string, number | null> {
+  const out = join(mkdtempSync(join(tmpdir(), 'twolinks-map-')), 'map.csv');
+  const args = ['map', '--size', String(size), '--duration', String(durationSecs), '--format', 'csv', '--out', out];
+  if (gravity !== undefined) args.push('--gravity', gravity);
+  execFileSync(CLI, args);
+  const [header, ...rows] = readFileSync(out, 'utf8').trim().split('\n');
+  expect(header).toBe('i,j,theta_a0,theta_b0,flip_time');
+  return new Map(
+    rows.map((row) => {
+      const [i, j, , , flip] = row.split(',');
+      return [`${i},${j}`, flip === '' || flip === undefined ? null : Number(flip)];
+    }),
+  );
+}
+
+test.describe('the chaos map', () => {
+  test('fills: its time runs, the flipped fraction grows, engine by backend', async ({ open, page, expectedBackend }) => {
+    await open({ path: `/#mode=map&map_size=${SIZE}` });
+    await expect(page.locator('#btn-mode-map')).toHaveAttribute('aria-pressed', 'true');
+    const early = await waitMapTime(page, 0.3);
+    expect([early.width, early.height]).toEqual([SIZE, SIZE]);
+    const ensemble = await page.evaluate(() => window.twolinks.ensemble());
+    expect(ensemble?.count).toBe(SIZE * SIZE);
+    expect(ensemble?.engine).toBe(expectedBackend === 'webgpu' ? 'gpu' : 'cpu-simd');
+    const later = await waitMapTime(page, early.t + 1.5);
+    await poll(async () => (await mapNow(page))?.flippedFraction ?? 0).toBeGreaterThan(early.flippedFraction);
+    expect(later.flippedFraction).toBeGreaterThan(0);
+    expect(later.flippedFraction).toBeLessThan(1);
+    await expect(page.locator('#map-readout')).toContainText(`${SIZE}² on`);
+    await expect(page.locator('#map-readout')).toContainText('× real time');
+  });
+
+  test('a pixel flips when `twolinks map` says, for early flips', async ({ open, page }) => {
+    const durationSecs = 1;
+    const reference = cliFlips(SIZE, durationSecs);
+    await open({ path: `/#mode=map&map_size=${SIZE}` });
+    await waitMapTime(page, durationSecs + 0.05);
+    const early = [...reference.entries()].filter((entry): entry is [string, number] => entry[1] !== null && entry[1] < 0.8);
+    expect(early.length, 'pixels that flip before 0.8 s').toBeGreaterThan(20);
+    const sample = early.filter((_, k) => k % Math.ceil(early.length / 40) === 0);
+    for (const [key, cliSecs] of sample) {
+      const [i = 0, j = 0] = key.split(',').map(Number);
+      const pixel = await mapPixel(page, i, j);
+      expect(pixel.thetaA0).toBeCloseTo(-Math.PI + ((i + 0.5) * 2 * Math.PI) / SIZE, 12);
+      expect(pixel.thetaB0).toBeCloseTo(-Math.PI + ((j + 0.5) * 2 * Math.PI) / SIZE, 12);
+      expect(pixel.flipTimeSecs, `pixel (${i}, ${j}): twolinks map says ${cliSecs} s`).not.toBeNull();
+      expect(Math.abs((pixel.flipTimeSecs ?? Infinity) - cliSecs), `pixel (${i}, ${j})`).toBeLessThan(0.01);
+    }
+    // A pixel the CLI says never flips within T has not flipped by then in the page either.
+    const never = [...reference.entries()].filter(([, t]) => t === null).slice(0, 10);
+    for (const [key] of never) {
+      const [i = 0, j = 0] = key.split(',').map(Number);
+      const pixel = await mapPixel(page, i, j);
+      if (pixel.flipTimeSecs !== null) expect(pixel.flipTimeSecs, `pixel (${i}, ${j})`).toBeGreaterThan(durationSecs - 0.01);
+    }
+  });
+
+  test('a click on a pixel opens its start in the live view, and the link carries it', async ({ open, page }) => {
+    await open({ path: `/#mode=map&map_size=${SIZE}` });
+    await waitMapTime(page, 0.1);
+    const square = await page.evaluate(() => {
+      const canvas = document.getElementById('canvas')?.getBoundingClientRect();
+      return { left: canvas?.left ?? 0, top: canvas?.top ?? 0, width: canvas?.width ?? 0, height: canvas?.height ?? 0 };
+    });
+    // The map is the largest square centred in the canvas; pick cell (i, j) = (5, 20).
+    const side = Math.min(square.width, square.height);
+    const left = square.left + (square.width - side) / 2;
+    const top = square.top + (square.height - side) / 2;
+    const [i, j] = [5, 20];
+    const x = left + ((i + 0.5) / SIZE) * side;
+    const y = top + (1 - (j + 0.5) / SIZE) * side;
+    const expected = await mapPixel(page, i, j);
+    await page.mouse.click(x, y);
+    await poll(() => page.evaluate(() => window.twolinks.mode)).toBe('live');
+    const state = await page.evaluate(() => window.twolinks.state());
+    expect(state.t).toBeLessThan(1);
+    await expect(page).toHaveURL(/mode=live/);
+    const hash = new URLSearchParams(new URL(page.url()).hash.slice(1));
+    expect(Number(hash.get('theta_a'))).toBeCloseTo(expected.thetaA0, 12);
+    expect(Number(hash.get('theta_b'))).toBeCloseTo(expected.thetaB0, 12);
+    expect(hash.get('omega_a')).toBe('0');
+  });
+
+  test('tilt reshapes the map: a quarter turn of gravity moves every start a quarter turn', async ({ open, page }) => {
+    // Six dozen GPU read-backs behind queued compute on SwiftShader.
+    test.setTimeout(120_000);
+    const app = await open({ path: `/#mode=map&map_size=${SIZE}` });
+    const durationSecs = 0.8;
+    await waitMapTime(page, durationSecs);
+    const cells: [number, number][] = [];
+    // Each pixel is a GPU read-back on the webgpu project: a few dozen keep the test short.
+    for (let k = 0; k < 24; k += 1) cells.push([(7 * k) % SIZE, (11 * k + 3) % SIZE]);
+    const before = new Map<string, number | null>();
+    for (const [i, j] of cells) before.set(`${i},${j}`, (await mapPixel(page, i, j)).flipTimeSecs);
+
+    // Right edge down: gravity turns from −y to +x, a quarter turn counter-clockwise.
+    await app.motion(-9.81, 0, 0);
+    await app.expectGravity({ x: SEED.gMag, y: 0 }, 0.01);
+    // The map starts over under the new gravity once it has settled.
+    await poll(async () => (await mapNow(page))?.t ?? Infinity, { timeout: 20_000 }).toBeLessThan(durationSecs / 2);
+    await waitMapTime(page, durationSecs);
+
+    // Under gravity along +x, the start θ is the old start θ − π/2: a quarter of the map's cells.
+    let compared = 0;
+    let changed = 0;
+    for (const [i, j] of cells) {
+      const now = (await mapPixel(page, (i + SIZE / 4) % SIZE, (j + SIZE / 4) % SIZE)).flipTimeSecs;
+      const then = before.get(`${i},${j}`) ?? null;
+      const sameCell = (await mapPixel(page, i, j)).flipTimeSecs;
+      if (then !== sameCell) changed += 1;
+      // Early flips only: later ones depend on f32 rounding in chaotic starts.
+      if (then !== null && then < durationSecs - 0.1) {
+        compared += 1;
+        expect(now, `cell (${i}, ${j}) flipped at ${then} s before the turn`).not.toBeNull();
+        expect(Math.abs((now ?? Infinity) - then), `cell (${i}, ${j})`).toBeLessThan(0.01);
+      }
+    }
+    expect(compared, 'early flips compared').toBeGreaterThan(3);
+    expect(changed, 'cells whose own flip time changed').toBeGreaterThan(6);
+  });
+
+  test('a map size out of range is refused by name, from the link and from the control', async ({ open, page }) => {
+    await open({ path: '/#mode=map&map_size=9' });
+    await expect(page.locator('#message')).toContainText('map_size: must be a whole number from 16 to 2048 (got 9)');
+    const size = page.locator('#map-size');
+    await size.fill('2.5');
+    await size.press('Enter');
+    await expect(page.locator('#message')).toContainText('Map size refused: it must be a whole number from 16 to 2048 (got 2.5)');
+    await expect(size).toHaveAttribute('aria-invalid', 'true');
+    await expect(page.locator('#fatal')).toBeHidden();
+  });
+});
+
+test.describe('the butterfly', () => {
+  test('copies start within ε and their spread grows, while the main pendulum swings on', async ({ open, page }) => {
+    // A high-energy start: chaos shows within seconds.
+    await open({ path: '/#mode=butterfly&copies=64&epsilon=1e-6&theta_a=2.6&theta_b=2.2' });
+    await poll(() => page.evaluate(() => window.twolinks.ensemble()?.count ?? 0)).toBe(64);
+    const first = await page.evaluate(() => window.twolinks.ensemble());
+    expect(first?.engine).toBe('cpu-simd');
+    expect(first?.spreadRad ?? 0).toBeGreaterThan(0.5e-6);
+    expect(first?.spreadRad ?? 1).toBeLessThan(1e-4);
+    await poll(() => page.evaluate(() => window.twolinks.ensemble()?.spreadRad ?? 0), { timeout: 40_000 }).toBeGreaterThan(1e-2);
+    await expect(page.locator('#butterfly-readout')).toContainText('64 copies');
+    await expect(page.locator('#butterfly-readout')).toContainText('λ');
+  });
+
+  test('hostile mode= and copies= are refused by name; the control refuses too and keeps the copies', async ({ open, page }) => {
+    await open({ path: '/#mode=%3Cscript%3E&copies=1e9' });
+    const message = page.locator('#message');
+    await expect(message).toContainText('mode: must be live, icon, butterfly, map');
+    await expect(message).toContainText('copies: not a whole number');
+    await expect(page.locator('script:not([src])')).toHaveCount(0);
+    expect(await page.evaluate(() => window.twolinks.mode)).toBe('live');
+
+    await page.locator('#btn-mode-butterfly').click();
+    await poll(() => page.evaluate(() => window.twolinks.ensemble()?.count ?? 0)).toBe(100);
+    const copies = page.locator('#butterfly-copies');
+    await copies.fill('20000');
+    await copies.press('Enter');
+    await expect(message).toContainText('Butterfly refused:');
+    await expect(message).toContainText('20000');
+    await expect(message).toContainText('Still 100 copies');
+    expect(await page.evaluate(() => window.twolinks.ensemble()?.count)).toBe(100);
+  });
+});
