@@ -154,7 +154,7 @@ test('a link carries the view: the icon view and its run length open as shared',
   await fresh.close();
 });
 
-test('an older link's view= still opens its view (now mode=)', async ({ open, page }) => {
+test('an older link with view= still opens its view (now mode=)', async ({ open, page }) => {
   await open({ path: '/#view=icon' });
   await expect(page.locator('#btn-icon')).toHaveAttribute('aria-pressed', 'true');
   expect(await page.evaluate(() => window.twolinks.mode)).toBe('icon');
