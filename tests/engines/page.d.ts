@@ -29,6 +29,9 @@ export interface TwoLinksTestApi {
   points(): ScreenPoints;
   readonly frames: number;
   trajectory(): number[][];
+  map(): { width: number; height: number; t: number; flippedFraction: number } | null;
+  mapPixel(i: number, j: number): Promise<{ thetaA0: number; thetaB0: number; flipTimeSecs: number | null }>;
+  ensemble(): { count: number; engine: 'gpu' | 'cpu-simd' | 'cpu'; spreadRad: number | null } | null;
 }
 
 declare global {

@@ -299,6 +299,31 @@ export function engineSuite(engine: Engine): void {
       assert.equal(await app.isHidden('message'), true, 'nothing refused from the written link');
     });
 
+    test('the chaos map runs on the CPU in a worker: it fills, and its pixels flip', async (app, note) => {
+      const size = 32;
+      await app.open(`/#mode=map&map_size=${size}`);
+      const map = () => app.browser.execute(() => window.twolinks?.map() ?? null);
+      const ensemble = await poll(
+        () => app.browser.execute(() => window.twolinks?.ensemble() ?? null),
+        (e) => e !== null,
+        { message: 'the map starts', timeoutMs: 60_000 },
+      );
+      assert.equal(ensemble?.count, size * size);
+      assert.ok(ensemble?.engine === 'cpu-simd' || ensemble?.engine === 'cpu', `a CPU engine (${ensemble?.engine})`);
+      const first = await poll(map, (m) => m !== null && m.t >= 0.3, { message: 'map time reaches 0.3 s', timeoutMs: 90_000 });
+      const later = await poll(map, (m) => m !== null && m.t >= (first?.t ?? 0) + 0.7 && m.flippedFraction > (first?.flippedFraction ?? 0), {
+        message: 'the flipped fraction grows',
+        timeoutMs: 90_000,
+      });
+      assert.ok((later?.flippedFraction ?? 1) < 1, `not every start flips (${later?.flippedFraction})`);
+      // Column 2, row 16 starts where twolinks map's grid says.
+      const pixel = await app.browser.execute((n: number) => window.twolinks?.mapPixel(2, n / 2) ?? null, size);
+      assert.ok(pixel !== null && Math.abs(pixel.thetaA0 - (-Math.PI + (2.5 * 2 * Math.PI) / size)) < 1e-12, `pixel start ${JSON.stringify(pixel)}`);
+      const { stats } = await app.canvasStats();
+      assert.ok(stats.distinctColours > 20, `the map is drawn in viridis, not blank: ${JSON.stringify(stats)}`);
+      note(`${ensemble?.engine}; ${await app.text('map-readout')}; pixel (2, 16) flipped at ${pixel?.flipTimeSecs} s`);
+    });
+
     test('a screenshot shows the starry sky, the links and a rainbow trace', async (app, note) => {
       await app.open('/');
       await setRate(app, 2);

@@ -155,7 +155,7 @@ export class MapMode implements CanvasMode {
     }
     // A device that cannot keep up owes at most MAX_LAG_SECS: it runs as fast as it can, not
     // in bursts after a pause or a slow spell.
-    const wallDtSecs = Math.min(this.frameIntervalMs, 100) / 1000;
+    const wallDtSecs = Math.min(this.frameIntervalMs, 250) / 1000;
     if (!session.paused) this.targetSecs = Math.min(this.targetSecs + wallDtSecs * session.timeRate, engine.tSecs + MAX_LAG_SECS);
     engine.frame(renderer, this.targetSecs, this.colouring, this.frameIntervalMs, nowMs);
     this.measureRate(engine.tSecs, nowMs);
