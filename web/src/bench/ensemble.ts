@@ -108,7 +108,7 @@ async function mapRate(client: EnsembleClient): Promise<CpuEnsembleCost['map']> 
     tMaxSecs: 10,
     colouring: 'flip',
   });
-  for (let i = 0; i < MAP_WARMUP_UPDATES; i++) await client.stepMap(1, MAP_BUDGET_MS);
+  for (let i = 0; i < MAP_WARMUP_UPDATES; i++) checkMapFrame(await client.stepMap(1, MAP_BUDGET_MS), MAP_SIZE);
   const workMs: number[] = [];
   let updates = 0;
   let pendulumSteps = 0;
@@ -139,10 +139,38 @@ async function mapRate(client: EnsembleClient): Promise<CpuEnsembleCost['map']> 
   };
 }
 
+/** The worker must refuse bad input with Rust's words, and hand out whole frames. */
+async function checkWorker(client: EnsembleClient): Promise<string> {
+  const refusal = await client
+    .startButterfly({
+      start: { thetaARad: 0, thetaBRad: 0, omegaARadps: 0, omegaBRadps: 0 },
+      params: { l_a: 0.2, l_b: 0.15, m_a: 0.1, m_b: 0.1, I_a: 5e-6, I_b: 5e-6, x_a: 0.1, x_b: 0.075, x_p: 0.2, g_x: 0, g_y: -9.8 },
+      copies: 20_000,
+      epsilonRad: 1e-6,
+      dtSecs: 1e-3,
+    })
+    .then(
+      () => null,
+      (error: unknown) => (error instanceof Error ? error.message : String(error)),
+    );
+  const expected = "the butterfly's copies must be a whole number from 1 to 10000 (got 20000)";
+  if (refusal !== expected) throw new Error(`the worker should refuse 20000 copies with "${expected}", got ${String(refusal)}`);
+  return refusal;
+}
+
+function checkMapFrame(frame: CpuMapFrameLike, size: number): void {
+  if (frame.rgba.length !== size * size * 4 || frame.flipSecs.length !== size * size) {
+    throw new Error(`a ${size}² map frame came with ${frame.rgba.length} RGBA bytes and ${frame.flipSecs.length} flip times`);
+  }
+}
+
+type CpuMapFrameLike = { rgba: Uint8Array; flipSecs: Float32Array };
+
 export async function measureCpuEnsemble(): Promise<CpuEnsembleCost> {
   const rates = await stepRates();
   const client = await EnsembleClient.start();
   try {
+    const refusal = await checkWorker(client);
     const butterfly = [];
     for (const dtSecs of BUTTERFLY_DT_SECS) butterfly.push({ dtSecs, copies: BUTTERFLY_COPIES, ...(await butterflyFrames(client, dtSecs)) });
     const map = await mapRate(client);
@@ -151,6 +179,7 @@ export async function measureCpuEnsemble(): Promise<CpuEnsembleCost> {
       simd: rates['physics-simd'],
       simdOverScalar: rates['physics-simd'].medianPendulumStepsPerSec / rates['physics-scalar'].medianPendulumStepsPerSec,
       workerEngine: client.engine,
+      refusal,
       butterfly,
       map,
     };

@@ -108,6 +108,8 @@ export interface CpuEnsembleCost {
   readonly simdOverScalar: number;
   /** The build the worker picked. */
   readonly workerEngine: 'cpu-simd' | 'cpu';
+  /** The worker's refusal of 20 000 butterfly copies (checked to be Rust's words). */
+  readonly refusal: string;
   /** Worker ms per frame of 1/60 s, per step size. */
   readonly butterfly: readonly { dtSecs: number; copies: number; workMs: MsStats; stepsPerFrame: number }[];
   readonly map: {
