@@ -52,9 +52,11 @@ export default defineConfig({
   },
   // The many-pendulum worker (src/worker/ensemble.worker.ts) is a module worker: it loads one of
   // the two physics builds as a chunk of its own (src/wasm/physics.ts), named like the others.
+  // Its chunks are named worker-*, so the precache below tells them from the benchmark page's
+  // copies of the same modules (assets/physics-*.js, not precached).
   worker: {
     format: 'es',
-    rolldownOptions: { output: { assetFileNames } },
+    rolldownOptions: { output: { assetFileNames, chunkFileNames: 'assets/worker-[name]-[hash].js' } },
   },
   plugins: [
     // Installable and offline (web/README.md "Offline and installable"). The icons are made by
@@ -93,11 +95,22 @@ export default defineConfig({
         // offline), the favicon and the manifest. Not the benchmark page nor its chunks, and not
         // the two wasm builds: the page puts the one it loaded into the `twolinks-build` runtime
         // cache below (src/offline.ts), so a browser never fetches the build it does not use.
-        // The many-pendulum worker's physics builds are precached, both of them (about 45 KB
-        // gzipped each): the map and the butterfly then work offline whichever one the
-        // browser picks, even if they were never opened online.
-        globPatterns: ['**/*.{html,js,css,svg}', 'assets/physics-simd-*.wasm', 'assets/physics-scalar-*.wasm'],
-        globIgnores: ['bench.html', 'assets/bench-*.js', 'assets/bench-*.css', 'assets/webgpu-*', 'assets/webgl2-*'],
+        // The many-pendulum worker's SIMD physics build (its chunk and .wasm, ~50 KB gzipped) is
+        // precached: the map and the butterfly work offline, even if never opened online, in
+        // every browser with wasm SIMD. The scalar build (for the few without) is kept when a
+        // worker first loads it (runtime cache below): precaching both would put the WebGPU
+        // path's first 10 s over its 250 KB budget (docs/BENCHMARKS.md).
+        globPatterns: ['**/*.{html,js,css,svg}', 'assets/physics-simd-*.wasm'],
+        globIgnores: [
+          'bench.html',
+          'assets/bench-*.js',
+          'assets/bench-*.css',
+          'assets/webgpu-*',
+          'assets/webgl2-*',
+          // The benchmark page's own copies of the physics chunks, and the scalar build.
+          'assets/physics-*.js',
+          'assets/worker-physics-scalar-*',
+        ],
         runtimeCaching: [
           {
             // Content-hashed (one URL, one content): served from the cache once there.
@@ -106,6 +119,12 @@ export default defineConfig({
             // src/offline.ts BUILD_CACHE. ignoreVary: a host's `Vary: Origin` would otherwise
             // miss the module chunk (its request carries an Origin, the page's cache.add did not).
             options: { cacheName: 'twolinks-build', matchOptions: { ignoreVary: true } },
+          },
+          {
+            // The scalar physics build, kept once a worker has loaded it (content-hashed too).
+            urlPattern: /\/assets\/(worker-)?physics-scalar-[^/]*\.(js|wasm)$/,
+            handler: 'CacheFirst',
+            options: { cacheName: 'twolinks-physics', matchOptions: { ignoreVary: true } },
           },
         ],
         // Navigations (any query, e.g. ?renderer=webgl2) get the precached index.html; the
