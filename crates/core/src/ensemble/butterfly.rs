@@ -24,9 +24,10 @@ pub const BUTTERFLY_DEFAULT_COPIES: usize = 100;
 pub const BUTTERFLY_MAX_EPSILON_RAD: f64 = 0.1;
 /// The copies' distance from the twin when nothing else is asked, rad.
 pub const BUTTERFLY_DEFAULT_EPSILON_RAD: f64 = 1e-6;
-/// The page's RK4 step for the copies, s: 2 ms keeps 10⁴ copies within a frame's worker time,
-/// and every copy and the twin share it, so the spread measures chaos, not the step.
-pub const BUTTERFLY_DT_SECS: f64 = 2e-3;
+/// The page's RK4 step for the copies, s. RK4 loses energy as h⁴ (docs/BENCHMARKS.md, the
+/// seed's run: 18 % an hour at 1 ms, about 2⁵ times faster at 2 ms, visible within a minute);
+/// the twin and every copy share the step, so the spread measures chaos, not the step.
+pub const BUTTERFLY_DT_SECS: f64 = 1e-3;
 
 /// How many copies and how far from the twin they start.
 #[derive(Clone, Copy, Debug, PartialEq)]
