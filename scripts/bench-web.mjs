@@ -417,6 +417,17 @@ function markdown(report) {
     const map = cpu(r)?.map;
     return map ? `${triple(map.workMs)}; ${map.mapSecsPerSec.toFixed(3)}` : '—';
   });
+  const gpu = (r) => r.bench.gpuMap ?? null;
+  rowOf('GPU map 1024², pendulum-steps/s (median of 3 fenced trials; target on a real GPU ≥ 2e10)', (r) =>
+    gpu(r) ? mSteps(gpu(r).pendulumStepsPerSec) : '— (no compute)',
+  );
+  rowOf('GPU map 1024², frame interval mean / median / p95, ms; map s per s', (r) =>
+    gpu(r) ? `${triple(gpu(r).frameInterval)}; ${gpu(r).mapSecsPerSec.toFixed(3)}` : '—',
+  );
+  rowOf('butterfly 10⁴ copies drawn: main-thread ms mean / median / p95; frame interval median, ms', (r) => {
+    const b = r.bench.butterflyDraw;
+    return b ? `${triple(b.draw)}; ${ms(b.frameInterval.medianMs)}` : '—';
+  });
   lines.push('');
   const sample = runs[0]?.bench;
   if (sample?.frameCost && sample.rk4) {

@@ -12,7 +12,8 @@ import { chooseBuild, loadWasm, requestedRenderer } from '../wasm/loader';
 import { Pendulum, rk4Steps } from '../wasm/pendulum';
 import { Renderer } from '../wasm/renderer';
 import { measureCpuEnsemble } from './ensemble';
-import type { BenchResults, CpuEnsembleCost, FrameCost, IconCost, MsStats, Rk4Check, Rk4Race, Rk4Timing } from './results';
+import { measureButterflyDraw, measureGpuMap } from './gpu-map';
+import type { BenchResults, ButterflyDrawCost, CpuEnsembleCost, FrameCost, GpuMapCost, IconCost, MsStats, Rk4Check, Rk4Race, Rk4Timing } from './results';
 
 /** The seed's initial state [θa, θb, ωa, ωb], as Rust gives it. */
 function seedState(): number[] {
@@ -291,6 +292,23 @@ function showTable(results: BenchResults): void {
     row(body, ['renderer.composeIcon (new gravity)', line(iconCost.compose), `${iconCost.markers} markers per path`]);
     row(body, ['renderer.drawIcon', line(iconCost.draw), '']);
   }
+  const { gpuMap } = results;
+  if (gpuMap !== null) {
+    row(body, [`GPU map ${gpuMap.size}², RK4 at ${gpuMap.dtSecs * 1000} ms`, fmtRate(gpuMap.pendulumStepsPerSec), `median of 3 fenced trials of ${gpuMap.trialSteps} steps`]);
+    row(body, [
+      `GPU map ${gpuMap.size}², frames`,
+      `interval ${line(gpuMap.frameInterval)}`,
+      `main thread ${line(gpuMap.mainThread)}; ${gpuMap.mapSecsPerSec.toFixed(3)} map s per s`,
+    ]);
+  }
+  const { butterflyDraw } = results;
+  if (butterflyDraw !== null) {
+    row(body, [
+      `renderer.drawButterfly, ${butterflyDraw.copies} copies`,
+      line(butterflyDraw.draw),
+      `frame interval ${line(butterflyDraw.frameInterval)}`,
+    ]);
+  }
   const { cpuEnsemble: cpu } = results;
   if (cpu !== null) {
     const rate = (r: CpuEnsembleCost['simd']): string => `${(r.medianPendulumStepsPerSec / 1e6).toFixed(2)} M pendulum-steps/s`;
@@ -316,6 +334,8 @@ async function runBench(): Promise<BenchResults> {
   let frameCost: FrameCost | null = null;
   let iconCost: IconCost | null = null;
   let cpuEnsemble: CpuEnsembleCost | null = null;
+  let gpuMap: GpuMapCost | null = null;
+  let butterflyDraw: ButterflyDrawCost | null = null;
   try {
     setStatus('Loading WebAssembly…');
     await loadWasm(await chooseBuild(requestedRenderer()));
@@ -338,6 +358,10 @@ async function runBench(): Promise<BenchResults> {
     frameCost = await measureFrames(renderer, sim, plots);
     setStatus('Measuring the icon view…');
     iconCost = await measureIcon(renderer, sim);
+    setStatus('Measuring the chaos map on the GPU…');
+    gpuMap = await measureGpuMap(renderer, sim, stats);
+    setStatus('Measuring the butterfly\'s drawing…');
+    butterflyDraw = await measureButterflyDraw(renderer, sim, constants().butterfly.copiesMax, stats);
     sim.free();
     renderer.free();
     setStatus('Measuring the CPU many-pendulum path (physics wasm, worker)…');
@@ -347,12 +371,12 @@ async function runBench(): Promise<BenchResults> {
     if (rk4.shortestTrialMs < MIN_TRIAL_MS) {
       console.warn(`an RK4 trial took ${rk4.shortestTrialMs} ms, under ${MIN_TRIAL_MS} ms`);
     }
-    return { ok: true, error: null, backend, crossOriginIsolated, userAgent: navigator.userAgent, rk4, frameCost, iconCost, cpuEnsemble };
+    return { ok: true, error: null, backend, crossOriginIsolated, userAgent: navigator.userAgent, rk4, frameCost, iconCost, cpuEnsemble, gpuMap, butterflyDraw };
   } catch (error) {
     const message = errorMessage(error);
     console.error(`bench failed: ${message}`);
     setStatus(`BENCH FAILED: ${message}`, true);
-    return { ok: false, error: message, backend, crossOriginIsolated, userAgent: navigator.userAgent, rk4, frameCost, iconCost, cpuEnsemble };
+    return { ok: false, error: message, backend, crossOriginIsolated, userAgent: navigator.userAgent, rk4, frameCost, iconCost, cpuEnsemble, gpuMap, butterflyDraw };
   }
 }
 

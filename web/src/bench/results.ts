@@ -91,6 +91,38 @@ export interface BenchResults {
   readonly frameCost: FrameCost | null;
   readonly iconCost: IconCost | null;
   readonly cpuEnsemble: CpuEnsembleCost | null;
+  /** The chaos map on the GPU (WebGPU only). */
+  readonly gpuMap: GpuMapCost | null;
+  /** Drawing 10⁴ butterfly copies. */
+  readonly butterflyDraw: ButterflyDrawCost | null;
+}
+
+/** The butterfly's copies drawn under the pendulum: main-thread time and frame interval. */
+export interface ButterflyDrawCost {
+  readonly copies: number;
+  readonly frames: number;
+  readonly draw: MsStats;
+  readonly frameInterval: MsStats;
+}
+
+/** The 1024² chaos map on the GPU (web/src/bench/gpu-map.ts). */
+export interface GpuMapCost {
+  readonly size: number;
+  readonly dtSecs: number;
+  /** Cells the energy bound skips. */
+  readonly neverFlipping: number;
+  /** Median of 3 fenced trials of `trialSteps` steps of every cell (skipped cells count as stepped). */
+  readonly pendulumStepsPerSec: number;
+  readonly trialSteps: number;
+  readonly frames: number;
+  /** requestAnimationFrame to requestAnimationFrame while the page's engine runs the map. */
+  readonly frameInterval: MsStats;
+  /** Main-thread ms per frame: stepping submitted, map drawn. */
+  readonly mainThread: MsStats;
+  /** Map time gained per wall-clock second over those frames. */
+  readonly mapSecsPerSec: number;
+  /** Pendulum-steps per second the engine submitted over the last second of them. */
+  readonly frameStepsPerSec: number;
 }
 
 /** Pendulum-steps/s of one physics build on the benchmark ensemble (ensembleSteps). */

@@ -24,7 +24,7 @@ pub const BUTTERFLY_DEFAULT_COPIES: usize = 100;
 pub const BUTTERFLY_MAX_EPSILON_RAD: f64 = 0.1;
 /// The copies' distance from the twin when nothing else is asked, rad.
 pub const BUTTERFLY_DEFAULT_EPSILON_RAD: f64 = 1e-6;
-/// The page's RK4 step for the copies, s. RK4 loses energy as h⁴ (docs/BENCHMARKS.md, the
+/// The page's RK4 step for the copies, s. RK4 loses energy steadily (docs/BENCHMARKS.md, the
 /// seed's run: 18 % an hour at 1 ms, about 2⁵ times faster at 2 ms, visible within a minute);
 /// the twin and every copy share the step, so the spread measures chaos, not the step.
 pub const BUTTERFLY_DT_SECS: f64 = 1e-3;

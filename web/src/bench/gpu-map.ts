@@ -1,0 +1,116 @@
+// The chaos map on the GPU in bench.html: pendulum-steps per second of the compute kernel on a
+// 1024² map (a fixed amount of work, fenced by a four-byte read-back), and the frame time while
+// the page's own engine (map-engine.ts, with its per-frame budget) runs it for a few seconds;
+// and the butterfly's drawing of 10⁴ copies (both backends).
+import { GpuMapEngine } from '../modes/map-engine';
+import { constants } from '../wasm/constants';
+import { FULL_WINDOW } from '../wasm/map-grid';
+import type { Pendulum } from '../wasm/pendulum';
+import type { Renderer } from '../wasm/renderer';
+import type { ButterflyDrawCost, GpuMapCost, MsStats } from './results';
+
+const SIZE = 1024;
+const TRIALS = 3;
+const MIN_TRIAL_MS = 300;
+const FRAMES = 240;
+
+function nextFrame(): Promise<number> {
+  return new Promise((resolve) => requestAnimationFrame(resolve));
+}
+
+/** Null where the renderer has no compute (WebGL2). */
+export async function measureGpuMap(
+  renderer: Renderer,
+  pendulum: Pendulum,
+  stats: (valuesMs: readonly number[]) => MsStats,
+): Promise<GpuMapCost | null> {
+  if (!renderer.supportsCompute()) return null;
+  const c = constants().map;
+  const start = { size: SIZE, ...FULL_WINDOW, dtSecs: c.dtSecs, tMaxSecs: c.tMaxSecs };
+  renderer.startGpuMap(pendulum, start);
+  const never = renderer.gpuMapNeverFlipping();
+  const cells = SIZE * SIZE;
+  await renderer.gpuMapFlippedCount();
+  // Throughput: `steps` steps of every band, submitted at once, timed to the read-back after.
+  let steps = 2;
+  const trialRates: number[] = [];
+  let target = 0;
+  while (trialRates.length < TRIALS) {
+    target += steps * c.dtSecs;
+    const t0 = performance.now();
+    const done = renderer.advanceGpuMap(cells * steps, target);
+    await renderer.gpuMapFlippedCount();
+    const elapsedMs = performance.now() - t0;
+    if (elapsedMs < MIN_TRIAL_MS) {
+      steps *= 2;
+      continue;
+    }
+    trialRates.push((done * 1000) / elapsedMs);
+  }
+  trialRates.sort((a, b) => a - b);
+  const pendulumStepsPerSec = trialRates[TRIALS >> 1] ?? Number.NaN;
+
+  // Frames: the page's engine, its budget adapting to the frame time, for FRAMES frames.
+  renderer.startGpuMap(pendulum, start);
+  const engine = new GpuMapEngine(renderer);
+  await engine.start({ size: SIZE, window: FULL_WINDOW, pendulum, params: pendulum.params(), dtSecs: c.dtSecs, tMaxSecs: c.tMaxSecs });
+  const intervalsMs: number[] = [];
+  const mainMs: number[] = [];
+  let last = await nextFrame();
+  let mapTarget = 0;
+  const firstMs = last;
+  for (let frame = 0; frame < FRAMES; frame++) {
+    const now = await nextFrame();
+    const interval = now - last;
+    last = now;
+    intervalsMs.push(interval);
+    mapTarget = Math.min(mapTarget + interval / 1000, engine.tSecs + 0.25);
+    const t0 = performance.now();
+    engine.frame(renderer, mapTarget, 'flip', interval, now);
+    mainMs.push(performance.now() - t0);
+  }
+  const wallSecs = (last - firstMs) / 1000;
+  await renderer.gpuMapFlippedCount();
+  const result: GpuMapCost = {
+    size: SIZE,
+    dtSecs: c.dtSecs,
+    neverFlipping: never,
+    pendulumStepsPerSec,
+    trialSteps: steps,
+    frames: FRAMES,
+    frameInterval: stats(intervalsMs),
+    mainThread: stats(mainMs),
+    mapSecsPerSec: engine.tSecs / wallSecs,
+    frameStepsPerSec: engine.stepsPerSec,
+  };
+  engine.stop();
+  return result;
+}
+
+/** The butterfly's drawing with `copies` copies: main-thread ms per frame and the frame interval. */
+export async function measureButterflyDraw(
+  renderer: Renderer,
+  pendulum: Pendulum,
+  copies: number,
+  stats: (valuesMs: readonly number[]) => MsStats,
+): Promise<ButterflyDrawCost> {
+  const angles = new Float64Array(2 * copies);
+  const intervalsMs: number[] = [];
+  const drawMs: number[] = [];
+  let last = await nextFrame();
+  for (let frame = 0; frame < FRAMES; frame++) {
+    const now = await nextFrame();
+    intervalsMs.push(now - last);
+    last = now;
+    // The copies fan out over the frames as they would after a few seconds of chaos.
+    for (let k = 0; k < copies; k++) {
+      angles[2 * k] = 0.8 + 0.002 * frame * Math.cos(k);
+      angles[2 * k + 1] = 0.8 + 0.002 * frame * Math.sin(k);
+    }
+    const t0 = performance.now();
+    renderer.drawButterfly(pendulum, angles);
+    drawMs.push(performance.now() - t0);
+  }
+  renderer.clearButterfly();
+  return { copies, frames: FRAMES, draw: stats(drawMs), frameInterval: stats(intervalsMs) };
+}
