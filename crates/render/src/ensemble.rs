@@ -541,15 +541,7 @@ impl GpuEnsemble {
         dt_secs: f64,
         t_start_secs: f64,
     ) -> Result<(), EnsembleError> {
-        if !dt_secs.is_finite() {
-            return Err(EnsembleError::NotFinite {
-                field: "dt",
-                value: dt_secs,
-            });
-        }
-        if dt_secs <= 0.0 {
-            return Err(EnsembleError::StepNotPositive(dt_secs));
-        }
+        check_step(dt_secs)?;
         if range.start >= range.end || range.end > self.len {
             return Err(EnsembleError::OutOfRange {
                 start: range.start as usize,
@@ -662,6 +654,20 @@ impl GpuEnsemble {
             readback: Readback::start(&self.device, readback),
         })
     }
+}
+
+/// A time step the kernel can take: finite and > 0.
+pub(crate) fn check_step(dt_secs: f64) -> Result<(), EnsembleError> {
+    if !dt_secs.is_finite() {
+        return Err(EnsembleError::NotFinite {
+            field: "dt",
+            value: dt_secs,
+        });
+    }
+    if dt_secs <= 0.0 {
+        return Err(EnsembleError::StepNotPositive(dt_secs));
+    }
+    Ok(())
 }
 
 fn check_gravity(gravity_mps2: [f64; 2]) -> Result<(), EnsembleError> {

@@ -8,7 +8,9 @@
 //!
 //! [`GpuFlipMap`] is the whole map: the grid of starts, its ensemble and this drawing.
 
-use crate::ensemble::{EnsembleError, GpuEnsemble, GpuPendulum, ModelConstants, pendulum_wgsl};
+use crate::ensemble::{
+    EnsembleError, GpuEnsemble, GpuPendulum, ModelConstants, check_step, pendulum_wgsl,
+};
 use crate::ensemble::{PendingCount, PendingPendulums};
 use crate::gpu::Viewport;
 use bytemuck::{Pod, Zeroable};
@@ -89,65 +91,17 @@ impl FlipMapRenderer {
                 len: ensemble.len(),
             });
         }
-        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("flipmap.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(flip_map_shader_source().into()),
-        });
-        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("flip map"),
-            entries: &[
-                wgpu::BindGroupLayoutEntry {
-                    binding: 0,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Buffer {
-                        ty: wgpu::BufferBindingType::Uniform,
-                        has_dynamic_offset: false,
-                        min_binding_size: None,
-                    },
-                    count: None,
-                },
-                wgpu::BindGroupLayoutEntry {
-                    binding: 1,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Buffer {
-                        ty: wgpu::BufferBindingType::Storage { read_only: true },
-                        has_dynamic_offset: false,
-                        min_binding_size: None,
-                    },
-                    count: None,
-                },
-            ],
-        });
-        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("flip map"),
-            bind_group_layouts: &[Some(&layout)],
-            immediate_size: 0,
-        });
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("flip map"),
-            layout: Some(&pipeline_layout),
-            vertex: wgpu::VertexState {
-                module: &shader,
-                entry_point: Some("map_vs"),
-                compilation_options: wgpu::PipelineCompilationOptions::default(),
-                buffers: &[],
+        let (pipeline, layout) = map_pipeline(
+            device,
+            "flip map",
+            flip_map_shader_source(),
+            wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Storage { read_only: true },
+                has_dynamic_offset: false,
+                min_binding_size: None,
             },
-            primitive: wgpu::PrimitiveState::default(),
-            depth_stencil: None,
-            multisample: wgpu::MultisampleState::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: &shader,
-                entry_point: Some("map_fs"),
-                compilation_options: wgpu::PipelineCompilationOptions::default(),
-                targets: &[Some(wgpu::ColorTargetState {
-                    format,
-                    blend: None,
-                    write_mask: wgpu::ColorWrites::ALL,
-                })],
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
+            format,
+        );
         let uniform = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("flip map uniform"),
             size: std::mem::size_of::<MapUniform>() as u64,
@@ -206,22 +160,7 @@ impl FlipMapRenderer {
 
     /// Records the map's draw into `target`: the placed square, the rest cleared to black.
     pub fn encode(&self, encoder: &mut wgpu::CommandEncoder, target: &wgpu::TextureView) {
-        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-            label: Some("flip map"),
-            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: target,
-                depth_slice: None,
-                resolve_target: None,
-                ops: wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
-                    store: wgpu::StoreOp::Store,
-                },
-            })],
-            depth_stencil_attachment: None,
-            timestamp_writes: None,
-            occlusion_query_set: None,
-            multiview_mask: None,
-        });
+        let mut pass = crate::gpu::clearing_pass(encoder, target, "flip map");
         pass.set_pipeline(&self.pipeline);
         pass.set_bind_group(0, &self.bind_group, &[]);
         pass.draw(0..3, 0..1);
@@ -237,6 +176,68 @@ pub fn flip_map_shader_source() -> String {
         include_str!("shaders/flipmap.wgsl"),
     ]
     .concat()
+}
+
+/// A map's pipeline: `source`'s `map_vs` (the triangle over the target) and `map_fs`, a uniform
+/// at binding 0 and `data` (the pendulums, or the picture) at binding 1, both for the fragment
+/// stage; also its bind group layout.
+pub(crate) fn map_pipeline(
+    device: &wgpu::Device,
+    label: &str,
+    source: String,
+    data: wgpu::BindingType,
+    format: wgpu::TextureFormat,
+) -> (wgpu::RenderPipeline, wgpu::BindGroupLayout) {
+    let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some(label),
+        source: wgpu::ShaderSource::Wgsl(source.into()),
+    });
+    let entry = |binding: u32, ty: wgpu::BindingType| wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::FRAGMENT,
+        ty,
+        count: None,
+    };
+    let uniform = wgpu::BindingType::Buffer {
+        ty: wgpu::BufferBindingType::Uniform,
+        has_dynamic_offset: false,
+        min_binding_size: None,
+    };
+    let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some(label),
+        entries: &[entry(0, uniform), entry(1, data)],
+    });
+    let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+        label: Some(label),
+        bind_group_layouts: &[Some(&layout)],
+        immediate_size: 0,
+    });
+    let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some(label),
+        layout: Some(&pipeline_layout),
+        vertex: wgpu::VertexState {
+            module: &shader,
+            entry_point: Some("map_vs"),
+            compilation_options: wgpu::PipelineCompilationOptions::default(),
+            buffers: &[],
+        },
+        primitive: wgpu::PrimitiveState::default(),
+        depth_stencil: None,
+        multisample: wgpu::MultisampleState::default(),
+        fragment: Some(wgpu::FragmentState {
+            module: &shader,
+            entry_point: Some("map_fs"),
+            compilation_options: wgpu::PipelineCompilationOptions::default(),
+            targets: &[Some(wgpu::ColorTargetState {
+                format,
+                blend: None,
+                write_mask: wgpu::ColorWrites::ALL,
+            })],
+        }),
+        multiview_mask: None,
+        cache: None,
+    });
+    (pipeline, layout)
 }
 
 /// What both map shaders (this one and [`crate::picture`]'s) share: the triangle over the
@@ -284,15 +285,7 @@ impl GpuFlipMap {
         dt_secs: f64,
         t_max_secs: f32,
     ) -> Result<Self, EnsembleError> {
-        if !dt_secs.is_finite() {
-            return Err(EnsembleError::NotFinite {
-                field: "dt",
-                value: dt_secs,
-            });
-        }
-        if dt_secs <= 0.0 {
-            return Err(EnsembleError::StepNotPositive(dt_secs));
-        }
+        check_step(dt_secs)?;
         let constants = ModelConstants::of(model);
         let theta_down = constants.theta_down_rad();
         let mut never_flipping = 0;

@@ -4,6 +4,7 @@
 // 256² map's update rate with a 25 ms stepping budget per update.
 import { loadPhysics, type PhysicsBuild } from '../wasm/physics';
 import { EnsembleClient } from '../worker/ensemble-client';
+import { median, stats } from './stats';
 import type { CpuEnsembleCost, EnsembleStepRate, MsStats } from './results';
 
 const STEP_COUNT = 4096;
@@ -19,23 +20,6 @@ const MAP_BUDGET_MS = 25;
 const MAP_RUN_MS = 3000;
 const MAP_WARMUP_UPDATES = 3;
 
-function median(values: readonly number[]): number {
-  const sorted = [...values].sort((a, b) => a - b);
-  const mid = sorted.length >> 1;
-  if (sorted.length === 0) return NaN;
-  return sorted.length % 2 === 1 ? (sorted[mid] ?? NaN) : ((sorted[mid - 1] ?? NaN) + (sorted[mid] ?? NaN)) / 2;
-}
-
-function stats(valuesMs: readonly number[]): MsStats {
-  const sorted = [...valuesMs].sort((a, b) => a - b);
-  const p95Index = Math.min(sorted.length - 1, Math.ceil(0.95 * sorted.length) - 1);
-  return {
-    meanMs: sorted.reduce((sum, v) => sum + v, 0) / sorted.length,
-    medianMs: median(sorted),
-    p95Ms: sorted[p95Index] ?? NaN,
-    maxMs: sorted[sorted.length - 1] ?? NaN,
-  };
-}
 
 /** Pendulum-steps/s of both builds, trials interleaved so a slow patch hits both alike. */
 async function stepRates(): Promise<Record<PhysicsBuild, EnsembleStepRate>> {

@@ -7,7 +7,8 @@ import { constants } from '../wasm/constants';
 import { FULL_WINDOW } from '../wasm/map-grid';
 import type { Pendulum } from '../wasm/pendulum';
 import type { Renderer } from '../wasm/renderer';
-import type { ButterflyDrawCost, GpuMapCost, MsStats } from './results';
+import type { ButterflyDrawCost, GpuMapCost } from './results';
+import { stats } from './stats';
 
 const SIZE = 1024;
 const TRIALS = 3;
@@ -22,7 +23,6 @@ function nextFrame(): Promise<number> {
 export async function measureGpuMap(
   renderer: Renderer,
   pendulum: Pendulum,
-  stats: (valuesMs: readonly number[]) => MsStats,
 ): Promise<GpuMapCost | null> {
   if (!renderer.supportsCompute()) return null;
   const c = constants().map;
@@ -92,7 +92,6 @@ export async function measureButterflyDraw(
   renderer: Renderer,
   pendulum: Pendulum,
   copies: number,
-  stats: (valuesMs: readonly number[]) => MsStats,
 ): Promise<ButterflyDrawCost> {
   const angles = new Float64Array(2 * copies);
   const intervalsMs: number[] = [];

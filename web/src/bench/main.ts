@@ -12,6 +12,7 @@ import { chooseBuild, loadWasm, requestedRenderer } from '../wasm/loader';
 import { Pendulum, rk4Steps } from '../wasm/pendulum';
 import { Renderer } from '../wasm/renderer';
 import { measureCpuEnsemble } from './ensemble';
+import { median, stats } from './stats';
 import { measureButterflyDraw, measureGpuMap } from './gpu-map';
 import type { BenchResults, ButterflyDrawCost, CpuEnsembleCost, FrameCost, GpuMapCost, IconCost, MsStats, Rk4Check, Rk4Race, Rk4Timing } from './results';
 
@@ -44,23 +45,6 @@ const DEVICE_PIXEL_RATIO = 1;
 
 type StepRunner = (steps: number) => Float64Array;
 
-function median(values: readonly number[]): number {
-  const sorted = [...values].sort((a, b) => a - b);
-  const mid = sorted.length >> 1;
-  if (sorted.length === 0) return NaN;
-  return sorted.length % 2 === 1 ? (sorted[mid] ?? NaN) : ((sorted[mid - 1] ?? NaN) + (sorted[mid] ?? NaN)) / 2;
-}
-
-function stats(valuesMs: readonly number[]): MsStats {
-  const sorted = [...valuesMs].sort((a, b) => a - b);
-  const p95Index = Math.min(sorted.length - 1, Math.ceil(0.95 * sorted.length) - 1);
-  return {
-    meanMs: sorted.reduce((sum, v) => sum + v, 0) / sorted.length,
-    medianMs: median(sorted),
-    p95Ms: sorted[p95Index] ?? NaN,
-    maxMs: sorted[sorted.length - 1] ?? NaN,
-  };
-}
 
 function sumOf(values: ArrayLike<number>): number {
   let sum = 0;
@@ -359,9 +343,9 @@ async function runBench(): Promise<BenchResults> {
     setStatus('Measuring the icon view…');
     iconCost = await measureIcon(renderer, sim);
     setStatus('Measuring the chaos map on the GPU…');
-    gpuMap = await measureGpuMap(renderer, sim, stats);
+    gpuMap = await measureGpuMap(renderer, sim);
     setStatus('Measuring the butterfly\'s drawing…');
-    butterflyDraw = await measureButterflyDraw(renderer, sim, constants().butterfly.copiesMax, stats);
+    butterflyDraw = await measureButterflyDraw(renderer, sim, constants().butterfly.copiesMax);
     sim.free();
     renderer.free();
     setStatus('Measuring the CPU many-pendulum path (physics wasm, worker)…');

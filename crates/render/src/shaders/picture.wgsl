@@ -12,12 +12,12 @@ struct Placement {
 @group(0) @binding(1) var picture: texture_2d<f32>;
 
 @vertex
-fn picture_vs(@builtin(vertex_index) i: u32) -> @builtin(position) vec4<f32> {
+fn map_vs(@builtin(vertex_index) i: u32) -> @builtin(position) vec4<f32> {
     return fullscreen_vertex(i);
 }
 
 @fragment
-fn picture_fs(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
+fn map_fs(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
     let cells = textureDimensions(picture).x;
     let cell = map_cell(position.xy, placement.origin_px, placement.side_px, cells);
     if cell.x < 0 {
