@@ -159,6 +159,20 @@ test.describe('the chaos map', () => {
     expect(changed, 'cells whose own flip time changed').toBeGreaterThan(6);
   });
 
+  test('a GPU that refuses the map hands it to the CPU, with a notice', async ({ page, open, expectedBackend }) => {
+    test.skip(expectedBackend !== 'webgpu', 'only a WebGPU page computes the map on the GPU');
+    await page.addInitScript(() => {
+      (window as Window & { twolinksFaults?: string[] }).twolinksFaults = ['gpu-map'];
+    });
+    await open({ path: `/#mode=map&map_size=${SIZE}` });
+    await expect(page.locator('#message')).toHaveAttribute('data-reason', 'map-gpu-refused');
+    await expect(page.locator('#message')).toContainText('The GPU cannot compute this map (a fault injected for testing): the CPU does.');
+    await poll(() => page.evaluate(() => window.twolinks.ensemble()?.engine ?? null)).toBe('cpu-simd');
+    await waitMapTime(page, 0.3);
+    // The backend stays WebGPU: only the map moved to the worker.
+    expect(await page.evaluate(() => window.twolinks.backend)).toBe('webgpu');
+  });
+
   test('a map size out of range is refused by name, from the link and from the control', async ({ open, page }) => {
     await open({ path: '/#mode=map&map_size=9' });
     await expect(page.locator('#message')).toContainText('map_size: must be a whole number from 16 to 2048 (got 9)');

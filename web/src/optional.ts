@@ -21,9 +21,10 @@ const PART_LABELS: Record<PartName, string> = {
 /**
  * Parts a test asks to fail (`window.twolinksFaults = ['plots', …]`, set before the page's
  * scripts run, e.g. by Playwright's `addInitScript`). Also `'webgpu-renderer'`: the WebGPU
- * build's renderer refuses to start, so the page must fall back to the WebGL2 build.
+ * build's renderer refuses to start, so the page must fall back to the WebGL2 build; and
+ * `'gpu-map'`: the GPU refuses the chaos map, so the worker must compute it on the CPU.
  */
-export function faultInjected(name: PartName | 'webgpu-renderer'): boolean {
+export function faultInjected(name: PartName | 'webgpu-renderer' | 'gpu-map'): boolean {
   const faults: unknown = (window as Window & { twolinksFaults?: unknown }).twolinksFaults;
   return Array.isArray(faults) && faults.includes(name);
 }

@@ -18,6 +18,7 @@ import { constants } from '../wasm/constants';
 import { FULL_WINDOW, cellStart, windowResolves, type MapWindow } from '../wasm/map-grid';
 import type { MapColouring, Renderer } from '../wasm/renderer';
 import { errorMessage } from '../errors';
+import { faultInjected } from '../optional';
 import { CpuMapEngine, GpuMapEngine, type EnsembleEngine, type MapEngine, type MapRun } from './map-engine';
 import type { CanvasMode } from './mode';
 
@@ -361,6 +362,7 @@ export class MapMode implements CanvasMode {
     this.window = run.window;
     if (useGpu) {
       try {
+        if (faultInjected('gpu-map')) throw new Error('a fault injected for testing');
         if (!(this.engine instanceof GpuMapEngine)) {
           this.engine?.stop();
           this.engine = new GpuMapEngine(this.parts.renderer);
