@@ -48,7 +48,7 @@ const WEIGHT_WINDOW_MS = 10_000;
 const FIRST_FRAME_LOADS = 5;
 const SERVER_START_TIMEOUT_MS = 30_000;
 const PAGE_READY_TIMEOUT_MS = 60_000;
-const BENCH_TIMEOUT_MS = 240_000;
+const BENCH_TIMEOUT_MS = 480_000;
 // A desktop window, with the panels as they open by default (controls and plots open).
 const VIEWPORT = { width: 1440, height: 900 };
 

@@ -13,7 +13,8 @@ import { stats } from './stats';
 const SIZE = 1024;
 const TRIALS = 3;
 const MIN_TRIAL_MS = 300;
-const FRAMES = 240;
+/** Frames of each frame-time run: SwiftShader gives 4–6 a second here, so a few dozen. */
+const FRAMES = 60;
 
 function nextFrame(): Promise<number> {
   return new Promise((resolve) => requestAnimationFrame(resolve));
