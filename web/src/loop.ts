@@ -16,7 +16,7 @@ import type { CanvasModes } from './modes/mode';
 import type { OptionalParts } from './optional';
 import { presetById } from './presets';
 import type { Session } from './session';
-import { TIME_RATE_MAX, TIME_RATE_MIN, seedSettings, type Settings } from './settings/schema';
+import { TIME_RATE_MAX, TIME_RATE_MIN, mapSizeProblem, seedSettings, type Settings } from './settings/schema';
 import { writeHash } from './settings/share';
 import type { SettingsStore } from './settings/store';
 import type { Trajectory } from './trajectory';
@@ -28,7 +28,6 @@ import { showFatal, type StatusView } from './ui/status';
 import type { CanvasSizeTracker } from './canvas-size';
 import { panicMessage } from './wasm/loader';
 import type { PendulumSnapshot } from './wasm/pendulum';
-import { constants } from './wasm/constants';
 import type { Renderer } from './wasm/renderer';
 import type { WakeLockKeeper } from './wake-lock';
 
@@ -276,13 +275,10 @@ export class FrameLoop {
   private setMapSize(size: number): void {
     const { map, session, status, manyPanel } = this.parts;
     if (map === null) return;
-    const { sizeMin, sizeMax } = constants().map;
-    if (!Number.isInteger(size) || size < sizeMin || size > sizeMax) {
+    const problem = mapSizeProblem(size);
+    if (problem !== null) {
       const inUse = map.sizeInUse() ?? session.mapSize;
-      status.notify(
-        `Map size refused: it must be a whole number from ${sizeMin} to ${sizeMax} (got ${size}).${inUse === null ? '' : ` Still ${inUse}.`}`,
-        'map-size-refused',
-      );
+      status.notify(`Map size refused: it ${problem}.${inUse === null ? '' : ` Still ${inUse}.`}`, 'map-size-refused');
       manyPanel?.refused('map-size');
       return;
     }

@@ -312,6 +312,14 @@ export class MapMode implements CanvasMode {
   }
 
   private setWindow(next: MapWindow, nowMs: number): void {
+    const w = this.window;
+    // A wheel-out at the full view changes nothing: no new map for it.
+    const unchanged =
+      next.thetaAMinRad === w.thetaAMinRad &&
+      next.thetaAMaxRad === w.thetaAMaxRad &&
+      next.thetaBMinRad === w.thetaBMinRad &&
+      next.thetaBMaxRad === w.thetaBMaxRad;
+    if (unchanged) return;
     if (!windowResolves(this.size, next)) {
       if (!this.depthNoticeShown) {
         const cellRad = (this.window.thetaAMaxRad - this.window.thetaAMinRad) / this.size;

@@ -90,6 +90,14 @@ function readWhole(raw: unknown): number | string {
   return Number(raw);
 }
 
+/** Why `size` is not a map size the page draws (Rust's limits), or null: for links and the size field alike. */
+export function mapSizeProblem(size: number): string | null {
+  const { sizeMin, sizeMax } = constants().map;
+  return Number.isInteger(size) && size >= sizeMin && size <= sizeMax
+    ? null
+    : `must be a whole number from ${sizeMin} to ${sizeMax} (got ${size})`;
+}
+
 /** A number checked by `check` (null: accepted) and stored in `field`. */
 function numeric(key: string, field: NumberField, check: (value: number, base: Settings) => string | null): Entry {
   return {
@@ -190,10 +198,9 @@ function entries(): readonly Entry[] {
       read(raw, draft) {
         const size = readWhole(raw);
         if (typeof size === 'string') return size;
-        const { sizeMin, sizeMax } = c.map;
-        if (size < sizeMin || size > sizeMax) return `must be a whole number from ${sizeMin} to ${sizeMax} (got ${size})`;
-        draft.mapSize = size;
-        return null;
+        const problem = mapSizeProblem(size);
+        if (problem === null) draft.mapSize = size;
+        return problem;
       },
     },
     {
