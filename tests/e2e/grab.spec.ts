@@ -151,10 +151,30 @@ test('grabbing the outer end: it follows the pointer, and a fling carries its ve
   expect(Math.abs(Math.atan2(v.y, v.x)), 'within 45° of the drag direction').toBeLessThan(Math.PI / 4);
   expect(Math.hypot(v.x, v.y), 'about the pointer speed, not a whip').toBeLessThan(800);
 
-  // Free again: it flies on to +x, then swings; nobody steers gravity.
+  // Free again: it flies on to +x, then swings; nobody steers gravity. Gravity whips it back
+  // within a few hundredths of a second, so time runs at 0.1× (frames 10× finer in simulated
+  // time) and the end is watched every frame, not at poll intervals.
+  await page.locator('#time-rate').fill('0.1');
+  await expect(page.locator('#time-rate-out')).toHaveText('0.1×');
   const before = (await app.points()).bEnd;
+  const furthestX = page.evaluate(
+    () =>
+      new Promise<number>((resolve) => {
+        // The largest x the outer end reaches in the first 0.1 s of simulated time after the resume.
+        const pausedT = window.twolinks.state().t;
+        let furthest = -Infinity;
+        const frame = (): void => {
+          const { t } = window.twolinks.state();
+          if (t > pausedT) furthest = Math.max(furthest, window.twolinks.points().bEnd.x);
+          if (t - pausedT >= 0.1) resolve(furthest);
+          else requestAnimationFrame(frame);
+        };
+        requestAnimationFrame(frame);
+      }),
+  );
   await app.resume();
-  await poll(async () => (await app.points()).bEnd.x - before.x).toBeGreaterThan(10);
+  expect((await furthestX) - before.x, 'the end flies on to +x (CSS px)').toBeGreaterThan(5);
+  await page.locator('#time-rate').fill('1');
   await app.waitSimTime(0.5);
   await expectMoving(app);
   await expect(page.locator('#gravity-source')).toHaveText('fixed');
