@@ -173,6 +173,39 @@ test.describe('the chaos map', () => {
     expect(await page.evaluate(() => window.twolinks.backend)).toBe('webgpu');
   });
 
+  test('a lost GPU device: drawing starts again on a new one, the map goes on on the CPU, the pendulum never stops', async ({
+    page,
+    open,
+    expectedBackend,
+  }) => {
+    test.skip(expectedBackend !== 'webgpu', 'WebGL2 has no device to lose (its context loss is another event)');
+    await page.addInitScript(() => {
+      (window as Window & { twolinksFaults?: string[] }).twolinksFaults = ['gpu-lost'];
+    });
+    const app = await open({ path: `/#mode=map&map_size=${SIZE}` });
+    expect(await page.evaluate(() => window.twolinks.ensemble()?.engine ?? null)).toBe('gpu');
+    // The fault destroys the device once the GPU map has run 0.5 s.
+    await expect(page.locator('#message')).toHaveAttribute('data-reason', 'gpu-lost', { timeout: 30_000 });
+    await expect(page.locator('#message')).toContainText('The GPU stopped (the device was destroyed');
+    await expect(page.locator('#message')).toContainText('was started again; the chaos map is computed on the CPU from now on.');
+    await poll(() => page.evaluate(() => window.twolinks.ensemble()?.engine ?? null)).toBe('cpu-simd');
+    const before = await page.evaluate(() => ({ frames: window.twolinks.frames, t: window.twolinks.state().t }));
+    // A fresh map on the CPU, drawn through the new device, frame after frame.
+    const map = await waitMapTime(page, 0.3);
+    expect(map.width).toBe(SIZE);
+    await poll(() => page.evaluate(() => window.twolinks.frames)).toBeGreaterThan(before.frames + 10);
+    expect(await page.evaluate(() => window.twolinks.backend)).toBe('webgpu');
+    // The pendulum swung on through all of it, and the live view draws it again.
+    expect(before.t).toBeGreaterThan(0.5);
+    await page.locator('#btn-mode-map').click(); // off again: the live view
+    await poll(() => page.evaluate(() => window.twolinks.mode)).toBe('live');
+    await app.waitFrames(2);
+    const live = await app.canvasStats();
+    expect(live.distinctColours, 'the live picture, not a blank canvas').toBeGreaterThan(200);
+    expect(live.saturated, 'the rainbow trace and link B').toBeGreaterThan(50);
+    await expect(page.locator('#fatal')).toBeHidden();
+  });
+
   test('a map size out of range is refused by name, from the link and from the control', async ({ open, page }) => {
     await open({ path: '/#mode=map&map_size=9' });
     await expect(page.locator('#message')).toContainText('map_size: must be a whole number from 16 to 2048 (got 9)');

@@ -27,6 +27,7 @@ import type { Plots } from './ui/plots';
 import { showFatal, type StatusView } from './ui/status';
 import type { CanvasSizeTracker } from './canvas-size';
 import { panicMessage } from './wasm/loader';
+import type { DeviceRecovery } from './recovery';
 import type { PendulumSnapshot } from './wasm/pendulum';
 import type { Renderer } from './wasm/renderer';
 import type { WakeLockKeeper } from './wake-lock';
@@ -61,6 +62,8 @@ export interface LoopParts {
   /** The guards of the optional parts. */
   readonly optional: OptionalParts;
   readonly store: SettingsStore;
+  /** Says whether the GPU can draw; after a device loss, gets a new one. */
+  readonly recovery: DeviceRecovery;
   /** Called once, after the first frame has been drawn. */
   readonly onFirstFrame: () => void;
 }
@@ -113,6 +116,7 @@ export class FrameLoop {
       this.parts.trajectory.record(snapshot);
     });
     this.guard(() => {
+      if (!this.parts.recovery.canDraw()) return;
       modes.current(session).draw(renderer, session, nowMs);
       this.frames += 1;
       if (this.frames === 1) {

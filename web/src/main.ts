@@ -16,6 +16,7 @@ import { liveMode } from './modes/live';
 import { CanvasModes, guardedMode, type CanvasMode } from './modes/mode';
 import { OptionalParts, faultInjected, type PartName } from './optional';
 import { registerOffline } from './offline';
+import { DeviceRecovery } from './recovery';
 import { Session } from './session';
 import { seedSettings, type ParsedSettings, type Settings } from './settings/schema';
 import { readHash } from './settings/share';
@@ -210,6 +211,7 @@ async function main(): Promise<void> {
     manyPanel: many?.panel ?? null,
     optional,
     store: storage,
+    recovery: new DeviceRecovery({ renderer, canvas, status, onLost: (why) => many?.map.deviceLost(why) }),
     onFirstFrame: () => {
       testApi.resolveReady();
       // After the first frame: the plots' chunk (uPlot) is not on the way to it.

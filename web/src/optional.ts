@@ -24,7 +24,7 @@ const PART_LABELS: Record<PartName, string> = {
  * build's renderer refuses to start, so the page must fall back to the WebGL2 build; and
  * `'gpu-map'`: the GPU refuses the chaos map, so the worker must compute it on the CPU.
  */
-export function faultInjected(name: PartName | 'webgpu-renderer' | 'gpu-map'): boolean {
+export function faultInjected(name: PartName | 'webgpu-renderer' | 'gpu-map' | 'gpu-lost'): boolean {
   const faults: unknown = (window as Window & { twolinksFaults?: unknown }).twolinksFaults;
   return Array.isArray(faults) && faults.includes(name);
 }

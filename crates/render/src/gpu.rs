@@ -4,6 +4,7 @@
 use crate::scene::{Capsule, Scene, Style};
 use crate::view::View;
 use bytemuck::{Pod, Zeroable};
+use std::sync::{Arc, Mutex};
 use twolinks_core::trace::{TracePoint, TraceRing};
 
 /// Capsules the instance buffer holds before it must grow (one pendulum needs 7).
@@ -406,4 +407,37 @@ pub fn scene_shader_source() -> String {
         include_str!("shaders/scene.wgsl"),
     ]
     .concat()
+}
+
+/// Why a device was lost, once it has been (a driver reset, the browser reclaiming it,
+/// `Device::destroy`), as wgpu's device-lost callback reported it.
+#[derive(Clone, Debug, Default)]
+pub struct DeviceLoss(Arc<Mutex<Option<String>>>);
+
+impl DeviceLoss {
+    /// Starts watching `device` (this replaces any callback set before).
+    pub fn watch(device: &wgpu::Device) -> Self {
+        let loss = Self::default();
+        let reported = Arc::clone(&loss.0);
+        device.set_device_lost_callback(move |reason, message| {
+            let what = match reason {
+                wgpu::DeviceLostReason::Destroyed => "the device was destroyed",
+                wgpu::DeviceLostReason::Unknown => "the device was lost",
+            };
+            let why = if message.is_empty() {
+                what.to_owned()
+            } else {
+                format!("{what} ({message})")
+            };
+            if let Ok(mut slot) = reported.lock() {
+                *slot = Some(why);
+            }
+        });
+        loss
+    }
+
+    /// The loss in words; None while the device works.
+    pub fn reason(&self) -> Option<String> {
+        self.0.lock().ok().and_then(|slot| slot.clone())
+    }
 }

@@ -2,7 +2,7 @@
 //! browser offers an adapter and by WebGL2 otherwise.
 
 use crate::error::RenderError;
-use crate::gpu::{SceneRenderer, Viewport};
+use crate::gpu::{DeviceLoss, SceneRenderer, Viewport};
 use crate::offscreen::Offscreen;
 use crate::scene::{Capsule, Scene};
 use crate::view::View;
@@ -120,6 +120,8 @@ pub struct SurfaceRenderer {
     backend: wgpu::Backend,
     viewport: Viewport,
     scene_renderer: SceneRenderer,
+    /// Why the device was lost, once it has been.
+    lost: DeviceLoss,
 }
 
 impl SurfaceRenderer {
@@ -151,6 +153,7 @@ impl SurfaceRenderer {
         config.alpha_mode = wgpu::CompositeAlphaMode::Opaque;
         surface.configure(&device, &config);
         let scene_renderer = SceneRenderer::new(&device, config.format);
+        let lost = DeviceLoss::watch(&device);
         Ok(Self {
             surface,
             device,
@@ -159,7 +162,20 @@ impl SurfaceRenderer {
             backend: adapter.get_info().backend,
             viewport,
             scene_renderer,
+            lost,
         })
+    }
+
+    /// Why the device was lost (a driver reset, the browser reclaiming it, [`Self::destroy_device`]),
+    /// once it has been: from then on nothing it draws or computes is kept.
+    pub fn device_lost(&self) -> Option<String> {
+        self.lost.reason()
+    }
+
+    /// Destroys the device, as a driver reset would (the test of recovery); the loss is
+    /// reported through [`Self::device_lost`] once the backend has processed it.
+    pub fn destroy_device(&self) {
+        self.device.destroy();
     }
 
     /// The backend in use.

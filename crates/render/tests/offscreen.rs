@@ -5,7 +5,7 @@ use glam::DVec2;
 use twolinks_core::realtime::{RealtimeConfig, RealtimeStepper};
 use twolinks_core::{Params, SEED_INITIAL_STATE};
 use twolinks_render::colour::{self, rainbow};
-use twolinks_render::gpu::Viewport;
+use twolinks_render::gpu::{DeviceLoss, Viewport};
 use twolinks_render::offscreen::Offscreen;
 use twolinks_render::{Scene, View};
 
@@ -190,5 +190,20 @@ fn a_cleared_trace_leaves_only_the_sky_where_it_was() {
     assert!(
         colour.iter().all(|&c| c < 0.25),
         "sky after clearing, got {colour:?}"
+    );
+}
+
+#[test]
+fn a_destroyed_device_is_reported_lost_in_words() {
+    let offscreen = pollster::block_on(Offscreen::new()).expect("adapter");
+    let loss = DeviceLoss::watch(offscreen.device());
+    assert_eq!(loss.reason(), None, "a working device is not lost");
+    offscreen.device().destroy();
+    // The callback runs when the device is next polled.
+    let _ = offscreen.device().poll(wgpu::PollType::wait_indefinitely());
+    let reason = loss.reason().expect("the loss is reported");
+    assert!(
+        reason.starts_with("the device was destroyed"),
+        "in words: {reason}"
     );
 }

@@ -52,6 +52,34 @@ impl Renderer {
         })
     }
 
+    /// Why the GPU device was lost, once it has been; until `recoverFrom`, nothing should be drawn.
+    #[wasm_bindgen(js_name = deviceLost)]
+    pub fn device_lost(&self) -> Option<String> {
+        self.surface.device_lost()
+    }
+
+    /// Destroys the GPU device, as a driver reset would: for the test of recovery.
+    #[wasm_bindgen(js_name = loseDevice)]
+    pub fn lose_device(&self) {
+        self.surface.destroy_device();
+    }
+
+    /// Draws from now on through `fresh`'s device (created on the same canvas after a loss).
+    /// The view, the drawing size and the composed icon stay; what lived on the lost device (the
+    /// GPU map, the butterfly's copies, the CPU map's texture, the export target) is dropped and
+    /// made again on first use.
+    #[wasm_bindgen(js_name = recoverFrom)]
+    pub fn recover_from(&mut self, fresh: Renderer) {
+        let viewport = self.surface.viewport();
+        let icon = std::mem::take(&mut self.icon);
+        *self = Renderer {
+            view: self.view,
+            icon,
+            ..fresh
+        };
+        self.surface.resize(viewport);
+    }
+
     /// `"webgpu"` or `"webgl2"`.
     #[wasm_bindgen(unchecked_return_type = "Backend")]
     pub fn backend(&self) -> String {

@@ -36,6 +36,8 @@ const CLICK_SLOP_CSS = 6;
 const MAX_LAG_SECS = 0.25;
 /** Zoom per wheel notch (100 px of deltaY). */
 const WHEEL_ZOOM_PER_NOTCH = 1.25;
+/** Map time at which the fault 'gpu-lost' takes the device, s. */
+const LOSE_DEVICE_AT_SECS = 0.5;
 
 /** What the test API and the panel read. */
 export interface MapReport {
@@ -160,6 +162,20 @@ export class MapMode implements CanvasMode {
     if (!session.paused) this.targetSecs = Math.min(this.targetSecs + wallDtSecs * session.timeRate, engine.tSecs + MAX_LAG_SECS);
     engine.frame(renderer, this.targetSecs, this.colouring, this.frameIntervalMs, nowMs);
     this.measureRate(engine.tSecs, nowMs);
+    // The test of recovery: the device goes as a driver reset would take it, mid-map.
+    if (engine.kind === 'gpu' && engine.tSecs >= LOSE_DEVICE_AT_SECS && faultInjected('gpu-lost')) renderer.loseDevice();
+  }
+
+  /**
+   * The GPU device was lost (recovery.ts makes a new one): what the GPU computed is gone, and
+   * the CPU computes the map from now on, since a GPU lost once may be lost again.
+   */
+  deviceLost(why: string): void {
+    this.gpuRefused = why;
+    this.engine?.stop();
+    this.engine = null;
+    this.targetSecs = null;
+    this.restartDue = true;
   }
 
   readout(): string {

@@ -67,6 +67,24 @@ export class Renderer {
     return this.raw.backend();
   }
 
+  /** Why the GPU device was lost, once it has been; null while it works. */
+  deviceLost(): string | null {
+    return this.raw.deviceLost() ?? null;
+  }
+
+  /** Destroys the GPU device, as a driver reset would (the fault test of recovery). */
+  loseDevice(): void {
+    this.raw.loseDevice();
+  }
+
+  /**
+   * After a loss: asks for a new device on `canvas` (the one this renderer draws on) and draws
+   * through it from now on, with the same view; rejects with the reason in words.
+   */
+  async recover(canvas: HTMLCanvasElement): Promise<void> {
+    this.raw.recoverFrom(await bindings().Renderer.create(canvas));
+  }
+
   /** Follows the canvas's CSS size and the device pixel ratio. */
   resize(size: CanvasSize): void {
     this.raw.resize(size.cssWidth, size.cssHeight, size.devicePixelRatio);
