@@ -173,6 +173,76 @@ test.describe('the chaos map', () => {
     expect(await page.evaluate(() => window.twolinks.backend)).toBe('webgpu');
   });
 
+  test('zoom and pan: the wheel zooms about the pointer, a drag pans, f32 sets the depth, "Zoom out" returns', async ({
+    open,
+    page,
+  }) => {
+    await open({ path: `/#mode=map&map_size=${SIZE}` });
+    await waitMapTime(page, 0.1);
+    // The map's square: the canvas's largest centred square (MapPlacement::centred).
+    const box = await page.locator('#canvas').boundingBox();
+    if (box === null) throw new Error('no canvas');
+    const side = Math.min(box.width, box.height);
+    const square = { left: box.x + (box.width - side) / 2, top: box.y + (box.height - side) / 2, side };
+    const at = (u: number, v: number): { x: number; y: number } => ({ x: square.left + u * side, y: square.top + (1 - v) * side });
+    /** The running map's window edges, read from its corner pixels once a new map runs. */
+    const windowOf = async (): Promise<{ aMin: number; bMin: number; cell: number }> => {
+      const [first, next] = await Promise.all([mapPixel(page, 0, 0), mapPixel(page, 1, 0)]);
+      const cell = next.thetaA0 - first.thetaA0;
+      return { aMin: first.thetaA0 - cell / 2, bMin: first.thetaB0 - cell / 2, cell };
+    };
+    const full = await windowOf();
+    expect(full.aMin).toBeCloseTo(-Math.PI, 9);
+    expect(full.cell).toBeCloseTo((2 * Math.PI) / SIZE, 9);
+
+    // Three notches in (1.25³) about the centre of the square: (0, 0) stays under the pointer.
+    await page.mouse.move(at(0.5, 0.5).x, at(0.5, 0.5).y);
+    await page.mouse.wheel(0, -300);
+    const halfWidth = Math.PI / 1.25 ** 3;
+    await poll(async () => (await windowOf().catch(() => full)).aMin, { message: 'a zoomed map' }).toBeCloseTo(-halfWidth, 2);
+    const zoomed = await windowOf();
+    expect(zoomed.bMin).toBeCloseTo(-halfWidth, 2);
+    expect(zoomed.cell).toBeCloseTo((2 * halfWidth) / SIZE, 6);
+    await expect(page.locator('#map-readout')).toContainText('zoom ×2.0');
+
+    // A drag of a quarter of the square to the right pans the starts a quarter window left.
+    const from = at(0.5, 0.5);
+    await page.mouse.down();
+    await page.mouse.move(from.x + side / 4, from.y, { steps: 8 });
+    await page.mouse.up();
+    await poll(async () => (await windowOf().catch(() => zoomed)).aMin, { message: 'a panned map' }).toBeCloseTo(
+      -halfWidth - halfWidth / 2,
+      2,
+    );
+    expect((await windowOf()).bMin, 'a level drag keeps θb').toBeCloseTo(-halfWidth, 2);
+    expect(await page.evaluate(() => window.twolinks.mode), 'a drag is not a click').toBe('map');
+
+    // Deep into a corner, where the angles are near 2.5 rad: the zoom stops where f32 still
+    // tells neighbouring starts apart (a cell of at least 4 ulp of the largest angle), and says so.
+    const corner = at(0.9, 0.9);
+    await page.mouse.move(corner.x, corner.y);
+    for (let notch = 0; notch < 24; notch += 1) await page.mouse.wheel(0, -500);
+    await expect(page.locator('#message')).toHaveAttribute('data-reason', 'map-depth');
+    await expect(page.locator('#message')).toContainText('The map is as deep as f32 tells its starts apart');
+    const deep = await poll(async () => (await windowOf().catch(() => zoomed)).cell, { message: 'the deep map' });
+    await deep.toBeLessThan(1e-5);
+    const deepest = await windowOf();
+    const largest = Math.max(Math.abs(deepest.aMin), Math.abs(deepest.bMin)) + SIZE * deepest.cell;
+    const limit = 4 * largest * 2 ** -23;
+    expect(deepest.cell, 'no deeper than f32 resolves').toBeGreaterThanOrEqual(limit * 0.999);
+    expect(deepest.cell, 'the next notch (1.25⁵) would have gone past it').toBeLessThan(1.25 ** 5 * limit);
+    const row = await Promise.all(Array.from({ length: SIZE }, (_, i) => mapPixel(page, i, 0)));
+    expect(new Set(row.map((p) => Math.fround(p.thetaA0))).size, 'every start distinct in f32').toBe(SIZE);
+
+    await page.locator('#btn-map-zoom-out').click();
+    await poll(async () => (await windowOf().catch(() => deepest)).cell, { message: 'the full map again' }).toBeCloseTo(
+      (2 * Math.PI) / SIZE,
+      9,
+    );
+    expect((await windowOf()).aMin).toBeCloseTo(-Math.PI, 9);
+    await expect(page.locator('#map-readout')).not.toContainText('zoom');
+  });
+
   test('a lost GPU device: drawing starts again on a new one, the map goes on on the CPU, the pendulum never stops', async ({
     page,
     open,
