@@ -29,6 +29,19 @@ function mapPixel(page: Page, i: number, j: number): Promise<{ thetaA0: number; 
   return page.evaluate(([i, j]) => window.twolinks.mapPixel(i, j), [i, j] as const);
 }
 
+interface MapWindowSeen {
+  aMin: number;
+  bMin: number;
+  cell: number;
+}
+
+/** The running map's window (its low edges and cell, rad), read from its corner pixels. */
+async function mapWindow(page: Page): Promise<MapWindowSeen> {
+  const [first, next] = await Promise.all([mapPixel(page, 0, 0), mapPixel(page, 1, 0)]);
+  const cell = next.thetaA0 - first.thetaA0;
+  return { aMin: first.thetaA0 - cell / 2, bMin: first.thetaB0 - cell / 2, cell };
+}
+
 /** Waits until the map has run `secs` of map time. */
 async function waitMapTime(page: Page, secs: number): Promise<MapNow> {
   await poll(async () => (await mapNow(page))?.t ?? -1, { timeout: 45_000, message: `map time → ${secs} s` }).toBeGreaterThanOrEqual(secs);
@@ -185,12 +198,7 @@ test.describe('the chaos map', () => {
     const side = Math.min(box.width, box.height);
     const square = { left: box.x + (box.width - side) / 2, top: box.y + (box.height - side) / 2, side };
     const at = (u: number, v: number): { x: number; y: number } => ({ x: square.left + u * side, y: square.top + (1 - v) * side });
-    /** The running map's window edges, read from its corner pixels once a new map runs. */
-    const windowOf = async (): Promise<{ aMin: number; bMin: number; cell: number }> => {
-      const [first, next] = await Promise.all([mapPixel(page, 0, 0), mapPixel(page, 1, 0)]);
-      const cell = next.thetaA0 - first.thetaA0;
-      return { aMin: first.thetaA0 - cell / 2, bMin: first.thetaB0 - cell / 2, cell };
-    };
+    const windowOf = (): Promise<MapWindowSeen> => mapWindow(page);
     const full = await windowOf();
     expect(full.aMin).toBeCloseTo(-Math.PI, 9);
     expect(full.cell).toBeCloseTo((2 * Math.PI) / SIZE, 9);
@@ -285,6 +293,41 @@ test.describe('the chaos map', () => {
     await expect(page.locator('#message')).toContainText('Map size refused: it must be a whole number from 16 to 2048 (got 2.5)');
     await expect(size).toHaveAttribute('aria-invalid', 'true');
     await expect(page.locator('#fatal')).toBeHidden();
+  });
+});
+
+test.describe('the chaos map on a phone', () => {
+  test.use({ viewport: { width: 390, height: 844 }, isMobile: true, hasTouch: true, deviceScaleFactor: 1 });
+
+  test('two fingers spread apart zoom in about their midpoint; a pinch is not a click', async ({ open, page }) => {
+    await open({ path: `/#mode=map&map_size=${SIZE}` });
+    await waitMapTime(page, 0.1);
+    const full = await mapWindow(page);
+    const box = await page.locator('#canvas').boundingBox();
+    if (box === null) throw new Error('no canvas');
+    const side = Math.min(box.width, box.height);
+    const centre = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+    // Fingers 20 px either side of the square's centre, spread to 40 px: a zoom of about 2.
+    const cdp = await page.context().newCDPSession(page);
+    const fingers = (spreadPx: number) => [
+      { x: centre.x - spreadPx, y: centre.y, id: 1 },
+      { x: centre.x + spreadPx, y: centre.y, id: 2 },
+    ];
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: fingers(side / 20) });
+    for (let step = 1; step <= 10; step += 1) {
+      await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: fingers((side / 20) * (1 + step / 10)) });
+    }
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+    await cdp.detach();
+    await poll(async () => (await mapWindow(page).catch(() => full)).cell, { message: 'a zoomed map' }).toBeLessThan(full.cell * 0.7);
+    const zoomed = await mapWindow(page);
+    const halfWidth = (zoomed.cell * SIZE) / 2;
+    expect(halfWidth, 'about twice as deep').toBeGreaterThan(Math.PI / 2.4);
+    expect(halfWidth, 'about twice as deep').toBeLessThan(Math.PI / 1.7);
+    // The midpoint, (0, 0), stayed where it was: the window is centred on it.
+    expect(zoomed.aMin + halfWidth).toBeCloseTo(0, 1);
+    expect(zoomed.bMin + halfWidth).toBeCloseTo(0, 1);
+    expect(await page.evaluate(() => window.twolinks.mode), 'a pinch opens no pixel').toBe('map');
   });
 });
 
