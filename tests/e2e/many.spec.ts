@@ -261,8 +261,9 @@ test.describe('the chaos map', () => {
       (window as Window & { twolinksFaults?: string[] }).twolinksFaults = ['gpu-lost'];
     });
     const app = await open({ path: `/#mode=map&map_size=${SIZE}` });
-    expect(await page.evaluate(() => window.twolinks.ensemble()?.engine ?? null)).toBe('gpu');
-    // The fault destroys the device once the GPU map has run 0.5 s.
+    // The fault destroys the device once the map has run 0.5 s on the GPU (only there): the
+    // notice is the proof it ran there; by now it may be gone already.
+    expect(await page.evaluate(() => window.twolinks.backend)).toBe('webgpu');
     await expect(page.locator('#message')).toHaveAttribute('data-reason', 'gpu-lost', { timeout: 30_000 });
     await expect(page.locator('#message')).toContainText('The GPU stopped (the device was destroyed');
     await expect(page.locator('#message')).toContainText('was started again; the chaos map is computed on the CPU from now on.');
@@ -356,11 +357,50 @@ test.describe('the butterfly', () => {
     await page.locator('#btn-mode-butterfly').click();
     await poll(() => page.evaluate(() => window.twolinks.ensemble()?.count ?? 0)).toBe(100);
     const copies = page.locator('#butterfly-copies');
-    await copies.fill('20000');
+    await copies.fill('200000');
     await copies.press('Enter');
     await expect(message).toContainText('Butterfly refused:');
-    await expect(message).toContainText('20000');
+    await expect(message).toContainText('200000');
     await expect(message).toContainText('Still 100 copies');
     expect(await page.evaluate(() => window.twolinks.ensemble()?.count)).toBe(100);
+  });
+
+  test('beyond the CPU\'s 10⁴ copies the GPU steps and draws them (WebGPU); a WebGL2 page refuses them by name', async ({
+    open,
+    page,
+    expectedBackend,
+  }) => {
+    if (expectedBackend === 'webgl2') {
+      await open({ path: '/#mode=butterfly&copies=64' });
+      await poll(() => page.evaluate(() => window.twolinks.ensemble()?.count ?? 0)).toBe(64);
+      const copies = page.locator('#butterfly-copies');
+      await copies.fill('20000');
+      await copies.press('Enter');
+      await expect(page.locator('#message')).toContainText(
+        'Butterfly refused: more than 10000 copies need a GPU that computes (WebGPU), and this page draws with WebGL2 (got 20000). Still 64 copies',
+      );
+      expect(await page.evaluate(() => window.twolinks.ensemble())).toMatchObject({ count: 64, engine: 'cpu-simd' });
+      return;
+    }
+    // Just past the CPU's limit, fanned out by the largest ε so they show at once (SwiftShader
+    // draws their 3·10⁴ overlapping capsules at a frame or two a second).
+    const app = await open({ path: '/#mode=butterfly&copies=10001&epsilon=0.1&theta_a=2.6&theta_b=2.2' });
+    await poll(() => page.evaluate(() => window.twolinks.ensemble()?.engine ?? null)).toBe('gpu');
+    const first = await page.evaluate(() => window.twolinks.ensemble());
+    expect(first?.count).toBe(10001);
+    expect(first?.spreadRad ?? 0).toBeGreaterThan(0.099);
+    expect(first?.spreadRad ?? 1).toBeLessThan(0.2);
+    await expect(page.locator('#butterfly-readout')).toContainText('10001 copies on the GPU');
+    // The copies' fan of rainbow links around the pendulum's (its own trace cleared first).
+    await page.locator('#btn-clear').click();
+    const withCopies = await app.canvasStats();
+    await poll(() => page.evaluate(() => window.twolinks.ensemble()?.spreadRad ?? 0), { timeout: 60_000 }).toBeGreaterThan(0.3);
+    await expect(page.locator('#butterfly-readout')).toContainText('λ');
+    await page.locator('#btn-mode-butterfly').click(); // off again: the pendulum alone
+    await poll(() => page.evaluate(() => window.twolinks.mode)).toBe('live');
+    await page.locator('#btn-clear').click();
+    const alone = await app.canvasStats();
+    test.info().annotations.push({ type: 'saturated px', description: JSON.stringify({ withCopies: withCopies.saturated, alone: alone.saturated }) });
+    expect(withCopies.saturated, 'the copies add their colours').toBeGreaterThan(alone.saturated + 1000);
   });
 });

@@ -178,7 +178,7 @@ async function main(): Promise<void> {
   const cpuClient = lazyEnsembleClient();
   const many = optional.start('many', () => ({
     panel: new ManyPanel(commands),
-    butterfly: new ButterflyMode(cpuClient, status),
+    butterfly: new ButterflyMode(cpuClient, status, renderer),
     map: new MapMode({
       canvas,
       renderer,
@@ -211,7 +211,15 @@ async function main(): Promise<void> {
     manyPanel: many?.panel ?? null,
     optional,
     store: storage,
-    recovery: new DeviceRecovery({ renderer, canvas, status, onLost: (why) => many?.map.deviceLost(why) }),
+    recovery: new DeviceRecovery({
+      renderer,
+      canvas,
+      status,
+      onLost: (why) => {
+        many?.map.deviceLost(why);
+        many?.butterfly.deviceLost();
+      },
+    }),
     onFirstFrame: () => {
       testApi.resolveReady();
       // After the first frame: the plots' chunk (uPlot) is not on the way to it.

@@ -14,9 +14,9 @@ pub const TRAIL_MAX_POINTS: usize = 16;
 /// 10⁴ copies still upload a few MB per frame rather than tens.
 pub const TRAIL_SEGMENT_BUDGET: usize = 20_000;
 /// A copy's links are this fraction of the main pendulum's width.
-const COPY_LINK_WIDTH_FRACTION: f32 = 0.35;
+pub(crate) const COPY_LINK_WIDTH_FRACTION: f32 = 0.35;
 /// Opacity of a copy's links; their trace fades from this to nothing.
-const COPY_ALPHA: f32 = 0.55;
+pub(crate) const COPY_ALPHA: f32 = 0.55;
 
 /// What the butterfly refuses to draw.
 #[derive(Debug, thiserror::Error, PartialEq, Eq)]

@@ -309,6 +309,28 @@ const PI_F32: f32 = {:?};
         + include_str!("shaders/ensemble.wgsl")
 }
 
+/// Submits one compute pass of `pipeline` with `bind_group` over `groups` workgroups (x, y).
+pub(crate) fn submit_dispatch(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    label: &str,
+    (pipeline, bind_group): (&wgpu::ComputePipeline, &wgpu::BindGroup),
+    groups: [u32; 2],
+) {
+    let mut encoder =
+        device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some(label) });
+    {
+        let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+            label: Some(label),
+            timestamp_writes: None,
+        });
+        pass.set_pipeline(pipeline);
+        pass.set_bind_group(0, bind_group, &[]);
+        pass.dispatch_workgroups(groups[0], groups[1], 1);
+    }
+    queue.submit([encoder.finish()]);
+}
+
 /// Whether `device` can run the ensemble, as [`EnsembleError::NoCompute`] if not.
 fn check_compute(device: &wgpu::Device) -> Result<wgpu::Limits, EnsembleError> {
     let limits = device.limits();
@@ -580,21 +602,13 @@ impl GpuEnsemble {
             // Each submit sees the uniform written before it.
             self.queue
                 .write_buffer(&self.uniform, 0, bytemuck::bytes_of(&uniform));
-            let mut encoder = self
-                .device
-                .create_command_encoder(&wgpu::CommandEncoderDescriptor {
-                    label: Some("ensemble step"),
-                });
-            {
-                let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
-                    label: Some("ensemble step"),
-                    timestamp_writes: None,
-                });
-                pass.set_pipeline(&self.pipeline);
-                pass.set_bind_group(0, &self.bind_group, &[]);
-                pass.dispatch_workgroups(groups[0], groups[1], 1);
-            }
-            self.queue.submit([encoder.finish()]);
+            submit_dispatch(
+                &self.device,
+                &self.queue,
+                "ensemble step",
+                (&self.pipeline, &self.bind_group),
+                groups,
+            );
             done += chunk;
         }
         Ok(())
@@ -602,22 +616,12 @@ impl GpuEnsemble {
 
     /// Starts copying back how many pendulums have flipped so far (four bytes).
     pub fn start_flipped_count_read(&self) -> PendingCount {
-        let readback = self.device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("flipped count readback"),
-            size: 4,
-            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-            mapped_at_creation: false,
-        });
-        let mut encoder = self
-            .device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
-                label: Some("flipped count readback"),
-            });
-        encoder.copy_buffer_to_buffer(&self.flipped_count, 0, &readback, 0, 4);
-        self.queue.submit([encoder.finish()]);
-        PendingCount {
-            readback: Readback::start(&self.device, readback),
-        }
+        PendingCount::start(
+            &self.device,
+            &self.queue,
+            &self.flipped_count,
+            "flipped count readback",
+        )
     }
 
     /// Starts copying every pendulum back.
@@ -699,6 +703,28 @@ pub struct PendingCount {
 }
 
 impl PendingCount {
+    /// Starts copying back the first four bytes of `source` as a `u32`.
+    pub(crate) fn start(
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        source: &wgpu::Buffer,
+        label: &str,
+    ) -> Self {
+        let readback = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some(label),
+            size: 4,
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
+        let mut encoder =
+            device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some(label) });
+        encoder.copy_buffer_to_buffer(source, 0, &readback, 0, 4);
+        queue.submit([encoder.finish()]);
+        Self {
+            readback: Readback::start(device, readback),
+        }
+    }
+
     /// The count once the copy is done (the browser).
     pub async fn count(self) -> Result<u32, EnsembleError> {
         let buffer = self

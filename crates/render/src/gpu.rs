@@ -343,6 +343,17 @@ impl SceneRenderer {
 
     /// Records the frame's draws into `target`, clearing it first.
     pub fn encode(&self, encoder: &mut wgpu::CommandEncoder, target: &wgpu::TextureView) {
+        self.encode_over(encoder, target, None);
+    }
+
+    /// As [`Self::encode`], with `under`'s capsules (an instance buffer the GPU wrote, and its
+    /// count: the butterfly's copies) drawn over the trace and under the uploaded capsules.
+    pub fn encode_over(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        target: &wgpu::TextureView,
+        under: Option<(&wgpu::Buffer, u32)>,
+    ) {
         let mut pass = crate::gpu::clearing_pass(encoder, target, "scene");
         pass.set_bind_group(0, &self.bind_group, &[]);
         pass.set_pipeline(&self.background);
@@ -365,6 +376,10 @@ impl SceneRenderer {
         }
 
         pass.set_pipeline(&self.capsules);
+        if let Some((buffer, count)) = under {
+            pass.set_vertex_buffer(0, buffer.slice(..));
+            pass.draw(0..6, 0..count);
+        }
         pass.set_vertex_buffer(0, self.capsule_buffer.slice(..));
         pass.draw(0..6, 0..self.capsule_count);
     }

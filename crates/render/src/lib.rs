@@ -26,6 +26,7 @@ pub mod ensemble;
 pub mod error;
 pub mod flipmap;
 pub mod gpu;
+pub mod gpu_butterfly;
 pub mod icon;
 pub mod offscreen;
 pub mod picture;

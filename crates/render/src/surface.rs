@@ -233,6 +233,18 @@ impl SurfaceRenderer {
     /// Draws and presents the starfield, an optional trace and `capsules` (device px, in
     /// order); a frame the surface cannot take now is skipped.
     pub fn render_layers(&mut self, view: &View, capsules: &[Capsule], trace: Option<&TraceRing>) {
+        self.render_layers_over(view, capsules, trace, None);
+    }
+
+    /// As [`Self::render_layers`], with `under`'s capsules, an instance buffer on this device
+    /// and its count, drawn over the trace and under `capsules`.
+    pub fn render_layers_over(
+        &mut self,
+        view: &View,
+        capsules: &[Capsule],
+        trace: Option<&TraceRing>,
+        under: Option<(&wgpu::Buffer, u32)>,
+    ) {
         let Some(texture) = self.next_texture() else {
             return;
         };
@@ -246,7 +258,7 @@ impl SurfaceRenderer {
         );
         let scene_renderer = &self.scene_renderer;
         self.present(texture, |encoder, target| {
-            scene_renderer.encode(encoder, target)
+            scene_renderer.encode_over(encoder, target, under)
         });
     }
 

@@ -33,9 +33,9 @@ export interface ConstantsObject {
     sizeMin: number; sizeMax: number; sizeGpuDefault: number; sizeCpuDefault: number;
     dtSecs: number; tMaxSecs: number;
   };
-  /** The butterfly: copies (the CPU's limit and the default), their spread ε (rad), their step (s). */
+  /** The butterfly: copies (the CPU's and the GPU's limits, the default), their spread ε (rad), their step (s). */
   butterfly: {
-    copiesMax: number; copiesDefault: number; epsilonMaxRad: number; epsilonDefaultRad: number;
+    copiesMaxCpu: number; copiesMaxGpu: number; copiesDefault: number; epsilonMaxRad: number; epsilonDefaultRad: number;
     dtSecs: number;
   };
 }
@@ -73,15 +73,16 @@ fn map_constants() -> JsValue {
     map.into()
 }
 
-#[allow(clippy::cast_precision_loss)] // counts of a few thousand
+#[allow(clippy::cast_precision_loss)] // counts up to 10⁵
 fn butterfly_constants() -> JsValue {
     use twolinks_core::ensemble::{
         BUTTERFLY_DEFAULT_COPIES, BUTTERFLY_DEFAULT_EPSILON_RAD, BUTTERFLY_DT_SECS,
-        BUTTERFLY_MAX_COPIES_CPU, BUTTERFLY_MAX_EPSILON_RAD,
+        BUTTERFLY_MAX_COPIES_CPU, BUTTERFLY_MAX_COPIES_GPU, BUTTERFLY_MAX_EPSILON_RAD,
     };
     let butterfly = Object::new();
     for (key, value) in [
-        ("copiesMax", BUTTERFLY_MAX_COPIES_CPU as f64),
+        ("copiesMaxCpu", BUTTERFLY_MAX_COPIES_CPU as f64),
+        ("copiesMaxGpu", BUTTERFLY_MAX_COPIES_GPU as f64),
         ("copiesDefault", BUTTERFLY_DEFAULT_COPIES as f64),
         ("epsilonMaxRad", BUTTERFLY_MAX_EPSILON_RAD),
         ("epsilonDefaultRad", BUTTERFLY_DEFAULT_EPSILON_RAD),

@@ -6,6 +6,8 @@
 mod bench;
 mod constants;
 #[cfg(target_arch = "wasm32")]
+mod gpu_butterfly;
+#[cfg(target_arch = "wasm32")]
 mod many;
 mod map_grid;
 mod panic;

@@ -9,10 +9,11 @@ use twolinks_render::butterfly::ButterflyCopies;
 use twolinks_render::ensemble::GpuPendulum;
 use twolinks_render::flipmap::{GpuFlipMap, MapColouring, MapPlacement};
 use twolinks_render::picture::PictureRenderer;
+use twolinks_render::scene::Capsule;
 use twolinks_render::{Scene, View};
 use wasm_bindgen::prelude::*;
 
-fn js_error(error: impl std::fmt::Display) -> JsError {
+pub(crate) fn js_error(error: impl std::fmt::Display) -> JsError {
     JsError::new(&error.to_string())
 }
 
@@ -60,20 +61,14 @@ impl Renderer {
             slot => slot.insert(ButterflyCopies::new(copies)),
         };
         butterfly.update(model, angles_rad).map_err(js_error)?;
-        let params = model.params();
-        let viewport = self.surface.viewport();
-        let (css_width, css_height) = viewport.css_size();
-        self.view = View::fit(css_width, css_height, params.reach_m());
-        let scene = Scene {
-            points: model.points(stepper.state()),
-            gravity_mps2: params.gravity(),
-            reach_m: params.reach_m(),
-            trace: stepper.trace(),
-        };
+        let main = self.fit_main_pendulum(simulation);
         let style = self.surface.style();
-        let dpr = viewport.device_pixel_ratio;
+        let dpr = self.surface.viewport().device_pixel_ratio;
+        let Some(butterfly) = &self.butterfly else {
+            return Ok(());
+        };
         let mut capsules = butterfly.capsules(&self.view, dpr, &style);
-        capsules.extend(scene.capsules(&self.view, dpr, &style));
+        capsules.extend(main);
         self.surface
             .render_layers(&self.view, &capsules, Some(stepper.trace()));
         Ok(())
@@ -84,6 +79,9 @@ impl Renderer {
     pub fn clear_butterfly(&mut self) {
         if let Some(butterfly) = &mut self.butterfly {
             butterfly.clear();
+        }
+        if let Some(butterfly) = &mut self.gpu_butterfly {
+            butterfly.clear_traces();
         }
     }
 
@@ -261,6 +259,28 @@ fn no_gpu_map() -> JsError {
 }
 
 impl Renderer {
+    /// Fits the view to `simulation`'s pendulum (as `draw` does) and returns its capsules, to
+    /// draw over the copies.
+    pub(crate) fn fit_main_pendulum(&mut self, simulation: &Simulation) -> Vec<Capsule> {
+        let stepper = simulation.stepper();
+        let model = stepper.model();
+        let params = model.params();
+        let viewport = self.surface.viewport();
+        let (css_width, css_height) = viewport.css_size();
+        self.view = View::fit(css_width, css_height, params.reach_m());
+        let scene = Scene {
+            points: model.points(stepper.state()),
+            gravity_mps2: params.gravity(),
+            reach_m: params.reach_m(),
+            trace: stepper.trace(),
+        };
+        scene.capsules(
+            &self.view,
+            viewport.device_pixel_ratio,
+            &self.surface.style(),
+        )
+    }
+
     fn gpu_map_ref(&self) -> Result<&GpuFlipMap, JsError> {
         self.gpu_map.as_ref().ok_or_else(no_gpu_map)
     }

@@ -4,6 +4,7 @@ use crate::simulation::Simulation;
 use twolinks_render::butterfly::ButterflyCopies;
 use twolinks_render::flipmap::GpuFlipMap;
 use twolinks_render::gpu::Viewport;
+use twolinks_render::gpu_butterfly::GpuButterfly;
 use twolinks_render::icon::{IconComposer, icon_view, icon_viewport};
 use twolinks_render::offscreen::Offscreen;
 use twolinks_render::picture::PictureRenderer;
@@ -25,6 +26,8 @@ pub struct Renderer {
     pub(crate) picture: Option<PictureRenderer>,
     /// The chaos map on the GPU, while one runs.
     pub(crate) gpu_map: Option<GpuFlipMap>,
+    /// The butterfly's copies on the GPU, while they run (gpu_butterfly.rs).
+    pub(crate) gpu_butterfly: Option<GpuButterfly>,
 }
 
 #[wasm_bindgen]
@@ -49,6 +52,7 @@ impl Renderer {
             butterfly: None,
             picture: None,
             gpu_map: None,
+            gpu_butterfly: None,
         })
     }
 
@@ -66,7 +70,7 @@ impl Renderer {
 
     /// Draws from now on through `fresh`'s device (created on the same canvas after a loss).
     /// The view, the drawing size and the composed icon stay; what lived on the lost device (the
-    /// GPU map, the butterfly's copies, the CPU map's texture, the export target) is dropped and
+    /// GPU map and butterfly, the copies' traces, the CPU map's texture, the export target) is dropped and
     /// made again on first use.
     #[wasm_bindgen(js_name = recoverFrom)]
     pub fn recover_from(&mut self, fresh: Renderer) {

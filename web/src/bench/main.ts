@@ -345,7 +345,7 @@ async function runBench(): Promise<BenchResults> {
     setStatus('Measuring the chaos map on the GPU…');
     gpuMap = await measureGpuMap(renderer, sim);
     setStatus('Measuring the butterfly\'s drawing…');
-    butterflyDraw = await measureButterflyDraw(renderer, sim, constants().butterfly.copiesMax);
+    butterflyDraw = await measureButterflyDraw(renderer, sim, constants().butterfly.copiesMaxCpu);
     sim.free();
     renderer.free();
     setStatus('Measuring the CPU many-pendulum path (physics wasm, worker)…');

@@ -1,25 +1,29 @@
 // The butterfly: K copies of the present pendulum, each started within ε of it, swinging under
 // the same gravity as it (tilt and the mouse steer all of them), drawn under it in rainbow
 // colours by index with short traces, until chaos pulls them apart. A worker steps them on the
-// CPU (wasm, SIMD where the browser has it); the page reads out their spread — the largest
+// CPU (wasm, SIMD where the browser has it) up to copiesMaxCpu; beyond that the renderer steps
+// and draws them on the GPU (WebGPU compute, f32), up to copiesMaxGpu. The page reads out their spread — the largest
 // angle distance from the main pendulum's unperturbed twin, which swings as the main one does
 // until a hand holds it — and the finite-time Lyapunov exponent its growth gives.
 // Grabbing holds the main pendulum only: the copies swing on.
 import { errorMessage } from '../errors';
 import type { Session } from '../session';
 import type { StatusView } from '../ui/status';
-import type { CpuButterflyFrame, CpuEngine, EnsembleClient } from '../worker/ensemble-client';
+import type { CpuButterflyFrame, EnsembleClient } from '../worker/ensemble-client';
 import { constants } from '../wasm/constants';
 import type { Pendulum } from '../wasm/pendulum';
 import type { Renderer } from '../wasm/renderer';
+import type { EnsembleEngine } from './map-engine';
 import type { CanvasMode } from './mode';
 
 /** Worker time per update, ms: the copies keep real time where the CPU allows it. */
 const BUDGET_MS = 12;
+/** The GPU copies' spread is read back this often, ms (four bytes each time). */
+const SPREAD_READ_MS = 250;
 
 export interface ButterflyReport {
   readonly count: number;
-  readonly engine: CpuEngine;
+  readonly engine: EnsembleEngine;
   readonly spreadRad: number;
   readonly ftlePerSec: number | null;
   /** The butterfly's time since its copies started, s. */
@@ -45,10 +49,13 @@ export class ButterflyMode implements CanvasMode {
   private startedWith: { pendulum: Pendulum; tSecs: number } | null = null;
   private spec: ButterflySpec | null = null;
   private failure: string | null = null;
+  /** The copies on the GPU (more than the worker steps), while they run there. */
+  private gpu: { spreadRad: number; readPending: boolean; lastReadMs: number } | null = null;
 
   constructor(
     private readonly cpuClient: () => Promise<EnsembleClient>,
     private readonly status: StatusView,
+    private readonly renderer: Renderer,
   ) {}
 
   enter(session: Session): boolean {
@@ -63,6 +70,7 @@ export class ButterflyMode implements CanvasMode {
     this.run += 1;
     this.latest = null;
     this.startedWith = null;
+    this.stopGpu();
   }
 
   /** Starts the copies over around the main pendulum's present state. */
@@ -93,7 +101,7 @@ export class ButterflyMode implements CanvasMode {
     );
   }
 
-  draw(renderer: Renderer, session: Session, _nowMs: number): void {
+  draw(renderer: Renderer, session: Session, nowMs: number): void {
     const pendulum = session.pendulum;
     const tSecs = pendulum.snapshot().tSecs;
     const started = this.startedWith;
@@ -103,20 +111,39 @@ export class ButterflyMode implements CanvasMode {
       this.restartDue = false;
       void this.startRun(session, this.spec).catch((error: unknown) => this.fail(errorMessage(error)));
     }
+    const startedAt = this.startedWith;
+    if (this.gpu !== null && startedAt !== null && !this.starting) {
+      renderer.advanceGpuButterfly(pendulum, tSecs - startedAt.tSecs);
+      renderer.drawGpuButterfly(pendulum);
+      this.readGpuSpread(nowMs);
+      return;
+    }
     const latest = this.latest;
     if (latest !== null) renderer.drawButterfly(pendulum, latest.angles.subarray(2));
     else renderer.draw(pendulum);
-    if (this.startedWith !== null && !this.inFlight && !this.starting) this.request(session, tSecs - this.startedWith.tSecs);
+    if (startedAt !== null && !this.inFlight && !this.starting) this.request(session, tSecs - startedAt.tSecs);
   }
 
   readout(): string {
     const report = this.report();
     if (report === null) return this.shown ? 'starting…' : '';
     const ftle = report.ftlePerSec === null ? '—' : `${report.ftlePerSec.toFixed(2)} /s`;
-    return `${report.count} copies on ${report.engine === 'cpu-simd' ? 'the CPU (SIMD)' : 'the CPU'} · spread ${report.spreadRad.toExponential(2)} rad · λ ${ftle}`;
+    return `${report.count} copies on ${ENGINE_LABELS[report.engine]} · spread ${report.spreadRad.toExponential(2)} rad · λ ${ftle}`;
   }
 
   report(): ButterflyReport | null {
+    const gpu = this.gpu;
+    if (gpu !== null && this.spec !== null && this.startedWith !== null) {
+      const tSecs = this.renderer.gpuButterflyTimeSecs();
+      const { spreadRad } = gpu;
+      return {
+        count: this.spec.copies,
+        engine: 'gpu',
+        spreadRad,
+        ftlePerSec: tSecs > 0 && spreadRad > 0 ? Math.log(spreadRad / this.spec.epsilonRad) / tSecs : null,
+        tSecs,
+      };
+    }
     const latest = this.latest;
     if (latest === null || this.client === null || this.spec === null) return null;
     return {
@@ -128,7 +155,18 @@ export class ButterflyMode implements CanvasMode {
     };
   }
 
+  /** The GPU device was lost (recovery.ts): the copies on it are gone; they start again. */
+  deviceLost(): void {
+    this.gpu = null;
+    this.restartDue = true;
+  }
+
   private async startRun(session: Session, spec: ButterflySpec): Promise<void> {
+    const c = constants().butterfly;
+    if (spec.copies > c.copiesMaxCpu) {
+      this.startOnGpu(session, spec);
+      return;
+    }
     this.starting = true;
     try {
       const client = (this.client ??= await this.cpuClient());
@@ -150,10 +188,49 @@ export class ButterflyMode implements CanvasMode {
       this.run += 1;
       this.latest = null;
       this.failure = null;
+      this.stopGpu();
       this.startedWith = { pendulum, tSecs: snapshot.tSecs };
     } finally {
       this.starting = false;
     }
+  }
+
+  /** More copies than the worker steps: on the GPU, where the renderer computes (else refused). */
+  private startOnGpu(session: Session, spec: ButterflySpec): void {
+    const c = constants().butterfly;
+    if (!this.renderer.supportsCompute()) {
+      throw new Error(
+        `more than ${c.copiesMaxCpu} copies need a GPU that computes (WebGPU), and this page draws with WebGL2 (got ${spec.copies})`,
+      );
+    }
+    const pendulum = session.pendulum;
+    this.renderer.startGpuButterfly(pendulum, spec.copies, spec.epsilonRad);
+    this.run += 1;
+    this.latest = null;
+    this.failure = null;
+    this.gpu = { spreadRad: spec.epsilonRad, readPending: false, lastReadMs: -Infinity };
+    this.startedWith = { pendulum, tSecs: pendulum.snapshot().tSecs };
+  }
+
+  private stopGpu(): void {
+    if (this.gpu === null) return;
+    this.gpu = null;
+    this.renderer.stopGpuButterfly();
+  }
+
+  private readGpuSpread(nowMs: number): void {
+    const gpu = this.gpu;
+    if (gpu === null || gpu.readPending || nowMs - gpu.lastReadMs < SPREAD_READ_MS) return;
+    gpu.readPending = true;
+    gpu.lastReadMs = nowMs;
+    const run = this.run;
+    this.renderer
+      .gpuButterflySpread()
+      .then((spreadRad) => {
+        if (run === this.run) gpu.spreadRad = spreadRad;
+      })
+      .catch((error: unknown) => this.fail(errorMessage(error)))
+      .finally(() => (gpu.readPending = false));
   }
 
   private request(session: Session, toTSecs: number): void {
@@ -175,3 +252,9 @@ export class ButterflyMode implements CanvasMode {
     this.failure = message;
   }
 }
+
+const ENGINE_LABELS: Record<EnsembleEngine, string> = {
+  gpu: 'the GPU',
+  'cpu-simd': 'the CPU (SIMD)',
+  cpu: 'the CPU',
+};

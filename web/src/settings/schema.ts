@@ -209,7 +209,7 @@ function entries(): readonly Entry[] {
       read(raw, draft) {
         const copies = readWhole(raw);
         if (typeof copies === 'string') return copies;
-        const max = c.butterfly.copiesMax;
+        const max = c.butterfly.copiesMaxGpu;
         if (copies < 1 || copies > max) return `must be a whole number from 1 to ${max} (got ${copies})`;
         draft.butterflyCopies = copies;
         return null;

@@ -204,6 +204,35 @@ export class Renderer {
     };
   }
 
+  /** Starts `copies` butterfly copies within `epsilonRad` of `pendulum` on the GPU; throws the refusal. */
+  startGpuButterfly(pendulum: Pendulum, copies: number, epsilonRad: number): void {
+    this.raw.startGpuButterfly(rawSimulation(pendulum), copies, epsilonRad);
+  }
+
+  /** Steps the GPU copies toward `elapsedSecs` since they started, under `pendulum`'s gravity; returns the steps. */
+  advanceGpuButterfly(pendulum: Pendulum, elapsedSecs: number): number {
+    return this.raw.advanceGpuButterfly(rawSimulation(pendulum), elapsedSecs);
+  }
+
+  /** The GPU copies' time since they started, s (NaN: none run). */
+  gpuButterflyTimeSecs(): number {
+    return this.raw.gpuButterflyTimeSecs();
+  }
+
+  /** Draws `pendulum` with the GPU copies under it. */
+  drawGpuButterfly(pendulum: Pendulum): void {
+    this.raw.drawGpuButterfly(rawSimulation(pendulum));
+  }
+
+  /** Reads back the GPU copies' spread, rad. */
+  gpuButterflySpread(): Promise<number> {
+    return this.raw.gpuButterflySpread();
+  }
+
+  stopGpuButterfly(): void {
+    this.raw.stopGpuButterfly();
+  }
+
   /** Reads back how many pixels of the GPU map have flipped. */
   gpuMapFlippedCount(): Promise<number> {
     return this.raw.gpuMapFlippedCount();

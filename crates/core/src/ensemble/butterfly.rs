@@ -15,8 +15,10 @@ use glam::DVec2;
 use std::f64::consts::TAU;
 use thiserror::Error;
 
-/// The most copies the CPU path steps (the GPU path may take more).
+/// The most copies the CPU path steps.
 pub const BUTTERFLY_MAX_COPIES_CPU: usize = 10_000;
+/// The most copies the GPU path steps: 3.2 MB of states and 10.8 MB of capsules on the GPU.
+pub const BUTTERFLY_MAX_COPIES_GPU: usize = 100_000;
 /// The copies a butterfly starts with when nothing else is asked.
 pub const BUTTERFLY_DEFAULT_COPIES: usize = 100;
 /// The largest distance of a copy's start from the twin, rad: beyond it the copies are no
@@ -52,10 +54,13 @@ impl Default for ButterflySpec {
 #[derive(Clone, Copy, Debug, PartialEq, Error)]
 pub enum ButterflyError {
     /// K is not a whole number in range (kept as the number given, which may be fractional).
-    #[error(
-        "the butterfly's copies must be a whole number from 1 to {BUTTERFLY_MAX_COPIES_CPU} (got {0})"
-    )]
-    Copies(f64),
+    #[error("the butterfly's copies must be a whole number from 1 to {max} (got {got})")]
+    Copies {
+        /// What was asked.
+        got: f64,
+        /// The most copies this path steps.
+        max: usize,
+    },
     /// ε is not a finite number in range.
     #[error(
         "the butterfly's epsilon_rad must be a finite number > 0 and at most {BUTTERFLY_MAX_EPSILON_RAD} (got {0})"
@@ -70,28 +75,49 @@ pub enum ButterflyError {
 }
 
 impl ButterflySpec {
-    /// The spec from numbers as JavaScript gives them: `copies` must be a whole number.
+    /// The spec from numbers as JavaScript gives them, for the CPU path: `copies` must be a
+    /// whole number up to [`BUTTERFLY_MAX_COPIES_CPU`].
     pub fn from_numbers(copies: f64, epsilon_rad: f64) -> Result<Self, ButterflyError> {
-        #[allow(clippy::cast_precision_loss)] // 10⁴ is exact
-        let max = BUTTERFLY_MAX_COPIES_CPU as f64;
+        Self::from_numbers_up_to(copies, epsilon_rad, BUTTERFLY_MAX_COPIES_CPU)
+    }
+
+    /// The spec from numbers, for a path that steps at most `max_copies` copies.
+    pub fn from_numbers_up_to(
+        copies: f64,
+        epsilon_rad: f64,
+        max_copies: usize,
+    ) -> Result<Self, ButterflyError> {
+        #[allow(clippy::cast_precision_loss)] // ≤ 10⁵ is exact
+        let max = max_copies as f64;
         if !(copies.fract() == 0.0 && (1.0..=max).contains(&copies)) {
-            return Err(ButterflyError::Copies(copies));
+            return Err(ButterflyError::Copies {
+                got: copies,
+                max: max_copies,
+            });
         }
-        // Whole and within 1..=10⁴ (checked just above), so the cast is exact.
+        // Whole and within 1..=max (checked just above), so the cast is exact.
         #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
         let spec = Self {
             copies: copies as usize,
             epsilon_rad,
         };
-        spec.validate()?;
+        spec.validate_up_to(max_copies)?;
         Ok(spec)
     }
 
-    /// Checks both rules, naming the one broken.
+    /// Checks both rules for the CPU path, naming the one broken.
     pub fn validate(&self) -> Result<(), ButterflyError> {
-        if !(1..=BUTTERFLY_MAX_COPIES_CPU).contains(&self.copies) {
+        self.validate_up_to(BUTTERFLY_MAX_COPIES_CPU)
+    }
+
+    /// Checks both rules for a path that steps at most `max_copies` copies.
+    pub fn validate_up_to(&self, max_copies: usize) -> Result<(), ButterflyError> {
+        if !(1..=max_copies).contains(&self.copies) {
             #[allow(clippy::cast_precision_loss)] // a count shown in a message
-            return Err(ButterflyError::Copies(self.copies as f64));
+            return Err(ButterflyError::Copies {
+                got: self.copies as f64,
+                max: max_copies,
+            });
         }
         let eps = self.epsilon_rad;
         if !(eps.is_finite() && eps > 0.0 && eps <= BUTTERFLY_MAX_EPSILON_RAD) {
@@ -104,10 +130,10 @@ impl ButterflySpec {
     pub fn starts(&self, twin: &State) -> Vec<State> {
         let mut starts = Vec::with_capacity(self.copies + 1);
         starts.push(*twin);
-        #[allow(clippy::cast_precision_loss)] // ≤ 10⁴
+        #[allow(clippy::cast_precision_loss)] // ≤ 10⁵
         let count = self.copies as f64;
         for k in 1..=self.copies {
-            #[allow(clippy::cast_precision_loss)] // ≤ 10⁴
+            #[allow(clippy::cast_precision_loss)] // ≤ 10⁵
             let angle_rad = TAU * k as f64 / count;
             let (sin, cos) = angle_rad.sin_cos();
             starts.push([

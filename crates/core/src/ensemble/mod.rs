@@ -29,8 +29,8 @@ mod grid;
 pub use bound::{can_flip, flip_energy_threshold};
 pub use butterfly::{
     BUTTERFLY_DEFAULT_COPIES, BUTTERFLY_DEFAULT_EPSILON_RAD, BUTTERFLY_DT_SECS,
-    BUTTERFLY_MAX_COPIES_CPU, BUTTERFLY_MAX_EPSILON_RAD, Butterfly, ButterflyAdvance,
-    ButterflyError, ButterflySpec,
+    BUTTERFLY_MAX_COPIES_CPU, BUTTERFLY_MAX_COPIES_GPU, BUTTERFLY_MAX_EPSILON_RAD, Butterfly,
+    ButterflyAdvance, ButterflyError, ButterflySpec,
 };
 pub use flipmap::{Colouring, FlipMap, FlipMapError, image_row};
 pub use grid::{

@@ -1,0 +1,330 @@
+//! The butterfly on the GPU, for more copies than the CPU steps: the twin and K copies in one
+//! [`GpuEnsemble`] (f32 RK4, the map's kernel), drawn straight from the GPU's states. A compute
+//! pass writes each copy's capsules (its outer end's last step as a short trace, then its two
+//! links) into the instance buffer the scene's capsule pipeline draws under the main pendulum,
+//! and folds each copy's angle distance from the twin into the spread: nothing comes back per
+//! frame but the spread's four bytes, when asked for.
+
+use crate::butterfly::{COPY_ALPHA, COPY_LINK_WIDTH_FRACTION};
+use crate::ensemble::{
+    EnsembleError, GpuEnsemble, ModelConstants, PendingCount, WORKGROUP_SIZE, pendulum_wgsl,
+    submit_dispatch,
+};
+use crate::scene::{Capsule, Style};
+use crate::view::View;
+use bytemuck::{Pod, Zeroable};
+use twolinks_core::ensemble::{
+    BUTTERFLY_DT_SECS, BUTTERFLY_MAX_COPIES_GPU, ButterflyError, ButterflySpec,
+};
+use twolinks_core::{Model, State};
+
+/// Capsules a copy draws: its trace segment, link A, link B.
+const CAPSULES_PER_COPY: u64 = 3;
+
+/// What the GPU butterfly refuses.
+#[derive(Debug, thiserror::Error)]
+pub enum GpuButterflyError {
+    /// The copies or ε are out of range.
+    #[error(transparent)]
+    Spec(#[from] ButterflyError),
+    /// The GPU refused the ensemble, its step or its gravity.
+    #[error(transparent)]
+    Gpu(#[from] EnsembleError),
+}
+
+/// The uniform block of `butterfly.wgsl` (`Draw`), 64 bytes.
+#[derive(Clone, Copy, Debug, Default, Pod, Zeroable)]
+#[repr(C)]
+struct DrawUniform {
+    origin_px: [f32; 2],
+    px_per_m: f32,
+    link_radius_px: f32,
+    trace_radius_px: f32,
+    alpha: f32,
+    copies: u32,
+    has_previous: u32,
+    l_a: f32,
+    l_b: f32,
+    x_a: f32,
+    x_b: f32,
+    x_p: f32,
+    _pad: [f32; 3],
+}
+
+/// The copies' kernel: its constants written from Rust's, the Pendulum struct, `rainbow`, then
+/// `butterfly.wgsl`.
+pub fn butterfly_shader_source() -> String {
+    format!(
+        "// Generated from gpu_butterfly.rs.
+const WORKGROUP_SIZE: u32 = {WORKGROUP_SIZE}u;
+const TAU_F32: f32 = {:?};
+",
+        std::f32::consts::TAU
+    ) + &pendulum_wgsl()
+        + crate::colour::rainbow_wgsl()
+        + include_str!("shaders/butterfly.wgsl")
+}
+
+/// The twin (pendulum 0) and the copies on the GPU, stepped and drawn there.
+pub struct GpuButterfly {
+    device: wgpu::Device,
+    queue: wgpu::Queue,
+    ensemble: GpuEnsemble,
+    spec: ButterflySpec,
+    /// Params' l_a, l_b, x_a, x_b, x_p, m.
+    geometry: [f32; 5],
+    pipeline: wgpu::ComputePipeline,
+    bind_group: wgpu::BindGroup,
+    uniform: wgpu::Buffer,
+    capsules: wgpu::Buffer,
+    spread_bits: wgpu::Buffer,
+    groups: [u32; 2],
+    /// The copies' ends of the last frame are in the GPU's buffer (their traces can show).
+    has_previous: bool,
+}
+
+impl GpuButterfly {
+    /// The twin at `twin` and `spec.copies` copies on the ring of radius ε around it
+    /// ([`ButterflySpec::starts`]), for `model`, on a device with compute.
+    #[allow(clippy::cast_possible_truncation)] // the GPU works in f32
+    pub fn new(
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        model: &Model,
+        twin: &State,
+        spec: ButterflySpec,
+    ) -> Result<Self, GpuButterflyError> {
+        spec.validate_up_to(BUTTERFLY_MAX_COPIES_GPU)?;
+        let starts: Vec<State<f32>> = spec
+            .starts(twin)
+            .iter()
+            .map(|x| x.map(|v| v as f32))
+            .collect();
+        let ensemble = GpuEnsemble::new(device, queue, &ModelConstants::of(model), &starts)?;
+        let p = model.params();
+        let geometry = [p.l_a, p.l_b, p.x_a, p.x_b, p.x_p].map(|v| v as f32);
+        let copies = u32::try_from(spec.copies).unwrap_or(u32::MAX);
+
+        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("butterfly.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(butterfly_shader_source().into()),
+        });
+        let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+            label: Some("butterfly copies"),
+            layout: None,
+            module: &shader,
+            entry_point: Some("draw_copies"),
+            compilation_options: wgpu::PipelineCompilationOptions::default(),
+            cache: None,
+        });
+        let buffer = |label: &str, size: u64, usage: wgpu::BufferUsages| {
+            device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some(label),
+                size,
+                usage,
+                mapped_at_creation: false,
+            })
+        };
+        let uniform = buffer(
+            "butterfly draw uniform",
+            std::mem::size_of::<DrawUniform>() as u64,
+            wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+        );
+        let capsules = buffer(
+            "butterfly capsules",
+            u64::from(copies) * CAPSULES_PER_COPY * std::mem::size_of::<Capsule>() as u64,
+            // COPY_SRC: the native tests read the capsules back.
+            wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_SRC,
+        );
+        let previous_ends = buffer(
+            "butterfly previous ends",
+            u64::from(copies) * 8,
+            wgpu::BufferUsages::STORAGE,
+        );
+        let spread_bits = buffer(
+            "butterfly spread",
+            4,
+            wgpu::BufferUsages::STORAGE
+                | wgpu::BufferUsages::COPY_SRC
+                | wgpu::BufferUsages::COPY_DST,
+        );
+        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("butterfly copies"),
+            layout: &pipeline.get_bind_group_layout(0),
+            entries: &[
+                (0, &uniform),
+                (1, ensemble.pendulum_buffer()),
+                (2, &capsules),
+                (3, &previous_ends),
+                (4, &spread_bits),
+            ]
+            .map(|(binding, buffer)| wgpu::BindGroupEntry {
+                binding,
+                resource: buffer.as_entire_binding(),
+            }),
+        });
+        let groups_needed = copies.div_ceil(WORKGROUP_SIZE);
+        let per_row = groups_needed
+            .min(device.limits().max_compute_workgroups_per_dimension)
+            .max(1);
+        Ok(Self {
+            device: device.clone(),
+            queue: queue.clone(),
+            ensemble,
+            spec,
+            geometry,
+            pipeline,
+            bind_group,
+            uniform,
+            capsules,
+            spread_bits,
+            groups: [per_row, groups_needed.div_ceil(per_row)],
+            has_previous: false,
+        })
+    }
+
+    /// How many copies and how far apart they started.
+    pub fn spec(&self) -> ButterflySpec {
+        self.spec
+    }
+
+    /// The copies' time since they started, s.
+    pub fn time_secs(&self) -> f64 {
+        self.ensemble.time_secs()
+    }
+
+    /// Steps the twin and the copies toward `t_secs` (their time since they started) under
+    /// `gravity_mps2`, to the nearest whole step of [`BUTTERFLY_DT_SECS`], at most `max_steps` of them
+    /// (a GPU that cannot keep up falls behind rather than stalling the frame); returns the
+    /// steps submitted.
+    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // clamped to max_steps
+    pub fn advance_to(
+        &mut self,
+        t_secs: f64,
+        gravity_mps2: [f64; 2],
+        max_steps: u32,
+    ) -> Result<u32, EnsembleError> {
+        if !t_secs.is_finite() {
+            return Err(EnsembleError::NotFinite {
+                field: "the butterfly's target time",
+                value: t_secs,
+            });
+        }
+        self.ensemble.set_gravity(gravity_mps2)?;
+        // The nearest whole step, as Butterfly::advance_to.
+        let due = ((t_secs - self.time_secs()) / BUTTERFLY_DT_SECS).round();
+        if due < 1.0 {
+            return Ok(0);
+        }
+        let steps = due.min(f64::from(max_steps)) as u32;
+        self.ensemble.step(steps, BUTTERFLY_DT_SECS)?;
+        Ok(steps)
+    }
+
+    /// Writes the copies' capsules for `view` into [`Self::capsules`] and measures their
+    /// spread afresh (one compute pass, submitted).
+    #[allow(clippy::cast_possible_truncation)] // px in f32
+    pub fn prepare(&mut self, view: &View, device_pixel_ratio: f64, style: &Style) {
+        let origin = view.origin_css * device_pixel_ratio;
+        let dpr = device_pixel_ratio as f32;
+        let [l_a, l_b, x_a, x_b, x_p] = self.geometry;
+        let uniform = DrawUniform {
+            origin_px: [origin.x as f32, origin.y as f32],
+            px_per_m: (view.px_per_m_css * device_pixel_ratio) as f32,
+            link_radius_px: style.link_radius_css * COPY_LINK_WIDTH_FRACTION * dpr,
+            trace_radius_px: style.trace_radius_css[0] * dpr,
+            alpha: COPY_ALPHA,
+            copies: u32::try_from(self.spec.copies).unwrap_or(u32::MAX),
+            has_previous: u32::from(self.has_previous),
+            l_a,
+            l_b,
+            x_a,
+            x_b,
+            x_p,
+            _pad: [0.0; 3],
+        };
+        self.queue
+            .write_buffer(&self.uniform, 0, bytemuck::bytes_of(&uniform));
+        self.queue
+            .write_buffer(&self.spread_bits, 0, bytemuck::bytes_of(&0_u32));
+        submit_dispatch(
+            &self.device,
+            &self.queue,
+            "butterfly copies",
+            (&self.pipeline, &self.bind_group),
+            self.groups,
+        );
+        self.has_previous = true;
+    }
+
+    /// The instance buffer of [`Capsule`]s [`Self::prepare`] wrote, and how many it holds.
+    pub fn capsules(&self) -> (&wgpu::Buffer, u32) {
+        let count = self.spec.copies as u64 * CAPSULES_PER_COPY;
+        (&self.capsules, u32::try_from(count).unwrap_or(u32::MAX))
+    }
+
+    /// Forgets the copies' last ends: no trace segment until the next frame (a new view).
+    pub fn clear_traces(&mut self) {
+        self.has_previous = false;
+    }
+
+    /// The capsules [`Self::prepare`] wrote, copied back (native only: blocks).
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn read_capsules(&self) -> Result<Vec<Capsule>, EnsembleError> {
+        let size = self.capsules.size();
+        let readback = self.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("butterfly capsules readback"),
+            size,
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
+        let mut encoder = self
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("butterfly capsules readback"),
+            });
+        encoder.copy_buffer_to_buffer(&self.capsules, 0, &readback, 0, size);
+        self.queue.submit([encoder.finish()]);
+        let buffer = crate::readback::Readback::start(&self.device, readback)
+            .wait()
+            .map_err(EnsembleError::Readback)?;
+        let mapped = buffer
+            .slice(..)
+            .get_mapped_range()
+            .map_err(|e| EnsembleError::Readback(e.to_string()))?;
+        // The mapping's alignment is not promised to suit f32: copy rather than cast in place.
+        let capsules = mapped
+            .chunks_exact(std::mem::size_of::<Capsule>())
+            .map(bytemuck::pod_read_unaligned)
+            .collect();
+        drop(mapped);
+        buffer.unmap();
+        Ok(capsules)
+    }
+
+    /// Starts copying back the spread [`Self::prepare`] last measured.
+    pub fn start_spread_read(&self) -> PendingSpread {
+        PendingSpread(PendingCount::start(
+            &self.device,
+            &self.queue,
+            &self.spread_bits,
+            "butterfly spread readback",
+        ))
+    }
+}
+
+/// The spread being copied back: the largest angle distance of a copy from the twin, rad.
+pub struct PendingSpread(PendingCount);
+
+impl PendingSpread {
+    /// The spread once the copy is done (the browser).
+    pub async fn spread_rad(self) -> Result<f32, EnsembleError> {
+        Ok(f32::from_bits(self.0.count().await?))
+    }
+
+    /// Blocks until the copy is done (native only).
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn wait(self) -> Result<f32, EnsembleError> {
+        Ok(f32::from_bits(self.0.wait()?))
+    }
+}
