@@ -428,6 +428,13 @@ function markdown(report) {
     const b = r.bench.butterflyDraw;
     return b ? `${triple(b.draw)}; ${ms(b.frameInterval.medianMs)}` : '—';
   });
+  const gpuButterfly = (r) => r.bench.gpuButterfly ?? null;
+  rowOf('GPU butterfly 10⁵ copies, pendulum-steps/s (median of 3 fenced trials)', (r) =>
+    gpuButterfly(r) ? mSteps(gpuButterfly(r).pendulumStepsPerSec) : '— (no compute)',
+  );
+  rowOf('GPU butterfly 10⁴ copies stepped and drawn: frame interval mean / median / p95, ms; copies\' s per s', (r) =>
+    gpuButterfly(r) ? `${triple(gpuButterfly(r).frameInterval)}; ${gpuButterfly(r).copiesSecsPerSec.toFixed(3)}` : '—',
+  );
   lines.push('');
   const sample = runs[0]?.bench;
   if (sample?.frameCost && sample.rk4) {

@@ -1,13 +1,14 @@
 // The chaos map on the GPU in bench.html: pendulum-steps per second of the compute kernel on a
 // 1024² map (a fixed amount of work, fenced by a four-byte read-back), and the frame time while
 // the page's own engine (map-engine.ts, with its per-frame budget) runs it for a few seconds;
-// and the butterfly's drawing of 10⁴ copies (both backends).
+// the butterfly's drawing of 10⁴ copies (both backends); and the GPU butterfly: its stepping of
+// 10⁵ copies (fenced by the spread's read-back) and its frames, stepped and drawn.
 import { GpuMapEngine } from '../modes/map-engine';
 import { constants } from '../wasm/constants';
 import { FULL_WINDOW } from '../wasm/map-grid';
 import type { Pendulum } from '../wasm/pendulum';
 import type { Renderer } from '../wasm/renderer';
-import type { ButterflyDrawCost, GpuMapCost } from './results';
+import type { ButterflyDrawCost, GpuButterflyCost, GpuMapCost } from './results';
 import { stats } from './stats';
 
 const SIZE = 1024;
@@ -113,4 +114,68 @@ export async function measureButterflyDraw(
   }
   renderer.clearButterfly();
   return { copies, frames: FRAMES, draw: stats(drawMs), frameInterval: stats(intervalsMs) };
+}
+
+/** Copies drawn per frame in the GPU butterfly's frame run: SwiftShader shades their overlapping
+ * capsules at a few frames a second, so fewer than the most it steps. */
+const GPU_BUTTERFLY_FRAME_COPIES = 10_000;
+/** Frames of the GPU butterfly's frame run. */
+const GPU_BUTTERFLY_FRAMES = 20;
+
+/** The GPU butterfly: pendulum-steps per second at its most copies, and its frames. Null without compute. */
+export async function measureGpuButterfly(renderer: Renderer, pendulum: Pendulum): Promise<GpuButterflyCost | null> {
+  if (!renderer.supportsCompute()) return null;
+  const c = constants().butterfly;
+  const copies = c.copiesMaxGpu;
+  renderer.startGpuButterfly(pendulum, copies, 1e-3);
+  await renderer.gpuButterflySpread();
+  const trialRates: number[] = [];
+  let calls = 1;
+  let elapsedSecs = 0;
+  while (trialRates.length < TRIALS) {
+    const t0 = performance.now();
+    let steps = 0;
+    for (let call = 0; call < calls; call++) {
+      elapsedSecs += 0.1;
+      steps += renderer.advanceGpuButterfly(pendulum, elapsedSecs);
+    }
+    await renderer.gpuButterflySpread();
+    const ms = performance.now() - t0;
+    if (ms < MIN_TRIAL_MS) {
+      calls *= 2;
+      continue;
+    }
+    trialRates.push(((copies + 1) * steps * 1000) / ms);
+  }
+  trialRates.sort((a, b) => a - b);
+
+  renderer.startGpuButterfly(pendulum, GPU_BUTTERFLY_FRAME_COPIES, 1e-3);
+  const intervalsMs: number[] = [];
+  const mainMs: number[] = [];
+  let last = await nextFrame();
+  const firstMs = last;
+  let target = 0;
+  for (let frame = 0; frame < GPU_BUTTERFLY_FRAMES; frame++) {
+    const now = await nextFrame();
+    intervalsMs.push(now - last);
+    target += (now - last) / 1000;
+    last = now;
+    const t0 = performance.now();
+    renderer.advanceGpuButterfly(pendulum, target);
+    renderer.drawGpuButterfly(pendulum);
+    mainMs.push(performance.now() - t0);
+  }
+  await renderer.gpuButterflySpread();
+  const copiesSecsPerSec = renderer.gpuButterflyTimeSecs() / ((last - firstMs) / 1000);
+  renderer.stopGpuButterfly();
+  return {
+    copies,
+    dtSecs: c.dtSecs,
+    pendulumStepsPerSec: trialRates[TRIALS >> 1] ?? Number.NaN,
+    frameCopies: GPU_BUTTERFLY_FRAME_COPIES,
+    frames: GPU_BUTTERFLY_FRAMES,
+    frameInterval: stats(intervalsMs),
+    mainThread: stats(mainMs),
+    copiesSecsPerSec,
+  };
 }

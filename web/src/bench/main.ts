@@ -13,8 +13,8 @@ import { Pendulum, rk4Steps } from '../wasm/pendulum';
 import { Renderer } from '../wasm/renderer';
 import { measureCpuEnsemble } from './ensemble';
 import { median, stats } from './stats';
-import { measureButterflyDraw, measureGpuMap } from './gpu-map';
-import type { BenchResults, ButterflyDrawCost, CpuEnsembleCost, FrameCost, GpuMapCost, IconCost, MsStats, Rk4Check, Rk4Race, Rk4Timing } from './results';
+import { measureButterflyDraw, measureGpuButterfly, measureGpuMap } from './gpu-map';
+import type { BenchResults, ButterflyDrawCost, CpuEnsembleCost, FrameCost, GpuButterflyCost, GpuMapCost, IconCost, MsStats, Rk4Check, Rk4Race, Rk4Timing } from './results';
 
 /** The seed's initial state [θa, θb, ωa, ωb], as Rust gives it. */
 function seedState(): number[] {
@@ -293,6 +293,15 @@ function showTable(results: BenchResults): void {
       `frame interval ${line(butterflyDraw.frameInterval)}`,
     ]);
   }
+  const { gpuButterfly } = results;
+  if (gpuButterfly !== null) {
+    row(body, [`GPU butterfly, ${gpuButterfly.copies} copies, RK4 at ${gpuButterfly.dtSecs * 1000} ms`, fmtRate(gpuButterfly.pendulumStepsPerSec), 'median of 3 fenced trials']);
+    row(body, [
+      `GPU butterfly, ${gpuButterfly.frameCopies} copies stepped and drawn`,
+      `interval ${line(gpuButterfly.frameInterval)}`,
+      `main thread ${line(gpuButterfly.mainThread)}; ${gpuButterfly.copiesSecsPerSec.toFixed(3)} copies' s per s`,
+    ]);
+  }
   const { cpuEnsemble: cpu } = results;
   if (cpu !== null) {
     const rate = (r: CpuEnsembleCost['simd']): string => `${(r.medianPendulumStepsPerSec / 1e6).toFixed(2)} M pendulum-steps/s`;
@@ -320,6 +329,7 @@ async function runBench(): Promise<BenchResults> {
   let cpuEnsemble: CpuEnsembleCost | null = null;
   let gpuMap: GpuMapCost | null = null;
   let butterflyDraw: ButterflyDrawCost | null = null;
+  let gpuButterfly: GpuButterflyCost | null = null;
   try {
     setStatus('Loading WebAssembly…');
     await loadWasm(await chooseBuild(requestedRenderer()));
@@ -346,6 +356,8 @@ async function runBench(): Promise<BenchResults> {
     gpuMap = await measureGpuMap(renderer, sim);
     setStatus('Measuring the butterfly\'s drawing…');
     butterflyDraw = await measureButterflyDraw(renderer, sim, constants().butterfly.copiesMaxCpu);
+    setStatus('Measuring the butterfly on the GPU…');
+    gpuButterfly = await measureGpuButterfly(renderer, sim);
     sim.free();
     renderer.free();
     setStatus('Measuring the CPU many-pendulum path (physics wasm, worker)…');
@@ -355,12 +367,12 @@ async function runBench(): Promise<BenchResults> {
     if (rk4.shortestTrialMs < MIN_TRIAL_MS) {
       console.warn(`an RK4 trial took ${rk4.shortestTrialMs} ms, under ${MIN_TRIAL_MS} ms`);
     }
-    return { ok: true, error: null, backend, crossOriginIsolated, userAgent: navigator.userAgent, rk4, frameCost, iconCost, cpuEnsemble, gpuMap, butterflyDraw };
+    return { ok: true, error: null, backend, crossOriginIsolated, userAgent: navigator.userAgent, rk4, frameCost, iconCost, cpuEnsemble, gpuMap, butterflyDraw, gpuButterfly };
   } catch (error) {
     const message = errorMessage(error);
     console.error(`bench failed: ${message}`);
     setStatus(`BENCH FAILED: ${message}`, true);
-    return { ok: false, error: message, backend, crossOriginIsolated, userAgent: navigator.userAgent, rk4, frameCost, iconCost, cpuEnsemble, gpuMap, butterflyDraw };
+    return { ok: false, error: message, backend, crossOriginIsolated, userAgent: navigator.userAgent, rk4, frameCost, iconCost, cpuEnsemble, gpuMap, butterflyDraw, gpuButterfly };
   }
 }
 

@@ -95,6 +95,22 @@ export interface BenchResults {
   readonly gpuMap: GpuMapCost | null;
   /** Drawing 10⁴ butterfly copies. */
   readonly butterflyDraw: ButterflyDrawCost | null;
+  /** Null without compute (WebGL2). */
+  readonly gpuButterfly: GpuButterflyCost | null;
+}
+
+/** The butterfly on the GPU (web/src/bench/gpu-map.ts): stepping at its most copies, and frames. */
+export interface GpuButterflyCost {
+  readonly copies: number;
+  readonly dtSecs: number;
+  /** Fenced trials of whole 0.1 s advances, median. */
+  readonly pendulumStepsPerSec: number;
+  readonly frameCopies: number;
+  readonly frames: number;
+  readonly frameInterval: MsStats;
+  readonly mainThread: MsStats;
+  /** The copies' simulated seconds per wall second over the frame run (≤ 1: they follow real time). */
+  readonly copiesSecsPerSec: number;
 }
 
 /** The butterfly's copies drawn under the pendulum: main-thread time and frame interval. */
