@@ -35,11 +35,22 @@ interface MapWindowSeen {
   cell: number;
 }
 
-/** The running map's window (its low edges and cell, rad), read from its corner pixels. */
+/**
+ * The map's window (its low edges and cell, rad), read from its corner pixels; while a new map
+ * is starting (a zoom or pan settles 0.2 s, then starts one), read once it runs.
+ */
 async function mapWindow(page: Page): Promise<MapWindowSeen> {
-  const [first, next] = await Promise.all([mapPixel(page, 0, 0), mapPixel(page, 1, 0)]);
-  const cell = next.thetaA0 - first.thetaA0;
-  return { aMin: first.thetaA0 - cell / 2, bMin: first.thetaB0 - cell / 2, cell };
+  const deadline = Date.now() + 15_000;
+  for (;;) {
+    try {
+      const [first, next] = await Promise.all([mapPixel(page, 0, 0), mapPixel(page, 1, 0)]);
+      const cell = next.thetaA0 - first.thetaA0;
+      return { aMin: first.thetaA0 - cell / 2, bMin: first.thetaB0 - cell / 2, cell };
+    } catch (error) {
+      if (!String(error).includes('the map is not running') || Date.now() > deadline) throw error;
+      await page.waitForTimeout(50);
+    }
+  }
 }
 
 /** Waits until the map has run `secs` of map time. */

@@ -12,6 +12,7 @@
 // drag pans, the wheel and a pinch zoom, down to where f32 stops telling the starts apart.
 import type { PointerSample } from '../input/pointer';
 import type { Session } from '../session';
+import type { Pendulum } from '../wasm/pendulum';
 import type { StatusView } from '../ui/status';
 import type { EnsembleClient } from '../worker/ensemble-client';
 import { constants } from '../wasm/constants';
@@ -87,7 +88,9 @@ export class MapMode implements CanvasMode {
   private shown = false;
   /** The gravity and model the running map was started under. */
   private runGravity: { x: number; y: number } | null = null;
-  private runModelKey = '';
+  /** The link constants the running map was started with, and which pendulum at which revision
+   * last had them (so they are read again only when something may have changed). */
+  private runModel: { key: string; pendulum: Pendulum; linksRevision: number } | null = null;
   private lastStartMs = -Infinity;
   private restartDue = false;
   private settleUntilMs: number | null = null;
@@ -354,8 +357,12 @@ export class MapMode implements CanvasMode {
 
   private watchGravityAndModel(session: Session, nowMs: number): void {
     const gravity = session.pendulum.gravity();
-    const modelKey = JSON.stringify(session.pendulum.linkParams());
-    if (modelKey !== this.runModelKey && this.runGravity !== null) this.restartDue = true;
+    const { pendulum } = session;
+    const model = this.runModel;
+    if (model !== null && (model.pendulum !== pendulum || model.linksRevision !== pendulum.linksRevision)) {
+      if (JSON.stringify(pendulum.linkParams()) !== model.key) this.restartDue = true;
+      this.runModel = { ...model, pendulum, linksRevision: pendulum.linksRevision };
+    }
     const run = this.runGravity;
     if (run === null || nowMs - this.lastStartMs < RESTART_MIN_MS) return;
     const turn = Math.abs(Math.atan2(run.x * gravity.y - run.y * gravity.x, run.x * gravity.x + run.y * gravity.y));
@@ -371,7 +378,7 @@ export class MapMode implements CanvasMode {
     const pendulum = session.pendulum;
     const gravity = pendulum.gravity();
     this.runGravity = gravity;
-    this.runModelKey = JSON.stringify(pendulum.linkParams());
+    this.runModel = { key: JSON.stringify(pendulum.linkParams()), pendulum, linksRevision: pendulum.linksRevision };
     const c = constants().map;
     const useGpu = this.gpuRefused === null && this.parts.renderer.supportsCompute();
     const size = this.size > 0 ? this.size : useGpu ? c.sizeGpuDefault : c.sizeCpuDefault;

@@ -122,6 +122,7 @@ export class Pendulum {
   private readonly raw: RawSimulation;
   /** The gravity last handed to the simulation (the loop compares it every frame). */
   private appliedGravity: Vec2;
+  private linkChanges = 0;
 
   /** A pendulum with `params` (the seed's for missing keys) at `start`, t = 0, undamped. */
   constructor(params: Partial<ParamsObject>, start: StartState) {
@@ -181,6 +182,12 @@ export class Pendulum {
   setParams(params: Partial<ParamsObject>): void {
     this.raw.setParams(params);
     if ('g_x' in params || 'g_y' in params) this.appliedGravity = gravityOf(this.raw.params());
+    if (Object.keys(params).some((key) => key !== 'g_x' && key !== 'g_y')) this.linkChanges += 1;
+  }
+
+  /** Counts the changes of the link constants (not gravity): "is it the same model?" without reading them. */
+  get linksRevision(): number {
+    return this.linkChanges;
   }
 
   /** m/s², y up; effective from the next sub-step. */
