@@ -290,23 +290,33 @@ struct KernelUniform {
     _pad: [u32; 3],
 }
 
+/// [`NEVER_FLIPS`] as the shaders read it, written out so that the wasm formats no float at
+/// run time (a test checks that it parses back to the constant, bit for bit).
+const NEVER_FLIPS_WGSL: &str = "-2.0";
+/// `std::f32::consts::PI` as the kernel reads it (the same test checks it).
+const PI_F32_WGSL: &str = "3.1415927";
+
 /// The WGSL `struct Pendulum`, [`GpuPendulum`]'s layout, with [`NEVER_FLIPS`], for every shader
 /// that reads the buffer.
 pub fn pendulum_wgsl() -> String {
-    format!("const NEVER_FLIPS: f32 = {NEVER_FLIPS:?};\n") + include_str!("shaders/pendulum.wgsl")
+    [
+        "const NEVER_FLIPS: f32 = ",
+        NEVER_FLIPS_WGSL,
+        ";\n",
+        shader!("pendulum.wgsl"),
+    ]
+    .concat()
 }
 
 /// The kernel's source: its constants written from Rust's, then `ensemble.wgsl`.
 pub fn ensemble_shader_source() -> String {
     format!(
-        "// Generated from ensemble.rs.
-const WORKGROUP_SIZE: u32 = {WORKGROUP_SIZE}u;
+        "const WORKGROUP_SIZE: u32 = {WORKGROUP_SIZE}u;
 const FLIP_BISECTIONS: u32 = {FLIP_BISECTIONS}u;
-const PI_F32: f32 = {:?};
-",
-        std::f32::consts::PI
+const PI_F32: f32 = {PI_F32_WGSL};
+"
     ) + &pendulum_wgsl()
-        + include_str!("shaders/ensemble.wgsl")
+        + shader!("ensemble.wgsl")
 }
 
 /// Whether `device` can run the ensemble, as [`EnsembleError::NoCompute`] if not.
@@ -777,6 +787,15 @@ mod tests {
         let source = ensemble_shader_source();
         assert!(source.contains("const WORKGROUP_SIZE: u32 = 64u;"));
         assert!(source.contains(&format!("const PI_F32: f32 = {PI:?};")));
+        assert!(source.contains(&format!("const NEVER_FLIPS: f32 = {NEVER_FLIPS:?};")));
+    }
+
+    #[test]
+    fn the_floats_written_into_the_shaders_are_the_constants_bit_for_bit() {
+        for (literal, value) in [(NEVER_FLIPS_WGSL, NEVER_FLIPS), (PI_F32_WGSL, PI)] {
+            let parsed: f32 = literal.parse().expect("a number");
+            assert_eq!(parsed.to_bits(), value.to_bits(), "{literal}");
+        }
     }
 
     #[test]

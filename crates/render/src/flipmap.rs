@@ -173,7 +173,7 @@ pub fn flip_map_shader_source() -> String {
         crate::colour::viridis_wgsl(),
         &pendulum_wgsl(),
         MAP_COMMON_WGSL,
-        include_str!("shaders/flipmap.wgsl"),
+        shader!("flipmap.wgsl"),
     ]
     .concat()
 }
@@ -242,7 +242,7 @@ pub(crate) fn map_pipeline(
 
 /// What both map shaders (this one and [`crate::picture`]'s) share: the triangle over the
 /// target, sRGB decoding and the angle colouring.
-pub const MAP_COMMON_WGSL: &str = include_str!("shaders/map-common.wgsl");
+pub const MAP_COMMON_WGSL: &str = shader!("map-common.wgsl");
 
 /// The chaos map on the GPU: an `N × N` grid of starts at rest ([`MapGrid`]), integrated by
 /// the compute kernel, drawn by [`FlipMapRenderer`]. Starts the energy bound proves can never

@@ -402,11 +402,7 @@ fn write_trace_points(
 
 /// The scene shader: the rainbow map written from the Rust one, then `scene.wgsl`.
 pub fn scene_shader_source() -> String {
-    [
-        crate::colour::rainbow_wgsl(),
-        include_str!("shaders/scene.wgsl"),
-    ]
-    .concat()
+    [crate::colour::rainbow_wgsl(), shader!("scene.wgsl")].concat()
 }
 
 /// Why a device was lost, once it has been (a driver reset, the browser reclaiming it,

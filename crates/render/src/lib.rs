@@ -20,6 +20,14 @@
 //!   ([`flipmap::GpuFlipMap`]); [`picture`]: a map coloured on the CPU, for WebGL2.
 //! - [`butterfly`]: the butterfly's copies and their short traces as capsules.
 
+/// A shader of `src/shaders/` as the binaries carry it: build.rs writes it without its comments
+/// and indentation (the sources keep them for people).
+macro_rules! shader {
+    ($file:literal) => {
+        include_str!(concat!(env!("OUT_DIR"), "/shaders/", $file))
+    };
+}
+
 pub mod butterfly;
 pub mod colour;
 pub mod ensemble;

@@ -52,7 +52,7 @@ impl PictureRenderer {
         let (pipeline, layout) = map_pipeline(
             device,
             "picture",
-            [MAP_COMMON_WGSL, include_str!("shaders/picture.wgsl")].concat(),
+            [MAP_COMMON_WGSL, shader!("picture.wgsl")].concat(),
             wgpu::BindingType::Texture {
                 sample_type: wgpu::TextureSampleType::Float { filterable: false },
                 view_dimension: wgpu::TextureViewDimension::D2,
