@@ -55,9 +55,7 @@ export interface LoopParts {
   readonly modes: CanvasModes;
   /** The icon mode and its exports; null when it could not start. */
   readonly icon: IconMode | null;
-  /** The many-pendulum modes and their panel; null when they could not start. */
-  readonly butterfly: ButterflyMode | null;
-  readonly map: MapMode | null;
+  /** The many-pendulum modes' panel; null when it could not start (the modes: attachMany). */
   readonly manyPanel: ManyPanel | null;
   /** The guards of the optional parts. */
   readonly optional: OptionalParts;
@@ -81,11 +79,19 @@ export class FrameLoop {
   private tiltChoice: TiltChoice | null = null;
   /** Live plots: attached after the first frame, when their chunk has arrived (main.ts). */
   private plots: Plots | null = null;
+  /** The many-pendulum modes: attached when their chunk has arrived (main.ts). */
+  private butterfly: ButterflyMode | null = null;
+  private map: MapMode | null = null;
 
   constructor(private readonly parts: LoopParts) {}
 
   attachPlots(plots: Plots): void {
     this.plots = plots;
+  }
+
+  attachMany(butterfly: ButterflyMode, map: MapMode): void {
+    this.butterfly = butterfly;
+    this.map = map;
   }
 
   start(): void {
@@ -133,7 +139,8 @@ export class FrameLoop {
     optional.run('storage', () => store.maybeSave(() => session.settings(), nowMs));
     this.parts.controls.sync(session, this.tiltSeen, this.tiltChoice);
     if (icon !== null) optional.run('icon', () => icon.panel.sync(session, modes.get('icon')?.readout() ?? ''));
-    const { manyPanel, map } = this.parts;
+    const { manyPanel } = this.parts;
+    const map = this.map;
     if (manyPanel !== null) {
       optional.run('many', () =>
         manyPanel.sync(session, map?.sizeInUse() ?? null, map?.colouring ?? 'flip', {
@@ -238,19 +245,19 @@ export class FrameLoop {
         this.setButterflySpec(command.copies, command.epsilonRad);
         break;
       case 'butterflyRestart':
-        this.parts.butterfly?.restart();
+        this.butterfly?.restart();
         break;
       case 'mapSize':
         this.setMapSize(command.size);
         break;
       case 'mapColouring':
-        if (this.parts.map !== null) this.parts.map.colouring = command.colouring;
+        if (this.map !== null) this.map.colouring = command.colouring;
         break;
       case 'mapRestart':
-        this.parts.map?.restart();
+        this.map?.restart();
         break;
       case 'mapZoomOut':
-        this.parts.map?.zoomOut();
+        this.map?.zoomOut();
         break;
       case 'iconDuration':
         if (icon !== null) optional.run('icon', () => icon.setDuration(renderer, session, command.secs, nowMs));
@@ -269,7 +276,8 @@ export class FrameLoop {
   }
 
   private setButterflySpec(copies: number, epsilonRad: number): void {
-    const { butterfly, session, manyPanel } = this.parts;
+    const { session, manyPanel } = this.parts;
+    const butterfly = this.butterfly;
     if (butterfly === null) return;
     void butterfly.setSpec(session, { copies, epsilonRad }).then((accepted) => {
       if (!accepted) manyPanel?.refused(copies !== session.butterflyCopies ? 'copies' : 'epsilon');
@@ -277,7 +285,8 @@ export class FrameLoop {
   }
 
   private setMapSize(size: number): void {
-    const { map, session, status, manyPanel } = this.parts;
+    const { session, status, manyPanel } = this.parts;
+    const map = this.map;
     if (map === null) return;
     const problem = mapSizeProblem(size);
     if (problem !== null) {

@@ -9,10 +9,9 @@ import { TiltInput } from './input/tilt';
 import { errorMessage } from './errors';
 import { Interaction } from './interaction';
 import { FrameLoop } from './loop';
-import { ButterflyMode } from './modes/butterfly';
 import { IconMode } from './modes/icon';
-import { MapMode } from './modes/map';
 import { liveMode } from './modes/live';
+import type { ManyModes } from './modes/many';
 import { CanvasModes, guardedMode, type CanvasMode } from './modes/mode';
 import { OptionalParts, faultInjected, type PartName } from './optional';
 import { registerOffline } from './offline';
@@ -23,7 +22,7 @@ import { readHash } from './settings/share';
 import { SettingsStore } from './settings/store';
 import { Trajectory } from './trajectory';
 import { CanvasSizeTracker } from './canvas-size';
-import { installTestApi } from './test-api';
+import { installTestApi, type RunningApp } from './test-api';
 import { Controls } from './ui/controls';
 import { byId } from './ui/dom';
 import { listenToExports } from './ui/exports';
@@ -35,7 +34,6 @@ import { StatusView, showFatal } from './ui/status';
 import { chooseBuild, loadWasm, loadedBuild, requestedRenderer } from './wasm/loader';
 import { Renderer } from './wasm/renderer';
 import { WakeLockKeeper } from './wake-lock';
-import { EnsembleClient } from './worker/ensemble-client';
 
 /** However slow the device, the page says within this time whether the pendulum runs. */
 const READY_TIMEOUT_MS = 20_000;
@@ -175,22 +173,15 @@ async function main(): Promise<void> {
   optional.run('share', () => listenToLinks(commands, status, optional));
   const interaction = new Interaction(session);
   const icon = optional.start('icon', () => new IconMode(new IconPanel(commands), status));
-  const cpuClient = lazyEnsembleClient();
-  const many = optional.start('many', () => ({
-    panel: new ManyPanel(commands),
-    butterfly: new ButterflyMode(cpuClient, status),
-    map: new MapMode({
-      canvas,
-      renderer,
-      status,
-      cpuClient,
-      openStart: (thetaARad, thetaBRad) => commands.push({ kind: 'openStart', thetaARad, thetaBRad }),
-    }),
-  }));
-  const canvasModes = canvasModesOf(icon, many, optional, () => {
+  // The butterfly and the map come in a chunk of their own, after the first frame (manyModes
+  // below); their panel is here from the start, so its buttons and keys work at once.
+  const manyPanel = optional.start('many', () => new ManyPanel(commands));
+  let many: ManyModes | null = null;
+  const canvasModes = canvasModesOf(icon, optional, () => {
     interaction.forget();
     if (session.pendulum.grabbed() !== undefined) session.pendulum.release();
   });
+  if (manyPanel !== null) canvasModes.expect(['butterfly', 'map']);
   const loop = new FrameLoop({
     session,
     renderer,
@@ -206,28 +197,49 @@ async function main(): Promise<void> {
     trajectory,
     modes: canvasModes,
     icon,
-    butterfly: many?.butterfly ?? null,
-    map: many?.map ?? null,
-    manyPanel: many?.panel ?? null,
+    manyPanel,
     optional,
     store: storage,
     recovery: new DeviceRecovery({ renderer, canvas, status, onLost: (why) => many?.map.deviceLost(why) }),
     onFirstFrame: () => {
       testApi.resolveReady();
-      // After the first frame: the plots' chunk (uPlot) is not on the way to it.
-      void startPlots(loop, optional).finally(() => testApi.resolveStarted());
+      // After the first frame: the plots' chunk (uPlot) and the many-pendulum modes' are not on
+      // the way to it.
+      void Promise.allSettled([startPlots(loop, optional), manyModes()]).finally(() => testApi.resolveStarted());
       optional.start('offline', () => registerOffline(loadedBuild()?.urls ?? [], (error) => optional.fail('offline', error)));
     },
   });
-  testApi.attach({
-    session,
-    renderer,
-    canvas,
-    trajectory,
-    frames: () => loop.frames,
-    butterfly: many?.butterfly ?? null,
-    map: many?.map ?? null,
-  });
+  const running: RunningApp = { session, renderer, canvas, trajectory, frames: () => loop.frames, butterfly: null, map: null };
+  testApi.attach(running);
+
+  /** Fetches and starts the butterfly and the map (once; later calls wait for the same). */
+  let manyStarting: Promise<void> | null = null;
+  const manyModes = (): Promise<void> => {
+    if (manyPanel === null) return Promise.resolve();
+    manyStarting ??= import('./modes/many').then(
+      ({ startManyModes }) => {
+        many = optional.start('many', () => startManyModes({ canvas, renderer, status, commands }));
+        if (many === null) return;
+        for (const mode of [many.butterfly, many.map]) {
+          canvasModes.add(guardedMode(mode, (work) => optional.run('many', work), liveMode));
+        }
+        loop.attachMany(many.butterfly, many.map);
+        testApi.attach({ ...running, butterfly: many.butterfly, map: many.map });
+      },
+      (error: unknown) => {
+        optional.fail('many', error);
+      },
+    ).finally(() => {
+      // Whatever did not arrive is no longer waited for.
+      if (many === null) for (const name of ['butterfly', 'map'] as const) canvasModes.remove(name, session);
+    });
+    return manyStarting;
+  };
+  // A page opened on the butterfly or the map shows it from its first frame.
+  if (session.mode === 'butterfly' || session.mode === 'map') {
+    startStage = 'loading the many-pendulum modes';
+    await manyModes();
+  }
   startStage = 'drawing the first frame';
   loop.start();
 }
@@ -251,32 +263,14 @@ function listenToLinks(commands: CommandQueue, status: StatusView, optional: Opt
   );
 }
 
-/** What the canvas can show: the live pendulum always, the other modes while their parts work. */
-function canvasModesOf(
-  icon: IconMode | null,
-  many: { butterfly: ButterflyMode; map: MapMode } | null,
-  optional: OptionalParts,
-  letGo: () => void,
-): CanvasModes {
+/**
+ * What the canvas can show: the live pendulum always, the icon while its part works (the
+ * many-pendulum modes are added when their chunk arrives).
+ */
+function canvasModesOf(icon: IconMode | null, optional: OptionalParts, letGo: () => void): CanvasModes {
   const modes: CanvasMode[] = [liveMode];
   if (icon !== null) modes.push(guardedMode(icon, (work) => optional.run('icon', work), liveMode));
-  if (many !== null) {
-    for (const mode of [many.butterfly, many.map]) modes.push(guardedMode(mode, (work) => optional.run('many', work), liveMode));
-  }
   return new CanvasModes(modes, letGo);
-}
-
-/** The worker of the CPU path, started once, when a mode first needs it. */
-function lazyEnsembleClient(): () => Promise<EnsembleClient> {
-  let client: Promise<EnsembleClient> | null = null;
-  return () => {
-    if (client !== null) return client;
-    const starting = EnsembleClient.start();
-    // A worker that failed to start may be tried again next time.
-    starting.catch(() => (client = null));
-    client = starting;
-    return starting;
-  };
 }
 
 /** Loads the plots (their chunk holds uPlot) and hands them to the loop. */

@@ -68,6 +68,8 @@ export function guardedMode(mode: CanvasMode, run: (work: () => void) => boolean
 /** The modes the page has, and which one shows. */
 export class CanvasModes {
   private readonly modes = new Map<ModeName, CanvasMode>();
+  /** Modes on their way (a chunk fetched after the first frame): added later, or removed. */
+  private readonly coming = new Set<ModeName>();
   /** The mode last entered. */
   private shown: CanvasMode | null = null;
 
@@ -97,21 +99,43 @@ export class CanvasModes {
     return this.modes.get(name);
   }
 
-  /** Whether `name` can be shown in this page. */
+  /** Whether `name` can be shown in this page (now, or once it has arrived). */
   has(name: ModeName): boolean {
-    return this.modes.has(name);
+    return this.modes.has(name) || this.coming.has(name);
+  }
+
+  /**
+   * `names` will be added later (`add`). Until then the canvas shows live, and a switch to one
+   * of them is kept in the session, so that it shows as soon as it is added.
+   */
+  expect(names: readonly ModeName[]): void {
+    for (const name of names) if (!this.modes.has(name)) this.coming.add(name);
+  }
+
+  /** Adds a mode that was expected (or a new one); it shows from the next frame if the session names it. */
+  add(mode: CanvasMode): void {
+    this.modes.set(mode.name, mode);
+    this.coming.delete(mode.name);
   }
 
   /** Shows `name` if it is available and can be entered; the session remembers it. */
   switchTo(name: ModeName, session: Session): void {
     const next = this.modes.get(name);
-    if (next === undefined || next === this.shown) return;
+    if (next === undefined) {
+      if (this.coming.has(name)) session.mode = name;
+      return;
+    }
+    if (next === this.shown) return;
     if (this.enter(next, session)) session.mode = name;
   }
 
-  /** A mode that stopped working is dropped; the canvas goes back to live if it showed it. */
+  /**
+   * A mode that stopped working (or never arrived) is dropped; the canvas goes back to live if
+   * it showed it or was waiting for it.
+   */
   remove(name: ModeName, session: Session): void {
     if (name === 'live') return;
+    this.coming.delete(name);
     const mode = this.modes.get(name);
     if (mode !== undefined && mode === this.shown) {
       mode.leave();
