@@ -7,7 +7,9 @@ import { defineConfig } from '@playwright/test';
 import chromiumLaunch from './tests/chromium.json' with { type: 'json' };
 import type { TwoLinksOptions } from './tests/e2e/fixtures';
 
-const PORT = 4173;
+// TWOLINKS_E2E_PORT serves this checkout's dist/ on another port (with its own preview server),
+// for a second checkout on the same machine while 4173 is another's.
+const PORT = Number(process.env['TWOLINKS_E2E_PORT'] ?? 4173);
 // Chromium's path and flags, shared with scripts/bench-web.mjs.
 const { executablePath: CHROMIUM, quietArgs: QUIET_ARGS, webgpuArgs: WEBGPU_ARGS } = chromiumLaunch;
 
@@ -35,7 +37,10 @@ export default defineConfig<TwoLinksOptions>({
     trace: 'off',
   },
   webServer: {
-    command: 'npm run preview',
+    command:
+      PORT === 4173
+        ? 'npm run preview'
+        : `npx vite preview --config web/vite.config.ts --host 127.0.0.1 --port ${PORT} --strictPort --bypass-lock`,
     url: `http://127.0.0.1:${PORT}/`,
     reuseExistingServer: !process.env.CI,
     timeout: 60_000,
