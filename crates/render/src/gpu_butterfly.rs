@@ -51,18 +51,20 @@ struct DrawUniform {
     _pad: [f32; 3],
 }
 
+/// `std::f32::consts::TAU` as the kernel reads it, a literal so the wasm formats no float (a
+/// test checks it bit for bit).
+const TAU_F32_WGSL: &str = "6.2831855";
+
 /// The copies' kernel: its constants written from Rust's, the Pendulum struct, `rainbow`, then
 /// `butterfly.wgsl`.
 pub fn butterfly_shader_source() -> String {
     format!(
-        "// Generated from gpu_butterfly.rs.
-const WORKGROUP_SIZE: u32 = {WORKGROUP_SIZE}u;
-const TAU_F32: f32 = {:?};
-",
-        std::f32::consts::TAU
+        "const WORKGROUP_SIZE: u32 = {WORKGROUP_SIZE}u;
+const TAU_F32: f32 = {TAU_F32_WGSL};
+"
     ) + &pendulum_wgsl()
         + crate::colour::rainbow_wgsl()
-        + include_str!("shaders/butterfly.wgsl")
+        + shader!("butterfly.wgsl")
 }
 
 /// The twin (pendulum 0) and the copies on the GPU, stepped and drawn there.
@@ -326,5 +328,17 @@ impl PendingSpread {
     #[cfg(not(target_arch = "wasm32"))]
     pub fn wait(self) -> Result<f32, EnsembleError> {
         Ok(f32::from_bits(self.0.wait()?))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tau_is_written_into_the_kernel_bit_for_bit() {
+        let parsed: f32 = TAU_F32_WGSL.parse().expect("a number");
+        assert_eq!(parsed.to_bits(), std::f32::consts::TAU.to_bits());
+        assert!(butterfly_shader_source().contains("fn draw_copies("));
     }
 }
