@@ -1,12 +1,14 @@
 //! The worker's handle on TwoLinks' many-pendulum CPU path: the chaos map ([`FlipMapRun`]) and
 //! the butterfly ([`ButterflyRun`]) over `twolinks-core`'s ensembles, plus the limits the page
-//! validates against and a stepping loop for the benchmark page. No wgpu: this wasm is small
-//! and is built twice (`scripts/build-wasm.sh`): `physics-simd` with `+simd128` (the core's
-//! f64x2 lanes) and `physics-scalar` for browsers without wasm SIMD.
+//! validates against, and a stepping loop and an RK4 run ([`rk4_steps`]) for the benchmark
+//! page. No wgpu: this wasm is small and is built twice (`scripts/build-wasm.sh`):
+//! `physics-simd` with `+simd128` (the core's f64x2 lanes) and `physics-scalar` for browsers
+//! without wasm SIMD.
 //!
 //! Each JavaScript method is a thin shim over a Rust method that returns a `String` error, so
 //! the boundary is tested natively; the shims turn those into JS `Error`s with the same words.
 
+mod bench;
 mod butterfly;
 mod flipmap;
 mod limits;
@@ -19,6 +21,7 @@ mod panic;
 #[path = "../../wasm/src/params.rs"]
 mod params;
 
+pub use bench::rk4_steps;
 pub use butterfly::ButterflyRun;
 pub use flipmap::FlipMapRun;
 pub use limits::{ensemble_steps, ensemble_steps_native, physics_limits};

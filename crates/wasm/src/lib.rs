@@ -3,7 +3,6 @@
 //! JavaScript values at the boundary and turns typed errors into JS `Error`s with the same
 //! words the CLI prints. The boundary is documented in this crate's README.
 
-mod bench;
 mod constants;
 #[cfg(target_arch = "wasm32")]
 mod gpu_butterfly;
@@ -17,7 +16,6 @@ mod renderer;
 mod simulation;
 pub mod snapshot;
 
-pub use bench::rk4_steps;
 pub use constants::constants;
 pub use map_grid::{map_cell_start, map_window_resolves};
 pub use panic::panic_message;

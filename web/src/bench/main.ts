@@ -9,7 +9,8 @@ import { SeedModel, rk4StepsTs } from './rk4';
 import { Plots } from '../ui/plots';
 import { constants } from '../wasm/constants';
 import { chooseBuild, loadWasm, requestedRenderer } from '../wasm/loader';
-import { Pendulum, rk4Steps } from '../wasm/pendulum';
+import { Pendulum } from '../wasm/pendulum';
+import { loadPhysics, type PhysicsModule } from '../wasm/physics';
 import { Renderer } from '../wasm/renderer';
 import { measureCpuEnsemble } from './ensemble';
 import { median, stats } from './stats';
@@ -109,7 +110,13 @@ function summarize(stepsPerTrial: number, trialMs: readonly number[]): Rk4Timing
   return { stepsPerTrial, trialMs, trialStepsPerSec, medianStepsPerSec: median(trialStepsPerSec) };
 }
 
-function raceRk4(): Rk4Race {
+/**
+ * The WASM side is crates/physics' `rk4Steps` in the `physics-scalar` build (no SIMD: one
+ * pendulum has no lanes to fill; the core at opt-level 3, wasm-opt -O3), not the renderer
+ * build, which does not carry this bench-only export to the page's first frame.
+ */
+function raceRk4(physics: PhysicsModule): Rk4Race {
+  const { rk4Steps } = physics;
   const { seedLinks, seedGravity } = constants();
   const model = new SeedModel({ ...seedLinks, g_x: seedGravity.x, g_y: seedGravity.y });
   const initial = Float64Array.from(seedState());
@@ -335,8 +342,9 @@ async function runBench(): Promise<BenchResults> {
     await loadWasm(await chooseBuild(requestedRenderer()));
     setStatus('Racing RK4 (WASM vs TypeScript)…');
     // Let the status paint before the main thread is busy for a few seconds.
+    const physics = await loadPhysics('physics-scalar');
     await nextFrame();
-    rk4 = raceRk4();
+    rk4 = raceRk4(physics);
 
     setStatus('Measuring frames…');
     const canvas = document.createElement('canvas');

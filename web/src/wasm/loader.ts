@@ -10,7 +10,7 @@ import { errorMessage } from '../errors';
 export type Build = 'webgpu' | 'webgl2';
 
 /** The generated API, the same in both builds. */
-export type RawBindings = Pick<typeof Bindings, 'Simulation' | 'Renderer' | 'panicMessage' | 'rk4Steps' | 'constants' | 'mapCellStart' | 'mapWindowResolves'>;
+export type RawBindings = Pick<typeof Bindings, 'Simulation' | 'Renderer' | 'panicMessage' | 'constants' | 'mapCellStart' | 'mapWindowResolves'>;
 
 /** The build in use and its files (the service worker keeps these for offline use). */
 export interface LoadedBuild {

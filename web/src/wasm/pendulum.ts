@@ -257,8 +257,3 @@ export class Pendulum {
     this.raw.free();
   }
 }
-
-/** The benchmark page's RK4 run in wasm: the final (θa, θb, ωa, ωb) after `steps` steps. */
-export function rk4Steps(params: Partial<ParamsObject>, state: Float64Array, steps: number, dtSecs: number): Float64Array {
-  return bindings().rk4Steps(params, state, steps, dtSecs);
-}

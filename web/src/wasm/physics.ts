@@ -18,7 +18,7 @@ export type PhysicsBuild = 'physics-simd' | 'physics-scalar';
 /** The generated API, the same in both builds. */
 export type PhysicsModule = Pick<
   typeof Bindings,
-  'FlipMapRun' | 'ButterflyRun' | 'physicsLimits' | 'ensembleSteps' | 'panicMessage'
+  'FlipMapRun' | 'ButterflyRun' | 'physicsLimits' | 'ensembleSteps' | 'rk4Steps' | 'panicMessage'
 >;
 
 /** What each build's chunk (physics-simd.ts, physics-scalar.ts) gives. */

@@ -1,4 +1,6 @@
-//! The benchmark page's WASM side: the same RK4 the TypeScript comparison runs.
+//! The benchmark page's WASM side: the same RK4 the TypeScript comparison runs. It lives in
+//! this crate (the worker's wasm), not in crates/wasm, so the page's renderer build does not
+//! carry a bench-only export to its first frame; the bench page times it in `physics-scalar`.
 
 use crate::params::params_from_js;
 use twolinks_core::integrate::rk4_step;
