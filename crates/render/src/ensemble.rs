@@ -27,7 +27,7 @@
 //! dispatch, `t_start` the ensemble's time rounded to f32. Gravity changed by
 //! [`GpuEnsemble::set_gravity`] moves `θ_down`; the offsets keep their start's turns.
 
-use crate::readback::Readback;
+use crate::readback::{Readback, read_pods};
 use bytemuck::{Pod, Zeroable};
 use std::ops::Range;
 use thiserror::Error;
@@ -651,21 +651,13 @@ impl GpuEnsemble {
         }
         let offset = range.start as u64 * u64::from(PENDULUM_BYTES);
         let size = (range.end - range.start) as u64 * u64::from(PENDULUM_BYTES);
-        let readback = self.device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("ensemble readback"),
-            size,
-            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-            mapped_at_creation: false,
-        });
-        let mut encoder = self
-            .device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
-                label: Some("ensemble readback"),
-            });
-        encoder.copy_buffer_to_buffer(&self.pendulums, offset, &readback, 0, size);
-        self.queue.submit([encoder.finish()]);
         Ok(PendingPendulums {
-            readback: Readback::start(&self.device, readback),
+            readback: Readback::copy_of(
+                &self.device,
+                &self.queue,
+                (&self.pendulums, offset, size),
+                "ensemble readback",
+            ),
         })
     }
 }
@@ -720,18 +712,8 @@ impl PendingCount {
         source: &wgpu::Buffer,
         label: &str,
     ) -> Self {
-        let readback = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some(label),
-            size: 4,
-            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-            mapped_at_creation: false,
-        });
-        let mut encoder =
-            device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some(label) });
-        encoder.copy_buffer_to_buffer(source, 0, &readback, 0, 4);
-        queue.submit([encoder.finish()]);
         Self {
-            readback: Readback::start(device, readback),
+            readback: Readback::copy_of(device, queue, (source, 0, 4), label),
         }
     }
 
@@ -754,14 +736,11 @@ impl PendingCount {
 }
 
 fn copy_count(readback: &wgpu::Buffer) -> Result<u32, EnsembleError> {
-    let mapped = readback
-        .slice(..)
-        .get_mapped_range()
-        .map_err(|e| EnsembleError::Readback(e.to_string()))?;
-    let count: u32 = bytemuck::pod_read_unaligned(&mapped[..4]);
-    drop(mapped);
-    readback.unmap();
-    Ok(count)
+    read_pods::<u32>(readback)
+        .map_err(EnsembleError::Readback)?
+        .first()
+        .copied()
+        .ok_or_else(|| EnsembleError::Readback("the count's copy came back empty".into()))
 }
 
 /// Pendulums being copied back from the GPU.
@@ -789,15 +768,7 @@ impl PendingPendulums {
     }
 
     fn copy_out(readback: &wgpu::Buffer) -> Result<Vec<GpuPendulum>, EnsembleError> {
-        let mapped = readback
-            .slice(..)
-            .get_mapped_range()
-            .map_err(|e| EnsembleError::Readback(e.to_string()))?;
-        // The mapping's alignment is not promised to suit f32: copy rather than cast in place.
-        let pendulums = bytemuck::pod_collect_to_vec(&mapped);
-        drop(mapped);
-        readback.unmap();
-        Ok(pendulums)
+        read_pods(readback).map_err(EnsembleError::Readback)
     }
 }
 

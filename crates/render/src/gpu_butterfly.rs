@@ -10,6 +10,8 @@ use crate::ensemble::{
     EnsembleError, GpuEnsemble, ModelConstants, PendingCount, WORKGROUP_SIZE, pendulum_wgsl,
     submit_dispatch,
 };
+#[cfg(not(target_arch = "wasm32"))]
+use crate::readback::{Readback, read_pods};
 use crate::scene::{Capsule, Style};
 use crate::view::View;
 use bytemuck::{Pod, Zeroable};
@@ -273,35 +275,16 @@ impl GpuButterfly {
     /// The capsules [`Self::prepare`] wrote, copied back (native only: blocks).
     #[cfg(not(target_arch = "wasm32"))]
     pub fn read_capsules(&self) -> Result<Vec<Capsule>, EnsembleError> {
-        let size = self.capsules.size();
-        let readback = self.device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("butterfly capsules readback"),
-            size,
-            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-            mapped_at_creation: false,
-        });
-        let mut encoder = self
-            .device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
-                label: Some("butterfly capsules readback"),
-            });
-        encoder.copy_buffer_to_buffer(&self.capsules, 0, &readback, 0, size);
-        self.queue.submit([encoder.finish()]);
-        let buffer = crate::readback::Readback::start(&self.device, readback)
-            .wait()
-            .map_err(EnsembleError::Readback)?;
-        let mapped = buffer
-            .slice(..)
-            .get_mapped_range()
-            .map_err(|e| EnsembleError::Readback(e.to_string()))?;
-        // The mapping's alignment is not promised to suit f32: copy rather than cast in place.
-        let capsules = mapped
-            .chunks_exact(std::mem::size_of::<Capsule>())
-            .map(bytemuck::pod_read_unaligned)
-            .collect();
-        drop(mapped);
-        buffer.unmap();
-        Ok(capsules)
+        let capsules = (&self.capsules, 0, self.capsules.size());
+        let buffer = Readback::copy_of(
+            &self.device,
+            &self.queue,
+            capsules,
+            "butterfly capsules readback",
+        )
+        .wait()
+        .map_err(EnsembleError::Readback)?;
+        read_pods(&buffer).map_err(EnsembleError::Readback)
     }
 
     /// Starts copying back the spread [`Self::prepare`] last measured.

@@ -35,6 +35,26 @@ impl Readback {
         }
     }
 
+    /// Copies `size` bytes of `source` from `offset` into a new buffer and asks for its map.
+    pub(crate) fn copy_of(
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        (source, offset, size): (&wgpu::Buffer, u64, u64),
+        label: &str,
+    ) -> Self {
+        let readback = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some(label),
+            size,
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
+        let mut encoder =
+            device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some(label) });
+        encoder.copy_buffer_to_buffer(source, offset, &readback, 0, size);
+        queue.submit([encoder.finish()]);
+        Self::start(device, readback)
+    }
+
     /// The mapped buffer, once the map resolves on its own (the browser); the reason in words
     /// if it failed.
     pub(crate) async fn mapped(self) -> Result<wgpu::Buffer, String> {
@@ -59,4 +79,17 @@ impl Readback {
         }
         Ok(self.buffer)
     }
+}
+
+/// A mapped buffer's contents as `T`s, then unmapped. Copied, not cast in place: the mapping's
+/// alignment is not promised to suit them.
+pub(crate) fn read_pods<T: bytemuck::Pod>(buffer: &wgpu::Buffer) -> Result<Vec<T>, String> {
+    let mapped = buffer
+        .slice(..)
+        .get_mapped_range()
+        .map_err(|e| e.to_string())?;
+    let values = bytemuck::pod_collect_to_vec(&mapped);
+    drop(mapped);
+    buffer.unmap();
+    Ok(values)
 }
