@@ -267,7 +267,7 @@ test.describe('the chaos map', () => {
     open,
     expectedBackend,
   }) => {
-    test.skip(expectedBackend !== 'webgpu', 'WebGL2 has no device to lose (its context loss is another event)');
+    test.skip(expectedBackend !== 'webgpu', 'WebGL2 has no device to lose (its lost context: context-loss.spec.ts)');
     await page.addInitScript(() => {
       (window as Window & { twolinksFaults?: string[] }).twolinksFaults = ['gpu-lost'];
     });

@@ -56,6 +56,9 @@ export interface GpuMapPixel {
 const framingIndices = layoutReader((c) => c.framingFields, ['origin_x_css', 'origin_y_css', 'px_per_m_css']);
 
 export class Renderer {
+  /** The last CPU map picture, kept to upload again to a new device (its texture died with the old). */
+  private picture: { readonly size: number; readonly rgba: Uint8Array; uploaded: boolean } | null = null;
+
   private constructor(private readonly raw: RawRenderer) {}
 
   /** Starts drawing on `canvas` with the loaded build's backend; rejects with the reason in words. */
@@ -83,6 +86,7 @@ export class Renderer {
    */
   async recover(canvas: HTMLCanvasElement): Promise<void> {
     this.raw.recoverFrom(await bindings().Renderer.create(canvas));
+    if (this.picture !== null) this.picture.uploaded = false;
   }
 
   /** Follows the canvas's CSS size and the device pixel ratio. */
@@ -146,11 +150,13 @@ export class Renderer {
   /** Draws a CPU-coloured map: `size × size` RGBA8 sRGB pixels, top row first. */
   drawPicture(size: number, rgba: Uint8Array): void {
     this.raw.drawPicture(size, rgba);
+    this.picture = { size, rgba, uploaded: true };
   }
 
-  /** Draws the last CPU map picture again. */
+  /** Draws the last CPU map picture again (uploading it first to a device that never had it). */
   redrawPicture(): void {
-    this.raw.redrawPicture();
+    if (this.picture !== null && !this.picture.uploaded) this.drawPicture(this.picture.size, this.picture.rgba);
+    else this.raw.redrawPicture();
   }
 
   /** Starts a chaos map on the GPU for the pendulum's model and gravity now; throws, naming the problem. */
