@@ -117,6 +117,9 @@ pub struct Ensemble {
     /// δ, followed continuously across gravity changes.
     down_rad: f64,
     flips: Vec<Option<Flip>>,
+    /// 1 while pendulum `i` has not flipped, 0 once it has: lanes of flipped pendulums then
+    /// skip the flip search (a map keeps stepping them, most of its cells in time).
+    watching: Vec<f64>,
     /// Indices of the pendulums still stepped, in increasing order.
     live: Vec<usize>,
     energy_retired: bool,
@@ -190,6 +193,7 @@ impl Ensemble {
             offset_b: starts.iter().map(|x| offset(x[1])).collect(),
             down_rad,
             flips: vec![None; starts.len()],
+            watching: vec![1.0; starts.len()],
             live: (0..starts.len()).collect(),
             energy_retired: false,
         })
@@ -310,7 +314,8 @@ impl Ensemble {
         if let Some(down) = down_angle(gravity) {
             self.down_rad += wrap_pi(down - self.down_rad);
         }
-        for &i in &self.live {
+        for n in 0..self.live.len() {
+            let i = self.live[n];
             if self.flips[i].is_some() {
                 continue;
             }
@@ -323,10 +328,9 @@ impl Ensemble {
             } else {
                 None
             };
-            self.flips[i] = link.map(|link| Flip {
-                time_secs: self.t_secs,
-                link,
-            });
+            if let Some(link) = link {
+                self.record_flip(i, self.t_secs, link);
+            }
         }
         Ok(())
     }
@@ -381,9 +385,11 @@ impl Ensemble {
         let shift_a = L::load(&self.offset_a[range.clone()]) - down;
         let shift_b = L::load(&self.offset_b[range.clone()]) - down;
         let (pi, zero, one) = (L::splat(PI), L::splat(0.0), L::splat(1.0));
-        let reached = L::select((x[0] + shift_a).abs().lt(pi), zero, one)
-            + L::select((x[1] + shift_b).abs().lt(pi), zero, one);
-        // 0 only when every lane of both links stays below π (NaN counts as reached).
+        let reached = (L::select((x[0] + shift_a).abs().lt(pi), zero, one)
+            + L::select((x[1] + shift_b).abs().lt(pi), zero, one))
+            * L::load(&self.watching[range.clone()]);
+        // 0 only when every lane still watched stays below π on both links (NaN counts as
+        // reached).
         if reached.max_abs() == 0.0 {
             return;
         }
@@ -462,10 +468,13 @@ impl Ensemble {
             (Some(a), Some(b)) if a <= b => (a, Link::A),
             (Some(_), Some(b)) => (b, Link::B),
         };
-        self.flips[i] = Some(Flip {
-            time_secs: self.t_secs + fraction * h,
-            link,
-        });
+        self.record_flip(i, self.t_secs + fraction * h, link);
+    }
+
+    /// Pendulum `i`'s first flip, at `time_secs`.
+    fn record_flip(&mut self, i: usize, time_secs: f64, link: Link) {
+        self.flips[i] = Some(Flip { time_secs, link });
+        self.watching[i] = 0.0;
     }
 }
 
