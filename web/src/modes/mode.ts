@@ -125,8 +125,8 @@ export class CanvasModes {
       if (this.coming.has(name)) session.mode = name;
       return;
     }
-    if (next === this.shown) return;
-    if (this.enter(next, session)) session.mode = name;
+    // Shown already: the session may still name a mode on its way, which this switch drops.
+    if (next === this.shown || this.enter(next, session)) session.mode = name;
   }
 
   /**
