@@ -12,7 +12,7 @@ import { FrameLoop } from './loop';
 import { IconMode } from './modes/icon';
 import { liveMode } from './modes/live';
 import type { ManyModes } from './modes/many';
-import { CanvasModes, guardedMode, type CanvasMode } from './modes/mode';
+import { CanvasModes, guardedMode, type CanvasMode, type ModeName } from './modes/mode';
 import { OptionalParts, faultInjected, type PartName } from './optional';
 import { registerOffline } from './offline';
 import { DeviceRecovery } from './recovery';
@@ -181,7 +181,6 @@ async function main(): Promise<void> {
     interaction.forget();
     if (session.pendulum.grabbed() !== undefined) session.pendulum.release();
   });
-  if (manyPanel !== null) canvasModes.expect(['butterfly', 'map']);
   const loop = new FrameLoop({
     session,
     renderer,
@@ -220,29 +219,19 @@ async function main(): Promise<void> {
   const running: RunningApp = { session, renderer, canvas, trajectory, frames: () => loop.frames, butterfly: null, map: null };
   testApi.attach(running);
 
-  /** Fetches and starts the butterfly and the map (once; later calls wait for the same). */
-  let manyStarting: Promise<void> | null = null;
-  const manyModes = (): Promise<void> => {
-    if (manyPanel === null) return Promise.resolve();
-    manyStarting ??= import('./modes/many').then(
-      ({ startManyModes }) => {
-        many = optional.start('many', () => startManyModes({ canvas, renderer, status, commands }));
-        if (many === null) return;
-        for (const mode of [many.butterfly, many.map]) {
-          canvasModes.add(guardedMode(mode, (work) => optional.run('many', work), liveMode));
-        }
-        loop.attachMany(many.butterfly, many.map);
-        testApi.attach({ ...running, butterfly: many.butterfly, map: many.map });
-      },
-      (error: unknown) => {
-        optional.fail('many', error);
-      },
-    ).finally(() => {
-      // Whatever did not arrive is no longer waited for.
-      if (many === null) for (const name of ['butterfly', 'map'] as const) canvasModes.remove(name, session);
-    });
-    return manyStarting;
-  };
+  // The butterfly and the map (their panel is above).
+  const manyModes = lazyModes(
+    'many',
+    ['butterfly', 'map'],
+    { canvasModes, optional, session },
+    () => import('./modes/many').then(({ startManyModes }) => () => startManyModes({ canvas, renderer, status, commands })),
+    (started) => {
+      many = started;
+      loop.attachMany(started.butterfly, started.map);
+      testApi.attach({ ...running, butterfly: started.butterfly, map: started.map });
+      return [started.butterfly, started.map];
+    },
+  );
   // A page opened on the butterfly or the map shows it from its first frame.
   if (session.mode === 'butterfly' || session.mode === 'map') {
     startStage = 'loading the many-pendulum modes';
@@ -279,6 +268,41 @@ function canvasModesOf(icon: IconMode | null, optional: OptionalParts, letGo: ()
   const modes: CanvasMode[] = [liveMode];
   if (icon !== null) modes.push(guardedMode(icon, (work) => optional.run('icon', work), liveMode));
   return new CanvasModes(modes, letGo);
+}
+
+/**
+ * Modes (`names`) that come in a chunk of their own, fetched by the function returned (once;
+ * later calls wait for the same). Until it arrives a switch to one of them waits for it
+ * (CanvasModes.expect). `load` fetches the chunk and gives what starts the part, in its guard;
+ * `arrived` hands the started part on and gives its modes, each run in that guard too. A mode
+ * that did not arrive (the chunk or the part failed) is no longer waited for.
+ */
+function lazyModes<T>(
+  part: PartName,
+  names: readonly ModeName[],
+  { canvasModes, optional, session }: { canvasModes: CanvasModes; optional: OptionalParts; session: Session },
+  load: () => Promise<() => T>,
+  arrived: (started: T) => readonly CanvasMode[],
+): () => Promise<void> {
+  // A part that failed already (its panel) brings no modes.
+  if (optional.hasFailed(part)) return () => Promise.resolve();
+  canvasModes.expect(names);
+  let starting: Promise<void> | null = null;
+  return () =>
+    (starting ??= load()
+      .then(
+        (start) => {
+          const started = optional.start(part, start);
+          if (started === null) return;
+          for (const mode of arrived(started)) {
+            canvasModes.add(guardedMode(mode, (work) => optional.run(part, work), liveMode));
+          }
+        },
+        (error: unknown) => optional.fail(part, error),
+      )
+      .finally(() => {
+        for (const name of names) if (canvasModes.get(name) === undefined) canvasModes.remove(name, session);
+      }));
 }
 
 /** Loads the plots (their chunk holds uPlot) and hands them to the loop. */
