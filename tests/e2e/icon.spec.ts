@@ -2,10 +2,12 @@
 // figure for this run (starfield, pale yellow inner path, the moon's shadow at the pivot, the
 // outer path in rainbow colours growing with time), "PNG 512" and "PNG 1024" save it as real
 // PNGs (the same picture `twolinks icon` renders natively for the app's own icons), the run's
-// length can be chosen and a bad one is refused by name, and steering gravity reshapes it.
+// length can be chosen and a bad one is refused by name, and steering gravity reshapes it. The
+// view comes in a chunk after the first frame: a switch to it waits for it, and without it the
+// page runs on live.
 import { readFile } from 'node:fs/promises';
 import type { Page } from '@playwright/test';
-import { RUST, expect, poll, test, type TwoLinks } from './fixtures';
+import { RUST, expect, openApp, poll, test, type TwoLinks } from './fixtures';
 import { HUE_SECTORS, colourStats, decodePng, type Image, type Rect } from './png';
 
 /** The seed's colours (crates/render/src/icon.rs), 0–255. */
@@ -185,4 +187,48 @@ test('steering gravity in the icon view reshapes the icon; a press on it never g
   const toPointer = Math.atan2(-(live.bEnd.y + 5 - pivot.y), live.bEnd.x + 10 - pivot.x);
   expect(Math.abs(Math.atan2(g.y, g.x) - toPointer), 'gravity points at the pointer').toBeLessThan(0.05);
   await poll(async () => (await page.locator('#canvas').screenshot()).equals(before)).toBe(false);
+});
+
+/** The icon's chunk (fetched after the first frame, or before it for a page opened on the icon). */
+const ICON_CHUNK = /\/assets\/icon-[^/]*\.js$/;
+
+test('the I key and "Show icon" pressed before the icon chunk arrives: the view shows once it has', async ({
+  page,
+  pageErrors,
+}) => {
+  void pageErrors;
+  let deliver = (): void => undefined;
+  const delivered = new Promise<void>((resolve) => (deliver = resolve));
+  await page.route(ICON_CHUNK, async (route) => {
+    await delivered;
+    await route.continue();
+  });
+  await page.goto('/');
+  await page.evaluate(() => window.twolinks.ready);
+  const mode = () => page.evaluate(() => window.twolinks.mode);
+  await page.keyboard.press('i');
+  await poll(mode).toBe('icon');
+  // A switch back while it is on its way is kept too.
+  await page.locator('#btn-icon').click();
+  await poll(mode).toBe('live');
+  await page.locator('#btn-icon').click();
+  await poll(mode).toBe('icon');
+  deliver();
+  await expect(page.locator('#btn-icon')).toHaveAttribute('aria-pressed', 'true');
+  await expect(page.locator('#icon-markers')).toHaveText(/^\d+ steps$/);
+});
+
+test('when the icon chunk cannot be fetched, the icon view is unavailable and the page runs live', async ({
+  page,
+  pageErrors,
+  expectedBackend,
+}) => {
+  await page.route(ICON_CHUNK, (route) => route.abort());
+  // Opened on the icon: its chunk is fetched before the first frame.
+  const app = await openApp(page, expectedBackend, { path: '/#mode=icon' });
+  await expect(page.locator('#unavailable li[data-part="icon"]')).toBeVisible();
+  await expect(page.locator('#btn-icon')).toBeDisabled();
+  expect(await page.evaluate(() => window.twolinks.mode)).toBe('live');
+  await app.waitSimTime(0.2);
+  pageErrors.length = 0; // the failed fetch itself is a console error
 });

@@ -53,8 +53,6 @@ export interface LoopParts {
   readonly trajectory: Trajectory;
   /** What the canvas can show. */
   readonly modes: CanvasModes;
-  /** The icon mode and its exports; null when it could not start. */
-  readonly icon: IconMode | null;
   /** The many-pendulum modes' panel; null when it could not start (the modes: attachMany). */
   readonly manyPanel: ManyPanel | null;
   /** The guards of the optional parts. */
@@ -79,6 +77,8 @@ export class FrameLoop {
   private tiltChoice: TiltChoice | null = null;
   /** Live plots: attached after the first frame, when their chunk has arrived (main.ts). */
   private plots: Plots | null = null;
+  /** The icon mode and its exports: attached when its chunk has arrived (main.ts). */
+  private icon: IconMode | null = null;
   /** The many-pendulum modes: attached when their chunk has arrived (main.ts). */
   private butterfly: ButterflyMode | null = null;
   private map: MapMode | null = null;
@@ -87,6 +87,10 @@ export class FrameLoop {
 
   attachPlots(plots: Plots): void {
     this.plots = plots;
+  }
+
+  attachIcon(icon: IconMode): void {
+    this.icon = icon;
   }
 
   attachMany(butterfly: ButterflyMode, map: MapMode): void {
@@ -135,9 +139,10 @@ export class FrameLoop {
     const shown = snapshot as PendulumSnapshot | null;
     if (plots !== null && shown !== null) optional.run('plots', () => plots.update(session.pendulum, shown, nowMs));
     if (shown !== null) status.update({ source: session.source, snapshot: shown, paused: session.paused }, nowMs);
-    const { store, icon, wakeLock } = this.parts;
+    const { store, wakeLock } = this.parts;
     optional.run('storage', () => store.maybeSave(() => session.settings(), nowMs));
     this.parts.controls.sync(session, this.tiltSeen, this.tiltChoice);
+    const icon = this.icon;
     if (icon !== null) optional.run('icon', () => icon.panel.sync(session, modes.get('icon')?.readout() ?? ''));
     const { manyPanel } = this.parts;
     const map = this.map;
@@ -181,7 +186,8 @@ export class FrameLoop {
   }
 
   private apply(command: Command, nowMs: number): void {
-    const { session, icon, renderer, modes, optional } = this.parts;
+    const { session, renderer, modes, optional } = this.parts;
+    const icon = this.icon;
     switch (command.kind) {
       case 'togglePause':
         session.paused = !session.paused;
@@ -309,7 +315,7 @@ export class FrameLoop {
   /** A new simulation: a new recording, the panel shows its values. */
   private startedOver(): void {
     this.shownFault = undefined;
-    this.parts.icon?.invalidate();
+    this.icon?.invalidate();
     this.parts.trajectory.clear();
     this.parts.paramsPanel.refresh();
   }

@@ -9,7 +9,6 @@ import { TiltInput } from './input/tilt';
 import { errorMessage } from './errors';
 import { Interaction } from './interaction';
 import { FrameLoop } from './loop';
-import { IconMode } from './modes/icon';
 import { liveMode } from './modes/live';
 import type { ManyModes } from './modes/many';
 import { CanvasModes, guardedMode, type CanvasMode, type ModeName } from './modes/mode';
@@ -26,7 +25,6 @@ import { installTestApi, type RunningApp } from './test-api';
 import { Controls } from './ui/controls';
 import { byId } from './ui/dom';
 import { listenToExports } from './ui/exports';
-import { IconPanel } from './ui/icon-panel';
 import { ManyPanel } from './ui/many-panel';
 import { ParamsPanel } from './ui/params-panel';
 import { isDesktopLayout } from './ui/layout';
@@ -172,12 +170,12 @@ async function main(): Promise<void> {
   optional.start('exports', () => listenToExports(commands, () => session, trajectory, storage, status));
   optional.run('share', () => listenToLinks(commands, status, optional));
   const interaction = new Interaction(session);
-  const icon = optional.start('icon', () => new IconMode(new IconPanel(commands), status));
   // The butterfly and the map come in a chunk of their own, after the first frame (manyModes
   // below); their panel is here from the start, so its buttons and keys work at once.
   const manyPanel = optional.start('many', () => new ManyPanel(commands));
   let many: ManyModes | null = null;
-  const canvasModes = canvasModesOf(icon, optional, () => {
+  // What the canvas can show: the live pendulum; the other modes are added as their chunks arrive.
+  const canvasModes = new CanvasModes([liveMode], () => {
     interaction.forget();
     if (session.pendulum.grabbed() !== undefined) session.pendulum.release();
   });
@@ -195,7 +193,6 @@ async function main(): Promise<void> {
     status,
     trajectory,
     modes: canvasModes,
-    icon,
     manyPanel,
     optional,
     store: storage,
@@ -210,15 +207,27 @@ async function main(): Promise<void> {
     }),
     onFirstFrame: () => {
       testApi.resolveReady();
-      // After the first frame: the plots' chunk (uPlot) and the many-pendulum modes' are not on
-      // the way to it.
-      void Promise.allSettled([startPlots(loop, optional), manyModes()]).finally(() => testApi.resolveStarted());
+      // After the first frame: the plots' chunk (uPlot), the icon's and the many-pendulum modes'
+      // are not on the way to it.
+      void Promise.allSettled([startPlots(loop, optional), iconMode(), manyModes()]).finally(() => testApi.resolveStarted());
       optional.start('offline', () => registerOffline(loadedBuild()?.urls ?? [], (error) => optional.fail('offline', error)));
     },
   });
   const running: RunningApp = { session, renderer, canvas, trajectory, frames: () => loop.frames, butterfly: null, map: null };
   testApi.attach(running);
 
+  // The icon view comes with its panel in a chunk of its own too; its button and key work before
+  // it arrives (Controls, keyboard.ts).
+  const iconMode = lazyModes(
+    'icon',
+    ['icon'],
+    { canvasModes, optional, session },
+    () => import('./modes/icon').then(({ startIconMode }) => () => startIconMode(commands, status)),
+    (icon) => {
+      loop.attachIcon(icon);
+      return [icon];
+    },
+  );
   // The butterfly and the map (their panel is above).
   const manyModes = lazyModes(
     'many',
@@ -232,8 +241,11 @@ async function main(): Promise<void> {
       return [started.butterfly, started.map];
     },
   );
-  // A page opened on the butterfly or the map shows it from its first frame.
-  if (session.mode === 'butterfly' || session.mode === 'map') {
+  // A page opened on the icon, the butterfly or the map shows it from its first frame.
+  if (session.mode === 'icon') {
+    startStage = 'loading the icon view';
+    await iconMode();
+  } else if (session.mode === 'butterfly' || session.mode === 'map') {
     startStage = 'loading the many-pendulum modes';
     await manyModes();
   }
@@ -258,16 +270,6 @@ function listenToLinks(commands: CommandQueue, status: StatusView, optional: Opt
       commands.push({ kind: 'applySettings', settings: parsed.settings });
     }),
   );
-}
-
-/**
- * What the canvas can show: the live pendulum always, the icon while its part works (the
- * many-pendulum modes are added when their chunk arrives).
- */
-function canvasModesOf(icon: IconMode | null, optional: OptionalParts, letGo: () => void): CanvasModes {
-  const modes: CanvasMode[] = [liveMode];
-  if (icon !== null) modes.push(guardedMode(icon, (work) => optional.run('icon', work), liveMode));
-  return new CanvasModes(modes, letGo);
 }
 
 /**

@@ -1,10 +1,13 @@
 // The icon mode: the seed's icon figure for the running simulation (recomposed at most every
 // RECOMPOSE_MS while its gravity or parameters move), drawn on the canvas, and saved as a PNG
-// drawn offscreen by the same renderer. A press steers gravity (no links are on screen).
+// drawn offscreen by the same renderer. A press steers gravity (no links are on screen). With its
+// panel, one chunk of its own, which main.ts fetches after the first frame (before it only when
+// the page opens on the icon), like the many-pendulum modes (many.ts).
+import type { CommandQueue } from '../commands';
 import { errorMessage } from '../errors';
 import type { Session } from '../session';
 import { download } from '../ui/download';
-import type { IconPanel } from '../ui/icon-panel';
+import { IconPanel } from '../ui/icon-panel';
 import type { StatusView } from '../ui/status';
 import type { Renderer } from '../wasm/renderer';
 import type { CanvasMode } from './mode';
@@ -29,6 +32,11 @@ export function encodePng(pixels: Uint8Array, sidePx: number): Promise<Blob> {
   return new Promise((resolve, reject) =>
     canvas.toBlob((blob) => (blob === null ? reject(new Error('the PNG could not be encoded')) : resolve(blob)), 'image/png'),
   );
+}
+
+/** The icon mode with its panel. */
+export function startIconMode(commands: CommandQueue, status: StatusView): IconMode {
+  return new IconMode(new IconPanel(commands), status);
 }
 
 export class IconMode implements CanvasMode {

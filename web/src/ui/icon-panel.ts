@@ -1,7 +1,9 @@
 // The "Icon" section: show the seed notebook's last figure for this run on the canvas, choose
 // how long a run it draws, and save it as a PNG at 512 or 1024 px. Handlers queue commands;
 // the loop composes, draws and exports (web/src/modes/icon.ts). What is shown and the run length are
-// the session's (they are shared and saved with the other settings); this reflects them.
+// the session's (they are shared and saved with the other settings); this reflects them. The
+// "Show icon" button's click is Controls' (this comes in the icon mode's chunk, after the first
+// frame; the button works before, like the I key).
 import type { CommandQueue } from '../commands';
 import type { Session } from '../session';
 import { byId, setText } from './dom';
@@ -19,7 +21,6 @@ export class IconPanel {
   private shownSecs: number | null = null;
 
   constructor(commands: CommandQueue) {
-    this.toggle.addEventListener('click', () => commands.push({ kind: 'toggleIcon' }));
     this.duration.addEventListener('change', () => {
       // An empty or non-numeric field reaches the renderer as NaN and is refused by name.
       const text = this.duration.value.trim();
