@@ -9,10 +9,9 @@ import { TiltInput } from './input/tilt';
 import { errorMessage } from './errors';
 import { Interaction } from './interaction';
 import { FrameLoop } from './loop';
-import { IconMode } from './modes/icon';
 import { liveMode } from './modes/live';
 import type { ManyModes } from './modes/many';
-import { CanvasModes, guardedMode, type CanvasMode } from './modes/mode';
+import { CanvasModes, guardedMode, type CanvasMode, type ModeName } from './modes/mode';
 import { OptionalParts, faultInjected, type PartName } from './optional';
 import { registerOffline } from './offline';
 import { DeviceRecovery } from './recovery';
@@ -26,7 +25,6 @@ import { installTestApi, type RunningApp } from './test-api';
 import { Controls } from './ui/controls';
 import { byId } from './ui/dom';
 import { listenToExports } from './ui/exports';
-import { IconPanel } from './ui/icon-panel';
 import { ManyPanel } from './ui/many-panel';
 import { ParamsPanel } from './ui/params-panel';
 import { isDesktopLayout } from './ui/layout';
@@ -172,16 +170,15 @@ async function main(): Promise<void> {
   optional.start('exports', () => listenToExports(commands, () => session, trajectory, storage, status));
   optional.run('share', () => listenToLinks(commands, status, optional));
   const interaction = new Interaction(session);
-  const icon = optional.start('icon', () => new IconMode(new IconPanel(commands), status));
   // The butterfly and the map come in a chunk of their own, after the first frame (manyModes
   // below); their panel is here from the start, so its buttons and keys work at once.
   const manyPanel = optional.start('many', () => new ManyPanel(commands));
   let many: ManyModes | null = null;
-  const canvasModes = canvasModesOf(icon, optional, () => {
+  // What the canvas can show: the live pendulum; the other modes are added as their chunks arrive.
+  const canvasModes = new CanvasModes([liveMode], () => {
     interaction.forget();
     if (session.pendulum.grabbed() !== undefined) session.pendulum.release();
   });
-  if (manyPanel !== null) canvasModes.expect(['butterfly', 'map']);
   const loop = new FrameLoop({
     session,
     renderer,
@@ -196,7 +193,6 @@ async function main(): Promise<void> {
     status,
     trajectory,
     modes: canvasModes,
-    icon,
     manyPanel,
     optional,
     store: storage,
@@ -211,40 +207,45 @@ async function main(): Promise<void> {
     }),
     onFirstFrame: () => {
       testApi.resolveReady();
-      // After the first frame: the plots' chunk (uPlot) and the many-pendulum modes' are not on
-      // the way to it.
-      void Promise.allSettled([startPlots(loop, optional), manyModes()]).finally(() => testApi.resolveStarted());
+      // After the first frame: the plots' chunk (uPlot), the icon's and the many-pendulum modes'
+      // are not on the way to it.
+      void Promise.allSettled([startPlots(loop, optional), iconMode(), manyModes()]).finally(() => testApi.resolveStarted());
       optional.start('offline', () => registerOffline(loadedBuild()?.urls ?? [], (error) => optional.fail('offline', error)));
     },
   });
   const running: RunningApp = { session, renderer, canvas, trajectory, frames: () => loop.frames, butterfly: null, map: null };
   testApi.attach(running);
 
-  /** Fetches and starts the butterfly and the map (once; later calls wait for the same). */
-  let manyStarting: Promise<void> | null = null;
-  const manyModes = (): Promise<void> => {
-    if (manyPanel === null) return Promise.resolve();
-    manyStarting ??= import('./modes/many').then(
-      ({ startManyModes }) => {
-        many = optional.start('many', () => startManyModes({ canvas, renderer, status, commands }));
-        if (many === null) return;
-        for (const mode of [many.butterfly, many.map]) {
-          canvasModes.add(guardedMode(mode, (work) => optional.run('many', work), liveMode));
-        }
-        loop.attachMany(many.butterfly, many.map);
-        testApi.attach({ ...running, butterfly: many.butterfly, map: many.map });
-      },
-      (error: unknown) => {
-        optional.fail('many', error);
-      },
-    ).finally(() => {
-      // Whatever did not arrive is no longer waited for.
-      if (many === null) for (const name of ['butterfly', 'map'] as const) canvasModes.remove(name, session);
-    });
-    return manyStarting;
-  };
-  // A page opened on the butterfly or the map shows it from its first frame.
-  if (session.mode === 'butterfly' || session.mode === 'map') {
+  // The icon view comes with its panel in a chunk of its own too; its button and key work before
+  // it arrives (Controls, keyboard.ts).
+  const iconMode = lazyModes(
+    'icon',
+    ['icon'],
+    { canvasModes, optional, session },
+    () => import('./modes/icon').then(({ startIconMode }) => () => startIconMode(commands, status)),
+    (icon) => {
+      loop.attachIcon(icon);
+      return [icon];
+    },
+  );
+  // The butterfly and the map (their panel is above).
+  const manyModes = lazyModes(
+    'many',
+    ['butterfly', 'map'],
+    { canvasModes, optional, session },
+    () => import('./modes/many').then(({ startManyModes }) => () => startManyModes({ canvas, renderer, status, commands })),
+    (started) => {
+      many = started;
+      loop.attachMany(started.butterfly, started.map);
+      testApi.attach({ ...running, butterfly: started.butterfly, map: started.map });
+      return [started.butterfly, started.map];
+    },
+  );
+  // A page opened on the icon, the butterfly or the map shows it from its first frame.
+  if (session.mode === 'icon') {
+    startStage = 'loading the icon view';
+    await iconMode();
+  } else if (session.mode === 'butterfly' || session.mode === 'map') {
     startStage = 'loading the many-pendulum modes';
     await manyModes();
   }
@@ -272,13 +273,38 @@ function listenToLinks(commands: CommandQueue, status: StatusView, optional: Opt
 }
 
 /**
- * What the canvas can show: the live pendulum always, the icon while its part works (the
- * many-pendulum modes are added when their chunk arrives).
+ * Modes (`names`) that come in a chunk of their own, fetched by the function returned (once;
+ * later calls wait for the same). Until it arrives a switch to one of them waits for it
+ * (CanvasModes.expect). `load` fetches the chunk and gives what starts the part, in its guard;
+ * `arrived` hands the started part on and gives its modes, each run in that guard too. A mode
+ * that did not arrive (the chunk or the part failed) is no longer waited for.
  */
-function canvasModesOf(icon: IconMode | null, optional: OptionalParts, letGo: () => void): CanvasModes {
-  const modes: CanvasMode[] = [liveMode];
-  if (icon !== null) modes.push(guardedMode(icon, (work) => optional.run('icon', work), liveMode));
-  return new CanvasModes(modes, letGo);
+function lazyModes<T>(
+  part: PartName,
+  names: readonly ModeName[],
+  { canvasModes, optional, session }: { canvasModes: CanvasModes; optional: OptionalParts; session: Session },
+  load: () => Promise<() => T>,
+  arrived: (started: T) => readonly CanvasMode[],
+): () => Promise<void> {
+  // A part that failed already (its panel) brings no modes.
+  if (optional.hasFailed(part)) return () => Promise.resolve();
+  canvasModes.expect(names);
+  let starting: Promise<void> | null = null;
+  return () =>
+    (starting ??= load()
+      .then(
+        (start) => {
+          const started = optional.start(part, start);
+          if (started === null) return;
+          for (const mode of arrived(started)) {
+            canvasModes.add(guardedMode(mode, (work) => optional.run(part, work), liveMode));
+          }
+        },
+        (error: unknown) => optional.fail(part, error),
+      )
+      .finally(() => {
+        for (const name of names) if (canvasModes.get(name) === undefined) canvasModes.remove(name, session);
+      }));
 }
 
 /** Loads the plots (their chunk holds uPlot) and hands them to the loop. */
