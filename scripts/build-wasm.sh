@@ -42,7 +42,7 @@ for build in "${builds[@]}"; do
         target_dir=$target_dir/simd128
       fi
       CARGO_TARGET_DIR=$target_dir RUSTUP_TOOLCHAIN=$toolchain RUSTFLAGS="$rustflags" \
-        wasm-pack --log-level warn build crates/physics --target web --profile web-release --no-pack --no-opt \
+        wasm-pack --log-level warn build crates/physics --target web --profile physics-release --no-pack --no-opt \
         --out-dir "pkg/$build"
       # -O3, not -Oz: this build is small and its whole point is speed.
       wasm="crates/physics/pkg/$build/twolinks_physics_bg.wasm"

@@ -13,7 +13,6 @@ import { liveMode } from './modes/live';
 import type { ManyModes } from './modes/many';
 import { CanvasModes, guardedMode, type CanvasMode, type ModeName } from './modes/mode';
 import { OptionalParts, faultInjected, type PartName } from './optional';
-import { registerOffline } from './offline';
 import { DeviceRecovery } from './recovery';
 import { Session } from './session';
 import { seedSettings, type ParsedSettings, type Settings } from './settings/schema';
@@ -24,7 +23,6 @@ import { CanvasSizeTracker } from './canvas-size';
 import { installTestApi, type RunningApp } from './test-api';
 import { Controls } from './ui/controls';
 import { byId } from './ui/dom';
-import { listenToExports } from './ui/exports';
 import { ManyPanel } from './ui/many-panel';
 import { ParamsPanel } from './ui/params-panel';
 import { isDesktopLayout } from './ui/layout';
@@ -167,7 +165,6 @@ async function main(): Promise<void> {
 
   const controls = new Controls(commands, tilt, status, app);
   const paramsPanel = new ParamsPanel(byId('params', HTMLElement), () => session);
-  optional.start('exports', () => listenToExports(commands, () => session, trajectory, storage, status));
   optional.run('share', () => listenToLinks(commands, status, optional));
   const interaction = new Interaction(session);
   // The butterfly and the map come in a chunk of their own, after the first frame (manyModes
@@ -207,10 +204,21 @@ async function main(): Promise<void> {
     }),
     onFirstFrame: () => {
       testApi.resolveReady();
-      // After the first frame: the plots' chunk (uPlot), the icon's and the many-pendulum modes'
-      // are not on the way to it.
-      void Promise.allSettled([startPlots(loop, optional), iconMode(), manyModes()]).finally(() => testApi.resolveStarted());
-      optional.start('offline', () => registerOffline(loadedBuild()?.urls ?? [], (error) => optional.fail('offline', error)));
+      // After the first frame, each in a chunk of its own: the plots (uPlot), the icon, the
+      // many-pendulum modes, the downloads and links, and the service worker's registration.
+      const exportsStarting = startLazily(optional, 'exports', () =>
+        import('./ui/exports').then(({ listenToExports }) => () => listenToExports(commands, () => session, trajectory, storage, status)),
+      );
+      void Promise.allSettled([startPlots(loop, optional), iconMode(), manyModes(), exportsStarting]).finally(() =>
+        testApi.resolveStarted(),
+      );
+      void startLazily(optional, 'offline', () =>
+        import('./offline').then(
+          ({ registerOffline }) =>
+            () =>
+              registerOffline(loadedBuild()?.urls ?? [], (error) => optional.fail('offline', error)),
+        ),
+      );
     },
   });
   const running: RunningApp = { session, renderer, canvas, trajectory, frames: () => loop.frames, butterfly: null, map: null };
@@ -305,6 +313,16 @@ function lazyModes<T>(
       .finally(() => {
         for (const name of names) if (canvasModes.get(name) === undefined) canvasModes.remove(name, session);
       }));
+}
+
+/** Starts optional part `name` from a chunk of its own; a chunk that cannot be fetched fails the part. */
+function startLazily(optional: OptionalParts, name: PartName, load: () => Promise<() => void>): Promise<void> {
+  return load().then(
+    (start) => {
+      optional.start(name, start);
+    },
+    (error: unknown) => optional.fail(name, error),
+  );
 }
 
 /** Loads the plots (their chunk holds uPlot) and hands them to the loop. */
