@@ -5,6 +5,8 @@
 //! - [`F64x2`]: two lanes; wasm's `simd128` intrinsics when the build enables that feature
 //!   (`target_arch = "wasm32"`, `target_feature = "simd128"`), otherwise `Lanes<2>`.
 //! - [`F64x4`]: four lanes, `Lanes<4>`, the native default of [`crate::ensemble`].
+//! - [`F64x2x2`]: four lanes in two `simd128` registers on wasm with that feature (the
+//!   ensemble's lanes there: two independent chains per operation), otherwise `Lanes<4>`.
 //!
 //! `sin_cos` goes through [`crate::trig::sin_cos_lanes`], the same kernel as the scalar path, so
 //! each lane computes exactly what `f64` would: lanes agree with scalar code to round-off.
@@ -23,8 +25,12 @@ pub type F64x4 = Lanes<4>;
 /// Two `f64` lanes; `simd128` registers on wasm builds with that feature.
 pub type F64x2 = Lanes<2>;
 
+#[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+/// Four `f64` lanes; two `simd128` registers on wasm builds with that feature.
+pub type F64x2x2 = Lanes<4>;
+
 #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
-pub use simd128::{F64x2, Mask2};
+pub use simd128::{F64x2, F64x2x2, Mask2};
 
 impl<const N: usize> Lanes<N> {
     /// The lanes from an array.
@@ -146,6 +152,7 @@ mod simd128 {
         }
     }
 
+    // Each operation on one register, and on each of two.
     macro_rules! simd_op {
         ($trait:ident, $method:ident, $intrinsic:ident) => {
             impl $trait for F64x2 {
@@ -153,6 +160,16 @@ mod simd128 {
                 #[inline(always)]
                 fn $method(self, other: Self) -> Self {
                     Self($intrinsic(self.0, other.0))
+                }
+            }
+            impl $trait for F64x2x2 {
+                type Output = Self;
+                #[inline(always)]
+                fn $method(self, other: Self) -> Self {
+                    Self([
+                        $intrinsic(self.0[0], other.0[0]),
+                        $intrinsic(self.0[1], other.0[1]),
+                    ])
                 }
             }
         };
@@ -230,6 +247,103 @@ mod simd128 {
         #[inline(always)]
         fn select(mask: Mask2, a: Self, b: Self) -> Self {
             Self(v128_bitselect(a.0, b.0, mask.0))
+        }
+    }
+
+    /// Four `f64` lanes in two `simd128` registers: each operation is two independent
+    /// instructions, so the latency-bound right-hand side keeps the vector units busy (V8
+    /// schedules little, and one register's chain alone leaves them waiting).
+    #[derive(Clone, Copy, Debug)]
+    pub struct F64x2x2([v128; 2]);
+
+    impl Neg for F64x2x2 {
+        type Output = Self;
+        #[inline(always)]
+        fn neg(self) -> Self {
+            Self([f64x2_neg(self.0[0]), f64x2_neg(self.0[1])])
+        }
+    }
+
+    impl F64x2x2 {
+        /// The lanes as an array.
+        #[inline(always)]
+        pub fn to_array(self) -> [f64; 4] {
+            let ([a, b], [c, d]) = (F64x2(self.0[0]).to_array(), F64x2(self.0[1]).to_array());
+            [a, b, c, d]
+        }
+
+        /// The lanes from an array.
+        #[inline(always)]
+        pub fn from_array(values: [f64; 4]) -> Self {
+            Self::load(&values)
+        }
+    }
+
+    impl Real for F64x2x2 {
+        const EPSILON: f64 = f64::EPSILON;
+        const LANES: usize = 4;
+        type Mask = [Mask2; 2];
+
+        #[inline(always)]
+        fn splat(value: f64) -> Self {
+            Self([f64x2_splat(value); 2])
+        }
+        #[inline(always)]
+        fn sin_cos(self) -> (Self, Self) {
+            if let Some(([s0, s1], [c0, c1])) = crate::trig::sin_cos_f64x2(self.0) {
+                return (Self([s0, s1]), Self([c0, c1]));
+            }
+            let (sin, cos) = crate::trig::sin_cos_lanes(self.to_array());
+            (Self::from_array(sin), Self::from_array(cos))
+        }
+        #[inline(always)]
+        fn sin_cos_pair(x: [Self; 2]) -> ([Self; 2], [Self; 2]) {
+            // Both angles of all four pendulums through the register kernel, interleaved.
+            let [[a0, a1], [b0, b1]] = [x[0].0, x[1].0];
+            if let Some(([sa0, sa1, sb0, sb1], [ca0, ca1, cb0, cb1])) =
+                crate::trig::sin_cos_f64x2([a0, a1, b0, b1])
+            {
+                return (
+                    [Self([sa0, sa1]), Self([sb0, sb1])],
+                    [Self([ca0, ca1]), Self([cb0, cb1])],
+                );
+            }
+            let ((sin_a, cos_a), (sin_b, cos_b)) = (x[0].sin_cos(), x[1].sin_cos());
+            ([sin_a, sin_b], [cos_a, cos_b])
+        }
+        #[inline(always)]
+        fn abs(self) -> Self {
+            Self([f64x2_abs(self.0[0]), f64x2_abs(self.0[1])])
+        }
+        #[inline(always)]
+        fn max_abs(self) -> f64 {
+            F64x2(self.0[0]).max_abs().max(F64x2(self.0[1]).max_abs())
+        }
+        #[inline(always)]
+        fn all_finite(self) -> bool {
+            F64x2(self.0[0]).all_finite() && F64x2(self.0[1]).all_finite()
+        }
+        #[inline(always)]
+        fn load(values: &[f64]) -> Self {
+            Self([f64x2(values[0], values[1]), f64x2(values[2], values[3])])
+        }
+        #[inline(always)]
+        fn store(self, out: &mut [f64]) {
+            out[..4].copy_from_slice(&self.to_array());
+        }
+        #[inline(always)]
+        fn lt(self, other: Self) -> [Mask2; 2] {
+            [
+                F64x2(self.0[0]).lt(F64x2(other.0[0])),
+                F64x2(self.0[1]).lt(F64x2(other.0[1])),
+            ]
+        }
+        #[inline(always)]
+        fn select(mask: [Mask2; 2], a: Self, b: Self) -> Self {
+            Self([
+                F64x2::select(mask[0], F64x2(a.0[0]), F64x2(b.0[0])).0,
+                F64x2::select(mask[1], F64x2(a.0[1]), F64x2(b.0[1])).0,
+            ])
         }
     }
 }

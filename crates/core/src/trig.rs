@@ -78,6 +78,81 @@ pub fn sin_cos_lanes<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
     (sin, cos)
 }
 
+/// [`sin_cos_lanes`] on `N` `simd128` registers of two lanes each, every step taken for all
+/// registers before the next, so their chains interleave (V8 schedules little). The same
+/// operations in the same order as the scalar kernel, so each lane is bit for bit what it
+/// gives (wasm has no fused multiply-add to round differently). `None` when a lane is beyond
+/// the reduction (huge or non-finite): the caller then takes the scalar path and its libm
+/// fallback.
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+#[inline(always)]
+#[allow(clippy::type_complexity)]
+pub fn sin_cos_f64x2<const N: usize>(
+    x: [core::arch::wasm32::v128; N],
+) -> Option<([core::arch::wasm32::v128; N], [core::arch::wasm32::v128; N])> {
+    use core::arch::wasm32::{
+        f64x2_abs, f64x2_add as add, f64x2_le, f64x2_mul as mul, f64x2_splat as splat,
+        f64x2_sub as sub, i64x2_add, i64x2_all_true, i64x2_neg, i64x2_shl, i64x2_splat, v128,
+        v128_and, v128_bitselect, v128_xor,
+    };
+    #[inline(always)]
+    fn each<const N: usize>(f: impl Fn(usize) -> v128) -> [v128; N] {
+        std::array::from_fn(f)
+    }
+    let limit = splat(REDUCTION_LIMIT);
+    if !x
+        .iter()
+        .all(|&v| i64x2_all_true(f64x2_le(f64x2_abs(v), limit)))
+    {
+        return None;
+    }
+    let shifted: [v128; N] = each(|i| add(mul(x[i], splat(INV_PIO2)), splat(ROUND_MAGIC)));
+    let n: [v128; N] = each(|i| sub(shifted[i], splat(ROUND_MAGIC)));
+    let r: [v128; N] = each(|i| {
+        sub(
+            sub(x[i], mul(n[i], splat(PIO2_1))),
+            add(mul(n[i], splat(PIO2_2)), mul(n[i], splat(PIO2_3))),
+        )
+    });
+    let z: [v128; N] = each(|i| mul(r[i], r[i]));
+    let z2: [v128; N] = each(|i| mul(z[i], z[i]));
+    let z4: [v128; N] = each(|i| mul(z2[i], z2[i]));
+    let linear = |i: usize, c0: f64, c1: f64| add(splat(c0), mul(z[i], splat(c1)));
+    let sin_poly: [v128; N] = each(|i| {
+        add(
+            add(linear(i, S1, S2), mul(z2[i], linear(i, S3, S4))),
+            mul(z4[i], linear(i, S5, S6)),
+        )
+    });
+    let sin_r: [v128; N] = each(|i| add(r[i], mul(mul(z[i], r[i]), sin_poly[i])));
+    let tail: [v128; N] = each(|i| {
+        add(
+            mul(z[i], add(linear(i, C1, C2), mul(z2[i], splat(C3)))),
+            mul(z4[i], add(linear(i, C4, C5), mul(z2[i], splat(C6)))),
+        )
+    });
+    let half_z: [v128; N] = each(|i| mul(splat(0.5), z[i]));
+    let one_minus: [v128; N] = each(|i| sub(splat(1.0), half_z[i]));
+    let cos_r: [v128; N] = each(|i| {
+        let small = sub(sub(splat(1.0), one_minus[i]), half_z[i]);
+        add(one_minus[i], add(small, mul(z[i], tail[i])))
+    });
+    // The low mantissa bits of `shifted` hold n mod 4, as in the scalar kernel.
+    let two = i64x2_splat(2);
+    let sin = each(|i| {
+        let swap = i64x2_neg(v128_and(shifted[i], i64x2_splat(1)));
+        let sin_q = v128_bitselect(cos_r[i], sin_r[i], swap);
+        v128_xor(sin_q, i64x2_shl(v128_and(shifted[i], two), 62))
+    });
+    let cos = each(|i| {
+        let swap = i64x2_neg(v128_and(shifted[i], i64x2_splat(1)));
+        let cos_q = v128_bitselect(sin_r[i], cos_r[i], swap);
+        let quadrant_1 = i64x2_add(shifted[i], i64x2_splat(1));
+        v128_xor(cos_q, i64x2_shl(v128_and(quadrant_1, two), 62))
+    });
+    Some((sin, cos))
+}
+
 #[cfg(test)]
 mod tests {
     use super::sin_cos;

@@ -47,12 +47,12 @@ use glam::DVec2;
 use std::f64::consts::{PI, TAU};
 use thiserror::Error;
 
-/// The lane type [`Ensemble::step`] uses: two `simd128` lanes on wasm with that feature, four
-/// auto-vectorised lanes otherwise.
+/// The lane type [`Ensemble::step`] uses: four lanes in two `simd128` registers on wasm with
+/// that feature, four auto-vectorised lanes otherwise.
 #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
-pub type NativeLanes = crate::lanes::F64x2;
-/// The lane type [`Ensemble::step`] uses: two `simd128` lanes on wasm with that feature, four
-/// auto-vectorised lanes otherwise.
+pub type NativeLanes = crate::lanes::F64x2x2;
+/// The lane type [`Ensemble::step`] uses: four lanes in two `simd128` registers on wasm with
+/// that feature, four auto-vectorised lanes otherwise.
 #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
 pub type NativeLanes = crate::lanes::F64x4;
 
