@@ -299,46 +299,43 @@ function lazyModes<T>(
   canvasModes.expect(names);
   let starting: Promise<void> | null = null;
   return () =>
-    (starting ??= load()
-      .then(
-        (start) => {
-          const started = optional.start(part, start);
-          if (started === null) return;
-          for (const mode of arrived(started)) {
-            canvasModes.add(guardedMode(mode, (work) => optional.run(part, work), liveMode));
-          }
-        },
-        (error: unknown) => optional.fail(part, error),
-      )
+    (starting ??= startLazily(optional, part, load)
+      .then((started) => {
+        if (started === null) return;
+        for (const mode of arrived(started)) {
+          canvasModes.add(guardedMode(mode, (work) => optional.run(part, work), liveMode));
+        }
+      })
       .finally(() => {
         for (const name of names) if (canvasModes.get(name) === undefined) canvasModes.remove(name, session);
       }));
 }
 
-/** Starts optional part `name` from a chunk of its own; a chunk that cannot be fetched fails the part. */
-function startLazily(optional: OptionalParts, name: PartName, load: () => Promise<() => void>): Promise<void> {
+/**
+ * Starts optional part `name` from a chunk of its own, which is not fetched once the part has
+ * failed; a chunk that cannot be fetched fails the part. The started part, or null.
+ */
+function startLazily<T>(optional: OptionalParts, name: PartName, load: () => Promise<() => T>): Promise<T | null> {
+  if (optional.hasFailed(name)) return Promise.resolve(null);
   return load().then(
-    (start) => {
-      optional.start(name, start);
+    (start) => optional.start(name, start),
+    (error: unknown) => {
+      optional.fail(name, error);
+      return null;
     },
-    (error: unknown) => optional.fail(name, error),
   );
 }
 
 /** Loads the plots (their chunk holds uPlot) and hands them to the loop. */
 function startPlots(loop: FrameLoop, optional: OptionalParts): Promise<void> {
-  if (optional.hasFailed('plots')) return Promise.resolve();
-  return import('./ui/plots').then(
-    ({ Plots }) => {
+  return startLazily(optional, 'plots', () =>
+    import('./ui/plots').then(({ Plots }) => () => {
       const paramsSection = document.getElementById('params-title')?.parentElement ?? null;
-      const plots = optional.start(
-        'plots',
-        () => new Plots(paramsSection?.parentElement ?? byId('panel', HTMLElement), paramsSection),
-      );
-      if (plots !== null) loop.attachPlots(plots);
-    },
-    (error: unknown) => optional.fail('plots', error),
-  );
+      return new Plots(paramsSection?.parentElement ?? byId('panel', HTMLElement), paramsSection);
+    }),
+  ).then((plots) => {
+    if (plots !== null) loop.attachPlots(plots);
+  });
 }
 
 /** What a part that failed showed is hidden or disabled, so no control does nothing. */

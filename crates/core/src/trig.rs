@@ -138,15 +138,15 @@ pub fn sin_cos_f64x2<const N: usize>(
         add(one_minus[i], add(small, mul(z[i], tail[i])))
     });
     // The low mantissa bits of `shifted` hold n mod 4, as in the scalar kernel.
+    // Odd quadrants swap sin and cos; quadrants 2, 3 negate sin; 1, 2 negate cos.
+    let swap: [v128; N] = each(|i| i64x2_neg(v128_and(shifted[i], i64x2_splat(1))));
     let two = i64x2_splat(2);
     let sin = each(|i| {
-        let swap = i64x2_neg(v128_and(shifted[i], i64x2_splat(1)));
-        let sin_q = v128_bitselect(cos_r[i], sin_r[i], swap);
+        let sin_q = v128_bitselect(cos_r[i], sin_r[i], swap[i]);
         v128_xor(sin_q, i64x2_shl(v128_and(shifted[i], two), 62))
     });
     let cos = each(|i| {
-        let swap = i64x2_neg(v128_and(shifted[i], i64x2_splat(1)));
-        let cos_q = v128_bitselect(sin_r[i], cos_r[i], swap);
+        let cos_q = v128_bitselect(sin_r[i], cos_r[i], swap[i]);
         let quadrant_1 = i64x2_add(shifted[i], i64x2_splat(1));
         v128_xor(cos_q, i64x2_shl(v128_and(quadrant_1, two), 62))
     });
