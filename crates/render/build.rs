@@ -86,7 +86,25 @@ fn viridis(x: f32) -> vec3<f32> {{
     }}
     return clamp(c, vec3<f32>(0.0), vec3<f32>(1.0));
 }}
-"
+
+// twolinks_colour::flip_time_fraction: where a flip time sits on viridis, by its logarithm.
+const FLIP_TIME_DECADES: f32 = {FLIP_TIME_DECADES:?};
+const LN_10: f32 = {ln_10:?};
+fn flip_time_fraction(t_secs: f32, t_max_secs: f32) -> f32 {{
+    return clamp(1.0 + log(t_secs / t_max_secs) / (FLIP_TIME_DECADES * LN_10), 0.0, 1.0);
+}}
+
+// Not flipped yet (grey) and never (black, the energy bound).
+const NOT_YET_SRGB = vec3<f32>({n0:?}, {n1:?}, {n2:?});
+const NEVER_SRGB = vec3<f32>({v0:?}, {v1:?}, {v2:?});
+",
+        ln_10 = std::f32::consts::LN_10,
+        n0 = NOT_YET_SRGB[0],
+        n1 = NOT_YET_SRGB[1],
+        n2 = NOT_YET_SRGB[2],
+        v0 = NEVER_SRGB[0],
+        v1 = NEVER_SRGB[1],
+        v2 = NEVER_SRGB[2],
     );
     std::fs::write(
         out_dir.join("rainbow.wgsl"),

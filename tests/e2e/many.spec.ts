@@ -1,32 +1,24 @@
 // The many-pendulum modes as a user meets them: the chaos map fills and agrees with
-// `twolinks map`, a click opens a pixel's start live, tilt reshapes the map; the butterfly's
+// `twolinks map`, a click opens a pixel's start live, a pure turn of gravity is a symmetry of
+// it (map-gravity.spec.ts: the map in the hand); the butterfly's
 // copies spread from ε; hostile links and controls are refused by name. On the webgpu project
 // the map runs on the GPU, on webgl2 in the worker on the CPU (wasm SIMD in Chromium).
-import { execFileSync } from 'node:child_process';
-import { mkdtempSync, readFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
 import type { Page } from '@playwright/test';
-import { expect, poll, test, SEED } from './fixtures';
-
-const CLI = join(process.cwd(), 'target', 'release', 'twolinks');
+import { expect, poll, test, RUST, SEED } from './fixtures';
+import { cliFlips, mapNow, mapPixel, waitMapTime } from './map-helpers';
 
 /** A small map keeps SwiftShader and the CPU path quick. */
 const SIZE = 32;
 
-interface MapNow {
-  width: number;
-  height: number;
-  t: number;
-  flippedFraction: number;
-}
+/** The seed's down, atan2(g_y, g_x): the map's angles are measured from it. */
+const SEED_DOWN = Math.atan2(RUST.seedParams.g_y, RUST.seedParams.g_x);
 
-function mapNow(page: Page): Promise<MapNow | null> {
-  return page.evaluate(() => window.twolinks.map());
-}
-
-function mapPixel(page: Page, i: number, j: number): Promise<{ thetaA0: number; thetaB0: number; flipTimeSecs: number | null }> {
-  return page.evaluate(([i, j]) => window.twolinks.mapPixel(i, j), [i, j] as const);
+/** The map's pixels on the page, CSS px from the viewport's top-left. */
+async function mapSquareOnPage(page: Page): Promise<{ left: number; top: number; side: number }> {
+  const box = await page.locator('#canvas').boundingBox();
+  const map = await mapNow(page);
+  if (box === null || map === null) throw new Error('no map on the canvas');
+  return { left: box.x + map.square.leftCss, top: box.y + map.square.topCss, side: map.square.sideCss };
 }
 
 interface MapWindowSeen {
@@ -36,7 +28,7 @@ interface MapWindowSeen {
 }
 
 /**
- * The map's window (its low edges and cell, rad), read from its corner pixels; while a new map
+ * The map's window (its low edges from down and cell, rad), read from its corner pixels; while a new map
  * is starting (a zoom or pan settles 0.2 s, then starts one), read once it runs.
  */
 async function mapWindow(page: Page): Promise<MapWindowSeen> {
@@ -45,36 +37,12 @@ async function mapWindow(page: Page): Promise<MapWindowSeen> {
     try {
       const [first, next] = await Promise.all([mapPixel(page, 0, 0), mapPixel(page, 1, 0)]);
       const cell = next.thetaA0 - first.thetaA0;
-      return { aMin: first.thetaA0 - cell / 2, bMin: first.thetaB0 - cell / 2, cell };
+      return { aMin: first.thetaA0 - cell / 2 - SEED_DOWN, bMin: first.thetaB0 - cell / 2 - SEED_DOWN, cell };
     } catch (error) {
       if (!String(error).includes('the map is not running') || Date.now() > deadline) throw error;
       await page.waitForTimeout(50);
     }
   }
-}
-
-/** Waits until the map has run `secs` of map time. */
-async function waitMapTime(page: Page, secs: number): Promise<MapNow> {
-  await poll(async () => (await mapNow(page))?.t ?? -1, { timeout: 45_000, message: `map time → ${secs} s` }).toBeGreaterThanOrEqual(secs);
-  const now = await mapNow(page);
-  if (now === null) throw new Error('the map stopped');
-  return now;
-}
-
-/** `twolinks map`'s first flip per pixel, s (null: none within T), keyed "i,j". */
-function cliFlips(size: number, durationSecs: number, gravity?: string): Map<string, number | null> {
-  const out = join(mkdtempSync(join(tmpdir(), 'twolinks-map-')), 'map.csv');
-  const args = ['map', '--size', String(size), '--duration', String(durationSecs), '--format', 'csv', '--out', out];
-  if (gravity !== undefined) args.push('--gravity', gravity);
-  execFileSync(CLI, args);
-  const [header, ...rows] = readFileSync(out, 'utf8').trim().split('\n');
-  expect(header).toBe('i,j,theta_a0,theta_b0,flip_time');
-  return new Map(
-    rows.map((row) => {
-      const [i, j, , , flip] = row.split(',');
-      return [`${i},${j}`, flip === '' || flip === undefined ? null : Number(flip)];
-    }),
-  );
 }
 
 test.describe('the chaos map', () => {
@@ -105,8 +73,9 @@ test.describe('the chaos map', () => {
     for (const [key, cliSecs] of sample) {
       const [i = 0, j = 0] = key.split(',').map(Number);
       const pixel = await mapPixel(page, i, j);
-      expect(pixel.thetaA0).toBeCloseTo(-Math.PI + ((i + 0.5) * 2 * Math.PI) / SIZE, 12);
-      expect(pixel.thetaB0).toBeCloseTo(-Math.PI + ((j + 0.5) * 2 * Math.PI) / SIZE, 12);
+      // Angles from down: the seed's down is −π/2, and the rest pose is the middle.
+      expect(pixel.thetaA0).toBeCloseTo(SEED_DOWN - Math.PI + ((i + 0.5) * 2 * Math.PI) / SIZE, 12);
+      expect(pixel.thetaB0).toBeCloseTo(SEED_DOWN - Math.PI + ((j + 0.5) * 2 * Math.PI) / SIZE, 12);
       expect(pixel.flipTimeSecs, `pixel (${i}, ${j}): twolinks map says ${cliSecs} s`).not.toBeNull();
       expect(Math.abs((pixel.flipTimeSecs ?? Infinity) - cliSecs), `pixel (${i}, ${j})`).toBeLessThan(0.01);
     }
@@ -122,14 +91,8 @@ test.describe('the chaos map', () => {
   test('a click on a pixel opens its start in the live view, and the link carries it', async ({ open, page }) => {
     await open({ path: `/#mode=map&map_size=${SIZE}` });
     await waitMapTime(page, 0.1);
-    const square = await page.evaluate(() => {
-      const canvas = document.getElementById('canvas')?.getBoundingClientRect();
-      return { left: canvas?.left ?? 0, top: canvas?.top ?? 0, width: canvas?.width ?? 0, height: canvas?.height ?? 0 };
-    });
-    // The map is the largest square centred in the canvas; pick cell (i, j) = (5, 20).
-    const side = Math.min(square.width, square.height);
-    const left = square.left + (square.width - side) / 2;
-    const top = square.top + (square.height - side) / 2;
+    // Where the map's pixels are (its legend sits beside them); pick cell (i, j) = (5, 20).
+    const { left, top, side } = await mapSquareOnPage(page);
     const [i, j] = [5, 20];
     const x = left + ((i + 0.5) / SIZE) * side;
     const y = top + (1 - (j + 0.5) / SIZE) * side;
@@ -145,8 +108,8 @@ test.describe('the chaos map', () => {
     expect(hash.get('omega_a')).toBe('0');
   });
 
-  test('tilt reshapes the map: a quarter turn of gravity moves every start a quarter turn', async ({ open, page }) => {
-    // Six dozen GPU read-backs behind queued compute on SwiftShader.
+  test('a pure turn of gravity is a symmetry: restarted under a quarter turn, each pixel flips as before', async ({ open, page }) => {
+    // Four dozen GPU read-backs behind queued compute on SwiftShader.
     test.setTimeout(120_000);
     const app = await open({ path: `/#mode=map&map_size=${SIZE}` });
     const durationSecs = 0.8;
@@ -154,33 +117,36 @@ test.describe('the chaos map', () => {
     const cells: [number, number][] = [];
     // Each pixel is a GPU read-back on the webgpu project: a few dozen keep the test short.
     for (let k = 0; k < 24; k += 1) cells.push([(7 * k) % SIZE, (11 * k + 3) % SIZE]);
-    const before = new Map<string, number | null>();
-    for (const [i, j] of cells) before.set(`${i},${j}`, (await mapPixel(page, i, j)).flipTimeSecs);
+    const before = new Map<string, { start: number; flip: number | null }>();
+    for (const [i, j] of cells) {
+      const pixel = await mapPixel(page, i, j);
+      before.set(`${i},${j}`, { start: pixel.thetaA0, flip: pixel.flipTimeSecs });
+    }
 
-    // Right edge down: gravity turns from −y to +x, a quarter turn counter-clockwise.
+    // Right edge down: gravity turns from −y to +x, a quarter turn counter-clockwise; every
+    // pixel's pendulum feels it (the map goes on), and "Restart map" starts every pixel at
+    // rest from the new down.
     await app.motion(-9.81, 0, 0);
-    await app.expectGravity({ x: SEED.gMag, y: 0 }, 0.01);
-    // The map starts over under the new gravity once it has settled.
+    await app.expectGravity({ x: SEED.gMag, y: 0 }, 1e-6);
+    await page.locator('#btn-map-restart').click();
     await poll(async () => (await mapNow(page))?.t ?? Infinity, { timeout: 20_000 }).toBeLessThan(durationSecs / 2);
     await waitMapTime(page, durationSecs);
 
-    // Under gravity along +x, the start θ is the old start θ − π/2: a quarter of the map's cells.
+    // Angles from down: the same pixel is the same start turned a quarter, and flips alike.
     let compared = 0;
-    let changed = 0;
     for (const [i, j] of cells) {
-      const now = (await mapPixel(page, (i + SIZE / 4) % SIZE, (j + SIZE / 4) % SIZE)).flipTimeSecs;
-      const then = before.get(`${i},${j}`) ?? null;
-      const sameCell = (await mapPixel(page, i, j)).flipTimeSecs;
-      if (then !== sameCell) changed += 1;
+      const now = await mapPixel(page, i, j);
+      const then = before.get(`${i},${j}`);
+      if (then === undefined) throw new Error('no pixel');
+      expect(now.thetaA0 - then.start, `pixel (${i}, ${j}) starts a quarter turn on`).toBeCloseTo(Math.PI / 2, 9);
       // Early flips only: later ones depend on f32 rounding in chaotic starts.
-      if (then !== null && then < durationSecs - 0.1) {
+      if (then.flip !== null && then.flip < durationSecs - 0.1) {
         compared += 1;
-        expect(now, `cell (${i}, ${j}) flipped at ${then} s before the turn`).not.toBeNull();
-        expect(Math.abs((now ?? Infinity) - then), `cell (${i}, ${j})`).toBeLessThan(0.01);
+        expect(now.flipTimeSecs, `pixel (${i}, ${j}) flipped at ${then.flip} s before the turn`).not.toBeNull();
+        expect(Math.abs((now.flipTimeSecs ?? Infinity) - then.flip), `pixel (${i}, ${j})`).toBeLessThan(0.01);
       }
     }
     expect(compared, 'early flips compared').toBeGreaterThan(3);
-    expect(changed, 'cells whose own flip time changed').toBeGreaterThan(6);
   });
 
   test('a GPU that refuses the map hands it to the CPU, with a notice', async ({ page, open, expectedBackend }) => {
@@ -203,11 +169,9 @@ test.describe('the chaos map', () => {
   }) => {
     await open({ path: `/#mode=map&map_size=${SIZE}` });
     await waitMapTime(page, 0.1);
-    // The map's square: the canvas's largest centred square (MapPlacement::centred).
-    const box = await page.locator('#canvas').boundingBox();
-    if (box === null) throw new Error('no canvas');
-    const side = Math.min(box.width, box.height);
-    const square = { left: box.x + (box.width - side) / 2, top: box.y + (box.height - side) / 2, side };
+    // The map's square, beside its legend.
+    const square = await mapSquareOnPage(page);
+    const side = square.side;
     const at = (u: number, v: number): { x: number; y: number } => ({ x: square.left + u * side, y: square.top + (1 - v) * side });
     const windowOf = (): Promise<MapWindowSeen> => mapWindow(page);
     const full = await windowOf();
@@ -246,7 +210,8 @@ test.describe('the chaos map', () => {
     const deep = await poll(async () => (await windowOf().catch(() => zoomed)).cell, { message: 'the deep map' });
     await deep.toBeLessThan(1e-5);
     const deepest = await windowOf();
-    const largest = Math.max(Math.abs(deepest.aMin), Math.abs(deepest.bMin)) + SIZE * deepest.cell;
+    // The GPU integrates the absolute angles, down + φ.
+    const largest = Math.max(Math.abs(deepest.aMin + SEED_DOWN), Math.abs(deepest.bMin + SEED_DOWN)) + SIZE * deepest.cell;
     const limit = 4 * largest * 2 ** -23;
     expect(deepest.cell, 'no deeper than f32 resolves').toBeGreaterThanOrEqual(limit * 0.999);
     expect(deepest.cell, 'the next notch (1.25⁵) would have gone past it').toBeLessThan(1.25 ** 5 * limit);
@@ -315,10 +280,9 @@ test.describe('the chaos map on a phone', () => {
     await open({ path: `/#mode=map&map_size=${SIZE}` });
     await waitMapTime(page, 0.1);
     const full = await mapWindow(page);
-    const box = await page.locator('#canvas').boundingBox();
-    if (box === null) throw new Error('no canvas');
-    const side = Math.min(box.width, box.height);
-    const centre = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+    const square = await mapSquareOnPage(page);
+    const side = square.side;
+    const centre = { x: square.left + side / 2, y: square.top + side / 2 };
     // Fingers 20 px either side of the square's centre, spread to 40 px: a zoom of about 2.
     const cdp = await page.context().newCDPSession(page);
     const fingers = (spreadPx: number) => [

@@ -29,7 +29,16 @@ export interface TwoLinksTestApi {
   points(): ScreenPoints;
   readonly frames: number;
   trajectory(): number[][];
-  map(): { width: number; height: number; t: number; flippedFraction: number } | null;
+  map(): {
+    width: number;
+    height: number;
+    t: number;
+    flippedFraction: number;
+    frame: 'down';
+    gravityMode: 'follow' | 'hold';
+    level: number;
+    square: { leftCss: number; topCss: number; sideCss: number };
+  } | null;
   mapPixel(i: number, j: number): Promise<{ thetaA0: number; thetaB0: number; flipTimeSecs: number | null }>;
   ensemble(): { count: number; engine: 'gpu' | 'cpu-simd' | 'cpu'; spreadRad: number | null } | null;
 }

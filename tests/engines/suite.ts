@@ -316,12 +316,85 @@ export function engineSuite(engine: Engine): void {
         timeoutMs: 90_000,
       });
       assert.ok((later?.flippedFraction ?? 1) < 1, `not every start flips (${later?.flippedFraction})`);
-      // Column 2, row 16 starts where twolinks map's grid says.
+      // Column 2, row 16 starts where twolinks map's grid says: angles from the seed's down, −π/2.
       const pixel = await app.browser.execute((n: number) => window.twolinks?.mapPixel(2, n / 2) ?? null, size);
-      assert.ok(pixel !== null && Math.abs(pixel.thetaA0 - (-Math.PI + (2.5 * 2 * Math.PI) / size)) < 1e-12, `pixel start ${JSON.stringify(pixel)}`);
+      const seedDown = -Math.PI / 2;
+      assert.ok(
+        pixel !== null && Math.abs(pixel.thetaA0 - (seedDown - Math.PI + (2.5 * 2 * Math.PI) / size)) < 1e-12,
+        `pixel start ${JSON.stringify(pixel)}`,
+      );
       const { stats } = await app.canvasStats();
       assert.ok(stats.distinctColours > 20, `the map is drawn in viridis, not blank: ${JSON.stringify(stats)}`);
       note(`${ensemble?.engine}; ${await app.text('map-readout')}; pixel (2, 16) flipped at ${pixel?.flipTimeSecs} s`);
+    });
+
+    test("the chaos map grows on under a hand-held phone's wobble (where there is a motion sensor API)", async (app, note) => {
+      const size = 32;
+      await app.open(`/#mode=map&map_size=${size}`);
+      const hasMotion = await app.browser.execute(() => typeof DeviceMotionEvent !== 'undefined');
+      if (!hasMotion) {
+        note('no DeviceMotionEvent here: no tilt, so no wobble to follow (the mouse steers)');
+        return;
+      }
+      const map = () => app.browser.execute(() => window.twolinks?.map() ?? null);
+      await poll(map, (m) => m !== null && m.t >= 0.2, { message: 'the map starts', timeoutMs: 90_000 });
+      // Upright, rolled ±1.5°, |g| ±1 %: retargeted every 100 ms, sent every 16 ms.
+      const seen: number[] = [];
+      const startMs = Date.now();
+      for (let k = 0; Date.now() - startMs < 8_000; k += 1) {
+        const roll = ((1.5 * Math.sin(k * 0.7)) * Math.PI) / 180;
+        const g = 9.81 * (1 + 0.01 * Math.sin(k * 0.37));
+        await sensor(app, { x: g * Math.sin(roll), y: g * Math.cos(roll), z: 0 });
+        const now = await map();
+        if (now !== null) seen.push(now.t);
+        await new Promise((resolve) => setTimeout(resolve, 100));
+      }
+      await sensor(app, null);
+      assert.equal(await app.text('gravity-source'), 'tilt', 'the wobble steered gravity');
+      for (let k = 1; k < seen.length; k += 1) {
+        assert.ok((seen[k] ?? 0) >= (seen[k - 1] ?? 0), `map time went back at sample ${k}: ${seen[k - 1]} → ${seen[k]} (a restart)`);
+      }
+      const grown = (seen[seen.length - 1] ?? 0) - (seen[0] ?? 0);
+      assert.ok(grown > 1.5, `map time grew ${grown.toFixed(2)} s over 8 s of wobble`);
+      const last = await map();
+      assert.equal(last?.gravityMode, 'follow');
+      note(`map time grew ${grown.toFixed(2)} s over 8 s of wobble; ${await app.text('map-readout')}`);
+    });
+
+    test("the chaos map's legend: axes and a colour bar beside the map's pixels", async (app, note) => {
+      await app.open('/#mode=map&map_size=32');
+      const map = () => app.browser.execute(() => window.twolinks?.map() ?? null);
+      const running = await poll(map, (m) => m !== null && m.t >= 0.5, { message: 'the map runs', timeoutMs: 90_000 });
+      // The legend's overlay: ink left of and under the square (the axes) and in the strip (the bar).
+      const ink = await app.browser.execute((square: { leftCss: number; topCss: number; sideCss: number }) => {
+        const legend = document.getElementById('map-legend');
+        if (!(legend instanceof HTMLCanvasElement) || legend.hidden) return null;
+        const g = legend.getContext('2d');
+        if (g === null) return null;
+        const scale = legend.width / legend.getBoundingClientRect().width;
+        const count = (x: number, y: number, w: number, h: number): number => {
+          const data = g.getImageData(Math.round(x * scale), Math.round(y * scale), Math.max(1, Math.round(w * scale)), Math.max(1, Math.round(h * scale))).data;
+          let n = 0;
+          for (let k = 3; k < data.length; k += 4) if ((data[k] ?? 0) > 100) n += 1;
+          return n;
+        };
+        const { leftCss: x, topCss: y, sideCss: side } = square;
+        return {
+          leftAxis: count(x - 40, y, 38, side),
+          bottomAxis: count(x, y + side + 2, side, 30),
+          insideMap: count(x + 2, y + 2, side - 4, side - 4),
+          wholeLegend: count(0, 0, legend.getBoundingClientRect().width, legend.getBoundingClientRect().height),
+        };
+      }, running?.square ?? { leftCss: 0, topCss: 0, sideCss: 0 });
+      assert.ok(ink !== null, 'the legend is shown with the map');
+      assert.ok(ink.leftAxis > 30, `θb ticks and labels left of the map (${ink.leftAxis} px of ink)`);
+      assert.ok(ink.bottomAxis > 30, `θa ticks and labels under the map (${ink.bottomAxis} px of ink)`);
+      assert.equal(ink.insideMap, 0, "nothing drawn over the map's pixels");
+      assert.ok(ink.wholeLegend > ink.leftAxis + ink.bottomAxis + 200, `a colour bar too (${ink.wholeLegend} px in all)`);
+      const { stats, png } = await app.canvasStats();
+      saveArtifact(`${engine.name}-map-legend.png`, png);
+      assert.ok(stats.distinctColours > 20, `the map is drawn, not one colour: ${JSON.stringify(stats)}`);
+      note(`legend ink: ${JSON.stringify(ink)}`);
     });
 
     test('a screenshot shows the starry sky, the links and a rainbow trace', async (app, note) => {

@@ -2,6 +2,7 @@
 import type { ModeName } from './modes/mode';
 import type { Settings } from './settings/schema';
 import type { MapColouring } from './wasm/renderer';
+import type { MapGravityMode } from './wasm/map-grid';
 
 export type Command =
   | { readonly kind: 'togglePause' }
@@ -37,6 +38,10 @@ export type Command =
   | { readonly kind: 'mapSize'; readonly size: number }
   | { readonly kind: 'mapColouring'; readonly colouring: MapColouring }
   | { readonly kind: 'mapRestart' }
+  /** Save the map as shown: a PNG with its legend, or its flip times as CSV. */
+  | { readonly kind: 'mapExport'; readonly format: 'png' | 'csv' }
+  /** Whether the map's gravity follows the tilt or is held. */
+  | { readonly kind: 'mapGravity'; readonly mode: MapGravityMode }
   | { readonly kind: 'mapZoomOut' };
 
 export class CommandQueue {

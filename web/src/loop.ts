@@ -262,6 +262,12 @@ export class FrameLoop {
       case 'mapRestart':
         this.map?.restart();
         break;
+      case 'mapExport':
+        this.map?.export(command.format);
+        break;
+      case 'mapGravity':
+        session.mapGravity = command.mode;
+        break;
       case 'mapZoomOut':
         this.map?.zoomOut();
         break;

@@ -5,6 +5,7 @@ import type { ModeName } from './modes/mode';
 import type { Preset } from './presets';
 import { seedSettings, settingsFromPreset, type Settings } from './settings/schema';
 import type { LinkParams, StartState } from './wasm/constants';
+import type { MapGravityMode, MapWindowView } from './wasm/map-grid';
 import { Pendulum } from './wasm/pendulum';
 
 export type GravitySource = 'tilt' | 'pointer' | 'fixed';
@@ -34,6 +35,10 @@ export class Session {
   iconRunSecs: number;
   /** The chaos map's cells a side; null for the engine's default. */
   mapSize: number | null = null;
+  /** Whether the chaos map's gravity follows the tilt or is held. */
+  mapGravity: MapGravityMode = 'follow';
+  /** The chaos map's window (centre and width from down, rad); null: all of it. */
+  mapWindow: MapWindowView | null = null;
   /** The butterfly's copies and their spread ε, rad, as the worker last accepted them. */
   butterflyCopies: number;
   butterflyEpsilonRad: number;
@@ -72,6 +77,8 @@ export class Session {
     this.mode = settings.mode;
     this.iconRunSecs = settings.iconRunSecs;
     this.mapSize = settings.mapSize;
+    this.mapGravity = settings.mapGravity;
+    this.mapWindow = settings.mapWindow;
     this.butterflyCopies = settings.butterflyCopies;
     this.butterflyEpsilonRad = settings.butterflyEpsilonRad;
   }
@@ -103,6 +110,8 @@ export class Session {
       mode: this.mode,
       iconRunSecs: this.iconRunSecs,
       mapSize: this.mapSize,
+      mapGravity: this.mapGravity,
+      mapWindow: this.mapWindow,
       butterflyCopies: this.butterflyCopies,
       butterflyEpsilonRad: this.butterflyEpsilonRad,
     };

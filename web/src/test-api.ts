@@ -18,6 +18,16 @@ export interface MapNow {
   readonly height: number;
   readonly t: number;
   readonly flippedFraction: number;
+  /** The start angles are measured from the down of the gravity the map started under. */
+  readonly frame: 'down';
+  /** Whether the running map's gravity follows the tilt now, or is held. */
+  readonly gravityMode: 'follow' | 'hold';
+  /** Cells a side of the picture shown now. */
+  readonly level: number;
+  /** The window of start angles from down: centre (φa, φb) and width, rad. */
+  readonly window: { readonly centreA: number; readonly centreB: number; readonly widthRad: number };
+  /** The map's pixels on the canvas, CSS px from the canvas's top-left. */
+  readonly square: { readonly leftCss: number; readonly topCss: number; readonly sideCss: number };
 }
 
 /** The many pendulums of the mode showing: how many, who computes them, the butterfly's spread (rad). */
@@ -172,7 +182,8 @@ export function installTestApi(): TestApiHandle {
       const { session, map } = running();
       const report = session.mode === 'map' ? (map?.report() ?? null) : null;
       if (report === null) return null;
-      return { width: report.width, height: report.height, t: report.t, flippedFraction: report.flippedFraction };
+      const { width, height, t, flippedFraction, frame, gravityMode, level, window, square } = report;
+      return { width, height, t, flippedFraction, frame, gravityMode, level, window, square };
     },
     mapPixel(i: number, j: number): Promise<MapPixelReport> {
       const { session, map } = running();

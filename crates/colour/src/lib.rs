@@ -47,15 +47,59 @@ pub fn to_srgb8(rgb: [f32; 3]) -> [u8; 3] {
     rgb.map(|c| (c.clamp(0.0, 1.0) * 255.0).round() as u8)
 }
 
-/// A flip-time pixel: viridis over `[0, t_max_secs]` (later flips saturate at yellow), black
-/// where there is no flip.
-pub fn flip_time_srgb8(flip_secs: Option<f64>, t_max_secs: f64) -> [u8; 3] {
-    match flip_secs {
-        // A fraction in 0..=1 loses nothing visible in f32.
-        #[allow(clippy::cast_possible_truncation)]
-        Some(t) => to_srgb8(viridis((t / t_max_secs) as f32)),
-        None => [0, 0, 0],
+/// What a chaos-map pixel knows of its first flip.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum FlipState {
+    /// A link flipped at this time, s.
+    At(f64),
+    /// No flip yet (it may come later).
+    NotYet,
+    /// None ever: the energy bound proves that no link can reach its top.
+    Never,
+}
+
+/// The lowest flip time the colouring tells apart, s: `t_max_secs / 10^FLIP_TIME_DECADES`.
+pub fn flip_time_min_secs(t_max_secs: f64) -> f64 {
+    t_max_secs / 10_f64.powf(f64::from(FLIP_TIME_DECADES))
+}
+
+/// Where flip time `t_secs` sits on the colour map, 0..=1: `1 + log10(t / T) / DECADES`,
+/// clamped (the shaders' `flip_time_fraction`, the same f32 operations).
+pub fn flip_time_fraction(t_secs: f64, t_max_secs: f64) -> f32 {
+    // A ratio of times loses nothing visible in f32, and the shaders compute in f32.
+    #[allow(clippy::cast_possible_truncation)]
+    let ratio = (t_secs / t_max_secs) as f32;
+    (1.0 + ratio.ln() / (FLIP_TIME_DECADES * std::f32::consts::LN_10)).clamp(0.0, 1.0)
+}
+
+/// A flip-time pixel: viridis on the log scale of [`flip_time_fraction`] (later flips saturate
+/// at yellow, earlier at purple), [`NOT_YET_SRGB`] before a flip, [`NEVER_SRGB`] for none ever.
+pub fn flip_time_srgb8(flip: FlipState, t_max_secs: f64) -> [u8; 3] {
+    match flip {
+        FlipState::At(t) => to_srgb8(viridis(flip_time_fraction(t, t_max_secs))),
+        FlipState::NotYet => to_srgb8(NOT_YET_SRGB),
+        FlipState::Never => to_srgb8(NEVER_SRGB),
     }
+}
+
+/// Tick marks for a flip-time colour bar topped at `t_max_secs`: the 1-2-5 times (s) within
+/// `[flip_time_min_secs, t_max_secs]`, increasing, with both ends.
+pub fn flip_time_ticks_secs(t_max_secs: f64) -> Vec<f64> {
+    let t_min = flip_time_min_secs(t_max_secs);
+    let mut ticks = vec![t_min];
+    let mut decade = 10_f64.powf(t_min.log10().floor());
+    while decade <= t_max_secs {
+        for step in [1.0, 2.0, 5.0] {
+            let t = step * decade;
+            // Within a part in a million of an end counts as that end.
+            if t > t_min * (1.0 + 1e-6) && t < t_max_secs * (1.0 - 1e-6) {
+                ticks.push(t);
+            }
+        }
+        decade *= 10.0;
+    }
+    ticks.push(t_max_secs);
+    ticks
 }
 
 #[cfg(test)]
@@ -67,8 +111,61 @@ mod tests {
         assert_eq!(to_srgb8(viridis(0.0)), [71, 1, 85]);
         let top = to_srgb8(viridis(1.0));
         assert!(top[0] > 240 && top[1] > 220 && top[2] < 50, "{top:?}");
-        assert_eq!(flip_time_srgb8(None, 10.0), [0, 0, 0]);
-        assert_eq!(flip_time_srgb8(Some(20.0), 10.0), top);
+        assert_eq!(flip_time_srgb8(FlipState::Never, 10.0), [0, 0, 0]);
+        assert_eq!(flip_time_srgb8(FlipState::At(20.0), 10.0), top);
+    }
+
+    #[test]
+    fn flip_times_are_coloured_by_their_logarithm() {
+        assert_eq!(flip_time_fraction(10.0, 10.0), 1.0);
+        assert!((flip_time_fraction(1.0, 10.0) - 0.5).abs() < 1e-6);
+        assert!(flip_time_fraction(0.1, 10.0).abs() < 1e-6);
+        assert_eq!(flip_time_fraction(0.001, 10.0), 0.0);
+        assert!((flip_time_min_secs(10.0) - 0.1).abs() < 1e-12);
+        // Each decade takes the same share of the colour bar.
+        let share = flip_time_fraction(5.0, 10.0) - flip_time_fraction(0.5, 10.0);
+        assert!((share - 0.5).abs() < 1e-6, "{share}");
+    }
+
+    #[test]
+    fn not_yet_and_never_are_told_apart_from_each_other_and_from_viridis() {
+        let not_yet = flip_time_srgb8(FlipState::NotYet, 10.0);
+        let never = flip_time_srgb8(FlipState::Never, 10.0);
+        assert_ne!(not_yet, never);
+        let distance = |a: [u8; 3], b: [u8; 3]| {
+            a.iter()
+                .zip(b)
+                .map(|(x, y)| (f32::from(*x) - f32::from(y)).powi(2))
+                .sum::<f32>()
+                .sqrt()
+        };
+        for k in 0..=100 {
+            let v = to_srgb8(viridis(k as f32 / 100.0));
+            assert!(
+                distance(v, not_yet) > 40.0,
+                "viridis({k}%) {v:?} is near not-yet"
+            );
+            assert!(
+                distance(v, never) > 40.0,
+                "viridis({k}%) {v:?} is near never"
+            );
+        }
+    }
+
+    #[test]
+    fn the_ticks_run_one_two_five_between_the_ends() {
+        let ticks = flip_time_ticks_secs(10.0);
+        let expected = [0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0];
+        assert_eq!(ticks.len(), expected.len(), "{ticks:?}");
+        for (t, e) in ticks.iter().zip(expected) {
+            assert!((t - e).abs() < 1e-9 * e, "{ticks:?}");
+        }
+        let ticks = flip_time_ticks_secs(30.0);
+        assert!(
+            (ticks[0] - 0.3).abs() < 1e-9 && ticks.last() == Some(&30.0),
+            "{ticks:?}"
+        );
+        assert!(ticks.windows(2).all(|w| w[0] < w[1]), "{ticks:?}");
     }
 
     #[test]

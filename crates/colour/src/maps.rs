@@ -25,3 +25,11 @@ pub const VIRIDIS_COEFFS: [[f32; 3]; 7] = [
     [-5.435_456, 4.645_852_6, 26.312_435],
 ];
 
+
+/// Decades of flip time the flip-time colouring spans below its top `T`: flip times are placed
+/// on viridis by `log10(t)` over `[T / 10^DECADES, T]`, earlier ones at its dark end.
+pub const FLIP_TIME_DECADES: f32 = 2.0;
+/// "Not flipped yet": a neutral grey, none of viridis's hues.
+pub const NOT_YET_SRGB: [f32; 3] = [0.3, 0.3, 0.3];
+/// "Never: the energy bound proves it cannot flip": black.
+pub const NEVER_SRGB: [f32; 3] = [0.0, 0.0, 0.0];

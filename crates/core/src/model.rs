@@ -121,6 +121,15 @@ impl Model {
         &self.params
     }
 
+    /// The pendulum's natural time unit, s: `τ = √(L/|g|)` with `L = m_aa/q_a`, the length of
+    /// the simple pendulum that swings as link A does with link B's mass at its pivot (for two
+    /// simple links of length l and equal masses, L = l: Heyl's `√(l/g)`). `None` without
+    /// gravity.
+    pub fn swing_time_secs(&self) -> Option<f64> {
+        let g = self.params.gravity().length();
+        (g > 0.0).then(|| (self.m_aa / (self.q_a * g)).sqrt())
+    }
+
     /// Replaces gravity, m/s² in the inertial frame; rejects non-finite components.
     pub fn set_gravity(&mut self, gravity: DVec2) -> Result<(), ParamError> {
         for (field, value) in [("g_x", gravity.x), ("g_y", gravity.y)] {

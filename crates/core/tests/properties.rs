@@ -93,3 +93,42 @@ proptest! {
         }
     }
 }
+
+/// τ = √(L/|g|) is the small-swing time of link A with link B's mass at its pivot: for two
+/// simple links of length l, equal masses, it is Heyl's √(l/g), and it scales as 1/√|g|.
+#[test]
+fn the_swing_time_is_heyls_unit_for_simple_links() {
+    use twolinks_core::{Model, Params};
+    let simple = Params {
+        l_a: 0.5,
+        l_b: 0.5,
+        m_a: 1e-9,
+        m_b: 1.0,
+        i_a: 1e-12,
+        i_b: 1e-12,
+        x_a: 0.25,
+        x_b: 0.5,
+        x_p: 0.5,
+        ..Params::SEED
+    };
+    let tau = Model::new(simple)
+        .expect("valid")
+        .swing_time_secs()
+        .expect("gravity");
+    assert!((tau - (0.5_f64 / 9.8).sqrt()).abs() < 1e-6, "{tau}");
+    let seed = Model::new(Params::SEED).expect("seed");
+    let tau_seed = seed.swing_time_secs().expect("gravity");
+    let moon = Model::new(Params {
+        g_y: -9.8 / 4.0,
+        ..Params::SEED
+    })
+    .expect("valid");
+    let tau_moon = moon.swing_time_secs().expect("gravity");
+    assert!((tau_moon - 2.0 * tau_seed).abs() < 1e-12);
+    let none = Model::new(Params {
+        g_y: 0.0,
+        ..Params::SEED
+    })
+    .expect("valid");
+    assert_eq!(none.swing_time_secs(), None);
+}

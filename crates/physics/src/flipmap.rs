@@ -1,12 +1,28 @@
-//! `FlipMapRun`: one chaos map run on the CPU (a grid of starts at rest, gravity held).
+//! `FlipMapRun`: one chaos map run on the CPU (a grid of starts at rest, measured from the
+//! down of the gravity it starts under; gravity then follows the tilt or is held).
 
 use crate::params::params_from_js;
 use crate::{js_error, whole_in};
-use twolinks_core::ensemble::{Colouring, FlipMap, MAP_SIZE_MAX, MAP_SIZE_MIN, MapGrid, MapWindow};
+use glam::DVec2;
+use twolinks_core::ensemble::{
+    Colouring, FlipMap, MAP_SIZE_MAX, MAP_SIZE_MIN, MapGravity, MapGrid, MapWindow, down_rad,
+};
 use twolinks_core::{Model, Params};
+
+/// `"follow"` or `"hold"`, as the page names them.
+pub fn map_gravity(name: &str) -> Result<MapGravity, String> {
+    match name {
+        "follow" => Ok(MapGravity::Follow),
+        "hold" => Ok(MapGravity::Hold),
+        other => Err(format!(
+            "the map's gravity must be \"follow\" or \"hold\" (got \"{other}\")"
+        )),
+    }
+}
 use wasm_bindgen::prelude::*;
 
-/// One map run: create a new one to change the window, size, parameters or gravity.
+/// One map run: create a new one to change the window, size or parameters (or the gravity
+/// of a map that holds it).
 #[wasm_bindgen]
 pub struct FlipMapRun {
     map: FlipMap,
@@ -14,23 +30,26 @@ pub struct FlipMapRun {
 
 /// The Rust side of each binding, callable natively.
 impl FlipMapRun {
-    /// A `size`² map over the window under `params` (gravity included), stepped by `dt_secs`.
+    /// A `size`² map over the window (angles from down) under `params` (gravity included),
+    /// stepped by `dt_secs`, its gravity following or held.
     pub fn with_params(
         params: Params,
         size: f64,
-        theta_a_rad: [f64; 2],
-        theta_b_rad: [f64; 2],
+        phi_a_rad: [f64; 2],
+        phi_b_rad: [f64; 2],
         dt_secs: f64,
+        gravity: MapGravity,
     ) -> Result<Self, String> {
         let size = whole_in("the map size", size, MAP_SIZE_MIN..=MAP_SIZE_MAX)?;
         let window = MapWindow {
-            theta_a_rad,
-            theta_b_rad,
+            phi_a_rad,
+            phi_b_rad,
         };
-        let grid =
-            MapGrid::new(size, window, MAP_SIZE_MIN..=MAP_SIZE_MAX).map_err(|e| e.to_string())?;
+        let down = down_rad(params.gravity());
+        let grid = MapGrid::new(size, window, down, MAP_SIZE_MIN..=MAP_SIZE_MAX)
+            .map_err(|e| e.to_string())?;
         let model = Model::new(params).map_err(|e| e.to_string())?;
-        let map = FlipMap::new(model, grid, dt_secs).map_err(|e| e.to_string())?;
+        let map = FlipMap::new(model, grid, dt_secs, gravity).map_err(|e| e.to_string())?;
         Ok(Self { map })
     }
 
@@ -62,7 +81,8 @@ impl FlipMapRun {
 #[wasm_bindgen]
 impl FlipMapRun {
     /// Seed parameters for missing keys; unknown keys, non-numbers, a size outside 16..=2048
-    /// or not whole, an empty window and a bad step are refused with the rule named.
+    /// or not whole, an empty window, a bad step and a gravity mode other than `"follow"` or
+    /// `"hold"` are refused with the rule named.
     #[wasm_bindgen(constructor)]
     #[allow(clippy::too_many_arguments)] // the JS constructor's positional numbers
     pub fn new(
@@ -73,16 +93,28 @@ impl FlipMapRun {
         #[wasm_bindgen(js_name = thetaBMin)] theta_b_min: f64,
         #[wasm_bindgen(js_name = thetaBMax)] theta_b_max: f64,
         #[wasm_bindgen(js_name = dtSecs)] dt_secs: f64,
+        #[wasm_bindgen(unchecked_param_type = "\"follow\" | \"hold\"")] gravity: &str,
     ) -> Result<FlipMapRun, JsError> {
         let params = params_from_js(params, Params::SEED)?;
+        let gravity = map_gravity(gravity).map_err(js_error)?;
         Self::with_params(
             params,
             size,
             [theta_a_min, theta_a_max],
             [theta_b_min, theta_b_max],
             dt_secs,
+            gravity,
         )
         .map_err(js_error)
+    }
+
+    /// Gravity for the steps to come, m/s²: it acts on every cell's pendulum. Refused for a
+    /// map that holds its gravity, and for a non-finite component.
+    #[wasm_bindgen(js_name = setGravity)]
+    pub fn set_gravity(&mut self, g_x: f64, g_y: f64) -> Result<(), JsError> {
+        self.map
+            .set_gravity(DVec2::new(g_x, g_y))
+            .map_err(|e| js_error(e.to_string()))
     }
 
     /// Takes `steps` steps of dt for every cell the energy bound did not skip.
@@ -144,7 +176,8 @@ impl FlipMapRun {
             .map_err(js_error)
     }
 
-    /// Every cell's first flip time (s) into `out` at `j·size + i`, NaN where none.
+    /// Every cell's first flip time (s) into `out` at `j·size + i`: NaN where none yet, −1 where
+    /// the energy bound proves none ever.
     #[wasm_bindgen(js_name = flipTimes)]
     pub fn flip_times(&self, out: &mut [f32]) -> Result<(), JsError> {
         self.map.flip_times_f32(out).map_err(js_error)
@@ -157,7 +190,14 @@ mod tests {
     use std::f64::consts::PI;
 
     fn run(size: f64) -> Result<FlipMapRun, String> {
-        FlipMapRun::with_params(Params::SEED, size, [-PI, PI], [-PI, PI], 1e-3)
+        FlipMapRun::with_params(
+            Params::SEED,
+            size,
+            [-PI, PI],
+            [-PI, PI],
+            1e-3,
+            MapGravity::Hold,
+        )
     }
 
     #[test]
@@ -183,15 +223,20 @@ mod tests {
         );
         assert!(run(8.0).is_err());
         assert!(run(f64::NAN).is_err());
-        let flat = FlipMapRun::with_params(Params::SEED, 16.0, [1.0, 1.0], [-PI, PI], 1e-3);
+        let hold = MapGravity::Hold;
+        let flat = FlipMapRun::with_params(Params::SEED, 16.0, [1.0, 1.0], [-PI, PI], 1e-3, hold);
         assert!(flat.err().unwrap_or_default().contains("θa"));
-        let dt = FlipMapRun::with_params(Params::SEED, 16.0, [-PI, PI], [-PI, PI], -1.0);
+        let dt = FlipMapRun::with_params(Params::SEED, 16.0, [-PI, PI], [-PI, PI], -1.0, hold);
         assert!(dt.err().unwrap_or_default().contains("dt_secs"));
         let params = Params {
             m_b: 0.0,
             ..Params::SEED
         };
-        let bad = FlipMapRun::with_params(params, 16.0, [-PI, PI], [-PI, PI], 1e-3);
+        let bad = FlipMapRun::with_params(params, 16.0, [-PI, PI], [-PI, PI], 1e-3, hold);
         assert_eq!(bad.err().as_deref(), Some("m_b must be > 0 (got 0)"));
+        assert_eq!(
+            map_gravity("tilt").err().as_deref(),
+            Some("the map's gravity must be \"follow\" or \"hold\" (got \"tilt\")")
+        );
     }
 }

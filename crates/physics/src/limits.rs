@@ -5,7 +5,7 @@ use js_sys::{Object, Reflect};
 use twolinks_core::ensemble::{
     BUTTERFLY_DEFAULT_COPIES, BUTTERFLY_DEFAULT_EPSILON_RAD, BUTTERFLY_MAX_COPIES_CPU,
     BUTTERFLY_MAX_EPSILON_RAD, Ensemble, MAP_DT_SECS, MAP_SIZE_CPU_DEFAULT, MAP_SIZE_MAX,
-    MAP_SIZE_MIN, MAP_T_MAX_SECS, MapGrid, MapWindow,
+    MAP_SIZE_MIN, MAP_T_MAX_SECS, MapGrid, MapWindow, down_rad,
 };
 use twolinks_core::{Model, Params};
 use wasm_bindgen::prelude::*;
@@ -89,8 +89,13 @@ pub fn ensemble_steps_native(count: usize, steps: u32) -> Result<f64, String> {
         ));
     }
     let side = count.isqrt() + usize::from(count.isqrt().pow(2) < count);
-    let grid =
-        MapGrid::new(side, MapWindow::FULL, 1..=BENCH_MAX_COUNT).map_err(|e| e.to_string())?;
+    let grid = MapGrid::new(
+        side,
+        MapWindow::FULL,
+        down_rad(Params::SEED.gravity()),
+        1..=BENCH_MAX_COUNT,
+    )
+    .map_err(|e| e.to_string())?;
     let starts = &grid.starts()[..count];
     let model = Model::new(Params::SEED).map_err(|e| e.to_string())?;
     let mut ensemble = Ensemble::new(model, starts, 1e-3).map_err(|e| e.to_string())?;

@@ -25,7 +25,10 @@
 //! `[0, 1]` on `side·H(s) ≥ π` (`side` the sign of φ₁). [`flip_in_step`] is the same in Rust,
 //! in f32 with the same operations. Step times are `t = t_start + f32(i)·h` within one
 //! dispatch, `t_start` the ensemble's time rounded to f32. Gravity changed by
-//! [`GpuEnsemble::set_gravity`] moves `θ_down`; the offsets keep their start's turns.
+//! [`GpuEnsemble::set_gravity`] turns `θ_down` the short way (by the change of direction
+//! wrapped into (−π, π], as the core's `Ensemble::set_gravity` does), so `φ` follows the
+//! present down continuously; the offsets keep their start's turns. A turn that takes `|φ|`
+//! to π is found by the next step, as a flip at that step's start.
 
 use crate::readback::{Readback, read_pods};
 use bytemuck::{Pod, Zeroable};
@@ -112,6 +115,9 @@ pub enum EnsembleError {
         /// Pendulums in the ensemble.
         len: usize,
     },
+    /// Gravity was changed on a map that holds its gravity.
+    #[error("this map holds its gravity (its energy bound needs it constant): start a new map")]
+    GravityHeld,
     /// Copying the pendulums back from the GPU failed.
     #[error("reading the ensemble back from the GPU failed: {0}")]
     Readback(String),
@@ -368,6 +374,8 @@ pub struct GpuEnsemble {
     /// The most workgroups along one dimension of a dispatch.
     max_groups_per_dimension: u32,
     constants: ModelConstants,
+    /// θ_down, followed continuously across gravity changes, rad.
+    down_rad: f64,
     time_secs: f64,
     /// Steps one dispatch takes at most; [`Self::step`] splits longer runs.
     pub steps_per_dispatch: u32,
@@ -517,6 +525,7 @@ impl GpuEnsemble {
             len,
             max_groups_per_dimension: limits.max_compute_workgroups_per_dimension,
             constants: *constants,
+            down_rad: constants.theta_down_rad(),
             time_secs: 0.0,
             steps_per_dispatch: DEFAULT_STEPS_PER_DISPATCH,
         })
@@ -547,10 +556,21 @@ impl GpuEnsemble {
         &self.pendulums
     }
 
-    /// Replaces gravity, m/s², from the next step on.
+    /// θ_down as the kernel uses it, rad: gravity's direction, followed continuously.
+    pub fn down_rad(&self) -> f64 {
+        self.down_rad
+    }
+
+    /// Replaces gravity, m/s², from the next step on; θ_down turns with it the short way
+    /// (zero gravity keeps it).
     pub fn set_gravity(&mut self, gravity_mps2: [f64; 2]) -> Result<(), EnsembleError> {
+        use std::f64::consts::{PI, TAU};
         check_gravity(gravity_mps2)?;
         self.constants.gravity_mps2 = gravity_mps2;
+        if gravity_mps2 != [0.0, 0.0] {
+            let turn = self.constants.theta_down_rad() - self.down_rad;
+            self.down_rad += turn - TAU * ((turn + PI) / TAU).floor();
+        }
         Ok(())
     }
 
@@ -596,7 +616,7 @@ impl GpuEnsemble {
                 q_b: c.q_b as f32,
                 c_a: c.c_a as f32,
                 c_b: c.c_b as f32,
-                theta_down_rad: c.theta_down_rad() as f32,
+                theta_down_rad: self.down_rad as f32,
                 g_x: c.gravity_mps2[0] as f32,
                 g_y: c.gravity_mps2[1] as f32,
                 // Rounded from f64 each, as rk4_step splats h, h/2 and h/6.

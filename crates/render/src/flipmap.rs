@@ -1,8 +1,9 @@
 //! The chaos map drawn straight from the ensemble's storage buffer: one cell per pendulum of a
 //! `columns × rows` grid, row 0 at the bottom (θb₀ up, like `twolinks map`'s PNG), placed in a
 //! square of the target ([`MapPlacement`]). [`MapColouring::FlipTime`] colours the first flip
-//! of either link through viridis from 0 to [`FlipMapRenderer::t_max_secs`], black where
-//! neither link has flipped or the energy bound says none ever will;
+//! of either link through viridis on the log scale of `twolinks_colour::flip_time_fraction`
+//! topped at [`FlipMapRenderer::t_max_secs`], grey where neither link has flipped yet and
+//! black where the energy bound says none ever will;
 //! [`MapColouring::Angles`] colours the links' present angles from down
 //! (`twolinks_colour::angle_colour`). Nothing is copied back to the CPU.
 //!
@@ -15,7 +16,20 @@ use crate::ensemble::{PendingCount, PendingPendulums};
 use crate::gpu::Viewport;
 use bytemuck::{Pod, Zeroable};
 use twolinks_core::Model;
-use twolinks_core::ensemble::{MapGrid, can_flip};
+use twolinks_core::ensemble::{MapGravity, MapGrid, can_flip};
+
+/// How a GPU map runs: its step, the flip time at the top of its colours, and whether its
+/// gravity follows the tilt or is held.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MapRunSpec {
+    /// The RK4 step, s.
+    pub dt_secs: f64,
+    /// The flip time drawn at the top of the colour map, s.
+    pub t_max_secs: f32,
+    /// Follow: every pixel is integrated and gravity may change. Hold: the energy bound's
+    /// pixels are skipped and gravity is refused.
+    pub gravity: MapGravity,
+}
 
 /// Where the map lies on the target: a square, device px from the top-left.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -39,10 +53,94 @@ impl MapPlacement {
     }
 }
 
+/// Room the map's legend takes beside the square, CSS px: the θb axis at its left, the θa axis
+/// under it, the colour bar's strip at its right or below (whichever leaves the larger map).
+pub const LEGEND_AXIS_LEFT_CSS: f32 = 44.0;
+/// The θa axis under the square, CSS px.
+pub const LEGEND_AXIS_BOTTOM_CSS: f32 = 36.0;
+/// The colour bar's strip when it stands at the right, CSS px wide.
+pub const LEGEND_STRIP_RIGHT_CSS: f32 = 96.0;
+/// The colour bar's strip when it lies below, CSS px high.
+pub const LEGEND_STRIP_BELOW_CSS: f32 = 64.0;
+/// Space kept clear at the target's edges, CSS px.
+pub const LEGEND_PAD_CSS: f32 = 8.0;
+/// A square smaller than this, CSS px, is drawn without a legend (the largest centred square).
+pub const LEGEND_MIN_SIDE_CSS: f32 = 96.0;
+
+/// The map's frame on a target: its square, and the strip beside it for the colour bar (empty
+/// when the target is too small for a legend). The axes sit in the margins left of and under
+/// the square, outside the map's pixels.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MapLayout {
+    /// The map's square, device px.
+    pub square: MapPlacement,
+    /// The colour bar's strip `[left, top, width, height]`, device px; zero-sized for none.
+    pub strip_px: [f32; 4],
+    /// Whether the strip stands at the right of the square (else it lies below).
+    pub strip_right: bool,
+}
+
+impl MapLayout {
+    /// The largest square that leaves room for the axes and the colour bar in `viewport`,
+    /// with the strip where the square comes out larger; the plain centred square when even
+    /// that would be under [`LEGEND_MIN_SIDE_CSS`].
+    #[allow(clippy::cast_possible_truncation)] // a pixel ratio in f32
+    pub fn framed(viewport: Viewport) -> Self {
+        let dpr = viewport.device_pixel_ratio as f32;
+        let (w, h) = viewport.css_size();
+        let (w, h) = (w as f32, h as f32);
+        let free_w = w - LEGEND_AXIS_LEFT_CSS - LEGEND_PAD_CSS;
+        let free_h = h - LEGEND_AXIS_BOTTOM_CSS - LEGEND_PAD_CSS;
+        let side_right = (free_w - LEGEND_STRIP_RIGHT_CSS).min(free_h);
+        let side_below = free_w.min(free_h - LEGEND_STRIP_BELOW_CSS);
+        let strip_right = side_right >= side_below;
+        let side = side_right.max(side_below).floor();
+        if side < LEGEND_MIN_SIDE_CSS {
+            return Self {
+                square: MapPlacement::centred(viewport),
+                strip_px: [0.0; 4],
+                strip_right,
+            };
+        }
+        // The whole frame (axes, square, strip) centred in the target.
+        let (frame_w, frame_h) = if strip_right {
+            (
+                LEGEND_AXIS_LEFT_CSS + side + LEGEND_STRIP_RIGHT_CSS,
+                side + LEGEND_AXIS_BOTTOM_CSS,
+            )
+        } else {
+            (
+                LEGEND_AXIS_LEFT_CSS + side,
+                side + LEGEND_AXIS_BOTTOM_CSS + LEGEND_STRIP_BELOW_CSS,
+            )
+        };
+        let left = ((w - frame_w) / 2.0).floor() + LEGEND_AXIS_LEFT_CSS;
+        let top = ((h - frame_h) / 2.0).floor();
+        let strip = if strip_right {
+            [left + side, top, LEGEND_STRIP_RIGHT_CSS, side]
+        } else {
+            [
+                left,
+                top + side + LEGEND_AXIS_BOTTOM_CSS,
+                side,
+                LEGEND_STRIP_BELOW_CSS,
+            ]
+        };
+        Self {
+            square: MapPlacement {
+                origin_px: [left * dpr, top * dpr],
+                side_px: side * dpr,
+            },
+            strip_px: strip.map(|v| v * dpr),
+            strip_right,
+        }
+    }
+}
+
 /// What the map's colours say.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum MapColouring {
-    /// Time to the first flip, viridis; black for none.
+    /// Time to the first flip, viridis on a log scale; grey for none yet, black for never.
     FlipTime,
     /// The links' present angles from down.
     Angles,
@@ -245,15 +343,16 @@ pub(crate) fn map_pipeline(
 pub const MAP_COMMON_WGSL: &str = shader!("map-common.wgsl");
 
 /// The chaos map on the GPU: an `N × N` grid of starts at rest ([`MapGrid`]), integrated by
-/// the compute kernel, drawn by [`FlipMapRenderer`]. Starts the energy bound proves can never
-/// flip under the map's gravity are not integrated at all; gravity is constant for one map
-/// (the page starts a new map when it moves).
+/// the compute kernel, drawn by [`FlipMapRenderer`]. Under [`MapGravity::Follow`] a change of
+/// gravity acts on every pixel's pendulum from its next step; under [`MapGravity::Hold`] the
+/// starts the energy bound proves can never flip are not integrated at all, and gravity stays.
 pub struct GpuFlipMap {
     ensemble: GpuEnsemble,
     renderer: FlipMapRenderer,
     grid: MapGrid,
     never_flipping: usize,
     dt_secs: f64,
+    gravity: MapGravity,
     /// Bands of whole rows (pendulum ranges) and each one's time, s.
     bands: Vec<(std::ops::Range<u32>, f64)>,
 }
@@ -274,17 +373,21 @@ fn bands(side: u32, pendulums: u32) -> Vec<(std::ops::Range<u32>, f64)> {
 pub const BAND_PENDULUMS: u32 = 65_536;
 
 impl GpuFlipMap {
-    /// The map of `grid` under `model` (its gravity), stepped by `dt_secs`, for targets of
-    /// `format`, flip times coloured up to `t_max_secs`.
+    /// The map of `grid` under `model` (its gravity), run as `spec` says, for targets of
+    /// `format`.
     pub fn new(
         device: &wgpu::Device,
         queue: &wgpu::Queue,
         format: wgpu::TextureFormat,
         model: &Model,
         grid: MapGrid,
-        dt_secs: f64,
-        t_max_secs: f32,
+        spec: MapRunSpec,
     ) -> Result<Self, EnsembleError> {
+        let MapRunSpec {
+            dt_secs,
+            t_max_secs,
+            gravity,
+        } = spec;
         check_step(dt_secs)?;
         let constants = ModelConstants::of(model);
         let theta_down = constants.theta_down_rad();
@@ -295,7 +398,7 @@ impl GpuFlipMap {
             .map(|x| {
                 #[allow(clippy::cast_possible_truncation)] // the kernel's f32
                 let state = x.map(|v| v as f32);
-                if can_flip(model, x) {
+                if gravity == MapGravity::Follow || can_flip(model, x) {
                     GpuPendulum::start(state, theta_down)
                 } else {
                     never_flipping += 1;
@@ -312,6 +415,7 @@ impl GpuFlipMap {
             grid,
             never_flipping,
             dt_secs,
+            gravity,
             bands: bands(side, BAND_PENDULUMS),
         })
     }
@@ -348,9 +452,28 @@ impl GpuFlipMap {
         self.dt_secs
     }
 
-    /// Starts the energy bound proves can never flip (drawn black, never integrated).
+    /// Starts the energy bound proves can never flip (drawn black, never integrated); none
+    /// while gravity follows the tilt.
     pub fn never_flipping(&self) -> usize {
         self.never_flipping
+    }
+
+    /// Whether the map's gravity follows the tilt or is held.
+    pub fn gravity_mode(&self) -> MapGravity {
+        self.gravity
+    }
+
+    /// Gravity from each pixel's next step on, m/s²: down turns with it the short way, so
+    /// every pixel's angle from down follows the present down. Refused when the map holds
+    /// its gravity (a change equal to the gravity in force is not a change).
+    pub fn set_gravity(&mut self, gravity_mps2: [f64; 2]) -> Result<(), EnsembleError> {
+        if gravity_mps2 == self.ensemble.constants().gravity_mps2 {
+            return Ok(());
+        }
+        if self.gravity == MapGravity::Hold {
+            return Err(EnsembleError::GravityHeld);
+        }
+        self.ensemble.set_gravity(gravity_mps2)
     }
 
     /// Brings the map towards `target_secs` within `budget` pendulum-steps (the frame's share
@@ -415,11 +538,32 @@ impl GpuFlipMap {
         self.ensemble.start_flipped_count_read()
     }
 
+    /// A second drawing of this map for targets of `format` (an export's offscreen texture),
+    /// with the same colour scale.
+    pub fn renderer_for(
+        &self,
+        device: &wgpu::Device,
+        format: wgpu::TextureFormat,
+    ) -> Result<FlipMapRenderer, EnsembleError> {
+        let side = u32::try_from(self.grid.size()).unwrap_or(u32::MAX);
+        FlipMapRenderer::new(
+            device,
+            format,
+            &self.ensemble,
+            [side, side],
+            self.renderer.t_max_secs,
+        )
+    }
+
+    /// θ_down as the drawing's angle colouring uses it, rad.
+    pub fn down_rad(&self) -> f64 {
+        self.ensemble.down_rad()
+    }
+
     /// Uploads this frame's drawing parameters.
     pub fn prepare(&self, queue: &wgpu::Queue, placement: MapPlacement, colouring: MapColouring) {
-        let theta_down = self.ensemble.constants().theta_down_rad();
         self.renderer
-            .prepare(queue, placement, colouring, theta_down);
+            .prepare(queue, placement, colouring, self.ensemble.down_rad());
     }
 
     /// Records the map's draw into `target`.
@@ -430,5 +574,65 @@ impl GpuFlipMap {
     /// The ensemble (tests read it back whole).
     pub fn ensemble(&self) -> &GpuEnsemble {
         &self.ensemble
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn viewport(width_css: u32, height_css: u32, dpr: f64) -> Viewport {
+        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // small sizes
+        let px = |css: u32| (f64::from(css) * dpr).round() as u32;
+        Viewport {
+            width_px: px(width_css),
+            height_px: px(height_css),
+            device_pixel_ratio: dpr,
+        }
+    }
+
+    /// The square, its axes' margins and the strip lie inside the target and apart.
+    #[allow(clippy::cast_possible_truncation, clippy::cast_precision_loss)] // small pixel sizes
+    fn check(layout: &MapLayout, v: Viewport) {
+        let dpr = v.device_pixel_ratio as f32;
+        let [x, y] = layout.square.origin_px;
+        let side = layout.square.side_px;
+        assert!(x >= LEGEND_AXIS_LEFT_CSS * dpr - 0.5, "{layout:?}");
+        assert!(y + side + LEGEND_AXIS_BOTTOM_CSS * dpr <= v.height_px as f32 + 0.5);
+        let [sx, sy, sw, sh] = layout.strip_px;
+        assert!(sx + sw <= v.width_px as f32 + 0.5 && sy + sh <= v.height_px as f32 + 0.5);
+        if layout.strip_right {
+            assert!(
+                sx >= x + side - 0.5,
+                "the strip starts right of the map: {layout:?}"
+            );
+        } else {
+            assert!(
+                sy >= y + side + LEGEND_AXIS_BOTTOM_CSS * dpr - 0.5,
+                "{layout:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn the_legend_sits_beside_the_map_at_the_right_on_a_desktop_and_below_on_a_phone() {
+        let desktop = viewport(1280, 720, 1.0);
+        let wide = MapLayout::framed(desktop);
+        assert!(wide.strip_right);
+        check(&wide, desktop);
+        assert!(wide.square.side_px > 600.0, "{wide:?}");
+        let phone = viewport(390, 520, 3.0);
+        let tall = MapLayout::framed(phone);
+        assert!(!tall.strip_right);
+        check(&tall, phone);
+        assert!(tall.square.side_px > 300.0 * 3.0, "{tall:?}");
+    }
+
+    #[test]
+    fn a_target_too_small_for_a_legend_gets_the_plain_centred_square() {
+        let tiny = viewport(120, 80, 1.0);
+        let layout = MapLayout::framed(tiny);
+        assert_eq!(layout.square, MapPlacement::centred(tiny));
+        assert_eq!(layout.strip_px, [0.0; 4]);
     }
 }

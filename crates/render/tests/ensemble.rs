@@ -5,11 +5,13 @@ use std::f32::consts::PI;
 use std::time::Instant;
 use twolinks_core::integrate::rk4_step;
 use twolinks_core::{Model, Params, State};
-use twolinks_render::colour::viridis;
+use twolinks_render::colour::{FlipState, flip_time_srgb8};
 use twolinks_render::ensemble::{
     EnsembleError, GpuEnsemble, GpuPendulum, ModelConstants, NO_FLIP, flip_in_step,
 };
-use twolinks_render::flipmap::{FlipMapRenderer, GpuFlipMap, MapColouring, MapPlacement};
+use twolinks_render::flipmap::{
+    FlipMapRenderer, GpuFlipMap, MapColouring, MapPlacement, MapRunSpec,
+};
 use twolinks_render::gpu::Viewport;
 use twolinks_render::offscreen::Offscreen;
 
@@ -272,7 +274,7 @@ fn a_device_without_compute_is_refused_by_name() {
 
 #[test]
 #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // colour bytes
-fn the_flip_map_draws_each_pendulums_first_flip_in_viridis_and_black_where_none() {
+fn the_flip_map_draws_each_pendulums_first_flip_on_log_viridis_and_grey_where_none_yet() {
     let Some(offscreen) = offscreen() else { return };
     let model = Model::new(Params::SEED).expect("seed is valid");
     let side = 32;
@@ -327,11 +329,11 @@ fn the_flip_map_draws_each_pendulums_first_flip_in_viridis_and_black_where_none(
         let wanted = match p.first_flip_secs() {
             Some(t) => {
                 coloured += 1;
-                viridis(t / t_max_secs).map(|c| (c * 255.0).round() as u8)
+                flip_time_srgb8(FlipState::At(f64::from(t)), f64::from(t_max_secs))
             }
             None => {
                 black += 1;
-                [0, 0, 0]
+                flip_time_srgb8(FlipState::NotYet, f64::from(t_max_secs))
             }
         };
         for (dx, dy) in [(0, 0), (1, 0), (0, 1), (1, 1)] {
@@ -472,21 +474,48 @@ fn gpu_first_flips_match_the_cores_f64_map_where_the_flip_is_robust() {
 #[test]
 #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // colour bytes
 fn the_gpu_map_skips_starts_that_cannot_flip_counts_flips_and_reads_back_one_pixel() {
-    use twolinks_core::ensemble::{MapGrid, MapWindow, can_flip};
+    use twolinks_core::ensemble::{MapGravity, MapGrid, MapWindow, can_flip, down_rad};
     let Some(offscreen) = offscreen() else { return };
     let model = Model::new(Params::SEED).expect("seed is valid");
     let side = 24;
-    let grid = MapGrid::new(side, MapWindow::FULL, 16..=2048).expect("grid");
+    let down = down_rad(Params::SEED.gravity());
+    let grid = MapGrid::new(side, MapWindow::FULL, down, 16..=2048).expect("grid");
+    let spec = MapRunSpec {
+        dt_secs: 2.0 * DT_SECS,
+        t_max_secs: 2.0,
+        gravity: MapGravity::Hold,
+    };
     let mut map = GpuFlipMap::new(
         offscreen.device(),
         offscreen.queue(),
         Offscreen::FORMAT,
         &model,
         grid,
-        2.0 * DT_SECS,
-        2.0,
+        spec,
     )
     .expect("map");
+    let refused = map.set_gravity([1.0, -9.8]).expect_err("held");
+    assert!(
+        refused.to_string().contains("holds its gravity"),
+        "{refused}"
+    );
+    let following = GpuFlipMap::new(
+        offscreen.device(),
+        offscreen.queue(),
+        Offscreen::FORMAT,
+        &model,
+        grid,
+        MapRunSpec {
+            gravity: MapGravity::Follow,
+            ..spec
+        },
+    )
+    .expect("map");
+    assert_eq!(
+        following.never_flipping(),
+        0,
+        "a following map integrates every start"
+    );
     let never = grid
         .starts()
         .iter()
@@ -741,5 +770,87 @@ fn the_gpu_butterfly_steps_draws_and_spreads_as_the_cores_f64_butterfly() {
     assert_eq!(
         refused.to_string(),
         "the butterfly's copies must be a whole number from 1 to 100000 (got 100001)"
+    );
+}
+
+/// A turn of gravity while the map runs acts on every pixel's pendulum alike on the GPU (f32)
+/// and in the core's map (f64): the flips after it agree where they come early, and the
+/// pixels the turn itself brings over are flipped at the turn.
+#[test]
+#[allow(clippy::cast_precision_loss)] // small counts
+fn a_turn_of_gravity_mid_run_flips_the_same_pixels_on_the_gpu_as_in_the_core() {
+    use glam::DVec2;
+    use twolinks_core::ensemble::{FlipMap, MapGravity, MapGrid, MapWindow, down_rad};
+    let Some(offscreen) = offscreen() else { return };
+    let model = Model::new(Params::SEED).expect("seed is valid");
+    let side = 32;
+    let down = down_rad(Params::SEED.gravity());
+    let grid = MapGrid::new(side, MapWindow::FULL, down, 16..=2048).expect("grid");
+    let dt_secs = 2e-3;
+    let spec = MapRunSpec {
+        dt_secs,
+        t_max_secs: 2.0,
+        gravity: MapGravity::Follow,
+    };
+    let mut gpu = GpuFlipMap::new(
+        offscreen.device(),
+        offscreen.queue(),
+        Offscreen::FORMAT,
+        &model,
+        grid,
+        spec,
+    )
+    .expect("map");
+    let mut cpu = FlipMap::new(model, grid, dt_secs, MapGravity::Follow).expect("map");
+    let (turn_secs, end_secs) = (0.4, 1.0);
+    let cells = (side * side) as u64;
+    while gpu.time_secs() < turn_secs - 1e-9 {
+        gpu.advance(cells * 1000, turn_secs).expect("steps");
+    }
+    cpu.advance(200);
+    // 60° counter-clockwise, |g| kept: far past any wobble.
+    let turn = 60_f64.to_radians();
+    let g = Params::SEED.gravity();
+    let turned = DVec2::new(
+        g.x * turn.cos() - g.y * turn.sin(),
+        g.x * turn.sin() + g.y * turn.cos(),
+    );
+    gpu.set_gravity([turned.x, turned.y]).expect("follows");
+    cpu.set_gravity(turned).expect("follows");
+    while gpu.time_secs() < end_secs - 1e-9 {
+        gpu.advance(cells * 1000, end_secs).expect("steps");
+    }
+    cpu.advance(300);
+    let read = gpu.ensemble().read_back().wait().expect("read back");
+    let (mut after_turn, mut agree, mut at_turn) = (0, 0, 0);
+    for (k, p) in read.iter().enumerate() {
+        let core = cpu.ensemble().flips()[k].map(|f| f.time_secs);
+        let Some(t) = core else { continue };
+        if t < turn_secs - 1e-9 || t > end_secs - 0.2 {
+            continue;
+        }
+        after_turn += 1;
+        if (t - turn_secs).abs() < 1e-9 {
+            at_turn += 1;
+        }
+        let gpu_first = p.first_flip_secs().map(f64::from);
+        if gpu_first.is_some_and(|g| (g - t).abs() < 0.01) {
+            agree += 1;
+        }
+    }
+    eprintln!(
+        "after a 60° turn: {agree} of {after_turn} early flips agree ({at_turn} at the turn)"
+    );
+    assert!(
+        after_turn > 50,
+        "only {after_turn} pixels flipped after the turn"
+    );
+    assert!(
+        at_turn > 0,
+        "a turn that brings a link over is a flip at the turn"
+    );
+    assert!(
+        agree as f64 >= 0.9 * after_turn as f64,
+        "only {agree} of {after_turn} flips after the turn agree within 10 ms"
     );
 }

@@ -28,10 +28,16 @@ export interface ConstantsObject {
   snapshotFields: string[];
   /** The names of `Renderer.framing()`'s numbers, in order. */
   framingFields: string[];
-  /** The chaos map: sizes (cells a side), its step and the top of its colour map, s. */
+  /** The chaos map: sizes (cells a side), its step, and its legend: the flip-time colour bar's
+   * ends (s, on a log scale), its tick times (s), `colourBarSamples` sRGB8 colours from its
+   * bottom to its top (flat r, g, b…), the "not yet" and "never" colours, and the angle
+   * colouring's key (`angleKeySize`² sRGB8 colours, φa across from −π, φb up from −π, row by row
+   * from the bottom). */
   map: {
     sizeMin: number; sizeMax: number; sizeGpuDefault: number; sizeCpuDefault: number;
-    dtSecs: number; tMaxSecs: number;
+    dtSecs: number; tMaxSecs: number; tMinSecs: number; ticksSecs: number[];
+    colourBar: number[]; colourBarSamples: number; notYetSrgb: number[]; neverSrgb: number[];
+    angleKey: number[]; angleKeySize: number;
   };
   /** The butterfly: copies (the CPU's and the GPU's limits, the default), their spread ε (rad), their step (s). */
   butterfly: {
@@ -67,11 +73,73 @@ fn map_constants() -> JsValue {
         ("sizeCpuDefault", MAP_SIZE_CPU_DEFAULT as f64),
         ("dtSecs", MAP_DT_SECS),
         ("tMaxSecs", MAP_T_MAX_SECS),
+        (
+            "tMinSecs",
+            twolinks_colour::flip_time_min_secs(MAP_T_MAX_SECS),
+        ),
+        ("colourBarSamples", COLOUR_BAR_SAMPLES as f64),
+        ("angleKeySize", ANGLE_KEY_SIZE as f64),
     ] {
         set(&map, key, &JsValue::from_f64(value));
     }
+    let numbers = |values: &[f64]| -> JsValue {
+        values
+            .iter()
+            .map(|&v| JsValue::from_f64(v))
+            .collect::<Array>()
+            .into()
+    };
+    let srgb = |colours: &mut dyn Iterator<Item = [u8; 3]>| -> JsValue {
+        let flat: Vec<f64> = colours.flatten().map(f64::from).collect();
+        numbers(&flat)
+    };
+    set(
+        &map,
+        "ticksSecs",
+        &numbers(&twolinks_colour::flip_time_ticks_secs(MAP_T_MAX_SECS)),
+    );
+    let last = (COLOUR_BAR_SAMPLES - 1) as f32;
+    set(
+        &map,
+        "colourBar",
+        &srgb(
+            &mut (0..COLOUR_BAR_SAMPLES)
+                .map(|k| twolinks_colour::to_srgb8(twolinks_colour::viridis(k as f32 / last))),
+        ),
+    );
+    set(
+        &map,
+        "notYetSrgb",
+        &srgb(&mut std::iter::once(twolinks_colour::to_srgb8(
+            twolinks_colour::NOT_YET_SRGB,
+        ))),
+    );
+    set(
+        &map,
+        "neverSrgb",
+        &srgb(&mut std::iter::once(twolinks_colour::to_srgb8(
+            twolinks_colour::NEVER_SRGB,
+        ))),
+    );
+    let key_angle = |k: usize| -> f32 {
+        let cells = ANGLE_KEY_SIZE as f32;
+        std::f32::consts::PI * (2.0 * (k as f32 + 0.5) / cells - 1.0)
+    };
+    set(
+        &map,
+        "angleKey",
+        &srgb(&mut (0..ANGLE_KEY_SIZE * ANGLE_KEY_SIZE).map(|k| {
+            let (i, j) = (k % ANGLE_KEY_SIZE, k / ANGLE_KEY_SIZE);
+            twolinks_colour::to_srgb8(twolinks_colour::angle_colour(key_angle(i), key_angle(j)))
+        })),
+    );
     map.into()
 }
+
+/// Colours the page's flip-time colour bar is drawn from (a gradient between them).
+const COLOUR_BAR_SAMPLES: usize = 64;
+/// Cells a side of the angle colouring's key.
+const ANGLE_KEY_SIZE: usize = 24;
 
 #[allow(clippy::cast_precision_loss)] // counts up to 10⁵
 fn butterfly_constants() -> JsValue {

@@ -4,10 +4,14 @@
 
 use crate::renderer::Renderer;
 use crate::simulation::Simulation;
-use twolinks_core::ensemble::{MAP_SIZE_MAX, MAP_SIZE_MIN, MapGrid, MapWindow};
+use twolinks_core::ensemble::{
+    MAP_SIZE_MAX, MAP_SIZE_MIN, MapGravity, MapGrid, MapWindow, down_rad,
+};
 use twolinks_render::butterfly::ButterflyCopies;
 use twolinks_render::ensemble::GpuPendulum;
-use twolinks_render::flipmap::{GpuFlipMap, MapColouring, MapPlacement};
+use twolinks_render::flipmap::{GpuFlipMap, MapColouring, MapLayout, MapPlacement, MapRunSpec};
+use twolinks_render::gpu::Viewport;
+use twolinks_render::offscreen::Offscreen;
 use twolinks_render::picture::PictureRenderer;
 use twolinks_render::scene::Capsule;
 use twolinks_render::{Scene, View};
@@ -15,6 +19,16 @@ use wasm_bindgen::prelude::*;
 
 pub(crate) fn js_error(error: impl std::fmt::Display) -> JsError {
     JsError::new(&error.to_string())
+}
+
+fn map_gravity(name: &str) -> Result<MapGravity, JsError> {
+    match name {
+        "follow" => Ok(MapGravity::Follow),
+        "hold" => Ok(MapGravity::Hold),
+        other => Err(JsError::new(&format!(
+            "the map's gravity must be \"follow\" or \"hold\" (got \"{other}\")"
+        ))),
+    }
 }
 
 fn colouring(name: &str) -> Result<MapColouring, JsError> {
@@ -85,19 +99,10 @@ impl Renderer {
         }
     }
 
-    /// The square the maps are drawn in, CSS px: `[left, top, side]`.
+    /// Where the maps are drawn on this canvas, CSS px: as [`map_layout`] gives it.
     #[wasm_bindgen(js_name = mapPlacement)]
     pub fn map_placement(&self) -> Vec<f64> {
-        let viewport = self.surface.viewport();
-        let placement = MapPlacement::centred(viewport);
-        let dpr = viewport.device_pixel_ratio;
-        [
-            placement.origin_px[0],
-            placement.origin_px[1],
-            placement.side_px,
-        ]
-        .map(|px| f64::from(px) / dpr)
-        .to_vec()
+        layout_numbers(self.surface.viewport())
     }
 
     /// Draws a CPU-coloured map: `size × size` RGBA8 sRGB pixels, top row first (the
@@ -113,7 +118,7 @@ impl Renderer {
         picture
             .upload(&device, &queue, size, rgba)
             .map_err(js_error)?;
-        picture.prepare(&queue, MapPlacement::centred(self.surface.viewport()));
+        picture.prepare(&queue, MapLayout::framed(self.surface.viewport()).square);
         let picture = &*picture;
         self.surface
             .render_with(|encoder, target| picture.encode(encoder, target));
@@ -128,16 +133,18 @@ impl Renderer {
         };
         picture.prepare(
             self.surface.queue(),
-            MapPlacement::centred(self.surface.viewport()),
+            MapLayout::framed(self.surface.viewport()).square,
         );
         self.surface
             .render_with(|encoder, target| picture.encode(encoder, target));
     }
 
     /// Starts a chaos map on the GPU for `simulation`'s model and gravity now: `size × size`
-    /// starts at rest over θa ∈ [aMin, aMax], θb ∈ [bMin, bMax] (rad), stepped by `dtSecs`,
-    /// flip times coloured up to `tMaxSecs`. Replaces any map. Throws, naming the problem,
-    /// when the device has no compute, the map does not fit it, or an argument is wrong.
+    /// starts at rest over φa ∈ [aMin, aMax], φb ∈ [bMin, bMax] (rad from down), stepped by
+    /// `dtSecs`, flip times coloured up to `tMaxSecs`, gravity `"follow"` (each change acts
+    /// on every pixel) or `"hold"` (the energy bound's pixels skipped). Replaces any map.
+    /// Throws, naming the problem, when the device has no compute, the map does not fit it,
+    /// or an argument is wrong.
     #[allow(clippy::too_many_arguments)] // the grid's four edges, one JS call
     #[wasm_bindgen(js_name = startGpuMap)]
     pub fn start_gpu_map(
@@ -150,25 +157,103 @@ impl Renderer {
         #[wasm_bindgen(js_name = bMaxRad)] b_max_rad: f64,
         #[wasm_bindgen(js_name = dtSecs)] dt_secs: f64,
         #[wasm_bindgen(js_name = tMaxSecs)] t_max_secs: f32,
+        #[wasm_bindgen(unchecked_param_type = "\"follow\" | \"hold\"")] gravity: &str,
     ) -> Result<(), JsError> {
+        let gravity = map_gravity(gravity)?;
         let window = MapWindow {
-            theta_a_rad: [a_min_rad, a_max_rad],
-            theta_b_rad: [b_min_rad, b_max_rad],
+            phi_a_rad: [a_min_rad, a_max_rad],
+            phi_b_rad: [b_min_rad, b_max_rad],
         };
-        let grid = MapGrid::new(size, window, MAP_SIZE_MIN..=MAP_SIZE_MAX).map_err(js_error)?;
+        let model = simulation.stepper().model();
+        let down = down_rad(model.params().gravity());
+        let grid =
+            MapGrid::new(size, window, down, MAP_SIZE_MIN..=MAP_SIZE_MAX).map_err(js_error)?;
         self.gpu_map = None;
+        let spec = MapRunSpec {
+            dt_secs,
+            t_max_secs,
+            gravity,
+        };
         let map = GpuFlipMap::new(
             self.surface.device(),
             self.surface.queue(),
             self.surface.format(),
-            simulation.stepper().model(),
+            model,
             grid,
-            dt_secs,
-            t_max_secs,
+            spec,
         )
         .map_err(js_error)?;
         self.gpu_map = Some(map);
         Ok(())
+    }
+
+    /// The GPU map as shown, one pixel per cell, coloured `"flip"` or `"angles"`, drawn
+    /// offscreen on this renderer's device: resolves to `size²` RGBA8 pixels, rows top (the
+    /// largest φb₀) to bottom, for the page's PNG.
+    #[wasm_bindgen(js_name = exportGpuMap, unchecked_return_type = "Promise<Uint8Array>")]
+    pub fn export_gpu_map(&mut self, colouring_name: &str) -> Result<js_sys::Promise, JsError> {
+        let colouring = colouring(colouring_name)?;
+        let surface = &self.surface;
+        let offscreen = self.offscreen.get_or_insert_with(|| surface.offscreen());
+        let map = self.gpu_map.as_ref().ok_or_else(no_gpu_map)?;
+        let renderer = map
+            .renderer_for(offscreen.device(), Offscreen::FORMAT)
+            .map_err(js_error)?;
+        let side = u32::try_from(map.grid().size()).map_err(js_error)?;
+        let viewport = Viewport {
+            width_px: side,
+            height_px: side,
+            device_pixel_ratio: 1.0,
+        };
+        renderer.prepare(
+            offscreen.queue(),
+            MapPlacement::centred(viewport),
+            colouring,
+            map.down_rad(),
+        );
+        let pending =
+            offscreen.start_drawing(viewport, |encoder, target| renderer.encode(encoder, target));
+        Ok(wasm_bindgen_futures::future_to_promise(async move {
+            let pixels = pending
+                .pixels()
+                .await
+                .map_err(|e| JsValue::from(js_error(e)))?;
+            Ok(js_sys::Uint8Array::from(pixels.as_slice()).into())
+        }))
+    }
+
+    /// Reads back every pixel's first flip: resolves to `size²` times (s) at `j·size + i`, NaN
+    /// where none yet, −1 where the energy bound proves none ever (a held map's skipped pixels).
+    #[wasm_bindgen(js_name = gpuMapFlipTimes, unchecked_return_type = "Promise<Float32Array>")]
+    pub fn gpu_map_flip_times(&self) -> Result<js_sys::Promise, JsError> {
+        use twolinks_render::ensemble::NEVER_FLIPS;
+        let pending = self.gpu_map_ref()?.ensemble().read_back();
+        Ok(wasm_bindgen_futures::future_to_promise(async move {
+            let pendulums = pending
+                .pendulums()
+                .await
+                .map_err(|e| JsValue::from(js_error(e)))?;
+            let times: Vec<f32> = pendulums
+                .iter()
+                .map(|p| {
+                    if p.flip_secs[0] == NEVER_FLIPS {
+                        -1.0
+                    } else {
+                        p.first_flip_secs().unwrap_or(f32::NAN)
+                    }
+                })
+                .collect();
+            Ok(js_sys::Float32Array::from(times.as_slice()).into())
+        }))
+    }
+
+    /// Gravity for the GPU map's steps to come, m/s² (a map that follows the tilt): it acts
+    /// on every pixel's pendulum. Throws for a map that holds its gravity.
+    #[wasm_bindgen(js_name = setGpuMapGravity)]
+    pub fn set_gpu_map_gravity(&mut self, g_x: f64, g_y: f64) -> Result<(), JsError> {
+        self.gpu_map_mut()?
+            .set_gravity([g_x, g_y])
+            .map_err(js_error)
     }
 
     /// Drops the GPU map (its buffers go with it).
@@ -214,7 +299,7 @@ impl Renderer {
     #[wasm_bindgen(js_name = drawGpuMap)]
     pub fn draw_gpu_map(&mut self, colouring_name: &str) -> Result<(), JsError> {
         let colouring = colouring(colouring_name)?;
-        let placement = MapPlacement::centred(self.surface.viewport());
+        let placement = MapLayout::framed(self.surface.viewport()).square;
         let map = self.gpu_map.as_ref().ok_or_else(no_gpu_map)?;
         map.prepare(self.surface.queue(), placement, colouring);
         self.surface
@@ -252,6 +337,42 @@ impl Renderer {
             Ok(JsValue::from_f64(f64::from(count)))
         }))
     }
+}
+
+/// The map's frame on a `widthCss × heightCss` target (CSS px, as on a canvas of that size):
+/// `[left, top, side]` of the square, then the colour bar's strip `[left, top, width,
+/// height]` (zero-sized: no legend fits), and 1 when the strip stands at the right of the
+/// square, 0 when it lies below. The page draws its legend, and lays out its PNG, by it.
+#[wasm_bindgen(js_name = mapLayout)]
+pub fn map_layout(
+    #[wasm_bindgen(js_name = widthCss)] width_css: u32,
+    #[wasm_bindgen(js_name = heightCss)] height_css: u32,
+) -> Vec<f64> {
+    layout_numbers(Viewport {
+        width_px: width_css,
+        height_px: height_css,
+        device_pixel_ratio: 1.0,
+    })
+}
+
+fn layout_numbers(viewport: Viewport) -> Vec<f64> {
+    let layout = MapLayout::framed(viewport);
+    let dpr = viewport.device_pixel_ratio;
+    let [x, y, w, h] = layout.strip_px;
+    let square = &layout.square;
+    let mut numbers: Vec<f64> = [
+        square.origin_px[0],
+        square.origin_px[1],
+        square.side_px,
+        x,
+        y,
+        w,
+        h,
+    ]
+    .map(|px| f64::from(px) / dpr)
+    .to_vec();
+    numbers.push(if layout.strip_right { 1.0 } else { 0.0 });
+    numbers
 }
 
 fn no_gpu_map() -> JsError {

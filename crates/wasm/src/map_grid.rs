@@ -4,24 +4,30 @@
 use twolinks_core::ensemble::{MAP_SIZE_MAX, MAP_SIZE_MIN, MapGrid, MapWindow};
 use wasm_bindgen::prelude::*;
 
-fn grid(
-    size: usize,
-    a_min_rad: f64,
-    a_max_rad: f64,
-    b_min_rad: f64,
-    b_max_rad: f64,
-) -> Result<MapGrid, JsError> {
+fn grid(size: usize, window: [f64; 4], down_rad: f64) -> Result<MapGrid, JsError> {
+    let [a_min_rad, a_max_rad, b_min_rad, b_max_rad] = window;
     let window = MapWindow {
-        theta_a_rad: [a_min_rad, a_max_rad],
-        theta_b_rad: [b_min_rad, b_max_rad],
+        phi_a_rad: [a_min_rad, a_max_rad],
+        phi_b_rad: [b_min_rad, b_max_rad],
     };
-    MapGrid::new(size, window, MAP_SIZE_MIN..=MAP_SIZE_MAX)
+    MapGrid::new(size, window, down_rad, MAP_SIZE_MIN..=MAP_SIZE_MAX)
         .map_err(|e| JsError::new(&e.to_string()))
 }
 
-/// The start `[θa₀, θb₀]` (rad, at rest) of column `i`, row `j` of a `size`-cell map over
-/// θa ∈ [aMin, aMax], θb ∈ [bMin, bMax]; throws for a bad grid or a cell outside it.
-#[allow(clippy::too_many_arguments)] // the window's four edges and the cell
+/// The direction of down for gravity `(gX, gY)`, rad: the angle the map's grid is measured
+/// from (zero gravity: the screen's down).
+#[wasm_bindgen(js_name = mapDownRad)]
+pub fn map_down_rad(
+    #[wasm_bindgen(js_name = gX)] g_x: f64,
+    #[wasm_bindgen(js_name = gY)] g_y: f64,
+) -> f64 {
+    twolinks_core::ensemble::down_rad(glam::DVec2::new(g_x, g_y))
+}
+
+/// The start `[θa₀, θb₀]` (rad, the seed's absolute angles, at rest) of column `i`, row `j`
+/// of a `size`-cell map over φa ∈ [aMin, aMax], φb ∈ [bMin, bMax] (rad from down, down
+/// along `downRad`); throws for a bad grid or a cell outside it.
+#[allow(clippy::too_many_arguments)] // the window's four edges, down and the cell
 #[wasm_bindgen(js_name = mapCellStart)]
 pub fn map_cell_start(
     size: usize,
@@ -29,10 +35,11 @@ pub fn map_cell_start(
     #[wasm_bindgen(js_name = aMaxRad)] a_max_rad: f64,
     #[wasm_bindgen(js_name = bMinRad)] b_min_rad: f64,
     #[wasm_bindgen(js_name = bMaxRad)] b_max_rad: f64,
+    #[wasm_bindgen(js_name = downRad)] down_rad: f64,
     i: usize,
     j: usize,
 ) -> Result<Vec<f64>, JsError> {
-    let grid = grid(size, a_min_rad, a_max_rad, b_min_rad, b_max_rad)?;
+    let grid = grid(size, [a_min_rad, a_max_rad, b_min_rad, b_max_rad], down_rad)?;
     if i >= size || j >= size {
         return Err(JsError::new(&format!(
             "pixel ({i}, {j}) is outside the {size} × {size} map"
@@ -41,7 +48,8 @@ pub fn map_cell_start(
     Ok(vec![grid.theta_a0(i), grid.theta_b0(j)])
 }
 
-/// Whether f32 still tells neighbouring cells of a `size`-cell map over this window apart.
+/// Whether f32 still tells neighbouring cells of a `size`-cell map over this window (rad from
+/// down, down along `downRad`) apart.
 #[wasm_bindgen(js_name = mapWindowResolves)]
 pub fn map_window_resolves(
     size: usize,
@@ -49,7 +57,8 @@ pub fn map_window_resolves(
     #[wasm_bindgen(js_name = aMaxRad)] a_max_rad: f64,
     #[wasm_bindgen(js_name = bMinRad)] b_min_rad: f64,
     #[wasm_bindgen(js_name = bMaxRad)] b_max_rad: f64,
+    #[wasm_bindgen(js_name = downRad)] down_rad: f64,
 ) -> bool {
-    grid(size, a_min_rad, a_max_rad, b_min_rad, b_max_rad)
-        .is_ok_and(|grid| grid.window().f32_resolves(size))
+    grid(size, [a_min_rad, a_max_rad, b_min_rad, b_max_rad], down_rad)
+        .is_ok_and(|grid| grid.window().f32_resolves(size, down_rad))
 }

@@ -19,7 +19,7 @@ pub struct Renderer {
     pub(crate) view: View,
     icon: IconComposer,
     /// Created at the first export (its pipelines cost a few ms).
-    offscreen: Option<Offscreen>,
+    pub(crate) offscreen: Option<Offscreen>,
     /// The butterfly's copies, while it shows (many.rs).
     pub(crate) butterfly: Option<ButterflyCopies>,
     /// The CPU map's picture renderer, from its first picture.

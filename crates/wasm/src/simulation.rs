@@ -131,6 +131,14 @@ impl Simulation {
         params_to_js(self.stepper.model().params())
     }
 
+    /// The pendulum's natural time unit under the gravity in use, s: `τ = √(L/|g|)` with `L`
+    /// the length of the simple pendulum link A swings as (`Model::swing_time_secs`); NaN
+    /// without gravity.
+    #[wasm_bindgen(js_name = swingTimeSecs)]
+    pub fn swing_time_secs(&self) -> f64 {
+        self.stepper.model().swing_time_secs().unwrap_or(f64::NAN)
+    }
+
     /// Jumps to `(θa, θb, ωa, ωb)`; time and trace go on.
     #[wasm_bindgen(js_name = setState)]
     pub fn set_state(

@@ -86,13 +86,15 @@ async function mapRate(client: EnsembleClient): Promise<CpuEnsembleCost['map']> 
   const dtSecs = 2e-3;
   await client.startMap({
     size: MAP_SIZE,
-    window: { thetaAMinRad: -Math.PI, thetaAMaxRad: Math.PI, thetaBMinRad: -Math.PI, thetaBMaxRad: Math.PI },
+    window: { phiAMinRad: -Math.PI, phiAMaxRad: Math.PI, phiBMinRad: -Math.PI, phiBMaxRad: Math.PI },
     params: { l_a: 0.2, l_b: 0.15, m_a: 0.1, m_b: 0.1, I_a: 5e-6, I_b: 5e-6, x_a: 0.1, x_b: 0.075, x_p: 0.2, g_x: 0, g_y: -9.8 },
     dtSecs,
     tMaxSecs: 10,
     colouring: 'flip',
+    // The page's default: every cell integrated, the gravity of each update.
+    gravity: 'follow',
   });
-  for (let i = 0; i < MAP_WARMUP_UPDATES; i++) checkMapFrame(await client.stepMap(1, MAP_BUDGET_MS), MAP_SIZE);
+  for (let i = 0; i < MAP_WARMUP_UPDATES; i++) checkMapFrame(await client.stepMap(1, MAP_BUDGET_MS, null), MAP_SIZE);
   const workMs: number[] = [];
   let updates = 0;
   let pendulumSteps = 0;
@@ -102,7 +104,7 @@ async function mapRate(client: EnsembleClient): Promise<CpuEnsembleCost['map']> 
   const startMs = performance.now();
   while (performance.now() - startMs < MAP_RUN_MS) {
     // maxSimSecs of a whole second: the budget is what limits each update.
-    const frame = await client.stepMap(1, MAP_BUDGET_MS);
+    const frame = await client.stepMap(1, MAP_BUDGET_MS, null);
     if (updates === 0) firstT = frame.tSecs;
     lastT = frame.tSecs;
     updates += 1;

@@ -28,7 +28,8 @@ export async function measureGpuMap(
 ): Promise<GpuMapCost | null> {
   if (!renderer.supportsCompute()) return null;
   const c = constants().map;
-  const start = { size: SIZE, ...FULL_WINDOW, dtSecs: c.dtSecs, tMaxSecs: c.tMaxSecs };
+  // The page's default: gravity follows the tilt, so every pixel is integrated.
+  const start = { size: SIZE, ...FULL_WINDOW, dtSecs: c.dtSecs, tMaxSecs: c.tMaxSecs, gravity: 'follow' } as const;
   renderer.startGpuMap(pendulum, start);
   const never = renderer.gpuMapNeverFlipping();
   const cells = SIZE * SIZE;
@@ -55,7 +56,7 @@ export async function measureGpuMap(
   // Frames: the page's engine, its budget adapting to the frame time, for FRAMES frames.
   renderer.startGpuMap(pendulum, start);
   const engine = new GpuMapEngine(renderer);
-  await engine.start({ size: SIZE, window: FULL_WINDOW, pendulum, params: pendulum.params(), dtSecs: c.dtSecs, tMaxSecs: c.tMaxSecs });
+  await engine.start({ size: SIZE, window: FULL_WINDOW, pendulum, params: pendulum.params(), dtSecs: c.dtSecs, tMaxSecs: c.tMaxSecs, gravity: 'follow' });
   const intervalsMs: number[] = [];
   const mainMs: number[] = [];
   let last = await nextFrame();

@@ -4,13 +4,13 @@
 import type { CpuEngine, EnsembleClient } from '../worker/ensemble-client';
 import type { ParamsObject } from '../wasm/constants';
 import type { Pendulum } from '../wasm/pendulum';
-import type { MapWindow } from '../wasm/map-grid';
+import type { MapGravityMode, MapWindow } from '../wasm/map-grid';
 import type { MapColouring, Renderer } from '../wasm/renderer';
 
 /** Which engine computes a many-pendulum view, as the test API reports it. */
 export type EnsembleEngine = 'gpu' | CpuEngine;
 
-/** One run of the map: its grid, the model and gravity it runs under, its step and colour scale. */
+/** One run of the map: its grid, the model and gravity it starts under, its step, colour scale and gravity mode. */
 export interface MapRun {
   readonly size: number;
   readonly window: MapWindow;
@@ -18,6 +18,7 @@ export interface MapRun {
   readonly params: ParamsObject;
   readonly dtSecs: number;
   readonly tMaxSecs: number;
+  readonly gravity: MapGravityMode;
 }
 
 export interface MapEngine {
@@ -31,15 +32,28 @@ export interface MapEngine {
   readonly flippedCount: number;
   /** Pixels the energy bound proves never flip (black, not integrated). */
   readonly neverFlipping: number;
+  /** Gravity for every pixel's steps to come, m/s² (only a run that follows the tilt is given it). */
+  setGravity(gravity: { readonly x: number; readonly y: number }): void;
   /** The first flip of pixel (i, j), s, or null for none yet. */
   pixelFlipSecs(i: number, j: number): Promise<number | null>;
   /** Pendulum-steps per second of wall time, recently. */
   readonly stepsPerSec: number;
+  /** The picture as shown, one pixel per cell: size² RGBA8, the top row (largest φb₀) first. */
+  picture(colouring: MapColouring): Promise<Uint8Array>;
+  /** Every pixel's first flip so far, s, at j·size + i: NaN none yet, −1 never (the energy bound). */
+  flipTimes(): Promise<Float32Array>;
   stop(): void;
 }
 
-/** A frame slower than this, ms, means the GPU work should shrink (about 45 fps). */
+/**
+ * A frame slower than this, ms, and slower than SLOW_FRAME_FACTOR × the device's own frame time
+ * without much map work, means the GPU work should shrink. A device that draws slowly anyway
+ * (a software GPU, 15–25 fps) is not slowed by the map, so its budget may still grow.
+ */
 const SLOW_FRAME_MS = 22;
+const SLOW_FRAME_FACTOR = 1.3;
+/** How fast the device's own frame time is forgotten upward (per frame; lows are taken at once). */
+const BASELINE_RISE = 0.002;
 /** Pendulum-steps a frame starts with on the GPU (a fast GPU grows it within a second). */
 const GPU_START_BUDGET = 1 << 18;
 const GPU_MIN_BUDGET = 1 << 12;
@@ -76,6 +90,8 @@ export class GpuMapEngine implements MapEngine {
   private lastCountMs = -Infinity;
   private run = 0;
   private readonly meter = new RateMeter();
+  /** The device's own frame time, ms: the quickest frames lately. */
+  private baselineFrameMs: number | null = null;
   flippedCount = 0;
   neverFlipping = 0;
   tSecs = 0;
@@ -90,12 +106,13 @@ export class GpuMapEngine implements MapEngine {
     const w = run.window;
     this.renderer.startGpuMap(run.pendulum, {
       size: run.size,
-      thetaAMinRad: w.thetaAMinRad,
-      thetaAMaxRad: w.thetaAMaxRad,
-      thetaBMinRad: w.thetaBMinRad,
-      thetaBMaxRad: w.thetaBMaxRad,
+      phiAMinRad: w.phiAMinRad,
+      phiAMaxRad: w.phiAMaxRad,
+      phiBMinRad: w.phiBMinRad,
+      phiBMaxRad: w.phiBMaxRad,
       dtSecs: run.dtSecs,
       tMaxSecs: run.tMaxSecs,
+      gravity: run.gravity,
     });
     this.run += 1;
     this.size = run.size;
@@ -107,8 +124,13 @@ export class GpuMapEngine implements MapEngine {
 
   frame(renderer: Renderer, targetSecs: number, colouring: MapColouring, frameIntervalMs: number, nowMs: number): void {
     if (this.size === 0) return;
-    // Additive increase while frames are quick and the map is behind; back off when they are slow.
-    if (frameIntervalMs > SLOW_FRAME_MS) this.budget = Math.max(GPU_MIN_BUDGET, this.budget * 0.7);
+    // Grow while frames are as quick as the device draws anyway and the map is behind; back off
+    // when the map's work slows them.
+    const baseline = this.baselineFrameMs;
+    this.baselineFrameMs =
+      baseline === null || frameIntervalMs < baseline ? frameIntervalMs : baseline + BASELINE_RISE * (frameIntervalMs - baseline);
+    const slow = frameIntervalMs > Math.max(SLOW_FRAME_MS, SLOW_FRAME_FACTOR * (baseline ?? frameIntervalMs));
+    if (slow) this.budget = Math.max(GPU_MIN_BUDGET, this.budget * 0.7);
     else if (this.tSecs < targetSecs) this.budget = Math.min(GPU_MAX_BUDGET, this.budget * 1.1 + this.size);
     const done = renderer.advanceGpuMap(this.budget, targetSecs);
     this.meter.add(done, nowMs);
@@ -126,6 +148,18 @@ export class GpuMapEngine implements MapEngine {
         .catch(() => undefined)
         .finally(() => (this.countPending = false));
     }
+  }
+
+  setGravity(gravity: { readonly x: number; readonly y: number }): void {
+    if (this.size > 0) this.renderer.setGpuMapGravity(gravity);
+  }
+
+  picture(colouring: MapColouring): Promise<Uint8Array> {
+    return this.renderer.exportGpuMap(colouring);
+  }
+
+  flipTimes(): Promise<Float32Array> {
+    return this.renderer.gpuMapFlipTimes();
   }
 
   async pixelFlipSecs(i: number, j: number): Promise<number | null> {
@@ -147,7 +181,7 @@ export class CpuMapEngine implements MapEngine {
   private size = 0;
   private run = 0;
   private inFlight = false;
-  private picture: Uint8Array | null = null;
+  private lastPicture: Uint8Array | null = null;
   private pictureFresh = false;
   private flipSecs: Float32Array | null = null;
   private readonly meter = new RateMeter();
@@ -176,7 +210,7 @@ export class CpuMapEngine implements MapEngine {
   async start(run: MapRun, colouring: MapColouring): Promise<void> {
     this.run += 1;
     this.size = 0;
-    this.picture = null;
+    this.lastPicture = null;
     this.flipSecs = null;
     this.tSecs = 0;
     this.flippedCount = 0;
@@ -187,14 +221,16 @@ export class CpuMapEngine implements MapEngine {
       dtSecs: run.dtSecs,
       tMaxSecs: run.tMaxSecs,
       colouring,
+      gravity: run.gravity,
     });
+    this.gravity = null;
     this.size = run.size;
   }
 
   frame(renderer: Renderer, targetSecs: number, colouring: MapColouring, _frameIntervalMs: number, nowMs: number): void {
     if (this.size > 0 && !this.inFlight && targetSecs > this.tSecs) this.request(targetSecs, colouring);
-    if (this.picture !== null) {
-      if (this.pictureFresh) renderer.drawPicture(this.size, this.picture);
+    if (this.lastPicture !== null) {
+      if (this.pictureFresh) renderer.drawPicture(this.size, this.lastPicture);
       else renderer.redrawPicture();
       this.pictureFresh = false;
     } else renderer.drawPicture(1, BLACK_PIXEL);
@@ -202,6 +238,12 @@ export class CpuMapEngine implements MapEngine {
   }
 
   private colouring: MapColouring | null = null;
+  /** Gravity to send with the next update (a run that follows the tilt), or null for none new. */
+  private gravity: { x: number; y: number } | null = null;
+
+  setGravity(gravity: { readonly x: number; readonly y: number }): void {
+    this.gravity = { x: gravity.x, y: gravity.y };
+  }
 
   private request(targetSecs: number, colouring: MapColouring): void {
     if (colouring !== this.colouring) {
@@ -210,12 +252,14 @@ export class CpuMapEngine implements MapEngine {
     }
     this.inFlight = true;
     const run = this.run;
+    const gravity = this.gravity;
+    this.gravity = null;
     this.client
-      .stepMap(targetSecs - this.tSecs, CPU_BUDGET_MS)
+      .stepMap(targetSecs - this.tSecs, CPU_BUDGET_MS, gravity)
       .then((frame) => {
         if (run !== this.run) return;
         this.tSecs = frame.tSecs;
-        this.picture = frame.rgba;
+        this.lastPicture = frame.rgba;
         this.pictureFresh = true;
         this.flipSecs = frame.flipSecs;
         this.flippedCount = frame.flippedCount;
@@ -240,9 +284,20 @@ export class CpuMapEngine implements MapEngine {
     }
   }
 
+  picture(): Promise<Uint8Array> {
+    if (this.lastPicture === null) return Promise.reject(new Error('the map has no picture yet'));
+    return Promise.resolve(this.lastPicture.slice());
+  }
+
+  flipTimes(): Promise<Float32Array> {
+    if (this.flipSecs === null) return Promise.reject(new Error('the map has no flip times yet'));
+    return Promise.resolve(this.flipSecs.slice());
+  }
+
   pixelFlipSecs(i: number, j: number): Promise<number | null> {
     const t = this.flipSecs?.[j * this.size + i];
-    return Promise.resolve(t === undefined || Number.isNaN(t) ? null : t);
+    // NaN: none yet; negative: none ever (the energy bound).
+    return Promise.resolve(t === undefined || Number.isNaN(t) || t < 0 ? null : t);
   }
 
   stop(): void {

@@ -1,12 +1,14 @@
-// The chaos map: one pendulum per pixel, started at rest over a window of (θa, θb) (all of
-// [−π, π]² until zoomed), coloured by the time to its first flip (or by its present angles).
-// WebGPU computes it where the renderer has compute; otherwise a worker on the CPU does.
+// The chaos map: one pendulum per pixel, started at rest over a window of start angles measured
+// from down (all of [−π, π]² until zoomed, the rest pose in the middle), coloured by the time
+// to its first flip (or by its present angles). WebGPU computes it where the renderer has
+// compute; otherwise a worker on the CPU does.
 //
-// Gravity: a map is the flip-time map of one gravity. When gravity moves (tilt, keys, the
-// gravity buttons) by more than RESTART_TURN_RAD or RESTART_G_FRACTION, the map starts over under
-// the new gravity at most every RESTART_MIN_MS, so tilting reshapes it live and each picture
-// means exactly "flip times under the gravity shown" (the energy bound that skips pixels needs
-// a constant gravity too). The restart button starts it over at once.
+// Gravity: while gravity follows the tilt, each change acts on every pixel's pendulum, as on
+// the live pendulum, so a hand's wobble is just a small push and the map keeps growing, while a
+// deliberate tilt reshapes it. Nothing restarts the map by itself; "Restart map" starts every
+// pixel at rest from the present down. "Hold" keeps the map's gravity while the phone moves,
+// and only a map started under it skips the pixels the energy bound proves can never flip (a
+// turn of gravity does work on every pendulum, so the bound needs a constant gravity).
 //
 // Pointer: a click (a press that hardly moves) opens that pixel's start in the live view; a
 // drag pans, the wheel and a pinch zoom, down to where f32 stops telling the starts apart.
@@ -16,19 +18,24 @@ import type { Pendulum } from '../wasm/pendulum';
 import type { StatusView } from '../ui/status';
 import type { EnsembleClient } from '../worker/ensemble-client';
 import { constants } from '../wasm/constants';
-import { FULL_WINDOW, cellStart, windowResolves, type MapWindow } from '../wasm/map-grid';
+import {
+  FULL_WINDOW,
+  cellStart,
+  downRad,
+  viewOfWindow,
+  windowOfView,
+  windowResolves,
+  type MapGravityMode,
+  type MapWindow,
+} from '../wasm/map-grid';
 import type { MapColouring, Renderer } from '../wasm/renderer';
 import { errorMessage } from '../errors';
 import { faultInjected } from '../optional';
 import { CpuMapEngine, GpuMapEngine, type EnsembleEngine, type MapEngine, type MapRun } from './map-engine';
 import type { CanvasMode } from './mode';
+import { MapLegend } from './map-legend';
+import { exportMapCsv, exportMapPng } from './map-export';
 
-/** Gravity turned by more than this starts a new map, rad (half a degree). */
-const RESTART_TURN_RAD = (0.5 * Math.PI) / 180;
-/** |g| changed by more than this fraction starts a new map. */
-const RESTART_G_FRACTION = 0.005;
-/** New maps start at most this often while gravity keeps moving, ms. */
-const RESTART_MIN_MS = 150;
 /** A zoom or pan starts its new map once it has rested this long, ms. */
 const SETTLE_MS = 200;
 /** A press that moves less than this, CSS px, is a click. */
@@ -50,6 +57,16 @@ export interface MapReport {
   readonly engine: EnsembleEngine;
   /** Map seconds per wall second, recently. */
   readonly rate: number;
+  /** What the start angles are measured from: the down of the gravity the map started under. */
+  readonly frame: 'down';
+  /** Whether the running map's gravity follows the tilt now, or is held. */
+  readonly gravityMode: MapGravityMode;
+  /** Cells a side of the picture shown now. */
+  readonly level: number;
+  /** The window of start angles from down: its centre (φa, φb) and width, rad. */
+  readonly window: { readonly centreA: number; readonly centreB: number; readonly widthRad: number };
+  /** Where the map's pixels are on the canvas, CSS px from its top-left (the legend is outside). */
+  readonly square: { readonly leftCss: number; readonly topCss: number; readonly sideCss: number };
 }
 
 /** One pixel, as the test API reports it. */
@@ -86,12 +103,16 @@ export class MapMode implements CanvasMode {
   private window: MapWindow = FULL_WINDOW;
   private size = 0;
   private shown = false;
-  /** The gravity and model the running map was started under. */
-  private runGravity: { x: number; y: number } | null = null;
+  /** The down the running map's grid is measured from, rad, and its gravity mode. */
+  private runDownRad = -Math.PI / 2;
+  private runGravityMode: MapGravityMode = 'follow';
+  /** The gravity last given to a map that follows the tilt. */
+  private sentGravity: { x: number; y: number } | null = null;
+  /** Whether the running map is given the tilt's gravity now. */
+  private gravityFollowed = true;
   /** The link constants the running map was started with, and which pendulum at which revision
    * last had them (so they are read again only when something may have changed). */
   private runModel: { key: string; pendulum: Pendulum; linksRevision: number } | null = null;
-  private lastStartMs = -Infinity;
   private restartDue = false;
   private settleUntilMs: number | null = null;
   private starting = false;
@@ -105,8 +126,10 @@ export class MapMode implements CanvasMode {
   private readonly gestures = new Map<number, Gesture>();
   private pinchDistance: number | null = null;
   private depthNoticeShown = false;
+  private readonly legend: MapLegend;
 
   constructor(private readonly parts: MapModeParts) {
+    this.legend = new MapLegend(parts.canvas);
     parts.canvas.addEventListener(
       'wheel',
       (event) => {
@@ -124,11 +147,17 @@ export class MapMode implements CanvasMode {
     this.shown = true;
     this.restartDue = true;
     this.size = session.mapSize ?? 0;
+    this.session = session;
+    this.window = session.mapWindow === null ? FULL_WINDOW : windowOfView(session.mapWindow);
     return true;
   }
 
+  /** The session the map last entered with: the link carries its window. */
+  private session: Session | null = null;
+
   leave(): void {
     this.shown = false;
+    this.legend.hide();
     this.engine?.stop();
     this.gestures.clear();
   }
@@ -139,21 +168,51 @@ export class MapMode implements CanvasMode {
     this.restartDue = true;
   }
 
+  /** Saves the map as shown (a PNG with its legend) or its flip times (a CSV); says when done. */
+  export(format: 'png' | 'csv'): void {
+    const engine = this.engine;
+    const { status } = this.parts;
+    if (engine === null || this.starting || this.session === null) {
+      status.notify('The map is not running yet: nothing to save.', 'map-export-failed');
+      return;
+    }
+    const shown = {
+      engine,
+      size: this.size,
+      window: this.window,
+      downRad: this.runDownRad,
+      colouring: this.colouring,
+      tauSecs: this.session.pendulum.swingTimeSecs(),
+    };
+    (format === 'png' ? exportMapPng(shown) : exportMapCsv(shown))
+      .then(() => status.notify(`Map saved as ${format.toUpperCase()}.`, 'map-saved'))
+      .catch((error: unknown) => status.notify(`The map could not be saved: ${errorMessage(error)}`, 'map-export-failed'));
+  }
+
   /** Back to every start, [−π, π]². */
   zoomOut(): void {
-    this.window = FULL_WINDOW;
+    this.setWindowNow(FULL_WINDOW);
     this.restartDue = true;
+  }
+
+  /** The window from now on, kept in the session for the link (null there for the full one). */
+  private setWindowNow(window: MapWindow): void {
+    this.window = window;
+    if (this.session !== null) this.session.mapWindow = window === FULL_WINDOW ? null : viewOfWindow(window);
   }
 
   draw(renderer: Renderer, session: Session, nowMs: number): void {
     if (this.lastFrameMs !== null) this.frameIntervalMs = nowMs - this.lastFrameMs;
     this.lastFrameMs = nowMs;
-    this.watchGravityAndModel(session, nowMs);
+    this.watchModel(session);
+    // A map started under "hold" skipped the pixels its bound ruled out: following the tilt
+    // needs every pixel, so it starts over.
+    if (session.mapGravity === 'follow' && this.runGravityMode === 'hold' && this.engine !== null) this.restartDue = true;
     if (this.settleUntilMs !== null && nowMs >= this.settleUntilMs) {
       this.settleUntilMs = null;
       this.restartDue = true;
     }
-    if (this.restartDue && !this.starting) this.start(session, nowMs);
+    if (this.restartDue && !this.starting) this.start(session);
     const engine = this.engine;
     if (engine === null || this.targetSecs === null) {
       renderer.drawPicture(1, BLACK);
@@ -161,9 +220,21 @@ export class MapMode implements CanvasMode {
     }
     // A device that cannot keep up owes at most MAX_LAG_SECS: it runs as fast as it can, not
     // in bursts after a pause or a slow spell.
+    this.gravityFollowed = session.mapGravity === 'follow' && this.runGravityMode === 'follow';
+    if (this.gravityFollowed) this.followGravity(engine, session);
     const wallDtSecs = Math.min(this.frameIntervalMs, 250) / 1000;
     if (!session.paused) this.targetSecs = Math.min(this.targetSecs + wallDtSecs * session.timeRate, engine.tSecs + MAX_LAG_SECS);
     engine.frame(renderer, this.targetSecs, this.colouring, this.frameIntervalMs, nowMs);
+    const canvas = this.parts.canvas;
+    this.legend.show({
+      square: renderer.mapSquare(),
+      window: this.window,
+      colouring: this.colouring,
+      tauSecs: session.pendulum.swingTimeSecs(),
+      cssWidth: canvas.clientWidth,
+      cssHeight: canvas.clientHeight,
+      dpr: window.devicePixelRatio || 1,
+    });
     this.measureRate(engine.tSecs, nowMs);
     // The test of recovery: the device goes as a driver reset would take it, mid-map.
     if (engine.kind === 'gpu' && engine.tSecs >= LOSE_DEVICE_AT_SECS && faultInjected('gpu-lost')) renderer.loseDevice();
@@ -184,12 +255,13 @@ export class MapMode implements CanvasMode {
   readout(): string {
     const report = this.report();
     if (report === null) return this.gpuRefused === null ? 'starting…' : 'starting on the CPU…';
-    const zoom = (2 * Math.PI) / (this.window.thetaAMaxRad - this.window.thetaAMinRad);
+    const zoom = (2 * Math.PI) / (this.window.phiAMaxRad - this.window.phiAMinRad);
     const parts = [
       `${report.width}² on ${engineLabel(report.engine)}`,
       `t ${report.t.toFixed(2)} s`,
       `${(100 * report.flippedFraction).toFixed(1)} % flipped`,
       `${report.rate.toFixed(report.rate < 0.1 ? 3 : 2)}× real time`,
+      report.gravityMode === 'follow' ? 'gravity follows tilt' : 'gravity held',
     ];
     if (zoom > 1.001) parts.push(`zoom ×${zoom < 100 ? zoom.toFixed(1) : zoom.toExponential(1)}`);
     return parts.join(' · ');
@@ -199,6 +271,7 @@ export class MapMode implements CanvasMode {
   report(): MapReport | null {
     const engine = this.engine;
     if (engine === null || this.starting || this.targetSecs === null) return null;
+    const w = this.window;
     return {
       width: this.size,
       height: this.size,
@@ -206,7 +279,21 @@ export class MapMode implements CanvasMode {
       flippedFraction: engine.flippedCount / (this.size * this.size),
       engine: engine.kind,
       rate: this.rate,
+      frame: 'down',
+      gravityMode: this.gravityFollowed ? 'follow' : 'hold',
+      level: this.size,
+      window: viewOfWindow(w),
+      square: (({ leftCss, topCss, sideCss }) => ({ leftCss, topCss, sideCss }))(this.parts.renderer.mapSquare()),
     };
+  }
+
+  /** Gives a map that follows the tilt the gravity now, when it changed. */
+  private followGravity(engine: MapEngine, session: Session): void {
+    const gravity = session.pendulum.gravity();
+    const sent = this.sentGravity;
+    if (sent !== null && sent.x === gravity.x && sent.y === gravity.y) return;
+    engine.setGravity(gravity);
+    this.sentGravity = { x: gravity.x, y: gravity.y };
   }
 
   /** Pixel (i, j) of the running map: its start and its first flip so far. */
@@ -216,7 +303,7 @@ export class MapMode implements CanvasMode {
     if (!Number.isInteger(i) || !Number.isInteger(j) || i < 0 || j < 0 || i >= this.size || j >= this.size) {
       throw new Error(`pixel (${i}, ${j}) is outside the ${this.size} × ${this.size} map`);
     }
-    const start = cellStart(this.size, this.window, i, j);
+    const start = cellStart(this.size, this.window, this.runDownRad, i, j);
     return { ...start, flipTimeSecs: await engine.pixelFlipSecs(i, j) };
   }
 
@@ -264,7 +351,7 @@ export class MapMode implements CanvasMode {
   private pick(xCss: number, yCss: number, renderer: Renderer): void {
     const cell = this.cellAt(xCss, yCss, renderer);
     if (cell === null) return;
-    const start = cellStart(this.size, this.window, cell.i, cell.j);
+    const start = cellStart(this.size, this.window, this.runDownRad, cell.i, cell.j);
     this.parts.openStart(start.thetaA0, start.thetaB0);
   }
 
@@ -285,18 +372,18 @@ export class MapMode implements CanvasMode {
     const u = (xCss - square.leftCss) / square.sideCss;
     const v = 1 - (yCss - square.topCss) / square.sideCss;
     return {
-      a: w.thetaAMinRad + u * (w.thetaAMaxRad - w.thetaAMinRad),
-      b: w.thetaBMinRad + v * (w.thetaBMaxRad - w.thetaBMinRad),
+      a: w.phiAMinRad + u * (w.phiAMaxRad - w.phiAMinRad),
+      b: w.phiBMinRad + v * (w.phiBMaxRad - w.phiBMinRad),
     };
   }
 
   private pan(dxCss: number, dyCss: number, renderer: Renderer, nowMs: number): void {
     const side = renderer.mapSquare().sideCss;
     const w = this.window;
-    const da = (-dxCss / side) * (w.thetaAMaxRad - w.thetaAMinRad);
-    const db = (dyCss / side) * (w.thetaBMaxRad - w.thetaBMinRad);
+    const da = (-dxCss / side) * (w.phiAMaxRad - w.phiAMinRad);
+    const db = (dyCss / side) * (w.phiBMaxRad - w.phiBMinRad);
     this.setWindow(
-      { thetaAMinRad: w.thetaAMinRad + da, thetaAMaxRad: w.thetaAMaxRad + da, thetaBMinRad: w.thetaBMinRad + db, thetaBMaxRad: w.thetaBMaxRad + db },
+      { phiAMinRad: w.phiAMinRad + da, phiAMaxRad: w.phiAMaxRad + da, phiBMinRad: w.phiBMinRad + db, phiBMaxRad: w.phiBMaxRad + db },
       nowMs,
     );
   }
@@ -320,12 +407,12 @@ export class MapMode implements CanvasMode {
     const renderer = this.parts.renderer;
     const p = this.anglesAt(xCss, yCss, renderer);
     const w = this.window;
-    const halfWidth = Math.min(Math.PI, ((w.thetaAMaxRad - w.thetaAMinRad) / 2) * factor);
-    const scale = halfWidth / ((w.thetaAMaxRad - w.thetaAMinRad) / 2);
-    const centreA = p.a + ((w.thetaAMinRad + w.thetaAMaxRad) / 2 - p.a) * scale;
-    const centreB = p.b + ((w.thetaBMinRad + w.thetaBMaxRad) / 2 - p.b) * scale;
+    const halfWidth = Math.min(Math.PI, ((w.phiAMaxRad - w.phiAMinRad) / 2) * factor);
+    const scale = halfWidth / ((w.phiAMaxRad - w.phiAMinRad) / 2);
+    const centreA = p.a + ((w.phiAMinRad + w.phiAMaxRad) / 2 - p.a) * scale;
+    const centreB = p.b + ((w.phiBMinRad + w.phiBMaxRad) / 2 - p.b) * scale;
     this.setWindow(
-      { thetaAMinRad: centreA - halfWidth, thetaAMaxRad: centreA + halfWidth, thetaBMinRad: centreB - halfWidth, thetaBMaxRad: centreB + halfWidth },
+      { phiAMinRad: centreA - halfWidth, phiAMaxRad: centreA + halfWidth, phiBMinRad: centreB - halfWidth, phiBMaxRad: centreB + halfWidth },
       nowMs,
     );
   }
@@ -334,14 +421,14 @@ export class MapMode implements CanvasMode {
     const w = this.window;
     // A wheel-out at the full view changes nothing: no new map for it.
     const unchanged =
-      next.thetaAMinRad === w.thetaAMinRad &&
-      next.thetaAMaxRad === w.thetaAMaxRad &&
-      next.thetaBMinRad === w.thetaBMinRad &&
-      next.thetaBMaxRad === w.thetaBMaxRad;
+      next.phiAMinRad === w.phiAMinRad &&
+      next.phiAMaxRad === w.phiAMaxRad &&
+      next.phiBMinRad === w.phiBMinRad &&
+      next.phiBMaxRad === w.phiBMaxRad;
     if (unchanged) return;
-    if (!windowResolves(this.size, next)) {
+    if (!windowResolves(this.size, next, this.runDownRad)) {
       if (!this.depthNoticeShown) {
-        const cellRad = (this.window.thetaAMaxRad - this.window.thetaAMinRad) / this.size;
+        const cellRad = (this.window.phiAMaxRad - this.window.phiAMinRad) / this.size;
         this.parts.status.notify(
           `The map is as deep as f32 tells its starts apart (cells of ${cellRad.toExponential(1)} rad): zoom out to go on.`,
           'map-depth',
@@ -351,46 +438,42 @@ export class MapMode implements CanvasMode {
       return;
     }
     this.depthNoticeShown = false;
-    this.window = next;
+    this.setWindowNow(next);
     this.settleUntilMs = nowMs + SETTLE_MS;
   }
 
-  private watchGravityAndModel(session: Session, nowMs: number): void {
-    const gravity = session.pendulum.gravity();
+  /** New link constants make another pendulum: its map starts over. */
+  private watchModel(session: Session): void {
     const { pendulum } = session;
     const model = this.runModel;
     if (model !== null && (model.pendulum !== pendulum || model.linksRevision !== pendulum.linksRevision)) {
       if (JSON.stringify(pendulum.linkParams()) !== model.key) this.restartDue = true;
       this.runModel = { ...model, pendulum, linksRevision: pendulum.linksRevision };
     }
-    const run = this.runGravity;
-    if (run === null || nowMs - this.lastStartMs < RESTART_MIN_MS) return;
-    const turn = Math.abs(Math.atan2(run.x * gravity.y - run.y * gravity.x, run.x * gravity.x + run.y * gravity.y));
-    const runMag = Math.hypot(run.x, run.y);
-    const magChange = Math.abs(Math.hypot(gravity.x, gravity.y) - runMag) / Math.max(runMag, 1e-9);
-    if (turn > RESTART_TURN_RAD || magChange > RESTART_G_FRACTION) this.restartDue = true;
   }
 
   /** Starts a map under the pendulum's model and gravity now, on the GPU if it can. */
-  private start(session: Session, nowMs: number): void {
+  private start(session: Session): void {
     this.restartDue = false;
-    this.lastStartMs = nowMs;
     const pendulum = session.pendulum;
     const gravity = pendulum.gravity();
-    this.runGravity = gravity;
+    this.runDownRad = downRad(gravity);
+    this.runGravityMode = session.mapGravity;
+    this.sentGravity = gravity;
     this.runModel = { key: JSON.stringify(pendulum.linkParams()), pendulum, linksRevision: pendulum.linksRevision };
     const c = constants().map;
     const useGpu = this.gpuRefused === null && this.parts.renderer.supportsCompute();
     const size = this.size > 0 ? this.size : useGpu ? c.sizeGpuDefault : c.sizeCpuDefault;
     const run = {
       size,
-      window: windowResolves(size, this.window) ? this.window : FULL_WINDOW,
+      window: windowResolves(size, this.window, this.runDownRad) ? this.window : FULL_WINDOW,
       pendulum,
       params: { ...pendulum.linkParams(), g_x: gravity.x, g_y: gravity.y },
       dtSecs: c.dtSecs,
       tMaxSecs: c.tMaxSecs,
+      gravity: session.mapGravity,
     };
-    this.window = run.window;
+    this.setWindowNow(run.window);
     if (useGpu) {
       try {
         if (faultInjected('gpu-map')) throw new Error('a fault injected for testing');

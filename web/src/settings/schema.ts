@@ -10,6 +10,7 @@ import { errorMessage } from '../errors';
 import { presetById, seedPreset, type Preset } from '../presets';
 import { constants, type LinkParams, type ParamKey, type StartState } from '../wasm/constants';
 import { Pendulum, type Damping } from '../wasm/pendulum';
+import { MAP_GRAVITY_MODES, type MapGravityMode, type MapWindowView } from '../wasm/map-grid';
 
 export interface Settings {
   readonly presetId: string;
@@ -32,6 +33,10 @@ export interface Settings {
   readonly iconRunSecs: number;
   /** The chaos map's cells a side; null for the engine's default (1024 on the GPU, 256 on the CPU). */
   readonly mapSize: number | null;
+  /** Whether the chaos map's gravity follows the tilt or is held for the run. */
+  readonly mapGravity: MapGravityMode;
+  /** The chaos map's window of start angles from down (centre and width, rad); null: all of them. */
+  readonly mapWindow: MapWindowView | null;
   /** The butterfly's copies and how far from the pendulum they start, rad. */
   readonly butterflyCopies: number;
   readonly butterflyEpsilonRad: number;
@@ -111,6 +116,31 @@ function numeric(key: string, field: NumberField, check: (value: number, base: S
       return problem;
     },
   };
+}
+
+/** The map's window centres may pan this far from the rest pose, rad. */
+export const MAP_CENTRE_MAX_RAD = 2 * Math.PI;
+
+/** `centreA,centreB,width` (rad): three strict decimals, the centres within ±2π, 0 < width ≤ 2π. */
+function readMapWindow(raw: unknown): MapWindowView | string {
+  if (typeof raw !== 'string') return 'must be centreA,centreB,width in rad';
+  const parts = raw.split(',');
+  if (parts.length !== 3) return `must be three numbers centreA,centreB,width in rad (got ${parts.length})`;
+  const values: number[] = [];
+  for (const [k, part] of parts.entries()) {
+    const value = readNumber(part);
+    if (typeof value === 'string') return `${['centreA', 'centreB', 'width'][k]}: ${value}`;
+    values.push(value);
+  }
+  const [centreA = 0, centreB = 0, widthRad = 0] = values;
+  for (const [name, centre] of [
+    ['centreA', centreA],
+    ['centreB', centreB],
+  ] as const) {
+    if (Math.abs(centre) > MAP_CENTRE_MAX_RAD) return `${name} must be within ±${MAP_CENTRE_MAX_RAD} rad (got ${centre})`;
+  }
+  if (!(widthRad > 0 && widthRad <= 2 * Math.PI)) return `width must be > 0 and at most 2π rad (got ${widthRad})`;
+  return { centreA, centreB, widthRad };
 }
 
 const within =
@@ -204,6 +234,26 @@ function entries(): readonly Entry[] {
       },
     },
     {
+      key: 'map_gravity',
+      write: (s) => s.mapGravity,
+      read(raw, draft) {
+        const mode = MAP_GRAVITY_MODES.find((name) => name === raw);
+        if (mode === undefined) return `must be ${MAP_GRAVITY_MODES.join(' or ')}`;
+        draft.mapGravity = mode;
+        return null;
+      },
+    },
+    {
+      key: 'map_window',
+      write: (s) => (s.mapWindow === null ? undefined : `${s.mapWindow.centreA},${s.mapWindow.centreB},${s.mapWindow.widthRad}`),
+      read(raw, draft) {
+        const view = readMapWindow(raw);
+        if (typeof view === 'string') return view;
+        draft.mapWindow = view;
+        return null;
+      },
+    },
+    {
       key: 'copies',
       write: (s) => s.butterflyCopies,
       read(raw, draft) {
@@ -249,6 +299,8 @@ export function settingsFromPreset(preset: Preset, base?: Settings): Settings {
     mode: base?.mode ?? 'live',
     iconRunSecs: base?.iconRunSecs ?? constants().seedRunSecs,
     mapSize: base?.mapSize ?? null,
+    mapGravity: base?.mapGravity ?? 'follow',
+    mapWindow: base?.mapWindow ?? null,
     butterflyCopies: base?.butterflyCopies ?? constants().butterfly.copiesDefault,
     butterflyEpsilonRad: base?.butterflyEpsilonRad ?? constants().butterfly.epsilonDefaultRad,
   };
@@ -307,9 +359,22 @@ export function parseSettings(given: ReadonlyArray<readonly [string, unknown]>):
   const whole = tryPendulum(draft.links, draft, (p) => p.setDamping({ cA: draft.dampingA, cB: draft.dampingB }));
   if (whole !== null) {
     problems.push(`model constants and state together: ${whole}; the preset's used`);
-    const { timeRate, invertAxes, gMagMps2, mode, iconRunSecs, mapSize, butterflyCopies, butterflyEpsilonRad } = draft;
+    const { timeRate, invertAxes, gMagMps2, mode, iconRunSecs, mapSize, mapGravity, mapWindow, butterflyCopies, butterflyEpsilonRad } =
+      draft;
     return {
-      settings: { ...base, timeRate, invertAxes, gMagMps2, mode, iconRunSecs, mapSize, butterflyCopies, butterflyEpsilonRad },
+      settings: {
+        ...base,
+        timeRate,
+        invertAxes,
+        gMagMps2,
+        mode,
+        iconRunSecs,
+        mapSize,
+        mapGravity,
+        mapWindow,
+        butterflyCopies,
+        butterflyEpsilonRad,
+      },
       problems,
     };
   }

@@ -26,6 +26,7 @@ export class ManyPanel {
   private readonly mapControls = byId('map-controls', HTMLElement);
   private readonly mapSize = byId('map-size', HTMLInputElement);
   private readonly colouring = byId('map-colouring', HTMLSelectElement);
+  private readonly gravity = byId('map-gravity', HTMLSelectElement);
   private readonly mapReadout = byId('map-readout', HTMLElement);
   private readonly hud = byId('hud-mode', HTMLElement);
   private readonly hudName = byId('status-mode-name', HTMLElement);
@@ -49,8 +50,13 @@ export class ManyPanel {
     this.colouring.addEventListener('change', () =>
       commands.push({ kind: 'mapColouring', colouring: this.colouring.value === 'angles' ? 'angles' : 'flip' }),
     );
+    this.gravity.addEventListener('change', () =>
+      commands.push({ kind: 'mapGravity', mode: this.gravity.value === 'hold' ? 'hold' : 'follow' }),
+    );
     byId('btn-map-restart', HTMLButtonElement).addEventListener('click', () => commands.push({ kind: 'mapRestart' }));
     byId('btn-map-zoom-out', HTMLButtonElement).addEventListener('click', () => commands.push({ kind: 'mapZoomOut' }));
+    byId('btn-map-png', HTMLButtonElement).addEventListener('click', () => commands.push({ kind: 'mapExport', format: 'png' }));
+    byId('btn-map-csv', HTMLButtonElement).addEventListener('click', () => commands.push({ kind: 'mapExport', format: 'csv' }));
   }
 
   /** A field the worker or the map refused: it shows the value in use again, marked. */
@@ -81,6 +87,7 @@ export class ManyPanel {
       this.mapSize.value = this.shown.mapSize === null ? '' : String(this.shown.mapSize);
     }
     if (this.colouring.value !== colouring) this.colouring.value = colouring;
+    if (this.gravity.value !== session.mapGravity) this.gravity.value = session.mapGravity;
     setText(this.butterflyReadout, session.mode === 'butterfly' ? readouts.butterfly : '');
     setText(this.mapReadout, session.mode === 'map' ? readouts.map : '');
     const hudText = session.mode === 'butterfly' ? readouts.butterfly : session.mode === 'map' ? readouts.map : '';

@@ -196,6 +196,11 @@ export class Pendulum {
     this.appliedGravity = { x: gravity.x, y: gravity.y };
   }
 
+  /** The pendulum's natural time unit τ under the gravity in use, s (NaN without gravity). */
+  swingTimeSecs(): number {
+    return this.raw.swingTimeSecs();
+  }
+
   /** The gravity in use, m/s² (y up), without a snapshot. */
   gravity(): Vec2 {
     return this.appliedGravity;

@@ -5,6 +5,7 @@ import type { Vec2 } from '../gravity';
 import { layoutReader } from './constants';
 import { bindings } from './loader';
 import { rawSimulation, type Pendulum } from './pendulum';
+import type { MapGravityMode } from './map-grid';
 
 export type { Backend };
 
@@ -26,20 +27,25 @@ export interface MapSquare {
   readonly leftCss: number;
   readonly topCss: number;
   readonly sideCss: number;
+  /** The colour bar's strip beside the square, CSS px (zero-sized: no room for a legend). */
+  readonly strip: { readonly leftCss: number; readonly topCss: number; readonly widthCss: number; readonly heightCss: number };
+  /** Whether the strip stands at the right of the square (else it lies below). */
+  readonly stripRight: boolean;
 }
 
 /** How the map is coloured: by time to the first flip, or by the links' present angles. */
 export type MapColouring = 'flip' | 'angles';
 
-/** A GPU map's start: its cells a side, the window of start angles (rad), its step and colour scale. */
+/** A GPU map's start: its cells a side, the window of start angles from down (rad), its step, colour scale and gravity mode. */
 export interface GpuMapStart {
   readonly size: number;
-  readonly thetaAMinRad: number;
-  readonly thetaAMaxRad: number;
-  readonly thetaBMinRad: number;
-  readonly thetaBMaxRad: number;
+  readonly phiAMinRad: number;
+  readonly phiAMaxRad: number;
+  readonly phiBMinRad: number;
+  readonly phiBMaxRad: number;
   readonly dtSecs: number;
   readonly tMaxSecs: number;
+  readonly gravity: MapGravityMode;
 }
 
 /** One pixel of the GPU map read back: its pendulum now and each link's first flip (null: none yet). */
@@ -50,6 +56,23 @@ export interface GpuMapPixel {
   readonly omegaBRadps: number;
   readonly flipASecs: number | null;
   readonly flipBSecs: number | null;
+}
+
+/** Where the map and its legend go on a `widthCss × heightCss` picture (Rust's MapLayout). */
+export function mapLayoutFor(widthCss: number, heightCss: number): MapSquare {
+  return mapSquareOf(bindings().mapLayout(widthCss, heightCss));
+}
+
+function mapSquareOf(numbers: ArrayLike<number>): MapSquare {
+  const [leftCss = Number.NaN, topCss = Number.NaN, sideCss = Number.NaN, stripLeft = 0, stripTop = 0, stripWidth = 0, stripHeight = 0, right = 1] =
+    Array.from(numbers);
+  return {
+    leftCss,
+    topCss,
+    sideCss,
+    strip: { leftCss: stripLeft, topCss: stripTop, widthCss: stripWidth, heightCss: stripHeight },
+    stripRight: right === 1,
+  };
 }
 
 /** Where each named number sits in the build's framing. */
@@ -143,8 +166,17 @@ export class Renderer {
 
   /** Where the maps are drawn. */
   mapSquare(): MapSquare {
-    const [leftCss = Number.NaN, topCss = Number.NaN, sideCss = Number.NaN] = this.raw.mapPlacement();
-    return { leftCss, topCss, sideCss };
+    return mapSquareOf(this.raw.mapPlacement());
+  }
+
+  /** Every GPU map pixel's first flip, s, at j·size + i: NaN none yet, −1 never (the energy bound). */
+  gpuMapFlipTimes(): Promise<Float32Array> {
+    return this.raw.gpuMapFlipTimes();
+  }
+
+  /** The GPU map as shown, one pixel per cell (size² RGBA8, top row first), read back for a PNG. */
+  exportGpuMap(colouring: MapColouring): Promise<Uint8Array> {
+    return this.raw.exportGpuMap(colouring);
   }
 
   /** Draws a CPU-coloured map: `size × size` RGBA8 sRGB pixels, top row first. */
@@ -164,13 +196,19 @@ export class Renderer {
     this.raw.startGpuMap(
       rawSimulation(pendulum),
       start.size,
-      start.thetaAMinRad,
-      start.thetaAMaxRad,
-      start.thetaBMinRad,
-      start.thetaBMaxRad,
+      start.phiAMinRad,
+      start.phiAMaxRad,
+      start.phiBMinRad,
+      start.phiBMaxRad,
       start.dtSecs,
       start.tMaxSecs,
+      start.gravity,
     );
+  }
+
+  /** Gravity for the GPU map's next steps, m/s² (a map that follows the tilt); throws for a held map. */
+  setGpuMapGravity(gravity: { readonly x: number; readonly y: number }): void {
+    this.raw.setGpuMapGravity(gravity.x, gravity.y);
   }
 
   stopGpuMap(): void {

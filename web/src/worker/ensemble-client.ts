@@ -90,8 +90,8 @@ export class EnsembleClient {
    * Steps the map until `maxSimSecs` of map time are done or `budgetMs` of worker time is spent
    * (at least one step), then colours it and transfers the frame.
    */
-  stepMap(maxSimSecs: number, budgetMs: number): Promise<CpuMapFrame> {
-    return this.#request<'stepMap'>({ kind: 'stepMap', maxSimSecs, budgetMs });
+  stepMap(maxSimSecs: number, budgetMs: number, gravity: { x: number; y: number } | null): Promise<CpuMapFrame> {
+    return this.#request<'stepMap'>({ kind: 'stepMap', maxSimSecs, budgetMs, gravity });
   }
 
   /** Starts a butterfly run (superseding any run); rejects with the Rust message on bad input. */

@@ -110,11 +110,12 @@ function startMap(start: CpuMapStart): WorkerResults['startMap'] {
   const sim = new FlipMapRun(
     start.params,
     start.size,
-    w.thetaAMinRad,
-    w.thetaAMaxRad,
-    w.thetaBMinRad,
-    w.thetaBMaxRad,
+    w.phiAMinRad,
+    w.phiAMaxRad,
+    w.phiBMinRad,
+    w.phiBMaxRad,
     start.dtSecs,
+    start.gravity,
   );
   supersede();
   runs += 1;
@@ -122,11 +123,18 @@ function startMap(start: CpuMapStart): WorkerResults['startMap'] {
   return { run: runs };
 }
 
-function stepMap(maxSimSecs: number, budgetMs: number, startMs: number): { frame: CpuMapFrame; transfer: Transferable[] } {
+function stepMap(
+  maxSimSecs: number,
+  budgetMs: number,
+  gravity: { x: number; y: number } | null,
+  startMs: number,
+): { frame: CpuMapFrame; transfer: Transferable[] } {
   if (map === null) throw new Error('there is no map run to step (startMap first)');
   finite('maxSimSecs', maxSimSecs, 0);
   finite('budgetMs', budgetMs, 0);
   const { sim } = map;
+  // Gravity now, for every cell's steps to come (a held map refuses a change by name).
+  if (gravity !== null) sim.setGravity(gravity.x, gravity.y);
   const wanted = Math.max(1, Math.round(maxSimSecs / map.dtSecs));
   const live = sim.liveCount;
   const steps = stepWithin(wanted, budgetMs, startMs, (n) => {
@@ -215,7 +223,7 @@ async function handle(request: WorkerRequest, startMs: number): Promise<{ reply:
       if (map !== null) map.colouring = request.colouring;
       return { reply: { id, ok: true, kind: 'setMapColouring', result: null }, transfer: [] };
     case 'stepMap': {
-      const { frame, transfer } = stepMap(request.maxSimSecs, request.budgetMs, startMs);
+      const { frame, transfer } = stepMap(request.maxSimSecs, request.budgetMs, request.gravity, startMs);
       return { reply: { id, ok: true, kind: 'stepMap', result: frame }, transfer };
     }
     case 'startButterfly':

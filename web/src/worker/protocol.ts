@@ -3,25 +3,27 @@
 // `ok: true` and its result, or `ok: false` and the message (the Rust refusal's words, or a
 // panic's). Frames' buffers travel as transferables (no SharedArrayBuffer: a static host cannot
 // set COOP/COEP).
+import type { MapGravityMode } from '../wasm/map-grid';
 import type { ParamsObject } from '../wasm/physics';
 
-export type { ParamsObject };
+export type { MapGravityMode, ParamsObject };
 
 /** Which CPU build steps the pendulums: wasm SIMD (f64x2 lanes) or scalar. */
 export type CpuEngine = 'cpu-simd' | 'cpu';
 
-/** The rectangle of start angles a map covers, rad. */
+/** The rectangle of start angles from down a map covers, rad. */
 export interface MapWindowRad {
-  thetaAMinRad: number;
-  thetaAMaxRad: number;
-  thetaBMinRad: number;
-  thetaBMaxRad: number;
+  phiAMinRad: number;
+  phiAMaxRad: number;
+  phiBMinRad: number;
+  phiBMaxRad: number;
 }
 
-/** `flip`: time to first flip on viridis (black: none); `angles`: the present angles. */
+/** `flip`: time to first flip on log viridis (grey: not yet, black: never); `angles`: the present angles. */
 export type MapColouring = 'flip' | 'angles';
 
-/** A chaos map run: gravity (params' g_x, g_y) is held for the whole run. */
+
+/** A chaos map run, started under the params' g_x, g_y; `follow` takes each step request's gravity. */
 export interface CpuMapStart {
   size: number;
   window: MapWindowRad;
@@ -30,6 +32,7 @@ export interface CpuMapStart {
   /** The flip time at the top of the viridis, s. */
   tMaxSecs: number;
   colouring: MapColouring;
+  gravity: MapGravityMode;
 }
 
 /** One map update. */
@@ -40,7 +43,7 @@ export interface CpuMapFrame {
   size: number;
   /** size·size·4 bytes, RGBA, image rows top = largest θb. */
   rgba: Uint8Array;
-  /** First flip time per cell, s, at j·size + i; NaN: none yet. */
+  /** First flip time per cell, s, at j·size + i; NaN: none yet; −1: never (the energy bound). */
   flipSecs: Float32Array;
   flippedCount: number;
   /** Cells the energy bound proved never flip (not integrated, black). */
@@ -81,7 +84,7 @@ export type WorkerRequest =
   | { id: number; kind: 'load'; forceScalar: boolean }
   | { id: number; kind: 'startMap'; start: CpuMapStart }
   | { id: number; kind: 'setMapColouring'; colouring: MapColouring }
-  | { id: number; kind: 'stepMap'; maxSimSecs: number; budgetMs: number }
+  | { id: number; kind: 'stepMap'; maxSimSecs: number; budgetMs: number; gravity: { x: number; y: number } | null }
   | { id: number; kind: 'startButterfly'; start: CpuButterflyStart }
   | { id: number; kind: 'stepButterfly'; toTSecs: number; gravity: { x: number; y: number }; budgetMs: number };
 

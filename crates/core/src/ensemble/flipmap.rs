@@ -1,16 +1,30 @@
 //! The chaos map on the CPU: one pendulum per cell of a [`MapGrid`], stepped together, each
 //! cell's first flip time kept, and the picture coloured into an RGBA8 buffer.
 //!
-//! Gravity is constant during one map run (the page starts the map over when gravity moves),
-//! so the starts the energy bound proves can never flip are retired before the first step and
-//! never integrated ("skipped"). Flipped cells keep stepping: the angle colouring shows them.
+//! A map's gravity either follows the tilt ([`MapGravity::Follow`]: each change acts on every
+//! cell's pendulum, as on the live pendulum, and every cell is integrated, since a turn of
+//! gravity does work on every pendulum and the energy bound holds only while gravity is
+//! constant) or is held for the run ([`MapGravity::Hold`]: the starts the energy bound proves
+//! can never flip are retired before the first step and never integrated, "skipped"). Flipped
+//! cells keep stepping: the angle colouring shows them.
 //!
 //! The image has the grid's row `j` at image row `N − 1 − j` (θb up, as `twolinks map`'s PNG:
 //! the top row is the largest θb₀), column `i` at image column `i`.
 
 use super::{Ensemble, EnsembleError, MapGrid};
 use crate::Model;
+use glam::DVec2;
 use thiserror::Error;
+use twolinks_colour::FlipState;
+
+/// How a map's gravity may move while it runs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MapGravity {
+    /// Gravity follows the tilt: a change acts on every cell's pendulum, all of them integrated.
+    Follow,
+    /// Gravity is held for the run: cells the energy bound proves can never flip are skipped.
+    Hold,
+}
 
 /// The image row of grid row `j` in an `size`-row picture: θb up, so the top row (0) is the
 /// largest θb₀. The CPU map's RGBA and `twolinks map`'s PNG both place rows by it.
@@ -21,8 +35,9 @@ pub fn image_row(size: usize, j: usize) -> usize {
 /// How the map's cells are coloured.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Colouring {
-    /// By the time of the first flip on viridis over `[0, t_max_secs]` (later flips
-    /// saturate); black where none has happened, skipped cells included.
+    /// By the time of the first flip on viridis, on the log scale of
+    /// `twolinks_colour::flip_time_fraction` topped at `t_max_secs`; grey where none has
+    /// happened yet, black for the cells the energy bound skipped.
     FlipTime {
         /// The time that maps to the top of the colour map, s (> 0).
         t_max_secs: f64,
@@ -51,6 +66,9 @@ pub enum FlipMapError {
     /// The flip-time colouring's top is not a finite time > 0.
     #[error("the flip-time colouring's t_max_secs must be a finite number > 0 (got {0})")]
     TimeMax(f64),
+    /// Gravity was changed on a map that holds its gravity.
+    #[error("this map holds its gravity (its energy bound needs it constant): start a new map")]
+    GravityHeld,
 }
 
 /// One pendulum per grid cell, started at rest at the cell's angles, with its first flip.
@@ -61,14 +79,22 @@ pub struct FlipMap {
     /// `skipped[index]`: the energy bound retired this cell before any step.
     skipped: Vec<bool>,
     skipped_count: usize,
+    gravity: MapGravity,
 }
 
 impl FlipMap {
-    /// The map of `grid` under `model` (its gravity held for the whole run), stepped by
-    /// `dt_secs`; cells that can never flip are retired at once.
-    pub fn new(model: Model, grid: MapGrid, dt_secs: f64) -> Result<Self, FlipMapError> {
+    /// The map of `grid` under `model` and its gravity, stepped by `dt_secs`; under
+    /// [`MapGravity::Hold`] the cells that can never flip are retired at once.
+    pub fn new(
+        model: Model,
+        grid: MapGrid,
+        dt_secs: f64,
+        gravity: MapGravity,
+    ) -> Result<Self, FlipMapError> {
         let mut ensemble = Ensemble::new(model, &grid.starts(), dt_secs)?;
-        ensemble.retire_unreachable();
+        if gravity == MapGravity::Hold {
+            ensemble.retire_unreachable();
+        }
         let mut skipped = vec![true; ensemble.len()];
         for &i in ensemble.live() {
             skipped[i] = false;
@@ -79,7 +105,27 @@ impl FlipMap {
             ensemble,
             skipped,
             skipped_count,
+            gravity,
         })
+    }
+
+    /// Whether the map's gravity follows the tilt or is held.
+    pub fn gravity_mode(&self) -> MapGravity {
+        self.gravity
+    }
+
+    /// Gravity from the next step on, m/s², acting on every cell's pendulum (a turn moves each
+    /// cell's "down" with it, and a turn that brings a link over is a flip now). Refused when
+    /// the map holds its gravity.
+    pub fn set_gravity(&mut self, gravity: DVec2) -> Result<(), FlipMapError> {
+        if gravity == self.ensemble.model().params().gravity() {
+            return Ok(());
+        }
+        if self.gravity == MapGravity::Hold {
+            return Err(FlipMapError::GravityHeld);
+        }
+        self.ensemble.set_gravity(gravity)?;
+        Ok(())
     }
 
     /// The grid of starts.
@@ -143,14 +189,19 @@ impl FlipMap {
         self.ensemble.flips()[j * size + i].map(|flip| flip.time_secs)
     }
 
-    /// Every cell's first flip time, s, at index `j·N + i`, NaN where none (f32: the page's
-    /// resolution, and half the transfer).
+    /// Every cell's first flip time, s, at index `j·N + i`: NaN where none yet, −1 where the
+    /// energy bound proves none ever (f32: the page's resolution, and half the transfer).
     pub fn flip_times_f32(&self, out: &mut [f32]) -> Result<(), FlipMapError> {
         check_length("flip times", self.len(), out.len())?;
-        for (slot, flip) in out.iter_mut().zip(self.ensemble.flips()) {
+        let cells = self.ensemble.flips().iter().zip(&self.skipped);
+        for (slot, (flip, &skipped)) in out.iter_mut().zip(cells) {
             // A time in seconds keeps far more than the page shows in f32.
             #[allow(clippy::cast_possible_truncation)]
-            let secs = flip.map_or(f32::NAN, |f| f.time_secs as f32);
+            let secs = match flip {
+                Some(f) => f.time_secs as f32,
+                None if skipped => -1.0,
+                None => f32::NAN,
+            };
             *slot = secs;
         }
         Ok(())
@@ -171,21 +222,22 @@ impl FlipMap {
             let j = image_row(size, row);
             for (i, pixel) in out_row.chunks_exact_mut(4).enumerate() {
                 let index = j * size + i;
-                let rgb = if self.skipped[index] {
-                    [0, 0, 0]
-                } else {
-                    match colouring {
-                        Colouring::FlipTime { t_max_secs } => twolinks_colour::flip_time_srgb8(
-                            flips[index].map(|f| f.time_secs),
-                            t_max_secs,
-                        ),
-                        Colouring::Angles => {
-                            let [phi_a, phi_b] = self.ensemble.phi(index).unwrap_or([0.0; 2]);
-                            // Colours need no more than f32.
-                            #[allow(clippy::cast_possible_truncation)]
-                            let colour = twolinks_colour::angle_colour(phi_a as f32, phi_b as f32);
-                            twolinks_colour::to_srgb8(colour)
-                        }
+                let rgb = match colouring {
+                    Colouring::FlipTime { t_max_secs } => {
+                        let flip = match flips[index] {
+                            Some(flip) => FlipState::At(flip.time_secs),
+                            None if self.skipped[index] => FlipState::Never,
+                            None => FlipState::NotYet,
+                        };
+                        twolinks_colour::flip_time_srgb8(flip, t_max_secs)
+                    }
+                    Colouring::Angles if self.skipped[index] => [0, 0, 0],
+                    Colouring::Angles => {
+                        let [phi_a, phi_b] = self.ensemble.phi(index).unwrap_or([0.0; 2]);
+                        // Colours need no more than f32.
+                        #[allow(clippy::cast_possible_truncation)]
+                        let colour = twolinks_colour::angle_colour(phi_a as f32, phi_b as f32);
+                        twolinks_colour::to_srgb8(colour)
                     }
                 };
                 pixel.copy_from_slice(&[rgb[0], rgb[1], rgb[2], 255]);
@@ -211,17 +263,21 @@ fn check_length(what: &'static str, expected: usize, got: usize) -> Result<(), F
 mod tests {
     use super::*;
     use crate::Params;
-    use crate::ensemble::MapWindow;
+    use crate::ensemble::{MapWindow, can_flip, down_rad};
+    use std::f64::consts::PI;
 
-    fn small_map() -> FlipMap {
+    fn grid(size: usize, gravity: DVec2) -> MapGrid {
+        MapGrid::new(size, MapWindow::FULL, down_rad(gravity), 1..=64).expect("grid")
+    }
+
+    fn small_map(gravity: MapGravity) -> FlipMap {
         let model = Model::new(Params::SEED).expect("seed");
-        let grid = MapGrid::new(16, MapWindow::FULL, 1..=64).expect("grid");
-        FlipMap::new(model, grid, 1e-3).expect("map")
+        FlipMap::new(model, grid(16, Params::SEED.gravity()), 1e-3, gravity).expect("map")
     }
 
     #[test]
-    fn the_map_skips_unreachable_cells_and_flips_some() {
-        let mut map = small_map();
+    fn a_held_map_skips_unreachable_cells_and_flips_some() {
+        let mut map = small_map(MapGravity::Hold);
         assert_eq!(map.len(), 256);
         assert!(map.skipped_count() > 0 && map.skipped_count() < 256);
         assert_eq!(map.live_count() + map.skipped_count(), 256);
@@ -232,32 +288,122 @@ mod tests {
         assert!(flipped > 10, "{flipped} flipped in 2 s");
         let mut times = vec![0.0_f32; 256];
         map.flip_times_f32(&mut times).expect("length");
-        assert_eq!(times.iter().filter(|t| !t.is_nan()).count(), flipped);
+        assert_eq!(times.iter().filter(|t| **t >= 0.0).count(), flipped);
         for (index, t) in times.iter().enumerate() {
             if map.is_skipped(index) {
-                assert!(t.is_nan(), "a skipped cell never flips");
+                assert_eq!(*t, -1.0, "a skipped cell never flips");
+            } else if map.ensemble().flips()[index].is_none() {
+                assert!(t.is_nan(), "not yet");
             }
         }
         assert!(map.flip_times_f32(&mut [0.0; 3]).is_err());
+        let refused = map.set_gravity(DVec2::new(1.0, -9.8)).expect_err("held");
+        assert!(
+            refused.to_string().contains("holds its gravity"),
+            "{refused}"
+        );
+    }
+
+    #[test]
+    fn the_rest_pose_is_the_middle_and_a_pure_turn_of_gravity_leaves_the_picture() {
+        let seed = Model::new(Params::SEED).expect("seed");
+        // Gravity turned by 60° about the pivot, |g| kept.
+        let turn = 60_f64.to_radians();
+        let g = Params::SEED.gravity();
+        let turned_g = DVec2::new(
+            g.x * turn.cos() - g.y * turn.sin(),
+            g.x * turn.sin() + g.y * turn.cos(),
+        );
+        let mut turned_params = Params::SEED;
+        turned_params.g_x = turned_g.x;
+        turned_params.g_y = turned_g.y;
+        let turned = Model::new(turned_params).expect("turned");
+        let mut a = FlipMap::new(seed, grid(16, g), 1e-3, MapGravity::Hold).expect("map");
+        let mut b = FlipMap::new(turned, grid(16, turned_g), 1e-3, MapGravity::Hold).expect("map");
+        // The middle four cells sit at rest, hanging down: never flipped.
+        for (i, j) in [(7, 7), (8, 8), (7, 8), (8, 7)] {
+            assert!(a.is_skipped(j * 16 + i), "cell ({i}, {j}) hangs near rest");
+        }
+        a.advance(1500);
+        b.advance(1500);
+        for j in 0..16 {
+            for i in 0..16 {
+                let (ta, tb) = (a.flip_secs(i, j), b.flip_secs(i, j));
+                match (ta, tb) {
+                    (Some(x), Some(y)) => assert!((x - y).abs() < 1e-6, "({i}, {j}): {x} vs {y}"),
+                    (None, None) => {}
+                    // Chaos may put a late flip either side of the end.
+                    (Some(t), None) | (None, Some(t)) => assert!(t > 1.0, "({i}, {j}) at {t}"),
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_cell_the_energy_bound_skips_can_flip_once_gravity_turns() {
+        let model = Model::new(Params::SEED).expect("seed");
+        let g = Params::SEED.gravity();
+        let mut map = FlipMap::new(model, grid(32, g), 1e-3, MapGravity::Follow).expect("map");
+        assert_eq!(
+            map.skipped_count(),
+            0,
+            "a map that follows gravity integrates every cell"
+        );
+        let held = FlipMap::new(model, grid(32, g), 1e-3, MapGravity::Hold).expect("map");
+        let skipped: Vec<usize> = (0..map.len()).filter(|&k| held.is_skipped(k)).collect();
+        assert!(!skipped.is_empty());
+        for &k in &skipped {
+            let start = map.ensemble().state(k).expect("in range");
+            assert!(!can_flip(&model, &start));
+        }
+        // Turn gravity by 60° at once: every pendulum is now 60° from its down, with energy to
+        // spare, and some of those the bound had ruled out flip.
+        let turn = 60_f64.to_radians();
+        map.set_gravity(DVec2::new(9.8 * turn.sin(), -9.8 * turn.cos()))
+            .expect("follows");
+        map.advance(3000);
+        let flipped_after_turn = skipped
+            .iter()
+            .filter(|&&k| map.ensemble().flips()[k].is_some())
+            .count();
+        assert!(
+            flipped_after_turn > 0,
+            "none of the {} cells the bound skipped flipped after a 60° turn",
+            skipped.len()
+        );
+        assert!(map.t_secs() > 2.9 && PI > 3.0);
     }
 
     #[test]
     #[allow(clippy::cast_possible_truncation)] // colours in f32, as the map computes them
     fn the_image_has_theta_b_up_and_matches_the_colour_maps() {
-        let mut map = small_map();
+        let mut map = small_map(MapGravity::Hold);
         map.advance(1500);
         let mut rgba = vec![0_u8; 256 * 4];
         map.colour(Colouring::FlipTime { t_max_secs: 10.0 }, &mut rgba)
             .expect("length");
         let size = 16;
+        let mut seen = [false; 3];
         for j in 0..size {
             for i in 0..size {
                 let offset = 4 * ((size - 1 - j) * size + i);
-                let expected = twolinks_colour::flip_time_srgb8(map.flip_secs(i, j), 10.0);
+                let index = j * size + i;
+                let state = match map.flip_secs(i, j) {
+                    Some(t) => FlipState::At(t),
+                    None if map.is_skipped(index) => FlipState::Never,
+                    None => FlipState::NotYet,
+                };
+                seen[match state {
+                    FlipState::At(_) => 0,
+                    FlipState::NotYet => 1,
+                    FlipState::Never => 2,
+                }] = true;
+                let expected = twolinks_colour::flip_time_srgb8(state, 10.0);
                 assert_eq!(&rgba[offset..offset + 3], &expected, "cell ({i}, {j})");
                 assert_eq!(rgba[offset + 3], 255);
             }
         }
+        assert_eq!(seen, [true; 3], "flipped, not yet and never all appear");
         map.colour(Colouring::Angles, &mut rgba).expect("length");
         // The top-left image pixel is cell (0, N−1).
         let index = (size - 1) * size;

@@ -1,36 +1,41 @@
-//! The chaos map's grid of starts: column `i` and row `j` of an `N × N` grid start at rest at
-//! `θa₀ = a_min + (i + ½)·(a_max − a_min)/N` and `θb₀ = b_min + (j + ½)·(b_max − b_min)/N`
-//! (rad, the seed's conventions). The full window `[−π, π]²` is `twolinks map`'s grid; zooming
-//! narrows the window. Pendulums are stored row by row: index `j·N + i`.
+//! The chaos map's grid of starts. Both start angles are measured from "down", the direction
+//! `δ = atan2(g_y, g_x)` of the gravity the map starts under, so the rest pose is the middle of
+//! the full window: column `i` and row `j` of an `N × N` grid start at rest at
+//! `φa₀ = a_min + (i + ½)·(a_max − a_min)/N` and `φb₀ = b_min + (j + ½)·(b_max − b_min)/N`,
+//! which in the seed's absolute conventions is `θa₀ = δ + φa₀`, `θb₀ = δ + φb₀`. The full window
+//! `φ ∈ [−π, π]²` is `twolinks map`'s grid; zooming narrows the window. A pure turn of gravity
+//! turns every start with it, so the picture does not change. Pendulums are stored row by row:
+//! index `j·N + i`.
 
 use crate::State;
 use std::f64::consts::PI;
 use thiserror::Error;
 
-/// A rectangle of start angles, rad: `theta_a_rad = [min, max]`, `theta_b_rad = [min, max]`.
+/// A rectangle of start angles from down, rad: `phi_a_rad = [min, max]` (φa₀),
+/// `phi_b_rad = [min, max]` (φb₀).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct MapWindow {
-    /// θa₀ at the left and right edges, rad.
-    pub theta_a_rad: [f64; 2],
-    /// θb₀ at the bottom and top edges, rad.
-    pub theta_b_rad: [f64; 2],
+    /// φa₀ at the left and right edges, rad.
+    pub phi_a_rad: [f64; 2],
+    /// φb₀ at the bottom and top edges, rad.
+    pub phi_b_rad: [f64; 2],
 }
 
 impl MapWindow {
     /// Both angles over [−π, π]: every start.
     pub const FULL: Self = Self {
-        theta_a_rad: [-PI, PI],
-        theta_b_rad: [-PI, PI],
+        phi_a_rad: [-PI, PI],
+        phi_b_rad: [-PI, PI],
     };
 
     /// The window of half-width `half_width_rad` (both axes) about `centre_rad = [θa, θb]`.
     pub fn around(centre_rad: [f64; 2], half_width_rad: f64) -> Self {
         Self {
-            theta_a_rad: [
+            phi_a_rad: [
                 centre_rad[0] - half_width_rad,
                 centre_rad[0] + half_width_rad,
             ],
-            theta_b_rad: [
+            phi_b_rad: [
                 centre_rad[1] - half_width_rad,
                 centre_rad[1] + half_width_rad,
             ],
@@ -40,20 +45,23 @@ impl MapWindow {
     /// The centre `[θa, θb]`, rad.
     pub fn centre_rad(&self) -> [f64; 2] {
         [
-            0.5 * (self.theta_a_rad[0] + self.theta_a_rad[1]),
-            0.5 * (self.theta_b_rad[0] + self.theta_b_rad[1]),
+            0.5 * (self.phi_a_rad[0] + self.phi_a_rad[1]),
+            0.5 * (self.phi_b_rad[0] + self.phi_b_rad[1]),
         ]
     }
 
-    /// Whether `f32` starts still tell neighbouring cells of an `size`-cell grid apart: the
-    /// spacing must span at least [`F32_RESOLVED_ULPS`] units in the last place of the
-    /// largest angle (the GPU integrates in `f32`).
-    pub fn f32_resolves(&self, size: usize) -> bool {
+    /// Whether `f32` starts still tell neighbouring cells of an `size`-cell grid apart, measured
+    /// from `down_rad`: the spacing must span at least [`F32_RESOLVED_ULPS`] units in the last
+    /// place of the largest absolute angle `δ + φ` (the GPU integrates those in `f32`).
+    pub fn f32_resolves(&self, size: usize, down_rad: f64) -> bool {
         #[allow(clippy::cast_precision_loss)] // size ≤ a few thousand
         let cells = size as f64;
-        let edges = [self.theta_a_rad, self.theta_b_rad];
+        let edges = [self.phi_a_rad, self.phi_b_rad];
         edges.iter().all(|&[min, max]| {
-            let largest = min.abs().max(max.abs()).max(f64::MIN_POSITIVE);
+            let largest = (down_rad + min)
+                .abs()
+                .max((down_rad + max).abs())
+                .max(f64::MIN_POSITIVE);
             let ulp = largest * f64::from(f32::EPSILON);
             (max - min) / cells >= F32_RESOLVED_ULPS * ulp
         })
@@ -102,20 +110,36 @@ pub enum GridError {
         /// The upper edge, rad.
         max: f64,
     },
+    /// The direction of down is not a finite angle.
+    #[error("the map's down direction must be a finite angle (got {0})")]
+    Down(f64),
 }
 
-/// An `size × size` grid of starts at rest over `window`.
+/// The direction of down for `gravity`, `δ = atan2(g_y, g_x)`, rad; zero gravity has none, and
+/// its maps are measured from the screen's down, `−π/2`.
+pub fn down_rad(gravity: glam::DVec2) -> f64 {
+    if gravity == glam::DVec2::ZERO {
+        -0.5 * PI
+    } else {
+        gravity.y.atan2(gravity.x)
+    }
+}
+
+/// An `size × size` grid of starts at rest over `window`, its angles measured from `down_rad`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct MapGrid {
     size: usize,
     window: MapWindow,
+    down_rad: f64,
 }
 
 impl MapGrid {
-    /// A grid of `size` cells a side, `min_size..=max_size`, over `window`.
+    /// A grid of `size` cells a side, `min_size..=max_size`, over `window` (angles from down),
+    /// down along `down_rad` (see [`down_rad`]).
     pub fn new(
         size: usize,
         window: MapWindow,
+        down_rad: f64,
         size_range: std::ops::RangeInclusive<usize>,
     ) -> Result<Self, GridError> {
         if !size_range.contains(&size) {
@@ -125,12 +149,19 @@ impl MapGrid {
                 got: size,
             });
         }
-        for (axis, [min, max]) in [("θa", window.theta_a_rad), ("θb", window.theta_b_rad)] {
+        for (axis, [min, max]) in [("θa", window.phi_a_rad), ("θb", window.phi_b_rad)] {
             if !(min.is_finite() && max.is_finite() && max > min) {
                 return Err(GridError::Window { axis, min, max });
             }
         }
-        Ok(Self { size, window })
+        if !down_rad.is_finite() {
+            return Err(GridError::Down(down_rad));
+        }
+        Ok(Self {
+            size,
+            window,
+            down_rad,
+        })
     }
 
     /// Cells along each side.
@@ -143,14 +174,29 @@ impl MapGrid {
         self.window
     }
 
-    /// θa₀ of column `i`, rad.
-    pub fn theta_a0(&self, i: usize) -> f64 {
-        cell_centre(self.window.theta_a_rad, i, self.size)
+    /// The direction the angles are measured from, rad.
+    pub fn down_rad(&self) -> f64 {
+        self.down_rad
     }
 
-    /// θb₀ of row `j`, rad.
+    /// φa₀ of column `i`: link A's start angle from down, rad.
+    pub fn phi_a0(&self, i: usize) -> f64 {
+        cell_centre(self.window.phi_a_rad, i, self.size)
+    }
+
+    /// φb₀ of row `j`: link B's start angle from down, rad.
+    pub fn phi_b0(&self, j: usize) -> f64 {
+        cell_centre(self.window.phi_b_rad, j, self.size)
+    }
+
+    /// θa₀ of column `i`, rad, the seed's absolute convention: `δ + φa₀`.
+    pub fn theta_a0(&self, i: usize) -> f64 {
+        self.down_rad + self.phi_a0(i)
+    }
+
+    /// θb₀ of row `j`, rad, the seed's absolute convention: `δ + φb₀`.
     pub fn theta_b0(&self, j: usize) -> f64 {
-        cell_centre(self.window.theta_b_rad, j, self.size)
+        self.down_rad + self.phi_b0(j)
     }
 
     /// The start of column `i`, row `j`: at rest.
@@ -178,37 +224,50 @@ fn cell_centre([min, max]: [f64; 2], k: usize, n: usize) -> f64 {
 mod tests {
     use super::*;
 
+    const SEED_DOWN: f64 = -0.5 * PI;
+
     #[test]
-    fn the_full_grid_is_the_cli_grid() {
-        let grid = MapGrid::new(4, MapWindow::FULL, 1..=8).expect("valid");
-        let expected = |k: usize| -PI + (k as f64 + 0.5) * 2.0 * PI / 4.0;
+    fn the_full_grid_is_the_cli_grid_with_the_rest_pose_in_the_middle() {
+        let grid = MapGrid::new(4, MapWindow::FULL, SEED_DOWN, 1..=8).expect("valid");
+        let phi = |k: usize| -PI + (k as f64 + 0.5) * 2.0 * PI / 4.0;
         for k in 0..4 {
-            assert_eq!(grid.theta_a0(k), expected(k));
-            assert_eq!(grid.theta_b0(k), expected(k));
+            assert_eq!(grid.phi_a0(k), phi(k));
+            assert_eq!(grid.theta_a0(k), SEED_DOWN + phi(k));
+            assert_eq!(grid.theta_b0(k), SEED_DOWN + phi(k));
         }
-        assert_eq!(grid.starts()[4 + 1], [expected(1), expected(1), 0.0, 0.0]);
-        assert_eq!(grid.starts()[1], [expected(1), expected(0), 0.0, 0.0]);
+        let theta = |k: usize| SEED_DOWN + phi(k);
+        assert_eq!(grid.starts()[4 + 1], [theta(1), theta(1), 0.0, 0.0]);
+        assert_eq!(grid.starts()[1], [theta(1), theta(0), 0.0, 0.0]);
+        // An odd grid's middle cell hangs straight down.
+        let odd = MapGrid::new(5, MapWindow::FULL, SEED_DOWN, 1..=8).expect("valid");
+        assert!((odd.theta_a0(2) - SEED_DOWN).abs() < 1e-15);
+        assert!((odd.theta_b0(2) - SEED_DOWN).abs() < 1e-15);
+        assert_eq!(down_rad(glam::DVec2::new(0.0, -9.8)), SEED_DOWN);
+        assert_eq!(down_rad(glam::DVec2::ZERO), SEED_DOWN);
+        assert_eq!(down_rad(glam::DVec2::new(9.8, 0.0)), 0.0);
     }
 
     #[test]
     fn bad_sizes_and_windows_are_named() {
-        let size = MapGrid::new(9, MapWindow::FULL, 16..=2048).expect_err("too small");
+        let size = MapGrid::new(9, MapWindow::FULL, SEED_DOWN, 16..=2048).expect_err("too small");
         assert_eq!(
             size.to_string(),
             "the map size must be a whole number from 16 to 2048 (got 9)"
         );
         let flat = MapWindow {
-            theta_a_rad: [1.0, 1.0],
+            phi_a_rad: [1.0, 1.0],
             ..MapWindow::FULL
         };
-        let window = MapGrid::new(16, flat, 16..=2048).expect_err("no width");
+        let window = MapGrid::new(16, flat, SEED_DOWN, 16..=2048).expect_err("no width");
         assert!(window.to_string().contains("θa"), "{window}");
+        let down = MapGrid::new(16, MapWindow::FULL, f64::NAN, 16..=2048).expect_err("NaN");
+        assert!(down.to_string().contains("down"), "{down}");
     }
 
     #[test]
     fn f32_stops_resolving_narrow_windows() {
-        assert!(MapWindow::FULL.f32_resolves(2048));
-        assert!(MapWindow::around([1.0, 2.0], 1e-3).f32_resolves(1024));
-        assert!(!MapWindow::around([1.0, 2.0], 1e-5).f32_resolves(1024));
+        assert!(MapWindow::FULL.f32_resolves(2048, SEED_DOWN));
+        assert!(MapWindow::around([1.0, 2.0], 1e-3).f32_resolves(1024, SEED_DOWN));
+        assert!(!MapWindow::around([1.0, 2.0], 1e-5).f32_resolves(1024, SEED_DOWN));
     }
 }

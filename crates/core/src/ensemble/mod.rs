@@ -32,10 +32,10 @@ pub use butterfly::{
     BUTTERFLY_MAX_COPIES_CPU, BUTTERFLY_MAX_COPIES_GPU, BUTTERFLY_MAX_EPSILON_RAD, Butterfly,
     ButterflyAdvance, ButterflyError, ButterflySpec,
 };
-pub use flipmap::{Colouring, FlipMap, FlipMapError, image_row};
+pub use flipmap::{Colouring, FlipMap, FlipMapError, MapGravity, image_row};
 pub use grid::{
     F32_RESOLVED_ULPS, GridError, MAP_DT_SECS, MAP_SIZE_CPU_DEFAULT, MAP_SIZE_GPU_DEFAULT,
-    MAP_SIZE_MAX, MAP_SIZE_MIN, MAP_T_MAX_SECS, MapGrid, MapWindow,
+    MAP_SIZE_MAX, MAP_SIZE_MIN, MAP_T_MAX_SECS, MapGrid, MapWindow, down_rad,
 };
 
 use crate::error::{ParamError, StateError};
@@ -179,7 +179,7 @@ impl Ensemble {
         for (index, start) in starts.iter().enumerate() {
             validate_state(start).map_err(|error| EnsembleError::State { index, error })?;
         }
-        let down_rad = down_angle(model.params().gravity()).unwrap_or(-0.5 * PI);
+        let down_rad = down_rad(model.params().gravity());
         let offset = |theta: f64| wrap_pi(theta - down_rad) - (theta - down_rad);
         Ok(Self {
             model,

@@ -1,7 +1,9 @@
 // The chaos map: one cell per pendulum of the ensemble's grid (row 0 at the bottom) in a placed
-// square, coloured by the first flip of either link through viridis (black where neither has
-// flipped, or never will), or by the links' present angles. viridis, the Pendulum struct with
-// NEVER_FLIPS and map-common.wgsl are written in front of this file by flipmap.rs.
+// square, coloured by the first flip of either link through viridis on a log scale (grey where
+// neither has flipped yet, black where the energy bound says neither ever will), or by the
+// links' present angles. viridis with flip_time_fraction, NOT_YET_SRGB and NEVER_SRGB, the
+// Pendulum struct with NEVER_FLIPS and map-common.wgsl are written in front of this file by
+// flipmap.rs.
 
 struct Map {
     // Cells across and down; the ensemble holds columns × rows pendulums, row by row.
@@ -44,10 +46,13 @@ fn map_fs(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
         // The earlier of the links' flips; a negative time is no flip.
         let flip = p.flip_secs;
         let first_secs = select(flip.x, flip.y, flip.x < 0.0 || (flip.y >= 0.0 && flip.y < flip.x));
-        if first_secs < 0.0 {
-            return vec4<f32>(0.0, 0.0, 0.0, 1.0);
+        if flip.x == NEVER_FLIPS {
+            rgb = NEVER_SRGB;
+        } else if first_secs < 0.0 {
+            rgb = NOT_YET_SRGB;
+        } else {
+            rgb = viridis(flip_time_fraction(first_secs, map.t_max_secs));
         }
-        rgb = viridis(first_secs / map.t_max_secs);
     }
     if map.target_is_srgb > 0.5 {
         rgb = srgb_to_linear(rgb);

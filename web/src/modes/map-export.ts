@@ -1,0 +1,83 @@
+// The chaos map as shown, kept: a PNG with the page's legend and axes around the map's pixels
+// (each cell a block of whole pixels, at least 512 px a side), and a CSV in `twolinks map`'s
+// columns (i, j, theta_a0, theta_b0 in the seed's absolute angles, flip_time in s, empty where
+// none). Both come from the engine that computes the map (a GPU read-back or the worker's frame).
+import { download } from '../ui/download';
+import { cellStart, type MapWindow } from '../wasm/map-grid';
+import { mapLayoutFor, type MapColouring } from '../wasm/renderer';
+import { drawLegend } from './map-legend';
+import type { MapEngine } from './map-engine';
+
+/** The map's side in the PNG is at least this, px (each cell a square of whole pixels). */
+const PNG_MIN_SIDE_PX = 512;
+/** The PNG's background, the page's (not the "never" black, which the frame sets apart). */
+const PNG_BACKGROUND = '#05060b';
+/** The CSV's header: `twolinks map`'s. */
+export const MAP_CSV_HEADER = 'i,j,theta_a0,theta_b0,flip_time';
+
+/** What an export needs of the running map. */
+export interface MapShown {
+  readonly engine: MapEngine;
+  readonly size: number;
+  readonly window: MapWindow;
+  /** The down the grid is measured from, rad. */
+  readonly downRad: number;
+  readonly colouring: MapColouring;
+  readonly tauSecs: number;
+}
+
+/** The file's name: what it is, its size and its time. */
+function fileStem(shown: MapShown): string {
+  return `twolinks-map-${shown.size}-t${shown.engine.tSecs.toFixed(2)}s`;
+}
+
+/** Saves the map as shown, with its legend, as a PNG. */
+export async function exportMapPng(shown: MapShown): Promise<void> {
+  const { size } = shown;
+  const rgba = await shown.engine.picture(shown.colouring);
+  const scale = Math.max(1, Math.ceil(PNG_MIN_SIDE_PX / size));
+  const side = size * scale;
+  // Room for the axes and the colour bar as the page lays them out, the strip at the right.
+  const layout = mapLayoutFor(side + 160, side + 60);
+  const canvas = document.createElement('canvas');
+  canvas.width = side + 160;
+  canvas.height = side + 60;
+  const g = canvas.getContext('2d');
+  if (g === null) throw new Error('this browser cannot draw pictures (no 2D canvas)');
+  g.fillStyle = PNG_BACKGROUND;
+  g.fillRect(0, 0, canvas.width, canvas.height);
+  const cells = document.createElement('canvas');
+  cells.width = size;
+  cells.height = size;
+  cells.getContext('2d')?.putImageData(new ImageData(new Uint8ClampedArray(rgba), size, size), 0, 0);
+  g.imageSmoothingEnabled = false;
+  g.drawImage(cells, layout.leftCss, layout.topCss, layout.sideCss, layout.sideCss);
+  drawLegend(g, { square: layout, window: shown.window, colouring: shown.colouring, tauSecs: shown.tauSecs });
+  const png = await new Promise<Blob>((resolve, reject) =>
+    canvas.toBlob((blob) => (blob === null ? reject(new Error('the PNG could not be encoded')) : resolve(blob)), 'image/png'),
+  );
+  download(png, `${fileStem(shown)}.png`);
+}
+
+/** The map's flip times so far as `twolinks map`'s CSV. */
+export async function mapCsv(shown: MapShown): Promise<string> {
+  const { size, window, downRad } = shown;
+  const times = await shown.engine.flipTimes();
+  // θa₀ depends on the column alone, θb₀ on the row.
+  const thetaA = Array.from({ length: size }, (_, i) => cellStart(size, window, downRad, i, 0).thetaA0);
+  const thetaB = Array.from({ length: size }, (_, j) => cellStart(size, window, downRad, 0, j).thetaB0);
+  const lines = [MAP_CSV_HEADER];
+  for (let j = 0; j < size; j++) {
+    for (let i = 0; i < size; i++) {
+      const t = times[j * size + i] ?? Number.NaN;
+      const flip = Number.isNaN(t) || t < 0 ? '' : String(Number(t.toPrecision(7)));
+      lines.push(`${i},${j},${thetaA[i]},${thetaB[j]},${flip}`);
+    }
+  }
+  return `${lines.join('\n')}\n`;
+}
+
+/** Saves the map's flip times as a CSV. */
+export async function exportMapCsv(shown: MapShown): Promise<void> {
+  download(new Blob([await mapCsv(shown)], { type: 'text/csv' }), `${fileStem(shown)}.csv`);
+}
