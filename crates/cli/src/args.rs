@@ -54,15 +54,20 @@ pub enum Command {
     Icon(IconArgs),
     /// Measure the core on this machine and print the figures
     Bench(BenchArgs),
-    /// Map the first flip time over a grid of starts at rest, θa₀ by θb₀
+    /// Map the first flip time over a grid of starts at rest, φa₀ by φb₀
     ///
-    /// Column i starts at θa₀ = -π + (i + ½)·2π/N, row j at θb₀ = -π + (j + ½)·2π/N. RK4 at
-    /// 1 ms; a flip is a link passing over its pivot. CSV: i,j,theta_a0,theta_b0,flip_time (s,
-    /// empty when none within T). PNG: flip time on viridis, black for none, θb₀ up.
-    /// `--tile I,J,K` computes one tile of K×K (CSV); `--join TILE.csv...` stitches them.
+    /// Both start angles are measured from the downward direction of the gravity in force, so
+    /// the rest pose is in the middle: column i starts at φa₀ = -π + (i + ½)·2π/N from down, row
+    /// j likewise at φb₀. RK4 at 1 ms; a flip is a link passing over its pivot.
+    /// CSV: i,j,theta_a0,theta_b0,flip_time (θ absolute, rad from +x; s, empty when none).
+    /// PNG: flip time on viridis by its logarithm over [T/100, T], θb₀ up, with axes and a colour
+    /// bar (--bare: the pixels only); grey "not yet" (no flip within T), black "never" (the
+    /// energy bound rules it out). One job computes at most 4096² pixels: `--tile I,J,K`
+    /// computes tile (I, J) of K×K (CSV, from zero, up to --size 65536); `--join TILE.csv...`
+    /// stitches them by the run each tile records. --format tiles: a folder of 256-px z/x/y.png.
     #[command(
         verbatim_doc_comment,
-        override_usage = "twolinks map --size N [OPTIONS] --out FILE\n       twolinks map --join TILE.csv... --out FILE"
+        override_usage = "twolinks map --size N [OPTIONS] --out FILE\n       twolinks map --join TILE.csv... [--format png|csv|tiles] [--bare] --out FILE"
     )]
     Map(MapArgs),
 }

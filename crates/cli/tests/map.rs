@@ -1,9 +1,12 @@
-//! `twolinks map` end to end: the CSV's shape and grid, bad input, tiles joined, and the flip
-//! times against an adaptive DOP853 reference with dense output.
+//! `twolinks map` end to end: the CSV's shape and grid, bad input, tiles joined, the flip
+//! times against an adaptive DOP853 reference with dense output, and the PNG's pixels and
+//! legend.
 
 use std::f64::consts::PI;
 use std::path::PathBuf;
 use std::process::{Command, Output};
+use twolinks_colour::{FlipState, flip_time_fraction, flip_time_srgb8};
+use twolinks_core::ensemble::can_flip;
 use twolinks_core::integrate::{Adaptive, Dop853, Tolerances};
 use twolinks_core::{Model, Params, State};
 
@@ -37,7 +40,8 @@ fn map_csv(args: &[&str], name: &str) -> (String, Vec<MapRow>) {
     assert!(output.stderr.is_empty());
     let text = std::fs::read_to_string(&out).expect("the map was written");
     let _ = std::fs::remove_file(&out);
-    let mut lines = text.lines();
+    // A tile's CSV starts with its run's comment line.
+    let mut lines = text.lines().skip_while(|line| line.starts_with('#'));
     assert_eq!(lines.next(), Some("i,j,theta_a0,theta_b0,flip_time"));
     let rows = lines
         .map(|line| {
@@ -57,16 +61,46 @@ fn map_csv(args: &[&str], name: &str) -> (String, Vec<MapRow>) {
 
 #[test]
 fn a_small_map_has_the_grid_and_one_row_per_pixel() {
-    let (_, rows) = map_csv(&["map", "--size", "8", "--duration", "1"], "shape.csv");
+    let (text, rows) = map_csv(&["map", "--size", "8", "--duration", "1"], "shape.csv");
+    // A whole map's CSV starts with its header, as the page's tests read it.
+    assert!(text.starts_with("i,j,theta_a0,theta_b0,flip_time\n"));
     assert_eq!(rows.len(), 64);
+    // Angles from down (−π/2 under the seed's gravity), written as absolute θ.
+    let down = -0.5 * PI;
     for (n, &(i, j, a, b, t)) in rows.iter().enumerate() {
         assert_eq!((i, j), (n % 8, n / 8));
         #[allow(clippy::cast_precision_loss)]
-        let expected = |k: usize| -PI + (k as f64 + 0.5) * 2.0 * PI / 8.0;
+        let expected = |k: usize| down - PI + (k as f64 + 0.5) * 2.0 * PI / 8.0;
         assert!((a - expected(i)).abs() < 1e-15 && (b - expected(j)).abs() < 1e-15);
         assert!(t.is_none_or(|t| (0.0..=1.0).contains(&t)));
     }
     assert!(rows.iter().any(|r| r.4.is_some()) && rows.iter().any(|r| r.4.is_none()));
+    // The middle four hang nearly straight down: they never flip.
+    for (i, j) in [(3, 3), (4, 4), (3, 4), (4, 3)] {
+        assert_eq!(rows[8 * j + i].4, None, "({i}, {j})");
+    }
+}
+
+#[test]
+fn the_grid_turns_with_gravity() {
+    let (_, rows) = map_csv(
+        &[
+            "map",
+            "--size",
+            "5",
+            "--duration",
+            "0.01",
+            "--gravity",
+            "9.8,0",
+        ],
+        "turned.csv",
+    );
+    // Gravity along +x: down is θ = 0, the middle cell's start.
+    let middle = rows[5 * 2 + 2];
+    assert!(
+        middle.2.abs() < 1e-15 && middle.3.abs() < 1e-15,
+        "{middle:?}"
+    );
 }
 
 #[test]
@@ -74,11 +108,39 @@ fn bad_input_exits_2_with_one_named_line() {
     for (args, start) in [
         (
             vec!["map", "--size", "0", "--out", "x.png"],
-            "twolinks: --size: must be a whole number from 1 to 4096",
+            "twolinks: --size: must be a whole number from 1 to 65536",
+        ),
+        (
+            vec!["map", "--size", "70000", "--out", "x.png"],
+            "twolinks: --size: must be a whole number from 1 to 65536",
         ),
         (
             vec!["map", "--size", "5000", "--out", "x.png"],
-            "twolinks: --size: must be a whole number from 1 to 4096",
+            "twolinks: --size: one job computes at most 4096x4096 pixels",
+        ),
+        (
+            vec![
+                "map", "--size", "8194", "--tile", "0,0,2", "--format", "csv", "--out", "x.csv",
+            ],
+            "twolinks: --tile: one job computes at most 4096x4096 pixels",
+        ),
+        (
+            vec![
+                "map", "--size", "8", "--bare", "--format", "csv", "--out", "x.csv",
+            ],
+            "twolinks: --bare: needs --format png",
+        ),
+        (
+            vec![
+                "map",
+                "--join",
+                "a.csv",
+                "--duration",
+                "30",
+                "--out",
+                "x.csv",
+            ],
+            "twolinks: --duration: cannot be combined with --join",
         ),
         (vec!["map", "--size", "8"], "twolinks: --out: required"),
         (
@@ -91,7 +153,7 @@ fn bad_input_exits_2_with_one_named_line() {
         ),
         (
             vec!["map", "--size", "8", "--format", "bmp", "--out", "x.png"],
-            "twolinks: --format: expected png or csv",
+            "twolinks: --format: expected png, csv or tiles",
         ),
         (
             vec![
@@ -150,7 +212,8 @@ fn tiles_joined_equal_the_whole_map_and_overlaps_are_refused() {
     overlap.extend(["--format", "csv", "--out", "x.csv"]);
     let output = twolinks(&overlap);
     assert_eq!(output.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&output.stderr).contains("is in more than one tile"));
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(stderr.contains(": overlaps "), "{stderr}");
 
     let missing: Vec<&str> = ["map", "--join"]
         .into_iter()
@@ -159,7 +222,11 @@ fn tiles_joined_equal_the_whole_map_and_overlaps_are_refused() {
         .collect();
     let output = twolinks(&missing);
     assert_eq!(output.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&output.stderr).contains("is in no tile"));
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(
+        stderr.starts_with("twolinks: --join: tile 0,0,3 of the 6x6 map is missing"),
+        "{stderr}"
+    );
     for tile in tiles {
         let _ = std::fs::remove_file(tile);
     }
@@ -219,4 +286,285 @@ fn flip_times_agree_with_dop853_within_a_millisecond() {
     eprintln!("{compared} flips before 2 s, worst |t − t_dop853| = {worst:e} s");
     assert!(compared > 50);
     assert!(worst < 1e-3, "worst {worst:e} s");
+}
+
+/// Makes `twolinks map … --tile I,J,K --format csv` and returns the tile's path.
+fn tile_file(size: &str, duration: &str, tile: &str, name: &str) -> String {
+    let path = temp(name);
+    let path_text = path.to_str().expect("UTF-8").to_owned();
+    let output = twolinks(&[
+        "map",
+        "--size",
+        size,
+        "--duration",
+        duration,
+        "--tile",
+        tile,
+        "--format",
+        "csv",
+        "--out",
+        &path_text,
+    ]);
+    assert_eq!(
+        output.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    path_text
+}
+
+/// Decodes an RGB PNG: width, height and the pixels row by row from the top.
+fn decode_png(path: &std::path::Path) -> (usize, usize, Vec<[u8; 3]>) {
+    let file = std::fs::File::open(path).expect("the PNG was written");
+    let mut reader = png::Decoder::new(std::io::BufReader::new(file))
+        .read_info()
+        .expect("a PNG");
+    let mut bytes = vec![0; reader.output_buffer_size().expect("a size")];
+    let info = reader.next_frame(&mut bytes).expect("a frame");
+    assert_eq!(info.color_type, png::ColorType::Rgb);
+    let pixels = bytes[..info.buffer_size()]
+        .chunks_exact(3)
+        .map(|p| [p[0], p[1], p[2]])
+        .collect();
+    (info.width as usize, info.height as usize, pixels)
+}
+
+/// Runs `twolinks map ARGS --out PATH` to a PNG and decodes it.
+fn map_png(args: &[&str], name: &str) -> (usize, usize, Vec<[u8; 3]>) {
+    let out = temp(name);
+    let mut all = args.to_vec();
+    all.extend(["--out", out.to_str().expect("UTF-8")]);
+    let output = twolinks(&all);
+    assert_eq!(
+        output.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let decoded = decode_png(&out);
+    let _ = std::fs::remove_file(&out);
+    decoded
+}
+
+/// What each CSV row knows of its flip, as the PNG colours it: "never" where the energy bound
+/// rules a start out, "not yet" for the other empty flip times.
+fn flip_state(model: &Model, row: &MapRow) -> FlipState {
+    match row.4 {
+        Some(t) => FlipState::At(t),
+        None if can_flip(model, &[row.2, row.3, 0.0, 0.0]) => FlipState::NotYet,
+        None => FlipState::Never,
+    }
+}
+
+#[test]
+fn the_bare_png_is_the_csv_coloured_one_pixel_per_cell() {
+    let n = 24;
+    let run = ["map", "--size", "24", "--duration", "2"];
+    let (_, rows) = map_csv(&run, "bare.csv");
+    let (width, height, pixels) = map_png(&[&run[..], &["--bare"]].concat(), "bare.png");
+    assert_eq!((width, height), (n, n));
+    let model = Model::new(Params::SEED).expect("seed params");
+    let mut states = [0; 3];
+    for row in &rows {
+        let state = flip_state(&model, row);
+        states[match state {
+            FlipState::At(_) => 0,
+            FlipState::NotYet => 1,
+            FlipState::Never => 2,
+        }] += 1;
+        // θb₀ up: row j is image row N − 1 − j.
+        let pixel = pixels[(n - 1 - row.1) * n + row.0];
+        assert_eq!(
+            pixel,
+            flip_time_srgb8(state, 2.0),
+            "pixel ({}, {})",
+            row.0,
+            row.1
+        );
+    }
+    // Flipped, not yet and never all occur, and read differently.
+    assert!(states.iter().all(|&count| count > 0), "{states:?}");
+}
+
+/// Where `block` (w × w pixels) sits in `image`, if it does.
+fn find_block(
+    image: &(usize, usize, Vec<[u8; 3]>),
+    block: &[[u8; 3]],
+    w: usize,
+) -> Option<(usize, usize)> {
+    let (width, height, pixels) = image;
+    (0..=height - w)
+        .flat_map(|y| (0..=width - w).map(move |x| (x, y)))
+        .find(|&(x, y)| {
+            (0..w).all(|r| {
+                pixels[(y + r) * width + x..(y + r) * width + x + w] == block[r * w..(r + 1) * w]
+            })
+        })
+}
+
+/// Text and tick marks: light grey to white (viridis's yellow has little blue).
+fn light(p: [u8; 3]) -> bool {
+    p.iter().all(|&c| c > 200)
+}
+
+#[test]
+fn the_png_holds_the_map_unchanged_with_labelled_axes_and_colour_bar() {
+    let run = ["map", "--size", "48", "--duration", "2"];
+    let n = 48;
+    let bare = map_png(&[&run[..], &["--bare"]].concat(), "plain.png");
+    let picture = map_png(&run, "legend.png");
+    let (width, height, pixels) = &picture;
+    assert!(*width > n && *height > n, "{width}x{height}");
+    let (x0, y0) = find_block(&picture, &bare.2, n).expect("the map's pixels, as one block");
+    let at = |x: usize, y: usize| pixels[y * width + x];
+    // Tick labels under the map (θa) and left of it (θb).
+    let under = (y0 + n + 2..*height).any(|y| (x0..x0 + n).any(|x| light(at(x, y))));
+    let left = (y0..y0 + n).any(|y| (0..x0.saturating_sub(2)).any(|x| light(at(x, y))));
+    assert!(under && left, "axis labels: under {under}, left {left}");
+    // Right of the map: the colour bar's viridis and its labels in seconds.
+    let right: Vec<[u8; 3]> = (y0..y0 + n)
+        .flat_map(|y| (x0 + n + 2..*width).map(move |x| (x, y)))
+        .map(|(x, y)| at(x, y))
+        .collect();
+    let top = flip_time_srgb8(FlipState::At(2.0), 2.0);
+    assert!(right.contains(&top), "the colour bar's top colour");
+    assert!(right.iter().any(|&p| light(p)), "the colour bar's labels");
+    // The swatches' colours are in the picture outside the map too, and the background is
+    // neither of them.
+    for state in [FlipState::NotYet, FlipState::Never] {
+        let colour = flip_time_srgb8(state, 2.0);
+        let outside = (0..*height)
+            .flat_map(|y| (0..*width).map(move |x| (x, y)))
+            .filter(|&(x, y)| !(x0..x0 + n).contains(&x) || !(y0..y0 + n).contains(&y))
+            .any(|(x, y)| at(x, y) == colour);
+        assert!(outside, "{state:?}'s swatch");
+        assert_ne!(at(0, 0), colour, "the background is not {state:?}");
+    }
+}
+
+#[test]
+fn no_tenth_of_the_colour_bar_holds_most_of_the_flips() {
+    let (_, rows) = map_csv(&["map", "--size", "128", "--duration", "10"], "spread.csv");
+    let mut tenths = [0_usize; 10];
+    for row in &rows {
+        if let Some(t) = row.4 {
+            #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+            let tenth = ((flip_time_fraction(t, 10.0) * 10.0) as usize).min(9);
+            tenths[tenth] += 1;
+        }
+    }
+    let flipped: usize = tenths.iter().sum();
+    eprintln!("flipped pixels by tenth of the colour bar: {tenths:?} of {flipped}");
+    assert!(flipped > 0);
+    #[allow(clippy::cast_precision_loss)]
+    let largest_share = *tenths.iter().max().unwrap_or(&0) as f64 / flipped as f64;
+    assert!(
+        largest_share <= 0.4,
+        "{largest_share:.2} of the flips in one tenth: {tenths:?}"
+    );
+}
+
+#[test]
+fn joined_tiles_are_coloured_by_their_own_run_and_other_runs_are_refused() {
+    // Made with --duration 3 and joined without it: coloured against 3 s, not the default.
+    let tiles: Vec<String> = (0..4)
+        .map(|n| {
+            tile_file(
+                "8",
+                "3",
+                &format!("{},{},2", n % 2, n / 2),
+                &format!("run-{n}.csv"),
+            )
+        })
+        .collect();
+    let direct = map_png(
+        &["map", "--size", "8", "--duration", "3", "--bare"],
+        "direct.png",
+    );
+    let mut join: Vec<&str> = vec!["map", "--join"];
+    join.extend(tiles.iter().map(String::as_str));
+    let joined = map_png(&[&join[..], &["--bare"]].concat(), "joined.png");
+    assert_eq!(joined, direct);
+    let first = std::fs::read_to_string(&tiles[0]).expect("a tile");
+    assert!(
+        first.starts_with(
+            "# twolinks map size=8 duration_secs=3.0 gravity=0.0,-9.8 tile=0,0,2 params={"
+        ),
+        "{first}"
+    );
+
+    let other_duration = tile_file("8", "2", "1,1,2", "run-other.csv");
+    let other_size = tile_file("10", "3", "1,1,2", "run-size.csv");
+    let other_gravity = {
+        let path = temp("run-gravity.csv");
+        let text = path.to_str().expect("UTF-8").to_owned();
+        let output = twolinks(&[
+            "map",
+            "--size",
+            "8",
+            "--duration",
+            "3",
+            "--gravity",
+            "0,-3.7",
+            "--tile",
+            "1,1,2",
+            "--format",
+            "csv",
+            "--out",
+            &text,
+        ]);
+        assert_eq!(output.status.code(), Some(0));
+        text
+    };
+    for (odd, words) in [
+        (
+            &other_duration,
+            "from another run: duration_secs=2.0, not 3.0",
+        ),
+        (&other_size, "a tile of a 10x10 map, not 8x8"),
+        (
+            &other_gravity,
+            "from another run: gravity=0.0,-3.7, not 0.0,-9.8",
+        ),
+    ] {
+        let args: Vec<&str> = [
+            "map", "--join", &tiles[0], &tiles[1], &tiles[2], odd, "--out", "x.png",
+        ]
+        .to_vec();
+        let output = twolinks(&args);
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert_eq!(output.status.code(), Some(2), "{stderr}");
+        assert_eq!(stderr.lines().count(), 1, "{stderr}");
+        assert!(
+            stderr.starts_with(&format!("twolinks: --join {odd}: {words}")),
+            "{stderr}"
+        );
+    }
+    for path in tiles
+        .iter()
+        .chain([&other_duration, &other_size, &other_gravity])
+    {
+        let _ = std::fs::remove_file(path);
+    }
+}
+
+#[test]
+fn a_tile_of_a_map_beyond_one_job_is_computed() {
+    // 8192² is past one job's 4096², but its tile of 16×16 is 512².
+    let path = tile_file("8192", "0.001", "15,0,16", "big-tile.csv");
+    let text = std::fs::read_to_string(&path).expect("written");
+    let _ = std::fs::remove_file(&path);
+    let mut lines = text.lines();
+    assert!(
+        lines
+            .next()
+            .is_some_and(|l| l.starts_with("# twolinks map size=8192 "))
+    );
+    assert_eq!(lines.next(), Some("i,j,theta_a0,theta_b0,flip_time"));
+    assert_eq!(lines.clone().count(), 512 * 512);
+    assert!(
+        lines.next().is_some_and(|l| l.starts_with("7680,0,")),
+        "{text:.200}"
+    );
 }

@@ -7,7 +7,7 @@ use crate::CliError;
 use std::hint::black_box;
 use std::time::Instant;
 use twolinks_core::ensemble::{Ensemble, NativeLanes};
-use twolinks_core::ensemble::{MapGrid, MapWindow};
+use twolinks_core::ensemble::{MapGrid, MapWindow, down_rad};
 use twolinks_core::integrate::rk4_step;
 use twolinks_core::lanes::{F64x2, F64x4};
 use twolinks_core::{Model, Real, State};
@@ -24,9 +24,11 @@ const LANES_TOLERANCE: f64 = 1e-12;
 /// own rounding; a wrong kernel is far beyond this.
 const GPU_TOLERANCE: f64 = 1e-4;
 
-/// The map's starts for `side × side` pixels: θa₀ along the columns, θb₀ along the rows.
-fn map_starts(side: usize) -> Vec<State> {
-    MapGrid::new(side, MapWindow::FULL, 1..=side.max(1))
+/// The map's starts for `side × side` pixels under `model`'s gravity: φa₀ from down along the
+/// columns, φb₀ along the rows.
+fn map_starts(model: &Model, side: usize) -> Vec<State> {
+    let down = down_rad(model.params().gravity());
+    MapGrid::new(side, MapWindow::FULL, down, 1..=side.max(1))
         .map(|grid| grid.starts())
         .unwrap_or_default()
 }
@@ -199,7 +201,7 @@ fn scalar_step_all(model: &Model, states: &mut [State]) {
 /// `repeats` runs of at least `min_secs`.
 pub fn run(model: &Model, side: usize, min_secs: f64, repeats: usize) -> Result<(), CliError> {
     let timing = (min_secs, repeats);
-    let starts = map_starts(side);
+    let starts = map_starts(model, side);
     println!(
         "ensemble: {} starts at rest over [-π, π]² ({side}x{side}, as twolinks map builds them), rk4 h = 1 ms, each path checked against the scalar one after {CHECK_STEPS} steps:",
         starts.len()

@@ -1,33 +1,47 @@
-//! `twolinks map`: the flip-time map. Every pixel is a start at rest, `θa₀` along the columns
-//! and `θb₀` along the rows, integrated by RK4 until a link first passes over its pivot.
+//! `twolinks map`: the flip-time map. Every pixel is a start at rest, integrated by RK4 until
+//! a link first passes over its pivot.
 //!
-//! Column `i` starts at `θa₀ = −π + (i + ½)·2π/N`, row `j` at `θb₀ = −π + (j + ½)·2π/N`.
-//! Pixels the energy bound rules out are not integrated. The rows run in parallel.
+//! Both start angles are measured from the downward direction of the gravity in force, so the
+//! rest pose (both links hanging) is the middle of the map: column `i` starts at
+//! `φa₀ = −π + (i + ½)·2π/N` from down, row `j` at `φb₀ = −π + (j + ½)·2π/N`; the CSV writes
+//! them as the seed's absolute angles `θ = δ + φ`, `δ = atan2(g_y, g_x)`. Pixels the energy
+//! bound rules out are not integrated ("never"); those with no flip within T are "not yet".
+//!
+//! The modules: [`compute`] the pixels, [`csv`] and [`png`] (with [`legend`]) the outputs,
+//! [`tiles`] the zoomable pyramid, [`run`] what made a map, [`join`] the tiles stitched.
+
+mod compute;
+mod csv;
+mod join;
+mod legend;
+mod png;
+mod run;
+mod tiles;
 
 use crate::CliError;
 use crate::args::{number, positive_or};
 use clap::Args;
 use clap::builder::{OsStringValueParser, TypedValueParser};
-use indicatif::ProgressBar;
-use rayon::prelude::*;
-use std::collections::BTreeMap;
-use std::io::IsTerminal;
-use std::path::PathBuf;
-use twolinks_colour::flip_time_srgb8;
-use twolinks_core::ensemble::{Ensemble, MapGrid, MapWindow, image_row};
-use twolinks_core::{Model, State};
+use join::JoinedTiles;
+use legend::Canvas;
+use run::{MapRun, Tile};
+use std::io::{BufWriter, Write};
+use std::ops::Range;
+use std::path::{Path, PathBuf};
+use twolinks_colour::FlipState;
 
-/// The largest `--size`: 4096² pixels of 10 s is already hours of one core.
-pub const MAX_SIZE: usize = 4096;
+/// The largest map: tiled, 65536² pixels (2^32, as many as u32 pixel counts hold).
+pub const MAX_SIZE: usize = 65536;
+/// The most pixels one process computes: a tile of 4096², already hours of one core at 10 s.
+pub const MAX_JOB_PIXELS: usize = 4096 * 4096;
+/// The side of the largest map one process computes whole.
+pub const MAX_JOB_SIDE: usize = 4096;
 const DEFAULT_DURATION_SECS: f64 = 10.0;
-const DT_SECS: f64 = 1e-3;
-/// The CSV's header.
-pub const HEADER: &str = "i,j,theta_a0,theta_b0,flip_time";
 
-/// `twolinks map`'s flags as given, each checked by [`MapArgs::check`].
+/// `twolinks map`'s flags as given, each checked by [`MapArgs::run`].
 #[derive(Args)]
 pub struct MapArgs {
-    /// Pixels along each side, 1 to 4096
+    /// Pixels along each side, 1 to 4096, or up to 65536 with --tile
     #[arg(long = "size", value_name = "N", allow_hyphen_values = true)]
     size: Option<String>,
     /// Seconds simulated per pixel, T > 0 [default: 10]
@@ -39,16 +53,19 @@ pub struct MapArgs {
     /// Gravity, m/s² [default: the parameters' g_x, g_y]
     #[arg(long, value_name = "GX,GY", allow_hyphen_values = true)]
     gravity: Option<String>,
-    /// Output format, png or csv [default: png]
-    #[arg(long, value_name = "png|csv")]
+    /// Output format: png, csv, or tiles (a folder of 256-px tiles z/x/y.png) [default: png]
+    #[arg(long, value_name = "png|csv|tiles")]
     format: Option<String>,
-    /// Compute only tile (I, J) of K×K tiles (CSV only)
+    /// PNG: only the map's pixels, one per cell, no axes or legend
+    #[arg(long)]
+    bare: bool,
+    /// Compute only tile (I, J) of K×K, from zero, K at most N (CSV only)
     #[arg(long, value_name = "I,J,K")]
     tile: Option<String>,
-    /// Stitch tile CSVs into one map instead of computing
+    /// Stitch tile CSVs into one map instead of computing (their run comes from the tiles)
     #[arg(long, value_name = "TILE.csv", num_args = 1..)]
     join: Vec<String>,
-    /// Where to write the map (required)
+    /// Where to write the map (a folder for --format tiles; required)
     #[arg(
         long,
         value_name = "FILE",
@@ -62,16 +79,117 @@ pub struct MapArgs {
 enum Format {
     Png,
     Csv,
+    Tiles,
 }
 
-/// One pixel: its grid indices, start angles and first flip time (s) if within T.
+/// The order rows are needed in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RowOrder {
+    /// Increasing j (θb₀ up): the CSV.
+    BottomFirst,
+    /// Decreasing j: an image, from its top.
+    TopFirst,
+}
+
+/// One pixel of a row: its column, its θa₀ (rad, absolute) and what it knows of its flip.
 #[derive(Clone, Copy, Debug, PartialEq)]
-struct Pixel {
-    i: usize,
-    j: usize,
-    theta_a0: f64,
-    theta_b0: f64,
-    flip_time_secs: Option<f64>,
+pub struct Cell {
+    /// Column, from zero.
+    pub i: usize,
+    /// θa₀ = δ + φa₀, rad.
+    pub theta_a0: f64,
+    /// Its first flip within T, or not yet, or never.
+    pub flip: FlipState,
+}
+
+/// One row of a map (or of a tile's columns).
+#[derive(Clone, Debug, PartialEq)]
+pub struct MapRow {
+    /// Row, from zero (θb₀ increases with j).
+    pub j: usize,
+    /// θb₀ = δ + φb₀, rad.
+    pub theta_b0: f64,
+    /// Its pixels, in increasing i.
+    pub cells: Vec<Cell>,
+}
+
+/// A file being written, named in its errors by `--out PATH`.
+pub struct Output {
+    subject: String,
+    writer: BufWriter<std::fs::File>,
+}
+
+impl Output {
+    /// Creates (or truncates) `path`.
+    pub fn create(path: &Path) -> Result<Self, CliError> {
+        let subject = format!("--out {}", path.display());
+        let file = std::fs::File::create(path).map_err(|e| CliError::new(&subject, e))?;
+        Ok(Self {
+            subject,
+            writer: BufWriter::with_capacity(1 << 20, file),
+        })
+    }
+
+    /// `--out PATH`.
+    pub fn subject(&self) -> &str {
+        &self.subject
+    }
+
+    /// Writes all of `bytes`.
+    pub fn write(&mut self, bytes: &[u8]) -> Result<(), CliError> {
+        self.writer
+            .write_all(bytes)
+            .map_err(|e| CliError::new(&self.subject, e))
+    }
+
+    /// Flushes what is buffered.
+    pub fn finish(mut self) -> Result<(), CliError> {
+        self.writer
+            .flush()
+            .map_err(|e| CliError::new(&self.subject, e))
+    }
+}
+
+impl Write for Output {
+    fn write(&mut self, bytes: &[u8]) -> std::io::Result<usize> {
+        self.writer.write(bytes)
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        self.writer.flush()
+    }
+}
+
+/// Where the rows come from: computed here, or read from tiles.
+enum Source {
+    Compute {
+        run: MapRun,
+        columns: Range<usize>,
+        rows: Range<usize>,
+    },
+    Join(JoinedTiles),
+}
+
+impl Source {
+    fn run(&self) -> &MapRun {
+        match self {
+            Self::Compute { run, .. } => run,
+            Self::Join(tiles) => &tiles.run,
+        }
+    }
+
+    fn for_each_row(
+        &self,
+        order: RowOrder,
+        sink: &mut dyn FnMut(MapRow) -> Result<(), CliError>,
+    ) -> Result<(), CliError> {
+        match self {
+            Self::Compute { run, columns, rows } => {
+                compute::compute(run, columns.clone(), rows.clone(), order, sink)
+            }
+            Self::Join(tiles) => tiles.for_each_row(order, sink),
+        }
+    }
 }
 
 impl MapArgs {
@@ -84,36 +202,116 @@ impl MapArgs {
         let format = match self.format.as_deref() {
             None | Some("png") => Format::Png,
             Some("csv") => Format::Csv,
+            Some("tiles") => Format::Tiles,
             Some(other) => {
                 return Err(CliError::new(
                     "--format",
-                    format!("expected png or csv (got {other})"),
+                    format!("expected png, csv or tiles (got {other})"),
                 ));
             }
         };
+        if self.bare && format != Format::Png {
+            return Err(CliError::new("--bare", "needs --format png"));
+        }
+        let (source, tile) = if self.join.is_empty() {
+            self.computed()?
+        } else {
+            for (flag, given) in [
+                ("--size", self.size.is_some()),
+                ("--tile", self.tile.is_some()),
+                ("--duration", self.duration_secs.is_some()),
+                ("--params", self.params.is_some()),
+                ("--gravity", self.gravity.is_some()),
+            ] {
+                if given {
+                    return Err(CliError::new(
+                        flag,
+                        "cannot be combined with --join (the tiles say how they were made)",
+                    ));
+                }
+            }
+            (Source::Join(JoinedTiles::open(&self.join)?), None)
+        };
+        if tile.is_some() && format != Format::Csv {
+            return Err(CliError::new(
+                "--tile",
+                "needs --format csv (tiles are joined with --join)",
+            ));
+        }
+        let run = *source.run();
+        let (mut pixels, mut flipped) = (0_usize, 0_usize);
+        let mut count = |row: &MapRow| {
+            pixels += row.cells.len();
+            flipped += row
+                .cells
+                .iter()
+                .filter(|c| matches!(c.flip, FlipState::At(_)))
+                .count();
+        };
+        match format {
+            Format::Csv => {
+                let comment = tile.map(|tile| run.comment_line(tile));
+                let mut writer = csv::CsvWriter::new(Output::create(&out)?, comment.as_deref())?;
+                source.for_each_row(RowOrder::BottomFirst, &mut |row| {
+                    count(&row);
+                    writer.row(&row)
+                })?;
+                writer.finish()?;
+            }
+            Format::Png => {
+                let canvas = if self.bare {
+                    Canvas::bare(run.size)
+                } else {
+                    let tau = run.model().ok().and_then(|m| m.swing_time_secs());
+                    Canvas::with_legend(&run, tau)
+                };
+                let mut writer =
+                    png::PngWriter::new(Output::create(&out)?, canvas, run.duration_secs)?;
+                source.for_each_row(RowOrder::TopFirst, &mut |row| {
+                    count(&row);
+                    writer.map_row(&row)
+                })?;
+                writer.finish()?;
+            }
+            Format::Tiles => {
+                let mut writer = tiles::TileWriter::new(&out, run.size, run.duration_secs)?;
+                source.for_each_row(RowOrder::TopFirst, &mut |row| {
+                    count(&row);
+                    writer.map_row(&row)
+                })?;
+                writer.finish()?;
+                let tau = run.model().ok().and_then(|m| m.swing_time_secs());
+                let legend = Canvas::legend_only(&run, tau);
+                let writer = png::PngWriter::new(
+                    Output::create(&out.join("legend.png"))?,
+                    legend,
+                    run.duration_secs,
+                )?;
+                writer.finish()?;
+            }
+        }
+        let summary = match source {
+            Source::Join(_) => format!(
+                "joined {} tiles into a {size}x{size} map, {flipped} flip within {} s",
+                self.join.len(),
+                run.duration_secs,
+                size = run.size
+            ),
+            Source::Compute { .. } => format!(
+                "{pixels} pixels, {flipped} flip within {} s",
+                run.duration_secs
+            ),
+        };
+        Ok(summary)
+    }
+
+    /// The run and the part of it to compute, from the flags.
+    fn computed(&self) -> Result<(Source, Option<Tile>), CliError> {
         let duration_secs = positive_or(
             "--duration",
             self.duration_secs.as_deref(),
             DEFAULT_DURATION_SECS,
         )?;
-        if !self.join.is_empty() {
-            for (flag, given) in [
-                ("--size", self.size.is_some()),
-                ("--tile", self.tile.is_some()),
-                ("--params", self.params.is_some()),
-                ("--gravity", self.gravity.is_some()),
-            ] {
-                if given {
-                    return Err(CliError::new(flag, "cannot be combined with --join"));
-                }
-            }
-            let (size, pixels) = join(&self.join)?;
-            write(&out, format, size, duration_secs, &pixels)?;
-            return Ok(format!(
-                "joined {} tiles into a {size}x{size} map",
-                self.join.len()
-            ));
-        }
         let size = self
             .size
             .as_deref()
@@ -144,34 +342,38 @@ impl MapArgs {
             params.g_x = number("--gravity", g_x)?;
             params.g_y = number("--gravity", g_y)?;
         }
-        let model = Model::new(params).map_err(|error| CliError::new("--params", error))?;
+        twolinks_core::Model::new(params).map_err(|error| CliError::new("--params", error))?;
         let tile = self
             .tile
             .as_deref()
             .map(|text| parse_tile(text, size))
             .transpose()?;
-        if tile.is_some() && format != Format::Csv {
+        let (columns, rows) = tile.map_or((0..size, 0..size), |tile| {
+            (tile.columns(size), tile.rows(size))
+        });
+        if columns.len() * rows.len() > MAX_JOB_PIXELS {
+            let flag = if tile.is_some() { "--tile" } else { "--size" };
             return Err(CliError::new(
-                "--tile",
-                "needs --format csv (tiles are joined with --join)",
+                flag,
+                format!(
+                    "one job computes at most {MAX_JOB_SIDE}x{MAX_JOB_SIDE} pixels (this is {}x{}); split the map with --tile I,J,K, K >= {}",
+                    columns.len(),
+                    rows.len(),
+                    size.div_ceil(MAX_JOB_SIDE)
+                ),
             ));
         }
-        let (columns, rows) = tile.unwrap_or((0..size, 0..size));
-        let pixels = compute(&model, size, duration_secs, columns, rows);
-        write(&out, format, size, duration_secs, &pixels)?;
-        let flipped = pixels.iter().filter(|p| p.flip_time_secs.is_some()).count();
-        Ok(format!(
-            "{} pixels, {flipped} flip within {duration_secs} s",
-            pixels.len()
-        ))
+        let run = MapRun {
+            size,
+            duration_secs,
+            params,
+        };
+        Ok((Source::Compute { run, columns, rows }, tile))
     }
 }
 
-/// `I,J,K`: the column and row ranges of tile (I, J) of K×K.
-fn parse_tile(
-    text: &str,
-    size: usize,
-) -> Result<(std::ops::Range<usize>, std::ops::Range<usize>), CliError> {
+/// `I,J,K`: tile (I, J) of K×K, each from zero, K at most the map's size.
+fn parse_tile(text: &str, size: usize) -> Result<Tile, CliError> {
     let parts: Option<Vec<usize>> = text.split(',').map(|p| p.trim().parse().ok()).collect();
     let Some([i, j, k]) = parts
         .as_deref()
@@ -188,189 +390,5 @@ fn parse_tile(
             format!("needs 1 <= K <= --size and I, J < K (got {text})"),
         ));
     }
-    let range = |t: usize| (t * size / k)..((t + 1) * size / k);
-    Ok((range(i), range(j)))
-}
-
-/// Integrates every pixel of the given columns and rows, each row an ensemble, rows in parallel.
-fn compute(
-    model: &Model,
-    size: usize,
-    duration_secs: f64,
-    columns: std::ops::Range<usize>,
-    rows: std::ops::Range<usize>,
-) -> Vec<Pixel> {
-    // The size was checked against MAX_SIZE; the full window is valid.
-    let Ok(grid) = MapGrid::new(size, MapWindow::FULL, 1..=MAX_SIZE) else {
-        return Vec::new();
-    };
-    let progress = std::io::stderr()
-        .is_terminal()
-        .then(|| ProgressBar::new(rows.len() as u64));
-    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // T/dt, positive, checked
-    let steps = (duration_secs / DT_SECS).ceil() as u64;
-    let rows: Vec<Vec<Pixel>> = rows
-        .into_par_iter()
-        .map(|j| {
-            let starts: Vec<State> = columns.clone().map(|i| grid.start(i, j)).collect();
-            let row = flip_times(model, &starts, steps, duration_secs);
-            if let Some(bar) = &progress {
-                bar.inc(1);
-            }
-            columns
-                .clone()
-                .zip(starts.iter().zip(row))
-                .map(|(i, (start, flip_time_secs))| Pixel {
-                    i,
-                    j,
-                    theta_a0: start[0],
-                    theta_b0: start[1],
-                    flip_time_secs,
-                })
-                .collect()
-        })
-        .collect();
-    if let Some(bar) = progress {
-        bar.finish_and_clear();
-    }
-    rows.into_iter().flatten().collect()
-}
-
-/// First flip times within `duration_secs` of `starts`, by `steps` RK4 steps of 1 ms.
-fn flip_times(model: &Model, starts: &[State], steps: u64, duration_secs: f64) -> Vec<Option<f64>> {
-    let Ok(mut ensemble) = Ensemble::new(*model, starts, DT_SECS) else {
-        // The grid's starts are finite by construction.
-        return vec![None; starts.len()];
-    };
-    ensemble.retire_unreachable();
-    for _ in 0..steps {
-        if ensemble.live().is_empty() {
-            break;
-        }
-        ensemble.step();
-        ensemble.retire_flipped();
-    }
-    ensemble
-        .flips()
-        .iter()
-        .map(|flip| flip.map(|f| f.time_secs).filter(|&t| t <= duration_secs))
-        .collect()
-}
-
-fn csv(pixels: &[Pixel]) -> String {
-    let mut text = String::with_capacity(48 * (pixels.len() + 1));
-    text.push_str(HEADER);
-    text.push('\n');
-    for p in pixels {
-        let flip = p
-            .flip_time_secs
-            .map(|t| format!("{t:?}"))
-            .unwrap_or_default();
-        text.push_str(&format!(
-            "{},{},{:?},{:?},{flip}\n",
-            p.i, p.j, p.theta_a0, p.theta_b0
-        ));
-    }
-    text
-}
-
-/// The map as an RGB PNG: column i left to right, row j bottom to top (θb₀ up, the CPU map's
-/// `image_row`), flip time over [0, T] on viridis, black where no flip: the page's colouring
-/// (twolinks-colour, as `FlipMap::colour`).
-fn png_bytes(size: usize, duration_secs: f64, pixels: &[Pixel]) -> Result<Vec<u8>, String> {
-    let mut rgb = vec![0_u8; 3 * size * size];
-    for p in pixels {
-        let offset = 3 * (image_row(size, p.j) * size + p.i);
-        rgb[offset..offset + 3].copy_from_slice(&flip_time_srgb8(p.flip_time_secs, duration_secs));
-    }
-    let side = u32::try_from(size).map_err(|e| e.to_string())?;
-    let mut bytes = Vec::new();
-    let mut encoder = png::Encoder::new(&mut bytes, side, side);
-    encoder.set_color(png::ColorType::Rgb);
-    encoder.set_depth(png::BitDepth::Eight);
-    let mut writer = encoder.write_header().map_err(|e| e.to_string())?;
-    writer.write_image_data(&rgb).map_err(|e| e.to_string())?;
-    writer.finish().map_err(|e| e.to_string())?;
-    Ok(bytes)
-}
-
-fn write(
-    out: &PathBuf,
-    format: Format,
-    size: usize,
-    duration_secs: f64,
-    pixels: &[Pixel],
-) -> Result<(), CliError> {
-    let subject = format!("--out {}", out.display());
-    let bytes = match format {
-        Format::Csv => csv(pixels).into_bytes(),
-        Format::Png => {
-            png_bytes(size, duration_secs, pixels).map_err(|e| CliError::new(&subject, e))?
-        }
-    };
-    std::fs::write(out, bytes).map_err(|error| CliError::new(&subject, error))
-}
-
-/// Reads tile CSVs and checks they cover an N×N grid exactly once; returns N and the pixels.
-fn join(paths: &[String]) -> Result<(usize, Vec<Pixel>), CliError> {
-    let mut pixels: BTreeMap<(usize, usize), Pixel> = BTreeMap::new();
-    for path in paths {
-        let subject = format!("--join {path}");
-        let text = std::fs::read_to_string(path).map_err(|e| CliError::new(&subject, e))?;
-        let mut lines = text.lines();
-        if lines.next() != Some(HEADER) {
-            return Err(CliError::new(
-                &subject,
-                format!("expected the header {HEADER}"),
-            ));
-        }
-        for (n, line) in lines.enumerate() {
-            let bad = || {
-                CliError::new(
-                    &subject,
-                    format!("line {}: expected i,j,theta_a0,theta_b0,flip_time", n + 2),
-                )
-            };
-            let fields: Vec<&str> = line.split(',').collect();
-            let [i, j, a, b, t] = fields.as_slice() else {
-                return Err(bad());
-            };
-            let flip_time_secs = if t.is_empty() {
-                None
-            } else {
-                Some(t.parse().map_err(|_| bad())?)
-            };
-            let pixel = Pixel {
-                i: i.parse().map_err(|_| bad())?,
-                j: j.parse().map_err(|_| bad())?,
-                theta_a0: a.parse().map_err(|_| bad())?,
-                theta_b0: b.parse().map_err(|_| bad())?,
-                flip_time_secs,
-            };
-            if pixels.insert((pixel.j, pixel.i), pixel).is_some() {
-                return Err(CliError::new(
-                    &subject,
-                    format!("pixel ({}, {}) is in more than one tile", pixel.i, pixel.j),
-                ));
-            }
-        }
-    }
-    let size = pixels.keys().map(|&(j, i)| i.max(j) + 1).max().unwrap_or(0);
-    if size == 0 || size > MAX_SIZE {
-        return Err(CliError::new(
-            "--join",
-            format!("the tiles hold no map of 1 to {MAX_SIZE} pixels a side"),
-        ));
-    }
-    for j in 0..size {
-        for i in 0..size {
-            if !pixels.contains_key(&(j, i)) {
-                return Err(CliError::new(
-                    "--join",
-                    format!("pixel ({i}, {j}) of the {size}x{size} map is in no tile"),
-                ));
-            }
-        }
-    }
-    Ok((size, pixels.into_values().collect()))
+    Ok(Tile { i, j, k })
 }

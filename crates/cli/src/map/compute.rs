@@ -1,0 +1,114 @@
+//! The map's pixels by RK4 at 1 ms in f64: each row of a tile is one [`Ensemble`], a band of
+//! rows runs in parallel on every core, and the bands go to the output one after another, in
+//! the order it needs (a PNG from the top), so memory holds a band, never the map.
+
+use super::run::MapRun;
+use super::{Cell, MapRow, RowOrder};
+use crate::CliError;
+use indicatif::ProgressBar;
+use rayon::prelude::*;
+use std::io::IsTerminal;
+use std::ops::Range;
+use twolinks_colour::FlipState;
+use twolinks_core::ensemble::{Ensemble, MapGrid, MapWindow, down_rad};
+use twolinks_core::{Model, State};
+
+/// The map's time step, s.
+pub const DT_SECS: f64 = 1e-3;
+
+/// The grid of a run: both start angles from the down of its gravity.
+pub fn grid(run: &MapRun) -> Result<MapGrid, CliError> {
+    MapGrid::new(
+        run.size,
+        MapWindow::FULL,
+        down_rad(run.params.gravity()),
+        1..=run.size.max(1),
+    )
+    .map_err(|e| CliError::new("--size", e))
+}
+
+/// Computes columns × rows of `run`'s map and hands the rows to `sink` in `order`.
+pub fn compute(
+    run: &MapRun,
+    columns: Range<usize>,
+    rows: Range<usize>,
+    order: RowOrder,
+    sink: &mut dyn FnMut(MapRow) -> Result<(), CliError>,
+) -> Result<(), CliError> {
+    let model = run.model().map_err(|e| CliError::new("--params", e))?;
+    let grid = grid(run)?;
+    let progress = std::io::stderr()
+        .is_terminal()
+        .then(|| ProgressBar::new(rows.len() as u64));
+    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // T/dt, positive, checked
+    let steps = (run.duration_secs / DT_SECS).ceil() as u64;
+    let mut ordered: Vec<usize> = rows.collect();
+    if order == RowOrder::TopFirst {
+        ordered.reverse();
+    }
+    // Enough rows per band that every core stays busy however the rows' costs differ.
+    let band_rows = 8 * rayon::current_num_threads().max(1);
+    for band in ordered.chunks(band_rows) {
+        let computed: Vec<MapRow> = band
+            .par_iter()
+            .map(|&j| {
+                let starts: Vec<State> = columns.clone().map(|i| grid.start(i, j)).collect();
+                let flips = flip_states(&model, &starts, steps, run.duration_secs);
+                if let Some(bar) = &progress {
+                    bar.inc(1);
+                }
+                MapRow {
+                    j,
+                    theta_b0: grid.theta_b0(j),
+                    cells: columns
+                        .clone()
+                        .zip(flips)
+                        .map(|(i, flip)| Cell {
+                            i,
+                            theta_a0: grid.theta_a0(i),
+                            flip,
+                        })
+                        .collect(),
+                }
+            })
+            .collect();
+        for row in computed {
+            sink(row)?;
+        }
+    }
+    if let Some(bar) = progress {
+        bar.finish_and_clear();
+    }
+    Ok(())
+}
+
+/// What `starts` know of their first flip within `duration_secs`, by `steps` RK4 steps of 1 ms:
+/// the energy bound's pendulums are [`FlipState::Never`] and are not integrated.
+fn flip_states(model: &Model, starts: &[State], steps: u64, duration_secs: f64) -> Vec<FlipState> {
+    let Ok(mut ensemble) = Ensemble::new(*model, starts, DT_SECS) else {
+        // The grid's starts are finite by construction.
+        return vec![FlipState::NotYet; starts.len()];
+    };
+    ensemble.retire_unreachable();
+    let mut reachable = vec![false; starts.len()];
+    for &i in ensemble.live() {
+        reachable[i] = true;
+    }
+    for _ in 0..steps {
+        if ensemble.live().is_empty() {
+            break;
+        }
+        ensemble.step();
+        ensemble.retire_flipped();
+    }
+    ensemble
+        .flips()
+        .iter()
+        .zip(reachable)
+        .map(|(flip, reachable)| match flip {
+            Some(f) if f.time_secs <= duration_secs => FlipState::At(f.time_secs),
+            _ if reachable => FlipState::NotYet,
+            _ => FlipState::Never,
+        })
+        .collect()
+}

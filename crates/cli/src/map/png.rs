@@ -1,0 +1,90 @@
+//! The map as an RGB PNG, streamed: the canvas's rows are encoded as the map's rows arrive
+//! from the top (θb₀ up, the CPU map's `image_row`), so memory holds one row whatever the
+//! size. Flip times are on viridis by their logarithm, "not yet" grey and "never" black
+//! (twolinks-colour, the page's colouring).
+
+use super::legend::Canvas;
+use super::{MapRow, Output};
+use crate::CliError;
+use std::io::Write;
+use twolinks_colour::flip_time_srgb8;
+
+/// The colours of one map row, RGB.
+pub fn row_rgb(row: &MapRow, duration_secs: f64, rgb: &mut Vec<u8>) {
+    rgb.clear();
+    for cell in &row.cells {
+        rgb.extend_from_slice(&flip_time_srgb8(cell.flip, duration_secs));
+    }
+}
+
+/// Encodes a canvas row by row; map rows are pushed top first.
+pub struct PngWriter {
+    writer: png::StreamWriter<'static, Output>,
+    canvas: Canvas,
+    duration_secs: f64,
+    next_y: usize,
+    row: Vec<u8>,
+    map_rgb: Vec<u8>,
+    subject: String,
+}
+
+fn encode_error(subject: &str, error: impl std::fmt::Display) -> CliError {
+    CliError::new(subject, error)
+}
+
+impl PngWriter {
+    /// Writes the header and the canvas down to the map's first row.
+    pub fn new(out: Output, canvas: Canvas, duration_secs: f64) -> Result<Self, CliError> {
+        let subject = out.subject().to_owned();
+        let side = |n: usize| u32::try_from(n).map_err(|e| encode_error(&subject, e));
+        let mut encoder = png::Encoder::new(out, side(canvas.width)?, side(canvas.height)?);
+        encoder.set_color(png::ColorType::Rgb);
+        encoder.set_depth(png::BitDepth::Eight);
+        let writer = encoder
+            .write_header()
+            .and_then(png::Writer::into_stream_writer)
+            .map_err(|e| encode_error(&subject, e))?;
+        let mut this = Self {
+            writer,
+            row: vec![0; 3 * canvas.width],
+            canvas,
+            duration_secs,
+            next_y: 0,
+            map_rgb: Vec::new(),
+            subject,
+        };
+        let first_map_row = this.canvas.map.map_or(this.canvas.height, |block| block.y);
+        this.rows_until(first_map_row)?;
+        Ok(this)
+    }
+
+    fn rows_until(&mut self, end_y: usize) -> Result<(), CliError> {
+        while self.next_y < end_y {
+            self.canvas.row(self.next_y, None, &mut self.row);
+            self.writer
+                .write_all(&self.row)
+                .map_err(|e| encode_error(&self.subject, e))?;
+            self.next_y += 1;
+        }
+        Ok(())
+    }
+
+    /// The map's next row from the top.
+    pub fn map_row(&mut self, row: &MapRow) -> Result<(), CliError> {
+        row_rgb(row, self.duration_secs, &mut self.map_rgb);
+        self.canvas
+            .row(self.next_y, Some(&self.map_rgb), &mut self.row);
+        self.writer
+            .write_all(&self.row)
+            .map_err(|e| encode_error(&self.subject, e))?;
+        self.next_y += 1;
+        Ok(())
+    }
+
+    /// The rest of the canvas, then the file's end.
+    pub fn finish(mut self) -> Result<(), CliError> {
+        self.rows_until(self.canvas.height)?;
+        let subject = self.subject.clone();
+        self.writer.finish().map_err(|e| encode_error(&subject, e))
+    }
+}

@@ -1,0 +1,201 @@
+//! What made a map: its size, its duration and the model's parameters (gravity included), and
+//! for a tile which tile of which tiling. A tile's CSV starts with this as one comment line,
+//!
+//! ```text
+//! # twolinks map size=8192 duration_secs=10.0 gravity=0.0,-9.8 tile=0,0,16 params={"l_a":…}
+//! ```
+//!
+//! so `--join` colours and checks the tiles by the run that made them, not by its own flags.
+//! Numbers are written by Rust's shortest round-trip form, so a run read back is the same run.
+
+use std::ops::Range;
+use twolinks_core::{Model, Params};
+
+/// How a tile's comment line starts.
+const PREFIX: &str = "# twolinks map ";
+
+/// The run a map (or a tile of it) comes from.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MapRun {
+    /// Cells along each side of the whole map.
+    pub size: usize,
+    /// Seconds simulated per pixel, T.
+    pub duration_secs: f64,
+    /// The model's parameters, with the map's gravity in `g_x`, `g_y`.
+    pub params: Params,
+}
+
+/// Tile (I, J) of K×K: columns and rows `t·N/K .. (t+1)·N/K` (from zero).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Tile {
+    /// Column of tiles, from zero.
+    pub i: usize,
+    /// Row of tiles, from zero (row 0 holds θb₀'s lowest rows).
+    pub j: usize,
+    /// Tiles along each side.
+    pub k: usize,
+}
+
+impl Tile {
+    /// The map columns of this tile in a map of `size` cells a side.
+    pub fn columns(&self, size: usize) -> Range<usize> {
+        split(self.i, self.k, size)
+    }
+
+    /// The map rows of this tile in a map of `size` cells a side.
+    pub fn rows(&self, size: usize) -> Range<usize> {
+        split(self.j, self.k, size)
+    }
+}
+
+/// Part `t` of `n` cells cut into `k` nearly equal parts.
+pub fn split(t: usize, k: usize, n: usize) -> Range<usize> {
+    (t * n / k)..((t + 1) * n / k)
+}
+
+impl MapRun {
+    /// The model of this run (its parameters were checked when the run was made or read).
+    pub fn model(&self) -> Result<Model, String> {
+        Model::new(self.params).map_err(|e| e.to_string())
+    }
+
+    /// The comment line a tile's CSV starts with (no newline).
+    pub fn comment_line(&self, tile: Tile) -> String {
+        // Params serialise to JSON without fail: eleven finite numbers.
+        let params = serde_json::to_string(&self.params).unwrap_or_default();
+        format!(
+            "{PREFIX}size={} duration_secs={:?} gravity={:?},{:?} tile={},{},{} params={params}",
+            self.size, self.duration_secs, self.params.g_x, self.params.g_y, tile.i, tile.j, tile.k
+        )
+    }
+
+    /// Reads a comment line written by [`Self::comment_line`]; `Err` says what is wrong.
+    pub fn parse_comment_line(line: &str) -> Result<(Self, Tile), String> {
+        let rest = line.strip_prefix(PREFIX).ok_or_else(|| {
+            format!("expected a first line `{PREFIX}size=…` (a tile made by twolinks map --tile)")
+        })?;
+        let (fields, params) = rest
+            .split_once(" params=")
+            .ok_or("the comment line has no params=")?;
+        let params: Params = serde_json::from_str(params).map_err(|e| format!("params=: {e}"))?;
+        params.validate().map_err(|e| format!("params=: {e}"))?;
+        let (mut size, mut duration_secs, mut tile) = (None, None, None);
+        for field in fields.split(' ') {
+            let (key, value) = field
+                .split_once('=')
+                .ok_or_else(|| format!("expected key=value (got {field})"))?;
+            let bad = || format!("{key}= is not valid (got {value})");
+            match key {
+                "size" => size = Some(value.parse::<usize>().map_err(|_| bad())?),
+                "duration_secs" => {
+                    duration_secs = Some(
+                        value
+                            .parse::<f64>()
+                            .ok()
+                            .filter(|t| t.is_finite() && *t > 0.0)
+                            .ok_or_else(bad)?,
+                    );
+                }
+                "gravity" => {
+                    let g: Vec<f64> = value.split(',').filter_map(|g| g.parse().ok()).collect();
+                    if g != [params.g_x, params.g_y] {
+                        return Err(format!("gravity={value} is not the params' g_x, g_y"));
+                    }
+                }
+                "tile" => {
+                    let t: Vec<usize> = value.split(',').filter_map(|t| t.parse().ok()).collect();
+                    let [i, j, k] = t.as_slice() else {
+                        return Err(bad());
+                    };
+                    tile = Some(Tile {
+                        i: *i,
+                        j: *j,
+                        k: *k,
+                    });
+                }
+                _ => return Err(format!("unknown field {key}=")),
+            }
+        }
+        let size = size.ok_or("the comment line has no size=")?;
+        let duration_secs = duration_secs.ok_or("the comment line has no duration_secs=")?;
+        let tile = tile.ok_or("the comment line has no tile=")?;
+        if tile.k == 0 || tile.k > size || tile.i >= tile.k || tile.j >= tile.k {
+            return Err(format!(
+                "tile={},{},{} is not a tile of a {size}x{size} map",
+                tile.i, tile.j, tile.k
+            ));
+        }
+        Ok((
+            Self {
+                size,
+                duration_secs,
+                params,
+            },
+            tile,
+        ))
+    }
+
+    /// How `other` differs from this run, in words; `None` when it is the same run.
+    pub fn difference(&self, other: &Self) -> Option<String> {
+        if self.size != other.size {
+            Some(format!(
+                "a tile of a {}x{} map, not {}x{}",
+                other.size, other.size, self.size, self.size
+            ))
+        } else if self.duration_secs != other.duration_secs {
+            Some(format!(
+                "from another run: duration_secs={:?}, not {:?}",
+                other.duration_secs, self.duration_secs
+            ))
+        } else if (self.params.g_x, self.params.g_y) != (other.params.g_x, other.params.g_y) {
+            Some(format!(
+                "from another run: gravity={:?},{:?}, not {:?},{:?}",
+                other.params.g_x, other.params.g_y, self.params.g_x, self.params.g_y
+            ))
+        } else if self.params != other.params {
+            Some("from another run: other params".to_owned())
+        } else {
+            None
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_comment_line_reads_back_as_the_same_run() {
+        let run = MapRun {
+            size: 8192,
+            duration_secs: 0.1 + 0.2,
+            params: Params {
+                g_x: 1.0 / 3.0,
+                ..Params::SEED
+            },
+        };
+        let tile = Tile { i: 3, j: 0, k: 16 };
+        let line = run.comment_line(tile);
+        assert_eq!(MapRun::parse_comment_line(&line), Ok((run, tile)));
+        assert!(MapRun::parse_comment_line("i,j,theta_a0,theta_b0,flip_time").is_err());
+        let other = MapRun {
+            duration_secs: 30.0,
+            ..run
+        };
+        let words = run.difference(&other).expect("differs");
+        assert!(words.contains("duration_secs=30.0"), "{words}");
+        assert_eq!(run.difference(&run), None);
+    }
+
+    #[test]
+    fn tiles_cover_the_map_once() {
+        let size = 10;
+        let mut seen = vec![0; size];
+        for t in 0..3 {
+            for c in split(t, 3, size) {
+                seen[c] += 1;
+            }
+        }
+        assert!(seen.iter().all(|&n| n == 1), "{seen:?}");
+    }
+}
