@@ -6,8 +6,8 @@
 //!                   [--samples N] [--format csv|json]
 //! twolinks icon [--params FILE.json] [--state θa,θb,ωa,ωb] [--duration T] [--size PX] --out FILE.png
 //! twolinks map --size N [--duration T] [--params FILE.json] [--gravity GX,GY]
-//!              [--format png|csv] [--tile I,J,K] --out FILE
-//! twolinks map --join TILE.csv... [--format png|csv] --out FILE
+//!              [--format png|csv|tiles] [--bare] [--tile I,J,K] --out FILE
+//! twolinks map --join TILE.csv... [--format png|csv|tiles] [--bare] --out FILE
 //! twolinks bench [--quick] [--seed-pipeline-secs S --seed-pipeline-error E]
 //! ```
 //! `twolinks <COMMAND> --help` explains each flag (the parsing is clap's, in `args`). Bad

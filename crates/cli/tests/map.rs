@@ -568,3 +568,62 @@ fn a_tile_of_a_map_beyond_one_job_is_computed() {
         "{text:.200}"
     );
 }
+
+#[test]
+fn the_tile_pyramid_holds_the_map_at_its_deepest_zoom_and_halves_it_above() {
+    let run = ["map", "--size", "300", "--duration", "0.05"];
+    let (_, _, bare) = map_png(&[&run[..], &["--bare"]].concat(), "pyramid-bare.png");
+    let dir = temp("pyramid");
+    let output = twolinks(
+        &[
+            &run[..],
+            &["--format", "tiles", "--out", dir.to_str().expect("UTF-8")],
+        ]
+        .concat(),
+    );
+    assert_eq!(
+        output.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let rgba = |path: PathBuf| {
+        let file = std::fs::File::open(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        let mut reader = png::Decoder::new(std::io::BufReader::new(file))
+            .read_info()
+            .expect("a PNG");
+        let mut bytes = vec![0; reader.output_buffer_size().expect("a size")];
+        let info = reader.next_frame(&mut bytes).expect("a frame");
+        assert_eq!(
+            (info.width, info.height, info.color_type),
+            (256, 256, png::ColorType::Rgba)
+        );
+        bytes
+    };
+    // 300 cells: zoom 1 is 2×2 tiles of one cell a pixel, zoom 0 one tile of the map halved.
+    for (x, y) in [(0, 0), (1, 0), (0, 1), (1, 1)] {
+        let tile = rgba(dir.join(format!("1/{x}/{y}.png")));
+        for (tx, ty) in [(0, 0), (43, 255), (255, 17)] {
+            let (mx, my) = (256 * x + tx, 256 * y + ty);
+            let pixel = &tile[4 * (256 * ty + tx)..4 * (256 * ty + tx) + 4];
+            if mx < 300 && my < 300 {
+                assert_eq!(
+                    pixel[..3],
+                    bare[300 * my + mx],
+                    "tile 1/{x}/{y} at ({tx}, {ty})"
+                );
+                assert_eq!(pixel[3], 255);
+            } else {
+                assert_eq!(
+                    pixel[3], 0,
+                    "outside the map, tile 1/{x}/{y} at ({tx}, {ty})"
+                );
+            }
+        }
+    }
+    let top = rgba(dir.join("0/0/0.png"));
+    assert_eq!(top[3], 255);
+    assert_eq!(top[4 * (256 * 200 + 200) + 3], 0, "beyond the halved map");
+    assert!(dir.join("legend.png").is_file() && dir.join("tiles.json").is_file());
+    let _ = std::fs::remove_dir_all(&dir);
+}
