@@ -2,8 +2,9 @@
 // of |g|) acts on every pixel's pendulum and the map keeps growing; a steady tilt gives the
 // map `twolinks map --gravity` makes of it; a deliberate turn reshapes the running map; "hold"
 // keeps the map's gravity while the phone moves. Both backends: the GPU map and the worker's.
+import { readFileSync } from 'node:fs';
 import type { Page } from '@playwright/test';
-import { expect, poll, test } from './fixtures';
+import { expect, poll, SEED, test } from './fixtures';
 import { cliFlips, mapNow, mapPixel, waitMapTime, type MapNow } from './map-helpers';
 
 const SIZE = 32;
@@ -78,14 +79,13 @@ test.describe('the chaos map in the hand', () => {
     await waitMapTime(page, 0.1);
     const roll = Math.PI / 6;
     await app.motion(9.81 * Math.sin(roll), 9.81 * Math.cos(roll), 0);
-    const gMag = Math.hypot((await app.gravity()).x, (await app.gravity()).y);
     // The filter settles on the tilt's gravity, |g| as chosen.
     await poll(async () => {
       const g = await app.gravity();
       return Math.abs(Math.atan2(g.x, -g.y)) - roll;
     }).toBeLessThan(1e-9);
     const g = await app.gravity();
-    expect(Math.hypot(g.x, g.y)).toBeCloseTo(gMag, 6);
+    expect(Math.hypot(g.x, g.y)).toBeCloseTo(SEED.gMag, 6);
     await page.locator('#btn-map-restart').click();
     await poll(async () => (await mapNow(page))?.t ?? Infinity).toBeLessThan(0.3);
     const durationSecs = 0.8;
@@ -102,19 +102,24 @@ test.describe('the chaos map in the hand', () => {
     }
   });
 
-  test('a deliberate quarter turn reshapes the running map at once, without starting it over', async ({ open, page }) => {
+  test('a deliberate quarter turn reshapes the running map, without starting it over', async ({ open, page }) => {
     test.setTimeout(90_000);
     const app = await open({ path: `/#mode=map&map_size=${SIZE}` });
-    const before = await waitMapTime(page, 1.2);
-    const steady = await waitMapTime(page, before.t + 0.5);
+    await waitMapTime(page, 1.7);
     // Right edge down: gravity turns a quarter, so every pendulum is now 90° from its down.
     await app.motion(-9.81, 0, 0);
-    const after = await waitMapTime(page, steady.t + 0.5);
-    expect(after.t, 'the same map went on').toBeGreaterThan(steady.t);
-    // Flips per map second: before the turn, and in the half second after it.
-    const drift = (steady.flippedFraction - before.flippedFraction) / (steady.t - before.t);
-    const jump = (after.flippedFraction - steady.flippedFraction) / (after.t - steady.t);
-    expect(jump, `flips per map second after the turn (${drift} before it)`).toBeGreaterThan(Math.max(0.1, 3 * drift));
+    const turnedAt = (await mapNow(page))?.t ?? Number.NaN;
+    const after = await waitMapTime(page, turnedAt + 1.1);
+    expect(after.t, 'the same map went on').toBeGreaterThan(turnedAt);
+    // The flips of the second after the turn, in the page's CSV, against `twolinks map` under
+    // the seed's gravity throughout: the turn brings many more over.
+    const saved = page.waitForEvent('download');
+    await page.locator('#btn-map-csv').click();
+    const rows = readFileSync(await (await saved).path(), 'utf8').trim().split('\n').slice(1);
+    const inSecondAfter = (t: number | null): boolean => t !== null && t >= turnedAt && t < turnedAt + 1;
+    const turned = rows.map((row) => row.split(',')[4] ?? '').filter((t) => t !== '' && inSecondAfter(Number(t))).length;
+    const unturned = [...cliFlips(SIZE, turnedAt + 1.1).values()].filter(inSecondAfter).length;
+    expect(turned, `flips in the second after the turn (${unturned} without it)`).toBeGreaterThan(2 * unturned + 10);
   });
 
   test('"hold" keeps the map\'s gravity while the phone tilts, and is carried by the link', async ({ open, page }) => {

@@ -15,8 +15,8 @@ use clap::{Args, Parser, Subcommand};
 use std::ffi::OsString;
 use twolinks_core::{Params, SEED_INITIAL_STATE, State, validate_state};
 
-const MISSING_COMMAND: &str = "missing command (expected simulate, icon or bench; see --help)";
-const UNKNOWN_COMMAND: &str = "unknown command (expected simulate, icon or bench; see --help)";
+const MISSING_COMMAND: &str = "missing command (expected simulate, icon, map or bench; see --help)";
+const UNKNOWN_COMMAND: &str = "unknown command (expected simulate, icon, map or bench; see --help)";
 
 /// The seed notebook's double pendulum from the command line
 #[derive(Parser)]

@@ -59,7 +59,7 @@ pub const LEGEND_AXIS_LEFT_CSS: f32 = 44.0;
 /// The θa axis under the square, CSS px.
 pub const LEGEND_AXIS_BOTTOM_CSS: f32 = 36.0;
 /// The colour bar's strip when it stands at the right, CSS px wide.
-pub const LEGEND_STRIP_RIGHT_CSS: f32 = 96.0;
+pub const LEGEND_STRIP_RIGHT_CSS: f32 = 112.0;
 /// The colour bar's strip when it lies below, CSS px high.
 pub const LEGEND_STRIP_BELOW_CSS: f32 = 64.0;
 /// Space kept clear at the target's edges, CSS px.
@@ -81,6 +81,15 @@ pub struct MapLayout {
 }
 
 impl MapLayout {
+    /// The smallest picture, CSS px `[width, height]`, whose [`Self::framed`] layout holds a
+    /// `side_css` map with its legend (the strip at the right): an exported PNG's size.
+    pub fn picture_size_css(side_css: f32) -> [f32; 2] {
+        [
+            LEGEND_AXIS_LEFT_CSS + side_css + LEGEND_STRIP_RIGHT_CSS + LEGEND_PAD_CSS,
+            side_css + LEGEND_AXIS_BOTTOM_CSS + LEGEND_PAD_CSS,
+        ]
+    }
+
     /// The largest square that leaves room for the axes and the colour bar in `viewport`,
     /// with the strip where the square comes out larger; the plain centred square when even
     /// that would be under [`LEGEND_MIN_SIDE_CSS`].
@@ -626,6 +635,21 @@ mod tests {
         assert!(!tall.strip_right);
         check(&tall, phone);
         assert!(tall.square.side_px > 300.0 * 3.0, "{tall:?}");
+    }
+
+    #[test]
+    fn an_exported_picture_frames_the_map_at_its_size() {
+        for side in [512.0_f32, 640.0, 1024.0] {
+            let [w, h] = MapLayout::picture_size_css(side);
+            #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // whole px
+            let layout = MapLayout::framed(Viewport {
+                width_px: w as u32,
+                height_px: h as u32,
+                device_pixel_ratio: 1.0,
+            });
+            assert_eq!(layout.square.side_px, side, "{layout:?}");
+            assert!(layout.strip_right);
+        }
     }
 
     #[test]

@@ -355,6 +355,13 @@ pub fn map_layout(
     })
 }
 
+/// The smallest picture `[width, height]`, CSS px, whose [`map_layout`] holds a `sideCss` map
+/// with its legend: the page's PNG of the map.
+#[wasm_bindgen(js_name = mapPictureSize)]
+pub fn map_picture_size(#[wasm_bindgen(js_name = sideCss)] side_css: f32) -> Vec<f32> {
+    MapLayout::picture_size_css(side_css).to_vec()
+}
+
 fn layout_numbers(viewport: Viewport) -> Vec<f64> {
     let layout = MapLayout::framed(viewport);
     let dpr = viewport.device_pixel_ratio;

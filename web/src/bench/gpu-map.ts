@@ -69,7 +69,7 @@ export async function measureGpuMap(
     intervalsMs.push(interval);
     mapTarget = Math.min(mapTarget + interval / 1000, engine.tSecs + 0.25);
     const t0 = performance.now();
-    engine.frame(renderer, mapTarget, 'flip', interval, now);
+    engine.frame(renderer, mapTarget, 'flip', now, true);
     mainMs.push(performance.now() - t0);
   }
   const wallSecs = (last - firstMs) / 1000;

@@ -25,8 +25,8 @@ export interface MapEngine {
   readonly kind: EnsembleEngine;
   /** Starts a map over any earlier one; rejects naming the problem. */
   start(run: MapRun, colouring: MapColouring): Promise<void>;
-  /** This frame: work towards `targetSecs` within the engine's budget, then draw. */
-  frame(renderer: Renderer, targetSecs: number, colouring: MapColouring, frameIntervalMs: number, nowMs: number): void;
+  /** This frame: work towards `targetSecs` within the engine's budget, then draw (unless `draw` is false). */
+  frame(renderer: Renderer, targetSecs: number, colouring: MapColouring, nowMs: number, draw: boolean): void;
   /** The map's time: every pixel has reached it, s. */
   readonly tSecs: number;
   readonly flippedCount: number;
@@ -46,14 +46,16 @@ export interface MapEngine {
 }
 
 /**
- * A frame slower than this, ms, and slower than SLOW_FRAME_FACTOR × the device's own frame time
- * without much map work, means the GPU work should shrink. A device that draws slowly anyway
- * (a software GPU, 15–25 fps) is not slowed by the map, so its budget may still grow.
+ * The GPU is falling behind when the flipped count, read back every COUNT_READ_MS, takes more
+ * than BACKLOG_FACTOR × its usual time (plus BACKLOG_SLACK_MS) to come back: work is piling up
+ * in its queue, so the budget shrinks. Its usual time is the quickest read lately (it rises by
+ * BACKLOG_BASE_RISE of the gap per read, so it follows a device that got slower). This measures
+ * the map's own load, not the frame time, so a device that draws slowly anyway (a software GPU
+ * at 8 fps, its queue always a few frames deep) still grows its budget.
  */
-const SLOW_FRAME_MS = 22;
-const SLOW_FRAME_FACTOR = 1.3;
-/** How fast the device's own frame time is forgotten upward (per frame; lows are taken at once). */
-const BASELINE_RISE = 0.002;
+const BACKLOG_FACTOR = 1.5;
+const BACKLOG_SLACK_MS = 20;
+const BACKLOG_BASE_RISE = 0.05;
 /** Pendulum-steps a frame starts with on the GPU (a fast GPU grows it within a second). */
 const GPU_START_BUDGET = 1 << 18;
 const GPU_MIN_BUDGET = 1 << 12;
@@ -90,8 +92,10 @@ export class GpuMapEngine implements MapEngine {
   private lastCountMs = -Infinity;
   private run = 0;
   private readonly meter = new RateMeter();
-  /** The device's own frame time, ms: the quickest frames lately. */
-  private baselineFrameMs: number | null = null;
+  /** How long a count read back usually takes, ms (the quickest lately). */
+  private usualReadMs: number | null = null;
+  /** Whether the last count read back came late (work is piling up in the GPU's queue). */
+  private backlogged = false;
   flippedCount = 0;
   neverFlipping = 0;
   tSecs = 0;
@@ -122,28 +126,30 @@ export class GpuMapEngine implements MapEngine {
     return Promise.resolve();
   }
 
-  frame(renderer: Renderer, targetSecs: number, colouring: MapColouring, frameIntervalMs: number, nowMs: number): void {
+  frame(renderer: Renderer, targetSecs: number, colouring: MapColouring, nowMs: number, draw: boolean): void {
     if (this.size === 0) return;
-    // Grow while frames are as quick as the device draws anyway and the map is behind; back off
-    // when the map's work slows them.
-    const baseline = this.baselineFrameMs;
-    this.baselineFrameMs =
-      baseline === null || frameIntervalMs < baseline ? frameIntervalMs : baseline + BASELINE_RISE * (frameIntervalMs - baseline);
-    const slow = frameIntervalMs > Math.max(SLOW_FRAME_MS, SLOW_FRAME_FACTOR * (baseline ?? frameIntervalMs));
-    if (slow) this.budget = Math.max(GPU_MIN_BUDGET, this.budget * 0.7);
-    else if (this.tSecs < targetSecs) this.budget = Math.min(GPU_MAX_BUDGET, this.budget * 1.1 + this.size);
+    // Grow while the GPU keeps up and the map is behind; back off when its work piles up.
+    if (this.backlogged) {
+      this.budget = Math.max(GPU_MIN_BUDGET, this.budget * 0.7);
+      this.backlogged = false;
+    } else if (this.tSecs < targetSecs) this.budget = Math.min(GPU_MAX_BUDGET, this.budget * 1.1 + this.size);
     const done = renderer.advanceGpuMap(this.budget, targetSecs);
     this.meter.add(done, nowMs);
     this.tSecs = renderer.gpuMapTimeSecs();
-    renderer.drawGpuMap(colouring);
+    if (draw) renderer.drawGpuMap(colouring);
     if (!this.countPending && nowMs - this.lastCountMs >= COUNT_READ_MS) {
       this.countPending = true;
       this.lastCountMs = nowMs;
       const run = this.run;
+      const askedMs = performance.now();
       renderer
         .gpuMapFlippedCount()
         .then((count) => {
           if (run === this.run) this.flippedCount = count;
+          const readMs = performance.now() - askedMs;
+          const usual = this.usualReadMs;
+          this.usualReadMs = usual === null || readMs < usual ? readMs : usual + BACKLOG_BASE_RISE * (readMs - usual);
+          this.backlogged = usual !== null && readMs > BACKLOG_FACTOR * usual + BACKLOG_SLACK_MS;
         })
         .catch(() => undefined)
         .finally(() => (this.countPending = false));
@@ -227,14 +233,21 @@ export class CpuMapEngine implements MapEngine {
     this.size = run.size;
   }
 
-  frame(renderer: Renderer, targetSecs: number, colouring: MapColouring, _frameIntervalMs: number, nowMs: number): void {
+  frame(renderer: Renderer, targetSecs: number, colouring: MapColouring, nowMs: number, draw: boolean): void {
     if (this.size > 0 && !this.inFlight && targetSecs > this.tSecs) this.request(targetSecs, colouring);
-    if (this.lastPicture !== null) {
-      if (this.pictureFresh) renderer.drawPicture(this.size, this.lastPicture);
-      else renderer.redrawPicture();
-      this.pictureFresh = false;
-    } else renderer.drawPicture(1, BLACK_PIXEL);
+    if (draw) this.draw(renderer);
     this.countUpdates(nowMs);
+  }
+
+  /** The newest picture (uploaded only when new), or black before the first. */
+  private draw(renderer: Renderer): void {
+    if (this.lastPicture === null) {
+      renderer.drawPicture(1, BLACK_PIXEL);
+      return;
+    }
+    if (this.pictureFresh) renderer.drawPicture(this.size, this.lastPicture);
+    else renderer.redrawPicture();
+    this.pictureFresh = false;
   }
 
   private colouring: MapColouring | null = null;

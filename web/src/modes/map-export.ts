@@ -4,7 +4,7 @@
 // none). Both come from the engine that computes the map (a GPU read-back or the worker's frame).
 import { download } from '../ui/download';
 import { cellStart, type MapWindow } from '../wasm/map-grid';
-import { mapLayoutFor, type MapColouring } from '../wasm/renderer';
+import { mapLayoutFor, mapPictureSize, type MapColouring } from '../wasm/renderer';
 import { drawLegend } from './map-legend';
 import type { MapEngine } from './map-engine';
 
@@ -38,10 +38,11 @@ export async function exportMapPng(shown: MapShown): Promise<void> {
   const scale = Math.max(1, Math.ceil(PNG_MIN_SIDE_PX / size));
   const side = size * scale;
   // Room for the axes and the colour bar as the page lays them out, the strip at the right.
-  const layout = mapLayoutFor(side + 160, side + 60);
+  const { widthCss, heightCss } = mapPictureSize(side);
+  const layout = mapLayoutFor(widthCss, heightCss);
   const canvas = document.createElement('canvas');
-  canvas.width = side + 160;
-  canvas.height = side + 60;
+  canvas.width = widthCss;
+  canvas.height = heightCss;
   const g = canvas.getContext('2d');
   if (g === null) throw new Error('this browser cannot draw pictures (no 2D canvas)');
   g.fillStyle = PNG_BACKGROUND;

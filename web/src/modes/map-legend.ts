@@ -86,11 +86,12 @@ function drawFrameAndAxes(g: CanvasRenderingContext2D, square: MapSquare, w: Map
   // θa across, under the square.
   g.textAlign = 'center';
   g.textBaseline = 'top';
+  const labels = new LabelRow();
   for (const degrees of niceTicks(w.phiAMinRad, w.phiAMaxRad)) {
     const u = (degrees * DEG - w.phiAMinRad) / (w.phiAMaxRad - w.phiAMinRad);
     const px = Math.round(x + u * side) + 0.5;
     line(g, px, y + side + 1, px, y + side + 1 + TICK_CSS);
-    g.fillText(formatDegrees(degrees), px, y + side + TICK_CSS + 2);
+    labels.fill(g, formatDegrees(degrees), px, y + side + TICK_CSS + 2, g.canvas.width / g.getTransform().a);
   }
   g.fillText('θa from down (°)', x + side / 2, y + side + TICK_CSS + FONT_PX + 6);
   // θb up, left of the square.
@@ -136,19 +137,22 @@ function drawColourBar(g: CanvasRenderingContext2D, square: MapSquare, tauSecs: 
     g.textBaseline = 'bottom';
     g.fillText('first flip', s.leftCss + 4, bar.y - 3);
   }
-  // Seconds on one side, τ on the other.
+  // Seconds on one side, τ on the other. Across, only the last label carries the unit, and a
+  // label that would run into the one before it is left out (its tick stays).
   g.textAlign = right ? 'left' : 'center';
   g.textBaseline = right ? 'middle' : 'top';
-  for (const t of c.ticksSecs) {
+  const labels = new LabelRow();
+  c.ticksSecs.forEach((t, k) => {
     const p = Math.round(along(t)) + 0.5;
     if (right) {
       line(g, bar.x + bar.w, p, bar.x + bar.w + TICK_CSS, p);
       g.fillText(formatSecs(t), bar.x + bar.w + TICK_CSS + 3, p);
     } else {
       line(g, p, bar.y + bar.h, p, bar.y + bar.h + TICK_CSS);
-      g.fillText(formatSecs(t), p, bar.y + bar.h + TICK_CSS + 1);
+      const text = k === c.ticksSecs.length - 1 ? formatSecs(t) : formatNumber(t);
+      labels.fill(g, text, p, bar.y + bar.h + TICK_CSS + 1, bar.x + bar.w + 20);
     }
-  }
+  });
   if (Number.isFinite(tauSecs)) {
     g.fillStyle = FAINT;
     g.strokeStyle = FAINT;
@@ -176,12 +180,12 @@ function drawColourBar(g: CanvasRenderingContext2D, square: MapSquare, tauSecs: 
   // The two colours that are not times.
   const swatches: [string, number[]][] = [
     ['not yet', c.notYetSrgb],
-    ['never (energy)', c.neverSrgb],
+    ['never (proved)', c.neverSrgb],
   ];
   g.textAlign = 'left';
   g.textBaseline = 'middle';
   swatches.forEach(([label, colour], k) => {
-    const sx = right ? s.leftCss + 4 : bar.x + bar.w + 14;
+    const sx = right ? s.leftCss + 4 : bar.x + bar.w + 24;
     const sy = right ? bar.y + bar.h + FONT_PX + 14 + k * (FONT_PX + 8) : s.topCss + 4 + k * (FONT_PX + 8);
     g.fillStyle = rgb(colour, 0);
     g.fillRect(sx, sy, 12, 12);
@@ -243,8 +247,25 @@ function formatDegrees(degrees: number): string {
   return text.replace('-', '−');
 }
 
+function formatNumber(t: number): string {
+  return t >= 1 ? String(Math.round(t)) : String(Number(t.toPrecision(2)));
+}
+
 function formatSecs(t: number): string {
-  return `${t >= 1 ? String(Math.round(t)) : String(Number(t.toPrecision(2)))} s`;
+  return `${formatNumber(t)} s`;
+}
+
+/** Centred labels along a row, each kept clear of the one before and of the row's right end. */
+class LabelRow {
+  private rightEdge = -Infinity;
+
+  fill(g: CanvasRenderingContext2D, text: string, x: number, y: number, maxRight: number): void {
+    const half = g.measureText(text).width / 2;
+    const centre = Math.min(x, maxRight - half - 1);
+    if (centre - half < this.rightEdge + 3) return;
+    g.fillText(text, centre, y);
+    this.rightEdge = centre + half;
+  }
 }
 
 function rgb(flat: readonly number[], index: number): string {

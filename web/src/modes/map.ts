@@ -46,6 +46,27 @@ const MAX_LAG_SECS = 0.25;
 const WHEEL_ZOOM_PER_NOTCH = 1.25;
 /** Map time at which the fault 'gpu-lost' takes the device, s. */
 const LOSE_DEVICE_AT_SECS = 0.5;
+/** The first level of a refining map, cells a side: a picture within a second on any device. */
+const FIRST_LEVEL = 64;
+/** A level is ready to give way to the next once its map has run this long (its structure shows), s. */
+const LEVEL_READY_SECS = 1;
+/** ...and its pace has been measured over this much wall time, ms. */
+const LEVEL_MEASURE_MS = 1500;
+/**
+ * A level whose map runs at this many map seconds per wall second (or faster) is refined: the
+ * next one, twice the side, is four times the work, so it keeps at least a quarter of real time.
+ */
+const PROMOTE_PACE = 1;
+
+/** A level's last picture, shown while the next level's map catches up to its time. */
+interface FrozenLevel {
+  readonly size: number;
+  readonly rgba: Uint8Array;
+  readonly flipTimes: Float32Array;
+  readonly tSecs: number;
+  readonly flippedFraction: number;
+  drawn: boolean;
+}
 
 /** What the test API and the panel read. */
 export interface MapReport {
@@ -101,7 +122,18 @@ export class MapMode implements CanvasMode {
   private engine: MapEngine | null = null;
   private gpuRefused: string | null = null;
   private window: MapWindow = FULL_WINDOW;
+  /** Cells a side of the running engine's map (the level being computed). */
   private size = 0;
+  /** The size asked for (the link or the field); 0: the largest this device keeps at pace. */
+  private requestedSize = 0;
+  /** The size this device was found to keep at pace (a map with no size asked for), once known. */
+  private decidedSize: number | null = null;
+  /** The coarser level shown while the running one catches up, or null. */
+  private frozen: FrozenLevel | null = null;
+  /** A level's picture is being read back to give way to the next. */
+  private promoting = false;
+  /** Wall time the running level started, ms. */
+  private levelStartMs = 0;
   private shown = false;
   /** The down the running map's grid is measured from, rad, and its gravity mode. */
   private runDownRad = -Math.PI / 2;
@@ -146,7 +178,7 @@ export class MapMode implements CanvasMode {
   enter(session: Session): boolean {
     this.shown = true;
     this.restartDue = true;
-    this.size = session.mapSize ?? 0;
+    this.requestedSize = session.mapSize ?? 0;
     this.session = session;
     this.window = session.mapWindow === null ? FULL_WINDOW : windowOfView(session.mapWindow);
     return true;
@@ -164,7 +196,7 @@ export class MapMode implements CanvasMode {
 
   /** Starts the map over now (the restart button), with `size` cells a side if given. */
   restart(size?: number): void {
-    if (size !== undefined) this.size = size;
+    if (size !== undefined) this.requestedSize = size;
     this.restartDue = true;
   }
 
@@ -218,13 +250,28 @@ export class MapMode implements CanvasMode {
       renderer.drawPicture(1, BLACK);
       return;
     }
-    // A device that cannot keep up owes at most MAX_LAG_SECS: it runs as fast as it can, not
-    // in bursts after a pause or a slow spell.
     this.gravityFollowed = session.mapGravity === 'follow' && this.runGravityMode === 'follow';
     if (this.gravityFollowed) this.followGravity(engine, session);
     const wallDtSecs = Math.min(this.frameIntervalMs, 250) / 1000;
-    if (!session.paused) this.targetSecs = Math.min(this.targetSecs + wallDtSecs * session.timeRate, engine.tSecs + MAX_LAG_SECS);
-    engine.frame(renderer, this.targetSecs, this.colouring, this.frameIntervalMs, nowMs);
+    if (!session.paused) {
+      // A device that cannot keep up owes at most MAX_LAG_SECS: it runs as fast as it can, not
+      // in bursts after a pause or a slow spell. A level on its way to a finer one runs as fast
+      // as it can (that measures the device, and catches up to the level shown).
+      const realTime = this.targetSecs + wallDtSecs * session.timeRate;
+      this.targetSecs = this.refining() ? engine.tSecs + MAX_LAG_SECS : Math.min(realTime, engine.tSecs + MAX_LAG_SECS);
+    }
+    const frozen = this.frozen;
+    engine.frame(renderer, this.targetSecs, this.colouring, nowMs, frozen === null);
+    if (frozen !== null) {
+      if (frozen.drawn) renderer.redrawPicture();
+      else renderer.drawPicture(frozen.size, frozen.rgba);
+      frozen.drawn = true;
+      // The finer level is shown once it has caught up with the coarser one's time.
+      if (engine.tSecs >= frozen.tSecs) {
+        this.frozen = null;
+        if (!this.refining()) this.targetSecs = engine.tSecs;
+      }
+    } else if (this.refining()) this.considerPromotion(engine, nowMs);
     const canvas = this.parts.canvas;
     this.legend.show({
       square: renderer.mapSquare(),
@@ -256,8 +303,17 @@ export class MapMode implements CanvasMode {
     const report = this.report();
     if (report === null) return this.gpuRefused === null ? 'starting…' : 'starting on the CPU…';
     const zoom = (2 * Math.PI) / (this.window.phiAMaxRad - this.window.phiAMinRad);
+    const final = this.finalSize();
+    const sizeText =
+      this.frozen !== null
+        ? `${report.level}², ${this.size}² on its way`
+        : final === null
+          ? `${report.level}² (finding this device's size)`
+          : this.requestedSize === 0
+            ? `${report.level}² (this device's size)`
+            : `${report.level}²${report.level < final ? ` of ${final}²` : ''}`;
     const parts = [
-      `${report.width}² on ${engineLabel(report.engine)}`,
+      `${sizeText} on ${engineLabel(report.engine)}`,
       `t ${report.t.toFixed(2)} s`,
       `${(100 * report.flippedFraction).toFixed(1)} % flipped`,
       `${report.rate.toFixed(report.rate < 0.1 ? 3 : 2)}× real time`,
@@ -270,19 +326,21 @@ export class MapMode implements CanvasMode {
   /** The running map's numbers; null before it has started. */
   report(): MapReport | null {
     const engine = this.engine;
-    if (engine === null || this.starting || this.targetSecs === null) return null;
-    const w = this.window;
+    const frozen = this.frozen;
+    // A finer level starting behind a coarser one shown: the coarser one's numbers.
+    if (engine === null || (this.starting && frozen === null) || this.targetSecs === null) return null;
+    const size = this.finalSize() ?? this.size;
     return {
-      width: this.size,
-      height: this.size,
-      t: engine.tSecs,
-      flippedFraction: engine.flippedCount / (this.size * this.size),
+      width: size,
+      height: size,
+      t: frozen?.tSecs ?? engine.tSecs,
+      flippedFraction: frozen?.flippedFraction ?? engine.flippedCount / (this.size * this.size),
       engine: engine.kind,
       rate: this.rate,
       frame: 'down',
       gravityMode: this.gravityFollowed ? 'follow' : 'hold',
-      level: this.size,
-      window: viewOfWindow(w),
+      level: frozen?.size ?? this.size,
+      window: viewOfWindow(this.window),
       square: (({ leftCss, topCss, sideCss }) => ({ leftCss, topCss, sideCss }))(this.parts.renderer.mapSquare()),
     };
   }
@@ -296,20 +354,80 @@ export class MapMode implements CanvasMode {
     this.sentGravity = { x: gravity.x, y: gravity.y };
   }
 
-  /** Pixel (i, j) of the running map: its start and its first flip so far. */
+  /** Pixel (i, j) of the picture shown (its level's grid): its start and its first flip so far. */
   async pixel(i: number, j: number): Promise<MapPixelReport> {
     const engine = this.engine;
     if (engine === null || this.starting) throw new Error('the map is not running');
-    if (!Number.isInteger(i) || !Number.isInteger(j) || i < 0 || j < 0 || i >= this.size || j >= this.size) {
-      throw new Error(`pixel (${i}, ${j}) is outside the ${this.size} × ${this.size} map`);
+    const frozen = this.frozen;
+    const size = frozen?.size ?? this.size;
+    if (!Number.isInteger(i) || !Number.isInteger(j) || i < 0 || j < 0 || i >= size || j >= size) {
+      throw new Error(`pixel (${i}, ${j}) is outside the ${size} × ${size} map`);
     }
-    const start = cellStart(this.size, this.window, this.runDownRad, i, j);
+    const start = cellStart(size, this.window, this.runDownRad, i, j);
+    if (frozen !== null) {
+      const t = frozen.flipTimes[j * size + i] ?? Number.NaN;
+      return { ...start, flipTimeSecs: Number.isNaN(t) || t < 0 ? null : t };
+    }
     return { ...start, flipTimeSecs: await engine.pixelFlipSecs(i, j) };
   }
 
-  /** The running map's cells a side, or null before one runs. */
+  /** The map's cells a side (the size it refines to, once known), or null before one runs. */
   sizeInUse(): number | null {
-    return this.size > 0 && this.engine !== null ? this.size : null;
+    return this.size > 0 && this.engine !== null ? (this.finalSize() ?? this.size) : null;
+  }
+
+  /** Cells a side of the picture shown now. */
+  private shownSize(): number {
+    return this.frozen?.size ?? this.size;
+  }
+
+  /** The size the map ends at: the one asked for, or the one this device was found to keep; null while unknown. */
+  private finalSize(): number | null {
+    return this.requestedSize > 0 ? this.requestedSize : this.decidedSize;
+  }
+
+  /** Whether the running level will give way to a finer one (or is still being measured). */
+  private refining(): boolean {
+    const final = this.finalSize();
+    return final === null || this.size < final || this.frozen !== null;
+  }
+
+  /** Once the running level is ready and measured: refine it, or settle on it (a size not asked for). */
+  private considerPromotion(engine: MapEngine, nowMs: number): void {
+    if (this.promoting || this.starting || engine.tSecs < LEVEL_READY_SECS || nowMs - this.levelStartMs < LEVEL_MEASURE_MS || this.rate <= 0) return;
+    const session = this.session;
+    if (session === null) return;
+    const requested = this.requestedSize;
+    const ceiling = requested > 0 ? requested : this.autoCeiling(engine);
+    const next = Math.min(2 * this.size, ceiling);
+    if (next <= this.size || (requested === 0 && this.rate < PROMOTE_PACE)) {
+      // This device's size: the map follows real time from here.
+      this.decidedSize = this.size;
+      this.targetSecs = engine.tSecs;
+      return;
+    }
+    this.promoting = true;
+    const tSecs = engine.tSecs;
+    const flippedFraction = engine.flippedCount / (this.size * this.size);
+    const size = this.size;
+    Promise.all([engine.picture(this.colouring), engine.flipTimes()])
+      .then(([rgba, flipTimes]) => {
+        if (engine !== this.engine || this.size !== size || this.restartDue) return;
+        this.frozen = { size, rgba, flipTimes, tSecs, flippedFraction, drawn: false };
+        this.startLevel(session, next);
+      })
+      .catch((error: unknown) => {
+        // No picture to hold: settle on this level rather than show an empty one.
+        this.decidedSize = this.size;
+        this.parts.status.notify(`The map stays at ${size}²: ${errorMessage(error)}`, 'map-error');
+      })
+      .finally(() => (this.promoting = false));
+  }
+
+  /** The largest map the page picks by itself on this engine (Rust's defaults). */
+  private autoCeiling(engine: MapEngine): number {
+    const c = constants().map;
+    return engine.kind === 'gpu' ? c.sizeGpuDefault : c.sizeCpuDefault;
   }
 
   /** The engine of the running map, or null. */
@@ -351,18 +469,19 @@ export class MapMode implements CanvasMode {
   private pick(xCss: number, yCss: number, renderer: Renderer): void {
     const cell = this.cellAt(xCss, yCss, renderer);
     if (cell === null) return;
-    const start = cellStart(this.size, this.window, this.runDownRad, cell.i, cell.j);
+    const start = cellStart(this.shownSize(), this.window, this.runDownRad, cell.i, cell.j);
     this.parts.openStart(start.thetaA0, start.thetaB0);
   }
 
   /** The cell under a point of the canvas (CSS px), or null outside the map. */
   private cellAt(xCss: number, yCss: number, renderer: Renderer): { i: number; j: number } | null {
-    if (this.size === 0) return null;
+    const size = this.shownSize();
+    if (size === 0) return null;
     const square = renderer.mapSquare();
     const u = (xCss - square.leftCss) / square.sideCss;
     const v = 1 - (yCss - square.topCss) / square.sideCss;
     if (!(u >= 0 && u < 1 && v >= 0 && v < 1)) return null;
-    return { i: Math.floor(u * this.size), j: Math.floor(v * this.size) };
+    return { i: Math.floor(u * size), j: Math.floor(v * size) };
   }
 
   /** The start angles under a point of the canvas, rad (outside the square too). */
@@ -452,9 +571,17 @@ export class MapMode implements CanvasMode {
     }
   }
 
-  /** Starts a map under the pendulum's model and gravity now, on the GPU if it can. */
+  /** Starts the map over: its first level, coarse if it is to refine. */
   private start(session: Session): void {
     this.restartDue = false;
+    this.decidedSize = null;
+    this.frozen = null;
+    const requested = this.requestedSize;
+    this.startLevel(session, requested > 0 ? Math.min(requested, FIRST_LEVEL) : FIRST_LEVEL);
+  }
+
+  /** Starts a map of `size` cells a side under the pendulum's model and gravity now, on the GPU if it can. */
+  private startLevel(session: Session, size: number): void {
     const pendulum = session.pendulum;
     const gravity = pendulum.gravity();
     this.runDownRad = downRad(gravity);
@@ -463,7 +590,6 @@ export class MapMode implements CanvasMode {
     this.runModel = { key: JSON.stringify(pendulum.linkParams()), pendulum, linksRevision: pendulum.linksRevision };
     const c = constants().map;
     const useGpu = this.gpuRefused === null && this.parts.renderer.supportsCompute();
-    const size = this.size > 0 ? this.size : useGpu ? c.sizeGpuDefault : c.sizeCpuDefault;
     const run = {
       size,
       window: windowResolves(size, this.window, this.runDownRad) ? this.window : FULL_WINDOW,
@@ -492,7 +618,7 @@ export class MapMode implements CanvasMode {
         this.parts.status.notify(`The GPU cannot compute this map (${this.gpuRefused}): the CPU does.`, 'map-gpu-refused');
       }
     }
-    this.startOnCpu({ ...run, size: this.size > 0 ? this.size : c.sizeCpuDefault });
+    this.startOnCpu(run);
   }
 
   private startOnCpu(run: MapRun): void {
@@ -517,6 +643,7 @@ export class MapMode implements CanvasMode {
 
   private started(size: number): void {
     this.size = size;
+    this.levelStartMs = performance.now();
     this.targetSecs = 0;
     this.lastRateMs = null;
     this.rate = 0;

@@ -10,7 +10,7 @@ import { errorMessage } from '../errors';
 export type Build = 'webgpu' | 'webgl2';
 
 /** The generated API, the same in both builds. */
-export type RawBindings = Pick<typeof Bindings, 'Simulation' | 'Renderer' | 'panicMessage' | 'constants' | 'mapCellStart' | 'mapWindowResolves' | 'mapDownRad' | 'mapLayout'>;
+export type RawBindings = Pick<typeof Bindings, 'Simulation' | 'Renderer' | 'panicMessage' | 'constants' | 'mapCellStart' | 'mapWindowResolves' | 'mapDownRad' | 'mapLayout' | 'mapPictureSize'>;
 
 /** The build in use and its files (the service worker keeps these for offline use). */
 export interface LoadedBuild {

@@ -63,6 +63,12 @@ export function mapLayoutFor(widthCss: number, heightCss: number): MapSquare {
   return mapSquareOf(bindings().mapLayout(widthCss, heightCss));
 }
 
+/** The smallest picture, CSS px, that holds a `sideCss` map with its legend (Rust's MapLayout). */
+export function mapPictureSize(sideCss: number): { widthCss: number; heightCss: number } {
+  const [widthCss = Number.NaN, heightCss = Number.NaN] = bindings().mapPictureSize(sideCss);
+  return { widthCss, heightCss };
+}
+
 function mapSquareOf(numbers: ArrayLike<number>): MapSquare {
   const [leftCss = Number.NaN, topCss = Number.NaN, sideCss = Number.NaN, stripLeft = 0, stripTop = 0, stripWidth = 0, stripHeight = 0, right = 1] =
     Array.from(numbers);

@@ -1,0 +1,137 @@
+// The chaos map reads at a glance: its legend (degree ticks on both axes, the colour bar with
+// tick labels in seconds, "not yet" and "never") sits beside the map's pixels, on a desktop and
+// on a phone; the log colour scale spreads ten seconds of flips over the whole bar; "PNG" and
+// "CSV" save the map as shown, the CSV in `twolinks map`'s columns.
+import { readFileSync } from 'node:fs';
+import type { Page } from '@playwright/test';
+import { expect, RUST, test } from './fixtures';
+import { decodePng } from './png';
+import { mapNow, waitMapTime } from './map-helpers';
+
+const SIZE = 32;
+
+interface LegendInk {
+  leftAxis: number;
+  bottomAxis: number;
+  insideMap: number;
+  strip: number;
+}
+
+/** Pixels of ink on the legend's overlay: left of the map, under it, over it, and in the colour bar's strip. */
+async function legendInk(page: Page): Promise<LegendInk> {
+  const map = await mapNow(page);
+  if (map === null) throw new Error('no map');
+  return page.evaluate((square) => {
+    const legend = document.getElementById('map-legend');
+    if (!(legend instanceof HTMLCanvasElement) || legend.hidden) throw new Error('no legend shown');
+    const g = legend.getContext('2d');
+    if (g === null) throw new Error('no 2D context');
+    const scale = legend.width / legend.getBoundingClientRect().width;
+    const count = (x: number, y: number, w: number, h: number): number => {
+      const [px, py] = [Math.max(0, Math.round(x * scale)), Math.max(0, Math.round(y * scale))];
+      const data = g.getImageData(px, py, Math.max(1, Math.round(w * scale)), Math.max(1, Math.round(h * scale))).data;
+      let n = 0;
+      for (let k = 3; k < data.length; k += 4) if ((data[k] ?? 0) > 100) n += 1;
+      return n;
+    };
+    const { leftCss: x, topCss: y, sideCss: side } = square;
+    const width = legend.getBoundingClientRect().width;
+    const height = legend.getBoundingClientRect().height;
+    const right = width - (x + side);
+    const below = height - (y + side + 36);
+    // The strip is where there is more room: at the right or below.
+    const strip = right > below ? count(x + side + 2, y, right - 2, side) : count(x, y + side + 36, side, below);
+    return {
+      leftAxis: count(x - 40, y, 38, side),
+      bottomAxis: count(x, y + side + 2, side, 30),
+      insideMap: count(x + 2, y + 2, side - 4, side - 4),
+      strip,
+    };
+  }, map.square);
+}
+
+/** Where on the colour bar (0..1) a flip time sits: Rust's log scale, from tMinSecs to tMaxSecs. */
+function barFraction(t: number): number {
+  const { tMinSecs, tMaxSecs } = RUST.map;
+  return Math.min(1, Math.max(0, Math.log(t / tMinSecs) / Math.log(tMaxSecs / tMinSecs)));
+}
+
+for (const viewport of [
+  { name: 'desktop', width: 900, height: 520, isMobile: false },
+  { name: 'phone', width: 390, height: 844, isMobile: true },
+]) {
+  test.describe(`the chaos map's legend on a ${viewport.name}`, () => {
+    test.use({ viewport: { width: viewport.width, height: viewport.height }, isMobile: viewport.isMobile, hasTouch: viewport.isMobile });
+
+    test('axes and a colour bar beside the map, none over it; the map is not one colour', async ({ open, page }) => {
+      const app = await open({ path: `/#mode=map&map_size=${SIZE}` });
+      await waitMapTime(page, 1);
+      const ink = await legendInk(page);
+      expect(ink.leftAxis, 'θb ticks and labels left of the map').toBeGreaterThan(40);
+      expect(ink.bottomAxis, 'θa ticks and labels under the map').toBeGreaterThan(40);
+      expect(ink.strip, 'the colour bar, its labels and swatches').toBeGreaterThan(400);
+      expect(ink.insideMap, "nothing over the map's pixels").toBe(0);
+      const stats = await app.canvasStats();
+      expect(stats.distinctColours, 'the map in many colours').toBeGreaterThan(20);
+      await page.screenshot({ path: test.info().outputPath(`map-${viewport.name}.png`) });
+      // The second colouring has its own key (on a phone, the panel opens first).
+      if (viewport.isMobile) await page.locator('#panel > summary').click();
+      await page.locator('#map-colouring').selectOption('angles');
+      await expect.poll(async () => (await legendInk(page)).strip).toBeGreaterThan(400);
+      await page.screenshot({ path: test.info().outputPath(`map-angles-${viewport.name}.png`) });
+    });
+  });
+}
+
+test.describe('the chaos map, kept', () => {
+  test('after 10 s at the seed gravity the flips spread over the colour bar: no tenth holds 40 % of them', async ({ open, page }) => {
+    test.setTimeout(120_000);
+    await open({ path: `/#mode=map&map_size=${SIZE}` });
+    await waitMapTime(page, 10);
+    const saved = page.waitForEvent('download');
+    await page.locator('#btn-map-csv').click();
+    const download = await saved;
+    expect(download.suggestedFilename()).toMatch(/^twolinks-map-32-t\d+\.\d\ds\.csv$/);
+    const path = await download.path();
+    const [header, ...rows] = readFileSync(path, 'utf8').trim().split('\n');
+    expect(header).toBe('i,j,theta_a0,theta_b0,flip_time');
+    expect(rows.length).toBe(SIZE * SIZE);
+    const flips = rows.map((row) => row.split(',')[4] ?? '').filter((t) => t !== '').map(Number);
+    expect(flips.length, 'flipped pixels').toBeGreaterThan(SIZE * SIZE * 0.3);
+    const tenths = Array.from({ length: 10 }, (_, k) => flips.filter((t) => Math.min(9, Math.floor(barFraction(t) * 10)) === k).length);
+    const shares = tenths.map((n) => n / flips.length);
+    expect(Math.max(...shares), `shares of the flips per tenth of the bar: ${shares.map((s) => s.toFixed(2)).join(' ')}`).toBeLessThan(0.4);
+    // Row (i, j) starts as `twolinks map`'s grid says: from the seed's down, −π/2.
+    const [i, j, a, b] = (rows[3 * SIZE + 5] ?? '').split(',').map(Number);
+    expect([i, j]).toEqual([5, 3]);
+    const down = Math.atan2(RUST.seedParams.g_y, RUST.seedParams.g_x);
+    expect(a).toBeCloseTo(down - Math.PI + (5.5 * 2 * Math.PI) / SIZE, 12);
+    expect(b).toBeCloseTo(down - Math.PI + (3.5 * 2 * Math.PI) / SIZE, 12);
+  });
+
+  test('"PNG" saves the map as shown with its legend around it', async ({ open, page }) => {
+    await open({ path: `/#mode=map&map_size=${SIZE}` });
+    await waitMapTime(page, 1);
+    const saved = page.waitForEvent('download');
+    await page.locator('#btn-map-png').click();
+    const download = await saved;
+    expect(download.suggestedFilename()).toMatch(/^twolinks-map-32-t\d+\.\d\ds\.png$/);
+    const image = decodePng(readFileSync(await download.path()));
+    // Each of the 32 cells a block of 16 px (512 px), with room for the axes and the bar.
+    expect(image.width).toBeGreaterThan(512);
+    expect(image.height).toBeGreaterThan(512);
+    const light = (x0: number, y0: number, w: number, h: number): number => {
+      let n = 0;
+      for (let y = y0; y < y0 + h; y++) {
+        for (let x = x0; x < x0 + w; x++) {
+          const k = 4 * (y * image.width + x);
+          if ((image.rgba[k] ?? 0) > 150 && (image.rgba[k + 1] ?? 0) > 150 && (image.rgba[k + 2] ?? 0) > 150) n += 1;
+        }
+      }
+      return n;
+    };
+    expect(light(0, 0, 40, image.height), 'θb labels at the left').toBeGreaterThan(30);
+    expect(light(0, image.height - 40, image.width, 40), 'θa labels at the bottom').toBeGreaterThan(30);
+    await expect(page.locator('#message')).toHaveAttribute('data-reason', 'map-saved');
+  });
+});
