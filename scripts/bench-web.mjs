@@ -46,6 +46,10 @@ const FIRST_FRAME_BUDGET_MS = { webgpu: 350, webgl2: null };
 const WEIGHT_WINDOW_MS = 10_000;
 
 const FIRST_FRAME_LOADS = 5;
+/** Cold loads of the chaos map, for its first structured picture. */
+const MAP_LOADS = 3;
+/** How long after its first structured picture the map is read again (its settled size), ms. */
+const MAP_SETTLE_MS = 8000;
 const SERVER_START_TIMEOUT_MS = 30_000;
 const PAGE_READY_TIMEOUT_MS = 60_000;
 const BENCH_TIMEOUT_MS = 480_000;
@@ -202,6 +206,43 @@ async function firstFrameOnce(browser, expectedBackend, label) {
 }
 
 /**
+ * Opening the chaos map with no size asked for, in a fresh context: from navigation to the first
+ * picture with structure (map time ≥ 1 s and at least 10 % of its pixels flipped), the level
+ * shown then, and the size the map settled on and its pace MAP_SETTLE_MS later.
+ */
+async function firstStructuredMapOnce(browser, expectedBackend, label) {
+  const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: 1 });
+  try {
+    const page = await context.newPage();
+    await page.goto(`${BASE_URL}/#mode=map`);
+    return await page.evaluate(
+      async ({ timeoutMs, settleMs }) => {
+        await window.twolinks.ready;
+        const started = performance.now();
+        for (;;) {
+          const map = window.twolinks.map();
+          if (map !== null && map.t >= 1 && map.flippedFraction >= 0.1) {
+            const structuredMs = performance.now();
+            await new Promise((resolve) => setTimeout(resolve, settleMs));
+            const settled = window.twolinks.map();
+            const readout = document.getElementById('map-readout')?.textContent ?? '';
+            return { structuredMs, level: map.level, t: map.t, flipped: map.flippedFraction, settledSize: settled?.width ?? null, readout };
+          }
+          if (performance.now() - started > timeoutMs) return { structuredMs: null, level: map?.level ?? null, t: map?.t ?? null, readout: '' };
+          await new Promise((resolve) => requestAnimationFrame(resolve));
+        }
+      },
+      { timeoutMs: PAGE_READY_TIMEOUT_MS, settleMs: MAP_SETTLE_MS },
+    ).then((result) => {
+      if (result.structuredMs === null) failures.push(`${label}: /#mode=map showed no structured picture in ${PAGE_READY_TIMEOUT_MS} ms`);
+      return { ...result, expectedBackend };
+    });
+  } finally {
+    await context.close();
+  }
+}
+
+/**
  * Every file the browser fetches in a fresh context (the page's and the service worker's), by
  * when the request was sent: before the first frame, and within WEIGHT_WINDOW_MS of navigation.
  * Each distinct file counts once, as its gzip -9 size in dist/ (what a compressing host sends).
@@ -296,6 +337,9 @@ async function runBrowser({ expectedBackend, flags }, sizes) {
     for (let i = 0; i < FIRST_FRAME_LOADS; i++) loads.push(await firstFrameOnce(browser, expectedBackend, label));
     const firstFrames = loads.map((l) => l.firstFrameMs).filter((ms) => ms !== null);
     log(`${label}: first frame ${firstFrames.map((ms) => ms.toFixed(0)).join(', ')} ms; running bench.html`);
+    const maps = [];
+    for (let i = 0; i < MAP_LOADS; i++) maps.push(await firstStructuredMapOnce(browser, expectedBackend, label));
+    log(`${label}: first structured map ${maps.map((m) => (m.structuredMs ?? NaN).toFixed(0)).join(', ')} ms`);
     const bench = await benchPage(browser, expectedBackend, label);
     return {
       expectedBackend,
@@ -313,6 +357,14 @@ async function runBrowser({ expectedBackend, flags }, sizes) {
           Object.keys(loads[0]?.stagesMs ?? {}).map((key) => [key, median(loads.map((l) => l.stagesMs[key] ?? NaN))]),
         ),
         backends: loads.map((l) => l.backend),
+      },
+      firstMap: {
+        loads: MAP_LOADS,
+        structuredMs: maps.map((m) => m.structuredMs),
+        medianStructuredMs: median(maps.map((m) => m.structuredMs).filter((v) => v !== null)),
+        levels: maps.map((m) => m.level),
+        settledSizes: maps.map((m) => m.settledSize),
+        readouts: maps.map((m) => m.readout),
       },
       bench,
     };
@@ -377,6 +429,13 @@ function markdown(report) {
     return `${ms(value, 0)}${budget === null || value === null ? '' : ` (budget ${budget} ${value <= budget ? '✔' : '✘'})`}`;
   });
   rowOf('… each load, ms', (r) => r.firstFrame.firstFrameMs.map((v) => ms(v, 0)).join(', '));
+  rowOf(`opening → first structured picture (/#mode=map: map t ≥ 1 s, ≥ 10 % flipped), median of ${MAP_LOADS} cold loads, ms`, (r) =>
+    r.firstMap ? ms(r.firstMap.medianStructuredMs, 0) : '—',
+  );
+  rowOf('… the level shown then / the size settled on (cells a side)', (r) =>
+    r.firstMap ? `${r.firstMap.levels.join(', ')} / ${r.firstMap.settledSizes.join(', ')}` : '—',
+  );
+  rowOf(`… the map's read-out ${MAP_SETTLE_MS / 1000} s after`, (r) => (r.firstMap ? (r.firstMap.readouts[0] ?? '—') : '—'));
   rowOf('… medians: DOM interactive / build chosen / wasm loaded / renderer created, ms', (r) =>
     Object.values(r.firstFrame.medianStagesMs).map((v) => ms(v, 0)).join(' / '),
   );

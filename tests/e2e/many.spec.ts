@@ -163,9 +163,10 @@ test.describe('the chaos map', () => {
     expect(await page.evaluate(() => window.twolinks.backend)).toBe('webgpu');
   });
 
-  test('zoom and pan: the wheel zooms about the pointer, a drag pans, f32 sets the depth, "Zoom out" returns', async ({
+  test('zoom and pan: the wheel zooms about the pointer, a drag pans, past f32 the CPU goes on in f64 to its depth, "Zoom out" returns', async ({
     open,
     page,
+    expectedBackend,
   }) => {
     await open({ path: `/#mode=map&map_size=${SIZE}` });
     await waitMapTime(page, 0.1);
@@ -200,23 +201,34 @@ test.describe('the chaos map', () => {
     expect((await windowOf()).bMin, 'a level drag keeps θb').toBeCloseTo(-halfWidth, 2);
     expect(await page.evaluate(() => window.twolinks.mode), 'a drag is not a click').toBe('map');
 
-    // Deep into a corner, where the angles are near 2.5 rad: the zoom stops where f32 still
-    // tells neighbouring starts apart (a cell of at least 4 ulp of the largest angle), and says so.
+    // Deep into a corner, where the angles from down are near 2.5 rad: past where f32 tells
+    // neighbouring starts apart, the CPU computes the window in f64 (the read-out says so on a
+    // page whose GPU computed it until then) ...
     const corner = at(0.9, 0.9);
     await page.mouse.move(corner.x, corner.y);
-    for (let notch = 0; notch < 24; notch += 1) await page.mouse.wheel(0, -500);
+    for (let notch = 0; notch < 12; notch += 1) await page.mouse.wheel(0, -500);
+    await poll(async () => (await windowOf().catch(() => zoomed)).cell, { message: 'a map deeper than f32' }).toBeLessThan(1e-6);
+    await poll(() => page.evaluate(() => window.twolinks.ensemble()?.engine ?? null)).toBe('cpu-simd');
+    if (expectedBackend === 'webgpu') await expect(page.locator('#map-readout')).toContainText('f64: deeper than f32 resolves');
+    const pastF32 = await windowOf();
+    const f32Limit = 4 * Math.max(Math.abs(pastF32.aMin + SEED_DOWN), Math.abs(pastF32.bMin + SEED_DOWN)) * 2 ** -23;
+    expect(pastF32.cell, 'cells finer than f32 tells apart').toBeLessThan(f32Limit);
+    // ... and the zoom stops where f64 still tells them apart (a cell of at least 4 ulp of the
+    // largest absolute angle), and says so.
+    for (let notch = 0; notch < 36; notch += 1) await page.mouse.wheel(0, -500);
     await expect(page.locator('#message')).toHaveAttribute('data-reason', 'map-depth');
-    await expect(page.locator('#message')).toContainText('The map is as deep as f32 tells its starts apart');
+    await expect(page.locator('#message')).toContainText('The map is as deep as f64 tells its starts apart');
     const deep = await poll(async () => (await windowOf().catch(() => zoomed)).cell, { message: 'the deep map' });
-    await deep.toBeLessThan(1e-5);
+    await deep.toBeLessThan(1e-12);
     const deepest = await windowOf();
-    // The GPU integrates the absolute angles, down + φ.
+    // The engines integrate the absolute angles, down + φ.
     const largest = Math.max(Math.abs(deepest.aMin + SEED_DOWN), Math.abs(deepest.bMin + SEED_DOWN)) + SIZE * deepest.cell;
-    const limit = 4 * largest * 2 ** -23;
-    expect(deepest.cell, 'no deeper than f32 resolves').toBeGreaterThanOrEqual(limit * 0.999);
-    expect(deepest.cell, 'the next notch (1.25⁵) would have gone past it').toBeLessThan(1.25 ** 5 * limit);
+    const limit = 4 * largest * 2 ** -52;
+    // The cell is read from two rounded starts: a unit in the last place either way.
+    expect(deepest.cell, 'no deeper than f64 resolves').toBeGreaterThanOrEqual(limit * 0.7);
+    expect(deepest.cell, 'the next notch (1.25⁵) would have gone past it').toBeLessThan(1.25 ** 5 * limit * 1.3);
     const row = await Promise.all(Array.from({ length: SIZE }, (_, i) => mapPixel(page, i, 0)));
-    expect(new Set(row.map((p) => Math.fround(p.thetaA0))).size, 'every start distinct in f32').toBe(SIZE);
+    expect(new Set(row.map((p) => p.thetaA0)).size, 'every start distinct in f64').toBe(SIZE);
 
     await page.locator('#btn-map-zoom-out').click();
     await poll(async () => (await windowOf().catch(() => deepest)).cell, { message: 'the full map again' }).toBeCloseTo(
@@ -225,6 +237,8 @@ test.describe('the chaos map', () => {
     );
     expect((await windowOf()).aMin).toBeCloseTo(-Math.PI, 9);
     await expect(page.locator('#map-readout')).not.toContainText('zoom');
+    // Back within f32: the GPU computes it again where there is one.
+    await poll(() => page.evaluate(() => window.twolinks.ensemble()?.engine ?? null)).toBe(expectedBackend === 'webgpu' ? 'gpu' : 'cpu-simd');
   });
 
   test('a lost GPU device: drawing starts again on a new one, the map goes on on the CPU, the pendulum never stops', async ({
@@ -358,8 +372,11 @@ test.describe('the butterfly', () => {
       return;
     }
     // Just past the CPU's limit, fanned out by the largest ε so they show at once (SwiftShader
-    // draws their 3·10⁴ overlapping capsules at a frame or two a second).
+    // draws their 3·10⁴ overlapping capsules at a frame or two a second, so the page lowers
+    // them after 2 s: keep them, as the notice offers).
     const app = await open({ path: '/#mode=butterfly&copies=10001&epsilon=0.1&theta_a=2.6&theta_b=2.2' });
+    const keep = page.locator('#message button', { hasText: 'Keep 10001' });
+    await keep.click({ timeout: 8_000 }).catch(() => undefined);
     await poll(() => page.evaluate(() => window.twolinks.ensemble()?.engine ?? null)).toBe('gpu');
     const first = await page.evaluate(() => window.twolinks.ensemble());
     expect(first?.count).toBe(10001);
@@ -377,5 +394,28 @@ test.describe('the butterfly', () => {
     const alone = await app.canvasStats();
     test.info().annotations.push({ type: 'saturated px', description: JSON.stringify({ withCopies: withCopies.saturated, alone: alone.saturated }) });
     expect(withCopies.saturated, 'the copies add their colours').toBeGreaterThan(alone.saturated + 1000);
+  });
+
+  test('copies the device draws under 10 fps for 2 s are lowered to its 20 fps, and a notice offers to keep them', async ({
+    open,
+    page,
+    expectedBackend,
+  }) => {
+    test.skip(expectedBackend !== 'webgpu', 'more than the CPU\'s 10⁴ copies need WebGPU; a WebGL2 page refuses them');
+    test.setTimeout(120_000);
+    // 2·10⁴ copies: a software GPU draws them at about a frame a second.
+    await open({ path: '/#mode=butterfly&copies=20000' });
+    await expect(page.locator('#message')).toHaveAttribute('data-reason', 'butterfly-lowered', { timeout: 30_000 });
+    const lowered = (await page.evaluate(() => window.twolinks.ensemble()?.count)) ?? 0;
+    expect(lowered, 'fewer copies').toBeLessThan(20000);
+    expect(lowered, 'but not none').toBeGreaterThanOrEqual(100);
+    await expect(page.locator('#message')).toContainText(`20000 copies drew`);
+    await expect(page.locator('#message')).toContainText(`now ${lowered}`);
+    await expect(page.locator('#butterfly-copies')).toHaveValue(String(lowered));
+    // The person's choice: the asked count again, and it stays however slowly it draws.
+    await page.locator('#message button', { hasText: 'Keep 20000' }).click();
+    await poll(() => page.evaluate(() => window.twolinks.ensemble()?.count ?? 0)).toBe(20000);
+    await page.waitForTimeout(4000);
+    expect(await page.evaluate(() => window.twolinks.ensemble()?.count)).toBe(20000);
   });
 });

@@ -48,8 +48,9 @@ pub fn map_cell_start(
     Ok(vec![grid.theta_a0(i), grid.theta_b0(j)])
 }
 
-/// Whether f32 still tells neighbouring cells of a `size`-cell map over this window (rad from
-/// down, down along `downRad`) apart.
+/// Whether `bits`-bit floats (32: the GPU's, 64: the CPU's) still tell neighbouring cells of
+/// a `size`-cell map over this window (rad from down, down along `downRad`) apart.
+#[allow(clippy::too_many_arguments)] // the window's four edges, down and the precision
 #[wasm_bindgen(js_name = mapWindowResolves)]
 pub fn map_window_resolves(
     size: usize,
@@ -58,7 +59,14 @@ pub fn map_window_resolves(
     #[wasm_bindgen(js_name = bMinRad)] b_min_rad: f64,
     #[wasm_bindgen(js_name = bMaxRad)] b_max_rad: f64,
     #[wasm_bindgen(js_name = downRad)] down_rad: f64,
+    #[wasm_bindgen(unchecked_param_type = "32 | 64")] bits: u32,
 ) -> bool {
-    grid(size, [a_min_rad, a_max_rad, b_min_rad, b_max_rad], down_rad)
-        .is_ok_and(|grid| grid.window().f32_resolves(size, down_rad))
+    grid(size, [a_min_rad, a_max_rad, b_min_rad, b_max_rad], down_rad).is_ok_and(|grid| {
+        let window = grid.window();
+        if bits == 64 {
+            window.f64_resolves(size, down_rad)
+        } else {
+            window.f32_resolves(size, down_rad)
+        }
+    })
 }

@@ -20,6 +20,15 @@ import type { CanvasMode } from './mode';
 const BUDGET_MS = 12;
 /** The GPU copies' spread is read back this often, ms (four bytes each time). */
 const SPREAD_READ_MS = 250;
+/**
+ * Copies that hold the frame rate under SLOW_FPS for SLOW_SPELL_MS are lowered to what the
+ * device draws at TARGET_FPS (the frame's cost taken as proportional to the copies), never
+ * below FEWEST_LOWERED; a notice offers to keep the count asked for.
+ */
+const SLOW_FPS = 10;
+const SLOW_SPELL_MS = 2000;
+const TARGET_FPS = 20;
+const FEWEST_LOWERED = 100;
 
 export interface ButterflyReport {
   readonly count: number;
@@ -51,6 +60,10 @@ export class ButterflyMode implements CanvasMode {
   private failure: string | null = null;
   /** The copies on the GPU (more than the worker steps), while they run there. */
   private gpu: { spreadRad: number; readPending: boolean; lastReadMs: number } | null = null;
+  /** Frames drawn since `sinceMs`, and since when the frame rate has been under SLOW_FPS. */
+  private frames = { count: 0, sinceMs: null as number | null, slowSinceMs: null as number | null, fps: 0 };
+  /** A count the person chose to keep however slowly it draws. */
+  private keptCopies: number | null = null;
 
   constructor(
     private readonly cpuClient: () => Promise<EnsembleClient>,
@@ -102,6 +115,7 @@ export class ButterflyMode implements CanvasMode {
   }
 
   draw(renderer: Renderer, session: Session, nowMs: number): void {
+    this.watchFrameRate(session, nowMs);
     const pendulum = session.pendulum;
     const tSecs = pendulum.snapshot().tSecs;
     const started = this.startedWith;
@@ -153,6 +167,51 @@ export class ButterflyMode implements CanvasMode {
       ftlePerSec: latest.ftlePerSec,
       tSecs: latest.tSecs,
     };
+  }
+
+  /** The frame rate over half-second windows; a slow spell lowers the copies (see SLOW_FPS). */
+  private watchFrameRate(session: Session, nowMs: number): void {
+    const f = this.frames;
+    f.count += 1;
+    if (f.sinceMs === null || this.starting || this.startedWith === null) {
+      f.sinceMs = nowMs;
+      f.count = 0;
+      f.slowSinceMs = null;
+      return;
+    }
+    const elapsedMs = nowMs - f.sinceMs;
+    if (elapsedMs < 500) return;
+    f.fps = (1000 * f.count) / elapsedMs;
+    f.sinceMs = nowMs;
+    f.count = 0;
+    if (f.fps >= SLOW_FPS) {
+      f.slowSinceMs = null;
+      return;
+    }
+    f.slowSinceMs ??= nowMs - elapsedMs;
+    const spec = this.spec;
+    if (spec === null || nowMs - f.slowSinceMs < SLOW_SPELL_MS || spec.copies <= FEWEST_LOWERED || this.keptCopies === spec.copies) return;
+    this.lower(session, spec, f.fps);
+  }
+
+  /** Fewer copies, for TARGET_FPS; the notice offers to keep the count asked for. */
+  private lower(session: Session, asked: ButterflySpec, fps: number): void {
+    const copies = Math.max(FEWEST_LOWERED, Math.floor((asked.copies * fps) / TARGET_FPS));
+    this.frames.slowSinceMs = null;
+    void this.setSpec(session, { ...asked, copies }).then((accepted) => {
+      if (!accepted) return;
+      this.status.notify(
+        `${asked.copies} copies drew ${fps.toFixed(1)} fps here: now ${copies}, for about ${TARGET_FPS} fps.`,
+        'butterfly-lowered',
+        {
+          label: `Keep ${asked.copies}`,
+          run: () => {
+            this.keptCopies = asked.copies;
+            void this.setSpec(session, asked);
+          },
+        },
+      );
+    });
   }
 
   /** The GPU device was lost (recovery.ts): the copies on it are gone; they start again. */

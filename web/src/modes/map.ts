@@ -17,7 +17,7 @@ import type { Session } from '../session';
 import type { Pendulum } from '../wasm/pendulum';
 import type { StatusView } from '../ui/status';
 import type { EnsembleClient } from '../worker/ensemble-client';
-import { constants } from '../wasm/constants';
+import { constants, type ParamsObject } from '../wasm/constants';
 import {
   FULL_WINDOW,
   cellStart,
@@ -34,12 +34,17 @@ import { faultInjected } from '../optional';
 import { CpuMapEngine, GpuMapEngine, type EnsembleEngine, type MapEngine, type MapRun } from './map-engine';
 import type { CanvasMode } from './mode';
 import { MapLegend } from './map-legend';
+import { MapInset } from './map-inset';
 import { exportMapCsv, exportMapPng } from './map-export';
 
 /** A zoom or pan starts its new map once it has rested this long, ms. */
 const SETTLE_MS = 200;
 /** A press that moves less than this, CSS px, is a click. */
 const CLICK_SLOP_CSS = 6;
+/** A press held this long without moving is a long press (the inset on a phone), ms. */
+const LONG_PRESS_MS = 500;
+/** The pointer rests this long over a pixel before its inset starts (a desktop's hover), ms. */
+const HOVER_REST_MS = 120;
 /** Map time may fall this far behind real time before the rest is dropped, s. */
 const MAX_LAG_SECS = 0.25;
 /** Zoom per wheel notch (100 px of deltaY). */
@@ -110,9 +115,12 @@ export interface MapModeParts {
 interface Gesture {
   readonly startX: number;
   readonly startY: number;
+  readonly startMs: number;
   lastX: number;
   lastY: number;
   moved: boolean;
+  /** It was held still long enough to show the inset: its release is not a click. */
+  longPressed: boolean;
 }
 
 export class MapMode implements CanvasMode {
@@ -134,6 +142,8 @@ export class MapMode implements CanvasMode {
   private promoting = false;
   /** Wall time the running level started, ms. */
   private levelStartMs = 0;
+  /** The window is deeper than f32 tells apart: the CPU computes it in f64. */
+  private deeperThanF32 = false;
   private shown = false;
   /** The down the running map's grid is measured from, rad, and its gravity mode. */
   private runDownRad = -Math.PI / 2;
@@ -159,9 +169,24 @@ export class MapMode implements CanvasMode {
   private pinchDistance: number | null = null;
   private depthNoticeShown = false;
   private readonly legend: MapLegend;
+  private readonly inset: MapInset;
+  /** Where a mouse rests over the map (no button down), and since when; null: not over it. */
+  private hover: { xCss: number; yCss: number; sinceMs: number } | null = null;
+  /** The link constants and gravity the running map started under (the inset replays them). */
+  private runParams: ParamsObject | null = null;
 
   constructor(private readonly parts: MapModeParts) {
     this.legend = new MapLegend(parts.canvas);
+    this.inset = new MapInset(parts.canvas.parentElement ?? document.body);
+    parts.canvas.addEventListener('pointermove', (event) => {
+      if (!this.shown || event.pointerType !== 'mouse' || event.buttons !== 0) return;
+      const rect = parts.canvas.getBoundingClientRect();
+      this.hover = { xCss: event.clientX - rect.left, yCss: event.clientY - rect.top, sinceMs: performance.now() };
+    });
+    parts.canvas.addEventListener('pointerleave', () => {
+      this.hover = null;
+      this.inset.hide();
+    });
     parts.canvas.addEventListener(
       'wheel',
       (event) => {
@@ -190,6 +215,8 @@ export class MapMode implements CanvasMode {
   leave(): void {
     this.shown = false;
     this.legend.hide();
+    this.inset.hide();
+    this.hover = null;
     this.engine?.stop();
     this.gestures.clear();
   }
@@ -272,6 +299,8 @@ export class MapMode implements CanvasMode {
         if (!this.refining()) this.targetSecs = engine.tSecs;
       }
     } else if (this.refining()) this.considerPromotion(engine, nowMs);
+    this.showInset(renderer, nowMs);
+    this.inset.frame(wallDtSecs);
     const canvas = this.parts.canvas;
     this.legend.show({
       square: renderer.mapSquare(),
@@ -320,6 +349,7 @@ export class MapMode implements CanvasMode {
       report.gravityMode === 'follow' ? 'gravity follows tilt' : 'gravity held',
     ];
     if (zoom > 1.001) parts.push(`zoom ×${zoom < 100 ? zoom.toFixed(1) : zoom.toExponential(1)}`);
+    if (this.deeperThanF32) parts.push('f64: deeper than f32 resolves');
     return parts.join(' · ');
   }
 
@@ -441,10 +471,13 @@ export class MapMode implements CanvasMode {
         this.gestures.set(sample.pointerId, {
           startX: sample.xCss,
           startY: sample.yCss,
+          startMs: nowMs,
           lastX: sample.xCss,
           lastY: sample.yCss,
           moved: false,
+          longPressed: false,
         });
+        this.hover = null;
         this.pinchDistance = null;
         continue;
       }
@@ -462,9 +495,57 @@ export class MapMode implements CanvasMode {
       const wasPinch = this.gestures.size >= 2;
       this.gestures.delete(sample.pointerId);
       this.pinchDistance = null;
-      if (!gesture.moved && !wasPinch) this.pick(sample.xCss, sample.yCss, renderer);
+      if (gesture.longPressed) this.inset.hide();
+      else if (!gesture.moved && !wasPinch) this.pick(sample.xCss, sample.yCss, renderer);
     }
   }
+
+  /** The inset for a resting mouse, or for a finger held still (a long press). */
+  private showInset(renderer: Renderer, nowMs: number): void {
+    const press = this.gestures.size === 1 ? [...this.gestures.values()][0] : undefined;
+    let at: { xCss: number; yCss: number } | null = null;
+    if (press !== undefined) {
+      if (press.moved || nowMs - press.startMs < LONG_PRESS_MS) return;
+      press.longPressed = true;
+      at = { xCss: press.lastX, yCss: press.lastY };
+    } else if (this.hover !== null && nowMs - this.hover.sinceMs >= HOVER_REST_MS) at = this.hover;
+    if (at === null) return;
+    const cell = this.cellAt(at.xCss, at.yCss, renderer);
+    const params = this.runParams;
+    if (cell === null || params === null) {
+      this.inset.hide();
+      return;
+    }
+    if (this.inset.shows(cell.i, cell.j) || this.insetPending) return;
+    this.insetPending = true;
+    const { xCss, yCss } = at;
+    const size = this.shownSize();
+    this.pixel(cell.i, cell.j)
+      .then((pixel) => {
+        const w = this.window;
+        const phi = (min: number, max: number, k: number): number => min + ((k + 0.5) * (max - min)) / size;
+        const canvas = this.parts.canvas;
+        this.inset.show(
+          {
+            ...pixel,
+            i: cell.i,
+            j: cell.j,
+            phiA0: phi(w.phiAMinRad, w.phiAMaxRad, cell.i),
+            phiB0: phi(w.phiBMinRad, w.phiBMaxRad, cell.j),
+            params,
+          },
+          xCss,
+          yCss,
+          canvas.clientWidth,
+          canvas.clientHeight,
+        );
+      })
+      .catch(() => this.inset.hide())
+      .finally(() => (this.insetPending = false));
+  }
+
+  /** A pixel's start and flip are being read for the inset. */
+  private insetPending = false;
 
   private pick(xCss: number, yCss: number, renderer: Renderer): void {
     const cell = this.cellAt(xCss, yCss, renderer);
@@ -545,11 +626,12 @@ export class MapMode implements CanvasMode {
       next.phiBMinRad === w.phiBMinRad &&
       next.phiBMaxRad === w.phiBMaxRad;
     if (unchanged) return;
-    if (!windowResolves(this.size, next, this.runDownRad)) {
+    // Past f32's resolution the CPU computes the window in f64, down to f64's.
+    if (!windowResolves(this.size, next, this.runDownRad, 64)) {
       if (!this.depthNoticeShown) {
         const cellRad = (this.window.phiAMaxRad - this.window.phiAMinRad) / this.size;
         this.parts.status.notify(
-          `The map is as deep as f32 tells its starts apart (cells of ${cellRad.toExponential(1)} rad): zoom out to go on.`,
+          `The map is as deep as f64 tells its starts apart (cells of ${cellRad.toExponential(1)} rad): zoom out to go on.`,
           'map-depth',
         );
       }
@@ -588,11 +670,15 @@ export class MapMode implements CanvasMode {
     this.runGravityMode = session.mapGravity;
     this.sentGravity = gravity;
     this.runModel = { key: JSON.stringify(pendulum.linkParams()), pendulum, linksRevision: pendulum.linksRevision };
+    this.runParams = { ...pendulum.linkParams(), g_x: gravity.x, g_y: gravity.y };
     const c = constants().map;
-    const useGpu = this.gpuRefused === null && this.parts.renderer.supportsCompute();
+    const window = windowResolves(size, this.window, this.runDownRad, 64) ? this.window : FULL_WINDOW;
+    // A window deeper than f32 resolves is the CPU's (f64), even where the GPU computes.
+    this.deeperThanF32 = !windowResolves(size, window, this.runDownRad, 32);
+    const useGpu = this.gpuRefused === null && this.parts.renderer.supportsCompute() && !this.deeperThanF32;
     const run = {
       size,
-      window: windowResolves(size, this.window, this.runDownRad) ? this.window : FULL_WINDOW,
+      window,
       pendulum,
       params: { ...pendulum.linkParams(), g_x: gravity.x, g_y: gravity.y },
       dtSecs: c.dtSecs,

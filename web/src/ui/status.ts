@@ -4,6 +4,14 @@ import type { PendulumSnapshot } from '../wasm/pendulum';
 import { byId, setText } from './dom';
 
 const MESSAGE_SHOWN_MS = 8000;
+/** A notice that offers a choice stays up longer. */
+const ACTION_SHOWN_MS = 20000;
+
+/** A choice a notice offers: a button with `label` that runs `run` (and closes the notice). */
+export interface NoticeAction {
+  readonly label: string;
+  readonly run: () => void;
+}
 const FPS_WINDOW_MS = 500;
 
 export interface StatusSnapshot {
@@ -32,14 +40,28 @@ export class StatusView {
    * A short notice; it fades after a few seconds. `reason` names what happened in
    * `#message[data-reason]` (for tests and styles), whatever the words.
    */
-  notify(text: string, reason: string): void {
+  notify(text: string, reason: string, action?: NoticeAction): void {
     setText(this.message, text);
     this.message.dataset['reason'] = reason;
     this.message.hidden = false;
+    this.message.classList.toggle('has-action', action !== undefined);
+    if (action !== undefined) {
+      const button = document.createElement('button');
+      button.type = 'button';
+      button.textContent = action.label;
+      button.addEventListener('click', () => {
+        this.message.hidden = true;
+        action.run();
+      });
+      this.message.append(' ', button);
+    }
     window.clearTimeout(this.messageTimer);
-    this.messageTimer = window.setTimeout(() => {
-      this.message.hidden = true;
-    }, MESSAGE_SHOWN_MS);
+    this.messageTimer = window.setTimeout(
+      () => {
+        this.message.hidden = true;
+      },
+      action === undefined ? MESSAGE_SHOWN_MS : ACTION_SHOWN_MS,
+    );
   }
 
   update(snapshot: StatusSnapshot, nowMs: number): void {

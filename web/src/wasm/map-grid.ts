@@ -80,8 +80,11 @@ export function cellStart(
   return { thetaA0, thetaB0 };
 }
 
-/** Whether f32 still tells the cells of a `size`-cell map over `window` (from `downRadians`) apart. */
-export function windowResolves(size: number, window: MapWindow, downRadians: number): boolean {
+/**
+ * Whether floats of `bits` (32: the GPU's, 64: the CPU's) still tell the cells of a `size`-cell
+ * map over `window` (from `downRadians`) apart.
+ */
+export function windowResolves(size: number, window: MapWindow, downRadians: number, bits: 32 | 64): boolean {
   const w = window;
-  return bindings().mapWindowResolves(size, w.phiAMinRad, w.phiAMaxRad, w.phiBMinRad, w.phiBMaxRad, downRadians);
+  return bindings().mapWindowResolves(size, w.phiAMinRad, w.phiAMaxRad, w.phiBMinRad, w.phiBMaxRad, downRadians, bits);
 }

@@ -54,6 +54,18 @@ impl MapWindow {
     /// from `down_rad`: the spacing must span at least [`F32_RESOLVED_ULPS`] units in the last
     /// place of the largest absolute angle `δ + φ` (the GPU integrates those in `f32`).
     pub fn f32_resolves(&self, size: usize, down_rad: f64) -> bool {
+        self.resolves(size, down_rad, f64::from(f32::EPSILON))
+    }
+
+    /// [`Self::f32_resolves`] for `f64` starts (the CPU integrates in `f64`): the deepest any
+    /// map goes.
+    pub fn f64_resolves(&self, size: usize, down_rad: f64) -> bool {
+        self.resolves(size, down_rad, f64::EPSILON)
+    }
+
+    /// Whether cells a side of `size` span at least [`F32_RESOLVED_ULPS`] units of relative
+    /// precision `epsilon` at the largest absolute angle.
+    fn resolves(&self, size: usize, down_rad: f64, epsilon: f64) -> bool {
         #[allow(clippy::cast_precision_loss)] // size ≤ a few thousand
         let cells = size as f64;
         let edges = [self.phi_a_rad, self.phi_b_rad];
@@ -62,7 +74,7 @@ impl MapWindow {
                 .abs()
                 .max((down_rad + max).abs())
                 .max(f64::MIN_POSITIVE);
-            let ulp = largest * f64::from(f32::EPSILON);
+            let ulp = largest * epsilon;
             (max - min) / cells >= F32_RESOLVED_ULPS * ulp
         })
     }
@@ -81,8 +93,8 @@ pub const MAP_DT_SECS: f64 = 2e-3;
 /// The flip time at the top of the page's viridis (yellow), s: `twolinks map`'s default T.
 pub const MAP_T_MAX_SECS: f64 = 10.0;
 
-/// Cells closer than this many `f32` units in the last place are not told apart (the map
-/// stops zooming there).
+/// Cells closer than this many units in the last place (of `f32` on the GPU, `f64` on the
+/// CPU) are not told apart (the map stops zooming there).
 pub const F32_RESOLVED_ULPS: f64 = 4.0;
 
 /// What a grid refuses.
@@ -269,5 +281,9 @@ mod tests {
         assert!(MapWindow::FULL.f32_resolves(2048, SEED_DOWN));
         assert!(MapWindow::around([1.0, 2.0], 1e-3).f32_resolves(1024, SEED_DOWN));
         assert!(!MapWindow::around([1.0, 2.0], 1e-5).f32_resolves(1024, SEED_DOWN));
+        // f64 goes some nine decades deeper.
+        assert!(MapWindow::around([1.0, 2.0], 1e-5).f64_resolves(1024, SEED_DOWN));
+        assert!(MapWindow::around([1.0, 2.0], 1e-11).f64_resolves(1024, SEED_DOWN));
+        assert!(!MapWindow::around([1.0, 2.0], 1e-13).f64_resolves(1024, SEED_DOWN));
     }
 }
