@@ -314,9 +314,21 @@ export class App {
   }
 
   /** A real click (WebDriver Element Click: scrolled into view, hit-tested) on `#id`. */
+  /**
+   * Clicks `#id` as a user would. WebKitGTK's driver has refused a visible button as "not
+   * interactable" once in a loaded run (the panel scrolled under it, or a layout pass under
+   * way): the button is brought into view first, and the click tried once more after a moment.
+   */
   async click(id: string): Promise<void> {
+    await this.browser.execute((target: string) => document.getElementById(target)?.scrollIntoView({ block: 'center' }), id);
     const element = await this.browser.findElement('css selector', `#${id}`);
-    await this.browser.elementClick(element[ELEMENT]);
+    try {
+      await this.browser.elementClick(element[ELEMENT]);
+    } catch (error) {
+      if (!String(error).includes('not interactable')) throw error;
+      await new Promise((resolve) => setTimeout(resolve, 500));
+      await this.browser.elementClick(element[ELEMENT]);
+    }
   }
 
   async waitGravity(expected: Vec2, tolerance: number, message: string, timeoutMs = 30_000): Promise<Vec2> {

@@ -31,7 +31,7 @@ export interface Settings {
   readonly mode: ModeName;
   /** How long a run the icon draws, s. */
   readonly iconRunSecs: number;
-  /** The chaos map's cells a side; null for the engine's default (1024 on the GPU, 256 on the CPU). */
+  /** The chaos map's cells a side; null: the largest this device keeps at a quarter of real time (up to 1024 on the GPU, 256 on the CPU). */
   readonly mapSize: number | null;
   /** Whether the chaos map's gravity follows the tilt or is held for the run. */
   readonly mapGravity: MapGravityMode;

@@ -84,9 +84,10 @@ impl MapWindow {
 pub const MAP_SIZE_MIN: usize = 16;
 /// The largest map the page draws, cells a side (`twolinks map` goes further, offline).
 pub const MAP_SIZE_MAX: usize = 2048;
-/// The page's map size where WebGPU computes it.
+/// The largest map the page picks by itself where WebGPU computes it (a size not asked for
+/// refines up to it while the device keeps a quarter of real time).
 pub const MAP_SIZE_GPU_DEFAULT: usize = 1024;
-/// The page's map size where the CPU (a worker) computes it.
+/// The largest map the page picks by itself where the CPU (a worker) computes it.
 pub const MAP_SIZE_CPU_DEFAULT: usize = 256;
 /// The page's map step, s: RK4 at 2 ms keeps early flips within a few 1e-5 s of 1 ms steps.
 pub const MAP_DT_SECS: f64 = 2e-3;
