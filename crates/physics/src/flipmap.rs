@@ -8,17 +8,6 @@ use twolinks_core::ensemble::{
     Colouring, FlipMap, MAP_SIZE_MAX, MAP_SIZE_MIN, MapGravity, MapGrid, MapWindow, down_rad,
 };
 use twolinks_core::{Model, Params};
-
-/// `"follow"` or `"hold"`, as the page names them.
-pub fn map_gravity(name: &str) -> Result<MapGravity, String> {
-    match name {
-        "follow" => Ok(MapGravity::Follow),
-        "hold" => Ok(MapGravity::Hold),
-        other => Err(format!(
-            "the map's gravity must be \"follow\" or \"hold\" (got \"{other}\")"
-        )),
-    }
-}
 use wasm_bindgen::prelude::*;
 
 /// One map run: create a new one to change the window, size or parameters (or the gravity
@@ -96,7 +85,7 @@ impl FlipMapRun {
         #[wasm_bindgen(unchecked_param_type = "\"follow\" | \"hold\"")] gravity: &str,
     ) -> Result<FlipMapRun, JsError> {
         let params = params_from_js(params, Params::SEED)?;
-        let gravity = map_gravity(gravity).map_err(js_error)?;
+        let gravity: MapGravity = gravity.parse().map_err(js_error)?;
         Self::with_params(
             params,
             size,
@@ -235,7 +224,11 @@ mod tests {
         let bad = FlipMapRun::with_params(params, 16.0, [-PI, PI], [-PI, PI], 1e-3, hold);
         assert_eq!(bad.err().as_deref(), Some("m_b must be > 0 (got 0)"));
         assert_eq!(
-            map_gravity("tilt").err().as_deref(),
+            "tilt"
+                .parse::<MapGravity>()
+                .err()
+                .map(|e| e.to_string())
+                .as_deref(),
             Some("the map's gravity must be \"follow\" or \"hold\" (got \"tilt\")")
         );
     }

@@ -21,16 +21,6 @@ pub(crate) fn js_error(error: impl std::fmt::Display) -> JsError {
     JsError::new(&error.to_string())
 }
 
-fn map_gravity(name: &str) -> Result<MapGravity, JsError> {
-    match name {
-        "follow" => Ok(MapGravity::Follow),
-        "hold" => Ok(MapGravity::Hold),
-        other => Err(JsError::new(&format!(
-            "the map's gravity must be \"follow\" or \"hold\" (got \"{other}\")"
-        ))),
-    }
-}
-
 fn colouring(name: &str) -> Result<MapColouring, JsError> {
     match name {
         "flip" => Ok(MapColouring::FlipTime),
@@ -159,7 +149,7 @@ impl Renderer {
         #[wasm_bindgen(js_name = tMaxSecs)] t_max_secs: f32,
         #[wasm_bindgen(unchecked_param_type = "\"follow\" | \"hold\"")] gravity: &str,
     ) -> Result<(), JsError> {
-        let gravity = map_gravity(gravity)?;
+        let gravity: MapGravity = gravity.parse().map_err(js_error)?;
         let window = MapWindow {
             phi_a_rad: [a_min_rad, a_max_rad],
             phi_b_rad: [b_min_rad, b_max_rad],

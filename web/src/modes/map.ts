@@ -519,21 +519,13 @@ export class MapMode implements CanvasMode {
     if (this.inset.shows(cell.i, cell.j) || this.insetPending) return;
     this.insetPending = true;
     const { xCss, yCss } = at;
-    const size = this.shownSize();
+    const down = this.runDownRad;
     this.pixel(cell.i, cell.j)
       .then((pixel) => {
-        const w = this.window;
-        const phi = (min: number, max: number, k: number): number => min + ((k + 0.5) * (max - min)) / size;
         const canvas = this.parts.canvas;
         this.inset.show(
-          {
-            ...pixel,
-            i: cell.i,
-            j: cell.j,
-            phiA0: phi(w.phiAMinRad, w.phiAMaxRad, cell.i),
-            phiB0: phi(w.phiBMinRad, w.phiBMaxRad, cell.j),
-            params,
-          },
+          // The grid's absolute start, less the down it is measured from.
+          { ...pixel, i: cell.i, j: cell.j, phiA0: pixel.thetaA0 - down, phiB0: pixel.thetaB0 - down, params },
           xCss,
           yCss,
           canvas.clientWidth,

@@ -26,6 +26,23 @@ pub enum MapGravity {
     Hold,
 }
 
+/// A gravity mode other than `follow` or `hold` (the names the page's link and bindings use).
+#[derive(Clone, Debug, PartialEq, Eq, Error)]
+#[error("the map's gravity must be \"follow\" or \"hold\" (got \"{0}\")")]
+pub struct UnknownMapGravity(pub String);
+
+impl std::str::FromStr for MapGravity {
+    type Err = UnknownMapGravity;
+
+    fn from_str(name: &str) -> Result<Self, Self::Err> {
+        match name {
+            "follow" => Ok(Self::Follow),
+            "hold" => Ok(Self::Hold),
+            other => Err(UnknownMapGravity(other.to_owned())),
+        }
+    }
+}
+
 /// The image row of grid row `j` in an `size`-row picture: θb up, so the top row (0) is the
 /// largest θb₀. The CPU map's RGBA and `twolinks map`'s PNG both place rows by it.
 pub fn image_row(size: usize, j: usize) -> usize {

@@ -32,7 +32,7 @@ pub use butterfly::{
     BUTTERFLY_MAX_COPIES_CPU, BUTTERFLY_MAX_COPIES_GPU, BUTTERFLY_MAX_EPSILON_RAD, Butterfly,
     ButterflyAdvance, ButterflyError, ButterflySpec,
 };
-pub use flipmap::{Colouring, FlipMap, FlipMapError, MapGravity, image_row};
+pub use flipmap::{Colouring, FlipMap, FlipMapError, MapGravity, UnknownMapGravity, image_row};
 pub use grid::{
     F32_RESOLVED_ULPS, GridError, MAP_DT_SECS, MAP_SIZE_CPU_DEFAULT, MAP_SIZE_GPU_DEFAULT,
     MAP_SIZE_MAX, MAP_SIZE_MIN, MAP_T_MAX_SECS, MapGrid, MapWindow, down_rad,
