@@ -83,7 +83,7 @@ mod tests {
             assert_eq!(parsed.to_bits(), value.to_bits(), "{name}");
         }
         // The hand-written shader no longer has its own copy.
-        let scene = include_str!("shaders/scene.wgsl");
+        let scene = include_str!("scene/scene.wgsl");
         assert!(!scene.contains("fn rainbow(") && !scene.contains("3.14159"));
         assert!(scene.contains("rainbow(age)"));
     }

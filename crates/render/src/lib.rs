@@ -7,20 +7,25 @@
 //! The trace lives on the GPU as a mirror of the core's ring buffer; only new points are
 //! uploaded each frame. Capsules are instanced, so many pendulums cost one draw.
 //!
-//! - [`view`]: metres ↔ CSS pixels, fitted to the canvas.
+//! Shared by every feature:
+//! - [`device`]: the instance, adapter, limits per backend and canvas surface; knows no feature.
+//! - [`view`]: metres ↔ CSS pixels, fitted to the canvas, and the target's size in pixels.
 //! - [`colour`]: the rainbow colour map and the palette.
-//! - [`scene`]: what one frame shows, and the capsules it becomes.
-//! - [`gpu`]: pipelines and buffers, target-agnostic ([`gpu::SceneRenderer`]).
-//! - [`surface`]: a presentable surface (a browser canvas, WebGPU or WebGL2).
+//! - [`offscreen`]: render to memory, for tests, files and the page's exported pictures.
+//! - [`surface`]: the scene on a canvas (WebGPU or WebGL2).
+//!
+//! One folder per feature, each with its shaders:
+//! - [`scene`]: what one frame shows, the capsules it becomes, and their pipelines.
 //! - [`icon`]: the seed notebook's icon figure: the capsules of its run (the core's
 //!   `scenario::seed_run`).
-//! - [`offscreen`]: render to memory, for tests, files and the page's exported pictures.
-//! - [`ensemble`]: many pendulums stepped in a compute shader (WebGPU and Vulkan, not WebGL2),
-//!   with each link's first flip time, and [`flipmap`]: those times drawn as the chaos map
-//!   ([`flipmap::GpuFlipMap`]); [`picture`]: a map coloured on the CPU, for WebGL2.
-//! - [`butterfly`]: the butterfly's copies and their short traces as capsules.
+//! - [`pendulums`]: many pendulums stepped in a compute shader (WebGPU and Vulkan, not
+//!   WebGL2), with each link's first flip time: the kernel both the map and the butterfly use.
+//! - [`map`]: those flip times drawn as the chaos map ([`map::GpuFlipMap`]), and
+//!   [`map::picture`]: a map coloured on the CPU, for WebGL2.
+//! - [`butterfly`]: the butterfly's copies and their short traces as capsules, and
+//!   [`butterfly::gpu`]: the copies stepped and drawn on the GPU.
 
-/// A shader of `src/shaders/` as the binaries carry it: build.rs writes it without its comments
+/// A shader of `src/` as the binaries carry it: build.rs writes it without its comments
 /// and indentation (the sources keep them for people).
 macro_rules! shader {
     ($file:literal) => {
@@ -30,24 +35,21 @@ macro_rules! shader {
 
 pub mod butterfly;
 pub mod colour;
-pub mod ensemble;
+pub mod device;
 pub mod error;
-pub mod flipmap;
-pub mod gpu;
-pub mod gpu_butterfly;
 pub mod icon;
+pub mod map;
 pub mod offscreen;
-pub mod picture;
+pub mod pendulums;
 mod readback;
 pub mod scene;
 pub mod surface;
 pub mod view;
 
 pub use error::RenderError;
-pub use gpu::SceneRenderer;
-pub use scene::Scene;
+pub use scene::{Scene, SceneRenderer};
 pub use surface::SurfaceRenderer;
-pub use view::View;
+pub use view::{View, Viewport};
 
 /// Which graphics API a renderer ended up on, as the page reports it.
 pub fn backend_name(backend: wgpu::Backend) -> &'static str {

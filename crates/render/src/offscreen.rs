@@ -7,14 +7,13 @@
 //! awaited ([`PendingPicture::pixels`], in the browser) or waited on ([`PendingPicture::wait`],
 //! natively).
 
+use crate::device::{built_backends_name, instance, request_device, supports_compute};
 use crate::error::RenderError;
-use crate::gpu::{SceneRenderer, Viewport};
 use crate::readback::Readback;
-use crate::scene::Capsule;
 #[cfg(not(target_arch = "wasm32"))]
 use crate::scene::Scene;
-use crate::surface::{built_backends_name, instance, request_device};
-use crate::view::View;
+use crate::scene::{Capsule, SceneRenderer};
+use crate::view::{View, Viewport};
 use twolinks_core::trace::TraceRing;
 
 /// The texture format of offscreen pictures: 8-bit sRGB, straight RGBA bytes out.
@@ -128,12 +127,12 @@ impl Offscreen {
         self.adapter_info.as_ref()
     }
 
-    /// Whether this device can run the compute ensemble (not on WebGL2).
+    /// Whether this device can run the compute kernels (not on WebGL2).
     pub fn supports_compute(&self) -> bool {
-        crate::surface::supports_compute(&self.device.limits())
+        supports_compute(&self.device.limits())
     }
 
-    /// The device, to share with other GPU work (the ensemble).
+    /// The device, to share with other GPU work (the map, the butterfly).
     pub fn device(&self) -> &wgpu::Device {
         &self.device
     }

@@ -1,127 +1,17 @@
-//! A renderer presenting to a surface: in the browser, a canvas drawn by WebGPU where the
-//! browser offers an adapter and by WebGL2 otherwise.
+//! The scene presented on a canvas: a [`Surface`] (the device and its canvas, [`crate::device`])
+//! with the [`SceneRenderer`] that draws one pendulum's frame into it.
 
+use crate::device::{Surface, supports_compute};
 use crate::error::RenderError;
-use crate::gpu::{DeviceLoss, SceneRenderer, Viewport};
 use crate::offscreen::Offscreen;
-use crate::scene::{Capsule, Scene};
-use crate::view::View;
+use crate::scene::{Capsule, Scene, SceneRenderer, Style};
+use crate::view::{View, Viewport};
 use twolinks_core::trace::TraceRing;
-
-/// The instance for the backends this build carries. A browser build carries one (the page
-/// loads the WebGPU build only where `navigator.gpu` gave an adapter, the WebGL2 build
-/// otherwise); a build with both (`webgpu` and `webgl`) detects WebGPU at run time, so a
-/// browser that defines `navigator.gpu` but has no adapter still gets WebGL2. Natively: every
-/// backend compiled in (Vulkan; lavapipe where there is no GPU).
-pub async fn instance() -> wgpu::Instance {
-    let mut descriptor = wgpu::InstanceDescriptor::new_without_display_handle();
-    descriptor.backends = BUILT_BACKENDS;
-    if descriptor
-        .backends
-        .contains(wgpu::Backends::BROWSER_WEBGPU | wgpu::Backends::GL)
-    {
-        wgpu::util::new_instance_with_webgpu_detection(descriptor).await
-    } else {
-        wgpu::Instance::new(descriptor)
-    }
-}
-
-/// The backends of this build, in words for errors.
-pub fn built_backends_name() -> &'static str {
-    match (
-        BUILT_BACKENDS.contains(wgpu::Backends::BROWSER_WEBGPU),
-        BUILT_BACKENDS.contains(wgpu::Backends::GL),
-    ) {
-        _ if !cfg!(target_arch = "wasm32") => "any native backend",
-        (true, true) => "WebGPU or WebGL2",
-        (true, false) => "WebGPU",
-        (false, true) => "WebGL2",
-        (false, false) => "no backend",
-    }
-}
-
-#[cfg(all(
-    target_arch = "wasm32",
-    not(any(feature = "webgpu", feature = "webgl"))
-))]
-compile_error!(
-    "twolinks-render for the browser needs the `webgpu` or the `webgl` feature (or both)"
-);
-
-#[cfg(target_arch = "wasm32")]
-const BUILT_BACKENDS: wgpu::Backends = {
-    let webgpu = if cfg!(feature = "webgpu") {
-        wgpu::Backends::BROWSER_WEBGPU
-    } else {
-        wgpu::Backends::empty()
-    };
-    let webgl = if cfg!(feature = "webgl") {
-        wgpu::Backends::GL
-    } else {
-        wgpu::Backends::empty()
-    };
-    webgpu.union(webgl)
-};
-#[cfg(not(target_arch = "wasm32"))]
-const BUILT_BACKENDS: wgpu::Backends = wgpu::Backends::all();
-
-/// The limits a device on `adapter` asks for: on GL (WebGL2), WebGL2's floor, so the picture
-/// is drawn under the same limits in every browser; elsewhere (WebGPU, Vulkan) the best of
-/// WebGPU's defaults and wgpu's downlevel defaults that the adapter meets, which bring storage
-/// buffers and compute (the ensemble), or WebGL2's floor where it meets neither. The texture
-/// sizes are always the adapter's own.
-pub fn device_limits(adapter: &wgpu::Adapter) -> wgpu::Limits {
-    let offered = adapter.limits();
-    let webgl2 = wgpu::Limits::downlevel_webgl2_defaults();
-    let chosen = if adapter.get_info().backend == wgpu::Backend::Gl {
-        webgl2
-    } else {
-        [wgpu::Limits::defaults(), wgpu::Limits::downlevel_defaults()]
-            .into_iter()
-            .find(|tier| tier.check_limits(&offered))
-            .unwrap_or(webgl2)
-    };
-    chosen.using_resolution(offered)
-}
-
-/// A device on `adapter` with [`device_limits`].
-pub async fn request_device(
-    adapter: &wgpu::Adapter,
-    label: &str,
-) -> Result<(wgpu::Device, wgpu::Queue), RenderError> {
-    let device = adapter
-        .request_device(&wgpu::DeviceDescriptor {
-            label: Some(label),
-            required_limits: device_limits(adapter),
-            ..Default::default()
-        })
-        .await?;
-    Ok(device)
-}
-
-/// Whether a device with `limits` can run the compute ensemble
-/// ([`crate::ensemble::GpuEnsemble`]): a storage buffer in the compute stage and workgroups of
-/// its size. False under WebGL2's limits.
-pub fn supports_compute(limits: &wgpu::Limits) -> bool {
-    let workgroup = crate::ensemble::WORKGROUP_SIZE;
-    limits.max_storage_buffers_per_shader_stage >= 1
-        && limits.max_storage_buffer_binding_size >= u64::from(crate::ensemble::PENDULUM_BYTES)
-        && limits.max_compute_workgroup_size_x >= workgroup
-        && limits.max_compute_invocations_per_workgroup >= workgroup
-        && limits.max_compute_workgroups_per_dimension >= 1
-}
 
 /// Draws scenes into a presentable surface.
 pub struct SurfaceRenderer {
-    surface: wgpu::Surface<'static>,
-    device: wgpu::Device,
-    queue: wgpu::Queue,
-    config: wgpu::SurfaceConfiguration,
-    backend: wgpu::Backend,
-    viewport: Viewport,
+    surface: Surface,
     scene_renderer: SceneRenderer,
-    /// Why the device was lost, once it has been.
-    lost: DeviceLoss,
 }
 
 impl SurfaceRenderer {
@@ -130,101 +20,61 @@ impl SurfaceRenderer {
         target: impl Into<wgpu::SurfaceTarget<'static>>,
         viewport: Viewport,
     ) -> Result<Self, RenderError> {
-        let instance = instance().await;
-        let surface = instance.create_surface(target)?;
-        let adapter = instance
-            .request_adapter(&wgpu::RequestAdapterOptions {
-                compatible_surface: Some(&surface),
-                ..Default::default()
-            })
-            .await
-            .map_err(|source| RenderError::NoAdapter {
-                backends: built_backends_name(),
-                source,
-            })?;
-        let (device, queue) = request_device(&adapter, "twolinks").await?;
-        let mut config = surface
-            .get_default_config(
-                &adapter,
-                viewport.width_px.max(1),
-                viewport.height_px.max(1),
-            )
-            .ok_or(RenderError::UnsupportedSurface)?;
-        config.alpha_mode = wgpu::CompositeAlphaMode::Opaque;
-        surface.configure(&device, &config);
-        let scene_renderer = SceneRenderer::new(&device, config.format);
-        let lost = DeviceLoss::watch(&device);
+        let surface = Surface::new(target, viewport).await?;
+        let scene_renderer = SceneRenderer::new(surface.device(), surface.format());
         Ok(Self {
             surface,
-            device,
-            queue,
-            config,
-            backend: adapter.get_info().backend,
-            viewport,
             scene_renderer,
-            lost,
         })
     }
 
     /// Why the device was lost (a driver reset, the browser reclaiming it, [`Self::destroy_device`]),
     /// once it has been: from then on nothing it draws or computes is kept.
     pub fn device_lost(&self) -> Option<String> {
-        self.lost.reason()
+        self.surface.device_lost()
     }
 
     /// Destroys the device, as a driver reset would (the test of recovery); the loss is
     /// reported through [`Self::device_lost`] once the backend has processed it.
     pub fn destroy_device(&self) {
-        self.device.destroy();
+        self.surface.destroy_device();
     }
 
     /// The backend in use.
     pub fn backend(&self) -> wgpu::Backend {
-        self.backend
+        self.surface.backend()
     }
 
-    /// Whether this renderer's device can run the compute ensemble (not on WebGL2).
+    /// Whether this renderer's device can run the compute kernels (not on WebGL2).
     pub fn supports_compute(&self) -> bool {
-        supports_compute(&self.device.limits())
+        supports_compute(&self.surface.device().limits())
     }
 
-    /// The device, to share with other GPU work (the ensemble).
+    /// The device, to share with other GPU work (the map, the butterfly).
     pub fn device(&self) -> &wgpu::Device {
-        &self.device
+        self.surface.device()
     }
 
     /// The device's queue.
     pub fn queue(&self) -> &wgpu::Queue {
-        &self.queue
+        self.surface.queue()
     }
 
     /// The drawing size.
     pub fn viewport(&self) -> Viewport {
-        self.viewport
+        self.surface.viewport()
     }
 
     /// Follows a canvas resize (or rotation, or a new device pixel ratio).
     pub fn resize(&mut self, viewport: Viewport) {
-        let max_side = self.device.limits().max_texture_dimension_2d;
-        let viewport = Viewport {
-            width_px: viewport.width_px.clamp(1, max_side),
-            height_px: viewport.height_px.clamp(1, max_side),
-            ..viewport
-        };
-        if viewport == self.viewport {
-            return;
-        }
-        self.viewport = viewport;
-        self.config.width = viewport.width_px;
-        self.config.height = viewport.height_px;
-        self.surface.configure(&self.device, &self.config);
+        self.surface.resize(viewport);
     }
 
     /// Draws and presents one frame; a frame the surface cannot take now is skipped.
     pub fn render(&mut self, view: &View, scene: &Scene<'_>) {
         let capsules = scene.capsules(
             view,
-            self.viewport.device_pixel_ratio,
+            self.surface.viewport().device_pixel_ratio,
             &self.scene_renderer.style,
         );
         self.render_layers(view, &capsules, Some(scene.trace));
@@ -245,20 +95,12 @@ impl SurfaceRenderer {
         trace: Option<&TraceRing>,
         under: Option<(&wgpu::Buffer, u32)>,
     ) {
-        let Some(texture) = self.next_texture() else {
-            return;
-        };
-        self.scene_renderer.prepare_layers(
-            &self.device,
-            &self.queue,
-            self.viewport,
-            view,
-            capsules,
-            trace,
-        );
-        let scene_renderer = &self.scene_renderer;
-        self.present(texture, |encoder, target| {
-            scene_renderer.encode_over(encoder, target, under)
+        let (device, queue) = (self.surface.device().clone(), self.surface.queue().clone());
+        let viewport = self.surface.viewport();
+        let scene_renderer = &mut self.scene_renderer;
+        self.surface.render_with(|encoder, target| {
+            scene_renderer.prepare_layers(&device, &queue, viewport, view, capsules, trace);
+            scene_renderer.encode_over(encoder, target, under);
         });
     }
 
@@ -268,57 +110,26 @@ impl SurfaceRenderer {
         &mut self,
         encode: impl FnOnce(&mut wgpu::CommandEncoder, &wgpu::TextureView),
     ) {
-        if let Some(texture) = self.next_texture() {
-            self.present(texture, encode);
-        }
+        self.surface.render_with(encode);
     }
 
     /// The look of the drawn parts.
-    pub fn style(&self) -> crate::scene::Style {
+    pub fn style(&self) -> Style {
         self.scene_renderer.style
     }
 
     /// The texture formats frames are drawn in.
     pub fn format(&self) -> wgpu::TextureFormat {
-        self.config.format
-    }
-
-    /// The frame's texture, or None (reconfigured) when the surface cannot give one now.
-    fn next_texture(&mut self) -> Option<wgpu::SurfaceTexture> {
-        match self.surface.get_current_texture() {
-            wgpu::CurrentSurfaceTexture::Success(texture)
-            | wgpu::CurrentSurfaceTexture::Suboptimal(texture) => Some(texture),
-            wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
-                self.surface.configure(&self.device, &self.config);
-                None
-            }
-            wgpu::CurrentSurfaceTexture::Timeout
-            | wgpu::CurrentSurfaceTexture::Occluded
-            | wgpu::CurrentSurfaceTexture::Validation => None,
-        }
-    }
-
-    fn present(
-        &self,
-        texture: wgpu::SurfaceTexture,
-        encode: impl FnOnce(&mut wgpu::CommandEncoder, &wgpu::TextureView),
-    ) {
-        let target = texture
-            .texture
-            .create_view(&wgpu::TextureViewDescriptor::default());
-        let mut encoder = self
-            .device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
-                label: Some("frame"),
-            });
-        encode(&mut encoder, &target);
-        self.queue.submit([encoder.finish()]);
-        self.queue.present(texture);
+        self.surface.format()
     }
 
     /// Pictures in memory on this renderer's device (exports: no second graphics context,
     /// which WebGL2 could not share with the canvas anyway).
     pub fn offscreen(&self) -> Offscreen {
-        Offscreen::sharing(self.device.clone(), self.queue.clone(), self.backend)
+        Offscreen::sharing(
+            self.surface.device().clone(),
+            self.surface.queue().clone(),
+            self.surface.backend(),
+        )
     }
 }

@@ -43,6 +43,27 @@ impl View {
     }
 }
 
+/// A canvas or texture size in device pixels with its device pixel ratio.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Viewport {
+    /// Width, px.
+    pub width_px: u32,
+    /// Height, px.
+    pub height_px: u32,
+    /// Device pixels per CSS pixel.
+    pub device_pixel_ratio: f64,
+}
+
+impl Viewport {
+    /// The size in CSS pixels.
+    pub fn css_size(&self) -> (f64, f64) {
+        (
+            f64::from(self.width_px) / self.device_pixel_ratio,
+            f64::from(self.height_px) / self.device_pixel_ratio,
+        )
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

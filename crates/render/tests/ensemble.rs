@@ -5,15 +5,13 @@ use std::f32::consts::PI;
 use std::time::Instant;
 use twolinks_core::integrate::rk4_step;
 use twolinks_core::{Model, Params, State};
+use twolinks_render::Viewport;
 use twolinks_render::colour::{FlipState, flip_time_srgb8};
-use twolinks_render::ensemble::{
+use twolinks_render::map::{FlipMapRenderer, GpuFlipMap, MapColouring, MapPlacement, MapRunSpec};
+use twolinks_render::offscreen::Offscreen;
+use twolinks_render::pendulums::{
     EnsembleError, GpuEnsemble, GpuPendulum, ModelConstants, NO_FLIP, flip_in_step,
 };
-use twolinks_render::flipmap::{
-    FlipMapRenderer, GpuFlipMap, MapColouring, MapPlacement, MapRunSpec,
-};
-use twolinks_render::gpu::Viewport;
-use twolinks_render::offscreen::Offscreen;
 
 /// The step of every run here, s: twice the page's real-time substep.
 const DT_SECS: f64 = 1e-3;
@@ -249,7 +247,7 @@ fn gpu_flip_times_match_the_cpus_where_the_flip_is_robust() {
 fn a_device_without_compute_is_refused_by_name() {
     let Some(offscreen) = offscreen() else { return };
     drop(offscreen);
-    let instance = pollster::block_on(twolinks_render::surface::instance());
+    let instance = pollster::block_on(twolinks_render::device::instance());
     let adapter =
         pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions::default()))
             .expect("an adapter, as above");
@@ -605,7 +603,7 @@ fn the_gpu_map_skips_starts_that_cannot_flip_counts_flips_and_reads_back_one_pix
 
 #[test]
 fn a_cpu_picture_is_drawn_cell_for_cell_with_its_top_row_at_the_top() {
-    use twolinks_render::picture::{PictureError, PictureRenderer};
+    use twolinks_render::map::picture::{PictureError, PictureRenderer};
     let Some(offscreen) = offscreen() else { return };
     let mut picture = PictureRenderer::new(offscreen.device(), Offscreen::FORMAT);
     let side = 4_u32;
@@ -667,7 +665,7 @@ fn a_cpu_picture_is_drawn_cell_for_cell_with_its_top_row_at_the_top() {
 fn the_gpu_butterfly_steps_draws_and_spreads_as_the_cores_f64_butterfly() {
     use twolinks_core::ensemble::{BUTTERFLY_DT_SECS, Butterfly, ButterflySpec};
     use twolinks_render::View;
-    use twolinks_render::gpu_butterfly::{GpuButterfly, GpuButterflyError};
+    use twolinks_render::butterfly::gpu::{GpuButterfly, GpuButterflyError};
     use twolinks_render::scene::Style;
 
     let Some(offscreen) = offscreen() else { return };

@@ -4,8 +4,9 @@
 use glam::DVec2;
 use twolinks_core::realtime::{RealtimeConfig, RealtimeStepper};
 use twolinks_core::{Params, SEED_INITIAL_STATE};
+use twolinks_render::Viewport;
 use twolinks_render::colour::{self, rainbow};
-use twolinks_render::gpu::{DeviceLoss, Viewport};
+use twolinks_render::device::DeviceLoss;
 use twolinks_render::offscreen::Offscreen;
 use twolinks_render::{Scene, View};
 

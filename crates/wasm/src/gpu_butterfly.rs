@@ -6,7 +6,7 @@ use crate::many::js_error;
 use crate::renderer::Renderer;
 use crate::simulation::Simulation;
 use twolinks_core::ensemble::{BUTTERFLY_MAX_COPIES_GPU, ButterflySpec};
-use twolinks_render::gpu_butterfly::GpuButterfly;
+use twolinks_render::butterfly::gpu::GpuButterfly;
 use wasm_bindgen::prelude::*;
 
 /// Steps one frame may take, 0.1 s of copies' time (the stepper's longest frame): a GPU that

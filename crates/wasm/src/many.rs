@@ -7,12 +7,12 @@ use crate::simulation::Simulation;
 use twolinks_core::ensemble::{
     MAP_SIZE_MAX, MAP_SIZE_MIN, MapGravity, MapGrid, MapWindow, down_rad,
 };
+use twolinks_render::Viewport;
 use twolinks_render::butterfly::ButterflyCopies;
-use twolinks_render::ensemble::GpuPendulum;
-use twolinks_render::flipmap::{GpuFlipMap, MapColouring, MapLayout, MapPlacement, MapRunSpec};
-use twolinks_render::gpu::Viewport;
+use twolinks_render::map::picture::PictureRenderer;
+use twolinks_render::map::{GpuFlipMap, MapColouring, MapLayout, MapPlacement, MapRunSpec};
 use twolinks_render::offscreen::Offscreen;
-use twolinks_render::picture::PictureRenderer;
+use twolinks_render::pendulums::GpuPendulum;
 use twolinks_render::scene::Capsule;
 use twolinks_render::{Scene, View};
 use wasm_bindgen::prelude::*;
@@ -216,7 +216,7 @@ impl Renderer {
     /// where none yet, −1 where the energy bound proves none ever (a held map's skipped pixels).
     #[wasm_bindgen(js_name = gpuMapFlipTimes, unchecked_return_type = "Promise<Float32Array>")]
     pub fn gpu_map_flip_times(&self) -> Result<js_sys::Promise, JsError> {
-        use twolinks_render::ensemble::NEVER_FLIPS;
+        use twolinks_render::pendulums::NEVER_FLIPS;
         let pending = self.gpu_map_ref()?.ensemble().read_back();
         Ok(wasm_bindgen_futures::future_to_promise(async move {
             let pendulums = pending

@@ -1,13 +1,13 @@
 //! `Renderer`: the picture of a `Simulation` on a canvas, through WebGPU or WebGL2.
 
 use crate::simulation::Simulation;
+use twolinks_render::Viewport;
 use twolinks_render::butterfly::ButterflyCopies;
-use twolinks_render::flipmap::GpuFlipMap;
-use twolinks_render::gpu::Viewport;
-use twolinks_render::gpu_butterfly::GpuButterfly;
+use twolinks_render::butterfly::gpu::GpuButterfly;
 use twolinks_render::icon::{IconComposer, icon_view, icon_viewport};
+use twolinks_render::map::GpuFlipMap;
+use twolinks_render::map::picture::PictureRenderer;
 use twolinks_render::offscreen::Offscreen;
-use twolinks_render::picture::PictureRenderer;
 use twolinks_render::{Scene, SurfaceRenderer, View, backend_name};
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;

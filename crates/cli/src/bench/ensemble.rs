@@ -11,8 +11,8 @@ use twolinks_core::ensemble::{MapGrid, MapWindow, down_rad};
 use twolinks_core::integrate::rk4_step;
 use twolinks_core::lanes::{F64x2, F64x4};
 use twolinks_core::{Model, Real, State};
-use twolinks_render::ensemble::{GpuEnsemble, ModelConstants};
 use twolinks_render::offscreen::Offscreen;
+use twolinks_render::pendulums::{GpuEnsemble, ModelConstants};
 
 /// The map's step, s.
 const DT_SECS: f64 = 1e-3;

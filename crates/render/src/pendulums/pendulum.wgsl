@@ -1,5 +1,5 @@
 // One pendulum of the ensemble, 32 bytes; the storage buffer is an array of these
-// (ensemble.rs documents the layout).
+// (pendulums/mod.rs documents the layout).
 struct Pendulum {
     // θa, θb (rad, from +x counter-clockwise, not wrapped), ωa, ωb (rad/s).
     state: vec4<f32>,

@@ -1,4 +1,9 @@
-//! What one frame shows, in physics units, and the capsules it becomes on a canvas.
+//! What one frame shows, in physics units, and the capsules it becomes on a canvas; its
+//! pipelines and buffers are [`renderer`] (`scene.wgsl`).
+
+mod renderer;
+
+pub use renderer::{SceneRenderer, scene_shader_source};
 
 use crate::colour::{self, Rgba};
 use crate::view::View;

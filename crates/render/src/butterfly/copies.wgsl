@@ -2,7 +2,7 @@
 // capsules (its outer end's last step as a short trace, then link A and link B, in the layout
 // of the Rust `Capsule`, 9 f32 each) straight into the instance buffer the capsule pipeline
 // draws, and folds its angle distance from the twin (pendulum 0) into the spread. WORKGROUP_SIZE,
-// TAU_F32, `rainbow` and the Pendulum struct are written in front of this file by gpu_butterfly.rs.
+// TAU_F32, `rainbow` and the Pendulum struct are written in front of this file by gpu.rs.
 
 struct Draw {
     // Where the pivot is on the target and the scale, device px (y down).

@@ -7,13 +7,17 @@
 //! [`MapColouring::Angles`] colours the links' present angles from down
 //! (`twolinks_colour::angle_colour`). Nothing is copied back to the CPU.
 //!
-//! [`GpuFlipMap`] is the whole map: the grid of starts, its ensemble and this drawing.
+//! [`GpuFlipMap`] is the whole map: the grid of starts, its ensemble and this drawing;
+//! [`picture`] draws a map coloured on the CPU instead, for WebGL2.
 
-use crate::ensemble::{
-    EnsembleError, GpuEnsemble, GpuPendulum, ModelConstants, check_step, pendulum_wgsl,
+pub mod picture;
+
+use crate::device::clearing_pass;
+use crate::pendulums::{
+    EnsembleError, GpuEnsemble, GpuPendulum, ModelConstants, PendingCount, PendingPendulums,
+    check_step, pendulum_wgsl,
 };
-use crate::ensemble::{PendingCount, PendingPendulums};
-use crate::gpu::Viewport;
+use crate::view::Viewport;
 use bytemuck::{Pod, Zeroable};
 use twolinks_core::Model;
 use twolinks_core::ensemble::{MapGravity, MapGrid, can_flip};
@@ -155,7 +159,7 @@ pub enum MapColouring {
     Angles,
 }
 
-/// The uniform block of `flipmap.wgsl` (`Map`), 48 bytes.
+/// The uniform block of `map.wgsl` (`Map`), 48 bytes.
 #[derive(Clone, Copy, Debug, Default, Pod, Zeroable)]
 #[repr(C)]
 struct MapUniform {
@@ -267,20 +271,20 @@ impl FlipMapRenderer {
 
     /// Records the map's draw into `target`: the placed square, the rest cleared to black.
     pub fn encode(&self, encoder: &mut wgpu::CommandEncoder, target: &wgpu::TextureView) {
-        let mut pass = crate::gpu::clearing_pass(encoder, target, "flip map");
+        let mut pass = clearing_pass(encoder, target, "flip map");
         pass.set_pipeline(&self.pipeline);
         pass.set_bind_group(0, &self.bind_group, &[]);
         pass.draw(0..3, 0..1);
     }
 }
 
-/// The map's shader: viridis written from the Rust one, the pendulum struct, `flipmap.wgsl`.
+/// The map's shader: viridis written from the Rust one, the pendulum struct, `map.wgsl`.
 pub fn flip_map_shader_source() -> String {
     [
         crate::colour::viridis_wgsl(),
         &pendulum_wgsl(),
         MAP_COMMON_WGSL,
-        shader!("flipmap.wgsl"),
+        shader!("map/map.wgsl"),
     ]
     .concat()
 }
@@ -347,9 +351,9 @@ pub(crate) fn map_pipeline(
     (pipeline, layout)
 }
 
-/// What both map shaders (this one and [`crate::picture`]'s) share: the triangle over the
+/// What both map shaders (this one and [`picture`]'s) share: the triangle over the
 /// target, sRGB decoding and the angle colouring.
-pub const MAP_COMMON_WGSL: &str = shader!("map-common.wgsl");
+pub const MAP_COMMON_WGSL: &str = shader!("map/common.wgsl");
 
 /// The chaos map on the GPU: an `N × N` grid of starts at rest ([`MapGrid`]), integrated by
 /// the compute kernel, drawn by [`FlipMapRenderer`]. Under [`MapGravity::Follow`] a change of

@@ -1,6 +1,8 @@
 //! The butterfly's copies as capsules: each copy's two links, thin and translucent in its own
 //! rainbow colour (by index), and a short trace of its outer end. The main pendulum is drawn
-//! over them as usual ([`crate::Scene`]).
+//! over them as usual ([`crate::Scene`]). [`gpu`]: the same copies stepped and drawn on the GPU.
+
+pub mod gpu;
 
 use crate::colour::{Rgba, rainbow};
 use crate::scene::{Capsule, Style};

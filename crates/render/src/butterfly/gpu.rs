@@ -5,10 +5,10 @@
 //! and folds each copy's angle distance from the twin into the spread: nothing comes back per
 //! frame but the spread's four bytes, when asked for.
 
-use crate::butterfly::{COPY_ALPHA, COPY_LINK_WIDTH_FRACTION};
-use crate::ensemble::{
-    EnsembleError, GpuEnsemble, ModelConstants, PendingCount, WORKGROUP_SIZE, pendulum_wgsl,
-    submit_dispatch,
+use super::{COPY_ALPHA, COPY_LINK_WIDTH_FRACTION};
+use crate::device::WORKGROUP_SIZE;
+use crate::pendulums::{
+    EnsembleError, GpuEnsemble, ModelConstants, PendingCount, pendulum_wgsl, submit_dispatch,
 };
 #[cfg(not(target_arch = "wasm32"))]
 use crate::readback::{Readback, read_pods};
@@ -34,7 +34,7 @@ pub enum GpuButterflyError {
     Gpu(#[from] EnsembleError),
 }
 
-/// The uniform block of `butterfly.wgsl` (`Draw`), 64 bytes.
+/// The uniform block of `copies.wgsl` (`Draw`), 64 bytes.
 #[derive(Clone, Copy, Debug, Default, Pod, Zeroable)]
 #[repr(C)]
 struct DrawUniform {
@@ -58,7 +58,7 @@ struct DrawUniform {
 const TAU_F32_WGSL: &str = "6.2831855";
 
 /// The copies' kernel: its constants written from Rust's, the Pendulum struct, `rainbow`, then
-/// `butterfly.wgsl`.
+/// `copies.wgsl`.
 pub fn butterfly_shader_source() -> String {
     format!(
         "const WORKGROUP_SIZE: u32 = {WORKGROUP_SIZE}u;
@@ -66,7 +66,7 @@ const TAU_F32: f32 = {TAU_F32_WGSL};
 "
     ) + &pendulum_wgsl()
         + crate::colour::rainbow_wgsl()
-        + shader!("butterfly.wgsl")
+        + shader!("butterfly/copies.wgsl")
 }
 
 /// The twin (pendulum 0) and the copies on the GPU, stepped and drawn there.
@@ -110,7 +110,7 @@ impl GpuButterfly {
         let copies = u32::try_from(spec.copies).unwrap_or(u32::MAX);
 
         let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("butterfly.wgsl"),
+            label: Some("butterfly/copies.wgsl"),
             source: wgpu::ShaderSource::Wgsl(butterfly_shader_source().into()),
         });
         let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {

@@ -1,10 +1,10 @@
 //! Pipelines and buffers of the picture, independent of where it is presented: the same
 //! [`SceneRenderer`] draws into a browser canvas or an offscreen texture.
 
-use crate::scene::{Capsule, Scene, Style};
-use crate::view::View;
+use super::{Capsule, Scene, Style};
+use crate::device::clearing_pass;
+use crate::view::{View, Viewport};
 use bytemuck::{Pod, Zeroable};
-use std::sync::{Arc, Mutex};
 use twolinks_core::trace::{TracePoint, TraceRing};
 
 /// Capsules the instance buffer holds before it must grow (one pendulum needs 7).
@@ -37,51 +37,6 @@ struct TraceMirror {
     /// Oldest valid index and count, as of the last upload.
     start: usize,
     len: usize,
-}
-
-/// A canvas or texture size in device pixels with its device pixel ratio.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Viewport {
-    /// Width, px.
-    pub width_px: u32,
-    /// Height, px.
-    pub height_px: u32,
-    /// Device pixels per CSS pixel.
-    pub device_pixel_ratio: f64,
-}
-
-impl Viewport {
-    /// The size in CSS pixels.
-    pub fn css_size(&self) -> (f64, f64) {
-        (
-            f64::from(self.width_px) / self.device_pixel_ratio,
-            f64::from(self.height_px) / self.device_pixel_ratio,
-        )
-    }
-}
-
-/// A render pass over `target`, cleared to black first: every picture here starts from black.
-pub(crate) fn clearing_pass<'e>(
-    encoder: &'e mut wgpu::CommandEncoder,
-    target: &wgpu::TextureView,
-    label: &str,
-) -> wgpu::RenderPass<'e> {
-    encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-        label: Some(label),
-        color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-            view: target,
-            depth_slice: None,
-            resolve_target: None,
-            ops: wgpu::Operations {
-                load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
-                store: wgpu::StoreOp::Store,
-            },
-        })],
-        depth_stencil_attachment: None,
-        timestamp_writes: None,
-        occlusion_query_set: None,
-        multiview_mask: None,
-    })
 }
 
 /// Draws [`Scene`]s into textures of one format.
@@ -354,7 +309,7 @@ impl SceneRenderer {
         target: &wgpu::TextureView,
         under: Option<(&wgpu::Buffer, u32)>,
     ) {
-        let mut pass = crate::gpu::clearing_pass(encoder, target, "scene");
+        let mut pass = clearing_pass(encoder, target, "scene");
         pass.set_bind_group(0, &self.bind_group, &[]);
         pass.set_pipeline(&self.background);
         pass.draw(0..3, 0..1);
@@ -417,38 +372,5 @@ fn write_trace_points(
 
 /// The scene shader: the rainbow map written from the Rust one, then `scene.wgsl`.
 pub fn scene_shader_source() -> String {
-    [crate::colour::rainbow_wgsl(), shader!("scene.wgsl")].concat()
-}
-
-/// Why a device was lost, once it has been (a driver reset, the browser reclaiming it,
-/// `Device::destroy`), as wgpu's device-lost callback reported it.
-#[derive(Clone, Debug, Default)]
-pub struct DeviceLoss(Arc<Mutex<Option<String>>>);
-
-impl DeviceLoss {
-    /// Starts watching `device` (this replaces any callback set before).
-    pub fn watch(device: &wgpu::Device) -> Self {
-        let loss = Self::default();
-        let reported = Arc::clone(&loss.0);
-        device.set_device_lost_callback(move |reason, message| {
-            let what = match reason {
-                wgpu::DeviceLostReason::Destroyed => "the device was destroyed",
-                wgpu::DeviceLostReason::Unknown => "the device was lost",
-            };
-            let why = if message.is_empty() {
-                what.to_owned()
-            } else {
-                format!("{what} ({message})")
-            };
-            if let Ok(mut slot) = reported.lock() {
-                *slot = Some(why);
-            }
-        });
-        loss
-    }
-
-    /// The loss in words; None while the device works.
-    pub fn reason(&self) -> Option<String> {
-        self.0.lock().ok().and_then(|slot| slot.clone())
-    }
+    [crate::colour::rainbow_wgsl(), shader!("scene/scene.wgsl")].concat()
 }

@@ -1,4 +1,4 @@
-// Shared by the map shaders (flipmap.wgsl, picture.wgsl): the triangle over the whole target,
+// Shared by the map shaders (map.wgsl, picture.wgsl): the triangle over the whole target,
 // sRGB decoding for sRGB targets, and the second colouring of the map.
 
 fn fullscreen_vertex(i: u32) -> vec4<f32> {

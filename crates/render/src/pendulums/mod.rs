@@ -1,4 +1,4 @@
-//! Many pendulums of one model stepped on the GPU in a compute shader (`ensemble.wgsl`): fixed-step
+//! Many pendulums of one model stepped on the GPU in a compute shader (`step.wgsl`): fixed-step
 //! RK4 in f32, the core's `rk4_step::<f32>` on `Model::derivative::<f32>` operation for operation,
 //! and the first time each link flips, for flip-time maps.
 //!
@@ -30,14 +30,13 @@
 //! present down continuously; the offsets keep their start's turns. A turn that takes `|φ|`
 //! to π is found by the next step, as a flip at that step's start.
 
+use crate::device::{WORKGROUP_SIZE, supports_compute};
 use crate::readback::{Readback, read_pods};
 use bytemuck::{Pod, Zeroable};
 use std::ops::Range;
 use thiserror::Error;
 use twolinks_core::{Model, State};
 
-/// Invocations per workgroup of the kernel.
-pub const WORKGROUP_SIZE: u32 = 64;
 /// Bytes of one [`GpuPendulum`] in the storage buffer.
 pub const PENDULUM_BYTES: u32 = 32;
 /// Bisection halvings that place a flip within its step (2⁻²⁴ of a step: f32's resolution).
@@ -271,7 +270,7 @@ pub fn flip_in_step(
     }
 }
 
-/// The kernel's uniform block (`Kernel` in `ensemble.wgsl`), 64 bytes.
+/// The kernel's uniform block (`Kernel` in `step.wgsl`), 80 bytes.
 #[derive(Clone, Copy, Debug, Default, Pod, Zeroable)]
 #[repr(C)]
 struct KernelUniform {
@@ -309,12 +308,12 @@ pub fn pendulum_wgsl() -> String {
         "const NEVER_FLIPS: f32 = ",
         NEVER_FLIPS_WGSL,
         ";\n",
-        shader!("pendulum.wgsl"),
+        shader!("pendulums/pendulum.wgsl"),
     ]
     .concat()
 }
 
-/// The kernel's source: its constants written from Rust's, then `ensemble.wgsl`.
+/// The kernel's source: its constants written from Rust's, then `step.wgsl`.
 pub fn ensemble_shader_source() -> String {
     format!(
         "const WORKGROUP_SIZE: u32 = {WORKGROUP_SIZE}u;
@@ -322,7 +321,7 @@ const FLIP_BISECTIONS: u32 = {FLIP_BISECTIONS}u;
 const PI_F32: f32 = {PI_F32_WGSL};
 "
     ) + &pendulum_wgsl()
-        + shader!("ensemble.wgsl")
+        + shader!("pendulums/step.wgsl")
 }
 
 /// Submits one compute pass of `pipeline` with `bind_group` over `groups` workgroups (x, y).
@@ -350,7 +349,7 @@ pub(crate) fn submit_dispatch(
 /// Whether `device` can run the ensemble, as [`EnsembleError::NoCompute`] if not.
 fn check_compute(device: &wgpu::Device) -> Result<wgpu::Limits, EnsembleError> {
     let limits = device.limits();
-    if crate::surface::supports_compute(&limits) {
+    if supports_compute(&limits) {
         Ok(limits)
     } else {
         Err(EnsembleError::NoCompute {
@@ -383,7 +382,7 @@ pub struct GpuEnsemble {
 
 impl GpuEnsemble {
     /// Uploads `states` (θa, θb, ωa, ωb) as pendulums at t = 0 that have not flipped, under
-    /// `constants`, on a device that has compute ([`crate::surface::supports_compute`]).
+    /// `constants`, on a device that has compute ([`crate::device::supports_compute`]).
     pub fn new(
         device: &wgpu::Device,
         queue: &wgpu::Queue,
@@ -463,7 +462,7 @@ impl GpuEnsemble {
             mapped_at_creation: false,
         });
         let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("ensemble.wgsl"),
+            label: Some("pendulums/step.wgsl"),
             source: wgpu::ShaderSource::Wgsl(ensemble_shader_source().into()),
         });
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {

@@ -1,7 +1,8 @@
 //! A map coloured on the CPU (the worker's RGBA8 picture) drawn into a placed square: the
 //! chaos map where the GPU has no compute (WebGL2). Texels are drawn as sharp cells.
 
-use crate::flipmap::{MAP_COMMON_WGSL, MapPlacement, map_pipeline};
+use super::{MAP_COMMON_WGSL, MapPlacement, map_pipeline};
+use crate::device::clearing_pass;
 use bytemuck::{Pod, Zeroable};
 
 /// The uniform block of `picture.wgsl` (`Placement`), 16 bytes.
@@ -52,7 +53,7 @@ impl PictureRenderer {
         let (pipeline, layout) = map_pipeline(
             device,
             "picture",
-            [MAP_COMMON_WGSL, shader!("picture.wgsl")].concat(),
+            [MAP_COMMON_WGSL, shader!("map/picture.wgsl")].concat(),
             wgpu::BindingType::Texture {
                 sample_type: wgpu::TextureSampleType::Float { filterable: false },
                 view_dimension: wgpu::TextureViewDimension::D2,
@@ -164,7 +165,7 @@ impl PictureRenderer {
 
     /// Records the picture's draw into `target` (black around it, and black before any).
     pub fn encode(&self, encoder: &mut wgpu::CommandEncoder, target: &wgpu::TextureView) {
-        let mut pass = crate::gpu::clearing_pass(encoder, target, "picture");
+        let mut pass = clearing_pass(encoder, target, "picture");
         if let Some((_, bind_group)) = &self.picture {
             pass.set_pipeline(&self.pipeline);
             pass.set_bind_group(0, bind_group, &[]);

@@ -3,7 +3,7 @@
 // neither has flipped yet, black where the energy bound says neither ever will), or by the
 // links' present angles. viridis with flip_time_fraction, NOT_YET_SRGB and NEVER_SRGB, the
 // Pendulum struct with NEVER_FLIPS and map-common.wgsl are written in front of this file by
-// flipmap.rs.
+// map/mod.rs.
 
 struct Map {
     // Cells across and down; the ensemble holds columns × rows pendulums, row by row.

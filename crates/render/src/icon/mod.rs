@@ -12,9 +12,8 @@
 //! The run itself is the core's ([`twolinks_core::scenario::seed_run`]); this module draws it.
 
 use crate::colour::{Rgba, rainbow};
-use crate::gpu::Viewport;
 use crate::scene::Capsule;
-use crate::view::View;
+use crate::view::{View, Viewport};
 use glam::DVec2;
 use thiserror::Error;
 use twolinks_core::scenario::{EndsSample, SeedRunError, seed_run};
