@@ -66,7 +66,7 @@ const BUILT_BACKENDS: wgpu::Backends = wgpu::Backends::all();
 /// The limits a device on `adapter` asks for: on GL (WebGL2), WebGL2's floor, so the picture
 /// is drawn under the same limits in every browser; elsewhere (WebGPU, Vulkan) the best of
 /// WebGPU's defaults and wgpu's downlevel defaults that the adapter meets, which bring storage
-/// buffers and compute (the ensemble), or WebGL2's floor where it meets neither. The texture
+/// buffers and compute (the map's and the butterfly's kernels), or WebGL2's floor where it meets neither. The texture
 /// sizes are always the adapter's own.
 pub fn device_limits(adapter: &wgpu::Adapter) -> wgpu::Limits {
     let offered = adapter.limits();

@@ -20,7 +20,7 @@
 //!   `scenario::seed_run`).
 //! - [`pendulums`]: many pendulums stepped in a compute shader (WebGPU and Vulkan, not
 //!   WebGL2), with each link's first flip time: the kernel both the map and the butterfly use.
-//! - [`map`]: those flip times drawn as the chaos map ([`map::GpuFlipMap`]), and
+//! - [`map`]: those flip times drawn as the chaos map ([`map::GpuMap`]), and
 //!   [`map::picture`]: a map coloured on the CPU, for WebGL2.
 //! - [`butterfly`]: the butterfly's copies and their short traces as capsules, and
 //!   [`butterfly::gpu`]: the copies stepped and drawn on the GPU.

@@ -7,10 +7,10 @@ use twolinks_core::integrate::rk4_step;
 use twolinks_core::{Model, Params, State};
 use twolinks_render::Viewport;
 use twolinks_render::colour::{FlipState, flip_time_srgb8};
-use twolinks_render::map::{FlipMapRenderer, GpuFlipMap, MapColouring, MapPlacement, MapRunSpec};
+use twolinks_render::map::{GpuMap, MapColouring, MapPlacement, MapRenderer, MapRunSpec};
 use twolinks_render::offscreen::Offscreen;
 use twolinks_render::pendulums::{
-    EnsembleError, GpuEnsemble, GpuPendulum, ModelConstants, NO_FLIP, flip_in_step,
+    GpuPendulum, GpuPendulums, ModelConstants, NO_FLIP, PendulumsError, flip_in_step,
 };
 
 /// The step of every run here, s: twice the page's real-time substep.
@@ -98,7 +98,7 @@ fn gpu_steps_match_the_cores_f32_rk4_step_by_step() {
     let Some(offscreen) = offscreen() else { return };
     let model = Model::new(Params::SEED).expect("seed is valid");
     let starts = grid(20);
-    let mut gpu = GpuEnsemble::new(
+    let mut gpu = GpuPendulums::new(
         offscreen.device(),
         offscreen.queue(),
         &ModelConstants::of(&model),
@@ -187,7 +187,7 @@ fn gpu_flip_times_match_the_cpus_where_the_flip_is_robust() {
     let theta_down = constants.theta_down_rad();
     let starts = grid(20);
     let steps = 2000; // 2 s
-    let mut gpu = GpuEnsemble::new(offscreen.device(), offscreen.queue(), &constants, &starts)
+    let mut gpu = GpuPendulums::new(offscreen.device(), offscreen.queue(), &constants, &starts)
         .expect("ensemble");
     gpu.step(steps, DT_SECS).expect("steps");
     let read = gpu.read_back().wait().expect("read back");
@@ -259,10 +259,10 @@ fn a_device_without_compute_is_refused_by_name() {
     }))
     .expect("device");
     let model = Model::new(Params::SEED).expect("seed");
-    let error = GpuEnsemble::new(&device, &queue, &ModelConstants::of(&model), &grid(2))
+    let error = GpuPendulums::new(&device, &queue, &ModelConstants::of(&model), &grid(2))
         .err()
         .expect("refused");
-    assert!(matches!(error, EnsembleError::NoCompute { .. }), "{error}");
+    assert!(matches!(error, PendulumsError::NoCompute { .. }), "{error}");
     assert!(
         error
             .to_string()
@@ -277,7 +277,7 @@ fn the_flip_map_draws_each_pendulums_first_flip_on_log_viridis_and_grey_where_no
     let model = Model::new(Params::SEED).expect("seed is valid");
     let side = 32;
     let starts = grid(side);
-    let mut gpu = GpuEnsemble::new(
+    let mut gpu = GpuPendulums::new(
         offscreen.device(),
         offscreen.queue(),
         &ModelConstants::of(&model),
@@ -287,7 +287,7 @@ fn the_flip_map_draws_each_pendulums_first_flip_on_log_viridis_and_grey_where_no
     gpu.step(1500, DT_SECS).expect("steps");
     let t_max_secs = 1.5;
     let cells = u32::try_from(side).expect("small");
-    let map = FlipMapRenderer::new(
+    let map = MapRenderer::new(
         offscreen.device(),
         Offscreen::FORMAT,
         &gpu,
@@ -295,8 +295,8 @@ fn the_flip_map_draws_each_pendulums_first_flip_on_log_viridis_and_grey_where_no
         t_max_secs,
     )
     .expect("map");
-    let wrong = FlipMapRenderer::new(offscreen.device(), Offscreen::FORMAT, &gpu, [3, 5], 1.0);
-    assert!(matches!(wrong, Err(EnsembleError::GridMismatch { .. })));
+    let wrong = MapRenderer::new(offscreen.device(), Offscreen::FORMAT, &gpu, [3, 5], 1.0);
+    assert!(matches!(wrong, Err(PendulumsError::GridMismatch { .. })));
     // Two pixels per cell, so each cell's pixels are its own.
     let viewport = Viewport {
         width_px: 2 * cells,
@@ -360,7 +360,7 @@ fn throughput() {
     let Some(offscreen) = offscreen() else { return };
     let model = Model::new(Params::SEED).expect("seed");
     let starts = grid(256);
-    let mut gpu = GpuEnsemble::new(
+    let mut gpu = GpuPendulums::new(
         offscreen.device(),
         offscreen.queue(),
         &ModelConstants::of(&model),
@@ -413,7 +413,7 @@ fn gpu_first_flips_match_the_cores_f64_map_where_the_flip_is_robust() {
         .map(|k| [at(k % side), at(k / side), 0.0, 0.0])
         .collect();
     let starts_f32: Vec<State<f32>> = starts.iter().map(|x| x.map(|v| v as f32)).collect();
-    let mut gpu = GpuEnsemble::new(
+    let mut gpu = GpuPendulums::new(
         offscreen.device(),
         offscreen.queue(),
         &ModelConstants::of(&model),
@@ -483,7 +483,7 @@ fn the_gpu_map_skips_starts_that_cannot_flip_counts_flips_and_reads_back_one_pix
         t_max_secs: 2.0,
         gravity: MapGravity::Hold,
     };
-    let mut map = GpuFlipMap::new(
+    let mut map = GpuMap::new(
         offscreen.device(),
         offscreen.queue(),
         Offscreen::FORMAT,
@@ -497,7 +497,7 @@ fn the_gpu_map_skips_starts_that_cannot_flip_counts_flips_and_reads_back_one_pix
         refused.to_string().contains("holds its gravity"),
         "{refused}"
     );
-    let following = GpuFlipMap::new(
+    let following = GpuMap::new(
         offscreen.device(),
         offscreen.queue(),
         Offscreen::FORMAT,
@@ -544,7 +544,7 @@ fn the_gpu_map_skips_starts_that_cannot_flip_counts_flips_and_reads_back_one_pix
         "{calls} calls of a third of 100 steps of the map each, for 750 steps"
     );
     assert_eq!(map.advance(cells, 1.5).expect("nothing to do"), 0);
-    let pendulums = map.ensemble().read_back().wait().expect("read back");
+    let pendulums = map.pendulums().read_back().wait().expect("read back");
     let flipped = pendulums
         .iter()
         .filter(|p| p.first_flip_secs().is_some())
@@ -790,7 +790,7 @@ fn a_turn_of_gravity_mid_run_flips_the_same_pixels_on_the_gpu_as_in_the_core() {
         t_max_secs: 2.0,
         gravity: MapGravity::Follow,
     };
-    let mut gpu = GpuFlipMap::new(
+    let mut gpu = GpuMap::new(
         offscreen.device(),
         offscreen.queue(),
         Offscreen::FORMAT,
@@ -819,7 +819,7 @@ fn a_turn_of_gravity_mid_run_flips_the_same_pixels_on_the_gpu_as_in_the_core() {
         gpu.advance(cells * 1000, end_secs).expect("steps");
     }
     cpu.advance(300);
-    let read = gpu.ensemble().read_back().wait().expect("read back");
+    let read = gpu.pendulums().read_back().wait().expect("read back");
     let (mut after_turn, mut agree, mut at_turn) = (0, 0, 0);
     for (k, p) in read.iter().enumerate() {
         let core = cpu.ensemble().flips()[k].map(|f| f.time_secs);

@@ -10,7 +10,7 @@ use twolinks_core::ensemble::{
 use twolinks_render::Viewport;
 use twolinks_render::butterfly::ButterflyCopies;
 use twolinks_render::map::picture::PictureRenderer;
-use twolinks_render::map::{GpuFlipMap, MapColouring, MapLayout, MapPlacement, MapRunSpec};
+use twolinks_render::map::{GpuMap, MapColouring, MapLayout, MapPlacement, MapRunSpec};
 use twolinks_render::offscreen::Offscreen;
 use twolinks_render::pendulums::GpuPendulum;
 use twolinks_render::scene::Capsule;
@@ -164,7 +164,7 @@ impl Renderer {
             t_max_secs,
             gravity,
         };
-        let map = GpuFlipMap::new(
+        let map = GpuMap::new(
             self.surface.device(),
             self.surface.queue(),
             self.surface.format(),
@@ -217,7 +217,7 @@ impl Renderer {
     #[wasm_bindgen(js_name = gpuMapFlipTimes, unchecked_return_type = "Promise<Float32Array>")]
     pub fn gpu_map_flip_times(&self) -> Result<js_sys::Promise, JsError> {
         use twolinks_render::pendulums::NEVER_FLIPS;
-        let pending = self.gpu_map_ref()?.ensemble().read_back();
+        let pending = self.gpu_map_ref()?.pendulums().read_back();
         Ok(wasm_bindgen_futures::future_to_promise(async move {
             let pendulums = pending
                 .pendulums()
@@ -399,11 +399,11 @@ impl Renderer {
         )
     }
 
-    fn gpu_map_ref(&self) -> Result<&GpuFlipMap, JsError> {
+    fn gpu_map_ref(&self) -> Result<&GpuMap, JsError> {
         self.gpu_map.as_ref().ok_or_else(no_gpu_map)
     }
 
-    fn gpu_map_mut(&mut self) -> Result<&mut GpuFlipMap, JsError> {
+    fn gpu_map_mut(&mut self) -> Result<&mut GpuMap, JsError> {
         self.gpu_map.as_mut().ok_or_else(no_gpu_map)
     }
 }

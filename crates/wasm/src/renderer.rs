@@ -5,7 +5,7 @@ use twolinks_render::Viewport;
 use twolinks_render::butterfly::ButterflyCopies;
 use twolinks_render::butterfly::gpu::GpuButterfly;
 use twolinks_render::icon::{IconComposer, icon_view, icon_viewport};
-use twolinks_render::map::GpuFlipMap;
+use twolinks_render::map::GpuMap;
 use twolinks_render::map::picture::PictureRenderer;
 use twolinks_render::offscreen::Offscreen;
 use twolinks_render::{Scene, SurfaceRenderer, View, backend_name};
@@ -25,7 +25,7 @@ pub struct Renderer {
     /// The CPU map's picture renderer, from its first picture.
     pub(crate) picture: Option<PictureRenderer>,
     /// The chaos map on the GPU, while one runs.
-    pub(crate) gpu_map: Option<GpuFlipMap>,
+    pub(crate) gpu_map: Option<GpuMap>,
     /// The butterfly's copies on the GPU, while they run (gpu_butterfly.rs).
     pub(crate) gpu_butterfly: Option<GpuButterfly>,
 }

@@ -12,7 +12,7 @@ use twolinks_core::integrate::rk4_step;
 use twolinks_core::lanes::{F64x2, F64x4};
 use twolinks_core::{Model, Real, State};
 use twolinks_render::offscreen::Offscreen;
-use twolinks_render::pendulums::{GpuEnsemble, ModelConstants};
+use twolinks_render::pendulums::{GpuPendulums, ModelConstants};
 
 /// The map's step, s.
 const DT_SECS: f64 = 1e-3;
@@ -161,7 +161,7 @@ fn gpu_figure(
     }
     #[allow(clippy::cast_possible_truncation)] // the kernel is f32
     let starts_f32: Vec<State<f32>> = starts.iter().map(|x| x.map(|v| v as f32)).collect();
-    let mut gpu = GpuEnsemble::new(
+    let mut gpu = GpuPendulums::new(
         offscreen.device(),
         offscreen.queue(),
         &ModelConstants::of(model),

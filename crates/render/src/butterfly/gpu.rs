@@ -1,5 +1,5 @@
 //! The butterfly on the GPU, for more copies than the CPU steps: the twin and K copies in one
-//! [`GpuEnsemble`] (f32 RK4, the map's kernel), drawn straight from the GPU's states. A compute
+//! [`GpuPendulums`] (f32 RK4, the map's kernel), drawn straight from the GPU's states. A compute
 //! pass writes each copy's capsules (its outer end's last step as a short trace, then its two
 //! links) into the instance buffer the scene's capsule pipeline draws under the main pendulum,
 //! and folds each copy's angle distance from the twin into the spread: nothing comes back per
@@ -8,7 +8,7 @@
 use super::{COPY_ALPHA, COPY_LINK_WIDTH_FRACTION};
 use crate::device::WORKGROUP_SIZE;
 use crate::pendulums::{
-    EnsembleError, GpuEnsemble, ModelConstants, PendingCount, pendulum_wgsl, submit_dispatch,
+    GpuPendulums, ModelConstants, PendingCount, PendulumsError, pendulum_wgsl, submit_dispatch,
 };
 #[cfg(not(target_arch = "wasm32"))]
 use crate::readback::{Readback, read_pods};
@@ -29,9 +29,9 @@ pub enum GpuButterflyError {
     /// The copies or ε are out of range.
     #[error(transparent)]
     Spec(#[from] ButterflyError),
-    /// The GPU refused the ensemble, its step or its gravity.
+    /// The GPU refused the pendulums, their step or their gravity.
     #[error(transparent)]
-    Gpu(#[from] EnsembleError),
+    Gpu(#[from] PendulumsError),
 }
 
 /// The uniform block of `copies.wgsl` (`Draw`), 64 bytes.
@@ -73,7 +73,7 @@ const TAU_F32: f32 = {TAU_F32_WGSL};
 pub struct GpuButterfly {
     device: wgpu::Device,
     queue: wgpu::Queue,
-    ensemble: GpuEnsemble,
+    pendulums: GpuPendulums,
     spec: ButterflySpec,
     /// Params' l_a, l_b, x_a, x_b, x_p, m.
     geometry: [f32; 5],
@@ -104,7 +104,7 @@ impl GpuButterfly {
             .iter()
             .map(|x| x.map(|v| v as f32))
             .collect();
-        let ensemble = GpuEnsemble::new(device, queue, &ModelConstants::of(model), &starts)?;
+        let pendulums = GpuPendulums::new(device, queue, &ModelConstants::of(model), &starts)?;
         let p = model.params();
         let geometry = [p.l_a, p.l_b, p.x_a, p.x_b, p.x_p].map(|v| v as f32);
         let copies = u32::try_from(spec.copies).unwrap_or(u32::MAX);
@@ -157,7 +157,7 @@ impl GpuButterfly {
             layout: &pipeline.get_bind_group_layout(0),
             entries: &[
                 (0, &uniform),
-                (1, ensemble.pendulum_buffer()),
+                (1, pendulums.pendulum_buffer()),
                 (2, &capsules),
                 (3, &previous_ends),
                 (4, &spread_bits),
@@ -174,7 +174,7 @@ impl GpuButterfly {
         Ok(Self {
             device: device.clone(),
             queue: queue.clone(),
-            ensemble,
+            pendulums,
             spec,
             geometry,
             pipeline,
@@ -194,7 +194,7 @@ impl GpuButterfly {
 
     /// The copies' time since they started, s.
     pub fn time_secs(&self) -> f64 {
-        self.ensemble.time_secs()
+        self.pendulums.time_secs()
     }
 
     /// Steps the twin and the copies toward `t_secs` (their time since they started) under
@@ -207,21 +207,21 @@ impl GpuButterfly {
         t_secs: f64,
         gravity_mps2: [f64; 2],
         max_steps: u32,
-    ) -> Result<u32, EnsembleError> {
+    ) -> Result<u32, PendulumsError> {
         if !t_secs.is_finite() {
-            return Err(EnsembleError::NotFinite {
+            return Err(PendulumsError::NotFinite {
                 field: "the butterfly's target time",
                 value: t_secs,
             });
         }
-        self.ensemble.set_gravity(gravity_mps2)?;
+        self.pendulums.set_gravity(gravity_mps2)?;
         // The nearest whole step, as Butterfly::advance_to.
         let due = ((t_secs - self.time_secs()) / BUTTERFLY_DT_SECS).round();
         if due < 1.0 {
             return Ok(0);
         }
         let steps = due.min(f64::from(max_steps)) as u32;
-        self.ensemble.step(steps, BUTTERFLY_DT_SECS)?;
+        self.pendulums.step(steps, BUTTERFLY_DT_SECS)?;
         Ok(steps)
     }
 
@@ -274,7 +274,7 @@ impl GpuButterfly {
 
     /// The capsules [`Self::prepare`] wrote, copied back (native only: blocks).
     #[cfg(not(target_arch = "wasm32"))]
-    pub fn read_capsules(&self) -> Result<Vec<Capsule>, EnsembleError> {
+    pub fn read_capsules(&self) -> Result<Vec<Capsule>, PendulumsError> {
         let capsules = (&self.capsules, 0, self.capsules.size());
         let buffer = Readback::copy_of(
             &self.device,
@@ -283,8 +283,8 @@ impl GpuButterfly {
             "butterfly capsules readback",
         )
         .wait()
-        .map_err(EnsembleError::Readback)?;
-        read_pods(&buffer).map_err(EnsembleError::Readback)
+        .map_err(PendulumsError::Readback)?;
+        read_pods(&buffer).map_err(PendulumsError::Readback)
     }
 
     /// Starts copying back the spread [`Self::prepare`] last measured.
@@ -303,13 +303,13 @@ pub struct PendingSpread(PendingCount);
 
 impl PendingSpread {
     /// The spread once the copy is done (the browser).
-    pub async fn spread_rad(self) -> Result<f32, EnsembleError> {
+    pub async fn spread_rad(self) -> Result<f32, PendulumsError> {
         Ok(f32::from_bits(self.0.count().await?))
     }
 
     /// Blocks until the copy is done (native only).
     #[cfg(not(target_arch = "wasm32"))]
-    pub fn wait(self) -> Result<f32, EnsembleError> {
+    pub fn wait(self) -> Result<f32, PendulumsError> {
         Ok(f32::from_bits(self.0.wait()?))
     }
 }

@@ -1,4 +1,4 @@
-// The chaos map: one cell per pendulum of the ensemble's grid (row 0 at the bottom) in a placed
+// The chaos map: one cell per pendulum of the grid (row 0 at the bottom) in a placed
 // square, coloured by the first flip of either link through viridis on a log scale (grey where
 // neither has flipped yet, black where the energy bound says neither ever will), or by the
 // links' present angles. viridis with flip_time_fraction, NOT_YET_SRGB and NEVER_SRGB, the
@@ -6,7 +6,7 @@
 // map/mod.rs.
 
 struct Map {
-    // Cells across and down; the ensemble holds columns × rows pendulums, row by row.
+    // Cells across and down; the buffer holds columns × rows pendulums, row by row.
     grid: vec2<u32>,
     origin_px: vec2<f32>,
     side_px: f32,

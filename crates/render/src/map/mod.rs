@@ -1,20 +1,20 @@
-//! The chaos map drawn straight from the ensemble's storage buffer: one cell per pendulum of a
+//! The chaos map drawn straight from the GPU pendulums' storage buffer: one cell per pendulum of a
 //! `columns × rows` grid, row 0 at the bottom (θb₀ up, like `twolinks map`'s PNG), placed in a
 //! square of the target ([`MapPlacement`]). [`MapColouring::FlipTime`] colours the first flip
 //! of either link through viridis on the log scale of `twolinks_colour::flip_time_fraction`
-//! topped at [`FlipMapRenderer::t_max_secs`], grey where neither link has flipped yet and
+//! topped at [`MapRenderer::t_max_secs`], grey where neither link has flipped yet and
 //! black where the energy bound says none ever will;
 //! [`MapColouring::Angles`] colours the links' present angles from down
 //! (`twolinks_colour::angle_colour`). Nothing is copied back to the CPU.
 //!
-//! [`GpuFlipMap`] is the whole map: the grid of starts, its ensemble and this drawing;
+//! [`GpuMap`] is the whole map: the grid of starts, its GPU pendulums and this drawing;
 //! [`picture`] draws a map coloured on the CPU instead, for WebGL2.
 
 pub mod picture;
 
 use crate::device::clearing_pass;
 use crate::pendulums::{
-    EnsembleError, GpuEnsemble, GpuPendulum, ModelConstants, PendingCount, PendingPendulums,
+    GpuPendulum, GpuPendulums, ModelConstants, PendingCount, PendingPendulums, PendulumsError,
     check_step, pendulum_wgsl,
 };
 use crate::view::Viewport;
@@ -174,8 +174,8 @@ struct MapUniform {
     _pad: [f32; 3],
 }
 
-/// Draws an ensemble's flip times into textures of one format.
-pub struct FlipMapRenderer {
+/// Draws the GPU pendulums' flip times into textures of one format.
+pub struct MapRenderer {
     pipeline: wgpu::RenderPipeline,
     uniform: wgpu::Buffer,
     bind_group: wgpu::BindGroup,
@@ -185,27 +185,27 @@ pub struct FlipMapRenderer {
     pub t_max_secs: f32,
 }
 
-impl FlipMapRenderer {
-    /// A map of `ensemble` read as `grid = [columns, rows]`, for targets of `format`.
+impl MapRenderer {
+    /// A map of `pendulums` read as `grid = [columns, rows]`, for targets of `format`.
     pub fn new(
         device: &wgpu::Device,
         format: wgpu::TextureFormat,
-        ensemble: &GpuEnsemble,
+        pendulums: &GpuPendulums,
         grid: [u32; 2],
         t_max_secs: f32,
-    ) -> Result<Self, EnsembleError> {
+    ) -> Result<Self, PendulumsError> {
         let cells = u64::from(grid[0]) * u64::from(grid[1]);
-        if grid.contains(&0) || cells != ensemble.len() as u64 {
-            return Err(EnsembleError::GridMismatch {
+        if grid.contains(&0) || cells != pendulums.len() as u64 {
+            return Err(PendulumsError::GridMismatch {
                 columns: grid[0],
                 rows: grid[1],
-                len: ensemble.len(),
+                len: pendulums.len(),
             });
         }
         let (pipeline, layout) = map_pipeline(
             device,
             "flip map",
-            flip_map_shader_source(),
+            map_shader_source(),
             wgpu::BindingType::Buffer {
                 ty: wgpu::BufferBindingType::Storage { read_only: true },
                 has_dynamic_offset: false,
@@ -229,7 +229,7 @@ impl FlipMapRenderer {
                 },
                 wgpu::BindGroupEntry {
                     binding: 1,
-                    resource: ensemble.pendulum_buffer().as_entire_binding(),
+                    resource: pendulums.pendulum_buffer().as_entire_binding(),
                 },
             ],
         });
@@ -279,7 +279,7 @@ impl FlipMapRenderer {
 }
 
 /// The map's shader: viridis written from the Rust one, the pendulum struct, `map.wgsl`.
-pub fn flip_map_shader_source() -> String {
+pub fn map_shader_source() -> String {
     [
         crate::colour::viridis_wgsl(),
         &pendulum_wgsl(),
@@ -356,12 +356,12 @@ pub(crate) fn map_pipeline(
 pub const MAP_COMMON_WGSL: &str = shader!("map/common.wgsl");
 
 /// The chaos map on the GPU: an `N × N` grid of starts at rest ([`MapGrid`]), integrated by
-/// the compute kernel, drawn by [`FlipMapRenderer`]. Under [`MapGravity::Follow`] a change of
+/// the compute kernel, drawn by [`MapRenderer`]. Under [`MapGravity::Follow`] a change of
 /// gravity acts on every pixel's pendulum from its next step; under [`MapGravity::Hold`] the
 /// starts the energy bound proves can never flip are not integrated at all, and gravity stays.
-pub struct GpuFlipMap {
-    ensemble: GpuEnsemble,
-    renderer: FlipMapRenderer,
+pub struct GpuMap {
+    pendulums: GpuPendulums,
+    renderer: MapRenderer,
     grid: MapGrid,
     never_flipping: usize,
     dt_secs: f64,
@@ -385,7 +385,7 @@ fn bands(side: u32, pendulums: u32) -> Vec<(std::ops::Range<u32>, f64)> {
 /// can be kept however large the map.
 pub const BAND_PENDULUMS: u32 = 65_536;
 
-impl GpuFlipMap {
+impl GpuMap {
     /// The map of `grid` under `model` (its gravity), run as `spec` says, for targets of
     /// `format`.
     pub fn new(
@@ -395,7 +395,7 @@ impl GpuFlipMap {
         model: &Model,
         grid: MapGrid,
         spec: MapRunSpec,
-    ) -> Result<Self, EnsembleError> {
+    ) -> Result<Self, PendulumsError> {
         let MapRunSpec {
             dt_secs,
             t_max_secs,
@@ -419,11 +419,11 @@ impl GpuFlipMap {
                 }
             })
             .collect();
-        let ensemble = GpuEnsemble::from_pendulums(device, queue, &constants, &start)?;
+        let pendulums = GpuPendulums::from_pendulums(device, queue, &constants, &start)?;
         let side = u32::try_from(grid.size()).unwrap_or(u32::MAX);
-        let renderer = FlipMapRenderer::new(device, format, &ensemble, [side, side], t_max_secs)?;
+        let renderer = MapRenderer::new(device, format, &pendulums, [side, side], t_max_secs)?;
         Ok(Self {
-            ensemble,
+            pendulums,
             renderer,
             grid,
             never_flipping,
@@ -479,21 +479,21 @@ impl GpuFlipMap {
     /// Gravity from each pixel's next step on, m/s²: down turns with it the short way, so
     /// every pixel's angle from down follows the present down. Refused when the map holds
     /// its gravity (a change equal to the gravity in force is not a change).
-    pub fn set_gravity(&mut self, gravity_mps2: [f64; 2]) -> Result<(), EnsembleError> {
-        if gravity_mps2 == self.ensemble.constants().gravity_mps2 {
+    pub fn set_gravity(&mut self, gravity_mps2: [f64; 2]) -> Result<(), PendulumsError> {
+        if gravity_mps2 == self.pendulums.constants().gravity_mps2 {
             return Ok(());
         }
         if self.gravity == MapGravity::Hold {
-            return Err(EnsembleError::GravityHeld);
+            return Err(PendulumsError::GravityHeld);
         }
-        self.ensemble.set_gravity(gravity_mps2)
+        self.pendulums.set_gravity(gravity_mps2)
     }
 
     /// Brings the map towards `target_secs` within `budget` pendulum-steps (the frame's share
     /// of the GPU): the band furthest behind first, each by as many steps as it needs or the
     /// budget affords. At least one step of one band is taken while any is behind, so a tiny
     /// budget still moves. Returns the pendulum-steps submitted.
-    pub fn advance(&mut self, budget: u64, target_secs: f64) -> Result<u64, EnsembleError> {
+    pub fn advance(&mut self, budget: u64, target_secs: f64) -> Result<u64, PendulumsError> {
         let mut left = budget;
         let mut done = 0_u64;
         loop {
@@ -523,7 +523,7 @@ impl GpuFlipMap {
                 return Ok(done);
             }
             let steps = u32::try_from(steps).unwrap_or(u32::MAX);
-            self.ensemble
+            self.pendulums
                 .step_range(range.clone(), steps, self.dt_secs, t)?;
             self.bands[band].1 = t + f64::from(steps) * self.dt_secs;
             let cost = u64::from(steps) * len;
@@ -533,22 +533,22 @@ impl GpuFlipMap {
     }
 
     /// Starts reading back pixel `(i, j)`'s pendulum (column i, row j).
-    pub fn start_pixel_read(&self, i: usize, j: usize) -> Result<PendingPendulums, EnsembleError> {
+    pub fn start_pixel_read(&self, i: usize, j: usize) -> Result<PendingPendulums, PendulumsError> {
         let size = self.grid.size();
         if i >= size || j >= size {
-            return Err(EnsembleError::OutOfRange {
+            return Err(PendulumsError::OutOfRange {
                 start: j * size + i,
                 end: j * size + i + 1,
                 len: size * size,
             });
         }
         let index = j * size + i;
-        self.ensemble.start_read(index..index + 1)
+        self.pendulums.start_read(index..index + 1)
     }
 
     /// Starts reading back how many pixels have flipped.
     pub fn start_flipped_count_read(&self) -> PendingCount {
-        self.ensemble.start_flipped_count_read()
+        self.pendulums.start_flipped_count_read()
     }
 
     /// A second drawing of this map for targets of `format` (an export's offscreen texture),
@@ -557,12 +557,12 @@ impl GpuFlipMap {
         &self,
         device: &wgpu::Device,
         format: wgpu::TextureFormat,
-    ) -> Result<FlipMapRenderer, EnsembleError> {
+    ) -> Result<MapRenderer, PendulumsError> {
         let side = u32::try_from(self.grid.size()).unwrap_or(u32::MAX);
-        FlipMapRenderer::new(
+        MapRenderer::new(
             device,
             format,
-            &self.ensemble,
+            &self.pendulums,
             [side, side],
             self.renderer.t_max_secs,
         )
@@ -570,13 +570,13 @@ impl GpuFlipMap {
 
     /// θ_down as the drawing's angle colouring uses it, rad.
     pub fn down_rad(&self) -> f64 {
-        self.ensemble.down_rad()
+        self.pendulums.down_rad()
     }
 
     /// Uploads this frame's drawing parameters.
     pub fn prepare(&self, queue: &wgpu::Queue, placement: MapPlacement, colouring: MapColouring) {
         self.renderer
-            .prepare(queue, placement, colouring, self.ensemble.down_rad());
+            .prepare(queue, placement, colouring, self.pendulums.down_rad());
     }
 
     /// Records the map's draw into `target`.
@@ -584,9 +584,9 @@ impl GpuFlipMap {
         self.renderer.encode(encoder, target);
     }
 
-    /// The ensemble (tests read it back whole).
-    pub fn ensemble(&self) -> &GpuEnsemble {
-        &self.ensemble
+    /// The pendulums (tests read them back whole).
+    pub fn pendulums(&self) -> &GpuPendulums {
+        &self.pendulums
     }
 }
 

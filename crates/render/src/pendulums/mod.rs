@@ -24,8 +24,8 @@
 //! `t + s*·h`, where `s*` is the upper end of the bracket after [`FLIP_BISECTIONS`] halvings of
 //! `[0, 1]` on `side·H(s) ≥ π` (`side` the sign of φ₁). [`flip_in_step`] is the same in Rust,
 //! in f32 with the same operations. Step times are `t = t_start + f32(i)·h` within one
-//! dispatch, `t_start` the ensemble's time rounded to f32. Gravity changed by
-//! [`GpuEnsemble::set_gravity`] turns `θ_down` the short way (by the change of direction
+//! dispatch, `t_start` the pendulums' time rounded to f32. Gravity changed by
+//! [`GpuPendulums::set_gravity`] turns `θ_down` the short way (by the change of direction
 //! wrapped into (−π, π], as the core's `Ensemble::set_gravity` does), so `φ` follows the
 //! present down continuously; the offsets keep their start's turns. A turn that takes `|φ|`
 //! to π is found by the next step, as a flip at that step's start.
@@ -46,16 +46,16 @@ pub const NO_FLIP: f32 = -1.0;
 /// The flip times of a pendulum the energy bound proves can never flip
 /// (`twolinks_core::ensemble::can_flip`): the kernel skips it, the map draws it black.
 pub const NEVER_FLIPS: f32 = -2.0;
-/// Steps one dispatch takes at most, unless [`GpuEnsemble::steps_per_dispatch`] says otherwise:
+/// Steps one dispatch takes at most, unless [`GpuPendulums::steps_per_dispatch`] says otherwise:
 /// a browser's GPU watchdog ends long dispatches.
 pub const DEFAULT_STEPS_PER_DISPATCH: u32 = 256;
 
-/// An ensemble that cannot be built or stepped.
+/// GPU pendulums that cannot be built or stepped.
 #[derive(Debug, Error)]
-pub enum EnsembleError {
+pub enum PendulumsError {
     /// The device lacks compute shaders or storage buffers (WebGL2's limits).
     #[error(
-        "the GPU device cannot run the ensemble: it needs compute shaders and storage buffers \
+        "the GPU device cannot run the pendulums' kernel: it needs compute shaders and storage buffers \
          (max_storage_buffers_per_shader_stage = {storage_buffers}, \
          max_compute_invocations_per_workgroup = {invocations}, {WORKGROUP_SIZE} needed)"
     )]
@@ -66,7 +66,7 @@ pub enum EnsembleError {
         invocations: u32,
     },
     /// No pendulums were given.
-    #[error("the ensemble needs at least one pendulum")]
+    #[error("the GPU's pendulums need at least one pendulum")]
     Empty,
     /// More pendulums than one storage binding or the dispatch grid holds.
     #[error(
@@ -94,31 +94,31 @@ pub enum EnsembleError {
     /// The step was not positive.
     #[error("dt must be > 0 s (got {0} s)")]
     StepNotPositive(f64),
-    /// A read-back range outside the ensemble.
-    #[error("pendulums {start}..{end} asked for, the ensemble has {len}")]
+    /// A read-back range outside the pendulums.
+    #[error("pendulums {start}..{end} asked for, the GPU holds {len}")]
     OutOfRange {
         /// First index asked for.
         start: usize,
         /// One past the last.
         end: usize,
-        /// Pendulums in the ensemble.
+        /// Pendulums on the GPU.
         len: usize,
     },
-    /// A flip map's grid that does not hold the ensemble's pendulums.
-    #[error("a {columns} × {rows} flip map does not fit an ensemble of {len} pendulums")]
+    /// A map's grid that does not hold the GPU's pendulums.
+    #[error("a {columns} × {rows} map does not fit {len} pendulums")]
     GridMismatch {
         /// Cells across.
         columns: u32,
         /// Cells down.
         rows: u32,
-        /// Pendulums in the ensemble.
+        /// Pendulums on the GPU.
         len: usize,
     },
     /// Gravity was changed on a map that holds its gravity.
     #[error("this map holds its gravity (its energy bound needs it constant): start a new map")]
     GravityHeld,
     /// Copying the pendulums back from the GPU failed.
-    #[error("reading the ensemble back from the GPU failed: {0}")]
+    #[error("reading the pendulums back from the GPU failed: {0}")]
     Readback(String),
 }
 
@@ -314,7 +314,7 @@ pub fn pendulum_wgsl() -> String {
 }
 
 /// The kernel's source: its constants written from Rust's, then `step.wgsl`.
-pub fn ensemble_shader_source() -> String {
+pub fn step_shader_source() -> String {
     format!(
         "const WORKGROUP_SIZE: u32 = {WORKGROUP_SIZE}u;
 const FLIP_BISECTIONS: u32 = {FLIP_BISECTIONS}u;
@@ -346,13 +346,13 @@ pub(crate) fn submit_dispatch(
     queue.submit([encoder.finish()]);
 }
 
-/// Whether `device` can run the ensemble, as [`EnsembleError::NoCompute`] if not.
-fn check_compute(device: &wgpu::Device) -> Result<wgpu::Limits, EnsembleError> {
+/// Whether `device` can run the kernel, as [`PendulumsError::NoCompute`] if not.
+fn check_compute(device: &wgpu::Device) -> Result<wgpu::Limits, PendulumsError> {
     let limits = device.limits();
     if supports_compute(&limits) {
         Ok(limits)
     } else {
-        Err(EnsembleError::NoCompute {
+        Err(PendulumsError::NoCompute {
             storage_buffers: limits.max_storage_buffers_per_shader_stage,
             invocations: limits.max_compute_invocations_per_workgroup,
         })
@@ -360,7 +360,7 @@ fn check_compute(device: &wgpu::Device) -> Result<wgpu::Limits, EnsembleError> {
 }
 
 /// Pendulums of one model on the GPU, stepped together.
-pub struct GpuEnsemble {
+pub struct GpuPendulums {
     device: wgpu::Device,
     queue: wgpu::Queue,
     pipeline: wgpu::ComputePipeline,
@@ -380,7 +380,7 @@ pub struct GpuEnsemble {
     pub steps_per_dispatch: u32,
 }
 
-impl GpuEnsemble {
+impl GpuPendulums {
     /// Uploads `states` (θa, θb, ωa, ωb) as pendulums at t = 0 that have not flipped, under
     /// `constants`, on a device that has compute ([`crate::device::supports_compute`]).
     pub fn new(
@@ -388,7 +388,7 @@ impl GpuEnsemble {
         queue: &wgpu::Queue,
         constants: &ModelConstants,
         states: &[State<f32>],
-    ) -> Result<Self, EnsembleError> {
+    ) -> Result<Self, PendulumsError> {
         let theta_down = constants.theta_down_rad();
         let start: Vec<GpuPendulum> = states
             .iter()
@@ -404,15 +404,15 @@ impl GpuEnsemble {
         queue: &wgpu::Queue,
         constants: &ModelConstants,
         start: &[GpuPendulum],
-    ) -> Result<Self, EnsembleError> {
+    ) -> Result<Self, PendulumsError> {
         let limits = check_compute(device)?;
         check_gravity(constants.gravity_mps2)?;
         let states: Vec<State<f32>> = start.iter().map(|p| p.state).collect();
         if states.is_empty() {
-            return Err(EnsembleError::Empty);
+            return Err(PendulumsError::Empty);
         }
         if let Some(value) = states.iter().flatten().find(|v| !v.is_finite()) {
-            return Err(EnsembleError::NotFinite {
+            return Err(PendulumsError::NotFinite {
                 field: "a starting state",
                 value: f64::from(*value),
             });
@@ -424,14 +424,14 @@ impl GpuEnsemble {
             .ok()
             .filter(|_| bytes <= limits.max_storage_buffer_binding_size)
             .filter(|&n| u64::from(n) <= max_count)
-            .ok_or(EnsembleError::TooLarge {
+            .ok_or(PendulumsError::TooLarge {
                 count: states.len(),
                 bytes,
                 limit_bytes: limits.max_storage_buffer_binding_size,
                 max_count,
             })?;
         let pendulums = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("ensemble pendulums"),
+            label: Some("pendulums"),
             size: bytes,
             usage: wgpu::BufferUsages::STORAGE
                 | wgpu::BufferUsages::COPY_SRC
@@ -447,7 +447,7 @@ impl GpuEnsemble {
         )
         .unwrap_or(u32::MAX);
         let flipped_count = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("ensemble flipped count"),
+            label: Some("pendulums flipped count"),
             size: 4,
             usage: wgpu::BufferUsages::STORAGE
                 | wgpu::BufferUsages::COPY_SRC
@@ -456,17 +456,17 @@ impl GpuEnsemble {
         });
         queue.write_buffer(&flipped_count, 0, bytemuck::bytes_of(&flipped));
         let uniform = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("ensemble kernel uniform"),
+            label: Some("pendulums kernel uniform"),
             size: std::mem::size_of::<KernelUniform>() as u64,
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
         let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("pendulums/step.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(ensemble_shader_source().into()),
+            source: wgpu::ShaderSource::Wgsl(step_shader_source().into()),
         });
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("ensemble"),
+            label: Some("pendulums"),
             entries: &[
                 wgpu::BindGroupLayoutEntry {
                     binding: 0,
@@ -483,20 +483,20 @@ impl GpuEnsemble {
             ],
         });
         let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("ensemble"),
+            label: Some("pendulums"),
             bind_group_layouts: &[Some(&layout)],
             immediate_size: 0,
         });
         let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-            label: Some("ensemble step"),
+            label: Some("pendulums step"),
             layout: Some(&pipeline_layout),
             module: &shader,
-            entry_point: Some("step_ensemble"),
+            entry_point: Some("step_pendulums"),
             compilation_options: wgpu::PipelineCompilationOptions::default(),
             cache: None,
         });
         let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("ensemble"),
+            label: Some("pendulums"),
             layout: &layout,
             entries: &[
                 wgpu::BindGroupEntry {
@@ -530,12 +530,12 @@ impl GpuEnsemble {
         })
     }
 
-    /// Pendulums in the ensemble.
+    /// Pendulums on the GPU.
     pub fn len(&self) -> usize {
         self.len as usize
     }
 
-    /// Always false: an ensemble has at least one pendulum.
+    /// Always false: there is at least one pendulum.
     pub fn is_empty(&self) -> bool {
         self.len == 0
     }
@@ -562,7 +562,7 @@ impl GpuEnsemble {
 
     /// Replaces gravity, m/s², from the next step on; θ_down turns with it the short way
     /// (zero gravity keeps it).
-    pub fn set_gravity(&mut self, gravity_mps2: [f64; 2]) -> Result<(), EnsembleError> {
+    pub fn set_gravity(&mut self, gravity_mps2: [f64; 2]) -> Result<(), PendulumsError> {
         use std::f64::consts::{PI, TAU};
         check_gravity(gravity_mps2)?;
         self.constants.gravity_mps2 = gravity_mps2;
@@ -575,7 +575,7 @@ impl GpuEnsemble {
 
     /// Submits `steps` RK4 steps of `dt_secs` for every pendulum, in dispatches of at most
     /// [`Self::steps_per_dispatch`] steps; returns without waiting for the GPU.
-    pub fn step(&mut self, steps: u32, dt_secs: f64) -> Result<(), EnsembleError> {
+    pub fn step(&mut self, steps: u32, dt_secs: f64) -> Result<(), PendulumsError> {
         self.step_range(0..self.len, steps, dt_secs, self.time_secs)?;
         self.time_secs += f64::from(steps) * dt_secs;
         Ok(())
@@ -591,10 +591,10 @@ impl GpuEnsemble {
         steps: u32,
         dt_secs: f64,
         t_start_secs: f64,
-    ) -> Result<(), EnsembleError> {
+    ) -> Result<(), PendulumsError> {
         check_step(dt_secs)?;
         if range.start >= range.end || range.end > self.len {
-            return Err(EnsembleError::OutOfRange {
+            return Err(PendulumsError::OutOfRange {
                 start: range.start as usize,
                 end: range.end as usize,
                 len: self.len(),
@@ -634,7 +634,7 @@ impl GpuEnsemble {
             submit_dispatch(
                 &self.device,
                 &self.queue,
-                "ensemble step",
+                "pendulums step",
                 (&self.pipeline, &self.bind_group),
                 groups,
             );
@@ -656,13 +656,13 @@ impl GpuEnsemble {
     /// Starts copying every pendulum back.
     pub fn read_back(&self) -> PendingPendulums {
         self.start_read(0..self.len())
-            .expect("the whole ensemble is in range")
+            .expect("every pendulum is in range")
     }
 
     /// Starts copying pendulums `range` back (one picked pendulum: `i..i + 1`).
-    pub fn start_read(&self, range: Range<usize>) -> Result<PendingPendulums, EnsembleError> {
+    pub fn start_read(&self, range: Range<usize>) -> Result<PendingPendulums, PendulumsError> {
         if range.start >= range.end || range.end > self.len() {
-            return Err(EnsembleError::OutOfRange {
+            return Err(PendulumsError::OutOfRange {
                 start: range.start,
                 end: range.end,
                 len: self.len(),
@@ -675,30 +675,30 @@ impl GpuEnsemble {
                 &self.device,
                 &self.queue,
                 (&self.pendulums, offset, size),
-                "ensemble readback",
+                "pendulums readback",
             ),
         })
     }
 }
 
 /// A time step the kernel can take: finite and > 0.
-pub(crate) fn check_step(dt_secs: f64) -> Result<(), EnsembleError> {
+pub(crate) fn check_step(dt_secs: f64) -> Result<(), PendulumsError> {
     if !dt_secs.is_finite() {
-        return Err(EnsembleError::NotFinite {
+        return Err(PendulumsError::NotFinite {
             field: "dt",
             value: dt_secs,
         });
     }
     if dt_secs <= 0.0 {
-        return Err(EnsembleError::StepNotPositive(dt_secs));
+        return Err(PendulumsError::StepNotPositive(dt_secs));
     }
     Ok(())
 }
 
-fn check_gravity(gravity_mps2: [f64; 2]) -> Result<(), EnsembleError> {
+fn check_gravity(gravity_mps2: [f64; 2]) -> Result<(), PendulumsError> {
     for (field, value) in [("g_x", gravity_mps2[0]), ("g_y", gravity_mps2[1])] {
         if !value.is_finite() {
-            return Err(EnsembleError::NotFinite { field, value });
+            return Err(PendulumsError::NotFinite { field, value });
         }
     }
     Ok(())
@@ -737,29 +737,29 @@ impl PendingCount {
     }
 
     /// The count once the copy is done (the browser).
-    pub async fn count(self) -> Result<u32, EnsembleError> {
+    pub async fn count(self) -> Result<u32, PendulumsError> {
         let buffer = self
             .readback
             .mapped()
             .await
-            .map_err(EnsembleError::Readback)?;
+            .map_err(PendulumsError::Readback)?;
         copy_count(&buffer)
     }
 
     /// Blocks until the copy is done (native only).
     #[cfg(not(target_arch = "wasm32"))]
-    pub fn wait(self) -> Result<u32, EnsembleError> {
-        let buffer = self.readback.wait().map_err(EnsembleError::Readback)?;
+    pub fn wait(self) -> Result<u32, PendulumsError> {
+        let buffer = self.readback.wait().map_err(PendulumsError::Readback)?;
         copy_count(&buffer)
     }
 }
 
-fn copy_count(readback: &wgpu::Buffer) -> Result<u32, EnsembleError> {
+fn copy_count(readback: &wgpu::Buffer) -> Result<u32, PendulumsError> {
     read_pods::<u32>(readback)
-        .map_err(EnsembleError::Readback)?
+        .map_err(PendulumsError::Readback)?
         .first()
         .copied()
-        .ok_or_else(|| EnsembleError::Readback("the count's copy came back empty".into()))
+        .ok_or_else(|| PendulumsError::Readback("the count's copy came back empty".into()))
 }
 
 /// Pendulums being copied back from the GPU.
@@ -770,24 +770,24 @@ pub struct PendingPendulums {
 impl PendingPendulums {
     /// The pendulums once the copy is done (the browser: the map resolves on its own).
     /// Natively nothing drives the map while this waits: use [`Self::wait`].
-    pub async fn pendulums(self) -> Result<Vec<GpuPendulum>, EnsembleError> {
+    pub async fn pendulums(self) -> Result<Vec<GpuPendulum>, PendulumsError> {
         let buffer = self
             .readback
             .mapped()
             .await
-            .map_err(EnsembleError::Readback)?;
+            .map_err(PendulumsError::Readback)?;
         Self::copy_out(&buffer)
     }
 
     /// Blocks until the copy is done (native only: the browser cannot block).
     #[cfg(not(target_arch = "wasm32"))]
-    pub fn wait(self) -> Result<Vec<GpuPendulum>, EnsembleError> {
-        let buffer = self.readback.wait().map_err(EnsembleError::Readback)?;
+    pub fn wait(self) -> Result<Vec<GpuPendulum>, PendulumsError> {
+        let buffer = self.readback.wait().map_err(PendulumsError::Readback)?;
         Self::copy_out(&buffer)
     }
 
-    fn copy_out(readback: &wgpu::Buffer) -> Result<Vec<GpuPendulum>, EnsembleError> {
-        read_pods(readback).map_err(EnsembleError::Readback)
+    fn copy_out(readback: &wgpu::Buffer) -> Result<Vec<GpuPendulum>, PendulumsError> {
+        read_pods(readback).map_err(PendulumsError::Readback)
     }
 }
 
@@ -800,7 +800,7 @@ mod tests {
     fn the_uniform_and_a_pendulum_have_the_shaders_sizes() {
         assert_eq!(std::mem::size_of::<KernelUniform>(), 80);
         assert_eq!(std::mem::size_of::<GpuPendulum>(), PENDULUM_BYTES as usize);
-        let source = ensemble_shader_source();
+        let source = step_shader_source();
         assert!(source.contains("const WORKGROUP_SIZE: u32 = 64u;"));
         assert!(source.contains(&format!("const PI_F32: f32 = {PI:?};")));
         assert!(source.contains(&format!("const NEVER_FLIPS: f32 = {NEVER_FLIPS:?};")));

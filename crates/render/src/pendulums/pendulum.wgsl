@@ -1,4 +1,4 @@
-// One pendulum of the ensemble, 32 bytes; the storage buffer is an array of these
+// One pendulum of the kernel, 32 bytes; the storage buffer is an array of these
 // (pendulums/mod.rs documents the layout).
 struct Pendulum {
     // θa, θb (rad, from +x counter-clockwise, not wrapped), ωa, ωb (rad/s).

@@ -119,11 +119,11 @@ fn link_flip(flip: f32, offset: f32, theta0: f32, theta1: f32, omega0: f32, omeg
 }
 
 @compute @workgroup_size(WORKGROUP_SIZE)
-fn step_ensemble(
+fn step_pendulums(
     @builtin(global_invocation_id) id: vec3<u32>,
     @builtin(num_workgroups) groups: vec3<u32>,
 ) {
-    // Rows of workgroups when one row of them cannot hold the ensemble.
+    // Rows of workgroups when one row of them cannot hold the pendulums.
     let index = kernel.first + id.x + id.y * groups.x * WORKGROUP_SIZE;
     if index >= kernel.end {
         return;
