@@ -6,10 +6,10 @@
 use crate::CliError;
 use std::hint::black_box;
 use std::time::Instant;
-use twolinks_core::ensemble::{Ensemble, NativeLanes};
+use twolinks_core::ensemble::{Ensemble, NativeLanes, widest_lanes};
 use twolinks_core::ensemble::{MapGrid, MapWindow, down_rad};
 use twolinks_core::integrate::rk4_step;
-use twolinks_core::lanes::{F64x2, F64x4};
+use twolinks_core::lanes::F64x2;
 use twolinks_core::{Model, Real, State};
 use twolinks_render::offscreen::Offscreen;
 use twolinks_render::pendulums::{GpuPendulums, ModelConstants};
@@ -82,26 +82,26 @@ fn figure_line(name: &str, pendulum_steps_per_sec: f64, scalar: f64, note: &str)
     );
 }
 
-/// The core ensemble through lane type `L` (`Ensemble::step` where `L` is its native type),
-/// checked against `reference` after [`CHECK_STEPS`], then timed, and its line printed.
-fn ensemble_figure<L: Real>(
-    name: &str,
+/// One way of stepping the core ensemble, and what the bench's line calls it.
+struct EnsembleStep {
+    name: &'static str,
+    step: fn(&mut Ensemble),
+    how: &'static str,
+}
+
+/// The core ensemble stepped by `stepper`, checked against `reference` after [`CHECK_STEPS`],
+/// then timed, and its line printed.
+fn ensemble_figure(
+    stepper: &EnsembleStep,
     model: &Model,
     starts: &[State],
     reference: &[State],
     (min_secs, repeats): (f64, usize),
     scalar_per_sec: f64,
 ) -> Result<(), CliError> {
+    let EnsembleStep { name, step, how } = *stepper;
     let mut ensemble =
         Ensemble::new(*model, starts, DT_SECS).map_err(|error| CliError::new("bench", error))?;
-    let native = L::LANES == NativeLanes::LANES;
-    let step = |ensemble: &mut Ensemble| {
-        if native {
-            ensemble.step();
-        } else {
-            ensemble.step_lanes::<L>();
-        }
-    };
     for _ in 0..CHECK_STEPS {
         step(&mut ensemble);
     }
@@ -112,10 +112,7 @@ fn ensemble_figure<L: Real>(
     if gap > LANES_TOLERANCE {
         return Err(CliError::new(
             "bench",
-            format!(
-                "the ensemble in {} lanes is {gap:.1e} from the scalar path after {CHECK_STEPS} steps",
-                L::LANES
-            ),
+            format!("{name} is {gap:.1e} from the scalar path after {CHECK_STEPS} steps"),
         ));
     }
     let per_sec = steps_per_sec(min_secs, repeats, |steps| {
@@ -127,12 +124,12 @@ fn ensemble_figure<L: Real>(
     black_box(ensemble.theta_a());
     #[allow(clippy::cast_precision_loss)] // a few thousand pendulums
     let per_sec = per_sec * starts.len() as f64;
-    let note = if native {
-        format!("gap {gap:.1e}, Ensemble::step")
-    } else {
-        format!("gap {gap:.1e}, step_lanes")
-    };
-    figure_line(name, per_sec, scalar_per_sec, &note);
+    figure_line(
+        name,
+        per_sec,
+        scalar_per_sec,
+        &format!("gap {gap:.1e}, {how}"),
+    );
     Ok(())
 }
 
@@ -227,12 +224,36 @@ pub fn run(model: &Model, side: usize, min_secs: f64, repeats: usize) -> Result<
         "(the reference)",
     );
     let (starts, reference) = (starts.as_slice(), reference.as_slice());
-    let name = "ensemble f64 lanes, 1 thread";
-    ensemble_figure::<f64>(name, model, starts, reference, timing, scalar_per_sec)?;
-    let name = "ensemble F64x2 lanes, 1 thread";
-    ensemble_figure::<F64x2>(name, model, starts, reference, timing, scalar_per_sec)?;
-    let name = "ensemble F64x4 lanes, 1 thread";
-    ensemble_figure::<F64x4>(name, model, starts, reference, timing, scalar_per_sec)?;
+    let widest = if widest_lanes() > NativeLanes::LANES {
+        "Ensemble::step_widest, AVX2 + FMA"
+    } else {
+        "Ensemble::step_widest, this CPU's baseline"
+    };
+    let steppers = [
+        EnsembleStep {
+            name: "ensemble f64 lanes, 1 thread",
+            step: Ensemble::step_lanes::<f64>,
+            how: "step_lanes",
+        },
+        EnsembleStep {
+            name: "ensemble F64x2 lanes, 1 thread",
+            step: Ensemble::step_lanes::<F64x2>,
+            how: "step_lanes",
+        },
+        EnsembleStep {
+            name: "ensemble F64x4 lanes, 1 thread",
+            step: Ensemble::step,
+            how: "Ensemble::step (the baseline)",
+        },
+        EnsembleStep {
+            name: "ensemble widest lanes, 1 thread",
+            step: Ensemble::step_widest,
+            how: widest,
+        },
+    ];
+    for stepper in &steppers {
+        ensemble_figure(stepper, model, starts, reference, timing, scalar_per_sec)?;
+    }
     match gpu_figure(model, starts, reference, timing) {
         Ok((per_sec, gap, adapter)) => {
             figure_line(

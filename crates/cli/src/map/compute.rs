@@ -98,7 +98,7 @@ fn flip_states(model: &Model, starts: &[State], steps: u64, duration_secs: f64) 
         if ensemble.live().is_empty() {
             break;
         }
-        ensemble.step();
+        ensemble.step_widest();
         ensemble.retire_flipped();
     }
     ensemble

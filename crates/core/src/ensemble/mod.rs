@@ -56,6 +56,10 @@ pub type NativeLanes = crate::lanes::F64x2x2;
 #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
 pub type NativeLanes = crate::lanes::F64x4;
 
+/// The lane type [`Ensemble::step_widest`] uses where the CPU has AVX2 and FMA: two 256-bit
+/// registers per value, two independent chains per operation.
+pub type WideLanes = crate::lanes::Lanes<8>;
+
 /// Widest lane type the gather buffers hold; wider types are stepped one pendulum at a time.
 const MAX_LANES: usize = 16;
 /// Bisection halvings of the step when locating a flip: past `f64` resolution of a step.
@@ -126,6 +130,29 @@ pub struct Ensemble {
 }
 
 /// `x` wrapped into (−π, π].
+/// How many pendulums [`Ensemble::step_widest`] steps together on this CPU: [`WideLanes`]'
+/// where it has AVX2 and FMA, else [`NativeLanes`]'.
+pub fn widest_lanes() -> usize {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+        return WideLanes::LANES;
+    }
+    NativeLanes::LANES
+}
+
+/// [`Ensemble::step_widest`] on x86-64: one clone of this body compiled for AVX2 + FMA and
+/// one for the baseline, the CPU's features detected once; the inlined step then runs on the
+/// clone's registers.
+#[cfg(target_arch = "x86_64")]
+#[multiversion::multiversion(targets("x86_64+avx+avx2+fma"))]
+fn step_widest_x86(ensemble: &mut Ensemble) {
+    if multiversion::target::selected_target!().supports_feature_str("avx2") {
+        ensemble.step_lanes::<WideLanes>();
+    } else {
+        ensemble.step_lanes::<NativeLanes>();
+    }
+}
+
 fn wrap_pi(x: f64) -> f64 {
     let r = x - TAU * ((x + PI) / TAU).floor();
     if r <= -PI { r + TAU } else { r }
@@ -340,7 +367,23 @@ impl Ensemble {
         self.step_lanes::<NativeLanes>();
     }
 
+    /// [`Self::step`] with the widest lanes the CPU it runs on has: [`WideLanes`] compiled for
+    /// AVX2 and FMA where the CPU has both (checked once, at the first call), else
+    /// [`Self::step`]. Each lane computes what [`Self::step`] computes, in the same order of
+    /// operations (Rust never fuses a multiply and an add by itself), so the two agree bit for
+    /// bit.
+    pub fn step_widest(&mut self) {
+        #[cfg(target_arch = "x86_64")]
+        {
+            step_widest_x86(self);
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        self.step();
+    }
+
     /// [`Self::step`] through the lane type `L` (any [`Real`]; `f64` steps one at a time).
+    /// Inlined so that a caller compiled for more CPU features steps with them.
+    #[inline(always)]
     pub fn step_lanes<L: Real>(&mut self) {
         let live = std::mem::take(&mut self.live);
         let width = L::LANES;
@@ -366,6 +409,7 @@ impl Ensemble {
 
     /// One step of the `L::LANES` pendulums from `first` on, loaded from and stored to the
     /// arrays directly; the per-lane flip search runs only if some lane reached |φ| ≥ π.
+    #[inline(always)]
     fn step_run<L: Real>(&mut self, first: usize) {
         let range = first..first + L::LANES;
         let old: State<L> = [
@@ -418,6 +462,7 @@ impl Ensemble {
 
     /// One step of the pendulums `chunk` (`L::LANES` of them, not consecutive), gathered into
     /// lanes and scattered back.
+    #[inline(always)]
     fn step_gathered<L: Real>(&mut self, chunk: &[usize]) {
         let mut old = [[0.0; MAX_LANES]; 4];
         for (lane, &i) in chunk.iter().enumerate() {

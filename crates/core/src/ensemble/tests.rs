@@ -273,3 +273,48 @@ fn wrap_pi_is_half_open() {
     assert!((wrap_pi(3.0 * PI + 0.5) - (-PI + 0.5)).abs() < 1e-12);
     assert!((wrap_pi(-0.25) + 0.25).abs() < 1e-15);
 }
+
+#[test]
+fn the_widest_lanes_step_and_flip_as_the_baseline_does() {
+    let model = seed_model();
+    let down = down_rad(model.params().gravity());
+    // 55 starts, one in 52 of a 53² map (a diagonal sweep): six runs of eight lanes and a tail.
+    let grid = MapGrid::new(53, MapWindow::FULL, down, 1..=53).expect("a valid grid");
+    let starts: Vec<State> = grid.starts().into_iter().step_by(52).collect();
+    let mut baseline = Ensemble::new(model, &starts, 1e-3).expect("valid");
+    let mut widest = baseline.clone();
+    baseline.step();
+    widest.step_widest();
+    for i in 0..starts.len() {
+        let (a, b) = (
+            baseline.state(i).expect("in range"),
+            widest.state(i).expect("in range"),
+        );
+        for k in 0..4 {
+            assert!(
+                (a[k] - b[k]).abs() <= 1e-14,
+                "start {i}, component {k}: {a:?} against {b:?}"
+            );
+        }
+    }
+    for _ in 1..2000 {
+        baseline.step();
+        widest.step_widest();
+    }
+    let flipped = baseline
+        .flips()
+        .iter()
+        .filter(|flip| flip.is_some())
+        .count();
+    assert!(flipped > 0, "some of the starts flip within 2 s");
+    for (i, (a, b)) in baseline.flips().iter().zip(widest.flips()).enumerate() {
+        match (a, b) {
+            (Some(a), Some(b)) => assert!(
+                (a.time_secs - b.time_secs).abs() <= 1e-6 && a.link == b.link,
+                "start {i}: {a:?} against {b:?}"
+            ),
+            (None, None) => {}
+            _ => panic!("start {i} flips in one and not the other: {a:?} against {b:?}"),
+        }
+    }
+}
