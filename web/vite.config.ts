@@ -60,7 +60,7 @@ export default defineConfig({
       },
     },
   },
-  // The many-pendulum worker (src/worker/ensemble.worker.ts) is a module worker: it loads one of
+  // The many-pendulum worker (src/worker/pendulums.worker.ts) is a module worker: it loads one of
   // the two physics builds as a chunk of its own (src/wasm/physics.ts), named like the others.
   // Its chunks are named worker-*, so the precache below tells them from the benchmark page's
   // copies of the same modules (assets/physics-*.js, not precached).

@@ -1,8 +1,7 @@
 // User intents from buttons and keys. Handlers only queue them; the loop applies them in order.
-import type { ModeName } from './modes/mode';
+import type { ModeName } from './modes/registry';
+import type { Session } from './session';
 import type { Settings } from './settings/schema';
-import type { MapColouring } from './wasm/renderer';
-import type { MapGravityMode } from './wasm/map-grid';
 
 export type Command =
   | { readonly kind: 'togglePause' }
@@ -21,28 +20,12 @@ export type Command =
   | { readonly kind: 'resetToSeed' }
   /** What the canvas shows. */
   | { readonly kind: 'mode'; readonly mode: ModeName }
-  /** The icon if the live pendulum shows, else the live pendulum (the Icon button, the I key). */
-  | { readonly kind: 'toggleIcon' }
-  /** A new length for the icon's run, s (checked by the renderer; refused values change nothing). */
-  | { readonly kind: 'iconDuration'; readonly secs: number }
-  /** Save the icon as a `sidePx` square PNG. */
-  | { readonly kind: 'exportIcon'; readonly sidePx: number }
-  /** `mode` if another one shows, else the live pendulum (the mode buttons, their keys). */
+  /** `mode` if another one shows, else the home mode (the mode buttons, their keys). */
   | { readonly kind: 'toggleMode'; readonly mode: ModeName }
-  /** A start opened from the map: the live view swings it, and the link carries it. */
-  | { readonly kind: 'openStart'; readonly thetaARad: number; readonly thetaBRad: number }
-  /** The butterfly's copies and spread (checked by the worker; refused values change nothing). */
-  | { readonly kind: 'butterflySpec'; readonly copies: number; readonly epsilonRad: number }
-  | { readonly kind: 'butterflyRestart' }
-  /** The map's cells a side (NaN: refused by name), or its colouring. */
-  | { readonly kind: 'mapSize'; readonly size: number }
-  | { readonly kind: 'mapColouring'; readonly colouring: MapColouring }
-  | { readonly kind: 'mapRestart' }
-  /** Save the map as shown: a PNG with its legend, or its flip times as CSV. */
-  | { readonly kind: 'mapExport'; readonly format: 'png' | 'csv' }
-  /** Whether the map's gravity follows the tilt or is held. */
-  | { readonly kind: 'mapGravity'; readonly mode: MapGravityMode }
-  | { readonly kind: 'mapZoomOut' };
+  /** A mode's own work (its panel's buttons and fields), run in the mode's guard. */
+  | { readonly kind: 'modeAction'; readonly run: (session: Session, nowMs: number) => void }
+  /** A start a mode picked: the home view swings it, at rest, and the link carries it. */
+  | { readonly kind: 'openStart'; readonly thetaARad: number; readonly thetaBRad: number };
 
 export class CommandQueue {
   private queue: Command[] = [];

@@ -1,27 +1,25 @@
 // The requestAnimationFrame loop: apply queued input, steer gravity, advance, let the canvas's
 // mode draw, report. Every wasm call runs inside a guard: a Rust panic stops the loop and says
 // so in #fatal; any other error is shown as a notice and the loop goes on. The optional parts
-// (plots, icon, storage, wake lock) run inside their own guards (optional.ts): one that throws
-// stops alone.
+// (plots, the modes other than the home one, storage, wake lock) run inside their own guards
+// (optional.ts): one that throws stops alone. The loop knows the modes only as CanvasModes.
 import type { CommandQueue, Command } from './commands';
 import { errorMessage } from './errors';
 import { LowPassVec2, TiltSignCheck, chosenTiltGravity, type TiltChoice } from './gravity';
 import { screenAngleDeg, type TiltInput } from './input/tilt';
 import type { PointerInput } from './input/pointer';
 import type { Interaction } from './interaction';
-import type { ButterflyMode } from './modes/butterfly';
-import type { IconMode } from './modes/icon';
-import type { MapMode } from './modes/map';
-import type { CanvasModes } from './modes/mode';
+import type { CanvasModes } from './modes/canvas-modes';
+import { HOME_MODE } from './modes/registry';
 import type { OptionalParts } from './optional';
 import { presetById } from './presets';
 import type { Session } from './session';
-import { TIME_RATE_MAX, TIME_RATE_MIN, mapSizeProblem, seedSettings, type Settings } from './settings/schema';
+import { TIME_RATE_MAX, TIME_RATE_MIN, seedSettings, type Settings } from './settings/schema';
 import { writeHash } from './settings/share';
 import type { SettingsStore } from './settings/store';
 import type { Trajectory } from './trajectory';
 import type { Controls } from './ui/controls';
-import type { ManyPanel } from './ui/many-panel';
+import type { ModeButtons } from './ui/mode-buttons';
 import type { ParamsPanel } from './ui/params-panel';
 import type { Plots } from './ui/plots';
 import { showFatal, type StatusView } from './ui/status';
@@ -48,13 +46,12 @@ export interface LoopParts {
   /** Null when it could not start (optional.ts). */
   readonly wakeLock: WakeLockKeeper | null;
   readonly controls: Controls;
+  readonly modeButtons: ModeButtons;
   readonly paramsPanel: ParamsPanel;
   readonly status: StatusView;
   readonly trajectory: Trajectory;
   /** What the canvas can show. */
   readonly modes: CanvasModes;
-  /** The many-pendulum modes' panel; null when it could not start (the modes: attachMany). */
-  readonly manyPanel: ManyPanel | null;
   /** The guards of the optional parts. */
   readonly optional: OptionalParts;
   readonly store: SettingsStore;
@@ -77,25 +74,11 @@ export class FrameLoop {
   private tiltChoice: TiltChoice | null = null;
   /** Live plots: attached after the first frame, when their chunk has arrived (main.ts). */
   private plots: Plots | null = null;
-  /** The icon mode and its exports: attached when its chunk has arrived (main.ts). */
-  private icon: IconMode | null = null;
-  /** The many-pendulum modes: attached when their chunk has arrived (main.ts). */
-  private butterfly: ButterflyMode | null = null;
-  private map: MapMode | null = null;
 
   constructor(private readonly parts: LoopParts) {}
 
   attachPlots(plots: Plots): void {
     this.plots = plots;
-  }
-
-  attachIcon(icon: IconMode): void {
-    this.icon = icon;
-  }
-
-  attachMany(butterfly: ButterflyMode, map: MapMode): void {
-    this.butterfly = butterfly;
-    this.map = map;
   }
 
   start(): void {
@@ -142,18 +125,11 @@ export class FrameLoop {
     const { store, wakeLock } = this.parts;
     optional.run('storage', () => store.maybeSave(() => session.settings(), nowMs));
     this.parts.controls.sync(session, this.tiltSeen, this.tiltChoice);
-    const icon = this.icon;
-    if (icon !== null) optional.run('icon', () => icon.panel.sync(session, modes.get('icon')?.readout() ?? ''));
-    const { manyPanel } = this.parts;
-    const map = this.map;
-    if (manyPanel !== null) {
-      optional.run('many', () =>
-        manyPanel.sync(session, map?.sizeInUse() ?? null, map?.colouring ?? 'flip', {
-          butterfly: modes.get('butterfly')?.readout() ?? '',
-          map: modes.get('map')?.readout() ?? '',
-        }),
-      );
-    }
+    this.parts.modeButtons.sync(session.mode);
+    // Each mode's panel (a mode runs in its own guard, modes/mode.ts guardedMode).
+    const shownMode = modes.current(session);
+    for (const mode of modes.all()) mode.sync?.(session, mode === shownMode);
+    status.showModeReadout(shownMode.hud ? shownMode.name : '', shownMode.hud ? shownMode.readout() : '');
     if (wakeLock !== null) optional.run('wake-lock', () => wakeLock.want(session.source === 'tilt'));
     if (!this.stopped) requestAnimationFrame(this.frame);
   };
@@ -186,8 +162,7 @@ export class FrameLoop {
   }
 
   private apply(command: Command, nowMs: number): void {
-    const { session, renderer, modes, optional } = this.parts;
-    const icon = this.icon;
+    const { session, modes } = this.parts;
     switch (command.kind) {
       case 'togglePause':
         session.paused = !session.paused;
@@ -238,77 +213,23 @@ export class FrameLoop {
       case 'mode':
         modes.switchTo(command.mode, session);
         break;
-      case 'toggleIcon':
-        modes.switchTo(session.mode === 'icon' ? 'live' : 'icon', session);
-        break;
       case 'toggleMode':
-        modes.switchTo(session.mode === command.mode ? 'live' : command.mode, session);
+        modes.toggle(command.mode, session);
+        break;
+      case 'modeAction':
+        command.run(session, nowMs);
         break;
       case 'openStart':
         this.openStart(command.thetaARad, command.thetaBRad);
         break;
-      case 'butterflySpec':
-        this.setButterflySpec(command.copies, command.epsilonRad);
-        break;
-      case 'butterflyRestart':
-        this.butterfly?.restart();
-        break;
-      case 'mapSize':
-        this.setMapSize(command.size);
-        break;
-      case 'mapColouring':
-        if (this.map !== null) this.map.colouring = command.colouring;
-        break;
-      case 'mapRestart':
-        this.map?.restart();
-        break;
-      case 'mapExport':
-        this.map?.export(command.format);
-        break;
-      case 'mapGravity':
-        session.mapGravity = command.mode;
-        break;
-      case 'mapZoomOut':
-        this.map?.zoomOut();
-        break;
-      case 'iconDuration':
-        if (icon !== null) optional.run('icon', () => icon.setDuration(renderer, session, command.secs, nowMs));
-        break;
-      case 'exportIcon':
-        if (icon !== null) optional.run('icon', () => icon.export(renderer, session, command.sidePx, nowMs));
-        break;
     }
   }
 
-  /** A start picked on the map, at rest: a new run in the live view, and the address bar's link carries it. */
+  /** A start picked by a mode, at rest: a new run in the home view, and the address bar's link carries it. */
   private openStart(thetaARad: number, thetaBRad: number): void {
     const { session, optional } = this.parts;
-    this.applySettings({ ...session.settings(), thetaARad, thetaBRad, omegaARadps: 0, omegaBRadps: 0, mode: 'live' });
+    this.applySettings({ ...session.settings(), thetaARad, thetaBRad, omegaARadps: 0, omegaBRadps: 0, mode: HOME_MODE });
     optional.run('share', () => void writeHash(session.settings()));
-  }
-
-  private setButterflySpec(copies: number, epsilonRad: number): void {
-    const { session, manyPanel } = this.parts;
-    const butterfly = this.butterfly;
-    if (butterfly === null) return;
-    void butterfly.setSpec(session, { copies, epsilonRad }).then((accepted) => {
-      if (!accepted) manyPanel?.refused(copies !== session.butterflyCopies ? 'copies' : 'epsilon');
-    });
-  }
-
-  private setMapSize(size: number): void {
-    const { session, status, manyPanel } = this.parts;
-    const map = this.map;
-    if (map === null) return;
-    const problem = mapSizeProblem(size);
-    if (problem !== null) {
-      const inUse = map.sizeInUse() ?? session.mapSize;
-      status.notify(`Map size refused: it ${problem}.${inUse === null ? '' : ` Still ${inUse}.`}`, 'map-size-refused');
-      manyPanel?.refused('map-size');
-      return;
-    }
-    session.mapSize = size;
-    map.restart(size);
   }
 
   private applySettings(settings: Settings): void {
@@ -321,7 +242,7 @@ export class FrameLoop {
   /** A new simulation: a new recording, the panel shows its values. */
   private startedOver(): void {
     this.shownFault = undefined;
-    this.icon?.invalidate();
+    for (const mode of this.parts.modes.all()) mode.startedOver?.();
     this.parts.trajectory.clear();
     this.parts.paramsPanel.refresh();
   }

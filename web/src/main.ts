@@ -9,9 +9,10 @@ import { TiltInput } from './input/tilt';
 import { errorMessage } from './errors';
 import { Interaction } from './interaction';
 import { FrameLoop } from './loop';
-import { liveMode } from './modes/live';
-import type { ManyModes } from './modes/many';
-import { CanvasModes, guardedMode, type CanvasMode, type ModeName } from './modes/mode';
+import { CanvasModes } from './modes/canvas-modes';
+import { MODE_CHUNKS, type StartMode } from './modes/chunks';
+import { guardedMode, type ModeServices } from './modes/mode';
+import { HOME_MODE, homeMode, manifestOf, MODES, type ModeName, type ModeSettings } from './modes/registry';
 import { OptionalParts, faultInjected, type PartName } from './optional';
 import { DeviceRecovery } from './recovery';
 import { Session } from './session';
@@ -23,7 +24,7 @@ import { CanvasSizeTracker } from './canvas-size';
 import { installTestApi, type RunningApp } from './test-api';
 import { Controls } from './ui/controls';
 import { byId } from './ui/dom';
-import { ManyPanel } from './ui/many-panel';
+import { ModeButtons } from './ui/mode-buttons';
 import { ParamsPanel } from './ui/params-panel';
 import { isDesktopLayout } from './ui/layout';
 import { StatusView, showFatal } from './ui/status';
@@ -167,12 +168,8 @@ async function main(): Promise<void> {
   const paramsPanel = new ParamsPanel(byId('params', HTMLElement), () => session);
   optional.run('share', () => listenToLinks(commands, status, optional));
   const interaction = new Interaction(session);
-  // The butterfly and the map come in a chunk of their own, after the first frame (manyModes
-  // below); their panel is here from the start, so its buttons and keys work at once.
-  const manyPanel = optional.start('many', () => new ManyPanel(commands));
-  let many: ManyModes | null = null;
-  // What the canvas can show: the live pendulum; the other modes are added as their chunks arrive.
-  const canvasModes = new CanvasModes([liveMode], () => {
+  // What the canvas can show: the home mode; the other modes are added as their chunks arrive.
+  const canvasModes = new CanvasModes(() => {
     interaction.forget();
     if (session.pendulum.grabbed() !== undefined) session.pendulum.release();
   });
@@ -186,11 +183,11 @@ async function main(): Promise<void> {
     tilt,
     wakeLock: optional.start('wake-lock', () => new WakeLockKeeper()),
     controls,
+    modeButtons: new ModeButtons(commands),
     paramsPanel,
     status,
     trajectory,
     modes: canvasModes,
-    manyPanel,
     optional,
     store: storage,
     recovery: new DeviceRecovery({
@@ -198,20 +195,18 @@ async function main(): Promise<void> {
       canvas,
       status,
       onLost: (why) => {
-        many?.map.deviceLost(why);
-        many?.butterfly.deviceLost();
+        for (const mode of canvasModes.all()) mode.deviceLost?.(why);
       },
     }),
     onFirstFrame: () => {
       testApi.resolveReady();
-      // After the first frame, each in a chunk of its own: the plots (uPlot), the icon, the
-      // many-pendulum modes, the downloads and links, and the service worker's registration.
+      // After the first frame, each in a chunk of its own: the plots (uPlot), the modes other
+      // than the home one, the downloads and links, and the service worker's registration.
       const exportsStarting = startLazily(optional, 'exports', () =>
         import('./ui/exports').then(({ listenToExports }) => () => listenToExports(commands, () => session, trajectory, storage, status)),
       );
-      void Promise.allSettled([startPlots(loop, optional), iconMode(), manyModes(), exportsStarting]).finally(() =>
-        testApi.resolveStarted(),
-      );
+      const modesStarting = [...modeChunks.values()].map((load) => load());
+      void Promise.allSettled([startPlots(loop, optional), ...modesStarting, exportsStarting]).finally(() => testApi.resolveStarted());
       void startLazily(optional, 'offline', () =>
         import('./offline').then(
           ({ registerOffline }) =>
@@ -221,41 +216,29 @@ async function main(): Promise<void> {
       );
     },
   });
-  const running: RunningApp = { session, renderer, canvas, trajectory, frames: () => loop.frames, butterfly: null, map: null };
+  const running: RunningApp = { session, renderer, canvas, trajectory, frames: () => loop.frames, modes: canvasModes };
   testApi.attach(running);
 
-  // The icon view comes with its panel in a chunk of its own too; its button and key work before
-  // it arrives (Controls, keyboard.ts).
-  const iconMode = lazyModes(
-    'icon',
-    ['icon'],
-    { canvasModes, optional, session },
-    () => import('./modes/icon').then(({ startIconMode }) => () => startIconMode(commands, status)),
-    (icon) => {
-      loop.attachIcon(icon);
-      return [icon];
-    },
-  );
-  // The butterfly and the map (their panel is above).
-  const manyModes = lazyModes(
-    'many',
-    ['butterfly', 'map'],
-    { canvasModes, optional, session },
-    () => import('./modes/many').then(({ startManyModes }) => () => startManyModes({ canvas, renderer, status, commands })),
-    (started) => {
-      many = started;
-      loop.attachMany(started.butterfly, started.map);
-      testApi.attach({ ...running, butterfly: started.butterfly, map: started.map });
-      return [started.butterfly, started.map];
-    },
-  );
-  // A page opened on the icon, the butterfly or the map shows it from its first frame.
-  if (session.mode === 'icon') {
-    startStage = 'loading the icon view';
-    await iconMode();
-  } else if (session.mode === 'butterfly' || session.mode === 'map') {
-    startStage = 'loading the many-pendulum modes';
-    await manyModes();
+  // What the page lends a mode when its chunk starts it.
+  const services = (part: ModeName): ModeServices<ModeSettings> => ({
+    canvas,
+    renderer,
+    notify: (text, reason, choice) => status.notify(text, reason, choice),
+    act: (work) =>
+      commands.push({ kind: 'modeAction', run: (session, nowMs) => void optional.run(part, () => work(session, nowMs)) }),
+    openStart: (thetaARad, thetaBRad) => commands.push({ kind: 'openStart', thetaARad, thetaBRad }),
+  });
+  // Each mode but the home one comes with its panel in a chunk of its own; its button and key
+  // work before it arrives (ModeButtons, keyboard.ts).
+  const modeChunks = new Map<ModeName, () => Promise<void>>();
+  for (const [name, chunk] of Object.entries(MODE_CHUNKS) as [ModeName, () => Promise<StartMode>][]) {
+    modeChunks.set(name, lazyMode(name, chunk, services(name), { canvasModes, optional, session }));
+  }
+  // A page opened on another mode than the home one shows it from its first frame.
+  const opening = modeChunks.get(session.mode);
+  if (opening !== undefined) {
+    startStage = `loading ${manifestOf(session.mode).label.toLowerCase()}`;
+    await opening();
   }
   startStage = 'drawing the first frame';
   loop.start();
@@ -281,33 +264,27 @@ function listenToLinks(commands: CommandQueue, status: StatusView, optional: Opt
 }
 
 /**
- * Modes (`names`) that come in a chunk of their own, fetched by the function returned (once;
- * later calls wait for the same). Until it arrives a switch to one of them waits for it
- * (CanvasModes.expect). `load` fetches the chunk and gives what starts the part, in its guard;
- * `arrived` hands the started part on and gives its modes, each run in that guard too. A mode
- * that did not arrive (the chunk or the part failed) is no longer waited for.
+ * Mode `name`, which comes in a chunk of its own (with its panel), fetched by the function
+ * returned (once; later calls wait for the same). Until it arrives a switch to it waits for it
+ * (CanvasModes.expect). The mode is an optional part of the same name: it starts, and then runs,
+ * in its guard. A mode that did not arrive (the chunk or the mode failed) is no longer waited for.
  */
-function lazyModes<T>(
-  part: PartName,
-  names: readonly ModeName[],
+function lazyMode(
+  name: ModeName,
+  chunk: () => Promise<StartMode>,
+  services: ModeServices<ModeSettings>,
   { canvasModes, optional, session }: { canvasModes: CanvasModes; optional: OptionalParts; session: Session },
-  load: () => Promise<() => T>,
-  arrived: (started: T) => readonly CanvasMode[],
 ): () => Promise<void> {
-  // A part that failed already (its panel) brings no modes.
-  if (optional.hasFailed(part)) return () => Promise.resolve();
-  canvasModes.expect(names);
+  if (optional.hasFailed(name)) return () => Promise.resolve();
+  canvasModes.expect([name]);
   let starting: Promise<void> | null = null;
   return () =>
-    (starting ??= startLazily(optional, part, load)
-      .then((started) => {
-        if (started === null) return;
-        for (const mode of arrived(started)) {
-          canvasModes.add(guardedMode(mode, (work) => optional.run(part, work), liveMode));
-        }
+    (starting ??= startLazily(optional, name, () => chunk().then((start) => () => start(services)))
+      .then((mode) => {
+        if (mode !== null) canvasModes.add(name, guardedMode(mode, (work) => optional.run(name, work), homeMode));
       })
       .finally(() => {
-        for (const name of names) if (canvasModes.get(name) === undefined) canvasModes.remove(name, session);
+        if (canvasModes.get(name) === undefined) canvasModes.remove(name, session);
       }));
 }
 
@@ -351,19 +328,16 @@ function hidePart(name: PartName, commands: CommandQueue): void {
       document.getElementById('plots')?.setAttribute('hidden', '');
       document.getElementById('app')?.classList.remove('plots-open');
       break;
-    case 'icon':
-      disable('btn-icon', 'btn-icon-512', 'btn-icon-1024', 'icon-duration');
-      commands.push({ kind: 'mode', mode: 'live' });
-      break;
-    case 'many':
-      disable('btn-mode-butterfly', 'btn-mode-map', 'butterfly-copies', 'butterfly-epsilon', 'map-size');
-      commands.push({ kind: 'mode', mode: 'live' });
-      break;
     case 'exports':
       disable('btn-csv', 'btn-json', 'btn-share', 'btn-reset-seed');
       break;
-    default:
+    default: {
+      const mode = MODES.find((m) => m.name === name);
+      if (mode === undefined) break;
+      disable(...mode.controls);
+      commands.push({ kind: 'mode', mode: HOME_MODE });
       break;
+    }
   }
 }
 

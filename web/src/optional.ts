@@ -1,21 +1,21 @@
-// The parts of the page the pendulum does not need: plots, the icon view, the many-pendulum
-// views, exports, shared
-// links, saved settings, the service worker, the wake lock. Each starts and runs inside its own guard: if
-// one throws, the pendulum keeps running, the part stops for good, the page says in words that
-// it is unavailable and why (`#unavailable`, one item per part), and the error is logged once.
+// The parts of the page the pendulum does not need: plots, the modes other than the live view
+// (each its own part, named as the mode), exports, shared links, saved settings, the service
+// worker, the wake lock. Each starts and runs inside its own guard: if one throws, the pendulum
+// keeps running, the part stops for good, the page says in words that it is unavailable and why
+// (`#unavailable`, one item per part), and the error is logged once.
 import { errorMessage } from './errors';
+import { MODES, type ModeName } from './modes/registry';
 
-export type PartName = 'plots' | 'icon' | 'many' | 'exports' | 'share' | 'storage' | 'offline' | 'wake-lock';
+export type PartName = 'plots' | 'exports' | 'share' | 'storage' | 'offline' | 'wake-lock' | ModeName;
 
 const PART_LABELS: Record<PartName, string> = {
   plots: 'Plots',
-  icon: 'The icon view',
-  many: 'The butterfly and the chaos map',
   exports: 'Downloads, Copy link and Reset to the seed',
   share: 'Opening shared links',
   storage: 'Saved settings',
   offline: 'Offline use',
   'wake-lock': 'Keeping the screen awake',
+  ...(Object.fromEntries(MODES.map((mode) => [mode.name, mode.label])) as Record<ModeName, string>),
 };
 
 /**

@@ -1,16 +1,17 @@
 // What the page is doing right now: the current pendulum, what the canvas shows and how
-// gravity is steered. Only the loop (and the params panel's synchronous validation) call into it.
+// gravity is steered. Only the loop (and the params panel's synchronous validation) call into it;
+// a mode sees it as a ModeSession (modes/mode.ts), its own settings in `modeSettings`.
 import { DOWN, STANDARD_GRAVITY_MPS2, rotateVec, unitOr, type Vec2 } from './gravity';
-import type { ModeName } from './modes/mode';
+import type { ModeSession } from './modes/mode';
+import { HOME_MODE, modeSettings, type ModeName, type ModeSettings } from './modes/registry';
 import type { Preset } from './presets';
 import { seedSettings, settingsFromPreset, type Settings } from './settings/schema';
 import type { LinkParams, StartState } from './wasm/constants';
-import type { MapGravityMode, MapWindowView } from './wasm/map-grid';
 import { Pendulum } from './wasm/pendulum';
 
 export type GravitySource = 'tilt' | 'pointer' | 'fixed';
 
-export class Session {
+export class Session implements ModeSession<ModeSettings> {
   pendulum: Pendulum;
   /** The preset the run started from (its id is shared and saved). */
   presetId: string;
@@ -30,26 +31,15 @@ export class Session {
   dampingA = 0;
   dampingB = 0;
   /** What the canvas shows. */
-  mode: ModeName = 'live';
-  /** The icon's run length the renderer last accepted, s. */
-  iconRunSecs: number;
-  /** The chaos map's cells a side; null for the engine's default. */
-  mapSize: number | null = null;
-  /** Whether the chaos map's gravity follows the tilt or is held. */
-  mapGravity: MapGravityMode = 'follow';
-  /** The chaos map's window (centre and width from down, rad); null: all of it. */
-  mapWindow: MapWindowView | null = null;
-  /** The butterfly's copies and their spread ε, rad, as the worker last accepted them. */
-  butterflyCopies: number;
-  butterflyEpsilonRad: number;
+  mode: ModeName = HOME_MODE;
+  /** The modes' settings, as each mode last accepted them (they write here). */
+  modeSettings: ModeSettings;
 
   constructor(settings: Settings = seedSettings()) {
     this.presetId = settings.presetId;
     this.gMagMps2 = settings.gMagMps2;
     this.initialState = Session.stateOf(settings);
-    this.iconRunSecs = settings.iconRunSecs;
-    this.butterflyCopies = settings.butterflyCopies;
-    this.butterflyEpsilonRad = settings.butterflyEpsilonRad;
+    this.modeSettings = modeSettings(settings);
     this.pendulum = Session.build(settings, this.gravity());
     this.adoptViewSettings(settings);
   }
@@ -75,12 +65,7 @@ export class Session {
     this.timeRate = settings.timeRate;
     this.invertAxes = settings.invertAxes;
     this.mode = settings.mode;
-    this.iconRunSecs = settings.iconRunSecs;
-    this.mapSize = settings.mapSize;
-    this.mapGravity = settings.mapGravity;
-    this.mapWindow = settings.mapWindow;
-    this.butterflyCopies = settings.butterflyCopies;
-    this.butterflyEpsilonRad = settings.butterflyEpsilonRad;
+    this.modeSettings = modeSettings(settings);
   }
 
   /** The gravity the simulation should have now, m/s², physics axes. */
@@ -108,12 +93,7 @@ export class Session {
       timeRate: this.timeRate,
       invertAxes: this.invertAxes,
       mode: this.mode,
-      iconRunSecs: this.iconRunSecs,
-      mapSize: this.mapSize,
-      mapGravity: this.mapGravity,
-      mapWindow: this.mapWindow,
-      butterflyCopies: this.butterflyCopies,
-      butterflyEpsilonRad: this.butterflyEpsilonRad,
+      ...modeSettings(this.modeSettings),
     };
   }
 

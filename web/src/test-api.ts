@@ -1,42 +1,23 @@
-// `window.twolinks`: a read-only view of the running app for browser tests (see the README).
+// `window.twolinks`: a read-only view of the running app for browser tests (see the README). The
+// modes add their own parts (their manifests' test interfaces, modes/registry.ts).
 import type { Vec2 } from './gravity';
-import type { ButterflyMode } from './modes/butterfly';
-import type { MapMode, MapPixelReport } from './modes/map';
-import type { EnsembleEngine } from './modes/map-engine';
-import type { ModeName } from './modes/mode';
+import type { CanvasModes } from './modes/canvas-modes';
+import type { EngineKind, ModeTestHooks, PendulumsNow } from './modes/mode';
+import { modesTestApi, type ModeName, type ModesTestApi } from './modes/registry';
 import type { Session } from './session';
 import type { Trajectory } from './trajectory';
 import { constants, type Constants } from './wasm/constants';
 import type { Energies } from './wasm/pendulum';
 import type { Backend, Renderer } from './wasm/renderer';
 
-export type { Backend, Constants, EnsembleEngine, Energies, MapPixelReport, ModeName };
+export type { Backend, Constants, Energies, ModeName };
+// The modes' types of the test interface (the map's `MapNow`, `MapPixelReport`).
+export type * from './modes/registry';
 
-/** The chaos map now: its cells a side, its time (s) and the share of pixels that have flipped. */
-export interface MapNow {
-  readonly width: number;
-  readonly height: number;
-  readonly t: number;
-  readonly flippedFraction: number;
-  /** The start angles are measured from the down of the gravity the map started under. */
-  readonly frame: 'down';
-  /** Whether the running map's gravity follows the tilt now, or is held. */
-  readonly gravityMode: 'follow' | 'hold';
-  /** Cells a side of the picture shown now. */
-  readonly level: number;
-  /** The window of start angles from down: centre (φa, φb) and width, rad. */
-  readonly window: { readonly centreA: number; readonly centreB: number; readonly widthRad: number };
-  /** The map's pixels on the canvas, CSS px from the canvas's top-left. */
-  readonly square: { readonly leftCss: number; readonly topCss: number; readonly sideCss: number };
-}
-
+/** Which engine computes the pendulums of the mode showing. */
+export type EnsembleEngine = EngineKind;
 /** The many pendulums of the mode showing: how many, who computes them, the butterfly's spread (rad). */
-export interface EnsembleNow {
-  readonly count: number;
-  readonly engine: EnsembleEngine;
-  /** The butterfly's largest angle distance from the main pendulum's twin; null for the map. */
-  readonly spreadRad: number | null;
-}
+export type EnsembleNow = PendulumsNow;
 
 export interface PendulumState {
   readonly t: number;
@@ -53,7 +34,7 @@ export interface ScreenPoints {
   readonly bEnd: Vec2;
 }
 
-export interface TwoLinksTestApi {
+export interface TwoLinksTestApi extends ModesTestApi {
   /** Resolves after the first frame is drawn; rejects with the page's fatal message. */
   readonly ready: Promise<void>;
   /**
@@ -79,13 +60,6 @@ export interface TwoLinksTestApi {
   constants(): Constants;
   /** The recording the downloads hold: rows in the CLI's columns (trajectory.ts), oldest first. */
   trajectory(): number[][];
-  /** The chaos map while it shows and runs; null otherwise. */
-  map(): MapNow | null;
-  /**
-   * Pixel (i, j) of the running map (column i: θa₀, row j: θb₀, `twolinks map`'s grid while not
-   * zoomed): its start and first flip so far (null: none yet). A promise: the GPU reads it back.
-   */
-  mapPixel(i: number, j: number): Promise<MapPixelReport>;
   /** The butterfly's or the map's pendulums while one shows and runs; null otherwise. */
   ensemble(): EnsembleNow | null;
 }
@@ -96,8 +70,7 @@ export interface RunningApp {
   readonly canvas: HTMLCanvasElement;
   readonly trajectory: Trajectory;
   frames(): number;
-  readonly butterfly: ButterflyMode | null;
-  readonly map: MapMode | null;
+  readonly modes: CanvasModes;
 }
 
 export interface TestApiHandle {
@@ -128,6 +101,11 @@ export function installTestApi(): TestApiHandle {
   const running = (): RunningApp => {
     if (app === null) throw new Error('twolinks is not running yet: await window.twolinks.ready');
     return app;
+  };
+  /** The hooks of mode `name` while it shows, else null. */
+  const shownHooks = (name: ModeName): ModeTestHooks | null => {
+    const { session, modes } = running();
+    return session.mode === name ? (modes.get(name)?.test ?? null) : null;
   };
 
   const api: TwoLinksTestApi = Object.freeze({
@@ -178,30 +156,11 @@ export function installTestApi(): TestApiHandle {
     constants(): Constants {
       return constants();
     },
-    map(): MapNow | null {
-      const { session, map } = running();
-      const report = session.mode === 'map' ? (map?.report() ?? null) : null;
-      if (report === null) return null;
-      const { width, height, t, flippedFraction, frame, gravityMode, level, window, square } = report;
-      return { width, height, t, flippedFraction, frame, gravityMode, level, window, square };
-    },
-    mapPixel(i: number, j: number): Promise<MapPixelReport> {
-      const { session, map } = running();
-      if (session.mode !== 'map' || map === null) return Promise.reject(new Error('the map is not showing'));
-      return map.pixel(i, j);
-    },
     ensemble(): EnsembleNow | null {
-      const { session, map, butterfly } = running();
-      if (session.mode === 'butterfly') {
-        const report = butterfly?.report() ?? null;
-        return report === null ? null : { count: report.count, engine: report.engine, spreadRad: report.spreadRad };
-      }
-      if (session.mode === 'map') {
-        const report = map?.report() ?? null;
-        return report === null ? null : { count: report.width * report.height, engine: report.engine, spreadRad: null };
-      }
-      return null;
+      const { session, modes } = running();
+      return modes.get(session.mode)?.test?.pendulums?.() ?? null;
     },
+    ...modesTestApi(shownHooks),
   });
 
   Object.defineProperty(window, 'twolinks', { value: api, writable: false, enumerable: true, configurable: false });

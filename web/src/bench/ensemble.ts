@@ -1,9 +1,9 @@
 // bench.html's CPU many-pendulum figures (issue 10 §8): pendulum-steps/s of the scalar and the
 // SIMD physics wasm on the same ensemble in this page, then, through the real worker
-// (EnsembleClient), the worker time per frame of the 10⁴-copy butterfly advancing 1/60 s and the
+// (PendulumWorker), the worker time per frame of the 10⁴-copy butterfly advancing 1/60 s and the
 // 256² map's update rate with a 25 ms stepping budget per update.
 import { loadPhysics, type PhysicsBuild } from '../wasm/physics';
-import { EnsembleClient } from '../worker/ensemble-client';
+import { PendulumWorker } from '../worker/client';
 import { median, stats } from './stats';
 import type { CpuEnsembleCost, EnsembleStepRate, MsStats } from './results';
 
@@ -58,7 +58,7 @@ async function stepRates(): Promise<Record<PhysicsBuild, EnsembleStepRate>> {
 }
 
 /** Worker ms per frame for the 10⁴-copy butterfly advancing 1/60 s, under slowly turning gravity. */
-async function butterflyFrames(client: EnsembleClient, dtSecs: number): Promise<{ workMs: MsStats; stepsPerFrame: number }> {
+async function butterflyFrames(client: PendulumWorker, dtSecs: number): Promise<{ workMs: MsStats; stepsPerFrame: number }> {
   await client.startButterfly({
     start: { thetaARad: 2.0, thetaBRad: 2.5, omegaARadps: 0, omegaBRadps: 0 },
     params: { l_a: 0.2, l_b: 0.15, m_a: 0.1, m_b: 0.1, I_a: 5e-6, I_b: 5e-6, x_a: 0.1, x_b: 0.075, x_p: 0.2, g_x: 0, g_y: -9.8 },
@@ -82,7 +82,7 @@ async function butterflyFrames(client: EnsembleClient, dtSecs: number): Promise<
 }
 
 /** Updates per second of the 256² map, each one stepMap with a 25 ms budget, as a page would. */
-async function mapRate(client: EnsembleClient): Promise<CpuEnsembleCost['map']> {
+async function mapRate(client: PendulumWorker): Promise<CpuEnsembleCost['map']> {
   const dtSecs = 2e-3;
   await client.startMap({
     size: MAP_SIZE,
@@ -126,7 +126,7 @@ async function mapRate(client: EnsembleClient): Promise<CpuEnsembleCost['map']> 
 }
 
 /** The worker must refuse bad input with Rust's words, and hand out whole frames. */
-async function checkWorker(client: EnsembleClient): Promise<string> {
+async function checkWorker(client: PendulumWorker): Promise<string> {
   const refusal = await client
     .startButterfly({
       start: { thetaARad: 0, thetaBRad: 0, omegaARadps: 0, omegaBRadps: 0 },
@@ -154,7 +154,7 @@ type CpuMapFrameLike = { rgba: Uint8Array; flipSecs: Float32Array };
 
 export async function measureCpuEnsemble(): Promise<CpuEnsembleCost> {
   const rates = await stepRates();
-  const client = await EnsembleClient.start();
+  const client = await PendulumWorker.start();
   try {
     const refusal = await checkWorker(client);
     const butterfly = [];

@@ -3,7 +3,7 @@
 // the page's own engine (map-engine.ts, with its per-frame budget) runs it for a few seconds;
 // the butterfly's drawing of 10⁴ copies (both backends); and the GPU butterfly: its stepping of
 // 10⁵ copies (fenced by the spread's read-back) and its frames, stepped and drawn.
-import { GpuMapEngine } from '../modes/map-engine';
+import { GpuMapEngine } from '../modes/map/engine-gpu';
 import { constants } from '../wasm/constants';
 import { FULL_WINDOW } from '../wasm/map-grid';
 import type { Pendulum } from '../wasm/pendulum';

@@ -1,5 +1,6 @@
 // Keyboard shortcuts: the handler only queues commands; the loop applies them.
 import type { Command, CommandQueue } from '../commands';
+import { MODES } from '../modes/registry';
 
 /** Arrow keys turn gravity by this much. */
 const ROTATE_STEP_DEG = 5;
@@ -10,12 +11,15 @@ const COMMANDS: Readonly<Record<string, Command>> = {
   R: { kind: 'reset' },
   c: { kind: 'clearTrace' },
   C: { kind: 'clearTrace' },
-  i: { kind: 'toggleIcon' },
-  I: { kind: 'toggleIcon' },
-  b: { kind: 'toggleMode', mode: 'butterfly' },
-  B: { kind: 'toggleMode', mode: 'butterfly' },
-  m: { kind: 'toggleMode', mode: 'map' },
-  M: { kind: 'toggleMode', mode: 'map' },
+  // Each mode's key (and its capital) shows it, or the home mode again.
+  ...Object.fromEntries(
+    MODES.flatMap((mode) => {
+      const { key } = mode;
+      if (key === undefined) return [];
+      const command: Command = { kind: 'toggleMode', mode: mode.name };
+      return [key.toLowerCase(), key.toUpperCase()].map((k) => [k, command] as const);
+    }),
+  ),
   // Left swings gravity toward −x (clockwise from "down"), right toward +x.
   ArrowLeft: { kind: 'rotateGravity', angleDeg: -ROTATE_STEP_DEG },
   ArrowRight: { kind: 'rotateGravity', angleDeg: ROTATE_STEP_DEG },

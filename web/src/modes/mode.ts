@@ -1,54 +1,143 @@
 // What the canvas shows is a mode: the live pendulum, the seed's icon figure of its run, the
-// butterfly of copies and the chaos map. Each is one module behind this interface; the frame
-// loop asks the current mode to draw and what the pointer does, and knows no mode by name.
-// The session's `mode` says which one shows; CanvasModes enters it when that changes.
+// butterfly of copies and the chaos map. Each lives in a folder of its own (modes/<mode>/)
+// behind these interfaces: its manifest, what the page knows of it from the start (its key,
+// button, settings, part of the test interface), and the mode itself, which most modes bring
+// in a chunk fetched after the first frame. The frame loop asks the shown mode to draw and what
+// the pointer does, runs the actions its panel queues, and knows no mode by name; the page
+// knows the modes only through the registry (registry.ts, chunks.ts). This file imports no
+// part of the app: a mode sees the session and the page through the interfaces below.
 import type { PointerSample } from '../input/pointer';
-import type { Session } from '../session';
+import type { Entry } from '../settings/entry';
+import type { Pendulum } from '../wasm/pendulum';
 import type { Renderer } from '../wasm/renderer';
 
-export type ModeName = 'live' | 'icon' | 'butterfly' | 'map';
-/** Every mode, in the order the page lists them. */
-export const MODE_NAMES: readonly ModeName[] = ['live', 'icon', 'butterfly', 'map'];
+/** What a mode sees of the session: the pendulum, the clock, and its own settings. */
+export interface ModeSession<S> {
+  readonly pendulum: Pendulum;
+  readonly paused: boolean;
+  /** Simulated seconds per wall-clock second. */
+  readonly timeRate: number;
+  /** The mode's settings, the session's own object (shared and saved): the mode writes there what it accepted. */
+  readonly modeSettings: S;
+}
 
-export interface CanvasMode {
-  readonly name: ModeName;
+/** A choice a notice offers: a button with `label` that runs `run`. */
+export interface NoticeChoice {
+  readonly label: string;
+  readonly run: () => void;
+}
+
+/** What the page lends a mode when its chunk starts it. */
+export interface ModeServices<S> {
+  readonly canvas: HTMLCanvasElement;
+  readonly renderer: Renderer;
+  /** Says a notice in the page's message line (`reason` names it for tests). */
+  notify(text: string, reason: string, choice?: NoticeChoice): void;
+  /**
+   * Queues work for the loop, which runs it at the start of a frame, in order with the other
+   * commands, inside this mode's guard (the mode's panel queues its buttons' work here).
+   */
+  act(work: (session: ModeSession<S>, nowMs: number) => void): void;
+  /** Opens a start, at rest, in the live view: a new run, and the address bar's link carries it. */
+  openStart(thetaARad: number, thetaBRad: number): void;
+}
+
+/** Who computes a mode's many pendulums: the GPU, or the worker on the CPU (with or without SIMD). */
+export type EngineKind = 'gpu' | 'cpu-simd' | 'cpu';
+
+/** The many pendulums a mode shows, for the test interface's `ensemble()`. */
+export interface PendulumsNow {
+  readonly count: number;
+  readonly engine: EngineKind;
+  /** The butterfly's largest angle distance from the main pendulum's twin; null where there is none. */
+  readonly spreadRad: number | null;
+}
+
+/** What the test interface reads of the mode shown (see its manifest's `testApi` for the rest). */
+export interface ModeTestHooks {
+  /** Its many pendulums, while they run; absent for a mode that has none. */
+  pendulums?(): PendulumsNow | null;
+}
+
+export interface CanvasMode<S = unknown> {
+  readonly name: string;
   /** Whether a press near the links grabs them; otherwise every press steers gravity. */
   readonly grabs: boolean;
+  /** Whether its read-out shows in the HUD too (under the mode's name). */
+  readonly hud: boolean;
   /** Called when the canvas switches to this mode; false when it cannot be shown now. */
-  enter(session: Session): boolean;
+  enter(session: ModeSession<S>): boolean;
   /** Called when the canvas switches away. */
   leave(): void;
   /** Draws this frame. */
-  draw(renderer: Renderer, session: Session, nowMs: number): void;
+  draw(renderer: Renderer, session: ModeSession<S>, nowMs: number): void;
   /** What the mode's read-out says now ('' for nothing). */
   readout(): string;
   /**
    * A mode that handles the pointer itself (the map: pick, zoom, pan) takes every sample here;
    * without it, presses grab or steer gravity.
    */
-  takePointer?(samples: readonly PointerSample[], renderer: Renderer, session: Session, nowMs: number): void;
+  takePointer?(samples: readonly PointerSample[], renderer: Renderer, session: ModeSession<S>, nowMs: number): void;
+  /** Each frame, shown or not: its panel reflects the session (cheap when nothing changed). */
+  sync?(session: ModeSession<S>, shown: boolean): void;
+  /** A new simulation started (a preset, a link, a reset to the seed). */
+  startedOver?(): void;
+  /** The GPU device was lost (recovery.ts makes a new one): what lived on it is gone. */
+  deviceLost?(why: string): void;
+  /** What the test interface reads of it. */
+  readonly test?: ModeTestHooks;
+}
+
+/** A mode's settings: its entries of the settings table and its defaults. */
+export interface ModeSettingsSpec<S> {
+  /** Its entries, in the order links write them (built once the wasm's constants are known). */
+  entries(): readonly Entry<S>[];
+  /** The mode's fields, taken from `base` where given, else their defaults (a fresh object). */
+  of(base?: Readonly<S>): S;
+}
+
+/** What the page knows of a mode before its chunk arrives. */
+export interface ModeManifest<N extends string, S> {
+  readonly name: N;
+  /** How `#unavailable` names it when it fails. */
+  readonly label: string;
+  /** The key that shows it, or the live view again (its capital too). */
+  readonly key?: string;
+  /** Its button (the same toggle), which works before the chunk arrives. */
+  readonly button?: string;
+  /** The buttons and fields disabled when it fails. */
+  readonly controls: readonly string[];
+  readonly settings: ModeSettingsSpec<S>;
 }
 
 /**
  * `mode` run inside an optional part's guard (`run` returns false once the part has failed): a
  * failed mode can no longer be entered, and the canvas draws `fallback` in its place.
  */
-export function guardedMode(mode: CanvasMode, run: (work: () => void) => boolean, fallback: CanvasMode): CanvasMode {
+export function guardedMode<S>(mode: CanvasMode<S>, run: (work: () => void) => boolean, fallback: CanvasMode<S>): CanvasMode<S> {
   let failed = false;
   const guard = (work: () => void): boolean => {
     failed ||= !run(work);
     return !failed;
   };
   const takePointer = mode.takePointer?.bind(mode);
+  const sync = mode.sync?.bind(mode);
+  const startedOver = mode.startedOver?.bind(mode);
+  const deviceLost = mode.deviceLost?.bind(mode);
   return {
     name: mode.name,
     grabs: mode.grabs,
+    hud: mode.hud,
+    ...(mode.test === undefined ? {} : { test: mode.test }),
     ...(takePointer === undefined
       ? {}
       : {
           takePointer: (samples, renderer, session, nowMs) =>
             void guard(() => takePointer(samples, renderer, session, nowMs)),
         }),
+    ...(sync === undefined ? {} : { sync: (session, shown) => void guard(() => sync(session, shown)) }),
+    ...(startedOver === undefined ? {} : { startedOver: () => void guard(startedOver) }),
+    ...(deviceLost === undefined ? {} : { deviceLost: (why) => void guard(() => deviceLost(why)) }),
     enter: (session) => {
       let entered = false;
       return guard(() => (entered = mode.enter(session))) && entered;
@@ -63,100 +152,4 @@ export function guardedMode(mode: CanvasMode, run: (work: () => void) => boolean
       return text;
     },
   };
-}
-
-/** The modes the page has, and which one shows. */
-export class CanvasModes {
-  private readonly modes = new Map<ModeName, CanvasMode>();
-  /** Modes on their way (a chunk fetched after the first frame): added later, or removed. */
-  private readonly coming = new Set<ModeName>();
-  /** The mode last entered. */
-  private shown: CanvasMode | null = null;
-
-  /** `letGo` drops any grab: called when a mode that does not grab is entered. */
-  constructor(
-    modes: readonly CanvasMode[],
-    private readonly letGo: () => void,
-  ) {
-    for (const mode of modes) this.modes.set(mode.name, mode);
-  }
-
-  /**
-   * The mode the session shows, entered if it is not yet (the session's mode may come from a
-   * link or settings); live when that one is not available or cannot be entered now.
-   */
-  current(session: Session): CanvasMode {
-    const wanted = this.modes.get(session.mode) ?? this.live();
-    if (wanted === this.shown) return wanted;
-    if (this.enter(wanted, session)) return wanted;
-    session.mode = 'live';
-    const live = this.live();
-    if (this.shown !== live) this.enter(live, session);
-    return live;
-  }
-
-  get(name: ModeName): CanvasMode | undefined {
-    return this.modes.get(name);
-  }
-
-  /** Whether `name` can be shown in this page (now, or once it has arrived). */
-  has(name: ModeName): boolean {
-    return this.modes.has(name) || this.coming.has(name);
-  }
-
-  /**
-   * `names` will be added later (`add`). Until then the canvas shows live, and a switch to one
-   * of them is kept in the session, so that it shows as soon as it is added.
-   */
-  expect(names: readonly ModeName[]): void {
-    for (const name of names) if (!this.modes.has(name)) this.coming.add(name);
-  }
-
-  /** Adds a mode that was expected (or a new one); it shows from the next frame if the session names it. */
-  add(mode: CanvasMode): void {
-    this.modes.set(mode.name, mode);
-    this.coming.delete(mode.name);
-  }
-
-  /** Shows `name` if it is available and can be entered; the session remembers it. */
-  switchTo(name: ModeName, session: Session): void {
-    const next = this.modes.get(name);
-    if (next === undefined) {
-      if (this.coming.has(name)) session.mode = name;
-      return;
-    }
-    // Shown already: the session may still name a mode on its way, which this switch drops.
-    if (next === this.shown || this.enter(next, session)) session.mode = name;
-  }
-
-  /**
-   * A mode that stopped working (or never arrived) is dropped; the canvas goes back to live if
-   * it showed it or was waiting for it.
-   */
-  remove(name: ModeName, session: Session): void {
-    if (name === 'live') return;
-    this.coming.delete(name);
-    const mode = this.modes.get(name);
-    if (mode !== undefined && mode === this.shown) {
-      mode.leave();
-      this.shown = null;
-    }
-    this.modes.delete(name);
-    if (session.mode === name) session.mode = 'live';
-  }
-
-  private enter(next: CanvasMode, session: Session): boolean {
-    if (!next.enter(session)) return false;
-    if (!next.grabs) this.letGo();
-    const previous = this.shown;
-    this.shown = next;
-    if (previous !== null && previous !== next) previous.leave();
-    return true;
-  }
-
-  private live(): CanvasMode {
-    const live = this.modes.get('live');
-    if (live === undefined) throw new Error('the live mode is always there');
-    return live;
-  }
 }

@@ -65,8 +65,6 @@ export class Controls {
     on('btn-clear', () => commands.push({ kind: 'clearTrace' }));
     on('btn-down', () => commands.push({ kind: 'gravityDown' }));
     on('btn-use-tilt', () => commands.push({ kind: 'useTilt' }));
-    // Here, not in the icon panel (a chunk after the first frame): a switch to the icon waits for it.
-    on('btn-icon', () => commands.push({ kind: 'toggleIcon' }));
 
     const fullscreen = byId('btn-fullscreen', HTMLButtonElement);
     fullscreen.hidden = !document.fullscreenEnabled;

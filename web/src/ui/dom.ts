@@ -10,3 +10,9 @@ export function byId<T extends HTMLElement>(id: string, type: new () => T): T {
 export function setText(element: HTMLElement, text: string): void {
   if (element.textContent !== text) element.textContent = text;
 }
+
+/** A number field's value: NaN for empty or not a number (refused by name downstream). */
+export function fieldNumber(input: HTMLInputElement): number {
+  const text = input.value.trim();
+  return text === '' ? Number.NaN : Number(text);
+}

@@ -28,12 +28,22 @@ export class StatusView {
   private readonly time = byId('status-time', HTMLElement);
   private readonly fps = byId('status-fps', HTMLElement);
   private readonly message = byId('message', HTMLElement);
+  private readonly modeRow = byId('hud-mode', HTMLElement);
+  private readonly modeName = byId('status-mode-name', HTMLElement);
+  private readonly modeValue = byId('status-mode', HTMLElement);
   private messageTimer: number | undefined;
   private fpsWindowStartMs: number | null = null;
   private fpsFrames = 0;
 
   setBackend(backend: string): void {
     setText(this.backend, backend);
+  }
+
+  /** The read-out of the mode shown, under its name (each frame); hidden while `text` is empty. */
+  showModeReadout(name: string, text: string): void {
+    this.modeRow.hidden = text === '';
+    setText(this.modeName, name);
+    setText(this.modeValue, text);
   }
 
   /**

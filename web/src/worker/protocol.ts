@@ -1,5 +1,5 @@
-// The messages between the page (ensemble-client.ts) and the many-pendulum worker
-// (ensemble.worker.ts). Every request carries an id; the worker answers each with the same id,
+// The messages between the page (client.ts) and the many-pendulum worker
+// (pendulums.worker.ts). Every request carries an id; the worker answers each with the same id,
 // `ok: true` and its result, or `ok: false` and the message (the Rust refusal's words, or a
 // panic's). Frames' buffers travel as transferables (no SharedArrayBuffer: a static host cannot
 // set COOP/COEP).

@@ -1,6 +1,6 @@
-// The many-pendulum worker: the CPU path of the chaos map and the butterfly (issue 10 §5), off
+// The many-pendulum worker: the CPU path of the chaos map and the butterfly, off
 // the main thread. It loads the SIMD physics build where wasm-feature-detect says the browser runs
-// wasm SIMD, else the scalar one, and answers ensemble-client.ts's requests (protocol.ts). Each
+// wasm SIMD, else the scalar one, and answers client.ts's requests (protocol.ts). Each
 // step request runs within its time budget, then the frame's buffers are transferred, not copied.
 // Errors are answered with their message; a Rust panic leaves the module unusable, so every later
 // request is answered with the panic's message.

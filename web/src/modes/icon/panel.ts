@@ -1,12 +1,18 @@
 // The "Icon" section: show the seed notebook's last figure for this run on the canvas, choose
-// how long a run it draws, and save it as a PNG at 512 or 1024 px. Handlers queue commands;
-// the loop composes, draws and exports (web/src/modes/icon.ts). What is shown and the run length are
-// the session's (they are shared and saved with the other settings); this reflects them. The
-// "Show icon" button's click is Controls' (this comes in the icon mode's chunk, after the first
-// frame; the button works before, like the I key).
-import type { CommandQueue } from '../commands';
-import type { Session } from '../session';
-import { byId, setText } from './dom';
+// how long a run it draws, and save it as a PNG at 512 or 1024 px. Handlers queue the mode's
+// actions; the loop runs them, and the mode composes, draws and exports (index.ts). What is
+// shown and the run length are the session's (they are shared and saved with the other
+// settings); this reflects them. The "Show icon" button's click is the page's (ui/mode-buttons.ts:
+// this comes in the icon mode's chunk, after the first frame; the button works before, like the I key).
+import { byId, setText } from '../../ui/dom';
+
+/** What the panel's widgets ask the mode for. */
+export interface IconActions {
+  /** A new run length, s (NaN for an empty or non-numeric field: refused by name). */
+  duration(secs: number): void;
+  /** Save the icon as a `sidePx` square PNG. */
+  export(sidePx: number): void;
+}
 
 export const EXPORT_SIDES_PX = [512, 1024] as const;
 
@@ -20,18 +26,18 @@ export class IconPanel {
   /** The run length the field last showed, to notice a change from a link or a reset. */
   private shownSecs: number | null = null;
 
-  constructor(commands: CommandQueue) {
+  constructor(actions: IconActions) {
     this.duration.addEventListener('change', () => {
       // An empty or non-numeric field reaches the renderer as NaN and is refused by name.
       const text = this.duration.value.trim();
-      commands.push({ kind: 'iconDuration', secs: text === '' ? Number.NaN : Number(text) });
+      actions.duration(text === '' ? Number.NaN : Number(text));
     });
     EXPORT_SIDES_PX.forEach((sidePx, i) =>
       this.exportButtons[i]?.addEventListener('click', () => {
         // Disabled at once, so a double click saves one file.
         this.exporting += 1;
         this.setButtonsDisabled(true);
-        commands.push({ kind: 'exportIcon', sidePx });
+        actions.export(sidePx);
       }),
     );
   }
@@ -57,16 +63,16 @@ export class IconPanel {
     for (const button of this.exportButtons) button.disabled = disabled;
   }
 
-  /** Reflects the session in the widgets (each frame; cheap when unchanged); `readout` is the icon mode's. */
-  sync(session: Session, readout: string): void {
-    const showing = session.mode === 'icon';
+  /**
+   * Reflects the session's run length, whether the icon shows and its read-out in the widgets
+   * (each frame; cheap when unchanged).
+   */
+  sync(runSecs: number, showing: boolean, readout: string): void {
     setText(this.toggle, showing ? 'Back to live' : 'Show icon');
-    const pressed = String(showing);
-    if (this.toggle.getAttribute('aria-pressed') !== pressed) this.toggle.setAttribute('aria-pressed', pressed);
-    if (session.iconRunSecs !== this.shownSecs) {
+    if (runSecs !== this.shownSecs) {
       // A link, storage or a reset changed it (a refused value is put back by `refused`).
-      this.shownSecs = session.iconRunSecs;
-      this.duration.value = String(session.iconRunSecs);
+      this.shownSecs = runSecs;
+      this.duration.value = String(runSecs);
       this.accepted();
     }
     // Only the shown picture's count: in the live view it could be an older run's.

@@ -4,9 +4,9 @@
 // mapPlacement): the flip-time colour bar on its log scale with tick labels in seconds and
 // marks at 1, 10, 100 τ, and the "not yet" and "never" swatches; or the angle colouring's key.
 // Its colours are Rust's (constants().map), so it is the same legend `twolinks map` draws.
-import { constants } from '../wasm/constants';
-import type { MapWindow } from '../wasm/map-grid';
-import type { MapColouring, MapSquare } from '../wasm/renderer';
+import { constants } from '../../wasm/constants';
+import type { MapWindow } from '../../wasm/map-grid';
+import type { MapColouring, MapSquare } from '../../wasm/renderer';
 
 const INK = '#cfd6e4';
 const FAINT = 'rgba(207, 214, 228, 0.45)';

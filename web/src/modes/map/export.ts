@@ -2,11 +2,11 @@
 // (each cell a block of whole pixels, at least 512 px a side), and a CSV in `twolinks map`'s
 // columns (i, j, theta_a0, theta_b0 in the seed's absolute angles, flip_time in s, empty where
 // none). Both come from the engine that computes the map (a GPU read-back or the worker's frame).
-import { download } from '../ui/download';
-import { cellStart, type MapWindow } from '../wasm/map-grid';
-import { mapLayoutFor, mapPictureSize, type MapColouring } from '../wasm/renderer';
-import { drawLegend } from './map-legend';
-import type { MapEngine } from './map-engine';
+import { download } from '../../ui/download';
+import { cellStart, type MapWindow } from '../../wasm/map-grid';
+import { mapLayoutFor, mapPictureSize, type MapColouring } from '../../wasm/renderer';
+import { drawLegend } from './legend';
+import type { MapEngine } from './engine';
 
 /** The map's side in the PNG is at least this, px (each cell a square of whole pixels). */
 const PNG_MIN_SIDE_PX = 512;

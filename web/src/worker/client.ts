@@ -1,4 +1,4 @@
-// The page's side of the many-pendulum worker (ensemble.worker.ts): one promise per request,
+// The page's side of the many-pendulum worker (pendulums.worker.ts): one promise per request,
 // answered in order. A refusal comes back as a rejected promise with Rust's words; a panic, or a
 // worker that could not start, rejects every pending and later request with its message.
 import { errorMessage } from '../errors';
@@ -33,13 +33,13 @@ interface Pending {
   reject(error: Error): void;
 }
 
-/** Options for `EnsembleClient.start`. */
-export interface EnsembleClientOptions {
+/** Options for `PendulumWorker.start`. */
+export interface PendulumWorkerOptions {
   /** Load the scalar build even where wasm SIMD runs (the benchmark and tests compare them). */
   forceScalar?: boolean;
 }
 
-export class EnsembleClient {
+export class PendulumWorker {
   readonly #worker: Worker;
   readonly #pending = new Map<number, Pending>();
   #nextId = 1;
@@ -58,9 +58,9 @@ export class EnsembleClient {
   }
 
   /** Spawns the worker and loads the SIMD build where wasm SIMD runs, else the scalar one. */
-  static async start(options: EnsembleClientOptions = {}): Promise<EnsembleClient> {
-    const worker = new Worker(new URL('./ensemble.worker.ts', import.meta.url), { type: 'module', name: 'twolinks-ensemble' });
-    const client = new EnsembleClient(worker);
+  static async start(options: PendulumWorkerOptions = {}): Promise<PendulumWorker> {
+    const worker = new Worker(new URL('./pendulums.worker.ts', import.meta.url), { type: 'module', name: 'twolinks-pendulums' });
+    const client = new PendulumWorker(worker);
     try {
       const { engine } = await client.#request<'load'>({ kind: 'load', forceScalar: options.forceScalar === true });
       client.#engine = engine;
@@ -137,4 +137,18 @@ export class EnsembleClient {
     for (const pending of this.#pending.values()) pending.reject(this.#failure);
     this.#pending.clear();
   }
+}
+
+let shared: Promise<PendulumWorker> | null = null;
+
+/**
+ * The page's one worker, which the butterfly and the map share: started when a mode first
+ * needs it. A worker that failed to start is tried again next time.
+ */
+export function sharedPendulumWorker(): Promise<PendulumWorker> {
+  if (shared !== null) return shared;
+  const starting = PendulumWorker.start();
+  starting.catch(() => (shared = null));
+  shared = starting;
+  return starting;
 }

@@ -12,12 +12,13 @@
 //
 // Pointer: a click (a press that hardly moves) opens that pixel's start in the live view; a
 // drag pans, the wheel and a pinch zoom, down to where f32 stops telling the starts apart.
-import type { PointerSample } from '../input/pointer';
-import type { Session } from '../session';
-import type { Pendulum } from '../wasm/pendulum';
-import type { StatusView } from '../ui/status';
-import type { EnsembleClient } from '../worker/ensemble-client';
-import { constants, type ParamsObject } from '../wasm/constants';
+//
+// With its panel, one chunk of its own, fetched after the first frame (before it only when the
+// page opens on the map).
+import type { PointerSample } from '../../input/pointer';
+import type { Pendulum } from '../../wasm/pendulum';
+import { sharedPendulumWorker, type PendulumWorker } from '../../worker/client';
+import { constants, type ParamsObject } from '../../wasm/constants';
 import {
   FULL_WINDOW,
   cellStart,
@@ -27,15 +28,23 @@ import {
   windowResolves,
   type MapGravityMode,
   type MapWindow,
-} from '../wasm/map-grid';
-import type { MapColouring, Renderer } from '../wasm/renderer';
-import { errorMessage } from '../errors';
-import { faultInjected } from '../optional';
-import { CpuMapEngine, GpuMapEngine, type EnsembleEngine, type MapEngine, type MapRun } from './map-engine';
-import type { CanvasMode } from './mode';
-import { MapLegend } from './map-legend';
-import { MapInset } from './map-inset';
-import { exportMapCsv, exportMapPng } from './map-export';
+} from '../../wasm/map-grid';
+import type { MapColouring, Renderer } from '../../wasm/renderer';
+import { errorMessage } from '../../errors';
+import { faultInjected } from '../../optional';
+import type { CanvasMode, EngineKind, ModeServices, ModeSession } from '../mode';
+import type { MapEngine, MapRun } from './engine';
+import { GpuMapEngine } from './engine-gpu';
+import { WorkerMapEngine } from './engine-worker';
+import { exportMapCsv, exportMapPng } from './export';
+import { MapInset } from './inset';
+import { MapLegend } from './legend';
+import { mapManifest } from './manifest';
+import { MapPanel } from './panel';
+import { mapSizeProblem, type MapSettings } from './settings';
+import type { MapPixelReport, MapReport, MapTestHooks } from './test-api';
+
+type Session = ModeSession<MapSettings>;
 
 /** A zoom or pan starts its new map once it has rested this long, ms. */
 const SETTLE_MS = 200;
@@ -73,45 +82,6 @@ interface FrozenLevel {
   drawn: boolean;
 }
 
-/** What the test API and the panel read. */
-export interface MapReport {
-  readonly width: number;
-  readonly height: number;
-  /** The map's simulated time, s. */
-  readonly t: number;
-  readonly flippedFraction: number;
-  readonly engine: EnsembleEngine;
-  /** Map seconds per wall second, recently. */
-  readonly rate: number;
-  /** What the start angles are measured from: the down of the gravity the map started under. */
-  readonly frame: 'down';
-  /** Whether the running map's gravity follows the tilt now, or is held. */
-  readonly gravityMode: MapGravityMode;
-  /** Cells a side of the picture shown now. */
-  readonly level: number;
-  /** The window of start angles from down: its centre (φa, φb) and width, rad. */
-  readonly window: { readonly centreA: number; readonly centreB: number; readonly widthRad: number };
-  /** Where the map's pixels are on the canvas, CSS px from its top-left (the legend is outside). */
-  readonly square: { readonly leftCss: number; readonly topCss: number; readonly sideCss: number };
-}
-
-/** One pixel, as the test API reports it. */
-export interface MapPixelReport {
-  readonly thetaA0: number;
-  readonly thetaB0: number;
-  readonly flipTimeSecs: number | null;
-}
-
-export interface MapModeParts {
-  readonly canvas: HTMLCanvasElement;
-  readonly renderer: Renderer;
-  readonly status: StatusView;
-  /** The worker, started on first use (the CPU path). */
-  readonly cpuClient: () => Promise<EnsembleClient>;
-  /** Opens a start in the live view (a clicked pixel). */
-  readonly openStart: (thetaARad: number, thetaBRad: number) => void;
-}
-
 interface Gesture {
   readonly startX: number;
   readonly startY: number;
@@ -123,9 +93,23 @@ interface Gesture {
   longPressed: boolean;
 }
 
-export class MapMode implements CanvasMode {
-  readonly name = 'map';
+/** The map with its panel. */
+export function start(services: ModeServices<MapSettings>): MapMode {
+  return new MapMode(services, sharedPendulumWorker);
+}
+
+export class MapMode implements CanvasMode<MapSettings> {
+  readonly name = mapManifest.name;
   readonly grabs = false;
+  readonly hud = true;
+  readonly test: MapTestHooks = {
+    pendulums: () => {
+      const report = this.report();
+      return report === null ? null : { count: report.width * report.height, engine: report.engine, spreadRad: null };
+    },
+    report: () => this.report(),
+    pixel: (i, j) => this.pixel(i, j),
+  };
   colouring: MapColouring = 'flip';
   private engine: MapEngine | null = null;
   private gpuRefused: string | null = null;
@@ -175,24 +159,39 @@ export class MapMode implements CanvasMode {
   /** The link constants and gravity the running map started under (the inset replays them). */
   private runParams: ParamsObject | null = null;
 
-  constructor(private readonly parts: MapModeParts) {
-    this.legend = new MapLegend(parts.canvas);
-    this.inset = new MapInset(parts.canvas.parentElement ?? document.body);
-    parts.canvas.addEventListener('pointermove', (event) => {
+  private readonly panel: MapPanel;
+
+  constructor(
+    private readonly services: ModeServices<MapSettings>,
+    /** The worker, started on first use (the CPU path). */
+    private readonly cpuClient: () => Promise<PendulumWorker>,
+  ) {
+    const { canvas } = services;
+    this.legend = new MapLegend(canvas);
+    this.inset = new MapInset(canvas.parentElement ?? document.body);
+    this.panel = new MapPanel({
+      size: (size) => services.act((session) => this.setSize(session, size)),
+      colouring: (colouring) => services.act(() => (this.colouring = colouring)),
+      gravity: (mode) => services.act((session) => (session.modeSettings.mapGravity = mode)),
+      restart: () => services.act(() => this.restart()),
+      zoomOut: () => services.act(() => this.zoomOut()),
+      export: (format) => services.act(() => this.export(format)),
+    });
+    canvas.addEventListener('pointermove', (event) => {
       if (!this.shown || event.pointerType !== 'mouse' || event.buttons !== 0) return;
-      const rect = parts.canvas.getBoundingClientRect();
+      const rect = canvas.getBoundingClientRect();
       this.hover = { xCss: event.clientX - rect.left, yCss: event.clientY - rect.top, sinceMs: performance.now() };
     });
-    parts.canvas.addEventListener('pointerleave', () => {
+    canvas.addEventListener('pointerleave', () => {
       this.hover = null;
       this.inset.hide();
     });
-    parts.canvas.addEventListener(
+    canvas.addEventListener(
       'wheel',
       (event) => {
         if (!this.shown) return;
         event.preventDefault();
-        const rect = parts.canvas.getBoundingClientRect();
+        const rect = canvas.getBoundingClientRect();
         const factor = WHEEL_ZOOM_PER_NOTCH ** (event.deltaY / 100);
         this.zoomAt(event.clientX - rect.left, event.clientY - rect.top, factor, performance.now());
       },
@@ -203,9 +202,9 @@ export class MapMode implements CanvasMode {
   enter(session: Session): boolean {
     this.shown = true;
     this.restartDue = true;
-    this.requestedSize = session.mapSize ?? 0;
+    this.requestedSize = session.modeSettings.mapSize ?? 0;
     this.session = session;
-    this.window = session.mapWindow === null ? FULL_WINDOW : windowOfView(session.mapWindow);
+    this.window = session.modeSettings.mapWindow === null ? FULL_WINDOW : windowOfView(session.modeSettings.mapWindow);
     return true;
   }
 
@@ -221,6 +220,23 @@ export class MapMode implements CanvasMode {
     this.gestures.clear();
   }
 
+  sync(session: Session, shown: boolean): void {
+    this.panel.sync(session.modeSettings, shown, this.sizeInUse(), this.colouring, this.readout());
+  }
+
+  /** A map size from the panel: kept if Rust's limits allow it (the map starts over), else refused by name. */
+  private setSize(session: Session, size: number): void {
+    const problem = mapSizeProblem(size);
+    if (problem !== null) {
+      const inUse = this.sizeInUse() ?? session.modeSettings.mapSize;
+      this.services.notify(`Map size refused: it ${problem}.${inUse === null ? '' : ` Still ${inUse}.`}`, 'map-size-refused');
+      this.panel.refused();
+      return;
+    }
+    session.modeSettings.mapSize = size;
+    this.restart(size);
+  }
+
   /** Starts the map over now (the restart button), with `size` cells a side if given. */
   restart(size?: number): void {
     if (size !== undefined) this.requestedSize = size;
@@ -230,9 +246,8 @@ export class MapMode implements CanvasMode {
   /** Saves the map as shown (a PNG with its legend) or its flip times (a CSV); says when done. */
   export(format: 'png' | 'csv'): void {
     const engine = this.engine;
-    const { status } = this.parts;
-    if (engine === null || this.starting || this.session === null) {
-      status.notify('The map is not running yet: nothing to save.', 'map-export-failed');
+        if (engine === null || this.starting || this.session === null) {
+      this.services.notify('The map is not running yet: nothing to save.', 'map-export-failed');
       return;
     }
     const shown = {
@@ -244,8 +259,8 @@ export class MapMode implements CanvasMode {
       tauSecs: this.session.pendulum.swingTimeSecs(),
     };
     (format === 'png' ? exportMapPng(shown) : exportMapCsv(shown))
-      .then(() => status.notify(`Map saved as ${format.toUpperCase()}.`, 'map-saved'))
-      .catch((error: unknown) => status.notify(`The map could not be saved: ${errorMessage(error)}`, 'map-export-failed'));
+      .then(() => this.services.notify(`Map saved as ${format.toUpperCase()}.`, 'map-saved'))
+      .catch((error: unknown) => this.services.notify(`The map could not be saved: ${errorMessage(error)}`, 'map-export-failed'));
   }
 
   /** Back to every start, [−π, π]². */
@@ -257,7 +272,7 @@ export class MapMode implements CanvasMode {
   /** The window from now on, kept in the session for the link (null there for the full one). */
   private setWindowNow(window: MapWindow): void {
     this.window = window;
-    if (this.session !== null) this.session.mapWindow = window === FULL_WINDOW ? null : viewOfWindow(window);
+    if (this.session !== null) this.session.modeSettings.mapWindow = window === FULL_WINDOW ? null : viewOfWindow(window);
   }
 
   draw(renderer: Renderer, session: Session, nowMs: number): void {
@@ -266,7 +281,7 @@ export class MapMode implements CanvasMode {
     this.watchModel(session);
     // A map started under "hold" skipped the pixels its bound ruled out: following the tilt
     // needs every pixel, so it starts over.
-    if (session.mapGravity === 'follow' && this.runGravityMode === 'hold' && this.engine !== null) this.restartDue = true;
+    if (session.modeSettings.mapGravity === 'follow' && this.runGravityMode === 'hold' && this.engine !== null) this.restartDue = true;
     if (this.settleUntilMs !== null && nowMs >= this.settleUntilMs) {
       this.settleUntilMs = null;
       this.restartDue = true;
@@ -277,7 +292,7 @@ export class MapMode implements CanvasMode {
       renderer.drawPicture(1, BLACK);
       return;
     }
-    this.gravityFollowed = session.mapGravity === 'follow' && this.runGravityMode === 'follow';
+    this.gravityFollowed = session.modeSettings.mapGravity === 'follow' && this.runGravityMode === 'follow';
     if (this.gravityFollowed) this.followGravity(engine, session);
     const wallDtSecs = Math.min(this.frameIntervalMs, 250) / 1000;
     if (!session.paused) {
@@ -301,7 +316,7 @@ export class MapMode implements CanvasMode {
     } else if (this.refining()) this.considerPromotion(engine, nowMs);
     this.showInset(renderer, nowMs);
     this.inset.frame(wallDtSecs);
-    const canvas = this.parts.canvas;
+    const canvas = this.services.canvas;
     this.legend.show({
       square: renderer.mapSquare(),
       window: this.window,
@@ -371,7 +386,7 @@ export class MapMode implements CanvasMode {
       gravityMode: this.gravityFollowed ? 'follow' : 'hold',
       level: frozen?.size ?? this.size,
       window: viewOfWindow(this.window),
-      square: (({ leftCss, topCss, sideCss }) => ({ leftCss, topCss, sideCss }))(this.parts.renderer.mapSquare()),
+      square: (({ leftCss, topCss, sideCss }) => ({ leftCss, topCss, sideCss }))(this.services.renderer.mapSquare()),
     };
   }
 
@@ -449,7 +464,7 @@ export class MapMode implements CanvasMode {
       .catch((error: unknown) => {
         // No picture to hold: settle on this level rather than show an empty one.
         this.decidedSize = this.size;
-        this.parts.status.notify(`The map stays at ${size}²: ${errorMessage(error)}`, 'map-error');
+        this.services.notify(`The map stays at ${size}²: ${errorMessage(error)}`, 'map-error');
       })
       .finally(() => (this.promoting = false));
   }
@@ -461,7 +476,7 @@ export class MapMode implements CanvasMode {
   }
 
   /** The engine of the running map, or null. */
-  engineKind(): EnsembleEngine | null {
+  engineKind(): EngineKind | null {
     return this.engine?.kind ?? null;
   }
 
@@ -522,7 +537,7 @@ export class MapMode implements CanvasMode {
     const down = this.runDownRad;
     this.pixel(cell.i, cell.j)
       .then((pixel) => {
-        const canvas = this.parts.canvas;
+        const canvas = this.services.canvas;
         this.inset.show(
           // The grid's absolute start, less the down it is measured from.
           { ...pixel, i: cell.i, j: cell.j, phiA0: pixel.thetaA0 - down, phiB0: pixel.thetaB0 - down, params },
@@ -543,7 +558,7 @@ export class MapMode implements CanvasMode {
     const cell = this.cellAt(xCss, yCss, renderer);
     if (cell === null) return;
     const start = cellStart(this.shownSize(), this.window, this.runDownRad, cell.i, cell.j);
-    this.parts.openStart(start.thetaA0, start.thetaB0);
+    this.services.openStart(start.thetaA0, start.thetaB0);
   }
 
   /** The cell under a point of the canvas (CSS px), or null outside the map. */
@@ -596,7 +611,7 @@ export class MapMode implements CanvasMode {
   /** Scales the window by `factor` (< 1 zooms in) about the point under (x, y). */
   private zoomAt(xCss: number, yCss: number, factor: number, nowMs: number): void {
     if (!Number.isFinite(factor) || factor <= 0 || this.size === 0) return;
-    const renderer = this.parts.renderer;
+    const renderer = this.services.renderer;
     const p = this.anglesAt(xCss, yCss, renderer);
     const w = this.window;
     const halfWidth = Math.min(Math.PI, ((w.phiAMaxRad - w.phiAMinRad) / 2) * factor);
@@ -622,7 +637,7 @@ export class MapMode implements CanvasMode {
     if (!windowResolves(this.size, next, this.runDownRad, 64)) {
       if (!this.depthNoticeShown) {
         const cellRad = (this.window.phiAMaxRad - this.window.phiAMinRad) / this.size;
-        this.parts.status.notify(
+        this.services.notify(
           `The map is as deep as f64 tells its starts apart (cells of ${cellRad.toExponential(1)} rad): zoom out to go on.`,
           'map-depth',
         );
@@ -659,7 +674,7 @@ export class MapMode implements CanvasMode {
     const pendulum = session.pendulum;
     const gravity = pendulum.gravity();
     this.runDownRad = downRad(gravity);
-    this.runGravityMode = session.mapGravity;
+    this.runGravityMode = session.modeSettings.mapGravity;
     this.sentGravity = gravity;
     this.runModel = { key: JSON.stringify(pendulum.linkParams()), pendulum, linksRevision: pendulum.linksRevision };
     this.runParams = { ...pendulum.linkParams(), g_x: gravity.x, g_y: gravity.y };
@@ -667,7 +682,7 @@ export class MapMode implements CanvasMode {
     const window = windowResolves(size, this.window, this.runDownRad, 64) ? this.window : FULL_WINDOW;
     // A window deeper than f32 resolves is the CPU's (f64), even where the GPU computes.
     this.deeperThanF32 = !windowResolves(size, window, this.runDownRad, 32);
-    const useGpu = this.gpuRefused === null && this.parts.renderer.supportsCompute() && !this.deeperThanF32;
+    const useGpu = this.gpuRefused === null && this.services.renderer.supportsCompute() && !this.deeperThanF32;
     const run = {
       size,
       window,
@@ -675,7 +690,7 @@ export class MapMode implements CanvasMode {
       params: { ...pendulum.linkParams(), g_x: gravity.x, g_y: gravity.y },
       dtSecs: c.dtSecs,
       tMaxSecs: c.tMaxSecs,
-      gravity: session.mapGravity,
+      gravity: session.modeSettings.mapGravity,
     };
     this.setWindowNow(run.window);
     if (useGpu) {
@@ -683,7 +698,7 @@ export class MapMode implements CanvasMode {
         if (faultInjected('gpu-map')) throw new Error('a fault injected for testing');
         if (!(this.engine instanceof GpuMapEngine)) {
           this.engine?.stop();
-          this.engine = new GpuMapEngine(this.parts.renderer);
+          this.engine = new GpuMapEngine(this.services.renderer);
         }
         void this.engine.start(run, this.colouring);
         this.started(size);
@@ -693,7 +708,7 @@ export class MapMode implements CanvasMode {
         this.gpuRefused = errorMessage(error);
         this.engine?.stop();
         this.engine = null;
-        this.parts.status.notify(`The GPU cannot compute this map (${this.gpuRefused}): the CPU does.`, 'map-gpu-refused');
+        this.services.notify(`The GPU cannot compute this map (${this.gpuRefused}): the CPU does.`, 'map-gpu-refused');
       }
     }
     this.startOnCpu(run);
@@ -702,11 +717,11 @@ export class MapMode implements CanvasMode {
   private startOnCpu(run: MapRun): void {
     this.starting = true;
     const previous = this.engine;
-    const onError = (message: string): void => this.parts.status.notify(`The map stopped: ${message}`, 'map-error');
-    this.parts
+    const onError = (message: string): void => this.services.notify(`The map stopped: ${message}`, 'map-error');
+    this
       .cpuClient()
       .then(async (client) => {
-        const engine = previous instanceof CpuMapEngine ? previous : new CpuMapEngine(client, onError);
+        const engine = previous instanceof WorkerMapEngine ? previous : new WorkerMapEngine(client, onError);
         if (engine !== previous) previous?.stop();
         this.engine = engine;
         await engine.start(run, this.colouring);
@@ -714,7 +729,7 @@ export class MapMode implements CanvasMode {
       })
       .catch((error: unknown) => {
         this.engine = null;
-        this.parts.status.notify(`The map could not start: ${errorMessage(error)}`, 'map-error');
+        this.services.notify(`The map could not start: ${errorMessage(error)}`, 'map-error');
       })
       .finally(() => (this.starting = false));
   }
@@ -742,7 +757,7 @@ export class MapMode implements CanvasMode {
   }
 }
 
-function engineLabel(engine: EnsembleEngine): string {
+function engineLabel(engine: EngineKind): string {
   switch (engine) {
     case 'gpu':
       return 'the GPU';

@@ -4,9 +4,9 @@
 // the time under the picture, and the links turn red from that moment. Hovering shows it on
 // a desktop, a long press on a phone; the replay starts over a second after the flip (or after
 // REPLAY_MAX_SECS without one).
-import { errorMessage } from '../errors';
-import type { ParamsObject } from '../wasm/constants';
-import { Pendulum } from '../wasm/pendulum';
+import { errorMessage } from '../../errors';
+import type { ParamsObject } from '../../wasm/constants';
+import { Pendulum } from '../../wasm/pendulum';
 
 /** The inset's side, CSS px. */
 const INSET_CSS = 152;

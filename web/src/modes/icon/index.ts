@@ -2,55 +2,50 @@
 // RECOMPOSE_MS while its gravity or parameters move), drawn on the canvas, and saved as a PNG
 // drawn offscreen by the same renderer. A press steers gravity (no links are on screen). With its
 // panel, one chunk of its own, which main.ts fetches after the first frame (before it only when
-// the page opens on the icon), like the many-pendulum modes (many.ts).
-import type { CommandQueue } from '../commands';
-import { errorMessage } from '../errors';
-import type { Session } from '../session';
-import { download } from '../ui/download';
-import { IconPanel } from '../ui/icon-panel';
-import type { StatusView } from '../ui/status';
-import type { Renderer } from '../wasm/renderer';
-import type { CanvasMode } from './mode';
+// the page opens on the icon).
+import { errorMessage } from '../../errors';
+import { download } from '../../ui/download';
+import type { Renderer } from '../../wasm/renderer';
+import type { CanvasMode, ModeServices, ModeSession } from '../mode';
+import { encodePng, iconFileName } from './export';
+import { iconManifest, type IconSettings } from './manifest';
+import { IconPanel } from './panel';
+
+type Session = ModeSession<IconSettings>;
 
 /** Steering gravity reshapes the icon; recomposing ten times a second keeps that live and cheap. */
 const RECOMPOSE_MS = 100;
 
-export function iconFileName(sidePx: number): string {
-  return `twolinks-icon-${sidePx}.png`;
-}
-
-/** RGBA8 rows (sRGB, top to bottom) → a PNG, encoded by the browser. */
-export function encodePng(pixels: Uint8Array, sidePx: number): Promise<Blob> {
-  const canvas = document.createElement('canvas');
-  canvas.width = sidePx;
-  canvas.height = sidePx;
-  const context = canvas.getContext('2d');
-  if (context === null) return Promise.reject(new Error('this browser cannot encode pictures (no 2D canvas)'));
-  // A copy into a fresh ArrayBuffer (ImageData refuses views that could be shared memory).
-  const rgba = new Uint8ClampedArray(pixels);
-  context.putImageData(new ImageData(rgba, sidePx, sidePx), 0, 0);
-  return new Promise((resolve, reject) =>
-    canvas.toBlob((blob) => (blob === null ? reject(new Error('the PNG could not be encoded')) : resolve(blob)), 'image/png'),
-  );
-}
-
 /** The icon mode with its panel. */
-export function startIconMode(commands: CommandQueue, status: StatusView): IconMode {
-  return new IconMode(new IconPanel(commands), status);
+export function start(services: ModeServices<IconSettings>): IconMode {
+  return new IconMode(services);
 }
 
-export class IconMode implements CanvasMode {
-  readonly name = 'icon';
+export class IconMode implements CanvasMode<IconSettings> {
+  readonly name = iconManifest.name;
   readonly grabs = false;
+  readonly hud = false;
+  private readonly panel: IconPanel;
   /** Markers per path of the composed picture; null before the first. */
   private markers: number | null = null;
   private lastComposeMs = -Infinity;
   private shownError: string | null = null;
 
-  constructor(
-    readonly panel: IconPanel,
-    private readonly status: StatusView,
-  ) {}
+  constructor(private readonly services: ModeServices<IconSettings>) {
+    const { renderer } = services;
+    this.panel = new IconPanel({
+      duration: (secs) => services.act((session, nowMs) => this.setDuration(renderer, session, secs, nowMs)),
+      export: (sidePx) => services.act((session, nowMs) => this.export(renderer, session, sidePx, nowMs)),
+    });
+  }
+
+  sync(session: Session, shown: boolean): void {
+    this.panel.sync(session.modeSettings.iconRunSecs, shown, this.readout());
+  }
+
+  startedOver(): void {
+    this.invalidate();
+  }
 
   enter(): boolean {
     this.invalidate();
@@ -77,11 +72,11 @@ export class IconMode implements CanvasMode {
     try {
       this.markers = renderer.composeIcon(session.pendulum, secs);
       this.lastComposeMs = nowMs;
-      session.iconRunSecs = secs;
+      session.modeSettings.iconRunSecs = secs;
       this.panel.accepted();
     } catch (error) {
-      this.panel.refused(session.iconRunSecs);
-      this.status.notify(`Icon run refused: ${errorMessage(error)}. Still ${session.iconRunSecs} s.`, 'icon-run-refused');
+      this.panel.refused(session.modeSettings.iconRunSecs);
+      this.services.notify(`Icon run refused: ${errorMessage(error)}. Still ${session.modeSettings.iconRunSecs} s.`, 'icon-run-refused');
     }
   }
 
@@ -89,7 +84,7 @@ export class IconMode implements CanvasMode {
   export(renderer: Renderer, session: Session, sidePx: number, nowMs: number): void {
     if (!this.compose(renderer, session, nowMs)) {
       // Never save an older run's picture as this one.
-      this.status.notify(`Not saved: ${this.shownError ?? 'the icon could not be composed'}`, 'icon-not-saved');
+      this.services.notify(`Not saved: ${this.shownError ?? 'the icon could not be composed'}`, 'icon-not-saved');
       this.panel.exportDone();
       return;
     }
@@ -97,7 +92,7 @@ export class IconMode implements CanvasMode {
     try {
       pending = renderer.exportIcon(sidePx);
     } catch (error) {
-      this.status.notify(`The icon could not be saved: ${errorMessage(error)}`, 'icon-not-saved');
+      this.services.notify(`The icon could not be saved: ${errorMessage(error)}`, 'icon-not-saved');
       this.panel.exportDone();
       return;
     }
@@ -105,9 +100,9 @@ export class IconMode implements CanvasMode {
       .then((pixels) => encodePng(pixels, sidePx))
       .then((png) => {
         download(png, iconFileName(sidePx));
-        this.status.notify(`Saved ${iconFileName(sidePx)} (${sidePx}×${sidePx} px).`, 'icon-saved');
+        this.services.notify(`Saved ${iconFileName(sidePx)} (${sidePx}×${sidePx} px).`, 'icon-saved');
       })
-      .catch((error: unknown) => this.status.notify(`The icon could not be saved: ${errorMessage(error)}`, 'icon-not-saved'))
+      .catch((error: unknown) => this.services.notify(`The icon could not be saved: ${errorMessage(error)}`, 'icon-not-saved'))
       .finally(() => this.panel.exportDone());
   }
 
@@ -120,13 +115,13 @@ export class IconMode implements CanvasMode {
   private compose(renderer: Renderer, session: Session, nowMs: number): boolean {
     this.lastComposeMs = nowMs;
     try {
-      this.markers = renderer.composeIcon(session.pendulum, session.iconRunSecs);
+      this.markers = renderer.composeIcon(session.pendulum, session.modeSettings.iconRunSecs);
       this.shownError = null;
       return true;
     } catch (error) {
       // Said once; the last good picture (if any) stays on the canvas.
       const message = `The icon could not be composed: ${errorMessage(error)}`;
-      if (message !== this.shownError) this.status.notify(message, 'icon-not-composed');
+      if (message !== this.shownError) this.services.notify(message, 'icon-not-composed');
       this.shownError = message;
       return false;
     }

@@ -1,0 +1,28 @@
+// The modes' toggle buttons (each mode's manifest names its own): a click shows that mode, or the
+// home mode again, and the pressed one says which shows. They work from the first frame, before
+// the mode's chunk arrives (a switch then waits for it).
+import type { CommandQueue } from '../commands';
+import { MODES, type ModeName } from '../modes/registry';
+
+export class ModeButtons {
+  private readonly buttons: ReadonlyArray<readonly [ModeName, HTMLElement]>;
+
+  constructor(commands: CommandQueue) {
+    const buttons: [ModeName, HTMLElement][] = [];
+    for (const mode of MODES) {
+      const button = mode.button === undefined ? null : document.getElementById(mode.button);
+      if (button === null) continue;
+      button.addEventListener('click', () => commands.push({ kind: 'toggleMode', mode: mode.name }));
+      buttons.push([mode.name, button]);
+    }
+    this.buttons = buttons;
+  }
+
+  /** Marks the button of the mode shown as pressed (each frame; cheap when unchanged). */
+  sync(shown: ModeName): void {
+    for (const [mode, button] of this.buttons) {
+      const pressed = String(shown === mode);
+      if (button.getAttribute('aria-pressed') !== pressed) button.setAttribute('aria-pressed', pressed);
+    }
+  }
+}
