@@ -26,12 +26,13 @@ if [ -n "$outside" ]; then
   printf 'these import the generated bindings directly (use web/src/wasm/ instead):\n%s\n' "$outside" >&2
   exit 1
 fi
-echo "== a room for each mode: only its folder and the registry name a mode (the wasm boundary and the benchmark page may)"
+echo "== a room for each mode: only its folder and the registry name a mode (the wasm boundary and the benchmark page may); no import cycles"
 for mode in live icon butterfly map; do
   named=$(grep -rnE --include='*.ts' "['\"]$mode['\"]|\b${mode^}Mode\b|modes/$mode\b" web/src |
     grep -vE "^web/src/(modes/($mode/|registry\.ts|chunks\.ts)|wasm/|bench/)" || true)
   [ -z "$named" ] || { printf 'these name the %s mode outside web/src/modes/%s/ (use modes/registry.ts):\n%s\n' "$mode" "$mode" "$named" >&2; exit 1; }
 done
+node scripts/check-cycles.mjs
 npx tsc -p tests/e2e/tsconfig.json
 echo "== browser tests (Playwright: webgpu and webgl2 projects)"
 CI=1 npx playwright test

@@ -1,6 +1,6 @@
 // The chaos map on the GPU in bench.html: pendulum-steps per second of the compute kernel on a
 // 1024² map (a fixed amount of work, fenced by a four-byte read-back), and the frame time while
-// the page's own engine (map-engine.ts, with its per-frame budget) runs it for a few seconds;
+// the page's own engine (modes/map/engine-gpu.ts, with its per-frame budget) runs it for a few seconds;
 // the butterfly's drawing of 10⁴ copies (both backends); and the GPU butterfly: its stepping of
 // 10⁵ copies (fenced by the spread's read-back) and its frames, stepped and drawn.
 import { GpuMapEngine } from '../modes/map/engine-gpu';
