@@ -1,4 +1,4 @@
-// bench.html's CPU many-pendulum figures (issue 10 §8): pendulum-steps/s of the scalar and the
+// bench.html's CPU many-pendulum figures: pendulum-steps/s of the scalar and the
 // SIMD physics wasm on the same ensemble in this page, then, through the real worker
 // (PendulumWorker), the worker time per frame of the 10⁴-copy butterfly advancing 1/60 s and the
 // 256² map's update rate with a 25 ms stepping budget per update.
