@@ -9,9 +9,8 @@
 #   physics-simd    -C target-feature=+simd128: the core's f64x2 lanes (scripts/check-simd.mjs
 #                   proves the f64x2 opcodes are there)
 #   physics-scalar  no SIMD, for browsers without wasm simd128 (wasm-feature-detect decides)
-# Warnings in the bindings fail the build. Each build's imports are then renamed short, in the
-# .wasm and its JS glue together (scripts/minify-wasm-imports.mjs: wasm-bindgen's hashed names
-# were ~10 KB of the WebGPU path's gzipped first load).
+# Warnings in the bindings fail the build. What wasm-bindgen and wasm-opt write is shipped as
+# they write it.
 # Usage: build-wasm.sh [webgpu|webgl2|physics-simd|physics-scalar]...   (all four by default)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -47,7 +46,6 @@ for build in "${builds[@]}"; do
       # -O3, not -Oz: this build is small and its whole point is speed.
       wasm="crates/physics/pkg/$build/twolinks_physics_bg.wasm"
       wasm-opt "$wasm" -O3 -o "$wasm" "${opt_features[@]}"
-      node scripts/minify-wasm-imports.mjs "$wasm" "crates/physics/pkg/$build/twolinks_physics.js"
       continue
       ;;
     *) printf 'build-wasm: unknown build "%s" (expected webgpu, webgl2, physics-simd or physics-scalar)\n' "$build" >&2; exit 2 ;;
@@ -58,5 +56,4 @@ for build in "${builds[@]}"; do
   # wasm-pack ignores its wasm-opt settings for custom profiles, so size-optimise here.
   wasm="crates/wasm/pkg/$build/twolinks_wasm_bg.wasm"
   wasm-opt "$wasm" -Oz -o "$wasm" "${wasm_features[@]}"
-  node scripts/minify-wasm-imports.mjs "$wasm" "crates/wasm/pkg/$build/twolinks_wasm.js"
 done

@@ -82,16 +82,9 @@ function check(build) {
   }
   if (codeSectionBytes(bytes) === 0) throw new Error(`${path} has no code section`);
   const { funcs, exports, text } = functions(path);
-  // scripts/minify-wasm-imports.mjs renamed the exports short and wrote down how.
-  const namesPath = join(root, build, 'twolinks_physics_exports.json');
-  let renamed;
-  try {
-    renamed = JSON.parse(readFileSync(namesPath, 'utf8'));
-  } catch (error) {
-    throw new Error(`${namesPath} is missing (run bash scripts/build-wasm.sh ${build}): ${error.message}`);
-  }
+  // The exports keep the names wasm-bindgen gives them (class_method), as the glue reads them.
   const roots = ENSEMBLE_EXPORTS.map((name) => {
-    const func = exports.get(renamed[name] ?? name);
+    const func = exports.get(name);
     if (func === undefined) throw new Error(`${path} does not export ${name}`);
     return func;
   });

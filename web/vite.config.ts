@@ -26,16 +26,6 @@ function assetFileNames(asset: { originalFileNames: readonly string[] }): string
   return build === null ? 'assets/[name]-[hash][extname]' : `assets/${build}-[hash][extname]`;
 }
 
-/**
- * The built pages without their comments and indentation (vite leaves HTML as written): a
- * newline stays wherever whitespace was, so no text runs together.
- */
-const compactHtml = {
-  name: 'twolinks-compact-html',
-  apply: 'build',
-  transformIndexHtml: (html: string): string => html.replace(/<!--[\s\S]*?-->/g, '').replace(/\n\s+/g, '\n'),
-} as const;
-
 export default defineConfig({
   root: webDir,
   // Relative asset paths: the site works from any folder of any static server.
@@ -69,7 +59,6 @@ export default defineConfig({
     rolldownOptions: { output: { assetFileNames, chunkFileNames: 'assets/worker-[name]-[hash].js' } },
   },
   plugins: [
-    compactHtml,
     // Installable and offline (web/README.md "Offline and installable"). The icons are made by
     // `twolinks icon` in scripts/build-web.sh (web/public/icons/, not committed).
     VitePWA({
