@@ -2,9 +2,9 @@
 //! this crate (the worker's wasm), not in crates/wasm, so the page's renderer build does not
 //! carry a bench-only export to its first frame; the bench page times it in `physics-scalar`.
 
-use crate::params::params_from_js;
 use twolinks_core::integrate::rk4_step;
 use twolinks_core::{Model, Params, State};
+use twolinks_js::params_from_js;
 use wasm_bindgen::prelude::*;
 
 /// Takes `steps` RK4 steps of `dt_secs` from `[θa, θb, ωa, ωb]` under `params` (seed values

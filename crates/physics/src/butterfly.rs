@@ -1,10 +1,10 @@
 //! `ButterflyRun`: the twin and its K copies, stepped to the page's time under its gravity.
 
-use crate::js_error;
-use crate::params::params_from_js;
 use glam::DVec2;
 use twolinks_core::ensemble::{Butterfly, ButterflySpec};
 use twolinks_core::{Model, Params};
+use twolinks_js::js_error;
+use twolinks_js::params_from_js;
 use wasm_bindgen::prelude::*;
 
 /// The most steps one `advanceTo` takes when the caller names no cap: a tab that slept for

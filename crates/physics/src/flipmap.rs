@@ -1,13 +1,14 @@
 //! `FlipMapRun`: one chaos map run on the CPU (a grid of starts at rest, measured from the
 //! down of the gravity it starts under; gravity then follows the tilt or is held).
 
-use crate::params::params_from_js;
-use crate::{js_error, whole_in};
+use crate::whole_in;
 use glam::DVec2;
 use twolinks_core::ensemble::{
     Colouring, FlipMap, MAP_SIZE_MAX, MAP_SIZE_MIN, MapGravity, MapGrid, MapWindow, down_rad,
 };
 use twolinks_core::{Model, Params};
+use twolinks_js::js_error;
+use twolinks_js::params_from_js;
 use wasm_bindgen::prelude::*;
 
 /// One map run: create a new one to change the window, size or parameters (or the gravity

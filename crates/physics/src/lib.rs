@@ -13,26 +13,11 @@ mod butterfly;
 mod flipmap;
 mod limits;
 
-// The JS parameter object's parser and the panic hook are the app's own (crates/wasm), shared
-// by path so both wasm builds read parameters and report panics the same way.
-#[path = "../../wasm/src/panic.rs"]
-mod panic;
-#[allow(dead_code)] // params_to_js is the app's; the worker only reads parameters
-#[path = "../../wasm/src/params.rs"]
-mod params;
-
 pub use bench::rk4_steps;
 pub use butterfly::ButterflyRun;
 pub use flipmap::FlipMapRun;
 pub use limits::{ensemble_steps, ensemble_steps_native, physics_limits};
-pub use panic::panic_message;
-
-use wasm_bindgen::JsError;
-
-/// A Rust error as a JS `Error` with the same message.
-fn js_error(message: impl std::fmt::Display) -> JsError {
-    JsError::new(&message.to_string())
-}
+pub use twolinks_js::panic_message;
 
 /// `value` as a whole number in `range`, or the message naming `what`.
 fn whole_in(

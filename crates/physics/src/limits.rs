@@ -78,7 +78,7 @@ const BENCH_MAX_COUNT: usize = 65_536;
 /// times the call (the clock is JavaScript's).
 #[wasm_bindgen(js_name = ensembleSteps)]
 pub fn ensemble_steps(count: u32, steps: u32) -> Result<f64, JsError> {
-    ensemble_steps_native(count as usize, steps).map_err(crate::js_error)
+    ensemble_steps_native(count as usize, steps).map_err(twolinks_js::js_error)
 }
 
 /// [`ensemble_steps`] without JavaScript.

@@ -2,12 +2,12 @@
 //! seed's scenario, the icon run's limit, the trajectory's columns and the layouts of the
 //! arrays the page reads each frame.
 
-use crate::params::params_to_js;
 use crate::snapshot::{FRAMING_FIELDS, SNAPSHOT_FIELDS};
 use js_sys::{Array, Object, Reflect};
 use twolinks_core::{
     Params, SEED_DURATION_SECS, SEED_INITIAL_STATE, STATE_NAMES, TRAJECTORY_COLUMNS,
 };
+use twolinks_js::params_to_js;
 use wasm_bindgen::prelude::*;
 
 #[wasm_bindgen(typescript_custom_section)]

@@ -2,10 +2,10 @@
 //! holds the copies on its own device, steps them to the main pendulum's time, and draws them
 //! from there under it.
 
-use crate::many::js_error;
 use crate::renderer::Renderer;
 use crate::simulation::Simulation;
 use twolinks_core::ensemble::{BUTTERFLY_MAX_COPIES_GPU, ButterflySpec};
+use twolinks_js::js_error;
 use twolinks_render::butterfly::gpu::GpuButterfly;
 use wasm_bindgen::prelude::*;
 

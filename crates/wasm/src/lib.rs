@@ -9,8 +9,6 @@ mod gpu_butterfly;
 #[cfg(target_arch = "wasm32")]
 mod many;
 mod map_grid;
-mod panic;
-mod params;
 #[cfg(target_arch = "wasm32")]
 mod renderer;
 mod simulation;
@@ -18,7 +16,15 @@ pub mod snapshot;
 
 pub use constants::constants;
 pub use map_grid::{map_cell_start, map_window_resolves};
-pub use panic::panic_message;
 #[cfg(target_arch = "wasm32")]
 pub use renderer::Renderer;
 pub use simulation::Simulation;
+pub use twolinks_js::panic_message;
+
+#[wasm_bindgen::prelude::wasm_bindgen(typescript_custom_section)]
+const BOUNDARY_TYPES_TS: &str = r#"
+/** What a press holds. */
+export type GrabTarget = "b_end" | "a_end" | "link_b" | "link_a";
+/** Which backend a renderer uses. */
+export type Backend = "webgpu" | "webgl2";
+"#;

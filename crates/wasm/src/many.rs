@@ -7,6 +7,7 @@ use crate::simulation::Simulation;
 use twolinks_core::ensemble::{
     MAP_SIZE_MAX, MAP_SIZE_MIN, MapGravity, MapGrid, MapWindow, down_rad,
 };
+use twolinks_js::js_error;
 use twolinks_render::Viewport;
 use twolinks_render::butterfly::ButterflyCopies;
 use twolinks_render::map::picture::PictureRenderer;
@@ -16,10 +17,6 @@ use twolinks_render::pendulums::GpuPendulum;
 use twolinks_render::scene::Capsule;
 use twolinks_render::{Scene, View};
 use wasm_bindgen::prelude::*;
-
-pub(crate) fn js_error(error: impl std::fmt::Display) -> JsError {
-    JsError::new(&error.to_string())
-}
 
 fn colouring(name: &str) -> Result<MapColouring, JsError> {
     match name {

@@ -2,7 +2,6 @@
 //! Each JavaScript method is a thin shim over a Rust method of the same name (tested natively
 //! in `tests/boundary.rs`); the shims only convert values and errors.
 
-use crate::params::{params_from_js, params_to_js};
 use crate::snapshot::snapshot_values;
 use glam::DVec2;
 use twolinks_core::grab::GrabPoint;
@@ -10,11 +9,8 @@ use twolinks_core::realtime::{
     AdvanceError, ConfigError, HandError, RealtimeConfig, RealtimeStepper,
 };
 use twolinks_core::{JointDamping, ParamError, Params, State, StateError};
+use twolinks_js::{js_error, params_from_js, params_to_js};
 use wasm_bindgen::prelude::*;
-
-fn js_error(error: impl std::fmt::Display) -> JsError {
-    JsError::new(&error.to_string())
-}
 
 /// The handle JavaScript holds on one pendulum. Methods that can refuse input throw an
 /// `Error` naming the field; on error nothing changes.

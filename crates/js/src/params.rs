@@ -11,10 +11,6 @@ export interface ParamsObject {
   l_a: number; l_b: number; m_a: number; m_b: number; I_a: number; I_b: number;
   x_a: number; x_b: number; x_p: number; g_x: number; g_y: number;
 }
-/** What a press holds. */
-export type GrabTarget = "b_end" | "a_end" | "link_b" | "link_a";
-/** Which backend a renderer uses. */
-export type Backend = "webgpu" | "webgl2";
 "#;
 
 /// `base` with every key of the object `value` applied: keys are the seed's symbols
