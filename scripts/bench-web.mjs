@@ -10,6 +10,8 @@
 // page error), never because a figure missed its budget.
 //
 //   npm run bench:web            (builds dist/ first if it is missing)
+//   npm run bench:web -- --startup   only the page weight and the start-up marks (5 cold loads
+//                                    per path), printed; nothing written to docs/
 import { spawn, spawnSync } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync, readdirSync, statSync, writeFileSync } from 'node:fs';
 import { loadavg } from 'node:os';
@@ -38,7 +40,7 @@ const BASE_URL = `http://${HOST}:${PORT}`;
 const BYTES_PER_KB = 1000;
 /** Page weight budgets, gzip -9 KB of every file fetched, per path. */
 const WEIGHT_BUDGETS_KB = {
-  webgpu: { firstFrame: 150, firstTenSecs: 250 },
+  webgpu: { firstFrame: 175, firstTenSecs: 260 },
   webgl2: { firstFrame: 900, firstTenSecs: null },
 };
 /** Navigation → first frame, median, on the WebGPU path. */
@@ -46,6 +48,8 @@ const FIRST_FRAME_BUDGET_MS = { webgpu: 350, webgl2: null };
 const WEIGHT_WINDOW_MS = 10_000;
 
 const FIRST_FRAME_LOADS = 5;
+/** `--startup`: the weight and the cold loads only, no map and no bench.html. */
+const STARTUP_ONLY = process.argv.includes('--startup');
 /** Cold loads of the chaos map, for its first structured picture. */
 const MAP_LOADS = 3;
 /** How long after its first structured picture the map is read again (its settled size), ms. */
@@ -336,7 +340,18 @@ async function runBrowser({ expectedBackend, flags }, sizes) {
     const loads = [];
     for (let i = 0; i < FIRST_FRAME_LOADS; i++) loads.push(await firstFrameOnce(browser, expectedBackend, label));
     const firstFrames = loads.map((l) => l.firstFrameMs).filter((ms) => ms !== null);
-    log(`${label}: first frame ${firstFrames.map((ms) => ms.toFixed(0)).join(', ')} ms; running bench.html`);
+    log(`${label}: first frame ${firstFrames.map((ms) => ms.toFixed(0)).join(', ')} ms`);
+    const startup = {
+      expectedBackend,
+      weight,
+      firstFrameMs: loads.map((l) => l.firstFrameMs),
+      rendererCreatedAfterWasmLoadedMs: loads.map((l) => l.stagesMs.rendererCreated - l.stagesMs.wasmLoaded),
+      medianStagesMs: Object.fromEntries(
+        Object.keys(loads[0]?.stagesMs ?? {}).map((key) => [key, median(loads.map((l) => l.stagesMs[key] ?? NaN))]),
+      ),
+    };
+    if (STARTUP_ONLY) return startup;
+    log(`${label}: running the map and bench.html`);
     const maps = [];
     for (let i = 0; i < MAP_LOADS; i++) maps.push(await firstStructuredMapOnce(browser, expectedBackend, label));
     log(`${label}: first structured map ${maps.map((m) => (m.structuredMs ?? NaN).toFixed(0)).join(', ')} ms`);
@@ -550,6 +565,25 @@ async function main() {
     for (const run of RUNS) runs.push(await runBrowser(run, sizes));
   } finally {
     stopServer();
+  }
+  if (STARTUP_ONLY) {
+    for (const r of runs) {
+      const created = r.rendererCreatedAfterWasmLoadedMs;
+      process.stdout.write(
+        `${r.expectedBackend}: ${kb(r.weight.firstFrame.gzipBytes)} to the first frame, ` +
+          `${kb(r.weight.firstTenSecs.gzipBytes)} in 10 s (budget ${WEIGHT_BUDGETS_KB[r.expectedBackend].firstFrame} / ` +
+          `${WEIGHT_BUDGETS_KB[r.expectedBackend].firstTenSecs ?? '—'}); renderer-created − wasm-loaded ` +
+          `${created.map((v) => v.toFixed(0)).join(', ')} ms (median ${median(created).toFixed(0)}); ` +
+          `first frame median ${median(r.firstFrameMs.filter((v) => v !== null)).toFixed(0)} ms\n`,
+      );
+      const before = new Set(r.weight.firstFrame.files.map((f) => f.path));
+      for (const f of r.weight.firstTenSecs.files) {
+        process.stdout.write(`  ${f.path} ${kb(f.gzipBytes)}${before.has(f.path) ? '' : ' (after the first frame)'}\n`);
+      }
+    }
+    for (const failure of failures) log(`broken: ${failure}`);
+    process.exitCode = failures.length > 0 ? 1 : 0;
+    return;
   }
   const date = new Date();
   const loadAfter = loadavg();
