@@ -10,11 +10,14 @@
 //! Shared by every feature:
 //! - [`device`]: the instance, adapter, limits per backend and canvas surface; knows no feature.
 //! - [`view`]: metres ↔ CSS pixels, fitted to the canvas, and the target's size in pixels.
-//! - [`colour`]: the rainbow colour map and the palette.
+//! - [`colour`]: the rainbow colour map (in Rust and in WGSL) and the palette.
 //! - [`offscreen`]: render to memory, for tests, files and the page's exported pictures.
 //! - [`surface`]: the scene on a canvas (WebGPU or WebGL2).
 //!
-//! One folder per feature, each with its shaders:
+//! One folder per feature, each with its shaders. A shader ships as written (`include_str!`, so
+//! a compiler's message names its own lines); the numbers Rust owns reach it at pipeline
+//! creation, as WGSL override constants (scalars) or a uniform buffer (viridis's table).
+//!
 //! - [`scene`]: what one frame shows, the capsules it becomes, and their pipelines.
 //! - [`icon`]: the seed notebook's icon figure: the capsules of its run (the core's
 //!   `scenario::seed_run`).
@@ -24,14 +27,6 @@
 //!   [`map::picture`]: a map coloured on the CPU, for WebGL2.
 //! - [`butterfly`]: the butterfly's copies and their short traces as capsules, and
 //!   [`butterfly::gpu`]: the copies stepped and drawn on the GPU.
-
-/// A shader of `src/` as the binaries carry it: build.rs writes it without its comments
-/// and indentation (the sources keep them for people).
-macro_rules! shader {
-    ($file:literal) => {
-        include_str!(concat!(env!("OUT_DIR"), "/shaders/", $file))
-    };
-}
 
 pub mod butterfly;
 pub mod colour;

@@ -1,8 +1,12 @@
 // The butterfly's copies drawn from the GPU's own states: one invocation per copy writes its
 // capsules (its outer end's last step as a short trace, then link A and link B, in the layout
 // of the Rust `Capsule`, 9 f32 each) straight into the instance buffer the capsule pipeline
-// draws, and folds its angle distance from the twin (pendulum 0) into the spread. WORKGROUP_SIZE,
-// TAU_F32, `rainbow` and the Pendulum struct are written in front of this file by gpu.rs.
+// draws, and folds its angle distance from the twin (pendulum 0) into the spread. The Pendulum
+// struct and `rainbow` are appended to this file; the override constants are Rust's (gpu.rs).
+
+override WORKGROUP_SIZE: u32;
+// std::f32::consts::TAU.
+override TAU_F32: f32;
 
 struct Draw {
     // Where the pivot is on the target and the scale, device px (y down).

@@ -6,9 +6,10 @@
 //! frame but the spread's four bytes, when asked for.
 
 use super::{COPY_ALPHA, COPY_LINK_WIDTH_FRACTION};
+use crate::colour;
 use crate::device::WORKGROUP_SIZE;
 use crate::pendulums::{
-    GpuPendulums, ModelConstants, PendingCount, PendulumsError, pendulum_wgsl, submit_dispatch,
+    GpuPendulums, ModelConstants, PENDULUM_WGSL, PendingCount, PendulumsError, submit_dispatch,
 };
 #[cfg(not(target_arch = "wasm32"))]
 use crate::readback::{Readback, read_pods};
@@ -53,20 +54,24 @@ struct DrawUniform {
     _pad: [f32; 3],
 }
 
-/// `std::f32::consts::TAU` as the kernel reads it, a literal so the wasm formats no float (a
-/// test checks it bit for bit).
-const TAU_F32_WGSL: &str = "6.2831855";
-
-/// The copies' kernel: its constants written from Rust's, the Pendulum struct, `rainbow`, then
-/// `copies.wgsl`.
+/// The copies' kernel: `copies.wgsl`, then the Pendulum struct and `rainbow` (after it, so a
+/// compiler's line numbers are `copies.wgsl`'s own).
 pub fn butterfly_shader_source() -> String {
-    format!(
-        "const WORKGROUP_SIZE: u32 = {WORKGROUP_SIZE}u;
-const TAU_F32: f32 = {TAU_F32_WGSL};
-"
-    ) + &pendulum_wgsl()
-        + crate::colour::rainbow_wgsl()
-        + shader!("butterfly/copies.wgsl")
+    [
+        include_str!("copies.wgsl"),
+        PENDULUM_WGSL,
+        colour::RAINBOW_WGSL,
+    ]
+    .concat()
+}
+
+/// The copies' kernel's override constants, from Rust's.
+pub fn butterfly_constants() -> Vec<(&'static str, f64)> {
+    let own = [
+        ("WORKGROUP_SIZE", f64::from(WORKGROUP_SIZE)),
+        ("TAU_F32", f64::from(std::f32::consts::TAU)),
+    ];
+    own.into_iter().chain(colour::rainbow_constants()).collect()
 }
 
 /// The twin (pendulum 0) and the copies on the GPU, stepped and drawn there.
@@ -110,7 +115,7 @@ impl GpuButterfly {
         let copies = u32::try_from(spec.copies).unwrap_or(u32::MAX);
 
         let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("butterfly/copies.wgsl"),
+            label: Some("butterfly/copies.wgsl + pendulum.wgsl + rainbow.wgsl"),
             source: wgpu::ShaderSource::Wgsl(butterfly_shader_source().into()),
         });
         let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
@@ -118,7 +123,10 @@ impl GpuButterfly {
             layout: None,
             module: &shader,
             entry_point: Some("draw_copies"),
-            compilation_options: wgpu::PipelineCompilationOptions::default(),
+            compilation_options: wgpu::PipelineCompilationOptions {
+                constants: &butterfly_constants(),
+                ..Default::default()
+            },
             cache: None,
         });
         let buffer = |label: &str, size: u64, usage: wgpu::BufferUsages| {
@@ -319,9 +327,20 @@ mod tests {
     use super::*;
 
     #[test]
-    fn tau_is_written_into_the_kernel_bit_for_bit() {
-        let parsed: f32 = TAU_F32_WGSL.parse().expect("a number");
-        assert_eq!(parsed.to_bits(), std::f32::consts::TAU.to_bits());
-        assert!(butterfly_shader_source().contains("fn draw_copies("));
+    fn the_copies_kernel_is_given_each_of_its_override_constants_from_rust() {
+        let source = butterfly_shader_source();
+        assert!(source.contains("fn draw_copies("));
+        let mut declared: Vec<&str> = source
+            .lines()
+            .filter_map(|line| line.strip_prefix("override "))
+            .filter_map(|rest| rest.split_once(':').map(|(name, _)| name))
+            // The buffer's NEVER_FLIPS: the copies never read it.
+            .filter(|name| *name != "NEVER_FLIPS")
+            .collect();
+        declared.sort_unstable();
+        let mut given: Vec<&str> = butterfly_constants().iter().map(|(n, _)| *n).collect();
+        given.sort_unstable();
+        assert_eq!(declared, given);
+        assert!(butterfly_constants().contains(&("TAU_F32", f64::from(std::f32::consts::TAU))));
     }
 }

@@ -1,9 +1,8 @@
 // The chaos map: one cell per pendulum of the grid (row 0 at the bottom) in a placed
 // square, coloured by the first flip of either link through viridis on a log scale (grey where
 // neither has flipped yet, black where the energy bound says neither ever will), or by the
-// links' present angles. viridis with flip_time_fraction, NOT_YET_SRGB and NEVER_SRGB, the
-// Pendulum struct with NEVER_FLIPS and map-common.wgsl are written in front of this file by
-// map/mod.rs.
+// links' present angles. The Pendulum struct with NEVER_FLIPS and common.wgsl are appended to
+// this file; the colouring's numbers are Rust's (mod.rs: map_constants, FlipColoursUniform).
 
 struct Map {
     // Cells across and down; the buffer holds columns × rows pendulums, row by row.
@@ -23,8 +22,36 @@ struct Map {
     _pad2: f32,
 };
 
+// twolinks-colour's flip-time colouring: viridis's Horner coefficients c₀…c₆, not yet (grey)
+// and never (black, the energy bound); rgb of each.
+struct FlipColours {
+    viridis_coeffs: array<vec4<f32>, 7>,
+    not_yet_srgb: vec4<f32>,
+    never_srgb: vec4<f32>,
+};
+
 @group(0) @binding(0) var<uniform> map: Map;
 @group(0) @binding(1) var<storage, read> pendulums: array<Pendulum>;
+@group(0) @binding(2) var<uniform> flip_colours: FlipColours;
+
+override FLIP_TIME_DECADES: f32;
+// std::f32::consts::LN_10.
+override LN_10: f32;
+
+// matplotlib's 'viridis' as a degree-6 polynomial (twolinks_colour::viridis).
+fn viridis(x: f32) -> vec3<f32> {
+    let u = clamp(x, 0.0, 1.0);
+    var c = vec3<f32>(0.0);
+    for (var i = 6; i >= 0; i--) {
+        c = c * u + flip_colours.viridis_coeffs[i].rgb;
+    }
+    return clamp(c, vec3<f32>(0.0), vec3<f32>(1.0));
+}
+
+// twolinks_colour::flip_time_fraction: where a flip time sits on viridis, by its logarithm.
+fn flip_time_fraction(t_secs: f32, t_max_secs: f32) -> f32 {
+    return clamp(1.0 + log(t_secs / t_max_secs) / (FLIP_TIME_DECADES * LN_10), 0.0, 1.0);
+}
 
 @vertex
 fn map_vs(@builtin(vertex_index) i: u32) -> @builtin(position) vec4<f32> {
@@ -47,9 +74,9 @@ fn map_fs(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
         let flip = p.flip_secs;
         let first_secs = select(flip.x, flip.y, flip.x < 0.0 || (flip.y >= 0.0 && flip.y < flip.x));
         if flip.x == NEVER_FLIPS {
-            rgb = NEVER_SRGB;
+            rgb = flip_colours.never_srgb.rgb;
         } else if first_secs < 0.0 {
-            rgb = NOT_YET_SRGB;
+            rgb = flip_colours.not_yet_srgb.rgb;
         } else {
             rgb = viridis(flip_time_fraction(first_secs, map.t_max_secs));
         }

@@ -12,15 +12,17 @@
 
 pub mod picture;
 
+use crate::colour;
 use crate::device::clearing_pass;
 use crate::pendulums::{
-    GpuPendulum, GpuPendulums, ModelConstants, PendingCount, PendingPendulums, PendulumsError,
-    check_step, pendulum_wgsl,
+    GpuPendulum, GpuPendulums, ModelConstants, PENDULUM_WGSL, PendingCount, PendingPendulums,
+    PendulumsError, check_step, never_flips_constant,
 };
 use crate::view::Viewport;
 use bytemuck::{Pod, Zeroable};
 use twolinks_core::Model;
 use twolinks_core::ensemble::{MapGravity, MapGrid, can_flip};
+use wgpu::util::DeviceExt as _;
 
 /// How a GPU map runs: its step, the flip time at the top of its colours, and whether its
 /// gravity follows the tilt or is held.
@@ -174,10 +176,44 @@ struct MapUniform {
     _pad: [f32; 3],
 }
 
+/// The uniform block `FlipColours` of `map.wgsl`, 144 bytes: the flip-time colouring's table,
+/// twolinks-colour's constants (viridis's Horner coefficients, not yet, never), each colour
+/// padded to a `vec4` as a uniform array's stride asks.
+#[derive(Clone, Copy, Debug, Pod, Zeroable)]
+#[repr(C)]
+struct FlipColoursUniform {
+    viridis_coeffs: [[f32; 4]; 7],
+    not_yet_srgb: [f32; 4],
+    never_srgb: [f32; 4],
+}
+
+impl FlipColoursUniform {
+    fn from_colour_maps() -> Self {
+        let padded = |[r, g, b]: [f32; 3]| [r, g, b, 0.0];
+        Self {
+            viridis_coeffs: colour::VIRIDIS_COEFFS.map(padded),
+            not_yet_srgb: padded(colour::NOT_YET_SRGB),
+            never_srgb: padded(colour::NEVER_SRGB),
+        }
+    }
+}
+
+/// `map_fs`'s override constants, from Rust's: the pendulums' `NEVER_FLIPS` and the log scale
+/// of `twolinks_colour::flip_time_fraction`.
+pub fn map_constants() -> [(&'static str, f64); 3] {
+    [
+        never_flips_constant(),
+        ("FLIP_TIME_DECADES", f64::from(colour::FLIP_TIME_DECADES)),
+        ("LN_10", f64::from(std::f32::consts::LN_10)),
+    ]
+}
+
 /// Draws the GPU pendulums' flip times into textures of one format.
 pub struct MapRenderer {
     pipeline: wgpu::RenderPipeline,
     uniform: wgpu::Buffer,
+    /// The flip-time colouring's table ([`FlipColoursUniform`]), written once.
+    _flip_colours: wgpu::Buffer,
     bind_group: wgpu::BindGroup,
     grid: [u32; 2],
     target_is_srgb: bool,
@@ -206,13 +242,22 @@ impl MapRenderer {
             device,
             "flip map",
             map_shader_source(),
-            wgpu::BindingType::Buffer {
-                ty: wgpu::BufferBindingType::Storage { read_only: true },
-                has_dynamic_offset: false,
-                min_binding_size: None,
-            },
+            &[
+                wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Storage { read_only: true },
+                    has_dynamic_offset: false,
+                    min_binding_size: None,
+                },
+                UNIFORM_BINDING,
+            ],
+            &map_constants(),
             format,
         );
+        let flip_colours = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("flip colours"),
+            contents: bytemuck::bytes_of(&FlipColoursUniform::from_colour_maps()),
+            usage: wgpu::BufferUsages::UNIFORM,
+        });
         let uniform = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("flip map uniform"),
             size: std::mem::size_of::<MapUniform>() as u64,
@@ -231,11 +276,16 @@ impl MapRenderer {
                     binding: 1,
                     resource: pendulums.pendulum_buffer().as_entire_binding(),
                 },
+                wgpu::BindGroupEntry {
+                    binding: 2,
+                    resource: flip_colours.as_entire_binding(),
+                },
             ],
         });
         Ok(Self {
             pipeline,
             uniform,
+            _flip_colours: flip_colours,
             bind_group,
             grid,
             target_is_srgb: format.is_srgb(),
@@ -278,25 +328,28 @@ impl MapRenderer {
     }
 }
 
-/// The map's shader: viridis written from the Rust one, the pendulum struct, `map.wgsl`.
+/// The map's shader: `map.wgsl`, then the Pendulum struct and `common.wgsl` (after it, so a
+/// compiler's line numbers are `map.wgsl`'s own).
 pub fn map_shader_source() -> String {
-    [
-        crate::colour::viridis_wgsl(),
-        &pendulum_wgsl(),
-        MAP_COMMON_WGSL,
-        shader!("map/map.wgsl"),
-    ]
-    .concat()
+    [include_str!("map.wgsl"), PENDULUM_WGSL, MAP_COMMON_WGSL].concat()
 }
 
-/// A map's pipeline: `source`'s `map_vs` (the triangle over the target) and `map_fs`, a uniform
-/// at binding 0 and `data` (the pendulums, or the picture) at binding 1, both for the fragment
-/// stage; also its bind group layout.
+/// A uniform buffer's binding.
+const UNIFORM_BINDING: wgpu::BindingType = wgpu::BindingType::Buffer {
+    ty: wgpu::BufferBindingType::Uniform,
+    has_dynamic_offset: false,
+    min_binding_size: None,
+};
+
+/// A map's pipeline: `source`'s `map_vs` (the triangle over the target) and `map_fs` (given
+/// `fragment_constants`), a uniform at binding 0 and `data` (the pendulums and the colours, or
+/// the picture) from binding 1 on, all for the fragment stage; also its bind group layout.
 pub(crate) fn map_pipeline(
     device: &wgpu::Device,
     label: &str,
     source: String,
-    data: wgpu::BindingType,
+    data: &[wgpu::BindingType],
+    fragment_constants: &[(&str, f64)],
     format: wgpu::TextureFormat,
 ) -> (wgpu::RenderPipeline, wgpu::BindGroupLayout) {
     let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
@@ -309,14 +362,14 @@ pub(crate) fn map_pipeline(
         ty,
         count: None,
     };
-    let uniform = wgpu::BindingType::Buffer {
-        ty: wgpu::BufferBindingType::Uniform,
-        has_dynamic_offset: false,
-        min_binding_size: None,
-    };
+    let entries: Vec<wgpu::BindGroupLayoutEntry> = std::iter::once(UNIFORM_BINDING)
+        .chain(data.iter().copied())
+        .zip(0..)
+        .map(|(ty, binding)| entry(binding, ty))
+        .collect();
     let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
         label: Some(label),
-        entries: &[entry(0, uniform), entry(1, data)],
+        entries: &entries,
     });
     let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
         label: Some(label),
@@ -338,7 +391,10 @@ pub(crate) fn map_pipeline(
         fragment: Some(wgpu::FragmentState {
             module: &shader,
             entry_point: Some("map_fs"),
-            compilation_options: wgpu::PipelineCompilationOptions::default(),
+            compilation_options: wgpu::PipelineCompilationOptions {
+                constants: fragment_constants,
+                ..Default::default()
+            },
             targets: &[Some(wgpu::ColorTargetState {
                 format,
                 blend: None,
@@ -353,7 +409,7 @@ pub(crate) fn map_pipeline(
 
 /// What both map shaders (this one and [`picture`]'s) share: the triangle over the
 /// target, sRGB decoding and the angle colouring.
-pub const MAP_COMMON_WGSL: &str = shader!("map/common.wgsl");
+pub const MAP_COMMON_WGSL: &str = include_str!("common.wgsl");
 
 /// The chaos map on the GPU: an `N × N` grid of starts at rest ([`MapGrid`]), integrated by
 /// the compute kernel, drawn by [`MapRenderer`]. Under [`MapGravity::Follow`] a change of

@@ -37,6 +37,12 @@ pub enum PictureError {
     },
 }
 
+/// The picture's shader: `picture.wgsl`, then `common.wgsl` (after it, so a compiler's line
+/// numbers are `picture.wgsl`'s own).
+pub fn picture_shader_source() -> String {
+    [include_str!("picture.wgsl"), MAP_COMMON_WGSL].concat()
+}
+
 /// Draws square RGBA8 pictures into textures of one format.
 pub struct PictureRenderer {
     pipeline: wgpu::RenderPipeline,
@@ -53,12 +59,13 @@ impl PictureRenderer {
         let (pipeline, layout) = map_pipeline(
             device,
             "picture",
-            [MAP_COMMON_WGSL, shader!("map/picture.wgsl")].concat(),
-            wgpu::BindingType::Texture {
+            picture_shader_source(),
+            &[wgpu::BindingType::Texture {
                 sample_type: wgpu::TextureSampleType::Float { filterable: false },
                 view_dimension: wgpu::TextureViewDimension::D2,
                 multisampled: false,
-            },
+            }],
+            &[],
             format,
         );
         let uniform = device.create_buffer(&wgpu::BufferDescriptor {

@@ -1,5 +1,5 @@
 // A CPU-coloured map (the worker's RGBA8, sRGB, top row first) in a placed square, each texel a
-// sharp cell. common.wgsl is written in front of this file by picture.rs.
+// sharp cell. common.wgsl is appended to this file (picture.rs).
 
 struct Placement {
     origin_px: vec2<f32>,

@@ -295,33 +295,29 @@ struct KernelUniform {
     _pad: [u32; 3],
 }
 
-/// [`NEVER_FLIPS`] as the shaders read it, written out so that the wasm formats no float at
-/// run time (a test checks that it parses back to the constant, bit for bit).
-const NEVER_FLIPS_WGSL: &str = "-2.0";
-/// `std::f32::consts::PI` as the kernel reads it (the same test checks it).
-const PI_F32_WGSL: &str = "3.1415927";
+/// The WGSL `struct Pendulum`, [`GpuPendulum`]'s layout, and the override constant
+/// `NEVER_FLIPS` ([`never_flips_constant`]), appended to every shader that reads the buffer.
+pub const PENDULUM_WGSL: &str = include_str!("pendulum.wgsl");
 
-/// The WGSL `struct Pendulum`, [`GpuPendulum`]'s layout, with [`NEVER_FLIPS`], for every shader
-/// that reads the buffer.
-pub fn pendulum_wgsl() -> String {
-    [
-        "const NEVER_FLIPS: f32 = ",
-        NEVER_FLIPS_WGSL,
-        ";\n",
-        shader!("pendulums/pendulum.wgsl"),
-    ]
-    .concat()
+/// `pendulum.wgsl`'s override constant, [`NEVER_FLIPS`], for the stages that read it.
+pub fn never_flips_constant() -> (&'static str, f64) {
+    ("NEVER_FLIPS", f64::from(NEVER_FLIPS))
 }
 
-/// The kernel's source: its constants written from Rust's, then `step.wgsl`.
+/// The kernel's source: `step.wgsl`, then the Pendulum struct (after it, so a compiler's line
+/// numbers are `step.wgsl`'s own).
 pub fn step_shader_source() -> String {
-    format!(
-        "const WORKGROUP_SIZE: u32 = {WORKGROUP_SIZE}u;
-const FLIP_BISECTIONS: u32 = {FLIP_BISECTIONS}u;
-const PI_F32: f32 = {PI_F32_WGSL};
-"
-    ) + &pendulum_wgsl()
-        + shader!("pendulums/step.wgsl")
+    [include_str!("step.wgsl"), PENDULUM_WGSL].concat()
+}
+
+/// The kernel's override constants, from Rust's.
+pub fn step_constants() -> [(&'static str, f64); 4] {
+    [
+        ("WORKGROUP_SIZE", f64::from(WORKGROUP_SIZE)),
+        ("FLIP_BISECTIONS", f64::from(FLIP_BISECTIONS)),
+        ("PI_F32", f64::from(std::f32::consts::PI)),
+        never_flips_constant(),
+    ]
 }
 
 /// Submits one compute pass of `pipeline` with `bind_group` over `groups` workgroups (x, y).
@@ -462,7 +458,7 @@ impl GpuPendulums {
             mapped_at_creation: false,
         });
         let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("pendulums/step.wgsl"),
+            label: Some("pendulums/step.wgsl + pendulum.wgsl"),
             source: wgpu::ShaderSource::Wgsl(step_shader_source().into()),
         });
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
@@ -492,7 +488,10 @@ impl GpuPendulums {
             layout: Some(&pipeline_layout),
             module: &shader,
             entry_point: Some("step_pendulums"),
-            compilation_options: wgpu::PipelineCompilationOptions::default(),
+            compilation_options: wgpu::PipelineCompilationOptions {
+                constants: &step_constants(),
+                ..Default::default()
+            },
             cache: None,
         });
         let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
@@ -796,22 +795,32 @@ mod tests {
     use super::*;
     use std::f32::consts::PI;
 
+    /// The `override NAME: TYPE;` declarations of `wgsl`, in order.
+    fn overrides(wgsl: &str) -> Vec<&str> {
+        wgsl.lines()
+            .filter_map(|line| line.strip_prefix("override "))
+            .filter_map(|rest| rest.split_once(':').map(|(name, _)| name))
+            .collect()
+    }
+
     #[test]
     fn the_uniform_and_a_pendulum_have_the_shaders_sizes() {
         assert_eq!(std::mem::size_of::<KernelUniform>(), 80);
         assert_eq!(std::mem::size_of::<GpuPendulum>(), PENDULUM_BYTES as usize);
-        let source = step_shader_source();
-        assert!(source.contains("const WORKGROUP_SIZE: u32 = 64u;"));
-        assert!(source.contains(&format!("const PI_F32: f32 = {PI:?};")));
-        assert!(source.contains(&format!("const NEVER_FLIPS: f32 = {NEVER_FLIPS:?};")));
     }
 
     #[test]
-    fn the_floats_written_into_the_shaders_are_the_constants_bit_for_bit() {
-        for (literal, value) in [(NEVER_FLIPS_WGSL, NEVER_FLIPS), (PI_F32_WGSL, PI)] {
-            let parsed: f32 = literal.parse().expect("a number");
-            assert_eq!(parsed.to_bits(), value.to_bits(), "{literal}");
-        }
+    fn the_kernel_is_given_each_of_its_override_constants_from_rust() {
+        let source = step_shader_source();
+        let mut declared = overrides(&source);
+        declared.sort_unstable();
+        let mut given = step_constants().map(|(name, _)| name).to_vec();
+        given.sort_unstable();
+        assert_eq!(declared, given);
+        let value = |name: &str| step_constants().into_iter().find(|(n, _)| *n == name);
+        assert_eq!(value("PI_F32"), Some(("PI_F32", f64::from(PI))));
+        assert_eq!(value("NEVER_FLIPS"), Some(("NEVER_FLIPS", -2.0)));
+        assert_eq!(value("WORKGROUP_SIZE"), Some(("WORKGROUP_SIZE", 64.0)));
     }
 
     #[test]

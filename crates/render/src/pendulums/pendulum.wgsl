@@ -1,5 +1,8 @@
 // One pendulum of the kernel, 32 bytes; the storage buffer is an array of these
 // (pendulums/mod.rs documents the layout).
+
+// The flip times of a pendulum the energy bound proves can never flip (Rust's NEVER_FLIPS).
+override NEVER_FLIPS: f32;
 struct Pendulum {
     // θa, θb (rad, from +x counter-clockwise, not wrapped), ωa, ωb (rad/s).
     state: vec4<f32>,

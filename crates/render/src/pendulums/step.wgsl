@@ -1,7 +1,13 @@
 // Many pendulums of the seed model at once: one invocation per pendulum, fixed-step RK4 in f32
 // with the operations in the order of the core's `rk4_step::<f32>` on `Model::derivative::<f32>`,
-// and the first flip time of each link. WORKGROUP_SIZE, PI_F32, FLIP_BISECTIONS, NEVER_FLIPS and
-// the Pendulum struct (pendulum.wgsl) are written in front of this file by mod.rs.
+// and the first flip time of each link. The Pendulum struct and NEVER_FLIPS (pendulum.wgsl) are
+// appended to this file; every override constant is set from Rust's (mod.rs, step_constants).
+
+override WORKGROUP_SIZE: u32;
+// Bisection halvings that place a flip within its step.
+override FLIP_BISECTIONS: u32;
+// std::f32::consts::PI.
+override PI_F32: f32;
 
 // The model's constant groups (as model.rs computes them, in f64 then rounded), gravity and
 // the step, and the pendulums stepped; 80 bytes.

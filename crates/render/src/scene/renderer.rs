@@ -2,6 +2,7 @@
 //! [`SceneRenderer`] draws into a browser canvas or an offscreen texture.
 
 use super::{Capsule, Scene, Style};
+use crate::colour;
 use crate::device::clearing_pass;
 use crate::view::{View, Viewport};
 use bytemuck::{Pod, Zeroable};
@@ -61,7 +62,7 @@ impl SceneRenderer {
     /// Builds the pipelines for targets of `format`.
     pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat) -> Self {
         let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("scene.wgsl"),
+            label: Some("scene/scene.wgsl + colour/rainbow.wgsl"),
             source: wgpu::ShaderSource::Wgsl(scene_shader_source().into()),
         });
         let bind_group_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
@@ -101,30 +102,36 @@ impl SceneRenderer {
             blend: Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING),
             write_mask: wgpu::ColorWrites::ALL,
         };
-        let pipeline =
-            |label: &str, vs: &str, fs: &str, buffers: &[Option<wgpu::VertexBufferLayout<'_>>]| {
-                device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                    label: Some(label),
-                    layout: Some(&layout),
-                    vertex: wgpu::VertexState {
-                        module: &shader,
-                        entry_point: Some(vs),
-                        compilation_options: wgpu::PipelineCompilationOptions::default(),
-                        buffers,
+        // Each stage is given the override constants its entry point uses, and no others.
+        let pipeline = |label: &str,
+                        (vs, vs_constants): (&str, &[(&str, f64)]),
+                        fs: &str,
+                        buffers: &[Option<wgpu::VertexBufferLayout<'_>>]| {
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(label),
+                layout: Some(&layout),
+                vertex: wgpu::VertexState {
+                    module: &shader,
+                    entry_point: Some(vs),
+                    compilation_options: wgpu::PipelineCompilationOptions {
+                        constants: vs_constants,
+                        ..Default::default()
                     },
-                    primitive: wgpu::PrimitiveState::default(),
-                    depth_stencil: None,
-                    multisample: wgpu::MultisampleState::default(),
-                    fragment: Some(wgpu::FragmentState {
-                        module: &shader,
-                        entry_point: Some(fs),
-                        compilation_options: wgpu::PipelineCompilationOptions::default(),
-                        targets: &[Some(blend.clone())],
-                    }),
-                    multiview_mask: None,
-                    cache: None,
-                })
-            };
+                    buffers,
+                },
+                primitive: wgpu::PrimitiveState::default(),
+                depth_stencil: None,
+                multisample: wgpu::MultisampleState::default(),
+                fragment: Some(wgpu::FragmentState {
+                    module: &shader,
+                    entry_point: Some(fs),
+                    compilation_options: wgpu::PipelineCompilationOptions::default(),
+                    targets: &[Some(blend.clone())],
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+        };
         let capsule_attributes = wgpu::vertex_attr_array![
             0 => Float32x2, 1 => Float32x2, 2 => Float32, 3 => Float32x4
         ];
@@ -141,16 +148,16 @@ impl SceneRenderer {
             step_mode: wgpu::VertexStepMode::Instance,
             attributes,
         };
-        let background = pipeline("background", "background_vs", "background_fs", &[]);
+        let background = pipeline("background", ("background_vs", &[]), "background_fs", &[]);
         let capsules = pipeline(
             "capsules",
-            "capsule_vs",
+            ("capsule_vs", &[]),
             "capsule_fs",
             &[Some(capsule_layout)],
         );
         let trace_pipeline = pipeline(
             "trace",
-            "trace_vs",
+            ("trace_vs", &colour::rainbow_constants()),
             "capsule_fs",
             &[Some(trace_layout(&trace_p0)), Some(trace_layout(&trace_p1))],
         );
@@ -370,7 +377,8 @@ fn write_trace_points(
     );
 }
 
-/// The scene shader: the rainbow map written from the Rust one, then `scene.wgsl`.
+/// The scene shader: `scene.wgsl`, then the rainbow map its trace is drawn in (after it, so
+/// a compiler's line numbers are `scene.wgsl`'s own).
 pub fn scene_shader_source() -> String {
-    [crate::colour::rainbow_wgsl(), shader!("scene/scene.wgsl")].concat()
+    [include_str!("scene.wgsl"), colour::RAINBOW_WGSL].concat()
 }

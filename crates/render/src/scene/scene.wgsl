@@ -157,8 +157,8 @@ struct TraceIn {
     @location(1) p1: vec3<f32>,
 };
 
-// `rainbow(x)`, matplotlib's 'rainbow' colour map, is prepended to this source from the Rust
-// map's constants (colour.rs, `rainbow_wgsl`), so the two cannot drift apart.
+// `rainbow(x)`, matplotlib's 'rainbow' colour map, is colour/rainbow.wgsl, appended to this
+// source; its constants are the Rust map's.
 
 fn metres_to_px(p_m: vec2<f32>) -> vec2<f32> {
     return frame.origin_px + vec2<f32>(p_m.x, -p_m.y) * frame.px_per_m;
