@@ -1,8 +1,11 @@
 //! The colour maps of TwoLinks, in sRGB: the seed's rainbow (the trace), viridis (flip times)
-//! and the angle colouring of the chaos map. The renderer's shaders are written from the same
-//! constants (`twolinks-render`'s build.rs); the worker's CPU map and the CLI's PNG call these.
+//! and the angle colouring of the chaos map. The constants are [`maps`]'s; the renderer hands
+//! them to its shaders when it makes their pipelines, and the core's CPU map, the worker and the
+//! CLI's PNG call these functions.
 
-include!("maps.rs");
+pub mod maps;
+
+pub use maps::*;
 
 /// matplotlib's `rainbow` map, which the seed's trace uses (`cmap='rainbow'`): purple at 0,
 /// through blue, cyan, green and yellow, to red at 1.
@@ -31,7 +34,7 @@ pub fn viridis(x: f32) -> [f32; 3] {
 
 /// The second colouring of the chaos map, by the links' angles from down `φa`, `φb` (rad):
 /// red rises as link A swings up (0 hanging, 1 inverted), green as link B does, and blue says
-/// which side link A is on. The shader's `angle_colour` (flipmap.wgsl) is the same formula.
+/// which side link A is on. The shader's `angle_colour` (render's map/common.wgsl) is the same formula.
 pub fn angle_colour(phi_a_rad: f32, phi_b_rad: f32) -> [f32; 3] {
     [
         0.5 - 0.5 * phi_a_rad.cos(),

@@ -1,8 +1,8 @@
-// The colour maps' constants: the one definition, read by lib.rs and by the renderer's build.rs,
-// which writes the shaders' copies of the maps from them (so the wasm needs no float formatting).
-
-// The rainbow map: red `|RED_SLOPE·u + RED_OFFSET|`, green `sin(GREEN_RATE·u)`, blue
-// `cos(BLUE_RATE·u)`, each clamped to 0..=1.
+//! The colour maps' constants: the one definition, which the functions of this crate and the
+//! renderer's shaders (as override constants and a uniform table) both use.
+//!
+//! The rainbow map: red `|RED_SLOPE·u + RED_OFFSET|`, green `sin(GREEN_RATE·u)`, blue
+//! `cos(BLUE_RATE·u)`, each clamped to 0..=1.
 
 /// The rainbow's red: `|RED_SLOPE·u + RED_OFFSET|`.
 pub const RAINBOW_RED_SLOPE: f32 = 2.0;
@@ -24,7 +24,6 @@ pub const VIRIDIS_COEFFS: [[f32; 3]; 7] = [
     [4.776_385, -13.745_145, -65.353_035],
     [-5.435_456, 4.645_852_6, 26.312_435],
 ];
-
 
 /// Decades of flip time the flip-time colouring spans below its top `T`: flip times are placed
 /// on viridis by `log10(t)` over `[T / 10^DECADES, T]`, earlier ones at its dark end.
