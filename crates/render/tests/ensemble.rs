@@ -3,6 +3,7 @@
 
 use std::f32::consts::PI;
 use std::time::Instant;
+use twolinks_core::ensemble::flip_fraction;
 use twolinks_core::integrate::rk4_step;
 use twolinks_core::{Model, Params, State};
 use twolinks_render::Viewport;
@@ -10,7 +11,7 @@ use twolinks_render::colour::{FlipState, flip_time_srgb8};
 use twolinks_render::map::{GpuMap, MapColouring, MapPlacement, MapRenderer, MapRunSpec};
 use twolinks_render::offscreen::Offscreen;
 use twolinks_render::pendulums::{
-    GpuPendulum, GpuPendulums, ModelConstants, NO_FLIP, PendulumsError, flip_in_step,
+    GpuPendulum, GpuPendulums, ModelConstants, NO_FLIP, PendulumsError,
 };
 
 /// The step of every run here, s: twice the page's real-time substep.
@@ -45,9 +46,8 @@ fn grid(side: usize) -> Vec<State<f32>> {
         .collect()
 }
 
-/// The core's RK4 in f32 with the kernel's flip rule: the reference for `steps` steps taken in
-/// dispatches of `per_dispatch`, with the kernel's step times.
-#[allow(clippy::cast_possible_truncation, clippy::cast_precision_loss)]
+/// The core's RK4 in f32, each step searched for flips by the core's flip search (in f64, on
+/// the f32 states): the reference for `steps` steps taken in dispatches of `per_dispatch`.
 fn cpu_run(
     model: &Model,
     start: &GpuPendulum,
@@ -55,27 +55,29 @@ fn cpu_run(
     per_dispatch: u32,
     time_secs: &mut f64,
 ) -> GpuPendulum {
-    let theta_down = ModelConstants::of(model).theta_down_rad() as f32;
-    let h = DT_SECS as f32;
+    let theta_down = ModelConstants::of(model).theta_down_rad();
     let mut p = *start;
     let mut left = steps;
     let mut t = *time_secs;
     while left > 0 {
         let chunk = left.min(per_dispatch);
-        let t_start = t as f32;
         for i in 0..chunk {
             let x0 = p.state;
             rk4_step::<f32>(model, &mut p.state, DT_SECS);
-            let t_step = t_start + i as f32 * h;
-            flip_in_step(
-                &mut p.flip_secs,
-                p.phi_offset_rad,
-                theta_down,
-                &x0,
-                &p.state,
-                t_step,
-                h,
-            );
+            let t_step = t + f64::from(i) * DT_SECS;
+            for link in 0..2 {
+                if p.flip_secs[link] >= 0.0 {
+                    continue;
+                }
+                let shift = f64::from(p.phi_offset_rad[link]) - theta_down;
+                let theta = [x0[link], p.state[link]].map(f64::from);
+                let omega = [x0[link + 2], p.state[link + 2]].map(f64::from);
+                if let Some(fraction) = flip_fraction(theta, omega, shift, DT_SECS) {
+                    #[allow(clippy::cast_possible_truncation)] // the kernel's f32 times
+                    let flip_secs = (t_step + fraction * DT_SECS) as f32;
+                    p.flip_secs[link] = flip_secs;
+                }
+            }
         }
         t += f64::from(chunk) * DT_SECS;
         left -= chunk;

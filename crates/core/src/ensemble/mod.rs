@@ -165,7 +165,9 @@ fn down_angle(gravity: DVec2) -> Option<f64> {
 
 /// Where within a step of `h_secs` the Hermite interpolant of `θ` takes `φ` to ±π, as a
 /// fraction of the step, given `φ = θ + shift`; `None` when `|φ|` stays below π at the end.
-fn flip_fraction(theta: [f64; 2], omega: [f64; 2], shift: f64, h_secs: f64) -> Option<f64> {
+/// `theta` and `omega` are one link's angle and rate at the step's two ends. The flip search
+/// of every CPU path (the module's "Flips"); the GPU kernel's is tested against it.
+pub fn flip_fraction(theta: [f64; 2], omega: [f64; 2], shift: f64, h_secs: f64) -> Option<f64> {
     let (phi_0, phi_1) = (theta[0] + shift, theta[1] + shift);
     if phi_1.abs() < PI {
         return None;

@@ -22,8 +22,8 @@
 //! has `|φ₁| ≥ π`. Within the step, `φ` is the cubic Hermite `H(s)`, `s ∈ [0, 1]`, through
 //! `φ₀, φ₁` with slopes `h·ω₀, h·ω₁` (θ and ω at both ends of the step), and the flip time is
 //! `t + s*·h`, where `s*` is the upper end of the bracket after [`FLIP_BISECTIONS`] halvings of
-//! `[0, 1]` on `side·H(s) ≥ π` (`side` the sign of φ₁). [`flip_in_step`] is the same in Rust,
-//! in f32 with the same operations. Step times are `t = t_start + f32(i)·h` within one
+//! `[0, 1]` on `side·H(s) ≥ π` (`side` the sign of φ₁): the core's flip search
+//! (`twolinks_core::ensemble::flip_fraction`, in f64), which the tests hold the kernel to. Step times are `t = t_start + f32(i)·h` within one
 //! dispatch, `t_start` the pendulums' time rounded to f32. Gravity changed by
 //! [`GpuPendulums::set_gravity`] turns `θ_down` the short way (by the change of direction
 //! wrapped into (−π, π], as the core's `Ensemble::set_gravity` does), so `φ` follows the
@@ -214,60 +214,6 @@ pub fn phi_offset_rad(theta_0_rad: f64, theta_down_rad: f64) -> f32 {
     let phi = theta_0_rad - theta_down_rad;
     let turns = ((phi - PI) / TAU).ceil();
     (-turns * TAU) as f32
-}
-
-/// The cubic Hermite through `φ(0) = p0`, `φ(1) = p1` with slopes `m0`, `m1` (per unit `s`), at
-/// `s`: the kernel's `hermite`, the same f32 operations.
-pub fn hermite(p0: f32, p1: f32, m0: f32, m1: f32, s: f32) -> f32 {
-    let s2 = s * s;
-    let s3 = s2 * s;
-    (2.0 * s3 - 3.0 * s2 + 1.0) * p0
-        + (s3 - 2.0 * s2 + s) * m0
-        + (3.0 * s2 - 2.0 * s3) * p1
-        + (s3 - s2) * m1
-}
-
-/// Where in a step `|φ|` reaches π given `|p1| ≥ π`, as a fraction of the step: the kernel's
-/// `flip_fraction` (bisection, [`FLIP_BISECTIONS`] halvings, the bracket's upper end).
-pub fn flip_fraction(p0: f32, p1: f32, m0: f32, m1: f32) -> f32 {
-    use std::f32::consts::PI;
-    let side = if p1 >= 0.0 { 1.0 } else { -1.0 };
-    let (mut lo, mut hi) = (0.0_f32, 1.0_f32);
-    for _ in 0..FLIP_BISECTIONS {
-        let s = 0.5 * (lo + hi);
-        if side * hermite(p0, p1, m0, m1, s) >= PI {
-            hi = s;
-        } else {
-            lo = s;
-        }
-    }
-    hi
-}
-
-/// The kernel's flip rule for one step `[t_secs, t_secs + h_secs]` from `x0` to `x1`, in Rust:
-/// updates `flip_secs` (see the module's documentation) for each link that had not flipped.
-pub fn flip_in_step(
-    pendulum_flip_secs: &mut [f32; 2],
-    phi_offset_rad: [f32; 2],
-    theta_down_rad: f32,
-    x0: &State<f32>,
-    x1: &State<f32>,
-    t_secs: f32,
-    h_secs: f32,
-) {
-    for link in 0..2 {
-        if pendulum_flip_secs[link] >= 0.0 {
-            continue;
-        }
-        let phi1 = (x1[link] - theta_down_rad) + phi_offset_rad[link];
-        if phi1.abs() < std::f32::consts::PI {
-            continue;
-        }
-        let phi0 = (x0[link] - theta_down_rad) + phi_offset_rad[link];
-        let (omega0, omega1) = (x0[link + 2], x1[link + 2]);
-        pendulum_flip_secs[link] =
-            t_secs + flip_fraction(phi0, phi1, h_secs * omega0, h_secs * omega1) * h_secs;
-    }
 }
 
 /// The kernel's uniform block (`Kernel` in `step.wgsl`), 80 bytes.
@@ -856,23 +802,5 @@ mod tests {
             phi_offset_rad(std::f64::consts::FRAC_PI_2 + 1e-9, down),
             -2.0 * PI
         );
-    }
-
-    #[test]
-    fn a_flip_is_placed_where_the_hermite_reaches_pi() {
-        // φ linear from 3.0 to 3.3 over the step, slopes matching: crosses π at s = (π − 3)/0.3.
-        let s = flip_fraction(3.0, 3.3, 0.3, 0.3);
-        assert!((s - (PI - 3.0) / 0.3).abs() < 1e-5, "{s}");
-        // The same downward through −π.
-        let s = flip_fraction(-3.0, -3.3, -0.3, -0.3);
-        assert!((s - (PI - 3.0) / 0.3).abs() < 1e-5, "{s}");
-        let mut flips = [NO_FLIP; 2];
-        let down = -std::f32::consts::FRAC_PI_2;
-        // Link A goes over the top at θa = π/2 (φ = π); link B stays.
-        let x0 = [PI / 2.0 - 0.1, 0.0, 2.0, 0.0];
-        let x1 = [PI / 2.0 + 0.1, 0.0, 2.0, 0.0];
-        flip_in_step(&mut flips, [0.0; 2], down, &x0, &x1, 1.0, 0.1);
-        assert!((flips[0] - 1.05).abs() < 1e-4, "{flips:?}");
-        assert_eq!(flips[1], NO_FLIP);
     }
 }
