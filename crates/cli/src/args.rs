@@ -1,91 +1,35 @@
-//! The command line as clap reads it: the commands, the scenario flags `simulate` and `icon`
-//! share, the checks their values share, and clap's errors in the CLI's one-line form.
+//! What every command's flags share: one parse of the whole command line, with clap's errors
+//! in the CLI's one-line form; the scenario flags `simulate` and `icon` share; and the typed
+//! value parsers of the flags.
 //!
-//! Every value is taken as text and checked after clap is done, by the command it belongs
-//! to: the messages stay in the CLI's words (`--duration: must be > 0 (got -1)`), and a
-//! command line with several mistakes reports the same one whatever order the flags came in.
+//! A value parser calls the core's parser or check where there is one, so clap refuses a bad
+//! value in the CLI's words (`--duration: must be > 0 (got -1)`). Checks that involve several
+//! flags (`--dt` with an adaptive method, `--bare` without PNG) are the commands' own, once
+//! clap is done. The commands depend on this module, never the reverse; main.rs joins them.
 
 use crate::CliError;
-use crate::bench::BenchArgs;
-use crate::icon::IconArgs;
-use crate::map::MapArgs;
-use crate::simulate::SimulateArgs;
 use clap::error::{ContextKind, ContextValue, ErrorKind};
-use clap::{Args, Parser, Subcommand};
+use clap::{Args, Parser};
 use std::ffi::OsString;
+use std::fmt::Display;
+use std::path::{Path, PathBuf};
+use std::str::FromStr;
 use twolinks_core::{Params, SEED_INITIAL_STATE, State, validate_state};
 
-const MISSING_COMMAND: &str = "missing command (expected simulate, icon, map or bench; see --help)";
-const UNKNOWN_COMMAND: &str = "unknown command (expected simulate, icon, map or bench; see --help)";
-
-/// The seed notebook's double pendulum from the command line
-#[derive(Parser)]
-#[command(
-    name = "twolinks",
-    version,
-    after_help = "Each command's flags: twolinks <COMMAND> --help.\n\
-        Bad input exits with status 2 and one line on stderr naming the flag and the reason."
-)]
-struct Cli {
-    #[command(subcommand)]
-    command: Command,
-}
-
-// Help texts are wrapped by hand (verbatim): clap wraps only with a terminal-size dependency.
-/// One `twolinks` command with its flags, not yet checked.
-#[derive(Subcommand)]
-pub enum Command {
-    /// Integrate the double pendulum and print N samples evenly spaced over [0, T]
-    ///
-    /// Both ends of [0, T] are included. With no flags: the seed notebook's scenario (its
-    /// constants, 44°/44° at rest, g = (0, -9.8), 1.75 s, 101 samples, dop853 at
-    /// rtol = atol = 1e-12).
-    #[command(verbatim_doc_comment)]
-    Simulate(SimulateArgs),
-    /// Render the seed notebook's icon figure to a square PNG, natively and offscreen
-    ///
-    /// The link ends' paths over a starfield, ±0.4 m, with markers at the seed's RK45
-    /// (rtol 1e-9) steps. Rendering uses the GPU, or Mesa's lavapipe without one.
-    // Clap's usage would show --out as optional: it is checked after the other flags.
-    #[command(
-        verbatim_doc_comment,
-        override_usage = "twolinks icon [OPTIONS] --out <FILE.png>"
-    )]
-    Icon(IconArgs),
-    /// Measure the core on this machine and print the figures
-    Bench(BenchArgs),
-    /// Map the first flip time over a grid of starts at rest, φa₀ by φb₀
-    ///
-    /// Both start angles are measured from the downward direction of the gravity in force, so
-    /// the rest pose is in the middle: column i starts at φa₀ = -π + (i + ½)·2π/N from down, row
-    /// j likewise at φb₀. RK4 at 1 ms; a flip is a link passing over its pivot.
-    /// CSV: i,j,theta_a0,theta_b0,flip_time (θ absolute, rad from +x; s, empty when none).
-    /// PNG: flip time on viridis by its logarithm over [T/100, T], θb₀ up, with axes and a colour
-    /// bar (--bare: the pixels only); grey "not yet" (no flip within T), black "never" (the
-    /// energy bound rules it out). One job computes at most 4096² pixels: `--tile I,J,K`
-    /// computes tile (I, J) of K×K (CSV, from zero, up to --size 65536); `--join TILE.csv...`
-    /// stitches them by the run each tile records. --format tiles: a folder of 256-px z/x/y.png.
-    #[command(
-        verbatim_doc_comment,
-        override_usage = "twolinks map --size N [OPTIONS] --out FILE\n       twolinks map --join TILE.csv... [--format png|csv|tiles] [--bare] --out FILE"
-    )]
-    Map(MapArgs),
-}
-
 /// What the command line asked for.
-pub enum Parsed {
+pub enum Parsed<C> {
     /// A command to check and run.
-    Run(Command),
+    Run(C),
     /// `--help` or `--version`: the text to print on stdout, and nothing else to do.
     Print(String),
 }
 
-/// Parses the whole command line (`args[0]` is the program); bad input becomes one line.
-pub fn parse(args: Vec<OsString>) -> Result<Parsed, CliError> {
+/// Parses the whole command line (`args[0]` is the program) as `C`; bad input becomes one line.
+pub fn parse<C: Parser>(args: Vec<OsString>) -> Result<Parsed<C>, CliError> {
     // Clap's error does not say which command it came from: the first word does.
-    let command = args.get(1).map(|word| word.to_string_lossy().into_owned());
-    match Cli::try_parse_from(args) {
-        Ok(cli) => Ok(Parsed::Run(cli.command)),
+    let word = args.get(1).map(|word| word.to_string_lossy().into_owned());
+    match C::try_parse_from(args) {
+        Ok(cli) => Ok(Parsed::Run(cli)),
         Err(error)
             if matches!(
                 error.kind(),
@@ -94,37 +38,62 @@ pub fn parse(args: Vec<OsString>) -> Result<Parsed, CliError> {
         {
             Ok(Parsed::Print(error.to_string()))
         }
-        Err(error) => Err(one_line(&error, command.as_deref())),
+        Err(error) => Err(one_line(&error, word.as_deref(), &C::command())),
+    }
+}
+
+/// `items` as `a, b or c`.
+fn or_list(items: &[&str]) -> String {
+    match items {
+        [] => String::new(),
+        [one] => (*one).to_owned(),
+        [rest @ .., last] => format!("{} or {last}", rest.join(", ")),
     }
 }
 
 /// Clap's error as the CLI's `subject: reason` (clap's own is several lines, with usage).
-/// `command` is the command line's first word.
-fn one_line(error: &clap::Error, command: Option<&str>) -> CliError {
+/// `word` is the command line's first word, `cli` the parser's commands.
+fn one_line(error: &clap::Error, word: Option<&str>, cli: &clap::Command) -> CliError {
     let context = |kind| match error.get(kind) {
         Some(ContextValue::String(text)) => Some(text.as_str()),
         _ => None,
     };
+    let commands: Vec<&str> = cli.get_subcommands().map(clap::Command::get_name).collect();
+    let unknown_command = format!(
+        "unknown command (expected {}; see --help)",
+        or_list(&commands)
+    );
     // Clap names an option with its value, `--duration <T>`; the CLI names the flag alone.
     let flag = context(ContextKind::InvalidArg)
         .map(|arg| arg.split_once(' ').map_or(arg, |(flag, _)| flag));
     // `twolinks --bogus`: a flag where the command should be.
-    let flag_for_command = flag.is_some_and(|flag| flag.starts_with('-')) && flag == command;
+    let flag_for_command = flag.is_some_and(|flag| flag.starts_with('-')) && flag == word;
     match (error.kind(), flag) {
         (ErrorKind::UnknownArgument, Some(arg)) if flag_for_command => {
-            CliError::new(arg, UNKNOWN_COMMAND)
+            CliError::new(arg, unknown_command)
         }
-        // Bench's message lists its flags.
-        (ErrorKind::UnknownArgument, Some(arg)) if command == Some("bench") => CliError::new(
-            arg,
-            "unknown bench flag (expected --quick, --seed-pipeline-secs S, --seed-pipeline-error E)",
-        ),
         (ErrorKind::UnknownArgument, Some(arg)) if arg.starts_with('-') => {
             CliError::new(arg, "unknown flag (see twolinks --help)")
         }
         (ErrorKind::UnknownArgument, Some(arg)) => CliError::new(arg, "unexpected argument"),
-        // Without a value parser of clap's own, its only invalid value is a missing one.
-        (ErrorKind::InvalidValue, Some(flag)) => CliError::new(flag, "missing value"),
+        // A value parser's refusal, in its own words.
+        (ErrorKind::ValueValidation, Some(flag)) => match std::error::Error::source(error) {
+            Some(reason) => CliError::new(flag, reason),
+            None => CliError::new(flag, "bad value"),
+        },
+        // A value outside a list of names, or none at all.
+        (ErrorKind::InvalidValue, Some(flag)) => {
+            match (
+                context(ContextKind::InvalidValue).filter(|value| !value.is_empty()),
+                error.get(ContextKind::ValidValue),
+            ) {
+                (Some(value), Some(ContextValue::Strings(valid))) => {
+                    let valid: Vec<&str> = valid.iter().map(String::as_str).collect();
+                    CliError::new(flag, format!("expected {} (got {value})", or_list(&valid)))
+                }
+                _ => CliError::new(flag, "missing value"),
+            }
+        }
         // `--quick=yes`: a switch given a value.
         (ErrorKind::TooManyValues, Some(flag)) => CliError::new(
             flag,
@@ -137,10 +106,16 @@ fn one_line(error: &clap::Error, command: Option<&str>) -> CliError {
         (ErrorKind::ArgumentConflict, Some(flag)) => CliError::new(flag, "given more than once"),
         (ErrorKind::InvalidSubcommand, _) => CliError::new(
             context(ContextKind::InvalidSubcommand).unwrap_or("command"),
-            UNKNOWN_COMMAND,
+            unknown_command,
         ),
         (ErrorKind::MissingSubcommand | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand, _) => {
-            CliError::new("command", MISSING_COMMAND)
+            CliError::new(
+                "command",
+                format!(
+                    "missing command (expected {}; see --help)",
+                    or_list(&commands)
+                ),
+            )
         }
         // Anything else (a value that is not UTF-8, say): clap's own first line.
         _ => {
@@ -164,109 +139,121 @@ pub struct ScenarioArgs {
         allow_hyphen_values = true,
         verbatim_doc_comment
     )]
-    params: Option<String>,
+    params: Option<PathBuf>,
     /// Initial angles and angular velocities [default: the seed's 44°,44° at rest]
     ///
     /// In rad and rad/s; angles from +x, counter-clockwise.
-    #[arg(long, value_name = "θa,θb,ωa,ωb", allow_hyphen_values = true)]
-    state: Option<String>,
+    #[arg(long, value_name = "θa,θb,ωa,ωb", allow_hyphen_values = true, value_parser = state)]
+    state: Option<State>,
 }
 
 impl ScenarioArgs {
     /// `--params FILE.json`, or the seed's constants.
     pub fn params(&self) -> Result<Params, CliError> {
-        self.params
-            .as_deref()
-            .map(read_params)
-            .transpose()
-            .map(|params| params.unwrap_or(Params::SEED))
+        read_params_or_seed(self.params.as_deref())
     }
 
     /// `--state θa,θb,ωa,ωb`, or the seed's initial state.
-    pub fn state(&self) -> Result<State, CliError> {
-        self.state
-            .as_deref()
-            .map(parse_state)
-            .transpose()
-            .map(|state| state.unwrap_or(SEED_INITIAL_STATE))
+    pub fn state(&self) -> State {
+        self.state.unwrap_or(SEED_INITIAL_STATE)
     }
 }
 
-/// `text` as a finite number.
-pub fn number(flag: &str, text: &str) -> Result<f64, CliError> {
+/// A finite number.
+pub fn number(text: &str) -> Result<f64, String> {
     let value: f64 = text
         .trim()
         .parse()
-        .map_err(|_| CliError::new(flag, format!("`{text}` is not a number")))?;
+        .map_err(|_| format!("`{text}` is not a number"))?;
     if !value.is_finite() {
-        return Err(CliError::new(
-            flag,
-            format!("must be a finite number (got {text})"),
-        ));
+        return Err(format!("must be a finite number (got {text})"));
     }
     Ok(value)
 }
 
-/// `text` as a number > 0.
-pub fn positive(flag: &str, text: &str) -> Result<f64, CliError> {
-    let value = number(flag, text)?;
+/// A number > 0.
+pub fn positive(text: &str) -> Result<f64, String> {
+    let value = number(text)?;
     if value <= 0.0 {
-        return Err(CliError::new(flag, format!("must be > 0 (got {text})")));
+        return Err(format!("must be > 0 (got {text})"));
     }
     Ok(value)
 }
 
-/// `flag`'s value as a number > 0, or `default` when the flag was not given.
-pub fn positive_or(flag: &str, text: Option<&str>, default: f64) -> Result<f64, CliError> {
-    text.map_or(Ok(default), |text| positive(flag, text))
-}
-
-/// A duration flag: positive, `default_secs` when absent, and at most `max_secs`.
-pub fn duration_or(
-    flag: &str,
-    text: Option<&str>,
-    default_secs: f64,
+/// A duration: a number of seconds > 0 and at most `max_secs`.
+pub fn seconds_up_to(
     max_secs: f64,
-) -> Result<f64, CliError> {
-    let duration_secs = positive_or(flag, text, default_secs)?;
-    if duration_secs > max_secs {
-        return Err(CliError::new(
-            flag,
-            format!("must be at most {max_secs} s (got {duration_secs})"),
-        ));
+) -> impl Fn(&str) -> Result<f64, String> + Clone + Send + Sync + 'static {
+    move |text| {
+        let duration_secs = positive(text)?;
+        if duration_secs > max_secs {
+            return Err(format!(
+                "must be at most {max_secs} s (got {duration_secs})"
+            ));
+        }
+        Ok(duration_secs)
     }
-    Ok(duration_secs)
 }
 
-fn parse_state(text: &str) -> Result<State, CliError> {
+/// A whole number from `min` to `max`; `what` names it in the message ("whole number of
+/// pixels").
+pub fn whole_number_in<T>(
+    what: &'static str,
+    min: T,
+    max: T,
+) -> impl Fn(&str) -> Result<T, String> + Clone + Send + Sync + 'static
+where
+    T: FromStr + PartialOrd + Display + Copy + Send + Sync + 'static,
+{
+    move |text| {
+        text.trim()
+            .parse::<T>()
+            .ok()
+            .filter(|n| (min..=max).contains(n))
+            .ok_or_else(|| format!("must be a {what} from {min} to {max} (got {text})"))
+    }
+}
+
+/// `N` comma-separated numbers, named `names` (`GX,GY`) in the message when the count is
+/// wrong, each read by `read`.
+pub fn numbers<const N: usize>(
+    text: &str,
+    names: &str,
+    read: impl Fn(&str) -> Result<f64, String>,
+) -> Result<[f64; N], String> {
     let parts: Vec<&str> = text.split(',').collect();
-    if parts.len() != 4 {
-        return Err(CliError::new(
-            "--state",
-            format!(
-                "expected 4 comma-separated numbers θa,θb,ωa,ωb (got {})",
-                parts.len()
-            ),
-        ));
+    let parts: [&str; N] = parts.as_slice().try_into().map_err(|_| {
+        format!(
+            "expected {N} comma-separated numbers {names} (got {})",
+            parts.len()
+        )
+    })?;
+    let mut values = [0.0; N];
+    for (value, part) in values.iter_mut().zip(parts) {
+        *value = read(part)?;
     }
-    let mut state = [0.0; 4];
-    for (slot, part) in state.iter_mut().zip(&parts) {
-        *slot = part
-            .trim()
-            .parse()
-            .map_err(|_| CliError::new("--state", format!("`{part}` is not a number")))?;
-    }
-    validate_state(&state).map_err(|error| CliError::new("--state", error))?;
+    Ok(values)
+}
+
+/// `θa,θb,ωa,ωb`, a state the core accepts (its check names a component that is not finite).
+fn state(text: &str) -> Result<State, String> {
+    let read = |part: &str| {
+        part.trim()
+            .parse::<f64>()
+            .map_err(|_| format!("`{part}` is not a number"))
+    };
+    let state = numbers::<4>(text, "θa,θb,ωa,ωb", read)?;
+    validate_state(&state).map_err(|error| error.to_string())?;
     Ok(state)
 }
 
 /// `--params FILE.json` when given, else the seed's constants.
-pub fn read_params_or_seed(path: Option<&str>) -> Result<Params, CliError> {
+pub fn read_params_or_seed(path: Option<&Path>) -> Result<Params, CliError> {
     path.map_or(Ok(Params::SEED), read_params)
 }
 
-fn read_params(path: &str) -> Result<Params, CliError> {
-    let subject = format!("--params {path}");
+fn read_params(path: &Path) -> Result<Params, CliError> {
+    let subject = format!("--params {}", path.display());
     let text = std::fs::read_to_string(path).map_err(|error| CliError::new(&subject, error))?;
     // serde would also accept an array for a struct; a parameter file is an object of named values.
     let value: serde_json::Value =

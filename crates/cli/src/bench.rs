@@ -6,6 +6,7 @@
 mod ensemble;
 
 use crate::CliError;
+use crate::args::positive;
 use clap::Args;
 use std::hint::black_box;
 use std::time::{Duration, Instant};
@@ -114,38 +115,18 @@ pub struct BenchArgs {
     /// The seed pipeline's time for the seed scenario, s (with --seed-pipeline-error)
     ///
     /// Measured by scripts/bench.sh; adds a comparison to each method's line.
-    #[arg(long, value_name = "S", allow_hyphen_values = true)]
-    seed_pipeline_secs: Option<String>,
+    #[arg(long, value_name = "S", allow_hyphen_values = true, value_parser = positive)]
+    seed_pipeline_secs: Option<f64>,
     /// The seed pipeline's angle error, rad (with --seed-pipeline-secs)
     ///
     /// Against scipy's DOP853 at rtol = atol = 1e-13, as scripts/bench.sh measures it.
-    #[arg(long, value_name = "E", allow_hyphen_values = true)]
-    seed_pipeline_error: Option<String>,
-}
-
-fn seed_pipeline_value(flag: &str, text: &str) -> Result<f64, CliError> {
-    match text.parse::<f64>() {
-        Ok(v) if v.is_finite() && v > 0.0 => Ok(v),
-        _ => Err(CliError::new(
-            flag,
-            format!("must be a number > 0 (got {text})"),
-        )),
-    }
+    #[arg(long, value_name = "E", allow_hyphen_values = true, value_parser = positive)]
+    seed_pipeline_error: Option<f64>,
 }
 
 impl BenchArgs {
     fn seed_pipeline(&self) -> Result<Option<SeedPipeline>, CliError> {
-        let secs = self
-            .seed_pipeline_secs
-            .as_deref()
-            .map(|text| seed_pipeline_value("--seed-pipeline-secs", text))
-            .transpose()?;
-        let error = self
-            .seed_pipeline_error
-            .as_deref()
-            .map(|text| seed_pipeline_value("--seed-pipeline-error", text))
-            .transpose()?;
-        match (secs, error) {
+        match (self.seed_pipeline_secs, self.seed_pipeline_error) {
             (Some(secs), Some(angle_error_rad)) => Ok(Some(SeedPipeline {
                 secs,
                 angle_error_rad,

@@ -5,7 +5,7 @@
 //! `t_eval`, so the markers sit at the solver's steps. The page's icon view draws the same.
 
 use crate::CliError;
-use crate::args::{ScenarioArgs, duration_or};
+use crate::args::{ScenarioArgs, seconds_up_to, whole_number_in};
 use clap::Args;
 use clap::builder::{OsStringValueParser, TypedValueParser};
 use std::path::PathBuf;
@@ -19,17 +19,27 @@ const DEFAULT_SIZE_PX: u32 = 1024;
 const MIN_SIZE_PX: u32 = 16;
 const MAX_SIZE_PX: u32 = 8192;
 
-/// `twolinks icon`'s flags as given, each checked by [`IconArgs::check`].
+/// `twolinks icon`'s flags, each value parsed; [`IconArgs::check`] checks them together.
 #[derive(Args)]
 pub struct IconArgs {
     #[command(flatten)]
     scenario: ScenarioArgs,
     /// Seconds simulated, 0 < T ≤ 60 [default: 1.75, the seed's]
-    #[arg(long = "duration", value_name = "T", allow_hyphen_values = true)]
-    duration_secs: Option<String>,
+    #[arg(
+        long = "duration",
+        value_name = "T",
+        allow_hyphen_values = true,
+        value_parser = seconds_up_to(ICON_MAX_DURATION_SECS)
+    )]
+    duration_secs: Option<f64>,
     /// Side of the square image, 16 to 8192 pixels [default: 1024, the seed's 6.4 in at 160 dpi]
-    #[arg(long = "size", value_name = "PX", allow_hyphen_values = true)]
-    size_px: Option<String>,
+    #[arg(
+        long = "size",
+        value_name = "PX",
+        allow_hyphen_values = true,
+        value_parser = whole_number_in("whole number of pixels", MIN_SIZE_PX, MAX_SIZE_PX)
+    )]
+    size_px: Option<u32>,
     /// Where to write the PNG (required)
     #[arg(
         long,
@@ -53,27 +63,9 @@ impl IconArgs {
     /// Checks every flag; nothing runs until all are good.
     pub fn check(&self) -> Result<IconRun, CliError> {
         let params = self.scenario.params()?;
-        let state = self.scenario.state()?;
-        let duration_secs = duration_or(
-            "--duration",
-            self.duration_secs.as_deref(),
-            SEED_DURATION_SECS,
-            ICON_MAX_DURATION_SECS,
-        )?;
-        let side_px = match self.size_px.as_deref() {
-            None => DEFAULT_SIZE_PX,
-            Some(text) => text
-                .trim()
-                .parse::<u32>()
-                .ok()
-                .filter(|px| (MIN_SIZE_PX..=MAX_SIZE_PX).contains(px))
-                .ok_or_else(|| {
-                    CliError::new(
-                        "--size",
-                        format!("must be a whole number of pixels from {MIN_SIZE_PX} to {MAX_SIZE_PX} (got {text})"),
-                    )
-                })?,
-        };
+        let state = self.scenario.state();
+        let duration_secs = self.duration_secs.unwrap_or(SEED_DURATION_SECS);
+        let side_px = self.size_px.unwrap_or(DEFAULT_SIZE_PX);
         let out = self
             .out
             .clone()

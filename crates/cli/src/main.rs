@@ -10,8 +10,9 @@
 //! twolinks map --join TILE.csv... [--format png|csv|tiles] [--bare] --out FILE
 //! twolinks bench [--quick] [--seed-pipeline-secs S --seed-pipeline-error E]
 //! ```
-//! `twolinks <COMMAND> --help` explains each flag (the parsing is clap's, in `args`). Bad
-//! input exits with status 2 and one line on stderr naming the flag and the reason.
+//! `twolinks <COMMAND> --help` explains each flag (the parsing is clap's: [`Cli`] here joins
+//! the commands' flags, `args` holds what they share). Bad input exits with status 2 and one
+//! line on stderr naming the flag and the reason.
 
 mod args;
 mod bench;
@@ -20,9 +21,69 @@ mod map;
 mod output;
 mod simulate;
 
-use args::{Command, Parsed};
+use args::Parsed;
+use bench::BenchArgs;
+use clap::{Parser, Subcommand};
+use icon::IconArgs;
+use map::MapArgs;
+use simulate::SimulateArgs;
 use std::io::Write;
 use std::process::ExitCode;
+
+/// The seed notebook's double pendulum from the command line
+#[derive(Parser)]
+#[command(
+    name = "twolinks",
+    version,
+    after_help = "Each command's flags: twolinks <COMMAND> --help.\n\
+        Bad input exits with status 2 and one line on stderr naming the flag and the reason."
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+// Help texts are wrapped by hand (verbatim): clap wraps only with a terminal-size dependency.
+/// One `twolinks` command with its flags, each value parsed; what involves several flags is
+/// checked by the command.
+#[derive(Subcommand)]
+enum Command {
+    /// Integrate the double pendulum and print N samples evenly spaced over [0, T]
+    ///
+    /// Both ends of [0, T] are included. With no flags: the seed notebook's scenario (its
+    /// constants, 44°/44° at rest, g = (0, -9.8), 1.75 s, 101 samples, dop853 at
+    /// rtol = atol = 1e-12).
+    #[command(verbatim_doc_comment)]
+    Simulate(SimulateArgs),
+    /// Render the seed notebook's icon figure to a square PNG, natively and offscreen
+    ///
+    /// The link ends' paths over a starfield, ±0.4 m, with markers at the seed's RK45
+    /// (rtol 1e-9) steps. Rendering uses the GPU, or Mesa's lavapipe without one.
+    // Clap's usage would show --out as optional: it is checked after the other flags.
+    #[command(
+        verbatim_doc_comment,
+        override_usage = "twolinks icon [OPTIONS] --out <FILE.png>"
+    )]
+    Icon(IconArgs),
+    /// Measure the core on this machine and print the figures
+    Bench(BenchArgs),
+    /// Map the first flip time over a grid of starts at rest, φa₀ by φb₀
+    ///
+    /// Both start angles are measured from the downward direction of the gravity in force, so
+    /// the rest pose is in the middle: column i starts at φa₀ = -π + (i + ½)·2π/N from down, row
+    /// j likewise at φb₀. RK4 at 1 ms; a flip is a link passing over its pivot.
+    /// CSV: i,j,theta_a0,theta_b0,flip_time (θ absolute, rad from +x; s, empty when none).
+    /// PNG: flip time on viridis by its logarithm over [T/100, T], θb₀ up, with axes and a colour
+    /// bar (--bare: the pixels only); grey "not yet" (no flip within T), black "never" (the
+    /// energy bound rules it out). One job computes at most 4096² pixels: `--tile I,J,K`
+    /// computes tile (I, J) of K×K (CSV, from zero, up to --size 65536); `--join TILE.csv...`
+    /// stitches them by the run each tile records. --format tiles: a folder of 256-px z/x/y.png.
+    #[command(
+        verbatim_doc_comment,
+        override_usage = "twolinks map --size N [OPTIONS] --out FILE\n       twolinks map --join TILE.csv... [--format png|csv|tiles] [--bare] --out FILE"
+    )]
+    Map(MapArgs),
+}
 
 /// A command-line error: the flag (or file) it concerns and what was wrong, on one line.
 #[derive(Debug, thiserror::Error)]
@@ -47,18 +108,26 @@ fn main() -> ExitCode {
             write_stdout(&text);
             Ok(())
         }
-        Parsed::Run(Command::Simulate(args)) => args.check().and_then(|run| {
+        Parsed::Run(Cli {
+            command: Command::Simulate(args),
+        }) => args.check().and_then(|run| {
             let text = run.execute()?;
             write_stdout(&text);
             Ok(())
         }),
-        Parsed::Run(Command::Icon(args)) => args.check().and_then(|run| {
+        Parsed::Run(Cli {
+            command: Command::Icon(args),
+        }) => args.check().and_then(|run| {
             let summary = run.execute()?;
             write_stdout(&format!("{summary}\n"));
             Ok(())
         }),
-        Parsed::Run(Command::Bench(args)) => bench::run(&args),
-        Parsed::Run(Command::Map(args)) => args.run().map(|summary| {
+        Parsed::Run(Cli {
+            command: Command::Bench(args),
+        }) => bench::run(&args),
+        Parsed::Run(Cli {
+            command: Command::Map(args),
+        }) => args.run().map(|summary| {
             write_stdout(&format!("{summary}\n"));
         }),
     });

@@ -6,7 +6,7 @@ use twolinks_core::integrate::{Method, MethodSettings};
 use twolinks_core::{Model, Params, State};
 
 /// Output format.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
 pub enum Format {
     /// Header line, then one line per sample.
     Csv,

@@ -1,7 +1,7 @@
 //! `twolinks simulate`: its flags, checked before anything runs.
 
 use crate::CliError;
-use crate::args::{ScenarioArgs, duration_or, positive_or};
+use crate::args::{ScenarioArgs, positive, seconds_up_to, whole_number_in};
 use crate::output::{Format, Sample};
 use clap::Args;
 use twolinks_core::integrate::{
@@ -18,41 +18,69 @@ const MAX_DURATION_SECS: f64 = 1e6;
 const MAX_FIXED_STEPS: f64 = 1e9;
 const DEFAULT_DT_SECS: f64 = 1e-4;
 const DEFAULT_SAMPLES: usize = 101;
+/// Fewest `--samples`: both ends of [0, T].
+const MIN_SAMPLES: usize = 2;
 
-/// `twolinks simulate`'s flags as given, each checked by [`SimulateArgs::check`].
+/// `--method`: a name the core knows.
+fn method(name: &str) -> Result<Method, String> {
+    Method::from_name(name).ok_or_else(|| {
+        let known: Vec<&str> = Method::ALL.iter().map(|m| m.name()).collect();
+        format!(
+            "unknown method `{name}` (expected one of {})",
+            known.join(", ")
+        )
+    })
+}
+
+/// `twolinks simulate`'s flags, each value parsed; [`SimulateArgs::check`] checks them together.
 #[derive(Args)]
 pub struct SimulateArgs {
     #[command(flatten)]
     scenario: ScenarioArgs,
     /// Seconds simulated, 0 < T ≤ 1e6 [default: 1.75, the seed's]
-    #[arg(long = "duration", value_name = "T", allow_hyphen_values = true)]
-    duration_secs: Option<String>,
+    #[arg(
+        long = "duration",
+        value_name = "T",
+        allow_hyphen_values = true,
+        value_parser = seconds_up_to(MAX_DURATION_SECS)
+    )]
+    duration_secs: Option<f64>,
     /// Integrator: adaptive dop853 or dopri5, or fixed-step rk4 or gl4 [default: dop853]
-    #[arg(long, value_name = "dop853|dopri5|rk4|gl4", allow_hyphen_values = true)]
-    method: Option<String>,
+    #[arg(
+        long,
+        value_name = "dop853|dopri5|rk4|gl4",
+        allow_hyphen_values = true,
+        value_parser = method
+    )]
+    method: Option<Method>,
     /// Relative tolerance of dop853 and dopri5 [default: 1e-12]
-    #[arg(long, value_name = "R", allow_hyphen_values = true)]
-    rtol: Option<String>,
+    #[arg(long, value_name = "R", allow_hyphen_values = true, value_parser = positive)]
+    rtol: Option<f64>,
     /// Absolute tolerance of dop853 and dopri5 [default: 1e-12]
-    #[arg(long, value_name = "A", allow_hyphen_values = true)]
-    atol: Option<String>,
+    #[arg(long, value_name = "A", allow_hyphen_values = true, value_parser = positive)]
+    atol: Option<f64>,
     /// Largest step of rk4 and gl4, s [default: 1e-4]
-    #[arg(long = "dt", value_name = "H", allow_hyphen_values = true)]
-    dt_secs: Option<String>,
+    #[arg(
+        long = "dt",
+        value_name = "H",
+        allow_hyphen_values = true,
+        value_parser = positive
+    )]
+    dt_secs: Option<f64>,
     /// Samples printed, from t = 0 to T inclusive, at least 2 [default: 101]
-    #[arg(long, value_name = "N", allow_hyphen_values = true)]
-    samples: Option<String>,
+    #[arg(
+        long,
+        value_name = "N",
+        allow_hyphen_values = true,
+        value_parser = whole_number_in("whole number", MIN_SAMPLES, MAX_SAMPLES)
+    )]
+    samples: Option<usize>,
     /// Output [default: csv]
     ///
     /// csv: a header line, then one line per sample; json: one object with the run's
     /// settings and its samples.
-    #[arg(
-        long,
-        value_name = "csv|json",
-        allow_hyphen_values = true,
-        verbatim_doc_comment
-    )]
-    format: Option<String>,
+    #[arg(long, value_name = "csv|json", verbatim_doc_comment)]
+    format: Option<Format>,
 }
 
 /// A fully checked `simulate` invocation.
@@ -70,28 +98,11 @@ impl SimulateArgs {
     /// Checks every flag; nothing is computed or printed until all are good.
     pub fn check(&self) -> Result<SimulateRun, CliError> {
         let params = self.scenario.params()?;
-        let state = self.scenario.state()?;
-        let duration_secs = duration_or(
-            "--duration",
-            self.duration_secs.as_deref(),
-            SEED_DURATION_SECS,
-            MAX_DURATION_SECS,
-        )?;
-        let method = match self.method.as_deref() {
-            None => Method::Dop853,
-            Some(name) => Method::from_name(name).ok_or_else(|| {
-                let known: Vec<&str> = Method::ALL.iter().map(|m| m.name()).collect();
-                CliError::new(
-                    "--method",
-                    format!(
-                        "unknown method `{name}` (expected one of {})",
-                        known.join(", ")
-                    ),
-                )
-            })?,
-        };
+        let state = self.scenario.state();
+        let duration_secs = self.duration_secs.unwrap_or(SEED_DURATION_SECS);
+        let method = self.method.unwrap_or(Method::Dop853);
         let settings = if method.is_fixed_step() {
-            for (flag, given) in [("--rtol", &self.rtol), ("--atol", &self.atol)] {
+            for (flag, given) in [("--rtol", self.rtol), ("--atol", self.atol)] {
                 if given.is_some() {
                     return Err(CliError::new(
                         flag,
@@ -102,7 +113,7 @@ impl SimulateArgs {
                     ));
                 }
             }
-            let dt_secs = positive_or("--dt", self.dt_secs.as_deref(), DEFAULT_DT_SECS)?;
+            let dt_secs = self.dt_secs.unwrap_or(DEFAULT_DT_SECS);
             if duration_secs / dt_secs > MAX_FIXED_STEPS {
                 return Err(CliError::new(
                     "--dt",
@@ -130,46 +141,18 @@ impl SimulateArgs {
                     ),
                 ));
             }
-            let rtol = positive_or("--rtol", self.rtol.as_deref(), DEFAULT_TOLERANCE)?;
-            let atol = positive_or("--atol", self.atol.as_deref(), DEFAULT_TOLERANCE)?;
-            let tolerances = Tolerances { rtol, atol };
+            let tolerances = Tolerances {
+                rtol: self.rtol.unwrap_or(DEFAULT_TOLERANCE),
+                atol: self.atol.unwrap_or(DEFAULT_TOLERANCE),
+            };
             if method == Method::Dopri5 {
                 MethodSettings::Dopri5(tolerances)
             } else {
                 MethodSettings::Dop853(tolerances)
             }
         };
-        let samples = match self.samples.as_deref() {
-            None => DEFAULT_SAMPLES,
-            Some(text) => {
-                let count: usize = text.trim().parse().map_err(|_| {
-                    CliError::new("--samples", format!("`{text}` is not a whole number"))
-                })?;
-                if count < 2 {
-                    return Err(CliError::new(
-                        "--samples",
-                        format!("must be at least 2 (got {count})"),
-                    ));
-                }
-                if count > MAX_SAMPLES {
-                    return Err(CliError::new(
-                        "--samples",
-                        format!("must be at most {MAX_SAMPLES} (got {count})"),
-                    ));
-                }
-                count
-            }
-        };
-        let format = match self.format.as_deref() {
-            None | Some("csv") => Format::Csv,
-            Some("json") => Format::Json,
-            Some(other) => {
-                return Err(CliError::new(
-                    "--format",
-                    format!("unknown format `{other}` (expected csv or json)"),
-                ));
-            }
-        };
+        let samples = self.samples.unwrap_or(DEFAULT_SAMPLES);
+        let format = self.format.unwrap_or(Format::Csv);
         Ok(SimulateRun {
             params,
             state,

@@ -11,13 +11,14 @@ use super::{Cell, MapRow, RowOrder};
 use crate::CliError;
 use std::fs::File;
 use std::io::{BufRead, BufReader, Seek, SeekFrom};
+use std::path::{Path, PathBuf};
 use twolinks_colour::FlipState;
 use twolinks_core::Model;
 use twolinks_core::ensemble::can_flip;
 
 /// One tile's file, read through once.
 struct TileFile {
-    path: String,
+    path: PathBuf,
     tile: Tile,
     /// Byte offset of each of the tile's rows' first line.
     row_offsets: Vec<u64>,
@@ -48,12 +49,12 @@ fn next_line(
 
 impl JoinedTiles {
     /// Checks that `paths` are the K² tiles of one run, and reads each through.
-    pub fn open(paths: &[String]) -> Result<Self, CliError> {
-        let mut first: Option<(MapRun, Tile, &str)> = None;
+    pub fn open(paths: &[PathBuf]) -> Result<Self, CliError> {
+        let mut first: Option<(MapRun, Tile, &Path)> = None;
         let mut placed: Vec<Option<TileFile>> = Vec::new();
         let mut line = String::new();
         for path in paths {
-            let subject = format!("--join {path}");
+            let subject = format!("--join {}", path.display());
             let mut reader =
                 BufReader::new(File::open(path).map_err(|e| CliError::new(&subject, e))?);
             next_line(&mut reader, &mut line, &subject)?;
@@ -63,14 +64,15 @@ impl JoinedTiles {
             if let Some(difference) = first_run.difference(&run) {
                 return Err(CliError::new(
                     &subject,
-                    format!("{difference} (as {first_path})"),
+                    format!("{difference} (as {})", first_path.display()),
                 ));
             }
             if tile.k != first_tile.k {
                 return Err(CliError::new(
                     &subject,
                     format!(
-                        "a tile of a {k}x{k} tiling, not {fk}x{fk} as {first_path}",
+                        "a tile of a {k}x{k} tiling, not {fk}x{fk} as {}",
+                        first_path.display(),
                         k = tile.k,
                         fk = first_tile.k
                     ),
@@ -85,7 +87,10 @@ impl JoinedTiles {
                     &subject,
                     format!(
                         "overlaps {}: both are tile {},{},{}",
-                        other.path, tile.i, tile.j, tile.k
+                        other.path.display(),
+                        tile.i,
+                        tile.j,
+                        tile.k
                     ),
                 ));
             }
@@ -139,7 +144,7 @@ impl JoinedTiles {
         for band in bands {
             let mut readers = Vec::with_capacity(self.k);
             for file in &self.tiles[band * self.k..(band + 1) * self.k] {
-                let subject = format!("--join {}", file.path);
+                let subject = format!("--join {}", file.path.display());
                 let reader =
                     BufReader::new(File::open(&file.path).map_err(|e| CliError::new(&subject, e))?);
                 // No row read yet: the first read seeks.

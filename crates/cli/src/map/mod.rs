@@ -19,7 +19,7 @@ mod run;
 mod tiles;
 
 use crate::CliError;
-use crate::args::{number, positive_or};
+use crate::args::{number, numbers, positive, whole_number_in};
 use clap::Args;
 use clap::builder::{OsStringValueParser, TypedValueParser};
 use join::JoinedTiles;
@@ -38,33 +38,43 @@ pub const MAX_JOB_PIXELS: usize = 4096 * 4096;
 pub const MAX_JOB_SIDE: usize = 4096;
 const DEFAULT_DURATION_SECS: f64 = 10.0;
 
-/// `twolinks map`'s flags as given, each checked by [`MapArgs::run`].
+/// `twolinks map`'s flags, each value parsed; [`MapArgs::run`] checks them together.
 #[derive(Args)]
 pub struct MapArgs {
     /// Pixels along each side, 1 to 4096, or up to 65536 with --tile
-    #[arg(long = "size", value_name = "N", allow_hyphen_values = true)]
-    size: Option<String>,
+    #[arg(
+        long = "size",
+        value_name = "N",
+        allow_hyphen_values = true,
+        value_parser = whole_number_in("whole number", 1, MAX_SIZE)
+    )]
+    size: Option<usize>,
     /// Seconds simulated per pixel, T > 0 [default: 10]
-    #[arg(long = "duration", value_name = "T", allow_hyphen_values = true)]
-    duration_secs: Option<String>,
+    #[arg(
+        long = "duration",
+        value_name = "T",
+        allow_hyphen_values = true,
+        value_parser = positive
+    )]
+    duration_secs: Option<f64>,
     /// The model's parameters as a JSON object [default: the seed's]
     #[arg(long, value_name = "FILE.json", allow_hyphen_values = true)]
-    params: Option<String>,
+    params: Option<PathBuf>,
     /// Gravity, m/s² [default: the parameters' g_x, g_y]
-    #[arg(long, value_name = "GX,GY", allow_hyphen_values = true)]
-    gravity: Option<String>,
+    #[arg(long, value_name = "GX,GY", allow_hyphen_values = true, value_parser = gravity)]
+    gravity: Option<[f64; 2]>,
     /// Output format: png, csv, or tiles (a folder of 256-px tiles z/x/y.png) [default: png]
     #[arg(long, value_name = "png|csv|tiles")]
-    format: Option<String>,
+    format: Option<Format>,
     /// PNG: only the map's pixels, one per cell, no axes or legend
     #[arg(long)]
     bare: bool,
     /// Compute only tile (I, J) of K×K, from zero, K at most N (CSV only)
-    #[arg(long, value_name = "I,J,K")]
-    tile: Option<String>,
+    #[arg(long, value_name = "I,J,K", value_parser = tile)]
+    tile: Option<Tile>,
     /// Stitch tile CSVs into one map instead of computing (their run comes from the tiles)
     #[arg(long, value_name = "TILE.csv", num_args = 1..)]
-    join: Vec<String>,
+    join: Vec<PathBuf>,
     /// Where to write the map (a folder for --format tiles; required)
     #[arg(
         long,
@@ -75,7 +85,8 @@ pub struct MapArgs {
     out: Option<PathBuf>,
 }
 
-#[derive(Clone, Copy, PartialEq)]
+/// `--format`.
+#[derive(Clone, Copy, PartialEq, clap::ValueEnum)]
 enum Format {
     Png,
     Csv,
@@ -199,17 +210,7 @@ impl MapArgs {
             .out
             .clone()
             .ok_or_else(|| CliError::new("--out", "required (the file to write)"))?;
-        let format = match self.format.as_deref() {
-            None | Some("png") => Format::Png,
-            Some("csv") => Format::Csv,
-            Some("tiles") => Format::Tiles,
-            Some(other) => {
-                return Err(CliError::new(
-                    "--format",
-                    format!("expected png, csv or tiles (got {other})"),
-                ));
-            }
-        };
+        let format = self.format.unwrap_or(Format::Png);
         if self.bare && format != Format::Png {
             return Err(CliError::new("--bare", "needs --format png"));
         }
@@ -307,47 +308,25 @@ impl MapArgs {
 
     /// The run and the part of it to compute, from the flags.
     fn computed(&self) -> Result<(Source, Option<Tile>), CliError> {
-        let duration_secs = positive_or(
-            "--duration",
-            self.duration_secs.as_deref(),
-            DEFAULT_DURATION_SECS,
-        )?;
+        let duration_secs = self.duration_secs.unwrap_or(DEFAULT_DURATION_SECS);
         let size = self
             .size
-            .as_deref()
             .ok_or_else(|| CliError::new("--size", "required (pixels along each side)"))?;
-        let size = size
-            .trim()
-            .parse::<usize>()
-            .ok()
-            .filter(|n| (1..=MAX_SIZE).contains(n))
-            .ok_or_else(|| {
-                CliError::new(
-                    "--size",
-                    format!("must be a whole number from 1 to {MAX_SIZE} (got {size})"),
-                )
-            })?;
         let mut params = crate::args::read_params_or_seed(self.params.as_deref())?;
-        if let Some(text) = self.gravity.as_deref() {
-            let parts: Vec<&str> = text.split(',').collect();
-            let [g_x, g_y] = parts.as_slice() else {
-                return Err(CliError::new(
-                    "--gravity",
-                    format!(
-                        "expected 2 comma-separated numbers GX,GY (got {})",
-                        parts.len()
-                    ),
-                ));
-            };
-            params.g_x = number("--gravity", g_x)?;
-            params.g_y = number("--gravity", g_y)?;
+        if let Some([g_x, g_y]) = self.gravity {
+            params.g_x = g_x;
+            params.g_y = g_y;
         }
         twolinks_core::Model::new(params).map_err(|error| CliError::new("--params", error))?;
-        let tile = self
-            .tile
-            .as_deref()
-            .map(|text| parse_tile(text, size))
-            .transpose()?;
+        let tile = self.tile;
+        if let Some(Tile { i, j, k }) = tile
+            && (k == 0 || k > size || i >= k || j >= k)
+        {
+            return Err(CliError::new(
+                "--tile",
+                format!("needs 1 <= K <= --size and I, J < K (got {i},{j},{k})"),
+            ));
+        }
         let (columns, rows) = tile.map_or((0..size, 0..size), |tile| {
             (tile.columns(size), tile.rows(size))
         });
@@ -372,23 +351,20 @@ impl MapArgs {
     }
 }
 
-/// `I,J,K`: tile (I, J) of K×K, each from zero, K at most the map's size.
-fn parse_tile(text: &str, size: usize) -> Result<Tile, CliError> {
+/// `--gravity GX,GY`, m/s².
+fn gravity(text: &str) -> Result<[f64; 2], String> {
+    numbers::<2>(text, "GX,GY", number)
+}
+
+/// `--tile I,J,K`: tile (I, J) of K×K, each from zero (that K is at most the map's size is
+/// checked with `--size`).
+fn tile(text: &str) -> Result<Tile, String> {
     let parts: Option<Vec<usize>> = text.split(',').map(|p| p.trim().parse().ok()).collect();
     let Some([i, j, k]) = parts
         .as_deref()
         .and_then(|p| <[usize; 3]>::try_from(p).ok())
     else {
-        return Err(CliError::new(
-            "--tile",
-            format!("expected 3 whole numbers I,J,K (got {text})"),
-        ));
+        return Err(format!("expected 3 whole numbers I,J,K (got {text})"));
     };
-    if k == 0 || k > size || i >= k || j >= k {
-        return Err(CliError::new(
-            "--tile",
-            format!("needs 1 <= K <= --size and I, J < K (got {text})"),
-        ));
-    }
     Ok(Tile { i, j, k })
 }
