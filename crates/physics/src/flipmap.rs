@@ -4,7 +4,7 @@
 use crate::whole_in;
 use glam::DVec2;
 use twolinks_core::ensemble::{
-    Colouring, FlipMap, MAP_SIZE_MAX, MAP_SIZE_MIN, MapGravity, MapGrid, MapWindow, down_rad,
+    Colouring, CpuMap, MAP_SIZE_MAX, MAP_SIZE_MIN, MapGravity, MapGrid, MapWindow, down_rad,
 };
 use twolinks_core::{Model, Params};
 use twolinks_js::js_error;
@@ -15,7 +15,7 @@ use wasm_bindgen::prelude::*;
 /// of a map that holds it).
 #[wasm_bindgen]
 pub struct FlipMapRun {
-    map: FlipMap,
+    map: CpuMap,
 }
 
 /// The Rust side of each binding, callable natively.
@@ -39,12 +39,12 @@ impl FlipMapRun {
         let grid = MapGrid::new(size, window, down, MAP_SIZE_MIN..=MAP_SIZE_MAX)
             .map_err(|e| e.to_string())?;
         let model = Model::new(params).map_err(|e| e.to_string())?;
-        let map = FlipMap::new(model, grid, dt_secs, gravity).map_err(|e| e.to_string())?;
+        let map = CpuMap::new(model, grid, dt_secs, gravity).map_err(|e| e.to_string())?;
         Ok(Self { map })
     }
 
     /// The map.
-    pub fn map(&self) -> &FlipMap {
+    pub fn map(&self) -> &CpuMap {
         &self.map
     }
 

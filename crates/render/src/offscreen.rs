@@ -192,7 +192,7 @@ impl Offscreen {
     }
 
     /// Lets `draw` record into a new texture of `viewport`'s size (this picture format,
-    /// [`Self::FORMAT`]), and starts copying it back: any renderer's pictures, the flip map's
+    /// [`Self::FORMAT`]), and starts copying it back: any renderer's pictures, the map's
     /// included.
     pub fn start_drawing(
         &self,

@@ -23,8 +23,8 @@
 
 mod bound;
 mod butterfly;
-mod flipmap;
 mod grid;
+mod map;
 
 pub use bound::{can_flip, flip_energy_threshold};
 pub use butterfly::{
@@ -32,11 +32,11 @@ pub use butterfly::{
     BUTTERFLY_MAX_COPIES_CPU, BUTTERFLY_MAX_COPIES_GPU, BUTTERFLY_MAX_EPSILON_RAD, Butterfly,
     ButterflyAdvance, ButterflyError, ButterflySpec,
 };
-pub use flipmap::{Colouring, FlipMap, FlipMapError, MapGravity, UnknownMapGravity, image_row};
 pub use grid::{
     F32_RESOLVED_ULPS, GridError, MAP_DT_SECS, MAP_SIZE_CPU_DEFAULT, MAP_SIZE_GPU_DEFAULT,
     MAP_SIZE_MAX, MAP_SIZE_MIN, MAP_T_MAX_SECS, MapGrid, MapWindow, down_rad,
 };
+pub use map::{Colouring, CpuMap, CpuMapError, MapGravity, UnknownMapGravity, image_row};
 
 use crate::error::{ParamError, StateError};
 use crate::integrate::rk4_step;

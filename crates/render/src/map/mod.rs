@@ -240,7 +240,7 @@ impl MapRenderer {
         }
         let (pipeline, layout) = map_pipeline(
             device,
-            "flip map",
+            "map",
             map_shader_source(),
             &[
                 wgpu::BindingType::Buffer {
@@ -259,13 +259,13 @@ impl MapRenderer {
             usage: wgpu::BufferUsages::UNIFORM,
         });
         let uniform = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("flip map uniform"),
+            label: Some("map uniform"),
             size: std::mem::size_of::<MapUniform>() as u64,
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
         let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("flip map"),
+            label: Some("map"),
             layout: &layout,
             entries: &[
                 wgpu::BindGroupEntry {
@@ -321,7 +321,7 @@ impl MapRenderer {
 
     /// Records the map's draw into `target`: the placed square, the rest cleared to black.
     pub fn encode(&self, encoder: &mut wgpu::CommandEncoder, target: &wgpu::TextureView) {
-        let mut pass = clearing_pass(encoder, target, "flip map");
+        let mut pass = clearing_pass(encoder, target, "map");
         pass.set_pipeline(&self.pipeline);
         pass.set_bind_group(0, &self.bind_group, &[]);
         pass.draw(0..3, 0..1);

@@ -64,9 +64,9 @@ pub enum Colouring {
     Angles,
 }
 
-/// What a flip map refuses.
+/// What the CPU map refuses.
 #[derive(Clone, Copy, Debug, PartialEq, Error)]
-pub enum FlipMapError {
+pub enum CpuMapError {
     /// The ensemble refused the step (or a start).
     #[error(transparent)]
     Ensemble(#[from] EnsembleError),
@@ -90,7 +90,7 @@ pub enum FlipMapError {
 
 /// One pendulum per grid cell, started at rest at the cell's angles, with its first flip.
 #[derive(Clone, Debug)]
-pub struct FlipMap {
+pub struct CpuMap {
     grid: MapGrid,
     ensemble: Ensemble,
     /// `skipped[index]`: the energy bound retired this cell before any step.
@@ -99,7 +99,7 @@ pub struct FlipMap {
     gravity: MapGravity,
 }
 
-impl FlipMap {
+impl CpuMap {
     /// The map of `grid` under `model` and its gravity, stepped by `dt_secs`; under
     /// [`MapGravity::Hold`] the cells that can never flip are retired at once.
     pub fn new(
@@ -107,7 +107,7 @@ impl FlipMap {
         grid: MapGrid,
         dt_secs: f64,
         gravity: MapGravity,
-    ) -> Result<Self, FlipMapError> {
+    ) -> Result<Self, CpuMapError> {
         let mut ensemble = Ensemble::new(model, &grid.starts(), dt_secs)?;
         if gravity == MapGravity::Hold {
             ensemble.retire_unreachable();
@@ -134,12 +134,12 @@ impl FlipMap {
     /// Gravity from the next step on, m/s², acting on every cell's pendulum (a turn moves each
     /// cell's "down" with it, and a turn that brings a link over is a flip now). Refused when
     /// the map holds its gravity.
-    pub fn set_gravity(&mut self, gravity: DVec2) -> Result<(), FlipMapError> {
+    pub fn set_gravity(&mut self, gravity: DVec2) -> Result<(), CpuMapError> {
         if gravity == self.ensemble.model().params().gravity() {
             return Ok(());
         }
         if self.gravity == MapGravity::Hold {
-            return Err(FlipMapError::GravityHeld);
+            return Err(CpuMapError::GravityHeld);
         }
         self.ensemble.set_gravity(gravity)?;
         Ok(())
@@ -208,7 +208,7 @@ impl FlipMap {
 
     /// Every cell's first flip time, s, at index `j·N + i`: NaN where none yet, −1 where the
     /// energy bound proves none ever (f32: the page's resolution, and half the transfer).
-    pub fn flip_times_f32(&self, out: &mut [f32]) -> Result<(), FlipMapError> {
+    pub fn flip_times_f32(&self, out: &mut [f32]) -> Result<(), CpuMapError> {
         check_length("flip times", self.len(), out.len())?;
         let cells = self.ensemble.flips().iter().zip(&self.skipped);
         for (slot, (flip, &skipped)) in out.iter_mut().zip(cells) {
@@ -225,13 +225,13 @@ impl FlipMap {
     }
 
     /// The picture as RGBA8 (alpha 255), `N·N·4` bytes, row `j` at image row `N − 1 − j`.
-    pub fn colour(&self, colouring: Colouring, rgba: &mut [u8]) -> Result<(), FlipMapError> {
+    pub fn colour(&self, colouring: Colouring, rgba: &mut [u8]) -> Result<(), CpuMapError> {
         let size = self.grid.size();
         check_length("rgba", 4 * self.len(), rgba.len())?;
         if let Colouring::FlipTime { t_max_secs } = colouring
             && !(t_max_secs.is_finite() && t_max_secs > 0.0)
         {
-            return Err(FlipMapError::TimeMax(t_max_secs));
+            return Err(CpuMapError::TimeMax(t_max_secs));
         }
         let flips = self.ensemble.flips();
         for (row, out_row) in rgba.chunks_exact_mut(4 * size).enumerate() {
@@ -264,11 +264,11 @@ impl FlipMap {
     }
 }
 
-fn check_length(what: &'static str, expected: usize, got: usize) -> Result<(), FlipMapError> {
+fn check_length(what: &'static str, expected: usize, got: usize) -> Result<(), CpuMapError> {
     if expected == got {
         Ok(())
     } else {
-        Err(FlipMapError::BufferLength {
+        Err(CpuMapError::BufferLength {
             what,
             expected,
             got,
@@ -287,9 +287,9 @@ mod tests {
         MapGrid::new(size, MapWindow::FULL, down_rad(gravity), 1..=64).expect("grid")
     }
 
-    fn small_map(gravity: MapGravity) -> FlipMap {
+    fn small_map(gravity: MapGravity) -> CpuMap {
         let model = Model::new(Params::SEED).expect("seed");
-        FlipMap::new(model, grid(16, Params::SEED.gravity()), 1e-3, gravity).expect("map")
+        CpuMap::new(model, grid(16, Params::SEED.gravity()), 1e-3, gravity).expect("map")
     }
 
     #[test]
@@ -335,8 +335,8 @@ mod tests {
         turned_params.g_x = turned_g.x;
         turned_params.g_y = turned_g.y;
         let turned = Model::new(turned_params).expect("turned");
-        let mut a = FlipMap::new(seed, grid(16, g), 1e-3, MapGravity::Hold).expect("map");
-        let mut b = FlipMap::new(turned, grid(16, turned_g), 1e-3, MapGravity::Hold).expect("map");
+        let mut a = CpuMap::new(seed, grid(16, g), 1e-3, MapGravity::Hold).expect("map");
+        let mut b = CpuMap::new(turned, grid(16, turned_g), 1e-3, MapGravity::Hold).expect("map");
         // The middle four cells sit at rest, hanging down: never flipped.
         for (i, j) in [(7, 7), (8, 8), (7, 8), (8, 7)] {
             assert!(a.is_skipped(j * 16 + i), "cell ({i}, {j}) hangs near rest");
@@ -360,13 +360,13 @@ mod tests {
     fn a_cell_the_energy_bound_skips_can_flip_once_gravity_turns() {
         let model = Model::new(Params::SEED).expect("seed");
         let g = Params::SEED.gravity();
-        let mut map = FlipMap::new(model, grid(32, g), 1e-3, MapGravity::Follow).expect("map");
+        let mut map = CpuMap::new(model, grid(32, g), 1e-3, MapGravity::Follow).expect("map");
         assert_eq!(
             map.skipped_count(),
             0,
             "a map that follows gravity integrates every cell"
         );
-        let held = FlipMap::new(model, grid(32, g), 1e-3, MapGravity::Hold).expect("map");
+        let held = CpuMap::new(model, grid(32, g), 1e-3, MapGravity::Hold).expect("map");
         let skipped: Vec<usize> = (0..map.len()).filter(|&k| held.is_skipped(k)).collect();
         assert!(!skipped.is_empty());
         for &k in &skipped {
