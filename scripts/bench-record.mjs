@@ -126,7 +126,10 @@ export function recordRun({
 }
 
 function parseLoad(text, flag) {
-  const values = text.trim().split(/[\s,]+/).map(Number);
+  const values = text
+    .trim()
+    .split(/[\s,]+/)
+    .map(Number);
   if (values.length !== 3 || !values.every(Number.isFinite)) {
     throw new Error(`bench-record: ${flag} wants three numbers (1, 5, 15 min), got ${JSON.stringify(text)}`);
   }
@@ -148,12 +151,16 @@ function main(argv) {
     else throw new Error(`bench-record: unknown flag ${flag}`);
   }
   if (name === undefined || options.title === undefined || options.command === undefined) {
-    throw new Error('usage: node scripts/bench-record.mjs NAME --title TEXT --command TEXT [--load-before "L1 L5 L15"] [--fence LANG] [--file PATH] < body');
+    throw new Error(
+      'usage: node scripts/bench-record.mjs NAME --title TEXT --command TEXT [--load-before "L1 L5 L15"] [--fence LANG] [--file PATH] < body',
+    );
   }
   const body = readFileSync(0, 'utf8');
   if (body.trim() === '') throw new Error(`bench-record: no figures on stdin for ${name}; nothing written`);
   const written = recordRun({ name, ...options, body });
-  process.stderr.write(written === null ? `bench-record: BENCH_RECORD=0, ${name} not written\n` : `bench-record: wrote the ${name} block of ${written}\n`);
+  process.stderr.write(
+    written === null ? `bench-record: BENCH_RECORD=0, ${name} not written\n` : `bench-record: wrote the ${name} block of ${written}\n`,
+  );
 }
 
 if (process.argv[1] !== undefined && import.meta.url === pathToFileURL(process.argv[1]).href) {

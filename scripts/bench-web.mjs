@@ -21,9 +21,11 @@ import { gzipSync } from 'node:zlib';
 import { chromium } from '@playwright/test';
 import { machineDescription, recordRun } from './bench-record.mjs';
 // Chromium's path and flags, shared with playwright.config.ts.
-const { executablePath: CHROMIUM_PATH, quietArgs: QUIET_FLAGS, webgpuArgs: WEBGPU_FLAGS } = JSON.parse(
-  readFileSync(new URL('../tests/chromium.json', import.meta.url), 'utf8'),
-);
+const {
+  executablePath: CHROMIUM_PATH,
+  quietArgs: QUIET_FLAGS,
+  webgpuArgs: WEBGPU_FLAGS,
+} = JSON.parse(readFileSync(new URL('../tests/chromium.json', import.meta.url), 'utf8'));
 
 const repoRoot = fileURLToPath(new URL('..', import.meta.url));
 const distDir = join(repoRoot, 'dist');
@@ -34,7 +36,6 @@ const viteConfig = 'web/vite.config.ts';
 const HOST = '127.0.0.1';
 const PORT = 4174;
 const BASE_URL = `http://${HOST}:${PORT}`;
-
 
 /** KB = 1000 bytes, as the budgets are stated. */
 const BYTES_PER_KB = 1000;
@@ -120,9 +121,7 @@ function measureSizes() {
   return {
     kbIs: `${BYTES_PER_KB} bytes`,
     gzip: 'node:zlib gzip, level 9, each file on its own',
-    wasm: Object.fromEntries(
-      builds.map((build) => [build, { ...total(wasmOf(build)), paths: wasmOf(build).map((f) => f.path) }]),
-    ),
+    wasm: Object.fromEntries(builds.map((build) => [build, { ...total(wasmOf(build)), paths: wasmOf(build).map((f) => f.path) }])),
     site: total(files),
     benchPageOnly: { ...total(benchOnly), paths: benchOnly.map((f) => f.path) },
     files,
@@ -174,30 +173,25 @@ async function firstFrameOnce(browser, expectedBackend, label) {
     const pageErrors = [];
     page.on('pageerror', (error) => pageErrors.push(error.message));
     await page.goto(`${BASE_URL}/`);
-    const result = await page.evaluate(
-      async (timeoutMs) => {
-        const timeout = new Promise((_, reject) =>
-          setTimeout(() => reject(new Error(`no first frame within ${timeoutMs} ms`)), timeoutMs),
-        );
-        await Promise.race([window.twolinks.ready, timeout]);
-        const mark = performance.getEntriesByName('twolinks:first-frame')[0];
-        const [navigation] = performance.getEntriesByType('navigation');
-        const at = (name) => performance.getEntriesByName(name)[0]?.startTime ?? null;
-        return {
-          // Where start-up spends its time (web/src/main.ts marks each stage's end).
-          stagesMs: {
-            scriptStart: navigation?.domInteractive ?? null,
-            buildChosen: at('twolinks:build-chosen'),
-            wasmLoaded: at('twolinks:wasm-loaded'),
-            rendererCreated: at('twolinks:renderer-created'),
-          },
-          firstFrameMs: mark === undefined ? null : mark.startTime,
-          domContentLoadedMs: navigation?.domContentLoadedEventEnd ?? null,
-          backend: window.twolinks.backend,
-        };
-      },
-      PAGE_READY_TIMEOUT_MS,
-    );
+    const result = await page.evaluate(async (timeoutMs) => {
+      const timeout = new Promise((_, reject) => setTimeout(() => reject(new Error(`no first frame within ${timeoutMs} ms`)), timeoutMs));
+      await Promise.race([window.twolinks.ready, timeout]);
+      const mark = performance.getEntriesByName('twolinks:first-frame')[0];
+      const [navigation] = performance.getEntriesByType('navigation');
+      const at = (name) => performance.getEntriesByName(name)[0]?.startTime ?? null;
+      return {
+        // Where start-up spends its time (web/src/main.ts marks each stage's end).
+        stagesMs: {
+          scriptStart: navigation?.domInteractive ?? null,
+          buildChosen: at('twolinks:build-chosen'),
+          wasmLoaded: at('twolinks:wasm-loaded'),
+          rendererCreated: at('twolinks:renderer-created'),
+        },
+        firstFrameMs: mark === undefined ? null : mark.startTime,
+        domContentLoadedMs: navigation?.domContentLoadedEventEnd ?? null,
+        backend: window.twolinks.backend,
+      };
+    }, PAGE_READY_TIMEOUT_MS);
     if (result.backend !== expectedBackend) {
       failures.push(`${label}: / got backend ${result.backend}, expected ${expectedBackend}`);
     }
@@ -219,28 +213,38 @@ async function firstStructuredMapOnce(browser, expectedBackend, label) {
   try {
     const page = await context.newPage();
     await page.goto(`${BASE_URL}/#mode=map`);
-    return await page.evaluate(
-      async ({ timeoutMs, settleMs }) => {
-        await window.twolinks.ready;
-        const started = performance.now();
-        for (;;) {
-          const map = window.twolinks.map();
-          if (map !== null && map.t >= 1 && map.flippedFraction >= 0.1) {
-            const structuredMs = performance.now();
-            await new Promise((resolve) => setTimeout(resolve, settleMs));
-            const settled = window.twolinks.map();
-            const readout = document.getElementById('map-readout')?.textContent ?? '';
-            return { structuredMs, level: map.level, t: map.t, flipped: map.flippedFraction, settledSize: settled?.width ?? null, readout };
+    return await page
+      .evaluate(
+        async ({ timeoutMs, settleMs }) => {
+          await window.twolinks.ready;
+          const started = performance.now();
+          for (;;) {
+            const map = window.twolinks.map();
+            if (map !== null && map.t >= 1 && map.flippedFraction >= 0.1) {
+              const structuredMs = performance.now();
+              await new Promise((resolve) => setTimeout(resolve, settleMs));
+              const settled = window.twolinks.map();
+              const readout = document.getElementById('map-readout')?.textContent ?? '';
+              return {
+                structuredMs,
+                level: map.level,
+                t: map.t,
+                flipped: map.flippedFraction,
+                settledSize: settled?.width ?? null,
+                readout,
+              };
+            }
+            if (performance.now() - started > timeoutMs)
+              return { structuredMs: null, level: map?.level ?? null, t: map?.t ?? null, readout: '' };
+            await new Promise((resolve) => requestAnimationFrame(resolve));
           }
-          if (performance.now() - started > timeoutMs) return { structuredMs: null, level: map?.level ?? null, t: map?.t ?? null, readout: '' };
-          await new Promise((resolve) => requestAnimationFrame(resolve));
-        }
-      },
-      { timeoutMs: PAGE_READY_TIMEOUT_MS, settleMs: MAP_SETTLE_MS },
-    ).then((result) => {
-      if (result.structuredMs === null) failures.push(`${label}: /#mode=map showed no structured picture in ${PAGE_READY_TIMEOUT_MS} ms`);
-      return { ...result, expectedBackend };
-    });
+        },
+        { timeoutMs: PAGE_READY_TIMEOUT_MS, settleMs: MAP_SETTLE_MS },
+      )
+      .then((result) => {
+        if (result.structuredMs === null) failures.push(`${label}: /#mode=map showed no structured picture in ${PAGE_READY_TIMEOUT_MS} ms`);
+        return { ...result, expectedBackend };
+      });
   } finally {
     await context.close();
   }
@@ -277,7 +281,10 @@ async function pageWeight(browser, expectedBackend, label, sizes) {
         else paths.add(path);
       }
       const list = [...paths].sort().map((path) => byPath.get(path));
-      return { gzipBytes: list.reduce((sum, f) => sum + f.gzipBytes, 0), files: list.map((f) => ({ path: f.path, gzipBytes: f.gzipBytes })) };
+      return {
+        gzipBytes: list.reduce((sum, f) => sum + f.gzipBytes, 0),
+        files: list.map((f) => ({ path: f.path, gzipBytes: f.gzipBytes })),
+      };
     };
     // The clocks are the same machine's: Date.now() here and performance.timeOrigin there.
     return { firstFrame: fetched(firstFrameAtMs), firstTenSecs: fetched(navigationMs + WEIGHT_WINDOW_MS), windowMs: WEIGHT_WINDOW_MS };
@@ -411,10 +418,16 @@ function markdown(report) {
   for (const [build, wasm] of Object.entries(sizes.wasm)) {
     lines.push(`| ${build} wasm (${wasm.paths.join(', ')}) | ${kb(wasm.rawBytes)} | ${kb(wasm.gzipBytes)} |`);
   }
-  lines.push(`| whole site: dist/, ${sizes.site.files} files (bench page included) | ${kb(sizes.site.rawBytes)} | ${kb(sizes.site.gzipBytes)} |`);
-  lines.push(`| of which bench-page-only files (${sizes.benchPageOnly.files}) | ${kb(sizes.benchPageOnly.rawBytes)} | ${kb(sizes.benchPageOnly.gzipBytes)} |`);
+  lines.push(
+    `| whole site: dist/, ${sizes.site.files} files (bench page included) | ${kb(sizes.site.rawBytes)} | ${kb(sizes.site.gzipBytes)} |`,
+  );
+  lines.push(
+    `| of which bench-page-only files (${sizes.benchPageOnly.files}) | ${kb(sizes.benchPageOnly.rawBytes)} | ${kb(sizes.benchPageOnly.gzipBytes)} |`,
+  );
   lines.push('');
-  lines.push(`Page weight at ${VIEWPORT.width}×${VIEWPORT.height}: every file the browser fetched (the service worker's included), gzip -9 each.`);
+  lines.push(
+    `Page weight at ${VIEWPORT.width}×${VIEWPORT.height}: every file the browser fetched (the service worker's included), gzip -9 each.`,
+  );
   lines.push('');
   lines.push('| path | to the first frame | budget | in the first 10 s | budget |');
   lines.push('|---|---:|---:|---:|---:|');
@@ -429,7 +442,9 @@ function markdown(report) {
   lines.push('');
   for (const r of runs) {
     const before = new Set(r.weight.firstFrame.files.map((f) => f.path));
-    const files = r.weight.firstTenSecs.files.map((f) => `${f.path} ${kb(f.gzipBytes)}${before.has(f.path) ? '' : ' (after the first frame)'}`);
+    const files = r.weight.firstTenSecs.files.map(
+      (f) => `${f.path} ${kb(f.gzipBytes)}${before.has(f.path) ? '' : ' (after the first frame)'}`,
+    );
     lines.push(`- ${r.expectedBackend}: ${files.join('; ')}`);
   }
   lines.push('');
@@ -452,7 +467,9 @@ function markdown(report) {
   );
   rowOf(`… the map's read-out ${MAP_SETTLE_MS / 1000} s after`, (r) => (r.firstMap ? (r.firstMap.readouts[0] ?? '—') : '—'));
   rowOf('… medians: DOM interactive / build chosen / wasm loaded / renderer created, ms', (r) =>
-    Object.values(r.firstFrame.medianStagesMs).map((v) => ms(v, 0)).join(' / '),
+    Object.values(r.firstFrame.medianStagesMs)
+      .map((v) => ms(v, 0))
+      .join(' / '),
   );
   rowOf('sim.advance(1/60) mean / median / p95, ms', (r) => triple(r.bench.frameCost?.advance));
   rowOf('renderer.draw mean / median / p95, ms', (r) => triple(r.bench.frameCost?.draw));
@@ -462,8 +479,9 @@ function markdown(report) {
   rowOf('icon: composeIcon under a new gravity mean / median / p95, ms', (r) => triple(r.bench.iconCost?.compose));
   rowOf('icon: drawIcon mean / median / p95, ms', (r) => triple(r.bench.iconCost?.draw));
   rowOf('rAF interval median, ms', (r) => ms(r.bench.frameCost?.rafIntervalMedianMs));
-  rowOf('performance.now() step on bench.html, ms', (r) =>
-    `${ms(r.bench.frameCost?.timerResolutionMs, 3)}${r.bench.crossOriginIsolated ? ' (isolated)' : ''}`,
+  rowOf(
+    'performance.now() step on bench.html, ms',
+    (r) => `${ms(r.bench.frameCost?.timerResolutionMs, 3)}${r.bench.crossOriginIsolated ? ' (isolated)' : ''}`,
   );
   rowOf('RK4 WASM, steps/s (median)', (r) => mSteps(r.bench.rk4?.wasm.medianStepsPerSec ?? NaN));
   rowOf('RK4 TypeScript, steps/s (median)', (r) => mSteps(r.bench.rk4?.ts.medianStepsPerSec ?? NaN));
@@ -506,7 +524,7 @@ function markdown(report) {
   rowOf('GPU butterfly 10⁵ copies, pendulum-steps/s (median of 3 fenced trials)', (r) =>
     gpuButterfly(r) ? mSteps(gpuButterfly(r).pendulumStepsPerSec) : '— (no compute)',
   );
-  rowOf('GPU butterfly 10⁴ copies stepped and drawn: frame interval mean / median / p95, ms; copies\' s per s', (r) =>
+  rowOf("GPU butterfly 10⁴ copies stepped and drawn: frame interval mean / median / p95, ms; copies' s per s", (r) =>
     gpuButterfly(r) ? `${triple(gpuButterfly(r).frameInterval)}; ${gpuButterfly(r).copiesSecsPerSec.toFixed(3)}` : '—',
   );
   lines.push('');
@@ -618,7 +636,9 @@ async function main() {
     date,
     machine: report.machine,
   });
-  log(written === null ? 'BENCH_RECORD=0: docs/BENCHMARKS.md left as it was' : `wrote the bench-web block of ${relative(repoRoot, written)}`);
+  log(
+    written === null ? 'BENCH_RECORD=0: docs/BENCHMARKS.md left as it was' : `wrote the bench-web block of ${relative(repoRoot, written)}`,
+  );
 }
 
 main().catch((error) => {

@@ -78,7 +78,7 @@ function check(build) {
   try {
     bytes = new Uint8Array(readFileSync(path));
   } catch (error) {
-    throw new Error(`${path} is missing (run bash scripts/build-wasm.sh ${build}): ${error.message}`);
+    throw new Error(`${path} is missing (run bash scripts/build-wasm.sh ${build}): ${error.message}`, { cause: error });
   }
   if (codeSectionBytes(bytes) === 0) throw new Error(`${path} has no code section`);
   const { funcs, exports, text } = functions(path);

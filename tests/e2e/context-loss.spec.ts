@@ -50,10 +50,7 @@ test('a lost WebGL2 context: drawing waits for it and starts again when it is gi
   await expect(page.locator('#fatal')).toBeHidden();
 });
 
-test('the CPU chaos map survives a lost WebGL2 context: it goes on from where it was and is drawn again', async ({
-  open,
-  page,
-}) => {
+test('the CPU chaos map survives a lost WebGL2 context: it goes on from where it was and is drawn again', async ({ open, page }) => {
   const app = await open({ path: '/#mode=map&map_size=32' });
   await poll(async () => (await page.evaluate(() => window.twolinks.map()))?.t ?? -1, { timeout: 30_000 }).toBeGreaterThan(0.5);
   const drawn = await app.canvasStats();

@@ -94,8 +94,8 @@ test('the policy is enforced: an injected inline script does not run', async ({ 
   await poll(() => page.evaluate(() => window.__cspViolations ?? [])).toContainEqual(expect.stringMatching(/^script-src/));
   expect(await page.evaluate(() => window.__inlineRan ?? false), 'the inline script ran').toBe(false);
   // The refusal is the console error this test expects; any other error still fails it.
-  await poll(() => pageErrors.filter((e) => /Content Security Policy/.test(e)).length).toBeGreaterThan(0);
-  const others = pageErrors.filter((e) => !/Content Security Policy/.test(e));
+  await poll(() => pageErrors.filter((e) => e.includes('Content Security Policy')).length).toBeGreaterThan(0);
+  const others = pageErrors.filter((e) => !e.includes('Content Security Policy'));
   pageErrors.length = 0;
   pageErrors.push(...others);
 });

@@ -28,14 +28,18 @@ async function sweep(cdp: CDPSession, from: Point, pxPerMs: number, durationMs: 
   const startMs = Date.now();
   const at = (ms: number): Point => ({ x: from.x + pxPerMs * (ms - startMs), y: from.y });
   let last = from;
-  for (let sentMs = startMs; sentMs - startMs < durationMs; ) {
+  for (let sentMs = startMs; sentMs - startMs < durationMs;) {
     const nowMs = Date.now();
     sentMs = nowMs + 8;
     await Promise.all(
       [0, 4, 8].map((dtMs) => {
         last = at(nowMs + dtMs);
         return cdp.send('Input.dispatchMouseEvent', {
-          type: 'mouseMoved', ...last, button: 'left', buttons: 1, timestamp: (nowMs + dtMs) / 1000,
+          type: 'mouseMoved',
+          ...last,
+          button: 'left',
+          buttons: 1,
+          timestamp: (nowMs + dtMs) / 1000,
         });
       }),
     );
@@ -57,7 +61,12 @@ async function pauseAndRelease(cdp: CDPSession, at: Point): Promise<void> {
     cdp.send('Input.dispatchKeyEvent', { type: 'keyDown', ...key, text: ' ' }),
     cdp.send('Input.dispatchKeyEvent', { type: 'keyUp', ...key }),
     cdp.send('Input.dispatchMouseEvent', {
-      type: 'mouseReleased', ...at, button: 'left', buttons: 0, clickCount: 1, timestamp: (nowMs + 2) / 1000,
+      type: 'mouseReleased',
+      ...at,
+      button: 'left',
+      buttons: 0,
+      clickCount: 1,
+      timestamp: (nowMs + 2) / 1000,
     }),
   ]);
 }

@@ -39,9 +39,14 @@ function expectSeedIcon(image: Image, pivot: { x: number; y: number }, side: num
   expect(stats.brightGrey, 'stars').toBeGreaterThan(20);
   // The moon's shadow: a disk of about 0.2 m around the pivot (a quarter of the square's side);
   // its lower half is clear of markers (y down, fractions of the side).
-  for (const [dx, dy] of [[0, 0], [0, 0.12], [-0.1, 0.08], [0.1, 0.08]] as const) {
+  for (const [dx, dy] of [
+    [0, 0],
+    [0, 0.12],
+    [-0.1, 0.08],
+    [0.1, 0.08],
+  ] as const) {
     const at = pixel(image, pivot.x + dx * side, pivot.y + dy * side);
-    expect(near(at, MOON_SHADOW, 6), `the moon's shadow at ${dx}, ${dy} of the side: ${at}`).toBe(true);
+    expect(near(at, MOON_SHADOW, 6), `the moon's shadow at ${dx}, ${dy} of the side: ${at.join(',')}`).toBe(true);
   }
   // The inner end's path, pale yellow; markers shrink towards the top, so most are below.
   expect(count(image, INNER_PATH, 24), 'pale yellow inner path').toBeGreaterThan(0.0015 * side * side);
@@ -99,7 +104,7 @@ test('the icon view draws the seed figure for this run, and "Back to live" retur
   await expect(page.locator('#btn-icon')).toHaveText('Show icon');
   const live = await canvasImage(app);
   const centre = pixel(live, width / 2, height / 2);
-  expect(near(centre, MOON_SHADOW, 6), `no shadow at the pivot in the live view: ${centre}`).toBe(false);
+  expect(near(centre, MOON_SHADOW, 6), `no shadow at the pivot in the live view: ${centre.join(',')}`).toBe(false);
 
   // The I key toggles the view too.
   await app.blur();
@@ -133,9 +138,7 @@ test('PNG 512 and PNG 1024: real PNGs of the icon, the same picture as `twolinks
   const native = decodePng(await response.body());
   let differing = 0;
   for (let i = 0; i < 512 * 512; i++) {
-    const d = Math.max(
-      ...[0, 1, 2].map((c) => Math.abs((exported.rgba[4 * i + c] ?? 0) - (native.rgba[4 * i + c] ?? 0))),
-    );
+    const d = Math.max(...[0, 1, 2].map((c) => Math.abs((exported.rgba[4 * i + c] ?? 0) - (native.rgba[4 * i + c] ?? 0))));
     if (d > 24) differing++;
   }
   test.info().annotations.push({ type: 'pixels differing from twolinks icon by > 24/255', description: String(differing) });
@@ -143,10 +146,7 @@ test('PNG 512 and PNG 1024: real PNGs of the icon, the same picture as `twolinks
   await app.waitFrames(1);
 });
 
-test('the icon run length: longer draws more steps; a bad value is refused by name and nothing changes', async ({
-  app,
-  page,
-}) => {
+test('the icon run length: longer draws more steps; a bad value is refused by name and nothing changes', async ({ app, page }) => {
   await showIcon(page);
   const seedSteps = await markers(page);
   const duration = page.locator('#icon-duration');
@@ -192,10 +192,7 @@ test('steering gravity in the icon view reshapes the icon; a press on it never g
 /** The icon's chunk (fetched after the first frame, or before it for a page opened on the icon). */
 const ICON_CHUNK = /\/assets\/icon-[^/]*\.js$/;
 
-test('the I key and "Show icon" pressed before the icon chunk arrives: the view shows once it has', async ({
-  page,
-  pageErrors,
-}) => {
+test('the I key and "Show icon" pressed before the icon chunk arrives: the view shows once it has', async ({ page, pageErrors }) => {
   void pageErrors;
   let deliver = (): void => undefined;
   const delivered = new Promise<void>((resolve) => (deliver = resolve));

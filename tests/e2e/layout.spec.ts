@@ -31,9 +31,9 @@ test.describe('the "Invert tilt axes" switch', () => {
       for (let y = 0; y < image.height; y++) {
         for (let x = 0; x < image.width; x++) {
           const i = 4 * (y * image.width + x);
-          const r = image.rgba[i]!;
-          const g = image.rgba[i + 1]!;
-          const b = image.rgba[i + 2]!;
+          const r = image.rgba[i] ?? 0;
+          const g = image.rgba[i + 1] ?? 0;
+          const b = image.rgba[i + 2] ?? 0;
           if (r > 200 && g > 200 && b > 200) {
             sum += x;
             count += 1;
@@ -44,7 +44,7 @@ test.describe('the "Invert tilt axes" switch', () => {
       const mid = Math.floor(image.height / 2);
       const edge = 4 * (mid * image.width + (image.width - 10));
       expect(count, 'a light knob is drawn').toBeGreaterThan(50);
-      return { knobX: sum / count / image.width, track: [image.rgba[edge]!, image.rgba[edge + 1]!, image.rgba[edge + 2]!] };
+      return { knobX: sum / count / image.width, track: [image.rgba[edge] ?? 0, image.rgba[edge + 1] ?? 0, image.rgba[edge + 2] ?? 0] };
     };
     const off = await knob();
     expect(off.knobX).toBeLessThan(0.5);

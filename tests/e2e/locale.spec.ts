@@ -10,14 +10,16 @@ test('navigator.language "C": the page is ready and the plots draw', async ({ pa
   });
   const app = await open(); // asserts window.twolinks.ready resolved
   expect(await page.evaluate(() => navigator.language)).toBe('C');
-  expect(await page.evaluate(() => {
-    try {
-      new Intl.NumberFormat(navigator.language);
-      return 'accepted';
-    } catch (error) {
-      return error instanceof RangeError ? 'RangeError' : String(error);
-    }
-  })).toBe('RangeError');
+  expect(
+    await page.evaluate(() => {
+      try {
+        new Intl.NumberFormat(navigator.language);
+        return 'accepted';
+      } catch (error) {
+        return error instanceof RangeError ? 'RangeError' : String(error);
+      }
+    }),
+  ).toBe('RangeError');
   await expect(page.locator('#plots .uplot')).toHaveCount(3);
   await poll(async () => Number(await page.locator('#plots').getAttribute('data-samples'))).toBeGreaterThan(5);
   await app.waitSimTime(0.5);

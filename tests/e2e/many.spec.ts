@@ -218,7 +218,7 @@ test.describe('the chaos map', () => {
     for (let notch = 0; notch < 36; notch += 1) await page.mouse.wheel(0, -500);
     await expect(page.locator('#message')).toHaveAttribute('data-reason', 'map-depth');
     await expect(page.locator('#message')).toContainText('The map is as deep as f64 tells its starts apart');
-    const deep = await poll(async () => (await windowOf().catch(() => zoomed)).cell, { message: 'the deep map' });
+    const deep = poll(async () => (await windowOf().catch(() => zoomed)).cell, { message: 'the deep map' });
     await deep.toBeLessThan(1e-12);
     const deepest = await windowOf();
     // The engines integrate the absolute angles, down + φ.
@@ -238,7 +238,9 @@ test.describe('the chaos map', () => {
     expect((await windowOf()).aMin).toBeCloseTo(-Math.PI, 9);
     await expect(page.locator('#map-readout')).not.toContainText('zoom');
     // Back within f32: the GPU computes it again where there is one.
-    await poll(() => page.evaluate(() => window.twolinks.ensemble()?.engine ?? null)).toBe(expectedBackend === 'webgpu' ? 'gpu' : 'cpu-simd');
+    await poll(() => page.evaluate(() => window.twolinks.ensemble()?.engine ?? null)).toBe(
+      expectedBackend === 'webgpu' ? 'gpu' : 'cpu-simd',
+    );
   });
 
   test('a lost GPU device: drawing starts again on a new one, the map goes on on the CPU, the pendulum never stops', async ({
@@ -354,7 +356,7 @@ test.describe('the butterfly', () => {
     expect(await page.evaluate(() => window.twolinks.ensemble()?.count)).toBe(100);
   });
 
-  test('beyond the CPU\'s 10⁴ copies the GPU steps and draws them (WebGPU); a WebGL2 page refuses them by name', async ({
+  test("beyond the CPU's 10⁴ copies the GPU steps and draws them (WebGPU); a WebGL2 page refuses them by name", async ({
     open,
     page,
     expectedBackend,
@@ -392,7 +394,10 @@ test.describe('the butterfly', () => {
     await poll(() => page.evaluate(() => window.twolinks.mode)).toBe('live');
     await page.locator('#btn-clear').click();
     const alone = await app.canvasStats();
-    test.info().annotations.push({ type: 'saturated px', description: JSON.stringify({ withCopies: withCopies.saturated, alone: alone.saturated }) });
+    test.info().annotations.push({
+      type: 'saturated px',
+      description: JSON.stringify({ withCopies: withCopies.saturated, alone: alone.saturated }),
+    });
     expect(withCopies.saturated, 'the copies add their colours').toBeGreaterThan(alone.saturated + 1000);
   });
 
@@ -401,7 +406,7 @@ test.describe('the butterfly', () => {
     page,
     expectedBackend,
   }) => {
-    test.skip(expectedBackend !== 'webgpu', 'more than the CPU\'s 10⁴ copies need WebGPU; a WebGL2 page refuses them');
+    test.skip(expectedBackend !== 'webgpu', "more than the CPU's 10⁴ copies need WebGPU; a WebGL2 page refuses them");
     test.setTimeout(120_000);
     // 2·10⁴ copies: a software GPU draws them at about a frame a second.
     await open({ path: '/#mode=butterfly&copies=20000' });

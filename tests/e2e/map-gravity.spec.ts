@@ -34,7 +34,9 @@ async function startHandHeldStream(page: Page): Promise<() => Promise<void>> {
         }),
       );
     }, 1000 / 60);
-    (window as Window & { stopHandHeld?: () => void }).stopHandHeld = () => window.clearInterval(timer);
+    (window as Window & { stopHandHeld?: () => void }).stopHandHeld = () => {
+      window.clearInterval(timer);
+    };
   });
   return async () => {
     await page.evaluate(() => (window as Window & { stopHandHeld?: () => void }).stopHandHeld?.());
@@ -115,7 +117,10 @@ test.describe('the chaos map in the hand', () => {
     // the seed's gravity throughout: the turn brings many more over.
     const saved = page.waitForEvent('download');
     await page.locator('#btn-map-csv').click();
-    const rows = readFileSync(await (await saved).path(), 'utf8').trim().split('\n').slice(1);
+    const rows = readFileSync(await (await saved).path(), 'utf8')
+      .trim()
+      .split('\n')
+      .slice(1);
     const inSecondAfter = (t: number | null): boolean => t !== null && t >= turnedAt && t < turnedAt + 1;
     const turned = rows.map((row) => row.split(',')[4] ?? '').filter((t) => t !== '' && inSecondAfter(Number(t))).length;
     const unturned = [...cliFlips(SIZE, turnedAt + 1.1).values()].filter(inSecondAfter).length;

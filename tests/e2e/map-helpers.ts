@@ -34,7 +34,10 @@ export function cliFlips(size: number, durationSecs: number, gravity?: string): 
   const args = ['map', '--size', String(size), '--duration', String(durationSecs), '--format', 'csv', '--out', out];
   if (gravity !== undefined) args.push('--gravity', gravity);
   execFileSync(CLI, args);
-  const lines = readFileSync(out, 'utf8').trim().split('\n').filter((line) => !line.startsWith('#'));
+  const lines = readFileSync(out, 'utf8')
+    .trim()
+    .split('\n')
+    .filter((line) => !line.startsWith('#'));
   const [header, ...rows] = lines;
   expect(header).toBe('i,j,theta_a0,theta_b0,flip_time');
   return new Map(

@@ -22,7 +22,7 @@ function insetPicture(page: Page): Promise<string> {
 }
 
 test.describe('the map inset on a desktop', () => {
-  test("resting the mouse on a pixel replays its pendulum beside the pointer, its flip marked", async ({ open, page }) => {
+  test('resting the mouse on a pixel replays its pendulum beside the pointer, its flip marked', async ({ open, page }) => {
     await open({ path: `/#mode=map&map_size=${SIZE}` });
     await waitMapTime(page, 1.5);
     // A pixel that flipped early: near a corner, where the start is near the top.

@@ -96,7 +96,10 @@ test.describe('the chaos map, kept', () => {
     const [header, ...rows] = readFileSync(path, 'utf8').trim().split('\n');
     expect(header).toBe('i,j,theta_a0,theta_b0,flip_time');
     expect(rows.length).toBe(SIZE * SIZE);
-    const flips = rows.map((row) => row.split(',')[4] ?? '').filter((t) => t !== '').map(Number);
+    const flips = rows
+      .map((row) => row.split(',')[4] ?? '')
+      .filter((t) => t !== '')
+      .map(Number);
     expect(flips.length, 'flipped pixels').toBeGreaterThan(SIZE * SIZE * 0.3);
     const tenths = Array.from({ length: 10 }, (_, k) => flips.filter((t) => Math.min(9, Math.floor(barFraction(t) * 10)) === k).length);
     const shares = tenths.map((n) => n / flips.length);

@@ -79,11 +79,9 @@ async function expectSceneUncovered(app: TwoLinks, page: Page, label: string): P
     p.x >= canvas.x && p.x <= canvas.x + canvas.width && p.y >= canvas.y && p.y <= canvas.y + canvas.height;
   const underPanel = (p: { x: number; y: number }): boolean =>
     p.x >= panel.x && p.x <= panel.x + panel.width && p.y >= panel.y && p.y <= panel.y + panel.height;
-  const corners = [
-    { x: reachBox.x, y: reachBox.y },
-    { x: reachBox.x + reachBox.width, y: reachBox.y + reachBox.height },
-  ];
-  for (const [name, p] of Object.entries({ pivot, aEnd, bEnd, reachTopLeft: corners[0]!, reachBottomRight: corners[1]! })) {
+  const reachTopLeft = { x: reachBox.x, y: reachBox.y };
+  const reachBottomRight = { x: reachBox.x + reachBox.width, y: reachBox.y + reachBox.height };
+  for (const [name, p] of Object.entries({ pivot, aEnd, bEnd, reachTopLeft, reachBottomRight })) {
     expect(inside(p), `${label}: ${name} ${JSON.stringify(p)} inside the canvas ${JSON.stringify(canvas)}`).toBe(true);
     expect(underPanel(p), `${label}: ${name} ${JSON.stringify(p)} outside the panel ${JSON.stringify(panel)}`).toBe(false);
   }
@@ -166,7 +164,8 @@ for (const [width, height] of [
     for (let i = 0; i < 5; i++) {
       await app.waitFrames(2);
       const { canvas, panel } = await boxes(page);
-      for (const p of Object.values(await app.points())) {
+      const { pivot, aEnd, bEnd } = await app.points();
+      for (const p of [pivot, aEnd, bEnd]) {
         expect(p.x >= canvas.x && p.x <= canvas.x + canvas.width && p.y >= canvas.y && p.y <= canvas.y + canvas.height).toBe(true);
         expect(p.x >= panel.x && p.x <= panel.x + panel.width && p.y >= panel.y && p.y <= panel.y + panel.height).toBe(false);
       }

@@ -19,7 +19,10 @@ async function waitForControl(page: Page): Promise<void> {
   // clientsClaim takes over the page that registered it; a reload is the fallback.
   const controlled = await page
     .waitForFunction(() => navigator.serviceWorker.controller !== null, undefined, { timeout: 10_000 })
-    .then(() => true, () => false);
+    .then(
+      () => true,
+      () => false,
+    );
   if (!controlled) await page.reload();
   expect(await page.evaluate(() => navigator.serviceWorker.controller?.scriptURL ?? null), 'controller').toMatch(/\/sw\.js$/);
   // The page has put its wasm build into the worker's cache.
@@ -73,7 +76,10 @@ test('the manifest is linked and names TwoLinks, with real 192 and 512 px icons'
     expect(stats.saturated, `${icon?.src} has the coloured figure`).toBeGreaterThan(size);
     expect(stats.darkFraction, `${icon?.src} has the night background`).toBeGreaterThan(0.3);
   }
-  expect(icons.some((i) => i.purpose === 'maskable'), 'a maskable icon').toBe(true);
+  expect(
+    icons.some((i) => i.purpose === 'maskable'),
+    'a maskable icon',
+  ).toBe(true);
 });
 
 test('after one visit the service worker serves the app offline', async ({ app, page, context, expectedBackend, pageErrors }) => {
@@ -95,7 +101,10 @@ test('after one visit the service worker serves the app offline', async ({ app, 
     fromWorker.some((p) => new RegExp(`/assets/${expectedBackend}-[^/]*\\.wasm$`).test(p)),
     `the ${expectedBackend} wasm from the worker (${fromWorker.join(', ')})`,
   ).toBe(true);
-  expect(fromWorker.some((p) => p.endsWith('/') || p.endsWith('/index.html')), 'the page from the worker').toBe(true);
+  expect(
+    fromWorker.some((p) => p.endsWith('/') || p.endsWith('/index.html')),
+    'the page from the worker',
+  ).toBe(true);
   // The network really is off: a URL the worker does not hold fails.
   const uncached = await page.evaluate(() =>
     fetch(`./not-precached-${Date.now()}.txt`).then(
@@ -105,8 +114,8 @@ test('after one visit the service worker serves the app offline', async ({ app, 
   );
   expect(uncached, 'an uncached fetch while offline').toBe('failed');
   // Its "ERR_INTERNET_DISCONNECTED" console error is expected; any other error still fails.
-  await expect.poll(() => pageErrors.some((e) => /not-precached-/.test(e))).toBe(true);
-  const others = pageErrors.filter((e) => !/not-precached-/.test(e));
+  await expect.poll(() => pageErrors.some((e) => e.includes('not-precached-'))).toBe(true);
+  const others = pageErrors.filter((e) => !e.includes('not-precached-'));
   pageErrors.length = 0;
   pageErrors.push(...others);
 

@@ -20,10 +20,10 @@ async function stubPermission(page: Page, answer: Answer): Promise<void> {
       delete ctor.requestPermission;
       return;
     }
-    ctor.requestPermission = async () => {
+    ctor.requestPermission = () => {
       calls.push({ userActivation: navigator.userActivation.isActive });
-      if (reply === 'throw') throw new DOMException('Must be handling a user gesture', 'NotAllowedError');
-      return reply;
+      if (reply === 'throw') return Promise.reject(new DOMException('Must be handling a user gesture', 'NotAllowedError'));
+      return Promise.resolve(reply);
     };
   }, answer);
 }

@@ -17,17 +17,16 @@ test('the pendulum moves and energy holds under constant gravity', async ({ app,
   expect(Math.abs(start.energy - SEED.energyJ) / SEED.energyJ).toBeLessThan(1e-6);
   const seen = [start];
   const until = start.t + 4;
-  while (seen[seen.length - 1]!.t < until) {
+  while ((seen.at(-1)?.t ?? until) < until) {
     await app.waitFrames(3);
     seen.push(await app.state());
   }
-  const end = seen[seen.length - 1]!;
+  const end = seen.at(-1) ?? start;
   expect(end.t - start.t).toBeGreaterThanOrEqual(4);
   for (const s of seen) expect(isFiniteState(s)).toBe(true);
 
   // It swings: both angles and rates move a lot over a few seconds.
-  const range = (pick: (s: (typeof seen)[number]) => number): number =>
-    Math.max(...seen.map(pick)) - Math.min(...seen.map(pick));
+  const range = (pick: (s: (typeof seen)[number]) => number): number => Math.max(...seen.map(pick)) - Math.min(...seen.map(pick));
   expect(range((s) => s.thetaA)).toBeGreaterThan(0.5);
   expect(range((s) => s.thetaB)).toBeGreaterThan(0.5);
   expect(range((s) => s.omegaA)).toBeGreaterThan(1);

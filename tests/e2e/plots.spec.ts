@@ -30,9 +30,7 @@ test('the plots panel shows two live uPlot charts and an honest energy drift', a
   // Energy: total matches the simulation; kinetic + potential = total; drift ≈ 0. The three
   // read-outs are read in one go: they are rewritten together, ten times a second.
   const readout = await page.evaluate(() =>
-    ['total', 'kinetic', 'potential'].map((name) =>
-      Number.parseFloat(document.getElementById(`energy-${name}`)?.textContent ?? ''),
-    ),
+    ['total', 'kinetic', 'potential'].map((name) => Number.parseFloat(document.getElementById(`energy-${name}`)?.textContent ?? '')),
   );
   const [total = NaN, kinetic = NaN, potential = NaN] = readout;
   expect(total).toBeCloseTo(s.energy, 2);
@@ -51,7 +49,7 @@ async function drift(page: import('@playwright/test').Page): Promise<number> {
   return Number.parseFloat((await page.locator('#energy-drift').textContent()) ?? '');
 }
 
-test('turning gravity is booked as work: the note says what W holds and the drift stays the integrator\'s', async ({ app, page }) => {
+test("turning gravity is booked as work: the note says what W holds and the drift stays the integrator's", async ({ app, page }) => {
   await expect(page.locator('#plots .uplot')).toHaveCount(3);
   await app.waitSimTime(1);
   await expect(page.locator(NOTE)).toBeHidden();
@@ -71,7 +69,7 @@ test('damping takes energy and the ledger books it: the energy falls, the drift 
   const later = await app.energy();
   expect(later.workDampingJ, 'damping did negative work').toBeLessThan(0);
   expect(start.initialJ - later.totalJ, 'the energy fell').toBeGreaterThan(0.001 * Math.abs(start.initialJ));
-  expect(Math.abs(later.driftJ) / Math.abs(later.initialJ), 'the drift stays the integrator\'s').toBeLessThan(1e-4);
+  expect(Math.abs(later.driftJ) / Math.abs(later.initialJ), "the drift stays the integrator's").toBeLessThan(1e-4);
   await poll(async () => Math.abs(await drift(page))).toBeLessThan(0.01);
   await expect(page.locator(NOTE), 'then it says what W holds').toHaveAttribute('data-reason', 'work', { timeout: 10_000 });
 });

@@ -20,7 +20,7 @@ export function decodePng(png: Buffer): Image {
   let height = 0;
   let colourType = -1;
   const idat: Buffer[] = [];
-  for (let offset = 8; offset < png.length; ) {
+  for (let offset = 8; offset < png.length;) {
     const length = png.readUInt32BE(offset);
     const type = png.toString('latin1', offset + 4, offset + 8);
     const data = png.subarray(offset + 8, offset + 8 + length);
@@ -126,8 +126,7 @@ export function colourStats(image: Image, exclude: readonly Rect[] = []): Colour
   let pixels = 0;
   let brightGrey = 0;
   const colours = new Set<number>();
-  const excluded = (x: number, y: number): boolean =>
-    exclude.some((r) => x >= r.x && x < r.x + r.width && y >= r.y && y < r.y + r.height);
+  const excluded = (x: number, y: number): boolean => exclude.some((r) => x >= r.x && x < r.x + r.width && y >= r.y && y < r.y + r.height);
   for (let y = 0; y < image.height; y++) {
     for (let x = 0; x < image.width; x++) {
       if (excluded(x, y)) continue;

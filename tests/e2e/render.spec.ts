@@ -25,9 +25,7 @@ test('the canvas shows a dark starry sky, the links, and a rainbow trace that cl
   const xs = [p.pivot.x, p.aEnd.x, p.bEnd.x, arrowTip.x];
   const ys = [p.pivot.y, p.aEnd.y, p.bEnd.y, arrowTip.y];
   const links = { x: Math.min(...xs) - 20, y: Math.min(...ys) - 20 };
-  const sky = await app.canvasStats([
-    { ...links, width: Math.max(...xs) + 20 - links.x, height: Math.max(...ys) + 20 - links.y },
-  ]);
+  const sky = await app.canvasStats([{ ...links, width: Math.max(...xs) + 20 - links.x, height: Math.max(...ys) + 20 - links.y }]);
   test.info().annotations.push({ type: 'sky', description: JSON.stringify(sky) });
   expect(sky.brightGrey, 'stars').toBeGreaterThan(40);
   expect(sky.saturated, 'nothing coloured in the empty sky').toBeLessThan(20);
@@ -58,11 +56,14 @@ test('the picture changes as the pendulum swings and follows a resize', async ({
     });
   const before = await size();
   await page.setViewportSize({ width: 1100, height: 700 });
-  await poll(async () => {
-    const now = await size();
-    const followed = now.buffer[0] === now.element[0] && now.buffer[1] === now.element[1];
-    return followed && now.element[1] !== before.element[1];
-  }, { message: 'the drawing buffer matches the resized canvas' }).toBe(true);
+  await poll(
+    async () => {
+      const now = await size();
+      const followed = now.buffer[0] === now.element[0] && now.buffer[1] === now.element[1];
+      return followed && now.element[1] !== before.element[1];
+    },
+    { message: 'the drawing buffer matches the resized canvas' },
+  ).toBe(true);
   const stats = await app.canvasStats();
   expect(stats.darkFraction).toBeGreaterThan(0.6);
   expect(stats.saturated).toBeGreaterThan(200);

@@ -130,8 +130,7 @@ test('a shared link opened in a fresh page reproduces the run', async ({ app, pa
 test('a link carries the view: the icon view and its run length open as shared', async ({ app, page, context, expectedBackend }) => {
   await app.waitFrames(1);
   await page.locator('#btn-icon').click();
-  const markers = async (p: Page): Promise<number> =>
-    Number.parseInt((await p.locator('#icon-markers').textContent()) ?? '', 10);
+  const markers = async (p: Page): Promise<number> => Number.parseInt((await p.locator('#icon-markers').textContent()) ?? '', 10);
   await poll(() => markers(page)).toBeGreaterThan(0);
   const seedSteps = await markers(page); // the seed's 1.75 s
   const duration = page.locator('#icon-duration');
@@ -206,7 +205,9 @@ test('settings survive a reload; "Reset to the seed" restores the seed and clear
   await page.locator('#param-m_b').fill('0.15');
   await setRate(page, 0.5);
   await page.locator('#invert-axes').check();
-  await poll(async () => JSON.parse((await page.evaluate((key) => localStorage.getItem(key), STORAGE_KEY)) ?? '{}') as unknown).toMatchObject({
+  await poll(
+    async () => JSON.parse((await page.evaluate((key) => localStorage.getItem(key), STORAGE_KEY)) ?? '{}') as unknown,
+  ).toMatchObject({
     m_b: 0.15,
     rate: 0.5,
     invert: 1,
@@ -246,7 +247,9 @@ test('settings survive a reload; "Reset to the seed" restores the seed and clear
   await seeded.resetPausedToSeed();
 
   // Corrupt storage: a notice, and the seed.
-  await page.evaluate((key) => localStorage.setItem(key, '{not json'), STORAGE_KEY);
+  await page.evaluate((key) => {
+    localStorage.setItem(key, '{not json');
+  }, STORAGE_KEY);
   await open();
   await expect(page.locator('#message')).toHaveAttribute('data-reason', 'storage-unreadable');
   await expect(page.locator('#param-m_b')).toHaveValue('0.1');

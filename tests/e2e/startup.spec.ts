@@ -54,7 +54,10 @@ test('the page fetches the wasm build of its backend only, and the service worke
   const app = await open();
   await expectRunning(app);
   await expect(page.locator('html')).toHaveAttribute('data-offline', 'ready');
-  expect(buildFiles(assets, expectedBackend).filter((p) => p.endsWith('.wasm')), 'this build\'s wasm').toHaveLength(1);
+  expect(
+    buildFiles(assets, expectedBackend).filter((p) => p.endsWith('.wasm')),
+    "this build's wasm",
+  ).toHaveLength(1);
   expect(buildFiles(assets, OTHER[expectedBackend]), `the ${OTHER[expectedBackend]} build's files`).toEqual([]);
   const cached = await page.evaluate(async () => {
     const cache = await caches.open('twolinks-build');
@@ -98,9 +101,18 @@ test('a WebGPU build that cannot draw falls back to the WebGL2 build once, on a 
   const assets = recordAssets(context);
   const app = await open({ backend: 'webgl2' });
   await expectRunning(app);
-  expect(buildFiles(assets, 'webgpu').filter((p) => p.endsWith('.wasm')), 'the WebGPU build was tried').toHaveLength(1);
-  expect(buildFiles(assets, 'webgl2').filter((p) => p.endsWith('.wasm')), 'the WebGL2 build was loaded once').toHaveLength(1);
-  expect(warnings.some((w) => /WebGPU could not draw, trying WebGL2/.test(w)), 'the fallback is logged').toBe(true);
+  expect(
+    buildFiles(assets, 'webgpu').filter((p) => p.endsWith('.wasm')),
+    'the WebGPU build was tried',
+  ).toHaveLength(1);
+  expect(
+    buildFiles(assets, 'webgl2').filter((p) => p.endsWith('.wasm')),
+    'the WebGL2 build was loaded once',
+  ).toHaveLength(1);
+  expect(
+    warnings.some((w) => w.includes('WebGPU could not draw, trying WebGL2')),
+    'the fallback is logged',
+  ).toBe(true);
   expect(await page.locator('canvas#canvas').count(), 'one canvas').toBe(1);
   // The pointer follows the new canvas: dragging the background steers gravity.
   const target = await app.backgroundPoint({ x: 1, y: 1 }); // below right of the pivot
@@ -120,7 +132,7 @@ const PARTS = [
   { part: 'share', gone: async (page: Page) => expect(page.locator('#param-l_a')).toHaveValue('0.2') },
   { part: 'storage', gone: async (page: Page) => expect(page.locator('#param-l_a')).toHaveValue('0.2') },
   { part: 'offline', gone: async (page: Page) => expect(page.locator('html')).not.toHaveAttribute('data-offline', 'ready') },
-  { part: 'wake-lock', gone: async () => undefined },
+  { part: 'wake-lock', gone: () => Promise.resolve() },
 ] as const;
 
 for (const { part, gone } of PARTS) {
@@ -132,7 +144,9 @@ for (const { part, gone } of PARTS) {
     await injectFaults(page, [part]);
     // A link or saved settings that would change l_a, to see that share / storage are skipped.
     if (part === 'storage') {
-      await page.addInitScript(() => localStorage.setItem('twolinks.settings.v1', JSON.stringify({ l_a: 0.3 })));
+      await page.addInitScript(() => {
+        localStorage.setItem('twolinks.settings.v1', JSON.stringify({ l_a: 0.3 }));
+      });
     }
     const app = await open({ path: part === 'share' ? '/#l_a=0.3' : '/' });
     await expectRunning(app);
@@ -141,7 +155,10 @@ for (const { part, gone } of PARTS) {
     await expect(note).toContainText('unavailable: a fault injected for testing');
     await expect(page.locator('#unavailable li'), 'only that part').toHaveCount(1);
     await gone(page);
-    expect(warnings.filter((w) => w.includes('unavailable')), 'logged once').toHaveLength(1);
+    expect(
+      warnings.filter((w) => w.includes('unavailable')),
+      'logged once',
+    ).toHaveLength(1);
     // Everything else still works: the constants panel and the controls respond.
     await app.pause();
     await expect(page.locator('#status-time')).toContainText('(paused)');
@@ -149,7 +166,9 @@ for (const { part, gone } of PARTS) {
 }
 
 test('without a fault, the same saved setting is used (so the storage fault test can fail)', async ({ open, page }) => {
-  await page.addInitScript(() => localStorage.setItem('twolinks.settings.v1', JSON.stringify({ l_a: 0.3 })));
+  await page.addInitScript(() => {
+    localStorage.setItem('twolinks.settings.v1', JSON.stringify({ l_a: 0.3 }));
+  });
   await open();
   await expect(page.locator('#param-l_a')).toHaveValue('0.3');
   await expect(page.locator('#unavailable')).toHaveCount(0);
@@ -165,10 +184,7 @@ test('without DeviceMotionEvent (WebKitGTK) the read-out says dragging steers', 
   await expect(page.locator('#btn-enable-tilt')).toBeHidden();
 });
 
-test('on a desktop the canvas keeps its size once the plots arrive (room is made before the first frame)', async ({
-  open,
-  page,
-}) => {
+test('on a desktop the canvas keeps its size once the plots arrive (room is made before the first frame)', async ({ open, page }) => {
   await page.setViewportSize({ width: 1440, height: 900 });
   const app = await open();
   const before = await app.points();

@@ -153,7 +153,7 @@ for (const { platform, decided } of CASES) {
     const t0 = await stream(page, streamFor(platform, UPRIGHT));
     const settled = await settleTime(page, t0, DOWN, `${platform}: held upright`);
     expect(settled, 'gravity settles down the screen').not.toBeNull();
-    expect(settled!).toBeLessThan(1000);
+    expect(settled ?? Infinity).toBeLessThan(1000);
     await expect(page.locator('#gravity-source')).toHaveText('tilt');
     await expect(reason(page)).toHaveAttribute('data-reason', decided);
     await expect(page.locator('#hud-tilt')).toBeVisible();
@@ -174,7 +174,7 @@ for (const { platform, decided } of CASES) {
     });
     const afterTurn = await settleTime(page, turned, DOWN, `${platform}: after the screen rotated`);
     expect(afterTurn, 'gravity down the rotated screen').not.toBeNull();
-    expect(afterTurn!).toBeLessThan(1000);
+    expect(afterTurn ?? Infinity).toBeLessThan(1000);
     // The decision stands through the rotation.
     await expect(reason(page)).toHaveAttribute('data-reason', decided);
   });
@@ -187,7 +187,7 @@ test('inverted, motion arriving before orientation: briefly wrong, down within 1
   await stream(page, streamFor('inverted', UPRIGHT));
   const settled = await settleTime(page, t0, DOWN, 'inverted, motion first');
   expect(settled).not.toBeNull();
-  expect(settled!).toBeLessThan(1000);
+  expect(settled ?? Infinity).toBeLessThan(1000);
   await expect(reason(page)).toHaveAttribute('data-reason', 'inverted');
 });
 

@@ -104,9 +104,7 @@ test.describe('tilt steers gravity', () => {
       await frame();
       const t0 = await frame();
       const before = window.twolinks.gravity().y;
-      window.dispatchEvent(
-        new DeviceMotionEvent('devicemotion', { accelerationIncludingGravity: { x: 0, y: -9.81, z: 0 }, interval: 16 }),
-      );
+      window.dispatchEvent(new DeviceMotionEvent('devicemotion', { accelerationIncludingGravity: { x: 0, y: -9.81, z: 0 }, interval: 16 }));
       const t1 = await frame();
       return { before, after: window.twolinks.gravity().y, dtSecs: (t1 - t0) / 1000 };
     });

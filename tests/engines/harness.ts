@@ -101,7 +101,7 @@ export interface PollOptions {
  */
 export async function poll<T>(read: () => Promise<T>, ok: (value: T) => boolean, options: PollOptions = {}): Promise<T> {
   const deadline = Date.now() + (options.timeoutMs ?? 30_000);
-  let last: { value: T } | { error: unknown } | null = null;
+  let last: { value: T } | { error: unknown };
   for (;;) {
     try {
       const value = await read();
@@ -113,7 +113,7 @@ export async function poll<T>(read: () => Promise<T>, ok: (value: T) => boolean,
     if (Date.now() > deadline) break;
     await new Promise((resolve) => setTimeout(resolve, options.intervalMs ?? 100));
   }
-  const seen = last === null ? 'nothing' : 'value' in last ? JSON.stringify(last.value) : `error ${String(last.error)}`;
+  const seen = 'value' in last ? JSON.stringify(last.value) : `error ${String(last.error)}`;
   assert.fail(`${options.message ?? 'condition'} did not hold within ${options.timeoutMs ?? 30_000} ms; last: ${seen}`);
 }
 
@@ -228,7 +228,11 @@ export class App {
       { timeoutMs: this.readyTimeoutMs, intervalMs: 250, message: 'window.twolinks.ready settles' },
     );
     const fatal = await this.fatalText();
-    assert.equal(state, 'ready', `window.twolinks.ready (#fatal: ${JSON.stringify(fatal)}; errors: ${JSON.stringify(await this.errors())})`);
+    assert.equal(
+      state,
+      'ready',
+      `window.twolinks.ready (#fatal: ${JSON.stringify(fatal)}; errors: ${JSON.stringify(await this.errors())})`,
+    );
     assert.equal(fatal, null, '#fatal stays hidden');
   }
 
@@ -236,7 +240,7 @@ export class App {
   fatalText(): Promise<string | null> {
     return this.browser.execute(() => {
       const fatal = document.getElementById('fatal');
-      return fatal === null || fatal.hidden ? null : (fatal.textContent ?? '');
+      return fatal === null || fatal.hidden ? null : fatal.textContent;
     });
   }
 
@@ -332,24 +336,40 @@ export class App {
   }
 
   async waitGravity(expected: Vec2, tolerance: number, message: string, timeoutMs = 30_000): Promise<Vec2> {
-    return poll(() => this.gravity(), (g) => distance(g, expected) < tolerance, { message, timeoutMs });
+    return poll(
+      () => this.gravity(),
+      (g) => distance(g, expected) < tolerance,
+      { message, timeoutMs },
+    );
   }
 
   /** Resolves once simulated time has advanced by `seconds`. */
   async waitSimTime(seconds: number, timeoutMs = 60_000): Promise<PendulumState> {
     const target = (await this.state()).t + seconds;
-    return poll(() => this.state(), (s) => s.t >= target, { timeoutMs, intervalMs: 200, message: `simulated time reaches ${target.toFixed(2)} s` });
+    return poll(
+      () => this.state(),
+      (s) => s.t >= target,
+      { timeoutMs, intervalMs: 200, message: `simulated time reaches ${target.toFixed(2)} s` },
+    );
   }
 
   async waitFrames(count: number): Promise<void> {
     const target = (await this.frames()) + count;
-    await poll(() => this.frames(), (n) => n >= target, { message: `${count} more frames`, timeoutMs: 60_000 });
+    await poll(
+      () => this.frames(),
+      (n) => n >= target,
+      { message: `${count} more frames`, timeoutMs: 60_000 },
+    );
   }
 
   /** Pauses with the Play/Pause button and waits until the time stands still. */
   async pause(): Promise<PendulumState> {
     if ((await this.text('btn-play')) === 'Pause') await this.click('btn-play');
-    await poll(() => this.text('btn-play'), (t) => t === 'Play', { message: 'the button reads Play' });
+    await poll(
+      () => this.text('btn-play'),
+      (t) => t === 'Play',
+      { message: 'the button reads Play' },
+    );
     await this.waitFrames(1);
     const s = await this.state();
     await this.waitFrames(2);
@@ -384,7 +404,9 @@ export class App {
    * Mouse input through WebDriver actions (the engine's own input path: trusted pointer events).
    * The button state carries over between calls until `releaseMouse`.
    */
-  async mouse(steps: ReadonlyArray<{ readonly type: 'move'; readonly at: Vec2; readonly durationMs?: number } | { readonly type: 'down' | 'up' }>): Promise<void> {
+  async mouse(
+    steps: readonly ({ readonly type: 'move'; readonly at: Vec2; readonly durationMs?: number } | { readonly type: 'down' | 'up' })[],
+  ): Promise<void> {
     const actions = steps.map((step) =>
       step.type === 'move'
         ? { type: 'pointerMove', x: Math.round(step.at.x), y: Math.round(step.at.y), origin: 'viewport', duration: step.durationMs ?? 0 }
@@ -418,20 +440,23 @@ export class App {
 
   /** `extra` and the visible overlays, in canvas CSS px. */
   private overlayRects(extra: readonly Rect[]): Promise<Rect[]> {
-    return this.browser.execute((extraRects: Rect[]) => {
-      const view = document.getElementById('canvas')?.getBoundingClientRect();
-      const toCanvas = (r: { x: number; y: number; width: number; height: number }) => ({
-        x: r.x - (view?.x ?? 0),
-        y: r.y - (view?.y ?? 0),
-        width: r.width,
-        height: r.height,
-      });
-      return extraRects.map(toCanvas).concat(
-        ['hud', 'message']
-          .map((id) => document.getElementById(id))
-          .filter((element): element is HTMLElement => element !== null && !element.hidden)
-          .map((element) => toCanvas(element.getBoundingClientRect())),
-      );
-    }, [...extra]);
+    return this.browser.execute(
+      (extraRects: Rect[]) => {
+        const view = document.getElementById('canvas')?.getBoundingClientRect();
+        const toCanvas = (r: { x: number; y: number; width: number; height: number }) => ({
+          x: r.x - (view?.x ?? 0),
+          y: r.y - (view?.y ?? 0),
+          width: r.width,
+          height: r.height,
+        });
+        return extraRects.map(toCanvas).concat(
+          ['hud', 'message']
+            .map((id) => document.getElementById(id))
+            .filter((element): element is HTMLElement => element !== null && !element.hidden)
+            .map((element) => toCanvas(element.getBoundingClientRect())),
+        );
+      },
+      [...extra],
+    );
   }
 }

@@ -73,21 +73,39 @@ function serve(root: string, port: number): Promise<() => Promise<void>> {
   const base = resolve(root);
   const server = createServer((req, res) => {
     void (async () => {
-      if (req.method !== 'GET' && req.method !== 'HEAD') return send(res, 405, 'text/plain', 'GET only');
+      if (req.method !== 'GET' && req.method !== 'HEAD') {
+        send(res, 405, 'text/plain', 'GET only');
+        return;
+      }
       const url = new URL(req.url ?? '/', 'http://127.0.0.1');
-      if (url.pathname === PROBE_PATH) return send(res, 200, TYPES['.js'] ?? '', PROBE);
+      if (url.pathname === PROBE_PATH) {
+        send(res, 200, TYPES['.js'] ?? '', PROBE);
+        return;
+      }
       let path = normalize(join(base, decodeURIComponent(url.pathname)));
-      if (path !== base && !path.startsWith(base + sep)) return send(res, 403, 'text/plain', 'outside the root');
+      if (path !== base && !path.startsWith(base + sep)) {
+        send(res, 403, 'text/plain', 'outside the root');
+        return;
+      }
       let info = await stat(path).catch(() => null);
       if (info?.isDirectory()) {
         path = join(path, 'index.html');
         info = await stat(path).catch(() => null);
       }
-      if (info === null || !info.isFile()) return send(res, 404, 'text/plain', `not found: ${url.pathname}`);
+      if (!info?.isFile()) {
+        send(res, 404, 'text/plain', `not found: ${url.pathname}`);
+        return;
+      }
       const type = TYPES[extname(path)] ?? 'application/octet-stream';
-      if (extname(path) === '.html') return send(res, 200, type, injectProbe(await readFile(path, 'utf8')));
+      if (extname(path) === '.html') {
+        send(res, 200, type, injectProbe(await readFile(path, 'utf8')));
+        return;
+      }
       res.writeHead(200, { 'content-type': type, 'content-length': info.size, 'cache-control': 'no-cache' });
-      if (req.method === 'HEAD') return res.end();
+      if (req.method === 'HEAD') {
+        res.end();
+        return;
+      }
       createReadStream(path).pipe(res);
     })().catch((error: unknown) => {
       if (!res.headersSent) send(res, 500, 'text/plain', String(error));
@@ -97,7 +115,14 @@ function serve(root: string, port: number): Promise<() => Promise<void>> {
   return new Promise((resolveListen, reject) => {
     server.once('error', reject);
     server.listen(port, '127.0.0.1', () => {
-      resolveListen(() => new Promise<void>((done) => server.close(() => done())));
+      resolveListen(
+        () =>
+          new Promise<void>((done) =>
+            server.close(() => {
+              done();
+            }),
+          ),
+      );
     });
   });
 }
@@ -109,7 +134,9 @@ if (root === undefined || !Number.isInteger(port) || port <= 0) {
   process.exit(2);
 }
 serve(root, port).then(
-  () => console.log(`serving http://127.0.0.1:${port}/ from ${resolve(root)}`),
+  () => {
+    console.log(`serving http://127.0.0.1:${port}/ from ${resolve(root)}`);
+  },
   (error: unknown) => {
     console.error(`serve: ${String(error)}`);
     process.exit(1);

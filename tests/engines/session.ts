@@ -18,7 +18,11 @@ export function saveArtifact(name: string, data: Buffer | string): string {
   return path;
 }
 
-const slug = (text: string): string => text.replace(/[^a-z0-9]+/gi, '-').replace(/^-|-$/g, '').toLowerCase();
+const slug = (text: string): string =>
+  text
+    .replace(/[^a-z0-9]+/gi, '-')
+    .replace(/^-|-$/g, '')
+    .toLowerCase();
 
 /** Says something worth knowing about the engine (shown by the reporter as ℹ), not an assertion. */
 export type Note = (text: string) => void;
@@ -31,7 +35,9 @@ async function sessionLost(browser: Browser): Promise<boolean> {
     await browser.getUrl();
     return false;
   } catch (error) {
-    return /invalid session id|page crash|no such window|session (is )?(deleted|not created)|ECONNREFUSED|socket hang up/i.test(String(error));
+    return /invalid session id|page crash|no such window|session (is )?(deleted|not created)|ECONNREFUSED|socket hang up/i.test(
+      String(error),
+    );
   }
 }
 
@@ -51,7 +57,9 @@ export function sessionTests(engine: Engine): (name: string, body: TestBody) => 
 
   return (name, body) => {
     it(name, { timeout: TEST_TIMEOUT_MS }, async (t) => {
-      const note: Note = (text) => t.diagnostic(text);
+      const note: Note = (text) => {
+        t.diagnostic(text);
+      };
       for (let attempt = 1; ; attempt += 1) {
         if (app === undefined) throw new Error(`no ${engine.name} session`);
         const current = app;
@@ -62,7 +70,9 @@ export function sessionTests(engine: Engine): (name: string, body: TestBody) => 
           return;
         } catch (error) {
           if (attempt === 1 && (await sessionLost(current.browser))) {
-            note(`the ${engine.name} session was lost (the browser crashed?) after: ${String(error).split('\n')[0]}; run again on a new session`);
+            note(
+              `the ${engine.name} session was lost (the browser crashed?) after: ${String(error).split('\n')[0]}; run again on a new session`,
+            );
             await current.browser.deleteSession().catch(() => undefined);
             await start();
             continue;

@@ -49,10 +49,12 @@ async function sensor(app: App, sample: { x: number; y: number; z: number } | nu
     const send = (): void => {
       const s = window.__enginesMotion;
       if (s === undefined) return;
-      window.dispatchEvent(new DeviceMotionEvent('devicemotion', { accelerationIncludingGravity: { x: s.x, y: s.y, z: s.z }, interval: 16 }));
+      window.dispatchEvent(
+        new DeviceMotionEvent('devicemotion', { accelerationIncludingGravity: { x: s.x, y: s.y, z: s.z }, interval: 16 }),
+      );
     };
     send();
-    if (window.__enginesMotionTimer === undefined) window.__enginesMotionTimer = window.setInterval(send, 16);
+    window.__enginesMotionTimer ??= window.setInterval(send, 16);
   }, sample);
 }
 
@@ -63,14 +65,26 @@ export function engineSuite(engine: Engine): void {
     test('loads with no error: WebGL2, the first frame, frames keep coming', async (app, note) => {
       await app.open('/');
       assert.equal(await app.backend(), 'webgl2', 'no WebGPU adapter here: the page picks WebGL2');
-      await poll(() => app.text('status-backend'), (t) => t === 'webgl2', { message: '#status-backend reads webgl2' });
+      await poll(
+        () => app.text('status-backend'),
+        (t) => t === 'webgl2',
+        { message: '#status-backend reads webgl2' },
+      );
       assert.equal(await app.isHidden('fatal'), true, '#fatal hidden');
       const frames = await app.frames();
       assert.ok(frames >= 1, `a frame drawn (${frames})`);
       await app.waitFrames(3);
       // The read-outs are live: the time is a number of seconds, the frame rate a number.
-      await poll(() => app.text('status-time'), (t) => t !== null && /^\d+\.\d\d s$/.test(t), { message: '#status-time' });
-      await poll(() => app.text('status-fps'), (t) => t !== null && /^\d+$/.test(t), { message: '#status-fps' });
+      await poll(
+        () => app.text('status-time'),
+        (t) => t !== null && /^\d+\.\d\d s$/.test(t),
+        { message: '#status-time' },
+      );
+      await poll(
+        () => app.text('status-fps'),
+        (t) => t !== null && /^\d+$/.test(t),
+        { message: '#status-fps' },
+      );
       const presets = await app.browser.execute(() => document.querySelectorAll('#preset option').length);
       assert.ok(presets >= 5, `the preset list is filled (${presets})`);
       await app.waitFrames(10);
@@ -96,10 +110,17 @@ export function engineSuite(engine: Engine): void {
       const swingA = Math.max(...seen.map((s) => Math.abs(s.thetaA - start.thetaA)));
       const swingB = Math.max(...seen.map((s) => Math.abs(s.thetaB - start.thetaB)));
       assert.ok(swingA > 0.3 && swingB > 0.3, `both links swing (max |Δθa| ${swingA.toFixed(3)}, |Δθb| ${swingB.toFixed(3)} rad)`);
-      assert.ok(seen.every((s) => [s.t, s.thetaA, s.thetaB, s.omegaA, s.omegaB, s.energy].every(Number.isFinite)), 'finite state');
+      assert.ok(
+        seen.every((s) => [s.t, s.thetaA, s.thetaB, s.omegaA, s.omegaB, s.energy].every(Number.isFinite)),
+        'finite state',
+      );
       const worst = Math.max(...seen.map((s) => Math.abs(s.energy - start.energy) / Math.abs(start.energy)));
       assert.ok(worst < 1e-4, `max |E − E0| / |E0| = ${worst.toExponential(2)} over ${(last.t - start.t).toFixed(2)} s`);
-      await poll(() => app.text('status-energy'), (t) => t !== null && /^0\.2552[89] J$/.test(t), { message: '#status-energy shows E0' });
+      await poll(
+        () => app.text('status-energy'),
+        (t) => t !== null && /^0\.2552[89] J$/.test(t),
+        { message: '#status-energy shows E0' },
+      );
     });
 
     test('tilt: synthetic devicemotion steers gravity, or the mouse steers where there is no sensor API', async (app, note) => {
@@ -127,7 +148,11 @@ export function engineSuite(engine: Engine): void {
       try {
         // Upright phone: gravity straight down the screen; the first sample hands steering to tilt.
         await sensor(app, { x: 0, y: 9.81, z: 0 });
-        await poll(() => app.text('gravity-source'), (t) => t === 'tilt', { message: '#gravity-source reads tilt' });
+        await poll(
+          () => app.text('gravity-source'),
+          (t) => t === 'tilt',
+          { message: '#gravity-source reads tilt' },
+        );
         await app.waitGravity({ x: 0, y: -G }, 0.05, 'upright → (0, −9.8)');
         // Right edge down: toward +x; half a tilt the other way: half the pull toward −x.
         await sensor(app, { x: -9.81, y: 0, z: 0 });
@@ -148,7 +173,9 @@ export function engineSuite(engine: Engine): void {
           if (api === undefined) throw new Error('no twolinks');
           const frame = (): Promise<number> => new Promise((resolve) => requestAnimationFrame(resolve));
           const samples = [{ tMs: await frame(), y: api.gravity().y }];
-          window.dispatchEvent(new DeviceMotionEvent('devicemotion', { accelerationIncludingGravity: { x: 0, y: -9.81, z: 0 }, interval: 16 }));
+          window.dispatchEvent(
+            new DeviceMotionEvent('devicemotion', { accelerationIncludingGravity: { x: 0, y: -9.81, z: 0 }, interval: 16 }),
+          );
           for (let i = 0; i < 30; i += 1) samples.push({ tMs: await frame(), y: api.gravity().y });
           return samples;
         });
@@ -161,13 +188,20 @@ export function engineSuite(engine: Engine): void {
           if (before === undefined || now === undefined) continue;
           // y ← y + (1 − e^(−dt/τ)) (target − y), τ = 0.1 s, per frame (timestamps are rounded: 0.3 m/s² slack).
           const expected = before.y + (1 - Math.exp(-(now.tMs - before.tMs) / 1000 / 0.1)) * (G - before.y);
-          assert.ok(Math.abs(now.y - expected) < 0.3, `frame ${i} follows the 0.1 s low-pass: ${now.y.toFixed(3)} vs ${expected.toFixed(3)} (${shown})`);
+          assert.ok(
+            Math.abs(now.y - expected) < 0.3,
+            `frame ${i} follows the 0.1 s low-pass: ${now.y.toFixed(3)} vs ${expected.toFixed(3)} (${shown})`,
+          );
         }
         await app.waitGravity({ x: 0, y: G }, 0.05, 'upside down → (0, +9.8)');
 
         // |g| scales a full tilt: on Mars upright is 3.71 m/s² down.
         await choosePreset(app, 'mars');
-        await poll(() => app.value('param-g'), (v) => v === '3.71', { message: '#param-g reads 3.71' });
+        await poll(
+          () => app.value('param-g'),
+          (v) => v === '3.71',
+          { message: '#param-g reads 3.71' },
+        );
         await sensor(app, { x: 0, y: 9.81, z: 0 });
         await app.waitGravity({ x: 0, y: -3.71 }, 0.05, 'Mars, upright → (0, −3.71)');
         assert.equal(await app.text('gravity-source'), 'tilt');
@@ -182,7 +216,11 @@ export function engineSuite(engine: Engine): void {
       const { pivot } = await app.points();
       const start = await app.backgroundPoint({ x: 1, y: 1 });
       await app.mouse([{ type: 'move', at: start }, { type: 'down' }]);
-      await poll(() => app.text('gravity-source'), (t) => t === 'pointer', { message: '#gravity-source reads pointer' });
+      await poll(
+        () => app.text('gravity-source'),
+        (t) => t === 'pointer',
+        { message: '#gravity-source reads pointer' },
+      );
       const first = await poll(
         () => app.gravity(),
         (g) => angleBetweenDeg(g, toward(pivot, start, G)) < 0.5,
@@ -192,9 +230,13 @@ export function engineSuite(engine: Engine): void {
 
       const lowerLeft = await app.backgroundPoint({ x: -1, y: 1.5 });
       await app.mouse([{ type: 'move', at: lowerLeft, durationMs: 300 }]);
-      await poll(() => app.gravity(), (g) => angleBetweenDeg(g, toward(pivot, lowerLeft, G)) < 0.5, {
-        message: `gravity follows the pointer to ${JSON.stringify(lowerLeft)}`,
-      });
+      await poll(
+        () => app.gravity(),
+        (g) => angleBetweenDeg(g, toward(pivot, lowerLeft, G)) < 0.5,
+        {
+          message: `gravity follows the pointer to ${JSON.stringify(lowerLeft)}`,
+        },
+      );
       await app.mouse([{ type: 'up' }]);
       await app.waitFrames(5);
       const kept = await app.gravity();
@@ -216,7 +258,11 @@ export function engineSuite(engine: Engine): void {
       // From the seed's start, held still: both links at 44°, the outer end at full reach.
       await app.pause();
       await app.click('btn-reset');
-      await poll(() => app.state(), (s) => s.t === 0, { message: 'reset to t = 0' });
+      await poll(
+        () => app.state(),
+        (s) => s.t === 0,
+        { message: 'reset to t = 0' },
+      );
       await app.waitFrames(2);
       const p = await app.points();
       // Where to take it: the outer end turned 30° about the pivot (clockwise on screen) and
@@ -233,12 +279,20 @@ export function engineSuite(engine: Engine): void {
       await app.waitFrames(2);
       // Play again with the button held (the button's own click, from script: the mouse is busy).
       await app.browser.execute(() => document.getElementById('btn-play')?.click());
-      await poll(() => app.text('btn-play'), (t) => t === 'Pause', { message: 'playing again' });
+      await poll(
+        () => app.text('btn-play'),
+        (t) => t === 'Pause',
+        { message: 'playing again' },
+      );
       await app.mouse([{ type: 'move', at: target, durationMs: 400 }]);
-      const held = await poll(() => app.points(), (q) => distance(q.bEnd, target) < 12, {
-        timeoutMs: 60_000,
-        message: `the outer end follows the pointer to ${JSON.stringify(target)} (pressed at ${JSON.stringify(p.bEnd)})`,
-      }).catch(async (error: unknown) => {
+      const held = await poll(
+        () => app.points(),
+        (q) => distance(q.bEnd, target) < 12,
+        {
+          timeoutMs: 60_000,
+          message: `the outer end follows the pointer to ${JSON.stringify(target)} (pressed at ${JSON.stringify(p.bEnd)})`,
+        },
+      ).catch(async (error: unknown) => {
         const context = { source: await app.text('gravity-source'), gravity: await app.gravity(), state: await app.state() };
         throw new Error(`${String(error)}; then ${JSON.stringify(context)}`);
       });
@@ -251,10 +305,14 @@ export function engineSuite(engine: Engine): void {
       assert.ok(distance(await app.gravity(), { x: 0, y: -SEED.gMag }) < 1e-9, 'gravity unchanged by the grab');
 
       await app.mouse([{ type: 'up' }]);
-      await poll(() => app.points(), (q) => distance(q.bEnd, target) > 20, {
-        timeoutMs: 60_000,
-        message: 'released, the pendulum swings away from where it was held',
-      });
+      await poll(
+        () => app.points(),
+        (q) => distance(q.bEnd, target) > 20,
+        {
+          timeoutMs: 60_000,
+          message: 'released, the pendulum swings away from where it was held',
+        },
+      );
       const s = await app.state();
       assert.ok([s.thetaA, s.thetaB, s.omegaA, s.omegaB, s.energy].every(Number.isFinite), 'finite state after the release');
     });
@@ -271,18 +329,30 @@ export function engineSuite(engine: Engine): void {
         invert: await app.value('invert-axes'),
       });
       const opened = await panel();
-      assert.deepEqual(opened, { l_a: '0.25', m_b: '0.13', g: '3.71', preset: 'mars', rate: '0.5', invert: 'true' }, 'the panel shows the link');
+      assert.deepEqual(
+        opened,
+        { l_a: '0.25', m_b: '0.13', g: '3.71', preset: 'mars', rate: '0.5', invert: 'true' },
+        'the panel shows the link',
+      );
       assert.equal(await app.isHidden('message'), true, `nothing refused (#message: ${JSON.stringify(await app.text('message'))})`);
       assert.ok(distance(await app.gravity(), { x: 0, y: -3.71 }) < 1e-9, 'gravity starts down at |g| 3.71');
       await app.pause();
       await app.click('btn-reset');
-      const s = await poll(() => app.state(), (st) => st.t === 0, { message: 'reset to t = 0' });
+      const s = await poll(
+        () => app.state(),
+        (st) => st.t === 0,
+        { message: 'reset to t = 0' },
+      );
       assert.equal(s.thetaA, 1, 'θa from the link');
       assert.equal(s.thetaB, 0.5, 'θb from the link');
       assert.deepEqual([s.omegaA, s.omegaB], [0, 0]);
 
       await app.click('btn-share');
-      const notice = await poll(() => app.text('message'), (t) => t !== null && /Link/.test(t), { message: 'a notice about the link' });
+      const notice = await poll(
+        () => app.text('message'),
+        (t) => t?.includes('Link') ?? false,
+        { message: 'a notice about the link' },
+      );
       note(`"Copy link" says: ${JSON.stringify(notice)}`);
       const hash = await app.browser.execute(() => location.hash);
       const written = new URLSearchParams(hash.slice(1));
@@ -309,12 +379,16 @@ export function engineSuite(engine: Engine): void {
         { message: 'the map starts', timeoutMs: 60_000 },
       );
       assert.equal(ensemble?.count, size * size);
-      assert.ok(ensemble?.engine === 'cpu-simd' || ensemble?.engine === 'cpu', `a CPU engine (${ensemble?.engine})`);
+      assert.ok(ensemble.engine === 'cpu-simd' || ensemble.engine === 'cpu', `a CPU engine (${ensemble.engine})`);
       const first = await poll(map, (m) => m !== null && m.t >= 0.3, { message: 'map time reaches 0.3 s', timeoutMs: 90_000 });
-      const later = await poll(map, (m) => m !== null && m.t >= (first?.t ?? 0) + 0.7 && m.flippedFraction > (first?.flippedFraction ?? 0), {
-        message: 'the flipped fraction grows',
-        timeoutMs: 90_000,
-      });
+      const later = await poll(
+        map,
+        (m) => m !== null && m.t >= (first?.t ?? 0) + 0.7 && m.flippedFraction > (first?.flippedFraction ?? 0),
+        {
+          message: 'the flipped fraction grows',
+          timeoutMs: 90_000,
+        },
+      );
       assert.ok((later?.flippedFraction ?? 1) < 1, `not every start flips (${later?.flippedFraction})`);
       // Column 2, row 16 starts where twolinks map's grid says: angles from the seed's down, −π/2.
       const pixel = await app.browser.execute((n: number) => window.twolinks?.mapPixel(2, n / 2) ?? null, size);
@@ -325,7 +399,7 @@ export function engineSuite(engine: Engine): void {
       );
       const { stats } = await app.canvasStats();
       assert.ok(stats.distinctColours > 20, `the map is drawn in viridis, not blank: ${JSON.stringify(stats)}`);
-      note(`${ensemble?.engine}; ${await app.text('map-readout')}; pixel (2, 16) flipped at ${pixel?.flipTimeSecs} s`);
+      note(`${ensemble.engine}; ${await app.text('map-readout')}; pixel (2, 16) flipped at ${pixel.flipTimeSecs} s`);
     });
 
     test("the chaos map grows on under a hand-held phone's wobble (where there is a motion sensor API)", async (app, note) => {
@@ -342,7 +416,7 @@ export function engineSuite(engine: Engine): void {
       const seen: number[] = [];
       const startMs = Date.now();
       for (let k = 0; Date.now() - startMs < 8_000; k += 1) {
-        const roll = ((1.5 * Math.sin(k * 0.7)) * Math.PI) / 180;
+        const roll = (1.5 * Math.sin(k * 0.7) * Math.PI) / 180;
         const g = 9.81 * (1 + 0.01 * Math.sin(k * 0.37));
         await sensor(app, { x: g * Math.sin(roll), y: g * Math.cos(roll), z: 0 });
         const now = await map();
@@ -366,26 +440,34 @@ export function engineSuite(engine: Engine): void {
       const map = () => app.browser.execute(() => window.twolinks?.map() ?? null);
       const running = await poll(map, (m) => m !== null && m.t >= 0.5, { message: 'the map runs', timeoutMs: 90_000 });
       // The legend's overlay: ink left of and under the square (the axes) and in the strip (the bar).
-      const ink = await app.browser.execute((square: { leftCss: number; topCss: number; sideCss: number }) => {
-        const legend = document.getElementById('map-legend');
-        if (!(legend instanceof HTMLCanvasElement) || legend.hidden) return null;
-        const g = legend.getContext('2d');
-        if (g === null) return null;
-        const scale = legend.width / legend.getBoundingClientRect().width;
-        const count = (x: number, y: number, w: number, h: number): number => {
-          const data = g.getImageData(Math.round(x * scale), Math.round(y * scale), Math.max(1, Math.round(w * scale)), Math.max(1, Math.round(h * scale))).data;
-          let n = 0;
-          for (let k = 3; k < data.length; k += 4) if ((data[k] ?? 0) > 100) n += 1;
-          return n;
-        };
-        const { leftCss: x, topCss: y, sideCss: side } = square;
-        return {
-          leftAxis: count(x - 40, y, 38, side),
-          bottomAxis: count(x, y + side + 2, side, 30),
-          insideMap: count(x + 2, y + 2, side - 4, side - 4),
-          wholeLegend: count(0, 0, legend.getBoundingClientRect().width, legend.getBoundingClientRect().height),
-        };
-      }, running?.square ?? { leftCss: 0, topCss: 0, sideCss: 0 });
+      const ink = await app.browser.execute(
+        (square: { leftCss: number; topCss: number; sideCss: number }) => {
+          const legend = document.getElementById('map-legend');
+          if (!(legend instanceof HTMLCanvasElement) || legend.hidden) return null;
+          const g = legend.getContext('2d');
+          if (g === null) return null;
+          const scale = legend.width / legend.getBoundingClientRect().width;
+          const count = (x: number, y: number, w: number, h: number): number => {
+            const data = g.getImageData(
+              Math.round(x * scale),
+              Math.round(y * scale),
+              Math.max(1, Math.round(w * scale)),
+              Math.max(1, Math.round(h * scale)),
+            ).data;
+            let n = 0;
+            for (let k = 3; k < data.length; k += 4) if ((data[k] ?? 0) > 100) n += 1;
+            return n;
+          };
+          const { leftCss: x, topCss: y, sideCss: side } = square;
+          return {
+            leftAxis: count(x - 40, y, 38, side),
+            bottomAxis: count(x, y + side + 2, side, 30),
+            insideMap: count(x + 2, y + 2, side - 4, side - 4),
+            wholeLegend: count(0, 0, legend.getBoundingClientRect().width, legend.getBoundingClientRect().height),
+          };
+        },
+        running?.square ?? { leftCss: 0, topCss: 0, sideCss: 0 },
+      );
       assert.ok(ink !== null, 'the legend is shown with the map');
       assert.ok(ink.leftAxis > 30, `θb ticks and labels left of the map (${ink.leftAxis} px of ink)`);
       assert.ok(ink.bottomAxis > 30, `θa ticks and labels under the map (${ink.bottomAxis} px of ink)`);
@@ -414,7 +496,10 @@ export function engineSuite(engine: Engine): void {
       const trace = Object.fromEntries(HUE_SECTORS.map((sector) => [sector, drawn.stats.sectors[sector] - cleared.stats.sectors[sector]]));
       const present = HUE_SECTORS.filter((sector) => (trace[sector] ?? 0) >= 100);
       note(`trace pixels per hue sector: ${JSON.stringify(trace)}`);
-      assert.ok(present.length >= 5, `the trace spans the rainbow (sectors with ≥ 100 px: ${present.join(', ')}; ${JSON.stringify(trace)})`);
+      assert.ok(
+        present.length >= 5,
+        `the trace spans the rainbow (sectors with ≥ 100 px: ${present.join(', ')}; ${JSON.stringify(trace)})`,
+      );
       assert.ok(cleared.stats.sectors.red + cleared.stats.sectors.green < 60, `"Clear trace" clears it: ${summary}`);
     });
   });

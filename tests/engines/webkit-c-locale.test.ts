@@ -26,8 +26,16 @@ describe('webkit under LANG=C.UTF-8 (navigator.language "C")', () => {
     });
     assert.equal(state, 'ready', `window.twolinks.ready resolves: ${report}`);
     assert.equal(await page.fatalText(), null, `#fatal hidden: ${report}`);
-    await poll(() => page.text('status-backend'), (t) => t !== null && t !== '…', { message: '#status-backend is filled' });
-    await poll(() => page.text('status-time'), (t) => t !== null && /^\d+\.\d\d s$/.test(t), { message: '#status-time is filled' });
+    await poll(
+      () => page.text('status-backend'),
+      (t) => t !== null && t !== '…',
+      { message: '#status-backend is filled' },
+    );
+    await poll(
+      () => page.text('status-time'),
+      (t) => t !== null && /^\d+\.\d\d s$/.test(t),
+      { message: '#status-time is filled' },
+    );
     const presets = await page.browser.execute(() => document.querySelectorAll('#preset option').length);
     assert.ok(presets > 0, `the preset list is filled (${presets})`);
     await page.waitSimTime(0.5);
