@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Every check of the project: formatting, lints, Rust tests (unit, reference, property, CLI,
 # native offscreen rendering), the Python reference tests against the seed's own sympy/scipy
-# method, and the browser tests (Playwright, WebGPU and WebGL2) against the production build.
+# method, the TypeScript lint and unit tests, and the browser tests (Playwright, WebGPU and
+# WebGL2) against the production build. The layers and their times: docs/TESTING.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -34,7 +35,12 @@ for mode in live icon butterfly map; do
 done
 node scripts/check-cycles.mjs
 npx tsc -p tests/e2e/tsconfig.json
-echo "== browser tests (Playwright: webgpu and webgl2 projects)"
+npx tsc -p tests/unit/tsconfig.json
+echo "== lint and format (ESLint's type-aware rules, Prettier) over package.json's config.lint"
+npm run --silent lint
+echo "== unit tests without a browser (Vitest: tests/unit, the page's logic on the WebGPU wasm build in Node)"
+npx vitest run
+echo "== browser tests (Playwright: every spec on webgpu, the backend's own on webgl2 too)"
 CI=1 npx playwright test
 echo "== browser tests on WebKit and Firefox (W3C WebDriver: tests/engines)"
 bash tests/engines/run.sh
