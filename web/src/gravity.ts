@@ -192,8 +192,7 @@ export class TiltSignCheck {
     const steady =
       run !== null &&
       motion.timeMs - run.lastMs <= SIGN_CHECK.gapMs &&
-      Math.hypot(expected.x - run.expected.x, expected.y - run.expected.y, expected.z - run.expected.z) <=
-        SIGN_CHECK.steadyFraction * g &&
+      Math.hypot(expected.x - run.expected.x, expected.y - run.expected.y, expected.z - run.expected.z) <= SIGN_CHECK.steadyFraction * g &&
       Math.hypot(measured.x - run.measured.x, measured.y - run.measured.y) <= SIGN_CHECK.steadyFraction * g;
     if (verdict === 0) {
       this.run = null;

@@ -84,7 +84,6 @@ export class Interaction {
     }
   }
 
-
   private steer(sample: PointerSample, framing: Framing): void {
     const gravity = pointerGravity(framing.originCss, { x: sample.xCss, y: sample.yCss }, this.session.gMagMps2);
     if (gravity !== null) this.session.steerByPointer(gravity);

@@ -203,7 +203,11 @@ async function main(): Promise<void> {
       // After the first frame, each in a chunk of its own: the plots (uPlot), the modes other
       // than the home one, the downloads and links, and the service worker's registration.
       const exportsStarting = startLazily(optional, 'exports', () =>
-        import('./ui/exports').then(({ listenToExports }) => () => listenToExports(commands, () => session, trajectory, storage, status)),
+        import('./ui/exports').then(
+          ({ listenToExports }) =>
+            () =>
+              listenToExports(commands, () => session, trajectory, storage, status),
+        ),
       );
       const modesStarting = [...modeChunks.values()].map((load) => load());
       void Promise.allSettled([startPlots(loop, optional), ...modesStarting, exportsStarting]).finally(() => testApi.resolveStarted());
@@ -224,8 +228,7 @@ async function main(): Promise<void> {
     canvas,
     renderer,
     notify: (text, reason, choice) => status.notify(text, reason, choice),
-    act: (work) =>
-      commands.push({ kind: 'modeAction', run: (session, nowMs) => void optional.run(part, () => work(session, nowMs)) }),
+    act: (work) => commands.push({ kind: 'modeAction', run: (session, nowMs) => void optional.run(part, () => work(session, nowMs)) }),
     openStart: (thetaARad, thetaBRad) => commands.push({ kind: 'openStart', thetaARad, thetaBRad }),
   });
   // Each mode but the home one comes with its panel in a chunk of its own; its button and key
@@ -281,7 +284,11 @@ function lazyMode(
   return () =>
     (starting ??= startLazily(optional, name, () => chunk().then((start) => () => start(services)))
       .then((mode) => {
-        if (mode !== null) canvasModes.add(name, guardedMode(mode, (work) => optional.run(name, work), homeMode));
+        if (mode !== null)
+          canvasModes.add(
+            name,
+            guardedMode(mode, (work) => optional.run(name, work), homeMode),
+          );
       })
       .finally(() => {
         if (canvasModes.get(name) === undefined) canvasModes.remove(name, session);

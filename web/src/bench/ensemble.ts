@@ -20,7 +20,6 @@ const MAP_BUDGET_MS = 25;
 const MAP_RUN_MS = 3000;
 const MAP_WARMUP_UPDATES = 3;
 
-
 /** Pendulum-steps/s of both builds, trials interleaved so a slow patch hits both alike. */
 async function stepRates(): Promise<Record<PhysicsBuild, EnsembleStepRate>> {
   const builds: PhysicsBuild[] = ['physics-scalar', 'physics-simd'];
@@ -158,7 +157,8 @@ export async function measureCpuEnsemble(): Promise<CpuEnsembleCost> {
   try {
     const refusal = await checkWorker(client);
     const butterfly = [];
-    for (const dtSecs of BUTTERFLY_DT_SECS) butterfly.push({ dtSecs, copies: BUTTERFLY_COPIES, ...(await butterflyFrames(client, dtSecs)) });
+    for (const dtSecs of BUTTERFLY_DT_SECS)
+      butterfly.push({ dtSecs, copies: BUTTERFLY_COPIES, ...(await butterflyFrames(client, dtSecs)) });
     const map = await mapRate(client);
     return {
       scalar: rates['physics-scalar'],

@@ -22,10 +22,7 @@ function nextFrame(): Promise<number> {
 }
 
 /** Null where the renderer has no compute (WebGL2). */
-export async function measureGpuMap(
-  renderer: Renderer,
-  pendulum: Pendulum,
-): Promise<GpuMapCost | null> {
+export async function measureGpuMap(renderer: Renderer, pendulum: Pendulum): Promise<GpuMapCost | null> {
   if (!renderer.supportsCompute()) return null;
   const c = constants().map;
   // The page's default: gravity follows the tilt, so every pixel is integrated.
@@ -56,7 +53,15 @@ export async function measureGpuMap(
   // Frames: the page's engine, its budget adapting to the frame time, for FRAMES frames.
   renderer.startGpuMap(pendulum, start);
   const engine = new GpuMapEngine(renderer);
-  await engine.start({ size: SIZE, window: FULL_WINDOW, pendulum, params: pendulum.params(), dtSecs: c.dtSecs, tMaxSecs: c.tMaxSecs, gravity: 'follow' });
+  await engine.start({
+    size: SIZE,
+    window: FULL_WINDOW,
+    pendulum,
+    params: pendulum.params(),
+    dtSecs: c.dtSecs,
+    tMaxSecs: c.tMaxSecs,
+    gravity: 'follow',
+  });
   const intervalsMs: number[] = [];
   const mainMs: number[] = [];
   let last = await nextFrame();
@@ -91,11 +96,7 @@ export async function measureGpuMap(
 }
 
 /** The butterfly's drawing with `copies` copies: main-thread ms per frame and the frame interval. */
-export async function measureButterflyDraw(
-  renderer: Renderer,
-  pendulum: Pendulum,
-  copies: number,
-): Promise<ButterflyDrawCost> {
+export async function measureButterflyDraw(renderer: Renderer, pendulum: Pendulum, copies: number): Promise<ButterflyDrawCost> {
   const angles = new Float64Array(2 * copies);
   const intervalsMs: number[] = [];
   const drawMs: number[] = [];

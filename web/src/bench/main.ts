@@ -15,7 +15,19 @@ import { Renderer } from '../wasm/renderer';
 import { measureCpuEnsemble } from './ensemble';
 import { median, stats } from './stats';
 import { measureButterflyDraw, measureGpuButterfly, measureGpuMap } from './gpu-map';
-import type { BenchResults, ButterflyDrawCost, CpuEnsembleCost, FrameCost, GpuButterflyCost, GpuMapCost, IconCost, MsStats, Rk4Check, Rk4Race, Rk4Timing } from './results';
+import type {
+  BenchResults,
+  ButterflyDrawCost,
+  CpuEnsembleCost,
+  FrameCost,
+  GpuButterflyCost,
+  GpuMapCost,
+  IconCost,
+  MsStats,
+  Rk4Check,
+  Rk4Race,
+  Rk4Timing,
+} from './results';
 
 /** The seed's initial state [θa, θb, ωa, ωb], as Rust gives it. */
 function seedState(): number[] {
@@ -45,7 +57,6 @@ const CANVAS_CSS_HEIGHT = 600;
 const DEVICE_PIXEL_RATIO = 1;
 
 type StepRunner = (steps: number) => Float64Array;
-
 
 function sumOf(values: ArrayLike<number>): number {
   let sum = 0;
@@ -240,8 +251,7 @@ function setStatus(text: string, failed = false): void {
   status.classList.toggle('failed', failed);
 }
 
-const fmt = (value: number, digits = 3): string =>
-  Number.isFinite(value) ? value.toPrecision(digits) : String(value);
+const fmt = (value: number, digits = 3): string => (Number.isFinite(value) ? value.toPrecision(digits) : String(value));
 const line = (s: MsStats): string => `mean ${fmt(s.meanMs)} · median ${fmt(s.medianMs)} · p95 ${fmt(s.p95Ms)} ms`;
 const fmtRate = (stepsPerSec: number): string => `${(stepsPerSec / 1e6).toFixed(2)} M steps/s`;
 
@@ -285,7 +295,11 @@ function showTable(results: BenchResults): void {
   }
   const { gpuMap } = results;
   if (gpuMap !== null) {
-    row(body, [`GPU map ${gpuMap.size}², RK4 at ${gpuMap.dtSecs * 1000} ms`, fmtRate(gpuMap.pendulumStepsPerSec), `median of 3 fenced trials of ${gpuMap.trialSteps} steps`]);
+    row(body, [
+      `GPU map ${gpuMap.size}², RK4 at ${gpuMap.dtSecs * 1000} ms`,
+      fmtRate(gpuMap.pendulumStepsPerSec),
+      `median of 3 fenced trials of ${gpuMap.trialSteps} steps`,
+    ]);
     row(body, [
       `GPU map ${gpuMap.size}², frames`,
       `interval ${line(gpuMap.frameInterval)}`,
@@ -302,7 +316,11 @@ function showTable(results: BenchResults): void {
   }
   const { gpuButterfly } = results;
   if (gpuButterfly !== null) {
-    row(body, [`GPU butterfly, ${gpuButterfly.copies} copies, RK4 at ${gpuButterfly.dtSecs * 1000} ms`, fmtRate(gpuButterfly.pendulumStepsPerSec), 'median of 3 fenced trials']);
+    row(body, [
+      `GPU butterfly, ${gpuButterfly.copies} copies, RK4 at ${gpuButterfly.dtSecs * 1000} ms`,
+      fmtRate(gpuButterfly.pendulumStepsPerSec),
+      'median of 3 fenced trials',
+    ]);
     row(body, [
       `GPU butterfly, ${gpuButterfly.frameCopies} copies stepped and drawn`,
       `interval ${line(gpuButterfly.frameInterval)}`,
@@ -312,12 +330,17 @@ function showTable(results: BenchResults): void {
   const { cpuEnsemble: cpu } = results;
   if (cpu !== null) {
     const rate = (r: CpuEnsembleCost['simd']): string => `${(r.medianPendulumStepsPerSec / 1e6).toFixed(2)} M pendulum-steps/s`;
-    const trials = (r: CpuEnsembleCost['simd']): string => `median of ${r.trialMs.length} × ${r.pendulums} pendulums × ${r.stepsPerTrial} steps`;
+    const trials = (r: CpuEnsembleCost['simd']): string =>
+      `median of ${r.trialMs.length} × ${r.pendulums} pendulums × ${r.stepsPerTrial} steps`;
     row(body, ['ensemble, scalar physics wasm', rate(cpu.scalar), trials(cpu.scalar)]);
     row(body, ['ensemble, SIMD physics wasm', rate(cpu.simd), trials(cpu.simd)]);
     row(body, ['SIMD / scalar', `${cpu.simdOverScalar.toFixed(2)}×`, 'target ≥ 1.7×']);
     for (const b of cpu.butterfly) {
-      row(body, [`butterfly ${b.copies} copies, 1/60 s, dt ${b.dtSecs * 1000} ms (${cpu.workerEngine})`, line(b.workMs), 'worker time; target ≤ 8 ms']);
+      row(body, [
+        `butterfly ${b.copies} copies, 1/60 s, dt ${b.dtSecs * 1000} ms (${cpu.workerEngine})`,
+        line(b.workMs),
+        'worker time; target ≤ 8 ms',
+      ]);
     }
     const { map } = cpu;
     row(body, [
@@ -362,7 +385,7 @@ async function runBench(): Promise<BenchResults> {
     iconCost = await measureIcon(renderer, sim);
     setStatus('Measuring the chaos map on the GPU…');
     gpuMap = await measureGpuMap(renderer, sim);
-    setStatus('Measuring the butterfly\'s drawing…');
+    setStatus("Measuring the butterfly's drawing…");
     butterflyDraw = await measureButterflyDraw(renderer, sim, constants().butterfly.copiesMaxCpu);
     setStatus('Measuring the butterfly on the GPU…');
     gpuButterfly = await measureGpuButterfly(renderer, sim);
@@ -375,12 +398,38 @@ async function runBench(): Promise<BenchResults> {
     if (rk4.shortestTrialMs < MIN_TRIAL_MS) {
       console.warn(`an RK4 trial took ${rk4.shortestTrialMs} ms, under ${MIN_TRIAL_MS} ms`);
     }
-    return { ok: true, error: null, backend, crossOriginIsolated, userAgent: navigator.userAgent, rk4, frameCost, iconCost, cpuEnsemble, gpuMap, butterflyDraw, gpuButterfly };
+    return {
+      ok: true,
+      error: null,
+      backend,
+      crossOriginIsolated,
+      userAgent: navigator.userAgent,
+      rk4,
+      frameCost,
+      iconCost,
+      cpuEnsemble,
+      gpuMap,
+      butterflyDraw,
+      gpuButterfly,
+    };
   } catch (error) {
     const message = errorMessage(error);
     console.error(`bench failed: ${message}`);
     setStatus(`BENCH FAILED: ${message}`, true);
-    return { ok: false, error: message, backend, crossOriginIsolated, userAgent: navigator.userAgent, rk4, frameCost, iconCost, cpuEnsemble, gpuMap, butterflyDraw, gpuButterfly };
+    return {
+      ok: false,
+      error: message,
+      backend,
+      crossOriginIsolated,
+      userAgent: navigator.userAgent,
+      rk4,
+      frameCost,
+      iconCost,
+      cpuEnsemble,
+      gpuMap,
+      butterflyDraw,
+      gpuButterfly,
+    };
   }
 }
 

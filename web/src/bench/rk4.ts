@@ -97,12 +97,7 @@ export function rk4Step(model: SeedModel, x: Float64Array, hSecs: number, s: Rk4
 }
 
 /** `steps` RK4 steps of `dtSecs` from `state` (not modified); returns the final state. */
-export function rk4StepsTs(
-  model: SeedModel,
-  state: ArrayLike<number>,
-  steps: number,
-  dtSecs: number,
-): Float64Array {
+export function rk4StepsTs(model: SeedModel, state: ArrayLike<number>, steps: number, dtSecs: number): Float64Array {
   if (state.length !== 4) throw new Error('state must hold 4 numbers: thetaA, thetaB, omegaA, omegaB');
   const x = Float64Array.from(state);
   const scratch = new Rk4Scratch();

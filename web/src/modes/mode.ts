@@ -132,8 +132,7 @@ export function guardedMode<S>(mode: CanvasMode<S>, run: (work: () => void) => b
     ...(takePointer === undefined
       ? {}
       : {
-          takePointer: (samples, renderer, session, nowMs) =>
-            void guard(() => takePointer(samples, renderer, session, nowMs)),
+          takePointer: (samples, renderer, session, nowMs) => void guard(() => takePointer(samples, renderer, session, nowMs)),
         }),
     ...(sync === undefined ? {} : { sync: (session, shown) => void guard(() => sync(session, shown)) }),
     ...(startedOver === undefined ? {} : { startedOver: () => void guard(startedOver) }),

@@ -42,11 +42,7 @@ export function readWhole(raw: unknown): number | string {
 }
 
 /** A number checked by `check` (null: accepted) and stored in `field`. */
-export function numeric<S>(
-  key: string,
-  field: NumberField<S>,
-  check: (value: number, base: Readonly<S>) => string | null,
-): Entry<S> {
+export function numeric<S>(key: string, field: NumberField<S>, check: (value: number, base: Readonly<S>) => string | null): Entry<S> {
   return {
     key,
     write: (s) => s[field] as number,

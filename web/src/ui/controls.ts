@@ -57,8 +57,7 @@ export class Controls {
     private readonly status: StatusView,
     private readonly app: HTMLElement,
   ) {
-    const on = (id: string, handler: () => void): void =>
-      byId(id, HTMLButtonElement).addEventListener('click', handler);
+    const on = (id: string, handler: () => void): void => byId(id, HTMLButtonElement).addEventListener('click', handler);
     on('btn-play', () => commands.push({ kind: 'togglePause' }));
     on('btn-step', () => commands.push({ kind: 'step' }));
     on('btn-reset', () => commands.push({ kind: 'reset' }));
@@ -74,9 +73,7 @@ export class Controls {
       const rate = Number(this.rate.value);
       if (Number.isFinite(rate)) commands.push({ kind: 'timeRate', rate });
     });
-    this.invert.addEventListener('change', () =>
-      commands.push({ kind: 'invertAxes', invert: this.invert.checked }),
-    );
+    this.invert.addEventListener('change', () => commands.push({ kind: 'invertAxes', invert: this.invert.checked }));
 
     for (const preset of presets()) {
       const option = document.createElement('option');
@@ -117,8 +114,7 @@ export class Controls {
   }
 
   private toggleFullscreen(status: StatusView): void {
-    const request =
-      document.fullscreenElement === null ? this.app.requestFullscreen() : document.exitFullscreen();
+    const request = document.fullscreenElement === null ? this.app.requestFullscreen() : document.exitFullscreen();
     request.catch((error: unknown) => {
       status.notify(`Fullscreen refused: ${error instanceof Error ? error.message : String(error)}`, 'fullscreen-refused');
     });

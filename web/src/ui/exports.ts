@@ -19,16 +19,12 @@ export function listenToExports(
   store: SettingsStore,
   status: StatusView,
 ): void {
-  const on = (id: string, handler: () => void): void =>
-    byId(id, HTMLButtonElement).addEventListener('click', handler);
+  const on = (id: string, handler: () => void): void => byId(id, HTMLButtonElement).addEventListener('click', handler);
 
   on('btn-csv', () => download(new Blob([trajectory.toCsv()], { type: 'text/csv' }), CSV_FILE_NAME));
   on('btn-json', () => {
     const sim = session().pendulum;
-    download(
-      new Blob([trajectory.toJson(sim.params(), initialStateArray(session()))], { type: 'application/json' }),
-      JSON_FILE_NAME,
-    );
+    download(new Blob([trajectory.toJson(sim.params(), initialStateArray(session()))], { type: 'application/json' }), JSON_FILE_NAME);
   });
   on('btn-share', () => {
     const href = writeHash(session().settings());

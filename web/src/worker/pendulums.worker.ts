@@ -107,16 +107,7 @@ function startMap(start: CpuMapStart): WorkerResults['startMap'] {
   const { window: w } = start;
   // Validated before the old run goes, so a refused start leaves it running.
   const tMaxSecs = finite('tMaxSecs', start.tMaxSecs, Number.MIN_VALUE);
-  const sim = new FlipMapRun(
-    start.params,
-    start.size,
-    w.phiAMinRad,
-    w.phiAMaxRad,
-    w.phiBMinRad,
-    w.phiBMaxRad,
-    start.dtSecs,
-    start.gravity,
-  );
+  const sim = new FlipMapRun(start.params, start.size, w.phiAMinRad, w.phiAMaxRad, w.phiBMinRad, w.phiBMaxRad, start.dtSecs, start.gravity);
   supersede();
   runs += 1;
   map = { run: runs, sim, dtSecs: start.dtSecs, tMaxSecs, colouring: start.colouring };

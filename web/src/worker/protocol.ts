@@ -22,7 +22,6 @@ export interface MapWindowRad {
 /** `flip`: time to first flip on log viridis (grey: not yet, black: never); `angles`: the present angles. */
 export type MapColouring = 'flip' | 'angles';
 
-
 /** A chaos map run, started under the params' g_x, g_y; `follow` takes each step request's gravity. */
 export interface CpuMapStart {
   size: number;

@@ -246,7 +246,7 @@ export class MapMode implements CanvasMode<MapSettings> {
   /** Saves the map as shown (a PNG with its legend) or its flip times (a CSV); says when done. */
   export(format: 'png' | 'csv'): void {
     const engine = this.engine;
-        if (engine === null || this.starting || this.session === null) {
+    if (engine === null || this.starting || this.session === null) {
       this.services.notify('The map is not running yet: nothing to save.', 'map-export-failed');
       return;
     }
@@ -439,7 +439,14 @@ export class MapMode implements CanvasMode<MapSettings> {
 
   /** Once the running level is ready and measured: refine it, or settle on it (a size not asked for). */
   private considerPromotion(engine: MapEngine, nowMs: number): void {
-    if (this.promoting || this.starting || engine.tSecs < LEVEL_READY_SECS || nowMs - this.levelStartMs < LEVEL_MEASURE_MS || this.rate <= 0) return;
+    if (
+      this.promoting ||
+      this.starting ||
+      engine.tSecs < LEVEL_READY_SECS ||
+      nowMs - this.levelStartMs < LEVEL_MEASURE_MS ||
+      this.rate <= 0
+    )
+      return;
     const session = this.session;
     if (session === null) return;
     const requested = this.requestedSize;
@@ -619,7 +626,12 @@ export class MapMode implements CanvasMode<MapSettings> {
     const centreA = p.a + ((w.phiAMinRad + w.phiAMaxRad) / 2 - p.a) * scale;
     const centreB = p.b + ((w.phiBMinRad + w.phiBMaxRad) / 2 - p.b) * scale;
     this.setWindow(
-      { phiAMinRad: centreA - halfWidth, phiAMaxRad: centreA + halfWidth, phiBMinRad: centreB - halfWidth, phiBMaxRad: centreB + halfWidth },
+      {
+        phiAMinRad: centreA - halfWidth,
+        phiAMaxRad: centreA + halfWidth,
+        phiBMinRad: centreB - halfWidth,
+        phiBMaxRad: centreB + halfWidth,
+      },
       nowMs,
     );
   }
@@ -718,8 +730,7 @@ export class MapMode implements CanvasMode<MapSettings> {
     this.starting = true;
     const previous = this.engine;
     const onError = (message: string): void => this.services.notify(`The map stopped: ${message}`, 'map-error');
-    this
-      .cpuClient()
+    this.cpuClient()
       .then(async (client) => {
         const engine = previous instanceof WorkerMapEngine ? previous : new WorkerMapEngine(client, onError);
         if (engine !== previous) previous?.stop();
