@@ -5,7 +5,7 @@
 //
 // The modules are decoded by binaryen's wasm-dis (node_modules/.bin, the same binaryen as
 // wasm-opt) with every feature enabled, printed as text, split into functions, and the functions reachable
-// through direct calls from the ensemble's exports (FlipMapRun.advance, ButterflyRun.advanceTo,
+// through direct calls from the ensemble's exports (MapRun.advance, ButterflyRun.advanceTo,
 // ensembleSteps) are searched for f64x2 arithmetic.
 // Usage: node scripts/check-simd.mjs [pkg-root]   (default crates/physics/pkg)
 import { execFileSync } from 'node:child_process';
@@ -13,7 +13,7 @@ import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 
 const root = process.argv[2] ?? 'crates/physics/pkg';
-const ENSEMBLE_EXPORTS = ['flipmaprun_advance', 'butterflyrun_advanceTo', 'ensembleSteps'];
+const ENSEMBLE_EXPORTS = ['maprun_advance', 'butterflyrun_advanceTo', 'ensembleSteps'];
 /** The lane arithmetic the RK4 step must use in the SIMD build. */
 const F64X2_ARITHMETIC = ['f64x2.add', 'f64x2.sub', 'f64x2.mul', 'f64x2.div'];
 /** The SIMD build's ensemble code must have at least this many: one RK4 step alone has hundreds. */

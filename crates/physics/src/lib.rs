@@ -1,4 +1,4 @@
-//! The worker's handle on TwoLinks' many-pendulum CPU path: the chaos map ([`FlipMapRun`]) and
+//! The worker's handle on TwoLinks' many-pendulum CPU path: the chaos map ([`MapRun`]) and
 //! the butterfly ([`ButterflyRun`]) over `twolinks-core`'s ensembles, plus the limits the page
 //! validates against, and a stepping loop and an RK4 run ([`rk4_steps`]) for the benchmark
 //! page. No wgpu: this wasm is small and is built twice (`scripts/build-wasm.sh`):
@@ -10,13 +10,13 @@
 
 mod bench;
 mod butterfly;
-mod flipmap;
 mod limits;
+mod map;
 
 pub use bench::rk4_steps;
 pub use butterfly::ButterflyRun;
-pub use flipmap::FlipMapRun;
 pub use limits::{ensemble_steps, ensemble_steps_native, physics_limits};
+pub use map::MapRun;
 pub use twolinks_js::panic_message;
 
 /// `value` as a whole number in `range`, or the message naming `what`.

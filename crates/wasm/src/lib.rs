@@ -3,18 +3,22 @@
 //! JavaScript values at the boundary and turns typed errors into JS `Error`s with the same
 //! words the CLI prints. The boundary is documented in this crate's README.
 
+#[cfg(target_arch = "wasm32")]
+mod butterfly;
 mod constants;
 #[cfg(target_arch = "wasm32")]
-mod gpu_butterfly;
-#[cfg(target_arch = "wasm32")]
-mod many;
+mod map;
 mod map_grid;
 #[cfg(target_arch = "wasm32")]
 mod renderer;
 mod simulation;
 pub mod snapshot;
 
+#[cfg(target_arch = "wasm32")]
+pub use butterfly::GpuButterfly;
 pub use constants::constants;
+#[cfg(target_arch = "wasm32")]
+pub use map::GpuMap;
 pub use map_grid::{map_cell_start, map_window_resolves};
 #[cfg(target_arch = "wasm32")]
 pub use renderer::Renderer;

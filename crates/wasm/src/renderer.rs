@@ -3,16 +3,17 @@
 use crate::simulation::Simulation;
 use twolinks_render::Viewport;
 use twolinks_render::butterfly::ButterflyCopies;
-use twolinks_render::butterfly::gpu::GpuButterfly;
 use twolinks_render::icon::{IconComposer, icon_view, icon_viewport};
-use twolinks_render::map::GpuMap;
 use twolinks_render::map::picture::PictureRenderer;
 use twolinks_render::offscreen::Offscreen;
+use twolinks_render::scene::Capsule;
 use twolinks_render::{Scene, SurfaceRenderer, View, backend_name};
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
-/// Draws a simulation on one canvas.
+/// Draws a simulation on one canvas: the scene and the icon. The GPU map and butterfly are
+/// handles of their own (`startGpuMap`, `startGpuButterfly`: map.rs, butterfly.rs), made on
+/// this renderer's device when their mode starts.
 #[wasm_bindgen]
 pub struct Renderer {
     pub(crate) surface: SurfaceRenderer,
@@ -20,14 +21,10 @@ pub struct Renderer {
     icon: IconComposer,
     /// Created at the first export (its pipelines cost a few ms).
     pub(crate) offscreen: Option<Offscreen>,
-    /// The butterfly's copies, while it shows (many.rs).
+    /// The worker's butterfly copies as drawn, while it shows (butterfly.rs).
     pub(crate) butterfly: Option<ButterflyCopies>,
-    /// The CPU map's picture renderer, from its first picture.
+    /// The CPU map's picture renderer, from its first picture (map.rs).
     pub(crate) picture: Option<PictureRenderer>,
-    /// The chaos map on the GPU, while one runs.
-    pub(crate) gpu_map: Option<GpuMap>,
-    /// The butterfly's copies on the GPU, while they run (gpu_butterfly.rs).
-    pub(crate) gpu_butterfly: Option<GpuButterfly>,
 }
 
 #[wasm_bindgen]
@@ -51,8 +48,6 @@ impl Renderer {
             offscreen: None,
             butterfly: None,
             picture: None,
-            gpu_map: None,
-            gpu_butterfly: None,
         })
     }
 
@@ -70,8 +65,8 @@ impl Renderer {
 
     /// Draws from now on through `fresh`'s device (created on the same canvas after a loss).
     /// The view, the drawing size and the composed icon stay; what lived on the lost device (the
-    /// GPU map and butterfly, the copies' traces, the CPU map's texture, the export target) is dropped and
-    /// made again on first use.
+    /// copies' traces, the CPU map's texture, the export target) is dropped and made again on
+    /// first use. A `GpuMap` or `GpuButterfly` of the lost device is the page's to free.
     #[wasm_bindgen(js_name = recoverFrom)]
     pub fn recover_from(&mut self, fresh: Renderer) {
         let viewport = self.surface.viewport();
@@ -184,9 +179,7 @@ impl Renderer {
             .icon
             .export_capsules(side_px)
             .map_err(|e| JsError::new(&e.to_string()))?;
-        let surface = &self.surface;
-        let offscreen = self.offscreen.get_or_insert_with(|| surface.offscreen());
-        let pending = offscreen.start_layers(
+        let pending = self.offscreen().start_layers(
             icon_viewport(side_px),
             &icon_view(side_px, side_px),
             &capsules,
@@ -199,5 +192,36 @@ impl Renderer {
                 .map_err(|e| JsValue::from(JsError::new(&e.to_string())))?;
             Ok(js_sys::Uint8Array::from(pixels.as_slice()).into())
         }))
+    }
+}
+
+impl Renderer {
+    /// The offscreen target on this renderer's device, made at the first export (its pipelines
+    /// cost a few ms).
+    pub(crate) fn offscreen(&mut self) -> &mut Offscreen {
+        let surface = &self.surface;
+        self.offscreen.get_or_insert_with(|| surface.offscreen())
+    }
+
+    /// Fits the view to `simulation`'s pendulum (as `draw` does) and returns its capsules, to
+    /// draw over the copies.
+    pub(crate) fn fit_main_pendulum(&mut self, simulation: &Simulation) -> Vec<Capsule> {
+        let stepper = simulation.stepper();
+        let model = stepper.model();
+        let params = model.params();
+        let viewport = self.surface.viewport();
+        let (css_width, css_height) = viewport.css_size();
+        self.view = View::fit(css_width, css_height, params.reach_m());
+        let scene = Scene {
+            points: model.points(stepper.state()),
+            gravity_mps2: params.gravity(),
+            reach_m: params.reach_m(),
+            trace: stepper.trace(),
+        };
+        scene.capsules(
+            &self.view,
+            viewport.device_pixel_ratio,
+            &self.surface.style(),
+        )
     }
 }

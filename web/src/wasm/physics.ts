@@ -5,24 +5,28 @@
 import type * as Bindings from '../../../crates/physics/pkg/physics-simd/twolinks_physics.js';
 import { errorMessage } from '../errors';
 
+import type { MapRun } from '../../../crates/physics/pkg/physics-simd/twolinks_physics.js';
+
 export type {
   ButterflyRun,
-  FlipMapRun,
+  MapRun,
   ParamsObject,
   PhysicsLimits,
 } from '../../../crates/physics/pkg/physics-simd/twolinks_physics.js';
+/** The chaos map's run, by the name the worker knows it by. */
+export type FlipMapRun = MapRun;
 
 /** Which physics build. */
 export type PhysicsBuild = 'physics-simd' | 'physics-scalar';
 
-/** The generated API, the same in both builds. */
+/** The generated API, the same in both builds (the map's run also by the worker's name for it). */
 export type PhysicsModule = Pick<
   typeof Bindings,
-  'FlipMapRun' | 'ButterflyRun' | 'physicsLimits' | 'ensembleSteps' | 'rk4Steps' | 'panicMessage'
->;
+  'MapRun' | 'ButterflyRun' | 'physicsLimits' | 'ensembleSteps' | 'rk4Steps' | 'panicMessage'
+> & { readonly FlipMapRun: typeof Bindings.MapRun };
 
 /** What each build's chunk (physics-simd.ts, physics-scalar.ts) gives. */
-interface BuildModule extends PhysicsModule {
+interface BuildModule extends Omit<PhysicsModule, 'FlipMapRun'> {
   init(options: { module_or_path: Promise<Response> }): Promise<unknown>;
 }
 
@@ -51,7 +55,7 @@ async function load(build: PhysicsBuild): Promise<PhysicsModule> {
     const module: BuildModule =
       build === 'physics-simd' ? await import('./physics-simd') : await import('./physics-scalar');
     await module.init({ module_or_path: wasm });
-    return module;
+    return { ...module, FlipMapRun: module.MapRun };
   } catch (error) {
     throw new Error(`Could not load the many-pendulum physics (WebAssembly, ${build} build): ${errorMessage(error)}.`);
   }

@@ -1,6 +1,11 @@
 // `Renderer`: the page's typed handle on the picture of a pendulum on one canvas, wrapping the
 // generated `Renderer` (WebGPU or WebGL2, whichever build is loaded).
-import type { Backend, Renderer as RawRenderer } from '../../../crates/wasm/pkg/webgpu/twolinks_wasm.js';
+import type {
+  Backend,
+  GpuButterfly as RawGpuButterfly,
+  GpuMap as RawGpuMap,
+  Renderer as RawRenderer,
+} from '../../../crates/wasm/pkg/webgpu/twolinks_wasm.js';
 import type { Vec2 } from '../gravity';
 import { layoutReader } from './constants';
 import { bindings } from './loader';
@@ -84,9 +89,16 @@ function mapSquareOf(numbers: ArrayLike<number>): MapSquare {
 /** Where each named number sits in the build's framing. */
 const framingIndices = layoutReader((c) => c.framingFields, ['origin_x_css', 'origin_y_css', 'px_per_m_css']);
 
+const NO_GPU_MAP = 'no GPU map has been started';
+const NO_GPU_BUTTERFLY = 'no GPU butterfly has been started';
+
 export class Renderer {
   /** The last CPU map picture, kept to upload again to a new device (its texture died with the old). */
   private picture: { readonly size: number; readonly rgba: Uint8Array; uploaded: boolean } | null = null;
+  /** The GPU map's run while one runs (its pipelines and buffers live on this renderer's device). */
+  private gpuMap: RawGpuMap | null = null;
+  /** The GPU butterfly's copies while they run. */
+  private gpuButterfly: RawGpuButterfly | null = null;
 
   private constructor(private readonly raw: RawRenderer) {}
 
@@ -116,6 +128,9 @@ export class Renderer {
   async recover(canvas: HTMLCanvasElement): Promise<void> {
     this.raw.recoverFrom(await bindings().Renderer.create(canvas));
     if (this.picture !== null) this.picture.uploaded = false;
+    // What ran on the lost device went with it: started again on first use.
+    this.stopGpuMap();
+    this.stopGpuButterfly();
   }
 
   /** Follows the canvas's CSS size and the device pixel ratio. */
@@ -168,6 +183,7 @@ export class Renderer {
   /** Forgets the copies' traces. */
   clearButterfly(): void {
     this.raw.clearButterfly();
+    this.gpuButterfly?.clearTraces();
   }
 
   /** Where the maps are drawn. */
@@ -177,12 +193,12 @@ export class Renderer {
 
   /** Every GPU map pixel's first flip, s, at j·size + i: NaN none yet, −1 never (the energy bound). */
   gpuMapFlipTimes(): Promise<Float32Array> {
-    return this.raw.gpuMapFlipTimes();
+    return this.runningMap().flipTimes();
   }
 
   /** The GPU map as shown, one pixel per cell (size² RGBA8, top row first), read back for a PNG. */
   exportGpuMap(colouring: MapColouring): Promise<Uint8Array> {
-    return this.raw.exportGpuMap(colouring);
+    return this.runningMap().export(this.raw, colouring);
   }
 
   /** Draws a CPU-coloured map: `size × size` RGBA8 sRGB pixels, top row first. */
@@ -199,7 +215,8 @@ export class Renderer {
 
   /** Starts a chaos map on the GPU for the pendulum's model and gravity now; throws, naming the problem. */
   startGpuMap(pendulum: Pendulum, start: GpuMapStart): void {
-    this.raw.startGpuMap(
+    this.stopGpuMap();
+    this.gpuMap = this.raw.startGpuMap(
       rawSimulation(pendulum),
       start.size,
       start.phiAMinRad,
@@ -214,35 +231,37 @@ export class Renderer {
 
   /** Gravity for the GPU map's next steps, m/s² (a map that follows the tilt); throws for a held map. */
   setGpuMapGravity(gravity: { readonly x: number; readonly y: number }): void {
-    this.raw.setGpuMapGravity(gravity.x, gravity.y);
+    this.runningMap().setGravity(gravity.x, gravity.y);
   }
 
+  /** Drops the GPU map (its buffers go with it). */
   stopGpuMap(): void {
-    this.raw.stopGpuMap();
+    this.gpuMap?.free();
+    this.gpuMap = null;
   }
 
   /** Steps the GPU map towards `targetSecs` within `budget` pendulum-steps; the pendulum-steps submitted. */
   advanceGpuMap(budget: number, targetSecs: number): number {
-    return this.raw.advanceGpuMap(budget, targetSecs);
+    return this.runningMap().advance(budget, targetSecs);
   }
 
   /** The GPU map's time, s (every pixel has reached it). */
   gpuMapTimeSecs(): number {
-    return this.raw.gpuMapTimeSecs();
+    return this.runningMap().timeSecs();
   }
 
   /** Pixels the energy bound proves never flip (black, not integrated). */
   gpuMapNeverFlipping(): number {
-    return this.raw.gpuMapNeverFlipping();
+    return this.runningMap().neverFlipping();
   }
 
   drawGpuMap(colouring: MapColouring): void {
-    this.raw.drawGpuMap(colouring);
+    this.runningMap().draw(this.raw, colouring);
   }
 
   /** Reads pixel (i, j) back from the GPU. */
   async gpuMapPixel(i: number, j: number): Promise<GpuMapPixel> {
-    const [thetaARad, thetaBRad, omegaARadps, omegaBRadps, flipA, flipB] = await this.raw.gpuMapPixel(i, j);
+    const [thetaARad, thetaBRad, omegaARadps, omegaBRadps, flipA, flipB] = await this.runningMap().pixel(i, j);
     const flip = (t: number | undefined): number | null => (t === undefined || t < 0 ? null : t);
     return {
       thetaARad: thetaARad ?? Number.NaN,
@@ -256,39 +275,56 @@ export class Renderer {
 
   /** Starts `copies` butterfly copies within `epsilonRad` of `pendulum` on the GPU; throws the refusal. */
   startGpuButterfly(pendulum: Pendulum, copies: number, epsilonRad: number): void {
-    this.raw.startGpuButterfly(rawSimulation(pendulum), copies, epsilonRad);
+    // A refusal keeps the copies that run; new ones replace them.
+    const started = this.raw.startGpuButterfly(rawSimulation(pendulum), copies, epsilonRad);
+    this.stopGpuButterfly();
+    this.gpuButterfly = started;
   }
 
   /** Steps the GPU copies toward `elapsedSecs` since they started, under `pendulum`'s gravity; returns the steps. */
   advanceGpuButterfly(pendulum: Pendulum, elapsedSecs: number): number {
-    return this.raw.advanceGpuButterfly(rawSimulation(pendulum), elapsedSecs);
+    return this.runningButterfly().advance(rawSimulation(pendulum), elapsedSecs);
   }
 
   /** The GPU copies' time since they started, s (NaN: none run). */
   gpuButterflyTimeSecs(): number {
-    return this.raw.gpuButterflyTimeSecs();
+    return this.gpuButterfly?.timeSecs() ?? Number.NaN;
   }
 
   /** Draws `pendulum` with the GPU copies under it. */
   drawGpuButterfly(pendulum: Pendulum): void {
-    this.raw.drawGpuButterfly(rawSimulation(pendulum));
+    this.runningButterfly().draw(this.raw, rawSimulation(pendulum));
   }
 
   /** Reads back the GPU copies' spread, rad. */
   gpuButterflySpread(): Promise<number> {
-    return this.raw.gpuButterflySpread();
+    return this.runningButterfly().spread();
   }
 
+  /** Stops the GPU copies and frees their buffers. */
   stopGpuButterfly(): void {
-    this.raw.stopGpuButterfly();
+    this.gpuButterfly?.free();
+    this.gpuButterfly = null;
   }
 
   /** Reads back how many pixels of the GPU map have flipped. */
   gpuMapFlippedCount(): Promise<number> {
-    return this.raw.gpuMapFlippedCount();
+    return this.runningMap().flippedCount();
   }
 
   free(): void {
+    this.stopGpuMap();
+    this.stopGpuButterfly();
     this.raw.free();
+  }
+
+  private runningMap(): RawGpuMap {
+    if (this.gpuMap === null) throw new Error(NO_GPU_MAP);
+    return this.gpuMap;
+  }
+
+  private runningButterfly(): RawGpuButterfly {
+    if (this.gpuButterfly === null) throw new Error(NO_GPU_BUTTERFLY);
+    return this.gpuButterfly;
   }
 }

@@ -1,4 +1,4 @@
-//! `FlipMapRun`: one chaos map run on the CPU (a grid of starts at rest, measured from the
+//! `MapRun`: one chaos map run on the CPU (a grid of starts at rest, measured from the
 //! down of the gravity it starts under; gravity then follows the tilt or is held).
 
 use crate::whole_in;
@@ -14,12 +14,12 @@ use wasm_bindgen::prelude::*;
 /// One map run: create a new one to change the window, size or parameters (or the gravity
 /// of a map that holds it).
 #[wasm_bindgen]
-pub struct FlipMapRun {
+pub struct MapRun {
     map: CpuMap,
 }
 
 /// The Rust side of each binding, callable natively.
-impl FlipMapRun {
+impl MapRun {
     /// A `size`² map over the window (angles from down) under `params` (gravity included),
     /// stepped by `dt_secs`, its gravity following or held.
     pub fn with_params(
@@ -69,7 +69,7 @@ impl FlipMapRun {
 }
 
 #[wasm_bindgen]
-impl FlipMapRun {
+impl MapRun {
     /// Seed parameters for missing keys; unknown keys, non-numbers, a size outside 16..=2048
     /// or not whole, an empty window, a bad step and a gravity mode other than `"follow"` or
     /// `"hold"` are refused with the rule named.
@@ -84,7 +84,7 @@ impl FlipMapRun {
         #[wasm_bindgen(js_name = thetaBMax)] theta_b_max: f64,
         #[wasm_bindgen(js_name = dtSecs)] dt_secs: f64,
         #[wasm_bindgen(unchecked_param_type = "\"follow\" | \"hold\"")] gravity: &str,
-    ) -> Result<FlipMapRun, JsError> {
+    ) -> Result<MapRun, JsError> {
         let params = params_from_js(params, Params::SEED)?;
         let gravity: MapGravity = gravity.parse().map_err(js_error)?;
         Self::with_params(
@@ -179,8 +179,8 @@ mod tests {
     use super::*;
     use std::f64::consts::PI;
 
-    fn run(size: f64) -> Result<FlipMapRun, String> {
-        FlipMapRun::with_params(
+    fn run(size: f64) -> Result<MapRun, String> {
+        MapRun::with_params(
             Params::SEED,
             size,
             [-PI, PI],
@@ -214,15 +214,15 @@ mod tests {
         assert!(run(8.0).is_err());
         assert!(run(f64::NAN).is_err());
         let hold = MapGravity::Hold;
-        let flat = FlipMapRun::with_params(Params::SEED, 16.0, [1.0, 1.0], [-PI, PI], 1e-3, hold);
+        let flat = MapRun::with_params(Params::SEED, 16.0, [1.0, 1.0], [-PI, PI], 1e-3, hold);
         assert!(flat.err().unwrap_or_default().contains("θa"));
-        let dt = FlipMapRun::with_params(Params::SEED, 16.0, [-PI, PI], [-PI, PI], -1.0, hold);
+        let dt = MapRun::with_params(Params::SEED, 16.0, [-PI, PI], [-PI, PI], -1.0, hold);
         assert!(dt.err().unwrap_or_default().contains("dt_secs"));
         let params = Params {
             m_b: 0.0,
             ..Params::SEED
         };
-        let bad = FlipMapRun::with_params(params, 16.0, [-PI, PI], [-PI, PI], 1e-3, hold);
+        let bad = MapRun::with_params(params, 16.0, [-PI, PI], [-PI, PI], 1e-3, hold);
         assert_eq!(bad.err().as_deref(), Some("m_b must be > 0 (got 0)"));
         assert_eq!(
             "tilt"
