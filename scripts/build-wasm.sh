@@ -11,6 +11,7 @@
 #   physics-scalar  no SIMD, for browsers without wasm simd128 (wasm-feature-detect decides)
 # Warnings in the bindings fail the build. What wasm-bindgen and wasm-opt write is shipped as
 # they write it.
+# A build whose inputs have not changed since its last output is skipped (below).
 # Usage: build-wasm.sh [webgpu|webgl2|physics-simd|physics-scalar]...   (all four by default)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -25,7 +26,36 @@ builds=("$@")
 # Rust 1.96 emits bulk-memory, sign-ext, non-trapping float-to-int and multivalue by default.
 wasm_features=(--enable-bulk-memory --enable-bulk-memory-opt --enable-nontrapping-float-to-int
   --enable-sign-ext --enable-mutable-globals --enable-reference-types --enable-multivalue)
+# A build whose inputs (its crates, the workspace's manifest and lock, this script) are all
+# older than its last output, made with the same toolchain, is skipped: `npm run dev` with no
+# Rust changed starts at once. TWOLINKS_WASM_FORCE=1 builds anyway.
+stamp_dir=${CARGO_TARGET_DIR:-$PWD/target}/build-wasm
+mkdir -p "$stamp_dir"
+up_to_date() { # build pkg-dir
+  local stamp="$stamp_dir/$1.stamp" crates
+  case "$1" in
+    webgpu | webgl2) crates=(core colour js render wasm) ;;
+    *) crates=(core colour js physics) ;;
+  esac
+  [ "${TWOLINKS_WASM_FORCE:-0}" != 1 ] && [ -f "$stamp" ] && [ -d "$2" ] &&
+    [ "$(cat "$stamp")" = "$toolchain" ] &&
+    [ -z "$(find "${crates[@]/#/crates/}" Cargo.toml Cargo.lock scripts/build-wasm.sh \
+      -path '*/pkg' -prune -o -type f -newer "$stamp" -print -quit)" ]
+}
+# The stamp is written before the build starts, so that an edit made during it is newer.
+starting() { printf '%s\n' "$toolchain" >"$stamp_dir/$1.stamp.new"; }
+built() { mv "$stamp_dir/$1.stamp.new" "$stamp_dir/$1.stamp"; }
 for build in "${builds[@]}"; do
+  case "$build" in
+    webgpu | webgl2) pkg=crates/wasm/pkg/$build ;;
+    physics-simd | physics-scalar) pkg=crates/physics/pkg/$build ;;
+    *) printf 'build-wasm: unknown build "%s" (expected webgpu, webgl2, physics-simd or physics-scalar)\n' "$build" >&2; exit 2 ;;
+  esac
+  if up_to_date "$build" "$pkg"; then
+    printf 'build-wasm: %s is up to date (TWOLINKS_WASM_FORCE=1 builds it anyway)\n' "$build" >&2
+    continue
+  fi
+  starting "$build"
   case "$build" in
     webgpu) feature=webgpu ;;
     webgl2) feature=webgl ;;
@@ -46,9 +76,9 @@ for build in "${builds[@]}"; do
       # -O3, not -Oz: this build is small and its whole point is speed.
       wasm="crates/physics/pkg/$build/twolinks_physics_bg.wasm"
       wasm-opt "$wasm" -O3 -o "$wasm" "${opt_features[@]}"
+      built "$build"
       continue
       ;;
-    *) printf 'build-wasm: unknown build "%s" (expected webgpu, webgl2, physics-simd or physics-scalar)\n' "$build" >&2; exit 2 ;;
   esac
   RUSTUP_TOOLCHAIN=$toolchain RUSTFLAGS="-D warnings" \
     wasm-pack --log-level warn build crates/wasm --target web --profile web-release --no-pack --no-opt \
@@ -56,4 +86,5 @@ for build in "${builds[@]}"; do
   # wasm-pack ignores its wasm-opt settings for custom profiles, so size-optimise here.
   wasm="crates/wasm/pkg/$build/twolinks_wasm_bg.wasm"
   wasm-opt "$wasm" -Oz -o "$wasm" "${wasm_features[@]}"
+  built "$build"
 done

@@ -1,6 +1,7 @@
 // Vite for the TwoLinks front end: root web/, static site to dist/ at the repository root.
+import { spawn } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
-import { defineConfig } from 'vite';
+import { defineConfig, type Plugin } from 'vite';
 import { VitePWA } from 'vite-plugin-pwa';
 
 const webDir = fileURLToPath(new URL('.', import.meta.url));
@@ -24,6 +25,47 @@ function wasmBuildOf(originalFileNames: readonly string[]): WasmBuild | null {
 function assetFileNames(asset: { originalFileNames: readonly string[] }): string {
   const build = wasmBuildOf(asset.originalFileNames);
   return build === null ? 'assets/[name]-[hash][extname]' : `assets/${build}-[hash][extname]`;
+}
+
+/**
+ * `npm run dev`: a change to a crate's Rust or WGSL reruns scripts/build-wasm.sh, which rebuilds
+ * only the builds whose inputs changed; the page then reloads. One rebuild at a time, and one
+ * more if something changed meanwhile.
+ */
+function rebuildWasmOnRustChange(): Plugin {
+  return {
+    name: 'twolinks-rebuild-wasm',
+    apply: 'serve',
+    configureServer(server) {
+      const source = /[\\/]crates[\\/][^\\/]+[\\/](src|shaders)[\\/].*\.(rs|wgsl)$/;
+      let running = false;
+      let again = false;
+      const rebuild = (): void => {
+        if (running) {
+          again = true;
+          return;
+        }
+        running = true;
+        server.config.logger.info('twolinks: Rust changed, rebuilding the wasm (scripts/build-wasm.sh)');
+        const build = spawn('bash', ['scripts/build-wasm.sh'], { cwd: repoRoot, stdio: 'inherit' });
+        build.on('exit', (code) => {
+          running = false;
+          if (code === 0) server.ws.send({ type: 'full-reload' });
+          else server.config.logger.error(`twolinks: scripts/build-wasm.sh failed (exit ${code}); the page keeps the last build`);
+          if (again) {
+            again = false;
+            rebuild();
+          }
+        });
+      };
+      server.watcher.add(fileURLToPath(new URL('../crates', import.meta.url)));
+      const onFile = (file: string): void => {
+        if (source.test(file)) rebuild();
+      };
+      server.watcher.on('change', onFile);
+      server.watcher.on('add', onFile);
+    },
+  };
 }
 
 export default defineConfig({
@@ -59,6 +101,7 @@ export default defineConfig({
     rolldownOptions: { output: { assetFileNames, chunkFileNames: 'assets/worker-[name]-[hash].js' } },
   },
   plugins: [
+    rebuildWasmOnRustChange(),
     // Installable and offline (web/README.md "Offline and installable"). The icons are made by
     // `twolinks icon` in scripts/build-web.sh (web/public/icons/, not committed).
     VitePWA({
