@@ -128,6 +128,8 @@ test('a WebGPU build that cannot draw falls back to the WebGL2 build once, on a 
 const PARTS = [
   { part: 'plots', gone: async (page: Page) => expect(page.locator('#plots')).toHaveCount(0) },
   { part: 'icon', gone: async (page: Page) => expect(page.locator('#btn-icon')).toBeDisabled() },
+  { part: 'butterfly', gone: async (page: Page) => expect(page.locator('#btn-mode-butterfly')).toBeDisabled() },
+  { part: 'map', gone: async (page: Page) => expect(page.locator('#btn-mode-map')).toBeDisabled() },
   { part: 'exports', gone: async (page: Page) => expect(page.locator('#btn-csv')).toBeDisabled() },
   { part: 'share', gone: async (page: Page) => expect(page.locator('#param-l_a')).toHaveValue('0.2') },
   { part: 'storage', gone: async (page: Page) => expect(page.locator('#param-l_a')).toHaveValue('0.2') },
