@@ -15,7 +15,9 @@ cargo clippy --workspace --all-targets --quiet -- -D warnings
 echo "== cargo test"
 cargo test --workspace --quiet
 echo "== reference tests (sympy KanesMethod, scipy solve_ivp)"
-cargo build --release --quiet -p twolinks-cli
+# The test profile's CLI (its physics optimised, Cargo.toml): the icons, the reference and the
+# browser tests' maps run it, so no release build of wgpu and the CLI is made only for them.
+cargo build --quiet -p twolinks-cli
 python3 -m pytest -q -p no:cacheprovider tests/reference
 echo "== production build (wasm, tsc, vite)"
 bash scripts/build-web.sh

@@ -10,7 +10,8 @@ import { expect, poll } from './fixtures';
 
 export type { MapNow };
 
-const CLI = join(process.cwd(), 'target', 'release', 'twolinks');
+// The CLI that scripts/test.sh (and scripts/build-icons.sh) builds: the test profile's.
+const CLI = join(process.cwd(), 'target', 'debug', 'twolinks');
 
 export function mapNow(page: Page): Promise<MapNow | null> {
   return page.evaluate(() => window.twolinks.map());

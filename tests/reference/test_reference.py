@@ -1,5 +1,5 @@
 """The committed fixtures still follow from the seed's derivation, and the `twolinks` CLI
-reproduces scipy's solve_ivp trajectories. Run by scripts/test.sh (after a release build)."""
+reproduces scipy's solve_ivp trajectories. Run by scripts/test.sh (after `cargo build -p twolinks-cli`)."""
 
 import json
 import subprocess
@@ -12,7 +12,7 @@ from seed_model import PARAM_NAMES, SEED_PARAMS, evaluate
 
 ROOT = Path(__file__).resolve().parents[2]
 FIXTURES = Path(__file__).parent / "fixtures"
-TWOLINKS = ROOT / "target" / "release" / "twolinks"
+TWOLINKS = ROOT / "target" / "debug" / "twolinks"
 
 
 def load(name):
@@ -30,7 +30,7 @@ def test_equation_fixtures_follow_from_kanes_method():
 
 def run_cli(*args):
     if not TWOLINKS.exists():
-        pytest.fail(f"{TWOLINKS} is missing: cargo build --release -p twolinks-cli")
+        pytest.fail(f"{TWOLINKS} is missing: cargo build -p twolinks-cli")
     result = subprocess.run([str(TWOLINKS), "simulate", "--format", "json", *args], capture_output=True, text=True)
     assert result.returncode == 0, result.stderr
     return json.loads(result.stdout)
