@@ -85,6 +85,14 @@ describe('Trajectory', () => {
     expect(trajectory.rows().map((row) => row[1])).toEqual(times.map((t) => -t));
   });
 
+  test('a cap below the first buffer holds: the newest rows only', () => {
+    const trajectory = new Trajectory(100);
+    const times = recordRows(trajectory, 250);
+    expect(trajectory.length).toBe(100);
+    expect(trajectory.dropped).toBe(150);
+    expect(trajectory.rows().map((row) => row[0])).toEqual(times.slice(-100));
+  });
+
   test('past the cap the oldest rows are dropped and counted', () => {
     // A cap above the first buffer's 4096 rows: it grows to the cap, then wraps.
     const trajectory = new Trajectory(5000);

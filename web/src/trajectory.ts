@@ -38,13 +38,16 @@ export class Trajectory {
   private readonly columns = columns();
   private readonly width = this.columns.names.length;
   /** Ring buffer of rows; `start` is the oldest, `count` rows are valid. */
-  private data = new Float64Array(INITIAL_ROWS * this.width);
+  private data: Float64Array;
   private start = 0;
   private count = 0;
   /** Rows dropped from the front since the recording began. */
   dropped = 0;
 
-  constructor(private readonly maxRows = TRAJECTORY_MAX_ROWS) {}
+  constructor(private readonly maxRows = TRAJECTORY_MAX_ROWS) {
+    // In the constructor: a field's initialiser runs before `maxRows` is assigned.
+    this.data = new Float64Array(Math.min(INITIAL_ROWS, maxRows) * this.width);
+  }
 
   get length(): number {
     return this.count;
