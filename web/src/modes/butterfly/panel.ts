@@ -1,4 +1,4 @@
-// The butterfly's part of the "Many pendulums" section: its copies and spread ε, a restart, and
+// The butterfly's part of the "Butterfly and chaos map" section: its copies and spread ε, a restart, and
 // its read-out. Handlers queue the mode's actions (index.ts does the work); this reflects the
 // session each frame. Its toggle button is the page's (ui/mode-buttons.ts).
 import { byId, fieldNumber, setText } from '../../ui/dom';
