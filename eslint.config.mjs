@@ -2,7 +2,7 @@
 // code, where a promise nobody awaits (no-floating-promises, no-misused-promises) or a value
 // typed `any` hides the bug; these rules need the types, which is why this is ESLint and not a
 // linter without them. Formatting is Prettier's (.prettierrc.json); eslint-config-prettier turns
-// off the rules it owns. `npm run lint` checks LINTED (scripts/lint-paths.mjs) and their format.
+// off the rules it owns. `npm run lint` checks what package.json's config.lint names, and its format.
 import js from '@eslint/js';
 import prettier from 'eslint-config-prettier';
 import { defineConfig, globalIgnores } from 'eslint/config';
@@ -34,6 +34,9 @@ export default defineConfig(
         'error',
         { allowForKnownSafeCalls: [{ from: 'package', package: 'node:test', name: ['describe', 'it', 'test', 'suite'] }] },
       ],
+      // `() => doThing()` callbacks (listeners, optional.run stages) return what they call: that a
+      // void comes back through an arrow's shorthand body confuses no reader.
+      '@typescript-eslint/no-confusing-void-expression': ['error', { ignoreArrowShorthand: true }],
       // `void app;` marks a fixture asked for its effect (the page opened, listeners set) as used.
       '@typescript-eslint/no-meaningless-void-operator': 'off',
     },

@@ -198,7 +198,7 @@ export class TiltSignCheck {
       this.run = null;
       return;
     }
-    if (run === null || run.verdict !== verdict || !steady) {
+    if (run?.verdict !== verdict || !steady) {
       this.run = { verdict, startMs: motion.timeMs, expected, measured, count: 1, lastMs: motion.timeMs };
       return;
     }

@@ -16,6 +16,7 @@ export function isValidLocale(tag: unknown): tag is string {
 }
 
 /** `candidate` (navigator.language by default) canonicalised, or 'en' if Intl refuses it. */
+// eslint-disable-next-line @typescript-eslint/no-unnecessary-condition -- lib.dom types navigator as always there; Node (the unit tests) before 21 has none.
 export function safeLocale(candidate: unknown = globalThis.navigator?.language): string {
   if (!isValidLocale(candidate)) return FALLBACK_LOCALE;
   return Intl.getCanonicalLocales(candidate)[0] ?? FALLBACK_LOCALE;

@@ -131,6 +131,7 @@ export class FrameLoop {
     for (const mode of modes.all()) mode.sync?.(session, mode === shownMode);
     status.showModeReadout(shownMode.hud ? shownMode.name : '', shownMode.hud ? shownMode.readout() : '');
     if (wakeLock !== null) optional.run('wake-lock', () => wakeLock.want(session.source === 'tilt'));
+    // eslint-disable-next-line @typescript-eslint/no-unnecessary-condition -- a stage above can stop the loop (guard), which the narrowing at the top cannot see.
     if (!this.stopped) requestAnimationFrame(this.frame);
   };
 

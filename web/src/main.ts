@@ -69,7 +69,7 @@ async function startGraphics(canvas: HTMLCanvasElement): Promise<{ renderer: Ren
     const why = errorMessage(error);
     if (build !== 'webgpu') {
       const request = forced ? ' (WebGL2 was requested by ?renderer=webgl2)' : '';
-      throw new Error(`This browser could not start graphics: WebGL2 is not available${request}. Details: ${why}`);
+      throw new Error(`This browser could not start graphics: WebGL2 is not available${request}. Details: ${why}`, { cause: error });
     }
     console.warn('TwoLinks: WebGPU could not draw, trying WebGL2:', error);
     const fresh = canvas.cloneNode(false) as HTMLCanvasElement;
@@ -83,6 +83,7 @@ async function startGraphics(canvas: HTMLCanvasElement): Promise<{ renderer: Ren
       throw new Error(
         'This browser could not start graphics: neither WebGPU nor WebGL2 is available. ' +
           `Details: WebGPU: ${why}; WebGL2: ${errorMessage(glError)}`,
+        { cause: glError },
       );
     }
   }

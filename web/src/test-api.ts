@@ -113,8 +113,7 @@ export function installTestApi(): TestApiHandle {
     started,
     get backend(): Backend | null {
       if (app === null) return null;
-      const backend = app.renderer.backend();
-      return backend === 'webgpu' || backend === 'webgl2' ? backend : null;
+      return app.renderer.backend();
     },
     state(): PendulumState {
       const s = running().session.pendulum.snapshot();

@@ -149,7 +149,10 @@ function checkMapFrame(frame: CpuMapFrameLike, size: number): void {
   }
 }
 
-type CpuMapFrameLike = { rgba: Uint8Array; flipSecs: Float32Array };
+interface CpuMapFrameLike {
+  rgba: Uint8Array;
+  flipSecs: Float32Array;
+}
 
 export async function measureCpuEnsemble(): Promise<CpuEnsembleCost> {
   const rates = await stepRates();

@@ -58,9 +58,9 @@ const DEVICE_PIXEL_RATIO = 1;
 
 type StepRunner = (steps: number) => Float64Array;
 
-function sumOf(values: ArrayLike<number>): number {
+function sumOf(values: Float64Array): number {
   let sum = 0;
-  for (let i = 0; i < values.length; i++) sum += values[i] ?? NaN;
+  for (const value of values) sum += value;
   return sum;
 }
 

@@ -25,6 +25,7 @@ export class PointerInput {
     canvas.addEventListener('pointermove', (event) => {
       if (!canvas.hasPointerCapture(event.pointerId)) return;
       // Coalesced events keep fast drags smooth for the velocity estimate.
+      // eslint-disable-next-line @typescript-eslint/no-unnecessary-condition -- lib.dom types getCoalescedEvents as always there; older Safari lacks it.
       const events = event.getCoalescedEvents?.() ?? [];
       for (const each of events.length > 0 ? events : [event]) this.push('move', each);
     });

@@ -114,6 +114,7 @@ export class TiltInput {
 
 /** Screen rotation in degrees (0, 90, 180, 270 or −90), read each frame by the loop. */
 export function screenAngleDeg(): number {
+  // eslint-disable-next-line @typescript-eslint/no-unnecessary-condition -- lib.dom types screen.orientation as always there; Safari before 16.4 lacks it.
   const angle = screen.orientation?.angle;
   if (typeof angle === 'number' && Number.isFinite(angle)) return angle;
   const legacy = (window as unknown as { orientation?: unknown }).orientation;

@@ -178,7 +178,7 @@ export interface ParsedSettings {
  * Validates untrusted entries (from a hash or storage). Missing or refused keys take the
  * preset's value (the preset named by `preset` if valid, else the seed). Never throws.
  */
-export function parseSettings(given: ReadonlyArray<readonly [string, unknown]>): ParsedSettings {
+export function parseSettings(given: readonly (readonly [string, unknown])[]): ParsedSettings {
   const problems: string[] = [];
   const byKey = new Map(entries().map((entry) => [entry.key, entry]));
   const taken = new Map<string, unknown>();

@@ -37,6 +37,7 @@ export function clearHash(): void {
 
 /** Copies `text`; false where the clipboard is not allowed (the link is in the address bar anyway). */
 export async function copyText(text: string): Promise<boolean> {
+  // eslint-disable-next-line @typescript-eslint/no-unnecessary-condition -- lib.dom types navigator.clipboard as always there; browsers leave it out of insecure pages.
   if (navigator.clipboard === undefined || !window.isSecureContext) return false;
   try {
     await navigator.clipboard.writeText(text);

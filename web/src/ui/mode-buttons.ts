@@ -5,7 +5,7 @@ import type { CommandQueue } from '../commands';
 import { MODES, type ModeName } from '../modes/registry';
 
 export class ModeButtons {
-  private readonly buttons: ReadonlyArray<readonly [ModeName, HTMLElement]>;
+  private readonly buttons: readonly (readonly [ModeName, HTMLElement])[];
 
   constructor(commands: CommandQueue) {
     const buttons: [ModeName, HTMLElement][] = [];

@@ -61,7 +61,8 @@ function formatTick(value: number): string {
   numberFormat ??= new Intl.NumberFormat(safeLocale(), { maximumFractionDigits: 3 });
   return numberFormat.format(value);
 }
-const tickValues: uPlot.Axis.DynamicValues = (_u, splits) =>
+// uPlot types the splits as numbers; the check keeps a missing one from printing as text.
+const tickValues: uPlot.Axis.DynamicValues = (_u, splits: (number | null | undefined)[]) =>
   splits.map((value) => (value === null || value === undefined ? '' : formatTick(value)));
 
 /** What the note says, by its `data-reason`. */
@@ -216,7 +217,7 @@ export class Plots {
       this.linkParams = linkKey(sim);
       this.clear();
     }
-    if (this.end > this.begin && tSecs < this.t.data[this.end - 1]!) this.clear();
+    if (this.end > this.begin && tSecs < (this.t.data[this.end - 1] ?? NaN)) this.clear();
     const energy = snapshot.energy;
     // The constants are read only when the ledger restarted: only an edit of them or a jump does that.
     if (this.ledgerStartJ !== null && energy.initialJ !== this.ledgerStartJ) {
@@ -226,7 +227,7 @@ export class Plots {
     }
     this.ledgerStartJ = energy.initialJ;
 
-    if (this.end === 0 || tSecs > this.t.data[this.end - 1]!) this.push(snapshot);
+    if (this.end === 0 || tSecs > (this.t.data[this.end - 1] ?? NaN)) this.push(snapshot);
 
     if (!this.details.open || nowMs - this.lastUpdateMs < UPDATE_MS) return;
     this.lastUpdateMs = nowMs;
@@ -267,7 +268,7 @@ export class Plots {
       column.data[i] = values[k] ?? NaN;
     });
     const oldest = snapshot.tSecs - WINDOW_SECS;
-    while (this.begin < this.end - 1 && this.t.data[this.begin]! < oldest) this.begin++;
+    while (this.begin < this.end - 1 && (this.t.data[this.begin] ?? NaN) < oldest) this.begin++;
     if (this.end - this.begin > CAPACITY) this.begin = this.end - CAPACITY;
   }
 
@@ -367,6 +368,7 @@ function padded(_u: uPlot, min: number, max: number): uPlot.Range.MinMax {
 
 function phaseChart(width: number, pair: PhasePair): uPlot.Options {
   return {
+    // eslint-disable-next-line @typescript-eslint/no-unsafe-enum-assignment -- uPlot.Mode is an ambient const enum, which isolatedModules cannot read: 2 is its Faceted.
     mode: 2,
     ...chartBase(width, phaseHeight(width)),
     scales: {

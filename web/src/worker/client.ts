@@ -114,9 +114,9 @@ export class PendulumWorker {
     if (this.#failure !== null) return Promise.reject(this.#failure);
     const id = this.#nextId++;
     return new Promise<WorkerResults[K]>((resolve, reject) => {
-      this.#pending.set(id, { resolve: resolve as (result: unknown) => void, reject });
+      this.#pending.set(id, { resolve, reject });
       try {
-        this.#worker.postMessage({ ...request, id } as WorkerRequest);
+        this.#worker.postMessage({ ...request, id });
       } catch (error) {
         this.#pending.delete(id);
         reject(new Error(`could not send to the many-pendulum worker: ${errorMessage(error)}`));

@@ -39,7 +39,7 @@ export class ButterflyPanel {
   sync(settings: Readonly<ButterflySettings>, showing: boolean, readout: string): void {
     this.controls.hidden = !showing;
     const shown = this.shown;
-    if (shown === null || shown.copies !== settings.butterflyCopies || shown.epsilonRad !== settings.butterflyEpsilonRad) {
+    if (shown?.copies !== settings.butterflyCopies || shown.epsilonRad !== settings.butterflyEpsilonRad) {
       this.shown = { copies: settings.butterflyCopies, epsilonRad: settings.butterflyEpsilonRad };
       this.copies.value = String(settings.butterflyCopies);
       this.epsilon.value = String(settings.butterflyEpsilonRad);

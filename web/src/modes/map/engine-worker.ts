@@ -114,7 +114,7 @@ export class WorkerMapEngine implements MapEngine {
   }
 
   private countUpdates(nowMs: number): void {
-    if (this.updatesSinceMs === null) this.updatesSinceMs = nowMs;
+    this.updatesSinceMs ??= nowMs;
     if (nowMs - this.updatesSinceMs >= 1000) {
       this.updatesPerSec = (this.updates * 1000) / (nowMs - this.updatesSinceMs);
       this.updates = 0;

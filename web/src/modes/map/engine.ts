@@ -51,7 +51,7 @@ export class RateMeter {
   rate = 0;
 
   add(steps: number, nowMs: number): void {
-    if (this.windowStartMs === null) this.windowStartMs = nowMs;
+    this.windowStartMs ??= nowMs;
     this.steps += steps;
     const elapsedMs = nowMs - this.windowStartMs;
     if (elapsedMs >= 1000) {

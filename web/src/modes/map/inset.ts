@@ -54,7 +54,7 @@ export class MapInset {
   /** Whether it shows pixel (i, j) now. */
   shows(i: number, j: number): boolean {
     const pixel = this.replay?.pixel;
-    return pixel !== undefined && pixel.i === i && pixel.j === j && !this.box.hidden;
+    return pixel?.i === i && pixel.j === j && !this.box.hidden;
   }
 
   /** Starts replaying `pixel` beside the point (x, y), CSS px of the stage. */

@@ -53,7 +53,7 @@ export class MapPanel {
   sync(settings: Readonly<MapSettings>, showing: boolean, sizeInUse: number | null, colouring: MapColouring, readout: string): void {
     this.controls.hidden = !showing;
     const size = sizeInUse ?? settings.mapSize;
-    if (this.shown === null || this.shown.size !== size) {
+    if (this.shown?.size !== size) {
       this.shown = { size };
       this.size.value = size === null ? '' : String(size);
     }
