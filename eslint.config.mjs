@@ -37,6 +37,8 @@ export default defineConfig(
       // `() => doThing()` callbacks (listeners, optional.run stages) return what they call: that a
       // void comes back through an arrow's shorthand body confuses no reader.
       '@typescript-eslint/no-confusing-void-expression': ['error', { ignoreArrowShorthand: true }],
+      // `const { g_x, g_y, ...links } = params` takes keys out of an object: the rest is what is used.
+      '@typescript-eslint/no-unused-vars': ['error', { ignoreRestSiblings: true }],
       // `void app;` marks a fixture asked for its effect (the page opened, listeners set) as used.
       '@typescript-eslint/no-meaningless-void-operator': 'off',
     },

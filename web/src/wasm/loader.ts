@@ -10,7 +10,18 @@ import { errorMessage } from '../errors';
 export type Build = 'webgpu' | 'webgl2';
 
 /** The generated API, the same in both builds. */
-export type RawBindings = Pick<typeof Bindings, 'Simulation' | 'Renderer' | 'panicMessage' | 'constants' | 'mapCellStart' | 'mapWindowResolves' | 'mapDownRad' | 'mapLayout' | 'mapPictureSize'>;
+export type RawBindings = Pick<
+  typeof Bindings,
+  | 'Simulation'
+  | 'Renderer'
+  | 'panicMessage'
+  | 'constants'
+  | 'mapCellStart'
+  | 'mapWindowResolves'
+  | 'mapDownRad'
+  | 'mapLayout'
+  | 'mapPictureSize'
+>;
 
 /** The build in use and its files (the service worker keeps these for offline use). */
 export interface LoadedBuild {
@@ -98,6 +109,7 @@ export async function loadWasm(build: Build): Promise<void> {
     throw new Error(
       `Could not load the simulation (WebAssembly, ${build} build): ${errorMessage(error)}. ` +
         'Reload the page; if it persists, this browser may not support WebAssembly.',
+      { cause: error },
     );
   }
   loaded = { build, urls: [module.chunkUrl, wasmUrl.href], bindings: module };

@@ -126,13 +126,7 @@ export class Pendulum {
 
   /** A pendulum with `params` (the seed's for missing keys) at `start`, t = 0, undamped. */
   constructor(params: Partial<ParamsObject>, start: StartState) {
-    this.raw = new (bindings().Simulation)(
-      params,
-      start.thetaARad,
-      start.thetaBRad,
-      start.omegaARadps,
-      start.omegaBRadps,
-    );
+    this.raw = new (bindings().Simulation)(params, start.thetaARad, start.thetaBRad, start.omegaARadps, start.omegaBRadps);
     raws.set(this, this.raw);
     this.appliedGravity = gravityOf(this.raw.params());
   }
@@ -174,7 +168,7 @@ export class Pendulum {
 
   /** The link constants in use. */
   linkParams(): LinkParams {
-    const { g_x: _gX, g_y: _gY, ...links } = this.raw.params();
+    const { g_x, g_y, ...links } = this.raw.params();
     return links;
   }
 

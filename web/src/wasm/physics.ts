@@ -5,28 +5,19 @@
 import type * as Bindings from '../../../crates/physics/pkg/physics-simd/twolinks_physics.js';
 import { errorMessage } from '../errors';
 
-import type { MapRun } from '../../../crates/physics/pkg/physics-simd/twolinks_physics.js';
-
-export type {
-  ButterflyRun,
-  MapRun,
-  ParamsObject,
-  PhysicsLimits,
-} from '../../../crates/physics/pkg/physics-simd/twolinks_physics.js';
-/** The chaos map's run, by the name the worker knows it by. */
-export type FlipMapRun = MapRun;
+export type { ButterflyRun, MapRun, ParamsObject, PhysicsLimits } from '../../../crates/physics/pkg/physics-simd/twolinks_physics.js';
 
 /** Which physics build. */
 export type PhysicsBuild = 'physics-simd' | 'physics-scalar';
 
-/** The generated API, the same in both builds (the map's run also by the worker's name for it). */
+/** The generated API, the same in both builds. */
 export type PhysicsModule = Pick<
   typeof Bindings,
   'MapRun' | 'ButterflyRun' | 'physicsLimits' | 'ensembleSteps' | 'rk4Steps' | 'panicMessage'
-> & { readonly FlipMapRun: typeof Bindings.MapRun };
+>;
 
 /** What each build's chunk (physics-simd.ts, physics-scalar.ts) gives. */
-interface BuildModule extends Omit<PhysicsModule, 'FlipMapRun'> {
+interface BuildModule extends PhysicsModule {
   init(options: { module_or_path: Promise<Response> }): Promise<unknown>;
 }
 
@@ -52,11 +43,12 @@ async function load(build: PhysicsBuild): Promise<PhysicsModule> {
   const wasm = fetch(WASM_URLS[build]);
   wasm.catch(() => undefined); // a failure is reported by init below, once
   try {
-    const module: BuildModule =
-      build === 'physics-simd' ? await import('./physics-simd') : await import('./physics-scalar');
+    const module: BuildModule = build === 'physics-simd' ? await import('./physics-simd') : await import('./physics-scalar');
     await module.init({ module_or_path: wasm });
-    return { ...module, FlipMapRun: module.MapRun };
+    return module;
   } catch (error) {
-    throw new Error(`Could not load the many-pendulum physics (WebAssembly, ${build} build): ${errorMessage(error)}.`);
+    throw new Error(`Could not load the many-pendulum physics (WebAssembly, ${build} build): ${errorMessage(error)}.`, {
+      cause: error,
+    });
   }
 }

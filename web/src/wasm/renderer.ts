@@ -75,8 +75,16 @@ export function mapPictureSize(sideCss: number): { widthCss: number; heightCss: 
 }
 
 function mapSquareOf(numbers: ArrayLike<number>): MapSquare {
-  const [leftCss = Number.NaN, topCss = Number.NaN, sideCss = Number.NaN, stripLeft = 0, stripTop = 0, stripWidth = 0, stripHeight = 0, right = 1] =
-    Array.from(numbers);
+  const [
+    leftCss = Number.NaN,
+    topCss = Number.NaN,
+    sideCss = Number.NaN,
+    stripLeft = 0,
+    stripTop = 0,
+    stripWidth = 0,
+    stripHeight = 0,
+    right = 1,
+  ] = Array.from(numbers);
   return {
     leftCss,
     topCss,

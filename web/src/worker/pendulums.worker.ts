@@ -6,7 +6,7 @@
 // request is answered with the panic's message.
 import { simd } from 'wasm-feature-detect';
 import { errorMessage } from '../errors';
-import { loadPhysics, type ButterflyRun, type FlipMapRun, type PhysicsModule } from '../wasm/physics';
+import { loadPhysics, type ButterflyRun, type MapRun, type PhysicsModule } from '../wasm/physics';
 import type {
   CpuButterflyFrame,
   CpuButterflyStart,
@@ -33,7 +33,7 @@ let runs = 0;
 
 interface MapState {
   run: number;
-  sim: FlipMapRun;
+  sim: MapRun;
   dtSecs: number;
   tMaxSecs: number;
   colouring: MapColouring;
@@ -103,11 +103,11 @@ async function load(forceScalar: boolean): Promise<WorkerResults['load']> {
 }
 
 function startMap(start: CpuMapStart): WorkerResults['startMap'] {
-  const { FlipMapRun } = loaded();
+  const { MapRun } = loaded();
   const { window: w } = start;
   // Validated before the old run goes, so a refused start leaves it running.
   const tMaxSecs = finite('tMaxSecs', start.tMaxSecs, Number.MIN_VALUE);
-  const sim = new FlipMapRun(start.params, start.size, w.phiAMinRad, w.phiAMaxRad, w.phiBMinRad, w.phiBMaxRad, start.dtSecs, start.gravity);
+  const sim = new MapRun(start.params, start.size, w.phiAMinRad, w.phiAMaxRad, w.phiBMinRad, w.phiBMaxRad, start.dtSecs, start.gravity);
   supersede();
   runs += 1;
   map = { run: runs, sim, dtSecs: start.dtSecs, tMaxSecs, colouring: start.colouring };
