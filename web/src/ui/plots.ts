@@ -141,13 +141,13 @@ export class Plots {
     if (isDesktopLayout()) this.details.open = true;
     this.details.append(el('summary', {}, 'Plots'));
     const body = el('div', { class: 'plots-body' });
-    this.anglesBox = el('div', { class: 'plot', id: 'plot-angles', 'aria-label': 'θa, θb (rad) against time' });
-    this.ratesBox = el('div', { class: 'plot', id: 'plot-rates', 'aria-label': 'ωa, ωb (rad/s) against time' });
+    this.anglesBox = el('div', { class: 'plot', id: 'plot-angles', role: 'img', 'aria-label': 'θa, θb (rad) against time' });
+    this.ratesBox = el('div', { class: 'plot', id: 'plot-rates', role: 'img', 'aria-label': 'ωa, ωb (rad/s) against time' });
     const phaseRow = el('div', { class: 'setting' });
     this.phaseSelect = el('select', { id: 'phase-pair' });
     for (const pair of PHASE_PAIRS) this.phaseSelect.append(el('option', { value: pair.id }, pair.label));
     phaseRow.append(el('label', { for: 'phase-pair' }, 'Phase view'), this.phaseSelect);
-    this.phaseBox = el('div', { class: 'plot phase', id: 'plot-phase', 'aria-label': 'Phase view' });
+    this.phaseBox = el('div', { class: 'plot phase', id: 'plot-phase', role: 'img', 'aria-label': 'Phase view' });
     const energy = el('dl', { class: 'energy', id: 'energy-readout' });
     const row = (label: string, id: string): HTMLElement => {
       const dd = el('dd', { id });
