@@ -2,7 +2,7 @@
 // WebGL2 context: drawing stops, a new device is asked for on the same canvas (for WebGL2, once
 // the browser gives the context back), and drawing goes on through it. The
 // simulation never stops, and nothing but what lived on the GPU is lost: the chaos map moves
-// to the CPU (modes/map/), the butterfly's copies and the trace are drawn again from the next frame.
+// to the CPU (the mode itself does it), the butterfly's copies and the trace are drawn again from the next frame.
 import { errorMessage } from './errors';
 import type { StatusView } from './ui/status';
 import type { Renderer } from './wasm/renderer';
