@@ -411,6 +411,8 @@ test.describe('the butterfly', () => {
     // 2·10⁴ copies: a software GPU draws them at about a frame a second.
     await open({ path: '/#mode=butterfly&copies=20000' });
     await expect(page.locator('#message')).toHaveAttribute('data-reason', 'butterfly-lowered', { timeout: 30_000 });
+    // The lowered copies start on the next frame: until then there are none to count.
+    await poll(() => page.evaluate(() => window.twolinks.ensemble()?.count ?? 0), { message: 'the lowered copies run' }).toBeGreaterThan(0);
     const lowered = (await page.evaluate(() => window.twolinks.ensemble()?.count)) ?? 0;
     expect(lowered, 'fewer copies').toBeLessThan(20000);
     expect(lowered, 'but not none').toBeGreaterThanOrEqual(100);
