@@ -360,6 +360,8 @@ async function runBench(): Promise<BenchResults> {
   let gpuMap: GpuMapCost | null = null;
   let butterflyDraw: ButterflyDrawCost | null = null;
   let gpuButterfly: GpuButterflyCost | null = null;
+  /** What stopped the bench, if anything did. */
+  let error: string | null = null;
   try {
     setStatus('Loading WebAssembly…');
     await loadWasm(await chooseBuild(requestedRenderer()));
@@ -398,39 +400,25 @@ async function runBench(): Promise<BenchResults> {
     if (rk4.shortestTrialMs < MIN_TRIAL_MS) {
       console.warn(`an RK4 trial took ${rk4.shortestTrialMs} ms, under ${MIN_TRIAL_MS} ms`);
     }
-    return {
-      ok: true,
-      error: null,
-      backend,
-      crossOriginIsolated,
-      userAgent: navigator.userAgent,
-      rk4,
-      frameCost,
-      iconCost,
-      cpuEnsemble,
-      gpuMap,
-      butterflyDraw,
-      gpuButterfly,
-    };
-  } catch (error) {
-    const message = errorMessage(error);
-    console.error(`bench failed: ${message}`);
-    setStatus(`BENCH FAILED: ${message}`, true);
-    return {
-      ok: false,
-      error: message,
-      backend,
-      crossOriginIsolated,
-      userAgent: navigator.userAgent,
-      rk4,
-      frameCost,
-      iconCost,
-      cpuEnsemble,
-      gpuMap,
-      butterflyDraw,
-      gpuButterfly,
-    };
+  } catch (caught) {
+    error = errorMessage(caught);
+    console.error(`bench failed: ${error}`);
+    setStatus(`BENCH FAILED: ${error}`, true);
   }
+  return {
+    ok: error === null,
+    error,
+    backend,
+    crossOriginIsolated,
+    userAgent: navigator.userAgent,
+    rk4,
+    frameCost,
+    iconCost,
+    cpuEnsemble,
+    gpuMap,
+    butterflyDraw,
+    gpuButterfly,
+  };
 }
 
 window.benchDone = runBench().then((results) => {
