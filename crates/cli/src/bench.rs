@@ -4,6 +4,7 @@
 //! ensemble's pendulum-steps per second by path (scalar, lanes, GPU kernel).
 
 mod ensemble;
+mod map;
 
 use crate::CliError;
 use crate::args::positive;
@@ -109,7 +110,8 @@ struct SeedPipeline {
 #[command(args_override_self = true)]
 pub struct BenchArgs {
     /// Short runs: 20,000 steps instead of 1,000,000, 60 s of drift instead of an hour,
-    /// 4,096 pendulums in runs of 0.3 s instead of 16,384 in runs of 1 s
+    /// 4,096 pendulums in runs of 0.3 s instead of 16,384 in runs of 1 s, 16 of the map's
+    /// rows three times instead of 64 five times
     #[arg(long)]
     quick: bool,
     /// The seed pipeline's time for the seed scenario, s (with --seed-pipeline-error)
@@ -284,5 +286,7 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
             cpu_per_sim * 1e3
         );
     }
-    ensemble::run(&model, ensemble_side, ensemble_min_secs, ensemble_repeats)
+    ensemble::run(&model, ensemble_side, ensemble_min_secs, ensemble_repeats)?;
+    let (map_row_stride, map_repeats) = if quick { (32, 3) } else { (8, 5) };
+    map::run(map_row_stride, map_repeats)
 }

@@ -491,6 +491,19 @@ fn quick_bench_prints_its_figures() {
             "a figure (or a reason to skip) for `{path}`:\n{stdout}"
         );
     }
+    // The map's rows by both steppings: the same flips, and how much faster the widest is.
+    assert!(
+        stdout
+            .lines()
+            .any(|line| line.contains("Ensemble::step_widest") && line.contains("x the baseline")),
+        "the map's rows by the widest lanes, against the baseline:\n{stdout}"
+    );
+    assert!(
+        stdout
+            .lines()
+            .any(|line| line.contains("the same map") && line.contains(" 0 pixels differ in kind")),
+        "both steppings make the same map:\n{stdout}"
+    );
 }
 
 #[test]

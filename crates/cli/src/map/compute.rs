@@ -16,6 +16,13 @@ use twolinks_core::{Model, State};
 /// The map's time step, s.
 pub const DT_SECS: f64 = 1e-3;
 
+/// The steps of [`DT_SECS`] that cover `duration_secs`.
+pub fn step_count(duration_secs: f64) -> u64 {
+    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // T/dt, positive, checked
+    let steps = (duration_secs / DT_SECS).ceil() as u64;
+    steps
+}
+
 /// The grid of a run: both start angles from the down of its gravity.
 pub fn grid(run: &MapRun) -> Result<MapGrid, CliError> {
     MapGrid::new(
@@ -40,8 +47,7 @@ pub fn compute(
     let progress = std::io::stderr()
         .is_terminal()
         .then(|| ProgressBar::new(rows.len() as u64));
-    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // T/dt, positive, checked
-    let steps = (run.duration_secs / DT_SECS).ceil() as u64;
+    let steps = step_count(run.duration_secs);
     let mut ordered: Vec<usize> = rows.collect();
     if order == RowOrder::TopFirst {
         ordered.reverse();
@@ -53,7 +59,13 @@ pub fn compute(
             .par_iter()
             .map(|&j| {
                 let starts: Vec<State> = columns.clone().map(|i| grid.start(i, j)).collect();
-                let flips = flip_states(&model, &starts, steps, run.duration_secs);
+                let flips = flip_states(
+                    &model,
+                    &starts,
+                    steps,
+                    run.duration_secs,
+                    Ensemble::step_widest,
+                );
                 if let Some(bar) = &progress {
                     bar.inc(1);
                 }
@@ -82,9 +94,16 @@ pub fn compute(
     Ok(())
 }
 
-/// What `starts` know of their first flip within `duration_secs`, by `steps` RK4 steps of 1 ms:
-/// the energy bound's pendulums are [`FlipState::Never`] and are not integrated.
-fn flip_states(model: &Model, starts: &[State], steps: u64, duration_secs: f64) -> Vec<FlipState> {
+/// What `starts` know of their first flip within `duration_secs`, by `steps` RK4 steps of 1 ms,
+/// each taken by `step` (the map takes [`Ensemble::step_widest`]; the bench races it against
+/// the baseline): the energy bound's pendulums are [`FlipState::Never`] and are not integrated.
+pub fn flip_states(
+    model: &Model,
+    starts: &[State],
+    steps: u64,
+    duration_secs: f64,
+    step: fn(&mut Ensemble),
+) -> Vec<FlipState> {
     let Ok(mut ensemble) = Ensemble::new(*model, starts, DT_SECS) else {
         // The grid's starts are finite by construction.
         return vec![FlipState::NotYet; starts.len()];
@@ -98,7 +117,7 @@ fn flip_states(model: &Model, starts: &[State], steps: u64, duration_secs: f64) 
         if ensemble.live().is_empty() {
             break;
         }
-        ensemble.step_widest();
+        step(&mut ensemble);
         ensemble.retire_flipped();
     }
     ensemble

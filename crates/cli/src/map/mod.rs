@@ -10,12 +10,12 @@
 //! The modules: [`compute`] the pixels, [`csv`] and [`png`] (with [`legend`]) the outputs,
 //! [`tiles`] the zoomable pyramid, [`run`] what made a map, [`join`] the tiles stitched.
 
-mod compute;
+pub mod compute;
 mod csv;
 mod join;
 mod legend;
 mod png;
-mod run;
+pub mod run;
 mod tiles;
 
 use crate::CliError;

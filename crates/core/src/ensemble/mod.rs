@@ -146,10 +146,10 @@ pub fn widest_lanes() -> usize {
 #[cfg(target_arch = "x86_64")]
 #[multiversion::multiversion(targets("x86_64+avx+avx2+fma"))]
 fn step_widest_x86(ensemble: &mut Ensemble) {
-    if multiversion::target::selected_target!().supports_feature_str("avx2") {
-        ensemble.step_lanes::<WideLanes>();
-    } else {
-        ensemble.step_lanes::<NativeLanes>();
+    // Chosen as the clone is compiled, not at each call.
+    multiversion::target::match_target! {
+        "x86_64+avx2+fma" => ensemble.step_lanes::<WideLanes>(),
+        _ => ensemble.step_lanes::<NativeLanes>(),
     }
 }
 
@@ -402,15 +402,18 @@ impl Ensemble {
                 self.step_gathered::<L>(chunk);
             }
         }
-        for &i in chunks.remainder() {
-            self.step_one(i);
+        // The last few in lanes too, padded: a map's row is a few hundred pendulums, so one
+        // at a time they would cost as much as a tenth of its step.
+        let remainder = chunks.remainder();
+        if !remainder.is_empty() {
+            self.step_gathered::<L>(remainder);
         }
         self.live = live;
         self.t_secs += self.dt_secs;
     }
 
     /// One step of the `L::LANES` pendulums from `first` on, loaded from and stored to the
-    /// arrays directly; the per-lane flip search runs only if some lane reached |φ| ≥ π.
+    /// arrays directly.
     #[inline(always)]
     fn step_run<L: Real>(&mut self, first: usize) {
         let range = first..first + L::LANES;
@@ -426,14 +429,66 @@ impl Ensemble {
         x[1].store(&mut self.theta_b[range.clone()]);
         x[2].store(&mut self.omega_a[range.clone()]);
         x[3].store(&mut self.omega_b[range.clone()]);
-        // The same sums as `finish_step` (φ = θ + (offset − δ)), so the test agrees bit for bit.
+        let offsets = [
+            L::load(&self.offset_a[range.clone()]),
+            L::load(&self.offset_b[range.clone()]),
+        ];
+        let watching = L::load(&self.watching[range.clone()]);
+        self.search_lanes(range, &old, &x, offsets, watching);
+    }
+
+    /// One step of the pendulums `chunk` (at most `L::LANES` of them, not consecutive),
+    /// gathered into lanes and scattered back. Lanes past the chunk's end hold a pendulum at
+    /// rest, watched by no one and stored nowhere.
+    #[inline(always)]
+    fn step_gathered<L: Real>(&mut self, chunk: &[usize]) {
+        let mut old = [[0.0; MAX_LANES]; 4];
+        let mut offsets = [[0.0; MAX_LANES]; 2];
+        let mut watching = [0.0; MAX_LANES];
+        for (lane, &i) in chunk.iter().enumerate() {
+            old[0][lane] = self.theta_a[i];
+            old[1][lane] = self.theta_b[i];
+            old[2][lane] = self.omega_a[i];
+            old[3][lane] = self.omega_b[i];
+            offsets[0][lane] = self.offset_a[i];
+            offsets[1][lane] = self.offset_b[i];
+            watching[lane] = self.watching[i];
+        }
+        let old: State<L> = std::array::from_fn(|k| L::load(&old[k]));
+        let mut x = old;
+        rk4_step(&self.model, &mut x, self.dt_secs);
+        let mut new = [[0.0; MAX_LANES]; 4];
+        for k in 0..4 {
+            x[k].store(&mut new[k]);
+        }
+        for (lane, &i) in chunk.iter().enumerate() {
+            self.theta_a[i] = new[0][lane];
+            self.theta_b[i] = new[1][lane];
+            self.omega_a[i] = new[2][lane];
+            self.omega_b[i] = new[3][lane];
+        }
+        let offsets = offsets.map(|o| L::load(&o));
+        self.search_lanes(chunk.iter().copied(), &old, &x, offsets, L::load(&watching));
+    }
+
+    /// The flip search of the pendulums `indices` (one per lane, from the first) stepped from
+    /// `old` to `new`, run only if a lane still watched reached |φ| ≥ π on a link: most steps
+    /// of most pendulums cross nothing.
+    #[inline(always)]
+    fn search_lanes<L: Real>(
+        &mut self,
+        indices: impl Iterator<Item = usize>,
+        old: &State<L>,
+        new: &State<L>,
+        offsets: [L; 2],
+        watching: L,
+    ) {
+        // The same sums as `search_flip` (φ = θ + (offset − δ)), so the two agree bit for bit.
         let down = L::splat(self.down_rad);
-        let shift_a = L::load(&self.offset_a[range.clone()]) - down;
-        let shift_b = L::load(&self.offset_b[range.clone()]) - down;
         let (pi, zero, one) = (L::splat(PI), L::splat(0.0), L::splat(1.0));
-        let reached = (L::select((x[0] + shift_a).abs().lt(pi), zero, one)
-            + L::select((x[1] + shift_b).abs().lt(pi), zero, one))
-            * L::load(&self.watching[range.clone()]);
+        let reached = (L::select((new[0] + (offsets[0] - down)).abs().lt(pi), zero, one)
+            + L::select((new[1] + (offsets[1] - down)).abs().lt(pi), zero, one))
+            * watching;
         // 0 only when every lane still watched stays below π on both links (NaN counts as
         // reached).
         if reached.max_abs() == 0.0 {
@@ -443,46 +498,12 @@ impl Ensemble {
         let mut after = [[0.0; MAX_LANES]; 4];
         for k in 0..4 {
             old[k].store(&mut before[k]);
-            x[k].store(&mut after[k]);
+            new[k].store(&mut after[k]);
         }
-        for (lane, i) in range.enumerate() {
-            let b = [
-                before[0][lane],
-                before[1][lane],
-                before[2][lane],
-                before[3][lane],
-            ];
-            let a = [
-                after[0][lane],
-                after[1][lane],
-                after[2][lane],
-                after[3][lane],
-            ];
-            self.finish_step(i, &b, &a);
-        }
-    }
-
-    /// One step of the pendulums `chunk` (`L::LANES` of them, not consecutive), gathered into
-    /// lanes and scattered back.
-    #[inline(always)]
-    fn step_gathered<L: Real>(&mut self, chunk: &[usize]) {
-        let mut old = [[0.0; MAX_LANES]; 4];
-        for (lane, &i) in chunk.iter().enumerate() {
-            old[0][lane] = self.theta_a[i];
-            old[1][lane] = self.theta_b[i];
-            old[2][lane] = self.omega_a[i];
-            old[3][lane] = self.omega_b[i];
-        }
-        let mut x: State<L> = std::array::from_fn(|k| L::load(&old[k]));
-        rk4_step(&self.model, &mut x, self.dt_secs);
-        let mut new = [[0.0; MAX_LANES]; 4];
-        for k in 0..4 {
-            x[k].store(&mut new[k]);
-        }
-        for (lane, &i) in chunk.iter().enumerate() {
-            let before = [old[0][lane], old[1][lane], old[2][lane], old[3][lane]];
-            let after = [new[0][lane], new[1][lane], new[2][lane], new[3][lane]];
-            self.finish_step(i, &before, &after);
+        for (lane, i) in indices.enumerate() {
+            let b = std::array::from_fn(|k| before[k][lane]);
+            let a = std::array::from_fn(|k| after[k][lane]);
+            self.search_flip(i, &b, &a);
         }
     }
 
@@ -491,15 +512,15 @@ impl Ensemble {
         let before = self.state_unchecked(i);
         let mut after = before;
         rk4_step::<f64>(&self.model, &mut after, self.dt_secs);
-        self.finish_step(i, &before, &after);
-    }
-
-    /// Stores the stepped state of pendulum `i` and looks for its first flip in the step.
-    fn finish_step(&mut self, i: usize, before: &State, after: &State) {
         self.theta_a[i] = after[0];
         self.theta_b[i] = after[1];
         self.omega_a[i] = after[2];
         self.omega_b[i] = after[3];
+        self.search_flip(i, &before, &after);
+    }
+
+    /// Looks for pendulum `i`'s first flip in its step from `before` to `after`.
+    fn search_flip(&mut self, i: usize, before: &State, after: &State) {
         if self.flips[i].is_some() {
             return;
         }

@@ -297,9 +297,12 @@ fn the_widest_lanes_step_and_flip_as_the_baseline_does() {
             );
         }
     }
+    // The widest retires its flipped pendulums as a map does, so its lanes are gathered from
+    // the gaps and its tail padded; the baseline steps every lane straight from the arrays.
     for _ in 1..2000 {
         baseline.step();
         widest.step_widest();
+        widest.retire_flipped();
     }
     let flipped = baseline
         .flips()

@@ -1,0 +1,95 @@
+//! The map section of `twolinks bench`: the work of `twolinks map --size 512 --duration 10` on
+//! a sample of its rows, by the map's own code, once with the baseline lanes and once with the
+//! widest this CPU has, on one thread. A map's time is the sum of its rows', so the ratio of
+//! the samples is the map's.
+
+use crate::CliError;
+use crate::map::compute::{self, flip_states, step_count};
+use crate::map::run::MapRun;
+use std::time::{Duration, Instant};
+use twolinks_colour::FlipState;
+use twolinks_core::ensemble::{Ensemble, NativeLanes, widest_lanes};
+use twolinks_core::{Params, Real, State};
+
+/// The map measured: `twolinks map --size 512 --duration 10`.
+const SIZE: usize = 512;
+const DURATION_SECS: f64 = 10.0;
+
+/// Times the map's rows every `row_stride`th by each stepping, `repeats` times in turn (the
+/// machine is shared), and prints the medians and how far the two maps differ.
+pub fn run(row_stride: usize, repeats: usize) -> Result<(), CliError> {
+    let map = MapRun {
+        size: SIZE,
+        duration_secs: DURATION_SECS,
+        params: Params::SEED,
+    };
+    let model = map.model().map_err(|e| CliError::new("bench", e))?;
+    let grid = compute::grid(&map)?;
+    let steps = step_count(DURATION_SECS);
+    let rows: Vec<Vec<State>> = (0..SIZE)
+        .step_by(row_stride)
+        .map(|j| (0..SIZE).map(|i| grid.start(i, j)).collect())
+        .collect();
+    println!(
+        "map: {} of the {SIZE} rows of twolinks map --size {SIZE} --duration {DURATION_SECS} (one in {row_stride}), each an ensemble stepped as the map steps it, 1 thread:",
+        rows.len()
+    );
+    let compute = |step: fn(&mut Ensemble)| -> (Duration, Vec<FlipState>) {
+        let start = Instant::now();
+        let flips = rows
+            .iter()
+            .flat_map(|starts| flip_states(&model, starts, steps, DURATION_SECS, step))
+            .collect();
+        (start.elapsed(), flips)
+    };
+    let (mut baseline_times, mut widest_times) = (Vec::new(), Vec::new());
+    let (mut baseline, mut widest) = (Vec::new(), Vec::new());
+    for _ in 0..repeats.max(1) {
+        let (time, flips) = compute(Ensemble::step);
+        baseline_times.push(time);
+        baseline = flips;
+        let (time, flips) = compute(Ensemble::step_widest);
+        widest_times.push(time);
+        widest = flips;
+    }
+    let median = |times: &mut Vec<Duration>| {
+        times.sort();
+        times[times.len() / 2].as_secs_f64()
+    };
+    let (baseline_secs, widest_secs) = (median(&mut baseline_times), median(&mut widest_times));
+    let (flipped, worst_gap_secs, disagreeing) = compare(&baseline, &widest);
+    println!(
+        "  {:42} {baseline_secs:7.3} s",
+        format!(
+            "Ensemble::step, {} lanes (the baseline)",
+            NativeLanes::LANES
+        )
+    );
+    println!(
+        "  {:42} {widest_secs:7.3} s   {:5.2}x the baseline",
+        format!("Ensemble::step_widest, {} lanes", widest_lanes()),
+        baseline_secs / widest_secs
+    );
+    println!(
+        "  the same map: {flipped} of {} pixels flip in both, flip times within {worst_gap_secs:.1e} s, {disagreeing} pixels differ in kind",
+        baseline.len()
+    );
+    Ok(())
+}
+
+/// Pixels flipped in both, the largest gap of their flip times, s, and the pixels whose kind
+/// (flipped, not yet, never) differs.
+fn compare(a: &[FlipState], b: &[FlipState]) -> (usize, f64, usize) {
+    let (mut flipped, mut worst, mut disagreeing) = (0, 0.0_f64, 0);
+    for pair in a.iter().zip(b) {
+        match pair {
+            (FlipState::At(x), FlipState::At(y)) => {
+                flipped += 1;
+                worst = worst.max((x - y).abs());
+            }
+            (FlipState::NotYet, FlipState::NotYet) | (FlipState::Never, FlipState::Never) => {}
+            _ => disagreeing += 1,
+        }
+    }
+    (flipped, worst, disagreeing)
+}
