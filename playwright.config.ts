@@ -1,27 +1,19 @@
 // Playwright end-to-end tests of the production build (dist/, served by `npm run preview`), in
-// two projects: WebGPU (SwiftShader) runs every spec; WebGL2 only runs the specs whose outcome
-// depends on the backend (BACKEND_SPECS). Each project names the backend it must get;
+// two projects: WebGPU (SwiftShader) runs every test; WebGL2 only the tests whose outcome
+// depends on the backend (tagged ON_BOTH_BACKENDS). Each project names the backend it must get;
 // tests/e2e/fixtures.ts asserts it, so a silent WebGPU → WebGL2 fallback fails.
 // Chromium is Debian's (/usr/bin/chromium): Playwright cannot download its own build here
 // (docs/DEVELOPING.md, "Browser tests").
 import { defineConfig } from '@playwright/test';
 import chromiumLaunch from './tests/chromium.json' with { type: 'json' };
 import type { TwoLinksOptions } from './tests/e2e/fixtures';
+import { ON_BOTH_BACKENDS } from './tests/e2e/tags';
 
 // TWOLINKS_E2E_PORT serves this checkout's dist/ on another port (with its own preview server),
 // for a second checkout on the same machine while 4173 is another's.
 const PORT = Number(process.env['TWOLINKS_E2E_PORT'] ?? 4173);
 // Chromium's path and flags, shared with scripts/bench-web.mjs.
 const { executablePath: CHROMIUM, quietArgs: QUIET_ARGS, webgpuArgs: WEBGPU_ARGS } = chromiumLaunch;
-
-/**
- * The specs run on both backends: what draws (render, icon, the map's legend and inset), the
- * GPU map and butterfly against the worker's (many, map-gravity), the lost WebGL2 context,
- * loading, start-up's one-build-per-backend and fallback, and the service worker keeping this
- * build. The rest (controls, input, physics, panels, links) is the same page logic on either
- * backend and runs once, on WebGPU. A new spec runs once unless it is named here.
- */
-const BACKEND_SPECS = ['render', 'icon', 'many', 'map-*', 'context-loss', 'load', 'startup', 'offline'];
 
 export default defineConfig<TwoLinksOptions>({
   testDir: 'tests/e2e',
@@ -65,7 +57,8 @@ export default defineConfig<TwoLinksOptions>({
     },
     {
       name: 'webgl2',
-      testMatch: BACKEND_SPECS.map((name) => `**/${name}.spec.ts`),
+      // Only the tests whose outcome depends on the backend (ON_BOTH_BACKENDS in fixtures.ts).
+      grep: new RegExp(ON_BOTH_BACKENDS.tag),
       use: {
         expectedBackend: 'webgl2',
         launchOptions: { executablePath: CHROMIUM, args: QUIET_ARGS },

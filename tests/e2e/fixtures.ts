@@ -280,3 +280,4 @@ export const test = base.extend<TwoLinksOptions & Fixtures>({
 });
 
 export { expect };
+export { ON_BOTH_BACKENDS } from './tags';

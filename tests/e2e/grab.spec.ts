@@ -13,62 +13,70 @@ const distance = (a: Point, b: Point): number => Math.hypot(a.x - b.x, a.y - b.y
 /** The seed's link A (l_a = x_p = 0.2 m): its end a′ is also the joint p. */
 const LINK_A_M = 0.2;
 
-/**
- * Moves the held mouse button from `from` at `pxPerMs` along +x for `durationMs`.
- * Playwright's mouse waits a software-rendered frame (~50–150 ms here) per event, and one event
- * per frame reads as a pointer at rest (the page estimates velocity over the last 50 ms); a hand
- * gives several events per frame. So the events go through Chrome's input pipeline directly
- * (CDP), three per round trip, stamped with the times a steady hand would give: the page sees
- * them as coalesced pointermoves, as from real hardware. Returns where the pointer is.
- * It goes on until the last move sent is stamped `durationMs` in: a round trip can take a
- * frame or more on a loaded machine, and stopping at the first clock reading past the duration
- * could leave the pointer after a single early batch, a few px from where it started.
- */
-async function sweep(cdp: CDPSession, from: Point, pxPerMs: number, durationMs: number): Promise<Point> {
-  const startMs = Date.now();
-  const at = (ms: number): Point => ({ x: from.x + pxPerMs * (ms - startMs), y: from.y });
-  let last = from;
-  for (let sentMs = startMs; sentMs - startMs < durationMs;) {
-    const nowMs = Date.now();
-    sentMs = nowMs + 8;
-    await Promise.all(
-      [0, 4, 8].map((dtMs) => {
-        last = at(nowMs + dtMs);
-        return cdp.send('Input.dispatchMouseEvent', {
-          type: 'mouseMoved',
-          ...last,
-          button: 'left',
-          buttons: 1,
-          timestamp: (nowMs + dtMs) / 1000,
-        });
-      }),
-    );
-  }
-  return last;
+/** One frame of the sweep's clock, ms: 60 fps. */
+const FRAME_MS = 1000 / 60;
+/** The pointer's moves within each frame, ms before the frame: several a frame, as a hand gives. */
+const MOVES_BEFORE_FRAME_MS = [12, 8, 4];
+
+/** A mouse event at `timeMs` (page time, performance.now()'s timebase), stamped for CDP. */
+function mouseAt(originMs: number, type: 'mouseMoved' | 'mouseReleased', at: Point, timeMs: number) {
+  const moving = type === 'mouseMoved';
+  return {
+    type,
+    x: at.x,
+    y: at.y,
+    button: 'left' as const,
+    buttons: moving ? 1 : 0,
+    clickCount: moving ? 0 : 1,
+    timestamp: (originMs + timeMs) / 1000,
+  };
+}
+
+/** Until the page has every input event sent so far: they reach it before its next animation frame. */
+async function inputDelivered(page: Page): Promise<void> {
+  await page.evaluate(() => new Promise<void>((resolve) => requestAnimationFrame(() => resolve())));
 }
 
 /**
- * Ends a sweep as a flick does, in one burst: a last move, Space (pause), and the release. The
- * page's handlers see the pause before the frame that applies the release, so the state is
- * frozen as the hand left it, still moving (a pause one frame later would see a pointer that
- * has stopped: the page treats 50 ms without a move as rest).
+ * Sweeps the held mouse button from `from` at `pxPerMs` along +x for `durationMs` of page time,
+ * then flicks it off as a hand does: a last move, Space (pause) and the release, in the same
+ * frame. The test holds the page's frames (`holdFrames`) and runs each itself at 60 fps of page
+ * time, the pointer's moves stamped within it (through Chrome's input pipeline, CDP), so the
+ * hand, the simulated time and the velocity the page estimates are the same on every run
+ * however slowly this machine draws. Returns where the pointer let go.
  */
-async function pauseAndRelease(cdp: CDPSession, at: Point): Promise<void> {
-  const nowMs = Date.now();
-  const key = { key: ' ', code: 'Space', windowsVirtualKeyCode: 32, nativeVirtualKeyCode: 32 };
-  await Promise.all([
-    cdp.send('Input.dispatchMouseEvent', { type: 'mouseMoved', ...at, button: 'left', buttons: 1, timestamp: nowMs / 1000 }),
-    cdp.send('Input.dispatchKeyEvent', { type: 'keyDown', ...key, text: ' ' }),
-    cdp.send('Input.dispatchKeyEvent', { type: 'keyUp', ...key }),
-    cdp.send('Input.dispatchMouseEvent', {
-      type: 'mouseReleased',
-      ...at,
-      button: 'left',
-      buttons: 0,
-      clickCount: 1,
-      timestamp: (nowMs + 2) / 1000,
-    }),
-  ]);
+async function sweepAndFlick(page: Page, cdp: CDPSession, from: Point, pxPerMs: number, durationMs: number): Promise<Point> {
+  const { startMs, originMs } = await page.evaluate(() => {
+    window.twolinks.holdFrames();
+    return { startMs: performance.now(), originMs: performance.timeOrigin };
+  });
+  const at = (ms: number): Point => ({ x: from.x + pxPerMs * (ms - startMs), y: from.y });
+  try {
+    let frameMs = startMs;
+    while (frameMs - startMs < durationMs) {
+      frameMs += FRAME_MS;
+      for (const beforeMs of MOVES_BEFORE_FRAME_MS) {
+        const timeMs = frameMs - beforeMs;
+        await cdp.send('Input.dispatchMouseEvent', mouseAt(originMs, 'mouseMoved', at(timeMs), timeMs));
+      }
+      await inputDelivered(page);
+      await page.evaluate((ms) => window.twolinks.stepFrame(ms), frameMs);
+    }
+    // The flick: the page's handlers see the pause before the frame that applies the release,
+    // so the state is frozen as the hand left it, still moving.
+    frameMs += FRAME_MS;
+    const last = at(frameMs - 4);
+    const key = { key: ' ', code: 'Space', windowsVirtualKeyCode: 32, nativeVirtualKeyCode: 32 };
+    await cdp.send('Input.dispatchMouseEvent', mouseAt(originMs, 'mouseMoved', last, frameMs - 4));
+    await cdp.send('Input.dispatchKeyEvent', { type: 'keyDown', ...key, text: ' ' });
+    await cdp.send('Input.dispatchKeyEvent', { type: 'keyUp', ...key });
+    await cdp.send('Input.dispatchMouseEvent', mouseAt(originMs, 'mouseReleased', last, frameMs - 2));
+    await inputDelivered(page);
+    await page.evaluate((ms) => window.twolinks.stepFrame(ms), frameMs);
+    return last;
+  } finally {
+    await page.evaluate(() => window.twolinks.releaseFrames());
+  }
 }
 
 /**
@@ -133,17 +141,17 @@ async function grabAndHold(app: TwoLinks, page: Page, offsetM: Point): Promise<P
 }
 
 /**
- * Holds the end at `startM`, sweeps it along +x at `pxPerMs` for 0.3 s (time running), then
- * pauses and releases at once; returns the outer end's velocity, px/s, as the release left it.
+ * Holds the end at `startM`, sweeps it along +x at `pxPerMs` for 0.3 s of page time (time
+ * running), then pauses and releases at once; returns the outer end's velocity, px/s, as the
+ * release left it.
  */
 async function releaseVelocity(app: TwoLinks, page: Page, startM: Point, pxPerMs: number): Promise<Point> {
   const start = await grabAndHold(app, page, startM);
   const cdp = await page.context().newCDPSession(page);
   try {
-    const end = await sweep(cdp, start, pxPerMs, 300);
-    if (pxPerMs > 0) expect(end.x - start.x).toBeGreaterThan(60);
     // Freeze the state mid-motion, let go, and read the velocity the release left it with.
-    await pauseAndRelease(cdp, { x: end.x + pxPerMs * 4, y: end.y });
+    const end = await sweepAndFlick(page, cdp, start, pxPerMs, 300);
+    if (pxPerMs > 0) expect(end.x - start.x).toBeGreaterThan(60);
   } finally {
     await cdp.detach();
   }

@@ -7,7 +7,7 @@
 // page runs on live.
 import { readFile } from 'node:fs/promises';
 import type { Page } from '@playwright/test';
-import { RUST, expect, openApp, poll, test, type TwoLinks } from './fixtures';
+import { RUST, expect, openApp, poll, test, type TwoLinks, ON_BOTH_BACKENDS } from './fixtures';
 import { HUE_SECTORS, colourStats, decodePng, type Image, type Rect } from './png';
 
 /** The seed's colours (crates/render/src/icon.rs), 0–255. */
@@ -80,7 +80,7 @@ async function canvasImage(app: TwoLinks): Promise<Image> {
   return decodePng(await app.page.locator('#canvas').screenshot());
 }
 
-test('the icon view draws the seed figure for this run, and "Back to live" returns', async ({ app, page }) => {
+test('the icon view draws the seed figure for this run, and "Back to live" returns', ON_BOTH_BACKENDS, async ({ app, page }) => {
   await showIcon(page);
   // The seed's RK45 run at rtol 1e-9 over 1.75 s: hundreds of accepted steps, one marker each.
   expect(await markers(page)).toBeGreaterThan(200);
@@ -116,7 +116,7 @@ test('the icon view draws the seed figure for this run, and "Back to live" retur
   await expect(page.locator('#btn-icon')).toHaveAttribute('aria-pressed', 'false');
 });
 
-test('PNG 512 and PNG 1024: real PNGs of the icon, the same picture as `twolinks icon`', async ({ app, page }) => {
+test('PNG 512 and PNG 1024: real PNGs of the icon, the same picture as `twolinks icon`', ON_BOTH_BACKENDS, async ({ app, page }) => {
   await showIcon(page);
   for (const side of [512, 1024]) {
     const { name, bytes } = await exportPng(page, side);
@@ -170,7 +170,7 @@ test('the icon run length: longer draws more steps; a bad value is refused by na
   await app.waitSimTime(0.2);
 });
 
-test('steering gravity in the icon view reshapes the icon; a press on it never grabs', async ({ app, page }) => {
+test('steering gravity in the icon view reshapes the icon; a press on it never grabs', ON_BOTH_BACKENDS, async ({ app, page }) => {
   await app.pause();
   await showIcon(page);
   // Where the outer end is in the icon's framing: a press there would grab it if grabs were on.

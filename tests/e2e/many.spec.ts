@@ -4,7 +4,7 @@
 // copies spread from ε; hostile links and controls are refused by name. On the webgpu project
 // the map runs on the GPU, on webgl2 in the worker on the CPU (wasm SIMD in Chromium).
 import type { Page } from '@playwright/test';
-import { expect, poll, test, RUST, SEED } from './fixtures';
+import { expect, poll, test, RUST, SEED, ON_BOTH_BACKENDS } from './fixtures';
 import { cliFlips, mapNow, mapPixel, waitMapTime } from './map-helpers';
 
 /** A small map keeps SwiftShader and the CPU path quick. */
@@ -46,7 +46,7 @@ async function mapWindow(page: Page): Promise<MapWindowSeen> {
 }
 
 test.describe('the chaos map', () => {
-  test('fills: its time runs, the flipped fraction grows, engine by backend', async ({ open, page, expectedBackend }) => {
+  test('fills: its time runs, the flipped fraction grows, engine by backend', ON_BOTH_BACKENDS, async ({ open, page, expectedBackend }) => {
     await open({ path: `/#mode=map&map_size=${SIZE}` });
     await expect(page.locator('#btn-mode-map')).toHaveAttribute('aria-pressed', 'true');
     const early = await waitMapTime(page, 0.3);
@@ -62,7 +62,7 @@ test.describe('the chaos map', () => {
     await expect(page.locator('#map-readout')).toContainText('× real time');
   });
 
-  test('a pixel flips when `twolinks map` says, for early flips', async ({ open, page }) => {
+  test('a pixel flips when `twolinks map` says, for early flips', ON_BOTH_BACKENDS, async ({ open, page }) => {
     const durationSecs = 1;
     const reference = cliFlips(SIZE, durationSecs);
     await open({ path: `/#mode=map&map_size=${SIZE}` });
@@ -108,46 +108,50 @@ test.describe('the chaos map', () => {
     expect(hash.get('omega_a')).toBe('0');
   });
 
-  test('a pure turn of gravity is a symmetry: restarted under a quarter turn, each pixel flips as before', async ({ open, page }) => {
-    // Four dozen GPU read-backs behind queued compute on SwiftShader.
-    test.setTimeout(120_000);
-    const app = await open({ path: `/#mode=map&map_size=${SIZE}` });
-    const durationSecs = 0.8;
-    await waitMapTime(page, durationSecs);
-    const cells: [number, number][] = [];
-    // Each pixel is a GPU read-back on the webgpu project: a few dozen keep the test short.
-    for (let k = 0; k < 24; k += 1) cells.push([(7 * k) % SIZE, (11 * k + 3) % SIZE]);
-    const before = new Map<string, { start: number; flip: number | null }>();
-    for (const [i, j] of cells) {
-      const pixel = await mapPixel(page, i, j);
-      before.set(`${i},${j}`, { start: pixel.thetaA0, flip: pixel.flipTimeSecs });
-    }
-
-    // Right edge down: gravity turns from −y to +x, a quarter turn counter-clockwise; every
-    // pixel's pendulum feels it (the map goes on), and "Restart map" starts every pixel at
-    // rest from the new down.
-    await app.motion(-9.81, 0, 0);
-    await app.expectGravity({ x: SEED.gMag, y: 0 }, 1e-6);
-    await page.locator('#btn-map-restart').click();
-    await poll(async () => (await mapNow(page))?.t ?? Infinity, { timeout: 20_000 }).toBeLessThan(durationSecs / 2);
-    await waitMapTime(page, durationSecs);
-
-    // Angles from down: the same pixel is the same start turned a quarter, and flips alike.
-    let compared = 0;
-    for (const [i, j] of cells) {
-      const now = await mapPixel(page, i, j);
-      const then = before.get(`${i},${j}`);
-      if (then === undefined) throw new Error('no pixel');
-      expect(now.thetaA0 - then.start, `pixel (${i}, ${j}) starts a quarter turn on`).toBeCloseTo(Math.PI / 2, 9);
-      // Early flips only: later ones depend on f32 rounding in chaotic starts.
-      if (then.flip !== null && then.flip < durationSecs - 0.1) {
-        compared += 1;
-        expect(now.flipTimeSecs, `pixel (${i}, ${j}) flipped at ${then.flip} s before the turn`).not.toBeNull();
-        expect(Math.abs((now.flipTimeSecs ?? Infinity) - then.flip), `pixel (${i}, ${j})`).toBeLessThan(0.01);
+  test(
+    'a pure turn of gravity is a symmetry: restarted under a quarter turn, each pixel flips as before',
+    ON_BOTH_BACKENDS,
+    async ({ open, page }) => {
+      // Four dozen GPU read-backs behind queued compute on SwiftShader.
+      test.setTimeout(120_000);
+      const app = await open({ path: `/#mode=map&map_size=${SIZE}` });
+      const durationSecs = 0.8;
+      await waitMapTime(page, durationSecs);
+      const cells: [number, number][] = [];
+      // Each pixel is a GPU read-back on the webgpu project: a few dozen keep the test short.
+      for (let k = 0; k < 24; k += 1) cells.push([(7 * k) % SIZE, (11 * k + 3) % SIZE]);
+      const before = new Map<string, { start: number; flip: number | null }>();
+      for (const [i, j] of cells) {
+        const pixel = await mapPixel(page, i, j);
+        before.set(`${i},${j}`, { start: pixel.thetaA0, flip: pixel.flipTimeSecs });
       }
-    }
-    expect(compared, 'early flips compared').toBeGreaterThan(3);
-  });
+
+      // Right edge down: gravity turns from −y to +x, a quarter turn counter-clockwise; every
+      // pixel's pendulum feels it (the map goes on), and "Restart map" starts every pixel at
+      // rest from the new down.
+      await app.motion(-9.81, 0, 0);
+      await app.expectGravity({ x: SEED.gMag, y: 0 }, 1e-6);
+      await page.locator('#btn-map-restart').click();
+      await poll(async () => (await mapNow(page))?.t ?? Infinity, { timeout: 20_000 }).toBeLessThan(durationSecs / 2);
+      await waitMapTime(page, durationSecs);
+
+      // Angles from down: the same pixel is the same start turned a quarter, and flips alike.
+      let compared = 0;
+      for (const [i, j] of cells) {
+        const now = await mapPixel(page, i, j);
+        const then = before.get(`${i},${j}`);
+        if (then === undefined) throw new Error('no pixel');
+        expect(now.thetaA0 - then.start, `pixel (${i}, ${j}) starts a quarter turn on`).toBeCloseTo(Math.PI / 2, 9);
+        // Early flips only: later ones depend on f32 rounding in chaotic starts.
+        if (then.flip !== null && then.flip < durationSecs - 0.1) {
+          compared += 1;
+          expect(now.flipTimeSecs, `pixel (${i}, ${j}) flipped at ${then.flip} s before the turn`).not.toBeNull();
+          expect(Math.abs((now.flipTimeSecs ?? Infinity) - then.flip), `pixel (${i}, ${j})`).toBeLessThan(0.01);
+        }
+      }
+      expect(compared, 'early flips compared').toBeGreaterThan(3);
+    },
+  );
 
   test('a GPU that refuses the map hands it to the CPU, with a notice', async ({ page, open, expectedBackend }) => {
     test.skip(expectedBackend !== 'webgpu', 'only a WebGPU page computes the map on the GPU');
@@ -163,85 +167,85 @@ test.describe('the chaos map', () => {
     expect(await page.evaluate(() => window.twolinks.backend)).toBe('webgpu');
   });
 
-  test('zoom and pan: the wheel zooms about the pointer, a drag pans, past f32 the CPU goes on in f64 to its depth, "Zoom out" returns', async ({
-    open,
-    page,
-    expectedBackend,
-  }) => {
-    await open({ path: `/#mode=map&map_size=${SIZE}` });
-    await waitMapTime(page, 0.1);
-    // The map's square, beside its legend.
-    const square = await mapSquareOnPage(page);
-    const side = square.side;
-    const at = (u: number, v: number): { x: number; y: number } => ({ x: square.left + u * side, y: square.top + (1 - v) * side });
-    const windowOf = (): Promise<MapWindowSeen> => mapWindow(page);
-    const full = await windowOf();
-    expect(full.aMin).toBeCloseTo(-Math.PI, 9);
-    expect(full.cell).toBeCloseTo((2 * Math.PI) / SIZE, 9);
+  test(
+    'zoom and pan: the wheel zooms about the pointer, a drag pans, past f32 the CPU goes on in f64 to its depth, "Zoom out" returns',
+    ON_BOTH_BACKENDS,
+    async ({ open, page, expectedBackend }) => {
+      await open({ path: `/#mode=map&map_size=${SIZE}` });
+      await waitMapTime(page, 0.1);
+      // The map's square, beside its legend.
+      const square = await mapSquareOnPage(page);
+      const side = square.side;
+      const at = (u: number, v: number): { x: number; y: number } => ({ x: square.left + u * side, y: square.top + (1 - v) * side });
+      const windowOf = (): Promise<MapWindowSeen> => mapWindow(page);
+      const full = await windowOf();
+      expect(full.aMin).toBeCloseTo(-Math.PI, 9);
+      expect(full.cell).toBeCloseTo((2 * Math.PI) / SIZE, 9);
 
-    // Three notches in (1.25³) about the centre of the square: (0, 0) stays under the pointer.
-    await page.mouse.move(at(0.5, 0.5).x, at(0.5, 0.5).y);
-    await page.mouse.wheel(0, -300);
-    const halfWidth = Math.PI / 1.25 ** 3;
-    await poll(async () => (await windowOf().catch(() => full)).aMin, { message: 'a zoomed map' }).toBeCloseTo(-halfWidth, 2);
-    const zoomed = await windowOf();
-    expect(zoomed.bMin).toBeCloseTo(-halfWidth, 2);
-    expect(zoomed.cell).toBeCloseTo((2 * halfWidth) / SIZE, 6);
-    await expect(page.locator('#map-readout')).toContainText('zoom ×2.0');
+      // Three notches in (1.25³) about the centre of the square: (0, 0) stays under the pointer.
+      await page.mouse.move(at(0.5, 0.5).x, at(0.5, 0.5).y);
+      await page.mouse.wheel(0, -300);
+      const halfWidth = Math.PI / 1.25 ** 3;
+      await poll(async () => (await windowOf().catch(() => full)).aMin, { message: 'a zoomed map' }).toBeCloseTo(-halfWidth, 2);
+      const zoomed = await windowOf();
+      expect(zoomed.bMin).toBeCloseTo(-halfWidth, 2);
+      expect(zoomed.cell).toBeCloseTo((2 * halfWidth) / SIZE, 6);
+      await expect(page.locator('#map-readout')).toContainText('zoom ×2.0');
 
-    // A drag of a quarter of the square to the right pans the starts a quarter window left.
-    const from = at(0.5, 0.5);
-    await page.mouse.down();
-    await page.mouse.move(from.x + side / 4, from.y, { steps: 8 });
-    await page.mouse.up();
-    await poll(async () => (await windowOf().catch(() => zoomed)).aMin, { message: 'a panned map' }).toBeCloseTo(
-      -halfWidth - halfWidth / 2,
-      2,
-    );
-    expect((await windowOf()).bMin, 'a level drag keeps θb').toBeCloseTo(-halfWidth, 2);
-    expect(await page.evaluate(() => window.twolinks.mode), 'a drag is not a click').toBe('map');
+      // A drag of a quarter of the square to the right pans the starts a quarter window left.
+      const from = at(0.5, 0.5);
+      await page.mouse.down();
+      await page.mouse.move(from.x + side / 4, from.y, { steps: 8 });
+      await page.mouse.up();
+      await poll(async () => (await windowOf().catch(() => zoomed)).aMin, { message: 'a panned map' }).toBeCloseTo(
+        -halfWidth - halfWidth / 2,
+        2,
+      );
+      expect((await windowOf()).bMin, 'a level drag keeps θb').toBeCloseTo(-halfWidth, 2);
+      expect(await page.evaluate(() => window.twolinks.mode), 'a drag is not a click').toBe('map');
 
-    // Deep into a corner, where the angles from down are near 2.5 rad: past where f32 tells
-    // neighbouring starts apart, the CPU computes the window in f64 (the read-out says so on a
-    // page whose GPU computed it until then) ...
-    const corner = at(0.9, 0.9);
-    await page.mouse.move(corner.x, corner.y);
-    for (let notch = 0; notch < 12; notch += 1) await page.mouse.wheel(0, -500);
-    await poll(async () => (await windowOf().catch(() => zoomed)).cell, { message: 'a map deeper than f32' }).toBeLessThan(1e-6);
-    await poll(() => page.evaluate(() => window.twolinks.ensemble()?.engine ?? null)).toBe('cpu-simd');
-    if (expectedBackend === 'webgpu') await expect(page.locator('#map-readout')).toContainText('f64: deeper than f32 resolves');
-    const pastF32 = await windowOf();
-    const f32Limit = 4 * Math.max(Math.abs(pastF32.aMin + SEED_DOWN), Math.abs(pastF32.bMin + SEED_DOWN)) * 2 ** -23;
-    expect(pastF32.cell, 'cells finer than f32 tells apart').toBeLessThan(f32Limit);
-    // ... and the zoom stops where f64 still tells them apart (a cell of at least 4 ulp of the
-    // largest absolute angle), and says so.
-    for (let notch = 0; notch < 36; notch += 1) await page.mouse.wheel(0, -500);
-    await expect(page.locator('#message')).toHaveAttribute('data-reason', 'map-depth');
-    await expect(page.locator('#message')).toContainText('The map is as deep as f64 tells its starts apart');
-    const deep = poll(async () => (await windowOf().catch(() => zoomed)).cell, { message: 'the deep map' });
-    await deep.toBeLessThan(1e-12);
-    const deepest = await windowOf();
-    // The engines integrate the absolute angles, down + φ.
-    const largest = Math.max(Math.abs(deepest.aMin + SEED_DOWN), Math.abs(deepest.bMin + SEED_DOWN)) + SIZE * deepest.cell;
-    const limit = 4 * largest * 2 ** -52;
-    // The cell is read from two rounded starts: a unit in the last place either way.
-    expect(deepest.cell, 'no deeper than f64 resolves').toBeGreaterThanOrEqual(limit * 0.7);
-    expect(deepest.cell, 'the next notch (1.25⁵) would have gone past it').toBeLessThan(1.25 ** 5 * limit * 1.3);
-    const row = await Promise.all(Array.from({ length: SIZE }, (_, i) => mapPixel(page, i, 0)));
-    expect(new Set(row.map((p) => p.thetaA0)).size, 'every start distinct in f64').toBe(SIZE);
+      // Deep into a corner, where the angles from down are near 2.5 rad: past where f32 tells
+      // neighbouring starts apart, the CPU computes the window in f64 (the read-out says so on a
+      // page whose GPU computed it until then) ...
+      const corner = at(0.9, 0.9);
+      await page.mouse.move(corner.x, corner.y);
+      for (let notch = 0; notch < 12; notch += 1) await page.mouse.wheel(0, -500);
+      await poll(async () => (await windowOf().catch(() => zoomed)).cell, { message: 'a map deeper than f32' }).toBeLessThan(1e-6);
+      await poll(() => page.evaluate(() => window.twolinks.ensemble()?.engine ?? null)).toBe('cpu-simd');
+      if (expectedBackend === 'webgpu') await expect(page.locator('#map-readout')).toContainText('f64: deeper than f32 resolves');
+      const pastF32 = await windowOf();
+      const f32Limit = 4 * Math.max(Math.abs(pastF32.aMin + SEED_DOWN), Math.abs(pastF32.bMin + SEED_DOWN)) * 2 ** -23;
+      expect(pastF32.cell, 'cells finer than f32 tells apart').toBeLessThan(f32Limit);
+      // ... and the zoom stops where f64 still tells them apart (a cell of at least 4 ulp of the
+      // largest absolute angle), and says so.
+      for (let notch = 0; notch < 36; notch += 1) await page.mouse.wheel(0, -500);
+      await expect(page.locator('#message')).toHaveAttribute('data-reason', 'map-depth');
+      await expect(page.locator('#message')).toContainText('The map is as deep as f64 tells its starts apart');
+      const deep = poll(async () => (await windowOf().catch(() => zoomed)).cell, { message: 'the deep map' });
+      await deep.toBeLessThan(1e-12);
+      const deepest = await windowOf();
+      // The engines integrate the absolute angles, down + φ.
+      const largest = Math.max(Math.abs(deepest.aMin + SEED_DOWN), Math.abs(deepest.bMin + SEED_DOWN)) + SIZE * deepest.cell;
+      const limit = 4 * largest * 2 ** -52;
+      // The cell is read from two rounded starts: a unit in the last place either way.
+      expect(deepest.cell, 'no deeper than f64 resolves').toBeGreaterThanOrEqual(limit * 0.7);
+      expect(deepest.cell, 'the next notch (1.25⁵) would have gone past it').toBeLessThan(1.25 ** 5 * limit * 1.3);
+      const row = await Promise.all(Array.from({ length: SIZE }, (_, i) => mapPixel(page, i, 0)));
+      expect(new Set(row.map((p) => p.thetaA0)).size, 'every start distinct in f64').toBe(SIZE);
 
-    await page.locator('#btn-map-zoom-out').click();
-    await poll(async () => (await windowOf().catch(() => deepest)).cell, { message: 'the full map again' }).toBeCloseTo(
-      (2 * Math.PI) / SIZE,
-      9,
-    );
-    expect((await windowOf()).aMin).toBeCloseTo(-Math.PI, 9);
-    await expect(page.locator('#map-readout')).not.toContainText('zoom');
-    // Back within f32: the GPU computes it again where there is one.
-    await poll(() => page.evaluate(() => window.twolinks.ensemble()?.engine ?? null)).toBe(
-      expectedBackend === 'webgpu' ? 'gpu' : 'cpu-simd',
-    );
-  });
+      await page.locator('#btn-map-zoom-out').click();
+      await poll(async () => (await windowOf().catch(() => deepest)).cell, { message: 'the full map again' }).toBeCloseTo(
+        (2 * Math.PI) / SIZE,
+        9,
+      );
+      expect((await windowOf()).aMin).toBeCloseTo(-Math.PI, 9);
+      await expect(page.locator('#map-readout')).not.toContainText('zoom');
+      // Back within f32: the GPU computes it again where there is one.
+      await poll(() => page.evaluate(() => window.twolinks.ensemble()?.engine ?? null)).toBe(
+        expectedBackend === 'webgpu' ? 'gpu' : 'cpu-simd',
+      );
+    },
+  );
 
   test('a lost GPU device: drawing starts again on a new one, the map goes on on the CPU, the pendulum never stops', async ({
     page,
@@ -324,7 +328,7 @@ test.describe('the chaos map on a phone', () => {
 });
 
 test.describe('the butterfly', () => {
-  test('copies start within ε and their spread grows, while the main pendulum swings on', async ({ open, page }) => {
+  test('copies start within ε and their spread grows, while the main pendulum swings on', ON_BOTH_BACKENDS, async ({ open, page }) => {
     // A high-energy start: chaos shows within seconds.
     await open({ path: '/#mode=butterfly&copies=64&epsilon=1e-6&theta_a=2.6&theta_b=2.2' });
     await poll(() => page.evaluate(() => window.twolinks.ensemble()?.count ?? 0)).toBe(64);

@@ -4,7 +4,7 @@
 // keeps the map's gravity while the phone moves. Both backends: the GPU map and the worker's.
 import { readFileSync } from 'node:fs';
 import type { Page } from '@playwright/test';
-import { expect, poll, SEED, test } from './fixtures';
+import { expect, poll, SEED, test, ON_BOTH_BACKENDS } from './fixtures';
 import { cliFlips, mapNow, mapPixel, waitMapTime, type MapNow } from './map-helpers';
 
 const SIZE = 32;
@@ -43,7 +43,7 @@ async function startHandHeldStream(page: Page): Promise<() => Promise<void>> {
   };
 }
 
-test.describe('the chaos map in the hand', () => {
+test.describe('the chaos map in the hand', ON_BOTH_BACKENDS, () => {
   test("a hand-held phone's wobble never restarts the map: its time grows all the while", async ({ open, page }) => {
     test.setTimeout(90_000);
     const app = await open({ path: `/#mode=map&map_size=${SIZE}` });

@@ -2,7 +2,7 @@
 // inset beside the pointer that replays that pixel's pendulum from its start, with the map's
 // flip of it marked; a click still opens the start live, a long press does not.
 import type { Page } from '@playwright/test';
-import { expect, poll, test } from './fixtures';
+import { expect, poll, test, ON_BOTH_BACKENDS } from './fixtures';
 import { mapNow, mapPixel, waitMapTime } from './map-helpers';
 
 const SIZE = 32;
@@ -22,31 +22,35 @@ function insetPicture(page: Page): Promise<string> {
 }
 
 test.describe('the map inset on a desktop', () => {
-  test('resting the mouse on a pixel replays its pendulum beside the pointer, its flip marked', async ({ open, page }) => {
-    await open({ path: `/#mode=map&map_size=${SIZE}` });
-    await waitMapTime(page, 1.5);
-    // A pixel that flipped early: near a corner, where the start is near the top.
-    const [i, j] = [2, 29];
-    const pixel = await mapPixel(page, i, j);
-    expect(pixel.flipTimeSecs, 'the corner pixel has flipped').not.toBeNull();
-    const at = await pixelPoint(page, i, j);
-    await page.mouse.move(at.x, at.y);
-    const inset = page.locator('#map-inset');
-    await expect(inset).toBeVisible();
-    await expect(inset).toContainText(`flips at ${(pixel.flipTimeSecs ?? 0).toFixed(2)} s`);
-    await expect(inset).toContainText('from down θa');
-    // Beside the pointer, not under it.
-    const box = await inset.boundingBox();
-    if (box === null) throw new Error('no inset box');
-    expect(at.x < box.x || at.x > box.x + box.width, 'the pointer is not under the inset').toBe(true);
-    // It swings, and the flip is marked once the replay passes it.
-    const first = await insetPicture(page);
-    await poll(() => insetPicture(page)).not.toBe(first);
-    await expect(inset).toHaveAttribute('data-flipped', 'true', { timeout: 15_000 });
-    // Off the map, it goes.
-    await page.mouse.move(2, 2);
-    await expect(inset).toBeHidden();
-  });
+  test(
+    'resting the mouse on a pixel replays its pendulum beside the pointer, its flip marked',
+    ON_BOTH_BACKENDS,
+    async ({ open, page }) => {
+      await open({ path: `/#mode=map&map_size=${SIZE}` });
+      await waitMapTime(page, 1.5);
+      // A pixel that flipped early: near a corner, where the start is near the top.
+      const [i, j] = [2, 29];
+      const pixel = await mapPixel(page, i, j);
+      expect(pixel.flipTimeSecs, 'the corner pixel has flipped').not.toBeNull();
+      const at = await pixelPoint(page, i, j);
+      await page.mouse.move(at.x, at.y);
+      const inset = page.locator('#map-inset');
+      await expect(inset).toBeVisible();
+      await expect(inset).toContainText(`flips at ${(pixel.flipTimeSecs ?? 0).toFixed(2)} s`);
+      await expect(inset).toContainText('from down θa');
+      // Beside the pointer, not under it.
+      const box = await inset.boundingBox();
+      if (box === null) throw new Error('no inset box');
+      expect(at.x < box.x || at.x > box.x + box.width, 'the pointer is not under the inset').toBe(true);
+      // It swings, and the flip is marked once the replay passes it.
+      const first = await insetPicture(page);
+      await poll(() => insetPicture(page)).not.toBe(first);
+      await expect(inset).toHaveAttribute('data-flipped', 'true', { timeout: 15_000 });
+      // Off the map, it goes.
+      await page.mouse.move(2, 2);
+      await expect(inset).toBeHidden();
+    },
+  );
 });
 
 test.describe('the map inset on a phone', () => {

@@ -4,7 +4,7 @@
 // "CSV" save the map as shown, the CSV in `twolinks map`'s columns.
 import { readFileSync } from 'node:fs';
 import type { Page } from '@playwright/test';
-import { expect, RUST, test } from './fixtures';
+import { expect, RUST, test, ON_BOTH_BACKENDS } from './fixtures';
 import { decodePng } from './png';
 import { mapNow, waitMapTime } from './map-helpers';
 
@@ -60,7 +60,7 @@ for (const viewport of [
   { name: 'desktop', width: 900, height: 520, isMobile: false },
   { name: 'phone', width: 390, height: 844, isMobile: true },
 ]) {
-  test.describe(`the chaos map's legend on a ${viewport.name}`, () => {
+  test.describe(`the chaos map's legend on a ${viewport.name}`, ON_BOTH_BACKENDS, () => {
     test.use({ viewport: { width: viewport.width, height: viewport.height }, isMobile: viewport.isMobile, hasTouch: viewport.isMobile });
 
     test('axes and a colour bar beside the map, none over it; the map is not one colour', async ({ open, page }) => {
@@ -84,35 +84,41 @@ for (const viewport of [
 }
 
 test.describe('the chaos map, kept', () => {
-  test('after 10 s at the seed gravity the flips spread over the colour bar: no tenth holds 40 % of them', async ({ open, page }) => {
-    test.setTimeout(120_000);
-    await open({ path: `/#mode=map&map_size=${SIZE}` });
-    await waitMapTime(page, 10);
-    const saved = page.waitForEvent('download');
-    await page.locator('#btn-map-csv').click();
-    const download = await saved;
-    expect(download.suggestedFilename()).toMatch(/^twolinks-map-32-t\d+\.\d\ds\.csv$/);
-    const path = await download.path();
-    const [header, ...rows] = readFileSync(path, 'utf8').trim().split('\n');
-    expect(header).toBe('i,j,theta_a0,theta_b0,flip_time');
-    expect(rows.length).toBe(SIZE * SIZE);
-    const flips = rows
-      .map((row) => row.split(',')[4] ?? '')
-      .filter((t) => t !== '')
-      .map(Number);
-    expect(flips.length, 'flipped pixels').toBeGreaterThan(SIZE * SIZE * 0.3);
-    const tenths = Array.from({ length: 10 }, (_, k) => flips.filter((t) => Math.min(9, Math.floor(barFraction(t) * 10)) === k).length);
-    const shares = tenths.map((n) => n / flips.length);
-    expect(Math.max(...shares), `shares of the flips per tenth of the bar: ${shares.map((s) => s.toFixed(2)).join(' ')}`).toBeLessThan(0.4);
-    // Row (i, j) starts as `twolinks map`'s grid says: from the seed's down, −π/2.
-    const [i, j, a, b] = (rows[3 * SIZE + 5] ?? '').split(',').map(Number);
-    expect([i, j]).toEqual([5, 3]);
-    const down = Math.atan2(RUST.seedParams.g_y, RUST.seedParams.g_x);
-    expect(a).toBeCloseTo(down - Math.PI + (5.5 * 2 * Math.PI) / SIZE, 12);
-    expect(b).toBeCloseTo(down - Math.PI + (3.5 * 2 * Math.PI) / SIZE, 12);
-  });
+  test(
+    'after 10 s at the seed gravity the flips spread over the colour bar: no tenth holds 40 % of them',
+    ON_BOTH_BACKENDS,
+    async ({ open, page }) => {
+      test.setTimeout(120_000);
+      await open({ path: `/#mode=map&map_size=${SIZE}` });
+      await waitMapTime(page, 10);
+      const saved = page.waitForEvent('download');
+      await page.locator('#btn-map-csv').click();
+      const download = await saved;
+      expect(download.suggestedFilename()).toMatch(/^twolinks-map-32-t\d+\.\d\ds\.csv$/);
+      const path = await download.path();
+      const [header, ...rows] = readFileSync(path, 'utf8').trim().split('\n');
+      expect(header).toBe('i,j,theta_a0,theta_b0,flip_time');
+      expect(rows.length).toBe(SIZE * SIZE);
+      const flips = rows
+        .map((row) => row.split(',')[4] ?? '')
+        .filter((t) => t !== '')
+        .map(Number);
+      expect(flips.length, 'flipped pixels').toBeGreaterThan(SIZE * SIZE * 0.3);
+      const tenths = Array.from({ length: 10 }, (_, k) => flips.filter((t) => Math.min(9, Math.floor(barFraction(t) * 10)) === k).length);
+      const shares = tenths.map((n) => n / flips.length);
+      expect(Math.max(...shares), `shares of the flips per tenth of the bar: ${shares.map((s) => s.toFixed(2)).join(' ')}`).toBeLessThan(
+        0.4,
+      );
+      // Row (i, j) starts as `twolinks map`'s grid says: from the seed's down, −π/2.
+      const [i, j, a, b] = (rows[3 * SIZE + 5] ?? '').split(',').map(Number);
+      expect([i, j]).toEqual([5, 3]);
+      const down = Math.atan2(RUST.seedParams.g_y, RUST.seedParams.g_x);
+      expect(a).toBeCloseTo(down - Math.PI + (5.5 * 2 * Math.PI) / SIZE, 12);
+      expect(b).toBeCloseTo(down - Math.PI + (3.5 * 2 * Math.PI) / SIZE, 12);
+    },
+  );
 
-  test('"PNG" saves the map as shown with its legend around it', async ({ open, page }) => {
+  test('"PNG" saves the map as shown with its legend around it', ON_BOTH_BACKENDS, async ({ open, page }) => {
     await open({ path: `/#mode=map&map_size=${SIZE}` });
     await waitMapTime(page, 1);
     const saved = page.waitForEvent('download');

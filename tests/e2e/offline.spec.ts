@@ -2,7 +2,7 @@
 // their sizes) and the service worker serving the whole app, the wasm build this browser uses
 // included, with the network off after one visit.
 import type { Page } from '@playwright/test';
-import { expect, openApp, test, type Backend } from './fixtures';
+import { expect, openApp, test, type Backend, ON_BOTH_BACKENDS } from './fixtures';
 import { colourStats, decodePng } from './png';
 
 interface ManifestIcon {
@@ -82,44 +82,48 @@ test('the manifest is linked and names TwoLinks, with real 192 and 512 px icons'
   ).toBe(true);
 });
 
-test('after one visit the service worker serves the app offline', async ({ app, page, context, expectedBackend, pageErrors }) => {
-  void app;
-  await waitForControl(page);
+test(
+  'after one visit the service worker serves the app offline',
+  ON_BOTH_BACKENDS,
+  async ({ app, page, context, expectedBackend, pageErrors }) => {
+    void app;
+    await waitForControl(page);
 
-  await context.setOffline(true);
-  const network: string[] = [];
-  const fromWorker: string[] = [];
-  page.on('response', (response) => {
-    (response.fromServiceWorker() ? fromWorker : network).push(new URL(response.url()).pathname);
-  });
-  await page.reload();
-  await expectRunning(page, expectedBackend);
-  // Everything came from the worker's caches, this backend's wasm build included; nothing from
-  // the network.
-  expect(network, 'responses from the network while offline').toEqual([]);
-  expect(
-    fromWorker.some((p) => new RegExp(`/assets/${expectedBackend}-[^/]*\\.wasm$`).test(p)),
-    `the ${expectedBackend} wasm from the worker (${fromWorker.join(', ')})`,
-  ).toBe(true);
-  expect(
-    fromWorker.some((p) => p.endsWith('/') || p.endsWith('/index.html')),
-    'the page from the worker',
-  ).toBe(true);
-  // The network really is off: a URL the worker does not hold fails.
-  const uncached = await page.evaluate(() =>
-    fetch(`./not-precached-${Date.now()}.txt`).then(
-      (r) => `status ${r.status}`,
-      () => 'failed',
-    ),
-  );
-  expect(uncached, 'an uncached fetch while offline').toBe('failed');
-  // Its "ERR_INTERNET_DISCONNECTED" console error is expected; any other error still fails.
-  await expect.poll(() => pageErrors.some((e) => e.includes('not-precached-'))).toBe(true);
-  const others = pageErrors.filter((e) => !e.includes('not-precached-'));
-  pageErrors.length = 0;
-  pageErrors.push(...others);
+    await context.setOffline(true);
+    const network: string[] = [];
+    const fromWorker: string[] = [];
+    page.on('response', (response) => {
+      (response.fromServiceWorker() ? fromWorker : network).push(new URL(response.url()).pathname);
+    });
+    await page.reload();
+    await expectRunning(page, expectedBackend);
+    // Everything came from the worker's caches, this backend's wasm build included; nothing from
+    // the network.
+    expect(network, 'responses from the network while offline').toEqual([]);
+    expect(
+      fromWorker.some((p) => new RegExp(`/assets/${expectedBackend}-[^/]*\\.wasm$`).test(p)),
+      `the ${expectedBackend} wasm from the worker (${fromWorker.join(', ')})`,
+    ).toBe(true);
+    expect(
+      fromWorker.some((p) => p.endsWith('/') || p.endsWith('/index.html')),
+      'the page from the worker',
+    ).toBe(true);
+    // The network really is off: a URL the worker does not hold fails.
+    const uncached = await page.evaluate(() =>
+      fetch(`./not-precached-${Date.now()}.txt`).then(
+        (r) => `status ${r.status}`,
+        () => 'failed',
+      ),
+    );
+    expect(uncached, 'an uncached fetch while offline').toBe('failed');
+    // Its "ERR_INTERNET_DISCONNECTED" console error is expected; any other error still fails.
+    await expect.poll(() => pageErrors.some((e) => e.includes('not-precached-'))).toBe(true);
+    const others = pageErrors.filter((e) => !e.includes('not-precached-'));
+    pageErrors.length = 0;
+    pageErrors.push(...others);
 
-  // A fresh navigation with a query (e.g. ?renderer=webgl2) gets the precached page too.
-  await openApp(page, expectedBackend, { path: '/?offline=1' });
-  await context.setOffline(false);
-});
+    // A fresh navigation with a query (e.g. ?renderer=webgl2) gets the precached page too.
+    await openApp(page, expectedBackend, { path: '/?offline=1' });
+    await context.setOffline(false);
+  },
+);

@@ -1,9 +1,9 @@
 // Rendering: a screenshot of the canvas is not blank: a dark starry sky, the links, and the outer
 // end's trace in rainbow hues (matplotlib's 'rainbow': purple, blue, cyan, green, yellow, red).
-import { expect, test, poll } from './fixtures';
+import { expect, test, poll, ON_BOTH_BACKENDS } from './fixtures';
 import { HUE_SECTORS } from './png';
 
-test('the canvas shows a dark starry sky, the links, and a rainbow trace that clears', async ({ app, page }) => {
+test('the canvas shows a dark starry sky, the links, and a rainbow trace that clears', ON_BOTH_BACKENDS, async ({ app, page }) => {
   await page.locator('#time-rate').fill('2');
   await app.waitSimTime(3);
   await app.pause(); // a still picture
@@ -39,7 +39,7 @@ test('the canvas shows a dark starry sky, the links, and a rainbow trace that cl
   expect(cleared.sectors.red + cleared.sectors.green).toBeLessThan(60);
 });
 
-test('the picture changes as the pendulum swings and follows a resize', async ({ app, page }) => {
+test('the picture changes as the pendulum swings and follows a resize', ON_BOTH_BACKENDS, async ({ app, page }) => {
   const canvas = page.locator('#canvas');
   const first = await canvas.screenshot();
   await app.waitSimTime(0.5);

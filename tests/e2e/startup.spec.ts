@@ -2,7 +2,7 @@
 // worker), the WebGPU build falling back to the WebGL2 build once when it cannot draw, the
 // optional parts each failing alone, and `ready` always settling with the reason in words.
 import type { BrowserContext, Page } from '@playwright/test';
-import { expect, poll, test, type Backend, type TwoLinks } from './fixtures';
+import { expect, poll, test, type Backend, type TwoLinks, ON_BOTH_BACKENDS } from './fixtures';
 
 const OTHER: Record<Backend, Backend> = { webgpu: 'webgl2', webgl2: 'webgpu' };
 
@@ -44,28 +44,27 @@ function readyOutcome(page: Page): Promise<string> {
   );
 }
 
-test('the page fetches the wasm build of its backend only, and the service worker keeps that one', async ({
-  context,
-  open,
-  page,
-  expectedBackend,
-}) => {
-  const assets = recordAssets(context);
-  const app = await open();
-  await expectRunning(app);
-  await expect(page.locator('html')).toHaveAttribute('data-offline', 'ready');
-  expect(
-    buildFiles(assets, expectedBackend).filter((p) => p.endsWith('.wasm')),
-    "this build's wasm",
-  ).toHaveLength(1);
-  expect(buildFiles(assets, OTHER[expectedBackend]), `the ${OTHER[expectedBackend]} build's files`).toEqual([]);
-  const cached = await page.evaluate(async () => {
-    const cache = await caches.open('twolinks-build');
-    return (await cache.keys()).map((r) => new URL(r.url).pathname);
-  });
-  expect(buildFiles(cached, expectedBackend), 'the worker keeps this build (chunk and wasm)').toHaveLength(2);
-  expect(buildFiles(cached, OTHER[expectedBackend]), 'and nothing of the other').toEqual([]);
-});
+test(
+  'the page fetches the wasm build of its backend only, and the service worker keeps that one',
+  ON_BOTH_BACKENDS,
+  async ({ context, open, page, expectedBackend }) => {
+    const assets = recordAssets(context);
+    const app = await open();
+    await expectRunning(app);
+    await expect(page.locator('html')).toHaveAttribute('data-offline', 'ready');
+    expect(
+      buildFiles(assets, expectedBackend).filter((p) => p.endsWith('.wasm')),
+      "this build's wasm",
+    ).toHaveLength(1);
+    expect(buildFiles(assets, OTHER[expectedBackend]), `the ${OTHER[expectedBackend]} build's files`).toEqual([]);
+    const cached = await page.evaluate(async () => {
+      const cache = await caches.open('twolinks-build');
+      return (await cache.keys()).map((r) => new URL(r.url).pathname);
+    });
+    expect(buildFiles(cached, expectedBackend), 'the worker keeps this build (chunk and wasm)').toHaveLength(2);
+    expect(buildFiles(cached, OTHER[expectedBackend]), 'and nothing of the other').toEqual([]);
+  },
+);
 
 test('?renderer=webgl2 loads the WebGL2 build alone, with no WebGPU adapter asked for', async ({ context, open, page }) => {
   await page.addInitScript(() => {
@@ -196,7 +195,7 @@ test('on a desktop the canvas keeps its size once the plots arrive (room is made
   expect(Math.abs(after.pivot.x - before.pivot.x), 'the pivot did not move').toBeLessThan(1);
 });
 
-test('ready rejects with the reason shown in #fatal when the wasm cannot be fetched', async ({ page, pageErrors }) => {
+test('ready rejects with the reason shown in #fatal when the wasm cannot be fetched', ON_BOTH_BACKENDS, async ({ page, pageErrors }) => {
   await page.route(/\/assets\/(webgpu|webgl2)-[^/]*\.wasm$/, (route) => route.fulfill({ status: 404, body: 'gone' }));
   await page.goto('/');
   const outcome = await readyOutcome(page);
@@ -206,14 +205,23 @@ test('ready rejects with the reason shown in #fatal when the wasm cannot be fetc
   pageErrors.length = 0; // the 404 itself is a console error
 });
 
-test('ready rejects within 20 s, saying where start-up stopped, when the wasm never arrives', async ({ page, pageErrors }) => {
-  test.setTimeout(60_000);
-  await page.route(/\/assets\/(webgpu|webgl2)-[^/]*\.wasm$/, () => {
-    // Never answered: the fetch hangs as on a dead connection.
-  });
-  await page.goto('/');
-  const outcome = await readyOutcome(page);
-  expect(outcome).toMatch(/^rejected: The pendulum did not start within 20 s \(still loading the (webgpu|webgl2) build\)/);
-  await expect(page.locator('#fatal')).toContainText('did not start within 20 s');
-  pageErrors.length = 0;
-});
+test(
+  'ready rejects within 20 s, saying where start-up stopped, when the wasm never arrives',
+  ON_BOTH_BACKENDS,
+  async ({ page, pageErrors }) => {
+    await page.route(/\/assets\/(webgpu|webgl2)-[^/]*\.wasm$/, () => {
+      // Never answered: the fetch hangs as on a dead connection.
+    });
+    // The page's own clock, moved on by 20 s once the page waits on the fetch: the deadline is
+    // the page's timer, so the test need not sit through it.
+    await page.clock.install();
+    await page.goto('/');
+    await page.clock.runFor(19_000);
+    await expect(page.locator('#fatal'), 'not given up before 20 s').toBeHidden();
+    await page.clock.runFor(1_000);
+    const outcome = await readyOutcome(page);
+    expect(outcome).toMatch(/^rejected: The pendulum did not start within 20 s \(still loading the (webgpu|webgl2) build\)/);
+    await expect(page.locator('#fatal')).toContainText('did not start within 20 s');
+    pageErrors.length = 0;
+  },
+);

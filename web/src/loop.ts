@@ -61,11 +61,25 @@ export interface LoopParts {
   readonly onFirstFrame: () => void;
 }
 
-export class FrameLoop {
+/** Who gives the loop its frames: the browser's animation frames, or a test, one at a time. */
+export interface FrameClock {
+  /** The browser's frames are ignored until `release`; `step` runs each frame instead. */
+  hold(): void;
+  /** Runs one frame at `nowMs` (performance.now()'s timebase) while held. */
+  step(nowMs: number): void;
+  /** The browser's frames run the loop again. */
+  release(): void;
+}
+
+export class FrameLoop implements FrameClock {
   /** Frames drawn so far. */
   frames = 0;
   private lastFrameMs: number | null = null;
   private stopped = false;
+  /** A test gives the frames (`hold`): the browser's are ignored. */
+  private held = false;
+  /** An animation frame is requested and has not run yet. */
+  private framePending = false;
   private stepPending = false;
   private tiltSeen = false;
   private shownFault: string | undefined;
@@ -82,8 +96,36 @@ export class FrameLoop {
   }
 
   start(): void {
-    requestAnimationFrame(this.frame);
+    this.requestFrame();
   }
+
+  hold(): void {
+    this.held = true;
+  }
+
+  step(nowMs: number): void {
+    if (!this.held) throw new Error('FrameLoop.step: hold the frames first');
+    this.frame(nowMs);
+  }
+
+  release(): void {
+    this.held = false;
+    this.requestFrame();
+  }
+
+  private requestFrame(): void {
+    if (this.framePending || this.stopped) return;
+    this.framePending = true;
+    requestAnimationFrame(this.animationFrame);
+  }
+
+  /** The browser's frame: runs the loop unless a test holds the frames. */
+  private readonly animationFrame = (nowMs: number): void => {
+    this.framePending = false;
+    if (this.held) return;
+    this.frame(nowMs);
+    this.requestFrame();
+  };
 
   private readonly frame = (nowMs: number): void => {
     if (this.stopped) return;
@@ -131,8 +173,6 @@ export class FrameLoop {
     for (const mode of modes.all()) mode.sync?.(session, mode === shownMode);
     status.showModeReadout(shownMode.hud ? shownMode.name : '', shownMode.hud ? shownMode.readout() : '');
     if (wakeLock !== null) optional.run('wake-lock', () => wakeLock.want(session.source === 'tilt'));
-    // eslint-disable-next-line @typescript-eslint/no-unnecessary-condition -- a stage above can stop the loop (guard), which the narrowing at the top cannot see.
-    if (!this.stopped) requestAnimationFrame(this.frame);
   };
 
   /** Runs one stage; a panic ends the loop, any other error becomes a notice. */

@@ -221,7 +221,7 @@ async function main(): Promise<void> {
       );
     },
   });
-  const running: RunningApp = { session, renderer, canvas, trajectory, frames: () => loop.frames, modes: canvasModes };
+  const running: RunningApp = { session, renderer, canvas, trajectory, frames: () => loop.frames, modes: canvasModes, frameClock: loop };
   testApi.attach(running);
 
   // What the page lends a mode when its chunk starts it.

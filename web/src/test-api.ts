@@ -2,6 +2,7 @@
 // modes add their own parts (their manifests' test interfaces, modes/registry.ts).
 import type { Vec2 } from './gravity';
 import type { CanvasModes } from './modes/canvas-modes';
+import type { FrameClock } from './loop';
 import type { EngineKind, ModeTestHooks, PendulumsNow } from './modes/mode';
 import { modesTestApi, type ModeName, type ModesTestApi } from './modes/registry';
 import type { Session } from './session';
@@ -62,6 +63,15 @@ export interface TwoLinksTestApi extends ModesTestApi {
   trajectory(): number[][];
   /** The butterfly's or the map's pendulums while one shows and runs; null otherwise. */
   ensemble(): EnsembleNow | null;
+  /**
+   * The test gives the frames: the browser's animation frames are ignored until
+   * `releaseFrames()`, and each `stepFrame(nowMs)` runs one frame at `nowMs` (ms, in
+   * performance.now()'s timebase, as event timestamps are), so simulated time and the pointer's
+   * samples advance exactly as the test says.
+   */
+  holdFrames(): void;
+  stepFrame(nowMs: number): void;
+  releaseFrames(): void;
 }
 
 export interface RunningApp {
@@ -71,6 +81,7 @@ export interface RunningApp {
   readonly trajectory: Trajectory;
   frames(): number;
   readonly modes: CanvasModes;
+  readonly frameClock: FrameClock;
 }
 
 export interface TestApiHandle {
@@ -158,6 +169,15 @@ export function installTestApi(): TestApiHandle {
     ensemble(): EnsembleNow | null {
       const { session, modes } = running();
       return modes.get(session.mode)?.test?.pendulums?.() ?? null;
+    },
+    holdFrames(): void {
+      running().frameClock.hold();
+    },
+    stepFrame(nowMs: number): void {
+      running().frameClock.step(nowMs);
+    },
+    releaseFrames(): void {
+      running().frameClock.release();
     },
     ...modesTestApi(shownHooks),
   });
