@@ -293,7 +293,7 @@ mod simd128 {
             if let Some(([s0, s1], [c0, c1])) = crate::trig::sin_cos_f64x2(self.0) {
                 return (Self([s0, s1]), Self([c0, c1]));
             }
-            let (sin, cos) = crate::trig::sin_cos_lanes(self.to_array());
+            let (sin, cos) = crate::trig::sin_cos_lanes_cold(self.to_array());
             (Self::from_array(sin), Self::from_array(cos))
         }
         #[inline(always)]
@@ -308,8 +308,15 @@ mod simd128 {
                     [Self([ca0, ca1]), Self([cb0, cb1])],
                 );
             }
-            let ((sin_a, cos_a), (sin_b, cos_b)) = (x[0].sin_cos(), x[1].sin_cos());
-            ([sin_a, sin_b], [cos_a, cos_b])
+            let ([a0, a1, a2, a3], [b0, b1, b2, b3]) = (x[0].to_array(), x[1].to_array());
+            let (s, c) = crate::trig::sin_cos_lanes_cold([a0, a1, a2, a3, b0, b1, b2, b3]);
+            let split = |v: [f64; 8]| {
+                [
+                    Self::from_array([v[0], v[1], v[2], v[3]]),
+                    Self::from_array([v[4], v[5], v[6], v[7]]),
+                ]
+            };
+            (split(s), split(c))
         }
         #[inline(always)]
         fn abs(self) -> Self {

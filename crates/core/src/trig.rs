@@ -78,6 +78,14 @@ pub fn sin_cos_lanes<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
     (sin, cos)
 }
 
+/// [`sin_cos_lanes`] kept out of line, for the lane types' rare path (an angle beyond the
+/// reduction, or not finite): inlined at every call site, it made most of the worker's wasm.
+#[cold]
+#[inline(never)]
+pub fn sin_cos_lanes_cold<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
+    sin_cos_lanes(x)
+}
+
 /// [`sin_cos_lanes`] on `N` `simd128` registers of two lanes each, every step taken for all
 /// registers before the next, so their chains interleave (V8 schedules little). The same
 /// operations in the same order as the scalar kernel, so each lane is bit for bit what it
