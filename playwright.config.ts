@@ -18,10 +18,11 @@ const { executablePath: CHROMIUM, quietArgs: QUIET_ARGS, webgpuArgs: WEBGPU_ARGS
 export default defineConfig<TwoLinksOptions>({
   testDir: 'tests/e2e',
   globalSetup: './tests/e2e/global-setup.ts',
-  // Software rendering on two cores: two workers saved only ~10 % here and starved the frame
-  // loop enough to make the fling test flaky; one browser at a time.
+  // Two browsers at a time, a file each: on two cores the suite takes 11.6 min so, against
+  // about 14 alone (docs/TESTING.md). No test depends on the machine's pace: the fling runs on
+  // the page's frame clock (holdFrames/stepFrame), the rest wait for simulated time or frames.
   fullyParallel: false,
-  workers: 1,
+  workers: 2,
   retries: 0,
   forbidOnly: !!process.env.CI,
   timeout: 60_000,

@@ -5,31 +5,34 @@
 # WebGL2) against the production build. The layers and their times: docs/TESTING.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# Each stage's heading says how long the run has taken so far, so a slow stage shows in the log.
+stage() { printf '== %s (at %dm%02ds)\n' "$1" $((SECONDS / 60)) $((SECONDS % 60)); }
+stage "set-up (scripts/setup.sh)"
 bash scripts/setup.sh
 export PATH="$HOME/.cargo/bin:$PATH"
 
-echo "== cargo fmt --check"
+stage "cargo fmt --check"
 cargo fmt --all --check
-echo "== cargo clippy -D warnings"
+stage "cargo clippy -D warnings"
 cargo clippy --workspace --all-targets --quiet -- -D warnings
-echo "== cargo test"
+stage "cargo test"
 cargo test --workspace --quiet
-echo "== reference tests (sympy KanesMethod, scipy solve_ivp)"
+stage "reference tests (sympy KanesMethod, scipy solve_ivp)"
 # The test profile's CLI (its physics optimised, Cargo.toml): the icons, the reference and the
 # browser tests' maps run it, so no release build of wgpu and the CLI is made only for them.
 cargo build --quiet -p twolinks-cli
 python3 -m pytest -q -p no:cacheprovider tests/reference
-echo "== production build (wasm, tsc, vite)"
+stage "production build (wasm, tsc, vite)"
 bash scripts/build-web.sh
-echo "== the physics builds: SIMD opcodes in the SIMD build's ensemble code, none in the scalar build"
+stage "the physics builds: SIMD opcodes in the SIMD build's ensemble code, none in the scalar build"
 node scripts/check-simd.mjs
-echo "== one boundary: only web/src/wasm/ imports the generated bindings; the tests type-check"
+stage "one boundary: only web/src/wasm/ imports the generated bindings; the tests type-check"
 outside=$(grep -rlE --include='*.ts' 'crates/(wasm|physics)/pkg' web/src | grep -v '^web/src/wasm/' || true)
 if [ -n "$outside" ]; then
   printf 'these import the generated bindings directly (use web/src/wasm/ instead):\n%s\n' "$outside" >&2
   exit 1
 fi
-echo "== a room for each mode: only its folder and the registry name a mode (the wasm boundary and the benchmark page may); no import cycles"
+stage "a room for each mode: only its folder and the registry name a mode (the wasm boundary and the benchmark page may); no import cycles"
 for mode in live icon butterfly map; do
   named=$(grep -rnE --include='*.ts' "['\"]$mode['\"]|\b${mode^}Mode\b|modes/$mode\b" web/src |
     grep -vE "^web/src/(modes/($mode/|registry\.ts|chunks\.ts)|wasm/|bench/)" || true)
@@ -38,11 +41,12 @@ done
 node scripts/check-cycles.mjs
 npx tsc -p tests/e2e/tsconfig.json
 npx tsc -p tests/unit/tsconfig.json
-echo "== lint and format (ESLint's type-aware rules, Prettier) over package.json's config.lint"
+stage "lint and format (ESLint's type-aware rules, Prettier) over package.json's config.lint"
 npm run --silent lint
-echo "== unit tests without a browser (Vitest: tests/unit, the page's logic on the WebGPU wasm build in Node)"
+stage "unit tests without a browser (Vitest: tests/unit, the page's logic on the WebGPU wasm build in Node)"
 npx vitest run
-echo "== browser tests (Playwright: every spec on webgpu, the backend's own on webgl2 too)"
+stage "browser tests (Playwright: every test on webgpu, those tagged @both-backends on webgl2 too)"
 CI=1 npx playwright test
-echo "== browser tests on WebKit and Firefox (W3C WebDriver: tests/engines)"
+stage "browser tests on WebKit and Firefox (W3C WebDriver: tests/engines)"
 bash tests/engines/run.sh
+stage "done"
