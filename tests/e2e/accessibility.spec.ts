@@ -25,7 +25,7 @@ async function showMode(app: TwoLinks, page: Page, mode: ModeName): Promise<void
     await page.keyboard.press(key);
   }
   await poll(() => page.evaluate(() => window.twolinks.mode)).toBe(mode);
-  if (mode === 'butterfly' || mode === 'map') await poll(() => page.evaluate(() => window.twolinks.ensemble() !== null)).toBe(true);
+  if (mode === 'butterfly' || mode === 'map') await poll(() => page.evaluate(() => window.twolinks.pendulums() !== null)).toBe(true);
   await app.waitFrames(2);
 }
 

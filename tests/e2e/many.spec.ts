@@ -51,9 +51,9 @@ test.describe('the chaos map', () => {
     await expect(page.locator('#btn-mode-map')).toHaveAttribute('aria-pressed', 'true');
     const early = await waitMapTime(page, 0.3);
     expect([early.width, early.height]).toEqual([SIZE, SIZE]);
-    const ensemble = await page.evaluate(() => window.twolinks.ensemble());
-    expect(ensemble?.count).toBe(SIZE * SIZE);
-    expect(ensemble?.engine).toBe(expectedBackend === 'webgpu' ? 'gpu' : 'cpu-simd');
+    const pendulums = await page.evaluate(() => window.twolinks.pendulums());
+    expect(pendulums?.count).toBe(SIZE * SIZE);
+    expect(pendulums?.engine).toBe(expectedBackend === 'webgpu' ? 'gpu' : 'cpu-simd');
     const later = await waitMapTime(page, early.t + 1.5);
     await poll(async () => (await mapNow(page))?.flippedFraction ?? 0).toBeGreaterThan(early.flippedFraction);
     expect(later.flippedFraction).toBeGreaterThan(0);
@@ -161,7 +161,7 @@ test.describe('the chaos map', () => {
     await open({ path: `/#mode=map&map_size=${SIZE}` });
     await expect(page.locator('#message')).toHaveAttribute('data-reason', 'map-gpu-refused');
     await expect(page.locator('#message')).toContainText('The GPU cannot compute this map (a fault injected for testing): the CPU does.');
-    await poll(() => page.evaluate(() => window.twolinks.ensemble()?.engine ?? null)).toBe('cpu-simd');
+    await poll(() => page.evaluate(() => window.twolinks.pendulums()?.engine ?? null)).toBe('cpu-simd');
     await waitMapTime(page, 0.3);
     // The backend stays WebGPU: only the map moved to the worker.
     expect(await page.evaluate(() => window.twolinks.backend)).toBe('webgpu');
@@ -211,7 +211,7 @@ test.describe('the chaos map', () => {
       await page.mouse.move(corner.x, corner.y);
       for (let notch = 0; notch < 12; notch += 1) await page.mouse.wheel(0, -500);
       await poll(async () => (await windowOf().catch(() => zoomed)).cell, { message: 'a map deeper than f32' }).toBeLessThan(1e-6);
-      await poll(() => page.evaluate(() => window.twolinks.ensemble()?.engine ?? null)).toBe('cpu-simd');
+      await poll(() => page.evaluate(() => window.twolinks.pendulums()?.engine ?? null)).toBe('cpu-simd');
       if (expectedBackend === 'webgpu') await expect(page.locator('#map-readout')).toContainText('f64: deeper than f32 resolves');
       const pastF32 = await windowOf();
       const f32Limit = 4 * Math.max(Math.abs(pastF32.aMin + SEED_DOWN), Math.abs(pastF32.bMin + SEED_DOWN)) * 2 ** -23;
@@ -241,7 +241,7 @@ test.describe('the chaos map', () => {
       expect((await windowOf()).aMin).toBeCloseTo(-Math.PI, 9);
       await expect(page.locator('#map-readout')).not.toContainText('zoom');
       // Back within f32: the GPU computes it again where there is one.
-      await poll(() => page.evaluate(() => window.twolinks.ensemble()?.engine ?? null)).toBe(
+      await poll(() => page.evaluate(() => window.twolinks.pendulums()?.engine ?? null)).toBe(
         expectedBackend === 'webgpu' ? 'gpu' : 'cpu-simd',
       );
     },
@@ -263,7 +263,7 @@ test.describe('the chaos map', () => {
     await expect(page.locator('#message')).toHaveAttribute('data-reason', 'gpu-lost', { timeout: 30_000 });
     await expect(page.locator('#message')).toContainText('The GPU stopped (the device was destroyed');
     await expect(page.locator('#message')).toContainText('was started again; the chaos map is computed on the CPU from now on.');
-    await poll(() => page.evaluate(() => window.twolinks.ensemble()?.engine ?? null)).toBe('cpu-simd');
+    await poll(() => page.evaluate(() => window.twolinks.pendulums()?.engine ?? null)).toBe('cpu-simd');
     const before = await page.evaluate(() => ({ frames: window.twolinks.frames, t: window.twolinks.state().t }));
     // A fresh map on the CPU, drawn through the new device, frame after frame.
     const map = await waitMapTime(page, 0.3);
@@ -331,12 +331,12 @@ test.describe('the butterfly', () => {
   test('copies start within ε and their spread grows, while the main pendulum swings on', ON_BOTH_BACKENDS, async ({ open, page }) => {
     // A high-energy start: chaos shows within seconds.
     await open({ path: '/#mode=butterfly&copies=64&epsilon=1e-6&theta_a=2.6&theta_b=2.2' });
-    await poll(() => page.evaluate(() => window.twolinks.ensemble()?.count ?? 0)).toBe(64);
-    const first = await page.evaluate(() => window.twolinks.ensemble());
+    await poll(() => page.evaluate(() => window.twolinks.pendulums()?.count ?? 0)).toBe(64);
+    const first = await page.evaluate(() => window.twolinks.pendulums());
     expect(first?.engine).toBe('cpu-simd');
     expect(first?.spreadRad ?? 0).toBeGreaterThan(0.5e-6);
     expect(first?.spreadRad ?? 1).toBeLessThan(1e-4);
-    await poll(() => page.evaluate(() => window.twolinks.ensemble()?.spreadRad ?? 0), { timeout: 40_000 }).toBeGreaterThan(1e-2);
+    await poll(() => page.evaluate(() => window.twolinks.pendulums()?.spreadRad ?? 0), { timeout: 40_000 }).toBeGreaterThan(1e-2);
     await expect(page.locator('#butterfly-readout')).toContainText('64 copies');
     await expect(page.locator('#butterfly-readout')).toContainText('λ');
   });
@@ -350,14 +350,14 @@ test.describe('the butterfly', () => {
     expect(await page.evaluate(() => window.twolinks.mode)).toBe('live');
 
     await page.locator('#btn-mode-butterfly').click();
-    await poll(() => page.evaluate(() => window.twolinks.ensemble()?.count ?? 0)).toBe(100);
+    await poll(() => page.evaluate(() => window.twolinks.pendulums()?.count ?? 0)).toBe(100);
     const copies = page.locator('#butterfly-copies');
     await copies.fill('200000');
     await copies.press('Enter');
     await expect(message).toContainText('Butterfly refused:');
     await expect(message).toContainText('200000');
     await expect(message).toContainText('Still 100 copies');
-    expect(await page.evaluate(() => window.twolinks.ensemble()?.count)).toBe(100);
+    expect(await page.evaluate(() => window.twolinks.pendulums()?.count)).toBe(100);
   });
 
   test("beyond the CPU's 10⁴ copies the GPU steps and draws them (WebGPU); a WebGL2 page refuses them by name", async ({
@@ -367,14 +367,14 @@ test.describe('the butterfly', () => {
   }) => {
     if (expectedBackend === 'webgl2') {
       await open({ path: '/#mode=butterfly&copies=64' });
-      await poll(() => page.evaluate(() => window.twolinks.ensemble()?.count ?? 0)).toBe(64);
+      await poll(() => page.evaluate(() => window.twolinks.pendulums()?.count ?? 0)).toBe(64);
       const copies = page.locator('#butterfly-copies');
       await copies.fill('20000');
       await copies.press('Enter');
       await expect(page.locator('#message')).toContainText(
         'Butterfly refused: more than 10000 copies need a GPU that computes (WebGPU), and this page draws with WebGL2 (got 20000). Still 64 copies',
       );
-      expect(await page.evaluate(() => window.twolinks.ensemble())).toMatchObject({ count: 64, engine: 'cpu-simd' });
+      expect(await page.evaluate(() => window.twolinks.pendulums())).toMatchObject({ count: 64, engine: 'cpu-simd' });
       return;
     }
     // Just past the CPU's limit, fanned out by the largest ε so they show at once (SwiftShader
@@ -383,8 +383,8 @@ test.describe('the butterfly', () => {
     const app = await open({ path: '/#mode=butterfly&copies=10001&epsilon=0.1&theta_a=2.6&theta_b=2.2' });
     const keep = page.locator('#message button', { hasText: 'Keep 10001' });
     await keep.click({ timeout: 8_000 }).catch(() => undefined);
-    await poll(() => page.evaluate(() => window.twolinks.ensemble()?.engine ?? null)).toBe('gpu');
-    const first = await page.evaluate(() => window.twolinks.ensemble());
+    await poll(() => page.evaluate(() => window.twolinks.pendulums()?.engine ?? null)).toBe('gpu');
+    const first = await page.evaluate(() => window.twolinks.pendulums());
     expect(first?.count).toBe(10001);
     expect(first?.spreadRad ?? 0).toBeGreaterThan(0.099);
     expect(first?.spreadRad ?? 1).toBeLessThan(0.2);
@@ -392,7 +392,7 @@ test.describe('the butterfly', () => {
     // The copies' fan of rainbow links around the pendulum's (its own trace cleared first).
     await page.locator('#btn-clear').click();
     const withCopies = await app.canvasStats();
-    await poll(() => page.evaluate(() => window.twolinks.ensemble()?.spreadRad ?? 0), { timeout: 60_000 }).toBeGreaterThan(0.3);
+    await poll(() => page.evaluate(() => window.twolinks.pendulums()?.spreadRad ?? 0), { timeout: 60_000 }).toBeGreaterThan(0.3);
     await expect(page.locator('#butterfly-readout')).toContainText('λ');
     await page.locator('#btn-mode-butterfly').click(); // off again: the pendulum alone
     await poll(() => page.evaluate(() => window.twolinks.mode)).toBe('live');
@@ -416,8 +416,10 @@ test.describe('the butterfly', () => {
     await open({ path: '/#mode=butterfly&copies=20000' });
     await expect(page.locator('#message')).toHaveAttribute('data-reason', 'butterfly-lowered', { timeout: 30_000 });
     // The lowered copies start on the next frame: until then there are none to count.
-    await poll(() => page.evaluate(() => window.twolinks.ensemble()?.count ?? 0), { message: 'the lowered copies run' }).toBeGreaterThan(0);
-    const lowered = (await page.evaluate(() => window.twolinks.ensemble()?.count)) ?? 0;
+    await poll(() => page.evaluate(() => window.twolinks.pendulums()?.count ?? 0), { message: 'the lowered copies run' }).toBeGreaterThan(
+      0,
+    );
+    const lowered = (await page.evaluate(() => window.twolinks.pendulums()?.count)) ?? 0;
     expect(lowered, 'fewer copies').toBeLessThan(20000);
     expect(lowered, 'but not none').toBeGreaterThanOrEqual(100);
     await expect(page.locator('#message')).toContainText(`20000 copies drew`);
@@ -425,8 +427,8 @@ test.describe('the butterfly', () => {
     await expect(page.locator('#butterfly-copies')).toHaveValue(String(lowered));
     // The person's choice: the asked count again, and it stays however slowly it draws.
     await page.locator('#message button', { hasText: 'Keep 20000' }).click();
-    await poll(() => page.evaluate(() => window.twolinks.ensemble()?.count ?? 0)).toBe(20000);
+    await poll(() => page.evaluate(() => window.twolinks.pendulums()?.count ?? 0)).toBe(20000);
     await page.waitForTimeout(4000);
-    expect(await page.evaluate(() => window.twolinks.ensemble()?.count)).toBe(20000);
+    expect(await page.evaluate(() => window.twolinks.pendulums()?.count)).toBe(20000);
   });
 });

@@ -40,7 +40,7 @@ export interface TwoLinksTestApi {
     square: { leftCss: number; topCss: number; sideCss: number };
   } | null;
   mapPixel(i: number, j: number): Promise<{ thetaA0: number; thetaB0: number; flipTimeSecs: number | null }>;
-  ensemble(): { count: number; engine: 'gpu' | 'cpu-simd' | 'cpu'; spreadRad: number | null } | null;
+  pendulums(): { count: number; engine: 'gpu' | 'cpu-simd' | 'cpu'; spreadRad: number | null } | null;
 }
 
 declare global {

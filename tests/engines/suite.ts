@@ -374,7 +374,7 @@ export function engineSuite(engine: Engine): void {
       await app.open(`/#mode=map&map_size=${size}`);
       const map = () => app.browser.execute(() => window.twolinks?.map() ?? null);
       const ensemble = await poll(
-        () => app.browser.execute(() => window.twolinks?.ensemble() ?? null),
+        () => app.browser.execute(() => window.twolinks?.pendulums() ?? null),
         (e) => e !== null,
         { message: 'the map starts', timeoutMs: 60_000 },
       );

@@ -16,9 +16,9 @@ export type { Backend, Constants, Energies, ModeName };
 export type * from './modes/registry';
 
 /** Which engine computes the pendulums of the mode showing. */
-export type EnsembleEngine = EngineKind;
+export type PendulumsEngine = EngineKind;
 /** The many pendulums of the mode showing: how many, who computes them, the butterfly's spread (rad). */
-export type EnsembleNow = PendulumsNow;
+export type { PendulumsNow };
 
 export interface PendulumState {
   readonly t: number;
@@ -62,7 +62,7 @@ export interface TwoLinksTestApi extends ModesTestApi {
   /** The recording the downloads hold: rows in the CLI's columns (trajectory.ts), oldest first. */
   trajectory(): number[][];
   /** The butterfly's or the map's pendulums while one shows and runs; null otherwise. */
-  ensemble(): EnsembleNow | null;
+  pendulums(): PendulumsNow | null;
   /**
    * The test gives the frames: the browser's animation frames are ignored until
    * `releaseFrames()`, and each `stepFrame(nowMs)` runs one frame at `nowMs` (ms, in
@@ -166,7 +166,7 @@ export function installTestApi(): TestApiHandle {
     constants(): Constants {
       return constants();
     },
-    ensemble(): EnsembleNow | null {
+    pendulums(): PendulumsNow | null {
       const { session, modes } = running();
       return modes.get(session.mode)?.test?.pendulums?.() ?? null;
     },

@@ -45,7 +45,7 @@ export interface ModeServices<S> {
 /** Who computes a mode's many pendulums: the GPU, or the worker on the CPU (with or without SIMD). */
 export type EngineKind = 'gpu' | 'cpu-simd' | 'cpu';
 
-/** The many pendulums a mode shows, for the test interface's `ensemble()`. */
+/** The many pendulums a mode shows, for the test interface's `pendulums()`. */
 export interface PendulumsNow {
   readonly count: number;
   readonly engine: EngineKind;
