@@ -5,6 +5,8 @@
 // 10⁵ copies (fenced by the spread's read-back) and its frames, stepped and drawn.
 import { GpuMapEngine } from '../modes/map/engine-gpu';
 import { constants } from '../wasm/constants';
+import { GpuButterfly } from '../wasm/gpu-butterfly';
+import { GpuMap } from '../wasm/gpu-map';
 import { FULL_WINDOW } from '../wasm/map-grid';
 import type { Pendulum } from '../wasm/pendulum';
 import type { Renderer } from '../wasm/renderer';
@@ -27,10 +29,10 @@ export async function measureGpuMap(renderer: Renderer, pendulum: Pendulum): Pro
   const c = constants().map;
   // The page's default: gravity follows the tilt, so every pixel is integrated.
   const start = { size: SIZE, ...FULL_WINDOW, dtSecs: c.dtSecs, tMaxSecs: c.tMaxSecs, gravity: 'follow' } as const;
-  renderer.startGpuMap(pendulum, start);
-  const never = renderer.gpuMapNeverFlipping();
+  const map = GpuMap.start(renderer, pendulum, start);
+  const never = map.neverFlipping();
   const cells = SIZE * SIZE;
-  await renderer.gpuMapFlippedCount();
+  await map.flippedCount();
   // Throughput: `steps` steps of every band, submitted at once, timed to the read-back after.
   let steps = 2;
   const trialRates: number[] = [];
@@ -38,8 +40,8 @@ export async function measureGpuMap(renderer: Renderer, pendulum: Pendulum): Pro
   while (trialRates.length < TRIALS) {
     target += steps * c.dtSecs;
     const t0 = performance.now();
-    const done = renderer.advanceGpuMap(cells * steps, target);
-    await renderer.gpuMapFlippedCount();
+    const done = map.advance(cells * steps, target);
+    await map.flippedCount();
     const elapsedMs = performance.now() - t0;
     if (elapsedMs < MIN_TRIAL_MS) {
       steps *= 2;
@@ -50,8 +52,9 @@ export async function measureGpuMap(renderer: Renderer, pendulum: Pendulum): Pro
   trialRates.sort((a, b) => a - b);
   const pendulumStepsPerSec = trialRates[TRIALS >> 1] ?? Number.NaN;
 
+  map.free();
+
   // Frames: the page's engine, its budget adapting to the frame time, for FRAMES frames.
-  renderer.startGpuMap(pendulum, start);
   const engine = new GpuMapEngine(renderer);
   await engine.start({
     size: SIZE,
@@ -78,7 +81,8 @@ export async function measureGpuMap(renderer: Renderer, pendulum: Pendulum): Pro
     mainMs.push(performance.now() - t0);
   }
   const wallSecs = (last - firstMs) / 1000;
-  await renderer.gpuMapFlippedCount();
+  // The GPU's queue drained before the map stops.
+  await engine.flipTimes();
   const result: GpuMapCost = {
     size: SIZE,
     dtSecs: c.dtSecs,
@@ -129,8 +133,8 @@ export async function measureGpuButterfly(renderer: Renderer, pendulum: Pendulum
   if (!renderer.supportsCompute()) return null;
   const c = constants().butterfly;
   const copies = c.copiesMaxGpu;
-  renderer.startGpuButterfly(pendulum, copies, 1e-3);
-  await renderer.gpuButterflySpread();
+  const stepped = GpuButterfly.start(renderer, pendulum, copies, 1e-3);
+  await stepped.spread();
   const trialRates: number[] = [];
   let calls = 1;
   let elapsedSecs = 0;
@@ -139,9 +143,9 @@ export async function measureGpuButterfly(renderer: Renderer, pendulum: Pendulum
     let steps = 0;
     for (let call = 0; call < calls; call++) {
       elapsedSecs += 0.1;
-      steps += renderer.advanceGpuButterfly(pendulum, elapsedSecs);
+      steps += stepped.advance(pendulum, elapsedSecs);
     }
-    await renderer.gpuButterflySpread();
+    await stepped.spread();
     const ms = performance.now() - t0;
     if (ms < MIN_TRIAL_MS) {
       calls *= 2;
@@ -151,7 +155,9 @@ export async function measureGpuButterfly(renderer: Renderer, pendulum: Pendulum
   }
   trialRates.sort((a, b) => a - b);
 
-  renderer.startGpuButterfly(pendulum, GPU_BUTTERFLY_FRAME_COPIES, 1e-3);
+  stepped.free();
+
+  const drawn = GpuButterfly.start(renderer, pendulum, GPU_BUTTERFLY_FRAME_COPIES, 1e-3);
   const intervalsMs: number[] = [];
   const mainMs: number[] = [];
   let last = await nextFrame();
@@ -163,13 +169,13 @@ export async function measureGpuButterfly(renderer: Renderer, pendulum: Pendulum
     target += (now - last) / 1000;
     last = now;
     const t0 = performance.now();
-    renderer.advanceGpuButterfly(pendulum, target);
-    renderer.drawGpuButterfly(pendulum);
+    drawn.advance(pendulum, target);
+    drawn.draw(pendulum);
     mainMs.push(performance.now() - t0);
   }
-  await renderer.gpuButterflySpread();
-  const copiesSecsPerSec = renderer.gpuButterflyTimeSecs() / ((last - firstMs) / 1000);
-  renderer.stopGpuButterfly();
+  await drawn.spread();
+  const copiesSecsPerSec = drawn.timeSecs() / ((last - firstMs) / 1000);
+  drawn.free();
   return {
     copies,
     dtSecs: c.dtSecs,

@@ -1,16 +1,10 @@
 // `Renderer`: the page's typed handle on the picture of a pendulum on one canvas, wrapping the
 // generated `Renderer` (WebGPU or WebGL2, whichever build is loaded).
-import type {
-  Backend,
-  GpuButterfly as RawGpuButterfly,
-  GpuMap as RawGpuMap,
-  Renderer as RawRenderer,
-} from '../../../crates/wasm/pkg/webgpu/twolinks_wasm.js';
+import type { Backend, Renderer as RawRenderer } from '../../../crates/wasm/pkg/webgpu/twolinks_wasm.js';
 import type { Vec2 } from '../gravity';
 import { layoutReader } from './constants';
 import { bindings } from './loader';
 import { rawSimulation, type Pendulum } from './pendulum';
-import type { MapGravityMode } from './map-grid';
 
 export type { Backend };
 
@@ -40,28 +34,6 @@ export interface MapSquare {
 
 /** How the map is coloured: by time to the first flip, or by the links' present angles. */
 export type MapColouring = 'flip' | 'angles';
-
-/** A GPU map's start: its cells a side, the window of start angles from down (rad), its step, colour scale and gravity mode. */
-export interface GpuMapStart {
-  readonly size: number;
-  readonly phiAMinRad: number;
-  readonly phiAMaxRad: number;
-  readonly phiBMinRad: number;
-  readonly phiBMaxRad: number;
-  readonly dtSecs: number;
-  readonly tMaxSecs: number;
-  readonly gravity: MapGravityMode;
-}
-
-/** One pixel of the GPU map read back: its pendulum now and each link's first flip (null: none yet). */
-export interface GpuMapPixel {
-  readonly thetaARad: number;
-  readonly thetaBRad: number;
-  readonly omegaARadps: number;
-  readonly omegaBRadps: number;
-  readonly flipASecs: number | null;
-  readonly flipBSecs: number | null;
-}
 
 /** Where the map and its legend go on a `widthCss × heightCss` picture (Rust's MapLayout). */
 export function mapLayoutFor(widthCss: number, heightCss: number): MapSquare {
@@ -97,18 +69,41 @@ function mapSquareOf(numbers: ArrayLike<number>): MapSquare {
 /** Where each named number sits in the build's framing. */
 const framingIndices = layoutReader((c) => c.framingFields, ['origin_x_css', 'origin_y_css', 'px_per_m_css']);
 
-const NO_GPU_MAP = 'no GPU map has been started';
-const NO_GPU_BUTTERFLY = 'no GPU butterfly has been started';
+/** What a GPU feature's handle (wasm/gpu-map.ts, wasm/gpu-butterfly.ts) keeps on a renderer's device. */
+interface OnDevice {
+  free(): void;
+}
+
+/** Each renderer's generated handle, for the GPU features' handles in this folder (not a public member). */
+const raws = new WeakMap<Renderer, RawRenderer>();
+/** The features' handles alive on each renderer's device, freed with it. */
+const onDevice = new WeakMap<Renderer, Set<OnDevice>>();
+
+/** The generated renderer behind `renderer`: for the GPU features' handles, which draw through it. */
+export function rawRenderer(renderer: Renderer): RawRenderer {
+  const raw = raws.get(renderer);
+  if (raw === undefined) throw new Error('this renderer has been freed');
+  return raw;
+}
+
+/** Frees `handle` when `renderer`'s device is lost or the renderer is freed: what ran there went with it. */
+export function adoptOnDevice(renderer: Renderer, handle: OnDevice): void {
+  onDevice.get(renderer)?.add(handle);
+}
+
+/** `handle` was freed by its owner: the renderer need not free it. */
+export function forgetOnDevice(renderer: Renderer, handle: OnDevice): void {
+  onDevice.get(renderer)?.delete(handle);
+}
 
 export class Renderer {
   /** The last CPU map picture, kept to upload again to a new device (its texture died with the old). */
   private picture: { readonly size: number; readonly rgba: Uint8Array; uploaded: boolean } | null = null;
-  /** The GPU map's run while one runs (its pipelines and buffers live on this renderer's device). */
-  private gpuMap: RawGpuMap | null = null;
-  /** The GPU butterfly's copies while they run. */
-  private gpuButterfly: RawGpuButterfly | null = null;
 
-  private constructor(private readonly raw: RawRenderer) {}
+  private constructor(private readonly raw: RawRenderer) {
+    raws.set(this, raw);
+    onDevice.set(this, new Set());
+  }
 
   /** Starts drawing on `canvas` with the loaded build's backend; rejects with the reason in words. */
   static async create(canvas: HTMLCanvasElement): Promise<Renderer> {
@@ -137,8 +132,7 @@ export class Renderer {
     this.raw.recoverFrom(await bindings().Renderer.create(canvas));
     if (this.picture !== null) this.picture.uploaded = false;
     // What ran on the lost device went with it: started again on first use.
-    this.stopGpuMap();
-    this.stopGpuButterfly();
+    this.freeOnDevice();
   }
 
   /** Follows the canvas's CSS size and the device pixel ratio. */
@@ -188,25 +182,14 @@ export class Renderer {
     this.raw.drawButterfly(rawSimulation(pendulum), anglesRad);
   }
 
-  /** Forgets the copies' traces. */
+  /** Forgets the CPU copies' traces. */
   clearButterfly(): void {
     this.raw.clearButterfly();
-    this.gpuButterfly?.clearTraces();
   }
 
   /** Where the maps are drawn. */
   mapSquare(): MapSquare {
     return mapSquareOf(this.raw.mapPlacement());
-  }
-
-  /** Every GPU map pixel's first flip, s, at j·size + i: NaN none yet, −1 never (the energy bound). */
-  gpuMapFlipTimes(): Promise<Float32Array> {
-    return this.runningMap().flipTimes();
-  }
-
-  /** The GPU map as shown, one pixel per cell (size² RGBA8, top row first), read back for a PNG. */
-  exportGpuMap(colouring: MapColouring): Promise<Uint8Array> {
-    return this.runningMap().export(this.raw, colouring);
   }
 
   /** Draws a CPU-coloured map: `size × size` RGBA8 sRGB pixels, top row first. */
@@ -221,118 +204,16 @@ export class Renderer {
     else this.raw.redrawPicture();
   }
 
-  /** Starts a chaos map on the GPU for the pendulum's model and gravity now; throws, naming the problem. */
-  startGpuMap(pendulum: Pendulum, start: GpuMapStart): void {
-    this.stopGpuMap();
-    this.gpuMap = this.raw.startGpuMap(
-      rawSimulation(pendulum),
-      start.size,
-      start.phiAMinRad,
-      start.phiAMaxRad,
-      start.phiBMinRad,
-      start.phiBMaxRad,
-      start.dtSecs,
-      start.tMaxSecs,
-      start.gravity,
-    );
-  }
-
-  /** Gravity for the GPU map's next steps, m/s² (a map that follows the tilt); throws for a held map. */
-  setGpuMapGravity(gravity: { readonly x: number; readonly y: number }): void {
-    this.runningMap().setGravity(gravity.x, gravity.y);
-  }
-
-  /** Drops the GPU map (its buffers go with it). */
-  stopGpuMap(): void {
-    this.gpuMap?.free();
-    this.gpuMap = null;
-  }
-
-  /** Steps the GPU map towards `targetSecs` within `budget` pendulum-steps; the pendulum-steps submitted. */
-  advanceGpuMap(budget: number, targetSecs: number): number {
-    return this.runningMap().advance(budget, targetSecs);
-  }
-
-  /** The GPU map's time, s (every pixel has reached it). */
-  gpuMapTimeSecs(): number {
-    return this.runningMap().timeSecs();
-  }
-
-  /** Pixels the energy bound proves never flip (black, not integrated). */
-  gpuMapNeverFlipping(): number {
-    return this.runningMap().neverFlipping();
-  }
-
-  drawGpuMap(colouring: MapColouring): void {
-    this.runningMap().draw(this.raw, colouring);
-  }
-
-  /** Reads pixel (i, j) back from the GPU. */
-  async gpuMapPixel(i: number, j: number): Promise<GpuMapPixel> {
-    const [thetaARad, thetaBRad, omegaARadps, omegaBRadps, flipA, flipB] = await this.runningMap().pixel(i, j);
-    const flip = (t: number | undefined): number | null => (t === undefined || t < 0 ? null : t);
-    return {
-      thetaARad: thetaARad ?? Number.NaN,
-      thetaBRad: thetaBRad ?? Number.NaN,
-      omegaARadps: omegaARadps ?? Number.NaN,
-      omegaBRadps: omegaBRadps ?? Number.NaN,
-      flipASecs: flip(flipA),
-      flipBSecs: flip(flipB),
-    };
-  }
-
-  /** Starts `copies` butterfly copies within `epsilonRad` of `pendulum` on the GPU; throws the refusal. */
-  startGpuButterfly(pendulum: Pendulum, copies: number, epsilonRad: number): void {
-    // A refusal keeps the copies that run; new ones replace them.
-    const started = this.raw.startGpuButterfly(rawSimulation(pendulum), copies, epsilonRad);
-    this.stopGpuButterfly();
-    this.gpuButterfly = started;
-  }
-
-  /** Steps the GPU copies toward `elapsedSecs` since they started, under `pendulum`'s gravity; returns the steps. */
-  advanceGpuButterfly(pendulum: Pendulum, elapsedSecs: number): number {
-    return this.runningButterfly().advance(rawSimulation(pendulum), elapsedSecs);
-  }
-
-  /** The GPU copies' time since they started, s (NaN: none run). */
-  gpuButterflyTimeSecs(): number {
-    return this.gpuButterfly?.timeSecs() ?? Number.NaN;
-  }
-
-  /** Draws `pendulum` with the GPU copies under it. */
-  drawGpuButterfly(pendulum: Pendulum): void {
-    this.runningButterfly().draw(this.raw, rawSimulation(pendulum));
-  }
-
-  /** Reads back the GPU copies' spread, rad. */
-  gpuButterflySpread(): Promise<number> {
-    return this.runningButterfly().spread();
-  }
-
-  /** Stops the GPU copies and frees their buffers. */
-  stopGpuButterfly(): void {
-    this.gpuButterfly?.free();
-    this.gpuButterfly = null;
-  }
-
-  /** Reads back how many pixels of the GPU map have flipped. */
-  gpuMapFlippedCount(): Promise<number> {
-    return this.runningMap().flippedCount();
-  }
-
   free(): void {
-    this.stopGpuMap();
-    this.stopGpuButterfly();
+    this.freeOnDevice();
     this.raw.free();
+    raws.delete(this);
   }
 
-  private runningMap(): RawGpuMap {
-    if (this.gpuMap === null) throw new Error(NO_GPU_MAP);
-    return this.gpuMap;
-  }
-
-  private runningButterfly(): RawGpuButterfly {
-    if (this.gpuButterfly === null) throw new Error(NO_GPU_BUTTERFLY);
-    return this.gpuButterfly;
+  private freeOnDevice(): void {
+    const handles = onDevice.get(this);
+    if (handles === undefined) return;
+    for (const handle of [...handles]) handle.free();
+    handles.clear();
   }
 }

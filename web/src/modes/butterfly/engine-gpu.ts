@@ -2,6 +2,7 @@
 // renderer steps and draws them, and their spread is read back four bytes at a time.
 import { errorMessage } from '../../errors';
 import { constants } from '../../wasm/constants';
+import { GpuButterfly as GpuCopies } from '../../wasm/gpu-butterfly';
 import type { Pendulum } from '../../wasm/pendulum';
 import type { Renderer } from '../../wasm/renderer';
 import type { ButterflyReport, ButterflySpec } from './engine';
@@ -10,13 +11,14 @@ import type { ButterflyReport, ButterflySpec } from './engine';
 const SPREAD_READ_MS = 250;
 
 export class GpuButterfly {
+  private readonly copies: GpuCopies;
   private spreadRad: number;
   private readPending = false;
   private lastReadMs = -Infinity;
 
   /** Starts `spec`'s copies around `pendulum` on the GPU; refused by name where the renderer does not compute. */
   constructor(
-    private readonly renderer: Renderer,
+    renderer: Renderer,
     pendulum: Pendulum,
     private readonly spec: ButterflySpec,
     private readonly onError: (message: string) => void,
@@ -26,26 +28,26 @@ export class GpuButterfly {
         `more than ${constants().butterfly.copiesMaxCpu} copies need a GPU that computes (WebGPU), and this page draws with WebGL2 (got ${spec.copies})`,
       );
     }
-    renderer.startGpuButterfly(pendulum, spec.copies, spec.epsilonRad);
+    this.copies = GpuCopies.start(renderer, pendulum, spec.copies, spec.epsilonRad);
     this.spreadRad = spec.epsilonRad;
   }
 
   /** Steps the copies to `sinceStartSecs` after their start, draws them under `pendulum`, reads the spread when due. */
   frame(pendulum: Pendulum, sinceStartSecs: number, nowMs: number): void {
-    this.renderer.advanceGpuButterfly(pendulum, sinceStartSecs);
-    this.renderer.drawGpuButterfly(pendulum);
+    this.copies.advance(pendulum, sinceStartSecs);
+    this.copies.draw(pendulum);
     if (this.readPending || nowMs - this.lastReadMs < SPREAD_READ_MS) return;
     this.readPending = true;
     this.lastReadMs = nowMs;
-    this.renderer
-      .gpuButterflySpread()
+    this.copies
+      .spread()
       .then((spreadRad) => (this.spreadRad = spreadRad))
       .catch((error: unknown) => this.onError(errorMessage(error)))
       .finally(() => (this.readPending = false));
   }
 
   report(): ButterflyReport {
-    const tSecs = this.renderer.gpuButterflyTimeSecs();
+    const tSecs = this.copies.timeSecs();
     const { spreadRad, spec } = this;
     return {
       count: spec.copies,
@@ -58,6 +60,6 @@ export class GpuButterfly {
 
   /** Frees the copies on the GPU. */
   stop(): void {
-    this.renderer.stopGpuButterfly();
+    this.copies.free();
   }
 }

@@ -220,8 +220,10 @@ export class ButterflyMode implements CanvasMode<ButterflySettings> {
     const pendulum = session.pendulum;
     if (spec.copies > constants().butterfly.copiesMaxCpu) {
       // More copies than the worker steps: on the GPU, where the renderer computes (else refused).
-      // (The renderer's new run replaces any earlier one on the GPU.)
-      this.gpu = new GpuButterfly(this.renderer, pendulum, spec, (message) => this.fail(message));
+      // A refusal keeps the copies that run; new ones replace them.
+      const gpu = new GpuButterfly(this.renderer, pendulum, spec, (message) => this.fail(message));
+      this.gpu?.stop();
+      this.gpu = gpu;
       this.cpu?.stop();
       this.began(pendulum);
       return;

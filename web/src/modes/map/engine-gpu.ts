@@ -1,5 +1,6 @@
 // The chaos map on the GPU (WebGPU compute): the states stay in a storage buffer, stepped in bands
 // within a per-frame budget that follows how fast the device keeps up.
+import { GpuMap } from '../../wasm/gpu-map';
 import type { MapColouring, Renderer } from '../../wasm/renderer';
 import { RateMeter, type MapEngine, type MapRun } from './engine';
 
@@ -26,6 +27,8 @@ export class GpuMapEngine implements MapEngine {
   readonly kind = 'gpu';
   private budget = GPU_START_BUDGET;
   private size = 0;
+  /** The map on the GPU while one runs. */
+  private map: GpuMap | null = null;
   private countPending = false;
   private lastCountMs = -Infinity;
   private run = 0;
@@ -46,7 +49,7 @@ export class GpuMapEngine implements MapEngine {
 
   start(run: MapRun): Promise<void> {
     const w = run.window;
-    this.renderer.startGpuMap(run.pendulum, {
+    const map = GpuMap.start(this.renderer, run.pendulum, {
       size: run.size,
       phiAMinRad: w.phiAMinRad,
       phiAMaxRad: w.phiAMaxRad,
@@ -56,32 +59,35 @@ export class GpuMapEngine implements MapEngine {
       tMaxSecs: run.tMaxSecs,
       gravity: run.gravity,
     });
+    this.map?.free();
+    this.map = map;
     this.run += 1;
     this.size = run.size;
     this.tSecs = 0;
     this.flippedCount = 0;
-    this.neverFlipping = this.renderer.gpuMapNeverFlipping();
+    this.neverFlipping = map.neverFlipping();
     return Promise.resolve();
   }
 
-  frame(renderer: Renderer, targetSecs: number, colouring: MapColouring, nowMs: number, draw: boolean): void {
-    if (this.size === 0) return;
+  frame(_renderer: Renderer, targetSecs: number, colouring: MapColouring, nowMs: number, draw: boolean): void {
+    const map = this.map;
+    if (this.size === 0 || map === null) return;
     // Grow while the GPU keeps up and the map is behind; back off when its work piles up.
     if (this.backlogged) {
       this.budget = Math.max(GPU_MIN_BUDGET, this.budget * 0.7);
       this.backlogged = false;
     } else if (this.tSecs < targetSecs) this.budget = Math.min(GPU_MAX_BUDGET, this.budget * 1.1 + this.size);
-    const done = renderer.advanceGpuMap(this.budget, targetSecs);
+    const done = map.advance(this.budget, targetSecs);
     this.meter.add(done, nowMs);
-    this.tSecs = renderer.gpuMapTimeSecs();
-    if (draw) renderer.drawGpuMap(colouring);
+    this.tSecs = map.timeSecs();
+    if (draw) map.draw(colouring);
     if (!this.countPending && nowMs - this.lastCountMs >= COUNT_READ_MS) {
       this.countPending = true;
       this.lastCountMs = nowMs;
       const run = this.run;
       const askedMs = performance.now();
-      renderer
-        .gpuMapFlippedCount()
+      map
+        .flippedCount()
         .then((count) => {
           if (run === this.run) this.flippedCount = count;
           const readMs = performance.now() - askedMs;
@@ -95,19 +101,19 @@ export class GpuMapEngine implements MapEngine {
   }
 
   setGravity(gravity: { readonly x: number; readonly y: number }): void {
-    if (this.size > 0) this.renderer.setGpuMapGravity(gravity);
+    if (this.size > 0) this.running().setGravity(gravity);
   }
 
   picture(colouring: MapColouring): Promise<Uint8Array> {
-    return this.renderer.exportGpuMap(colouring);
+    return this.running().export(colouring);
   }
 
   flipTimes(): Promise<Float32Array> {
-    return this.renderer.gpuMapFlipTimes();
+    return this.running().flipTimes();
   }
 
   async pixelFlipSecs(i: number, j: number): Promise<number | null> {
-    const pixel = await this.renderer.gpuMapPixel(i, j);
+    const pixel = await this.running().pixel(i, j);
     const flips = [pixel.flipASecs, pixel.flipBSecs].filter((t): t is number => t !== null);
     return flips.length === 0 ? null : Math.min(...flips);
   }
@@ -116,6 +122,12 @@ export class GpuMapEngine implements MapEngine {
     if (this.size === 0) return;
     this.size = 0;
     this.run += 1;
-    this.renderer.stopGpuMap();
+    this.map?.free();
+    this.map = null;
+  }
+
+  private running(): GpuMap {
+    if (this.map === null) throw new Error('no GPU map has been started');
+    return this.map;
   }
 }
