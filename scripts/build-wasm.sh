@@ -63,12 +63,16 @@ for build in "${builds[@]}"; do
       rustflags="-D warnings"
       opt_features=("${wasm_features[@]}")
       # Other RUSTFLAGS recompile everything: the SIMD build keeps a target folder of its own
-      # so that alternating builds do not rebuild each other.
+      # so that alternating builds do not rebuild each other, and the scalar one too, so that
+      # both can build beside the page's builds (scripts/build-web.sh) without waiting for
+      # their folder's lock.
       target_dir=${CARGO_TARGET_DIR:-$PWD/target}
       if [ "$build" = physics-simd ]; then
         rustflags="$rustflags -C target-feature=+simd128"
         opt_features+=(--enable-simd)
         target_dir=$target_dir/simd128
+      else
+        target_dir=$target_dir/physics-scalar
       fi
       CARGO_TARGET_DIR=$target_dir RUSTUP_TOOLCHAIN=$toolchain RUSTFLAGS="$rustflags" \
         wasm-pack --log-level warn build crates/physics --target web --profile physics-release --no-pack --no-opt \
