@@ -2,17 +2,19 @@
 
 use thiserror::Error;
 
+use crate::Decimal;
+
 /// The rule a parameter broke.
 #[derive(Clone, Copy, Debug, PartialEq, Error)]
 pub enum ParamRule {
     /// NaN or infinite.
-    #[error("must be a finite number (got {0})")]
+    #[error("must be a finite number (got {})", Decimal(*.0))]
     NotFinite(f64),
     /// Zero or negative where only a positive value is physical.
-    #[error("must be > 0 (got {0})")]
+    #[error("must be > 0 (got {})", Decimal(*.0))]
     NotPositive(f64),
     /// Negative where zero is the smallest physical value.
-    #[error("must be >= 0 (got {0})")]
+    #[error("must be >= 0 (got {})", Decimal(*.0))]
     Negative(f64),
     /// A count below its minimum.
     #[error("must be at least {minimum} (got {got})")]
@@ -44,7 +46,7 @@ pub struct ParamError {
 
 /// A state component that is not a finite number.
 #[derive(Clone, Copy, Debug, PartialEq, Error)]
-#[error("{field} must be a finite number (got {value})")]
+#[error("{field} must be a finite number (got {value})", value = Decimal(*.value))]
 pub struct StateError {
     /// `theta_a`, `theta_b`, `omega_a` or `omega_b`.
     pub field: &'static str,

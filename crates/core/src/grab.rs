@@ -117,7 +117,9 @@ impl GrabPoint {
         } else {
             r_0.normalize_or(DVec2::new(theta_a_0.cos(), theta_a_0.sin()))
         };
-        let reach_m = distance_m.clamp((l_1 - l_2).abs(), l_1 + l_2);
+        // max/min, not clamp: clamp's check of its bounds would panic on a NaN one, and its
+        // message brings std's float formatting into the wasm.
+        let reach_m = distance_m.max((l_1 - l_2).abs()).min(l_1 + l_2);
         let reached_m = reach_m * direction;
         let psi_rad = direction.y.atan2(direction.x);
         // Law of cosines at O: the angle between Â and the target.
@@ -181,7 +183,8 @@ pub fn pick(model: &Model, x: &State, position_m: DVec2, radius_m: f64) -> Optio
             let axis = (end - start).normalize_or_zero();
             let along_m = (position_m - start)
                 .dot(axis)
-                .clamp(0.0, start.distance(end));
+                .max(0.0)
+                .min(start.distance(end));
             let closest = start + along_m * axis;
             let distance = closest.distance(position_m);
             let s_m = (closest - pivot).dot(axis);

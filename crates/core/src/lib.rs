@@ -37,6 +37,7 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+pub mod decimal;
 pub mod energy;
 pub mod ensemble;
 
@@ -53,6 +54,7 @@ pub mod trace;
 pub mod trajectory;
 pub mod trig;
 
+pub use decimal::Decimal;
 pub use energy::EnergyLedger;
 pub use error::{ParamError, ParamRule, StateError};
 pub use model::{JointDamping, LinkPoints, Model};

@@ -4,6 +4,7 @@
 //! (the work of the hand, the damping and gravity changes, each integrated by the stepping
 //! method's own quadrature). No allocation per frame.
 
+use crate::Decimal;
 use crate::State;
 use crate::energy::EnergyLedger;
 use crate::error::{ParamError, StateError};
@@ -48,7 +49,7 @@ impl Default for RealtimeConfig {
 
 /// A sub-step that went non-finite; the state was put back to the last good one.
 #[derive(Clone, Copy, Debug, PartialEq, Error)]
-#[error("a step at t = {t_secs} s went non-finite; kept the last good state")]
+#[error("a step at t = {t_secs} s went non-finite; kept the last good state", t_secs = Decimal(*.t_secs))]
 pub struct StepFault {
     /// Simulated time of the last good state, s.
     pub t_secs: f64,
@@ -58,7 +59,7 @@ pub struct StepFault {
 #[derive(Clone, Copy, Debug, PartialEq, Error)]
 pub enum AdvanceError {
     /// Negative, NaN or infinite.
-    #[error("frame_dt_secs must be a finite number >= 0 (got {0})")]
+    #[error("frame_dt_secs must be a finite number >= 0 (got {})", Decimal(*.0))]
     InvalidFrameDt(f64),
 }
 
@@ -72,7 +73,7 @@ pub enum ConfigError {
     #[error(transparent)]
     State(#[from] StateError),
     /// A field of [`RealtimeConfig`].
-    #[error("{field} must be a finite number > 0 (got {value})")]
+    #[error("{field} must be a finite number > 0 (got {value})", value = Decimal(*.value))]
     Config {
         /// Its name.
         field: &'static str,
@@ -119,7 +120,7 @@ pub const HAND_EXTRAPOLATION_SECS: f64 = 0.1;
 #[derive(Clone, Copy, Debug, PartialEq, Error)]
 pub enum HandError {
     /// A component of the target or its velocity is NaN or infinite.
-    #[error("{field} must be a finite number (got {value})")]
+    #[error("{field} must be a finite number (got {value})", value = Decimal(*.value))]
     NotFinite {
         /// `x_m`, `y_m`, `vx_mps` or `vy_mps`.
         field: &'static str,

@@ -1,6 +1,7 @@
 //! The seed notebook's runs, as its figures draw them: the icon's run is `solve_ivp` RK45 at
 //! `rtol = 1e-9` with no `t_eval`, so its samples are the solver's own steps.
 
+use crate::Decimal;
 use crate::error::StateError;
 use crate::integrate::{Adaptive, Dopri5, IntegrationError, Tolerances};
 use crate::params::validate_state;
@@ -29,7 +30,7 @@ pub struct EndsSample {
 #[derive(Clone, Copy, Debug, PartialEq, Error)]
 pub enum SeedRunError {
     /// The run's length is not a finite number > 0.
-    #[error("duration_secs must be a finite number > 0 (got {0})")]
+    #[error("duration_secs must be a finite number > 0 (got {})", Decimal(*.0))]
     Duration(f64),
     /// The initial state.
     #[error(transparent)]

@@ -19,6 +19,8 @@ pub use limits::{ensemble_steps, ensemble_steps_native, physics_limits};
 pub use map::MapRun;
 pub use twolinks_js::panic_message;
 
+use twolinks_core::Decimal;
+
 /// `value` as a whole number in `range`, or the message naming `what`.
 fn whole_in(
     what: &str,
@@ -33,8 +35,9 @@ fn whole_in(
         return Ok(value as usize);
     }
     Err(format!(
-        "{what} must be a whole number from {} to {} (got {value})",
+        "{what} must be a whole number from {} to {} (got {})",
         range.start(),
-        range.end()
+        range.end(),
+        Decimal(value)
     ))
 }

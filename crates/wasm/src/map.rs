@@ -4,6 +4,7 @@
 
 use crate::renderer::Renderer;
 use crate::simulation::Simulation;
+use twolinks_core::Decimal;
 use twolinks_core::ensemble::{
     MAP_SIZE_MAX, MAP_SIZE_MIN, MapGravity, MapGrid, MapWindow, down_rad,
 };
@@ -155,7 +156,8 @@ impl GpuMap {
     ) -> Result<f64, JsError> {
         if !(budget.is_finite() && budget >= 1.0) {
             return Err(JsError::new(&format!(
-                "the map's step budget must be at least 1 pendulum-step (got {budget})"
+                "the map's step budget must be at least 1 pendulum-step (got {})",
+                Decimal(budget)
             )));
         }
         #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // ≥ 1, finite

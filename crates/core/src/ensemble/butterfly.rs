@@ -10,6 +10,7 @@
 //! Lyapunov exponent estimate is `ln(spread/ε)/t`.
 
 use super::{Ensemble, EnsembleError, wrap_pi};
+use crate::Decimal;
 use crate::{Model, State};
 use glam::DVec2;
 use std::f64::consts::TAU;
@@ -54,7 +55,7 @@ impl Default for ButterflySpec {
 #[derive(Clone, Copy, Debug, PartialEq, Error)]
 pub enum ButterflyError {
     /// K is not a whole number in range (kept as the number given, which may be fractional).
-    #[error("the butterfly's copies must be a whole number from 1 to {max} (got {got})")]
+    #[error("the butterfly's copies must be a whole number from 1 to {max} (got {got})", got = Decimal(*.got))]
     Copies {
         /// What was asked.
         got: f64,
@@ -63,11 +64,13 @@ pub enum ButterflyError {
     },
     /// ε is not a finite number in range.
     #[error(
-        "the butterfly's epsilon_rad must be a finite number > 0 and at most {BUTTERFLY_MAX_EPSILON_RAD} (got {0})"
+        "the butterfly's epsilon_rad must be a finite number > 0 and at most {max} (got {})",
+        Decimal(*.0),
+        max = Decimal(BUTTERFLY_MAX_EPSILON_RAD)
     )]
     Epsilon(f64),
     /// The target time is not finite.
-    #[error("the butterfly's target time must be a finite number of seconds (got {0})")]
+    #[error("the butterfly's target time must be a finite number of seconds (got {})", Decimal(*.0))]
     TargetTime(f64),
     /// The ensemble refused the start, the step or the gravity.
     #[error(transparent)]

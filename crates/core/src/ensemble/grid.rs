@@ -7,6 +7,7 @@
 //! turns every start with it, so the picture does not change. Pendulums are stored row by row:
 //! index `j·N + i`.
 
+use crate::Decimal;
 use crate::State;
 use std::f64::consts::PI;
 use thiserror::Error;
@@ -113,7 +114,9 @@ pub enum GridError {
     },
     /// An edge of the window is not finite, or an axis has no width.
     #[error(
-        "the map window's {axis} must run from a finite angle to a larger one (got {min} to {max})"
+        "the map window's {axis} must run from a finite angle to a larger one (got {min} to {max})",
+        min = Decimal(*.min),
+        max = Decimal(*.max)
     )]
     Window {
         /// `θa` or `θb`.
@@ -124,7 +127,7 @@ pub enum GridError {
         max: f64,
     },
     /// The direction of down is not a finite angle.
-    #[error("the map's down direction must be a finite angle (got {0})")]
+    #[error("the map's down direction must be a finite angle (got {})", Decimal(*.0))]
     Down(f64),
 }
 

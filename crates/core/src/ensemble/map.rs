@@ -12,6 +12,7 @@
 //! the top row is the largest θb₀), column `i` at image column `i`.
 
 use super::{Ensemble, EnsembleError, MapGrid};
+use crate::Decimal;
 use crate::Model;
 use glam::DVec2;
 use thiserror::Error;
@@ -81,7 +82,7 @@ pub enum CpuMapError {
         got: usize,
     },
     /// The flip-time colouring's top is not a finite time > 0.
-    #[error("the flip-time colouring's t_max_secs must be a finite number > 0 (got {0})")]
+    #[error("the flip-time colouring's t_max_secs must be a finite number > 0 (got {})", Decimal(*.0))]
     TimeMax(f64),
     /// Gravity was changed on a map that holds its gravity.
     #[error("this map holds its gravity (its energy bound needs it constant): start a new map")]

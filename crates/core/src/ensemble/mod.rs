@@ -38,6 +38,7 @@ pub use grid::{
 };
 pub use map::{Colouring, CpuMap, CpuMapError, MapGravity, UnknownMapGravity, image_row};
 
+use crate::Decimal;
 use crate::error::{ParamError, StateError};
 use crate::integrate::rk4_step;
 use crate::params::validate_state;
@@ -87,7 +88,7 @@ pub struct Flip {
 #[derive(Clone, Copy, Debug, PartialEq, Error)]
 pub enum EnsembleError {
     /// The time step is not a finite number > 0.
-    #[error("dt_secs must be a finite number > 0 (got {0})")]
+    #[error("dt_secs must be a finite number > 0 (got {})", Decimal(*.0))]
     TimeStep(f64),
     /// A start state has a non-finite component.
     #[error("start {index}: {error}")]

@@ -3,6 +3,7 @@
 //! steps are the steps scipy's `solve_ivp` takes.
 
 use super::Rhs;
+use crate::Decimal;
 use crate::State;
 use thiserror::Error;
 
@@ -22,13 +23,13 @@ pub struct Tolerances {
 #[derive(Clone, Copy, Debug, PartialEq, Error)]
 pub enum IntegrationError {
     /// The step size fell below ten ulps of `t` (scipy's "Required step size is less than spacing between numbers").
-    #[error("step size became too small at t = {t_secs} s")]
+    #[error("step size became too small at t = {t_secs} s", t_secs = Decimal(*.t_secs))]
     StepTooSmall {
         /// Time reached, s.
         t_secs: f64,
     },
     /// The state stopped being finite.
-    #[error("the state became non-finite at t = {t_secs} s")]
+    #[error("the state became non-finite at t = {t_secs} s", t_secs = Decimal(*.t_secs))]
     NonFinite {
         /// Time of the last finite state, s.
         t_secs: f64,

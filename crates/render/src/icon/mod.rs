@@ -17,7 +17,7 @@ use crate::view::{View, Viewport};
 use glam::DVec2;
 use thiserror::Error;
 use twolinks_core::scenario::{EndsSample, SeedRunError, seed_run};
-use twolinks_core::{JointDamping, Model, Params, State};
+use twolinks_core::{Decimal, JointDamping, Model, Params, State};
 
 /// Half the side of the square the seed frames, m (`xlim = ylim = [-0.4, 0.4]`).
 pub const ICON_HALF_SIDE_M: f64 = 0.4;
@@ -112,7 +112,11 @@ pub const EXPORT_MAX_SIDE_PX: u32 = 2048;
 #[derive(Clone, Copy, Debug, PartialEq, Error)]
 pub enum IconError {
     /// The run's length is out of range.
-    #[error("icon run must be > 0 and at most {max} s (got {0})", max = ICON_MAX_DURATION_SECS)]
+    #[error(
+        "icon run must be > 0 and at most {max} s (got {})",
+        Decimal(*.0),
+        max = Decimal(ICON_MAX_DURATION_SECS)
+    )]
     Duration(f64),
     /// The seed's run did not integrate.
     #[error("the icon's run failed: {0}")]

@@ -35,7 +35,7 @@ use crate::readback::{Readback, read_pods};
 use bytemuck::{Pod, Zeroable};
 use std::ops::Range;
 use thiserror::Error;
-use twolinks_core::{Model, State};
+use twolinks_core::{Decimal, Model, State};
 
 /// Bytes of one [`GpuPendulum`] in the storage buffer.
 pub const PENDULUM_BYTES: u32 = 32;
@@ -84,7 +84,7 @@ pub enum PendulumsError {
         max_count: u64,
     },
     /// A gravity component, step or starting state was not finite.
-    #[error("{field} must be finite (got {value})")]
+    #[error("{field} must be finite (got {value})", value = Decimal(*.value))]
     NotFinite {
         /// Which value.
         field: &'static str,
@@ -92,7 +92,7 @@ pub enum PendulumsError {
         value: f64,
     },
     /// The step was not positive.
-    #[error("dt must be > 0 s (got {0} s)")]
+    #[error("dt must be > 0 s (got {} s)", Decimal(*.0))]
     StepNotPositive(f64),
     /// A read-back range outside the pendulums.
     #[error("pendulums {start}..{end} asked for, the GPU holds {len}")]
@@ -600,8 +600,7 @@ impl GpuPendulums {
 
     /// Starts copying every pendulum back.
     pub fn read_back(&self) -> PendingPendulums {
-        self.start_read(0..self.len())
-            .expect("every pendulum is in range")
+        self.read_range(0..self.len())
     }
 
     /// Starts copying pendulums `range` back (one picked pendulum: `i..i + 1`).
@@ -613,16 +612,22 @@ impl GpuPendulums {
                 len: self.len(),
             });
         }
+        Ok(self.read_range(range))
+    }
+
+    /// [`Self::start_read`] of a range already checked: no `expect`, whose message would
+    /// bring the error's `Debug` (and std's float formatting) into the wasm.
+    fn read_range(&self, range: Range<usize>) -> PendingPendulums {
         let offset = range.start as u64 * u64::from(PENDULUM_BYTES);
         let size = (range.end - range.start) as u64 * u64::from(PENDULUM_BYTES);
-        Ok(PendingPendulums {
+        PendingPendulums {
             readback: Readback::copy_of(
                 &self.device,
                 &self.queue,
                 (&self.pendulums, offset, size),
                 "pendulums readback",
             ),
-        })
+        }
     }
 }
 
