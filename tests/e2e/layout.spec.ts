@@ -78,7 +78,7 @@ test.describe('the plots', () => {
   test('the time axis spans the data so far, up to 10 s', async ({ app, page }) => {
     const plots = page.locator('#plots');
     await app.waitFrames(1);
-    await expect(page.locator('#plots .uplot')).toHaveCount(3);
+    await expect(page.locator('#plots .chart')).toHaveCount(3);
     const axis = async (): Promise<{ min: number; max: number; tMax: number }> =>
       page.evaluate(() => {
         const d = document.getElementById('plots')?.dataset ?? {};
@@ -94,7 +94,7 @@ test.describe('the plots', () => {
   });
 
   test('on a wide screen the open plots widen the panel; folding them gives the room back', async ({ app, page }) => {
-    await expect(page.locator('#plots .uplot')).toHaveCount(3);
+    await expect(page.locator('#plots .chart')).toHaveCount(3);
     const width = async (): Promise<{ panel: number; chart: number; canvas: number }> =>
       page.evaluate(() => ({
         panel: document.getElementById('panel')?.getBoundingClientRect().width ?? NaN,

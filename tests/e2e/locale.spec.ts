@@ -1,4 +1,4 @@
-// A browser whose language is not a valid tag (WebKit under LANG=C.UTF-8 reports 'C'): uPlot's
+// A browser whose language is not a valid tag (WebKit under LANG=C.UTF-8 reports 'C'):
 // Intl.NumberFormat(navigator.language) would throw "RangeError: invalid language tag: C". The
 // page falls back to 'en' (web/src/locale.ts safeLocale): it starts, and the plots draw.
 import { expect, poll, test } from './fixtures';
@@ -20,7 +20,7 @@ test('navigator.language "C": the page is ready and the plots draw', async ({ pa
       }
     }),
   ).toBe('RangeError');
-  await expect(page.locator('#plots .uplot')).toHaveCount(3);
+  await expect(page.locator('#plots .chart')).toHaveCount(3);
   await poll(async () => Number(await page.locator('#plots').getAttribute('data-samples'))).toBeGreaterThan(5);
   await app.waitSimTime(0.5);
   await poll(async () => Number(await page.locator('#plot-phase').getAttribute('data-points'))).toBeGreaterThan(5);

@@ -1,20 +1,20 @@
-// Live plots. The panel is there (open on the desktop layout), has two uPlot charts
+// Live plots. The panel is there (open on the desktop layout), has two time charts
 // whose time window moves on and a phase view whose pair can be chosen; the energy drift
 // E − E₀ − W read-out is near zero under constant gravity and stays so while tilt keeps turning
 // gravity, while the pendulum is held and while it is damped (the core books each as work W,
 // and the note says what W holds); editing a constant starts the ledger over, with a note.
 import { SEED, expect, poll, test } from './fixtures';
 
-test('the plots panel shows two live uPlot charts and an honest energy drift', async ({ app, page }) => {
+test('the plots panel shows two live time charts and an honest energy drift', async ({ app, page }) => {
   const plots = page.locator('#plots');
   await expect(plots).toBeVisible();
   await expect(plots).toHaveAttribute('open', '');
-  await expect(page.locator('#plots .uplot')).toHaveCount(3);
-  await expect(page.locator('#plots .uplot canvas')).toHaveCount(3);
-  await expect(page.locator('#plot-angles .u-legend')).toContainText('θa');
-  await expect(page.locator('#plot-angles .u-legend')).toContainText('θb');
-  await expect(page.locator('#plot-rates .u-legend')).toContainText('ωa');
-  await expect(page.locator('#plot-rates .u-legend')).toContainText('ωb');
+  await expect(page.locator('#plots .chart')).toHaveCount(3);
+  await expect(page.locator('#plots .chart canvas')).toHaveCount(3);
+  await expect(page.locator('#plot-angles .chart-legend')).toContainText('θa');
+  await expect(page.locator('#plot-angles .chart-legend')).toContainText('θb');
+  await expect(page.locator('#plot-rates .chart-legend')).toContainText('ωa');
+  await expect(page.locator('#plot-rates .chart-legend')).toContainText('ωb');
 
   const tMax = async (): Promise<number> => Number((await plots.getAttribute('data-t-max')) ?? NaN);
   await poll(tMax).toBeGreaterThan(0);
@@ -50,7 +50,7 @@ async function drift(page: import('@playwright/test').Page): Promise<number> {
 }
 
 test("turning gravity is booked as work: the note says what W holds and the drift stays the integrator's", async ({ app, page }) => {
-  await expect(page.locator('#plots .uplot')).toHaveCount(3);
+  await expect(page.locator('#plots .chart')).toHaveCount(3);
   await app.waitSimTime(1);
   await expect(page.locator(NOTE)).toBeHidden();
   await app.blur();
@@ -62,7 +62,7 @@ test("turning gravity is booked as work: the note says what W holds and the drif
 });
 
 test('damping takes energy and the ledger books it: the energy falls, the drift does not', async ({ app, page }) => {
-  await expect(page.locator('#plots .uplot')).toHaveCount(3);
+  await expect(page.locator('#plots .chart')).toHaveCount(3);
   await page.locator('#param-c_a').fill('0.002');
   const start = await app.energy();
   await app.waitSimTime(2);
@@ -75,7 +75,7 @@ test('damping takes energy and the ledger books it: the energy falls, the drift 
 });
 
 test('under tilt, gravity changes every frame and the drift still measures the integrator alone', async ({ app, page }) => {
-  await expect(page.locator('#plots .uplot')).toHaveCount(3);
+  await expect(page.locator('#plots .chart')).toHaveCount(3);
   // Sweep the phone's tilt for 3 s of simulated time: gravity turns every frame (low-pass).
   const start = (await app.state()).t;
   let k = 0;
@@ -97,7 +97,7 @@ test('under tilt, gravity changes every frame and the drift still measures the i
 });
 
 test('holding the pendulum is work too: no restart, the drift stays small; editing a constant starts over', async ({ app, page }) => {
-  await expect(page.locator('#plots .uplot')).toHaveCount(3);
+  await expect(page.locator('#plots .chart')).toHaveCount(3);
   await app.waitSimTime(0.5);
   // Press on the outer end while paused (so the press lands on it), let time run while holding,
   // then drag it about: the hand does the work.
@@ -128,9 +128,9 @@ test('holding the pendulum is work too: no restart, the drift stays small; editi
 
 test('the phase view: θb against θa by default, and ω against θ for either link', async ({ app, page }) => {
   const phase = page.locator('#plot-phase');
-  await expect(phase.locator('.uplot')).toHaveCount(1);
+  await expect(phase.locator('.chart')).toHaveCount(1);
   await expect(phase).toHaveAttribute('data-pair', 'theta');
-  await expect(phase.locator('.u-legend')).toContainText('θb against θa');
+  await expect(phase.locator('.chart-legend')).toContainText('θb against θa');
   await poll(async () => Number(await phase.getAttribute('data-points'))).toBeGreaterThan(10);
   const select = page.locator('#phase-pair');
   await expect(phase).toHaveAttribute('aria-label', 'Phase view: θb (rad) against θa (rad)');
@@ -141,7 +141,7 @@ test('the phase view: θb against θa by default, and ω against θ for either l
     const before = await phase.locator('canvas').screenshot();
     await select.selectOption(value);
     await expect(phase).toHaveAttribute('data-pair', value);
-    await expect(phase.locator('.u-legend')).toContainText(label);
+    await expect(phase.locator('.chart-legend')).toContainText(label);
     await expect(phase).toHaveAttribute('aria-label', `Phase view: ${yAxis} against ${xAxis}`);
     await poll(async () => (await phase.locator('canvas').screenshot()).equals(before)).toBe(false);
   }
@@ -158,7 +158,7 @@ test('the phase view: θb against θa by default, and ω against θ for either l
 
 test('the plots fold away and stop updating when closed', async ({ app, page }) => {
   const plots = page.locator('#plots');
-  await expect(page.locator('#plots .uplot')).toHaveCount(3);
+  await expect(page.locator('#plots .chart')).toHaveCount(3);
   await page.locator('#plots > summary').click();
   await expect(plots).not.toHaveAttribute('open', '');
   const frozen = await plots.getAttribute('data-t-max');

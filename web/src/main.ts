@@ -201,7 +201,7 @@ async function main(): Promise<void> {
     }),
     onFirstFrame: () => {
       testApi.resolveReady();
-      // After the first frame, each in a chunk of its own: the plots (uPlot), the modes other
+      // After the first frame, each in a chunk of its own: the plots, the modes other
       // than the home one, the downloads and links, and the service worker's registration.
       const exportsStarting = startLazily(optional, 'exports', () =>
         import('./ui/exports').then(
@@ -311,7 +311,7 @@ function startLazily<T>(optional: OptionalParts, name: PartName, load: () => Pro
   );
 }
 
-/** Loads the plots (their chunk holds uPlot) and hands them to the loop. */
+/** Loads the plots (a chunk of their own) and hands them to the loop. */
 function startPlots(loop: FrameLoop, optional: OptionalParts): Promise<void> {
   return startLazily(optional, 'plots', () =>
     import('./ui/plots').then(({ Plots }) => () => {

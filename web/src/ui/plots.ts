@@ -1,8 +1,8 @@
 // Live plots: the seed's two-panel figure — angles θa, θb (rad) and rates ωa, ωb
 // (rad/s) against time over the last WINDOW_SECS — a phase view (θb against θa, or ω against θ
 // for one link, selectable) over the same window, and an energy read-out (total, kinetic,
-// potential, the work W done on the pendulum, and the drift). uPlot draws; this module keeps
-// the samples.
+// potential, the work W done on the pendulum, and the drift). LineChart (./chart.ts) draws;
+// this module keeps the samples.
 //
 // The drift says whether the integrator is honest, so only the integrator moves it: the core
 // keeps the ledger (`Energies`), E₀ and the work W of gravity changes, the hand and damping since
@@ -13,14 +13,13 @@
 // Cost: `update` runs every frame (a few array writes); the charts and read-out are redrawn at
 // most every UPDATE_MS and only while the panel is open. Samples live in preallocated
 // Float64Arrays of twice the capacity, slid back with copyWithin when the end is reached, so the
-// window is always one contiguous subarray handed to `setData` without copying.
+// window is always one contiguous subarray handed to the charts without copying.
 //
 // Layout: the charts take the section's width (measured, and re-measured when it changes) and a
 // height that grows with it; on the desktop layout the open plots widen the panel (style.css,
 // `#app.plots-open`). The time axis spans the data so far, up to WINDOW_SECS (`timeRange`), so it
 // is not mostly empty at the start. Numbers on the axes are formatted with `safeLocale()`.
-import uPlot from './uplot';
-import 'uplot/dist/uPlot.min.css';
+import { LineChart, type ChartOptions } from './chart';
 import { safeLocale } from '../locale';
 import { isDesktopLayout } from './layout';
 import type { Pendulum, PendulumSnapshot } from '../wasm/pendulum';
@@ -61,9 +60,6 @@ function formatTick(value: number): string {
   numberFormat ??= new Intl.NumberFormat(safeLocale(), { maximumFractionDigits: 3 });
   return numberFormat.format(value);
 }
-// uPlot types the splits as numbers; the check keeps a missing one from printing as text.
-const tickValues: uPlot.Axis.DynamicValues = (_u, splits: (number | null | undefined)[]) =>
-  splits.map((value) => (value === null || value === undefined ? '' : formatTick(value)));
 
 /** What the note says, by its `data-reason`. */
 export const ENERGY_NOTES = {
@@ -118,9 +114,9 @@ export class Plots {
   private readonly phaseSelect: HTMLSelectElement;
   private readonly out: Record<'total' | 'kinetic' | 'potential' | 'work' | 'drift', HTMLElement>;
   private readonly note: HTMLElement;
-  private angles: uPlot | null = null;
-  private rates: uPlot | null = null;
-  private phase: uPlot | null = null;
+  private angles: LineChart | null = null;
+  private rates: LineChart | null = null;
+  private phase: LineChart | null = null;
   private phasePair: PhasePair = PHASE_PAIRS[0];
   private chartWidth = 0;
 
@@ -279,23 +275,26 @@ export class Plots {
   private draw(): void {
     const width = this.chartWidth > 0 ? this.chartWidth : Math.max(160, Math.floor(this.details.clientWidth) - 4);
     if (this.angles === null || this.rates === null) {
-      this.angles = new uPlot(timeChart(width, 'rad', ['θa', 'θb']), [[], [], []], this.anglesBox);
-      this.rates = new uPlot(timeChart(width, 'rad/s', ['ωa', 'ωb']), [[], [], []], this.ratesBox);
+      this.angles = new LineChart(this.anglesBox, timeChart('rad', ['θa', 'θb']), width, chartHeight(width));
+      this.rates = new LineChart(this.ratesBox, timeChart('rad/s', ['ωa', 'ωb']), width, chartHeight(width));
     } else if (width !== this.chartWidth) {
-      this.angles.setSize({ width, height: chartHeight(width) });
-      this.rates.setSize({ width, height: chartHeight(width) });
-      this.phase?.setSize({ width, height: phaseHeight(width) });
+      this.angles.setSize(width, chartHeight(width));
+      this.rates.setSize(width, chartHeight(width));
+      this.phase?.setSize(width, phaseHeight(width));
     }
-    this.phase ??= new uPlot(phaseChart(width, this.phasePair), [null, [[], []]] as unknown as uPlot.AlignedData, this.phaseBox);
+    this.phase ??= new LineChart(this.phaseBox, phaseChart(this.phasePair), width, phaseHeight(width));
     this.chartWidth = width;
     const t = this.window(this.t);
     const c = this.columns;
-    // uPlot reads typed arrays as it does number[] (AlignedData allows TypedArray).
-    this.angles.setData([t, this.window(c.θa), this.window(c.θb)]);
-    this.rates.setData([t, this.window(c.ωa), this.window(c.ωb)]);
-    // Faceted (mode 2) data: [null, [xs, ys]] per series.
-    const phaseData = [null, [this.window(c[this.phasePair.x]), this.window(c[this.phasePair.y])]];
-    this.phase.setData(phaseData as unknown as uPlot.AlignedData);
+    this.angles.draw([
+      { xs: t, ys: this.window(c.θa) },
+      { xs: t, ys: this.window(c.θb) },
+    ]);
+    this.rates.draw([
+      { xs: t, ys: this.window(c.ωa) },
+      { xs: t, ys: this.window(c.ωb) },
+    ]);
+    this.phase.draw([{ xs: this.window(c[this.phasePair.x]), ys: this.window(c[this.phasePair.y]) }]);
     const tMax = t.length > 0 ? (t[t.length - 1] ?? 0) : 0;
     this.details.dataset['tMax'] = tMax.toFixed(3);
     const [axisMin, axisMax] = timeRange(t.length > 0 ? (t[0] ?? null) : null, t.length > 0 ? tMax : null);
@@ -309,86 +308,34 @@ export class Plots {
   }
 }
 
-function axis(label: string): uPlot.Axis {
-  return {
-    label,
-    stroke: '#c9cbe0',
-    grid: { stroke: 'rgba(255,255,255,0.08)', width: 1 },
-    ticks: { stroke: 'rgba(255,255,255,0.15)', width: 1 },
-    size: 42,
-    labelSize: 16,
-    values: tickValues,
-  };
-}
-
-/** What every chart here shares: no cursor, a static legend, unaligned (smooth) lines. */
-function chartBase(width: number, height: number): Pick<uPlot.Options, 'width' | 'height' | 'pxAlign' | 'cursor' | 'legend'> {
-  return { width, height, pxAlign: false, cursor: { show: false }, legend: { live: false } };
-}
-
-function timeChart(width: number, unit: string, labels: readonly [string, string]): uPlot.Options {
-  return {
-    ...chartBase(width, chartHeight(width)),
-    scales: {
-      x: {
-        time: false,
-        range: (_u, min, max) => timeRange(min, max),
-      },
-    },
-    series: [
-      { label: 't (s)' },
-      { label: labels[0], stroke: '#f6c945', width: 1.5, points: { show: false } },
-      { label: labels[1], stroke: '#5ec8f2', width: 1.5, points: { show: false } },
-    ],
-    axes: [axis('t (s)'), axis(unit)],
-  };
-}
-
-/** A polyline through the window's points in order (uPlot's own builders assume sorted x). */
-const polyline: uPlot.Series.PathBuilder = (u, seriesIdx, idx0, idx1) => {
-  const facets = (u.data as unknown as [null, ...[ArrayLike<number>, ArrayLike<number>][]])[seriesIdx];
-  const stroke = new Path2D();
-  if (facets !== undefined && facets !== null) {
-    const [xs, ys] = facets;
-    for (let i = idx0; i <= idx1; i++) {
-      const x = u.valToPos(xs[i] ?? NaN, 'x', true);
-      const y = u.valToPos(ys[i] ?? NaN, 'y', true);
-      if (i === idx0) stroke.moveTo(x, y);
-      else stroke.lineTo(x, y);
-    }
-  }
-  return { stroke, fill: null, clip: null, flags: 0 };
-};
-
-/** A symmetric-padded range so a still pendulum (min = max) still gets an axis. */
-function padded(_u: uPlot, min: number, max: number): uPlot.Range.MinMax {
+/** A range padded by 5 % each side, so a still pendulum (min = max) still gets an axis. */
+function padded(min: number | null, max: number | null): [number, number] {
+  if (min === null || max === null) return [-1, 1];
   const span = Math.max(max - min, 1e-3);
   return [min - 0.05 * span, max + 0.05 * span];
 }
 
-function phaseChart(width: number, pair: PhasePair): uPlot.Options {
+function timeChart(unit: string, labels: readonly [string, string]): ChartOptions {
   return {
-    // eslint-disable-next-line @typescript-eslint/no-unsafe-enum-assignment -- uPlot.Mode is an ambient const enum, which isolatedModules cannot read: 2 is its Faceted.
-    mode: 2,
-    ...chartBase(width, phaseHeight(width)),
-    scales: {
-      x: { time: false, auto: true, range: padded },
-      y: { auto: true, range: padded },
-    },
+    xLabel: 't (s)',
+    yLabel: unit,
     series: [
-      {},
-      {
-        label: pair.label,
-        stroke: '#b58cff',
-        width: 1.25,
-        facets: [
-          { scale: 'x', auto: true },
-          { scale: 'y', auto: true },
-        ],
-        paths: polyline,
-        points: { show: false },
-      },
+      { label: labels[0], colour: '#f6c945', widthPx: 1.5 },
+      { label: labels[1], colour: '#5ec8f2', widthPx: 1.5 },
     ],
-    axes: [axis(pair.xUnit), axis(pair.yUnit)],
+    xRange: timeRange,
+    yRange: padded,
+    formatTick,
+  };
+}
+
+function phaseChart(pair: PhasePair): ChartOptions {
+  return {
+    xLabel: pair.xUnit,
+    yLabel: pair.yUnit,
+    series: [{ label: pair.label, colour: '#b58cff', widthPx: 1.25 }],
+    xRange: padded,
+    yRange: padded,
+    formatTick,
   };
 }

@@ -1,0 +1,212 @@
+// A line chart on a canvas, for the live plots: lines through points in the order given (a
+// time series, or a phase portrait that turns back on itself), axes with round-number ticks
+// and a label each, a light grid, and a legend of the series under it. It draws only when told
+// (`draw`), at the device's pixel ratio. About 2 KB gzipped, where a charting library was about
+// 25: the plots come in the service worker's precache of a first visit.
+
+/** One line: its name in the legend, its colour and width (CSS px). */
+export interface ChartSeries {
+  readonly label: string;
+  readonly colour: string;
+  readonly widthPx: number;
+}
+
+export interface ChartOptions {
+  readonly xLabel: string;
+  readonly yLabel: string;
+  readonly series: readonly ChartSeries[];
+  /** The x axis's span for data from `min` to `max` (null when there is none). */
+  readonly xRange: (min: number | null, max: number | null) => [number, number];
+  /** The y axis's span for data from `min` to `max` (null when there is none). */
+  readonly yRange: (min: number | null, max: number | null) => [number, number];
+  /** A tick's text. */
+  readonly formatTick: (value: number) => string;
+}
+
+/** One series' points: `xs[i]`, `ys[i]`. */
+export interface ChartLine {
+  readonly xs: Float64Array;
+  readonly ys: Float64Array;
+}
+
+const AXIS_COLOUR = '#c9cbe0';
+const GRID_COLOUR = 'rgba(255,255,255,0.08)';
+const TICK_COLOUR = 'rgba(255,255,255,0.15)';
+const FONT_PX = 11;
+const LABEL_FONT_PX = 12;
+/** Room for the y ticks and the turned y label (left) and the x ticks and x label (bottom), CSS px. */
+const LEFT_PX = 50;
+const BOTTOM_PX = 34;
+const TOP_PX = 8;
+const RIGHT_PX = 10;
+const TICK_PX = 4;
+/** About one tick every this many CSS px. */
+const X_TICK_SPACING_PX = 70;
+const Y_TICK_SPACING_PX = 36;
+/** Asked of niceTicks however small the chart: it then gives at least two. */
+const MIN_TICKS = 4;
+
+/**
+ * Ticks at round numbers (1, 2, 2.5 or 5 times a power of ten) from `lo` to `hi`: the finest
+ * such step that puts at most `count` + 1 steps between them (so at most `count` + 2 ticks, and
+ * at least 2 when `count` is 4 or more: the step chosen is under twice `(hi − lo) / (count + 1)`).
+ */
+export function niceTicks(lo: number, hi: number, count: number): number[] {
+  if (!(Number.isFinite(lo) && Number.isFinite(hi)) || hi <= lo || count < 1) return [];
+  const power = 10 ** Math.floor(Math.log10((hi - lo) / count));
+  const step = ([1, 2, 2.5, 5, 10].find((m) => (hi - lo) / (m * power) <= count + 1) ?? 10) * power;
+  const ticks: number[] = [];
+  // The ends within rounding of a step count, and each tick rounded to the step's decimals
+  // (−3 × 0.1 is −0.30000000000000004); `+ 0` turns −0, which would print as "-0", into 0.
+  const decimals = Math.min(20, Math.max(0, 1 - Math.floor(Math.log10(step))));
+  for (let k = Math.ceil(lo / step - 1e-9); k * step <= hi + step * 1e-9; k++) ticks.push(Number((k * step).toFixed(decimals)) + 0);
+  return ticks;
+}
+
+/** The smallest and largest of the lines' `key` values (NaN skipped), or nulls when there is none. */
+function extent(lines: readonly ChartLine[], key: 'xs' | 'ys'): [number | null, number | null] {
+  let min = Infinity;
+  let max = -Infinity;
+  for (const line of lines) {
+    for (const v of line[key]) {
+      if (v < min) min = v;
+      if (v > max) max = v;
+    }
+  }
+  return min <= max ? [min, max] : [null, null];
+}
+
+export class LineChart {
+  readonly root: HTMLDivElement;
+  private readonly canvas: HTMLCanvasElement;
+  private readonly context: CanvasRenderingContext2D | null;
+  private widthPx = 0;
+  private heightPx = 0;
+
+  constructor(
+    parent: HTMLElement,
+    private readonly options: ChartOptions,
+    widthPx: number,
+    heightPx: number,
+  ) {
+    this.root = document.createElement('div');
+    this.root.className = 'chart';
+    this.canvas = document.createElement('canvas');
+    this.context = this.canvas.getContext('2d');
+    const legend = document.createElement('div');
+    legend.className = 'chart-legend';
+    for (const series of options.series) {
+      const key = document.createElement('span');
+      key.className = 'chart-key';
+      const swatch = document.createElement('i');
+      swatch.style.background = series.colour;
+      key.append(swatch, series.label);
+      legend.append(key);
+    }
+    this.root.append(this.canvas, legend);
+    parent.append(this.root);
+    this.setSize(widthPx, heightPx);
+  }
+
+  setSize(widthPx: number, heightPx: number): void {
+    if (widthPx === this.widthPx && heightPx === this.heightPx) return;
+    this.widthPx = widthPx;
+    this.heightPx = heightPx;
+    const ratio = window.devicePixelRatio || 1;
+    this.canvas.width = Math.round(widthPx * ratio);
+    this.canvas.height = Math.round(heightPx * ratio);
+    this.canvas.style.width = `${widthPx}px`;
+    this.canvas.style.height = `${heightPx}px`;
+  }
+
+  destroy(): void {
+    this.root.remove();
+  }
+
+  /** Draws `lines` (one per series, in the options' order) on fresh axes. */
+  draw(lines: readonly ChartLine[]): void {
+    const g = this.context;
+    if (g === null) return;
+    const { options } = this;
+    const ratio = this.canvas.width / Math.max(1, this.widthPx);
+    g.setTransform(ratio, 0, 0, ratio, 0, 0);
+    g.clearRect(0, 0, this.widthPx, this.heightPx);
+    const [x0, x1] = options.xRange(...extent(lines, 'xs'));
+    const [y0, y1] = options.yRange(...extent(lines, 'ys'));
+    const left = LEFT_PX;
+    const top = TOP_PX;
+    const plotW = Math.max(1, this.widthPx - LEFT_PX - RIGHT_PX);
+    const plotH = Math.max(1, this.heightPx - TOP_PX - BOTTOM_PX);
+    const px = (x: number): number => left + ((x - x0) / (x1 - x0)) * plotW;
+    const py = (y: number): number => top + plotH - ((y - y0) / (y1 - y0)) * plotH;
+
+    const segment = (colour: string, ax: number, ay: number, bx: number, by: number): void => {
+      g.strokeStyle = colour;
+      g.beginPath();
+      g.moveTo(ax, ay);
+      g.lineTo(bx, by);
+      g.stroke();
+    };
+    g.lineWidth = 1;
+    g.font = `${FONT_PX}px system-ui, sans-serif`;
+    g.fillStyle = AXIS_COLOUR;
+    // The x ticks, their grid lines and numbers.
+    g.textAlign = 'center';
+    g.textBaseline = 'top';
+    for (const x of niceTicks(x0, x1, Math.max(MIN_TICKS, Math.round(plotW / X_TICK_SPACING_PX)))) {
+      const at = px(x);
+      segment(GRID_COLOUR, at, top, at, top + plotH);
+      segment(TICK_COLOUR, at, top + plotH, at, top + plotH + TICK_PX);
+      g.fillText(options.formatTick(x), at, top + plotH + TICK_PX + 1);
+    }
+    // The y ticks.
+    g.textAlign = 'right';
+    g.textBaseline = 'middle';
+    for (const y of niceTicks(y0, y1, Math.max(MIN_TICKS, Math.round(plotH / Y_TICK_SPACING_PX)))) {
+      const at = py(y);
+      segment(GRID_COLOUR, left, at, left + plotW, at);
+      segment(TICK_COLOUR, left - TICK_PX, at, left, at);
+      g.fillText(options.formatTick(y), left - TICK_PX - 2, at);
+    }
+    // The axes' labels: x under its numbers, y turned, left of its numbers.
+    g.font = `${LABEL_FONT_PX}px system-ui, sans-serif`;
+    g.textAlign = 'center';
+    g.textBaseline = 'bottom';
+    g.fillText(options.xLabel, left + plotW / 2, this.heightPx - 1);
+    g.save();
+    g.translate(LABEL_FONT_PX, top + plotH / 2);
+    g.rotate(-Math.PI / 2);
+    g.textBaseline = 'middle';
+    g.fillText(options.yLabel, 0, 0);
+    g.restore();
+
+    // The lines, clipped to the plot's box.
+    g.save();
+    g.beginPath();
+    g.rect(left, top, plotW, plotH);
+    g.clip();
+    g.lineJoin = 'round';
+    lines.forEach((line, k) => {
+      const series = options.series[k];
+      if (series === undefined) return;
+      g.strokeStyle = series.colour;
+      g.lineWidth = series.widthPx;
+      g.beginPath();
+      let drawing = false;
+      const count = Math.min(line.xs.length, line.ys.length);
+      for (let i = 0; i < count; i++) {
+        const x = line.xs[i] ?? NaN;
+        const y = line.ys[i] ?? NaN;
+        if (!(Number.isFinite(x) && Number.isFinite(y))) {
+          drawing = false;
+          continue;
+        }
+        if (drawing) g.lineTo(px(x), py(y));
+        else g.moveTo(px(x), py(y));
+        drawing = true;
+      }
+      g.stroke();
+    });
+    g.restore();
+  }
+}
