@@ -140,12 +140,13 @@ export class LineChart {
     const px = (x: number): number => left + ((x - x0) / (x1 - x0)) * plotW;
     const py = (y: number): number => top + plotH - ((y - y0) / (y1 - y0)) * plotH;
 
-    const segment = (colour: string, ax: number, ay: number, bx: number, by: number): void => {
-      g.strokeStyle = colour;
-      g.beginPath();
-      g.moveTo(ax, ay);
-      g.lineTo(bx, by);
-      g.stroke();
+    // The grid lines and the tick marks each go into one path, stroked once: a stroke per line
+    // costs more than the lines.
+    const grid = new Path2D();
+    const marks = new Path2D();
+    const segment = (path: Path2D, ax: number, ay: number, bx: number, by: number): void => {
+      path.moveTo(ax, ay);
+      path.lineTo(bx, by);
     };
     g.lineWidth = 1;
     g.font = `${FONT_PX}px system-ui, sans-serif`;
@@ -155,8 +156,8 @@ export class LineChart {
     g.textBaseline = 'top';
     for (const x of niceTicks(x0, x1, Math.max(MIN_TICKS, Math.round(plotW / X_TICK_SPACING_PX)))) {
       const at = px(x);
-      segment(GRID_COLOUR, at, top, at, top + plotH);
-      segment(TICK_COLOUR, at, top + plotH, at, top + plotH + TICK_PX);
+      segment(grid, at, top, at, top + plotH);
+      segment(marks, at, top + plotH, at, top + plotH + TICK_PX);
       g.fillText(options.formatTick(x), at, top + plotH + TICK_PX + 1);
     }
     // The y ticks.
@@ -164,10 +165,14 @@ export class LineChart {
     g.textBaseline = 'middle';
     for (const y of niceTicks(y0, y1, Math.max(MIN_TICKS, Math.round(plotH / Y_TICK_SPACING_PX)))) {
       const at = py(y);
-      segment(GRID_COLOUR, left, at, left + plotW, at);
-      segment(TICK_COLOUR, left - TICK_PX, at, left, at);
+      segment(grid, left, at, left + plotW, at);
+      segment(marks, left - TICK_PX, at, left, at);
       g.fillText(options.formatTick(y), left - TICK_PX - 2, at);
     }
+    g.strokeStyle = GRID_COLOUR;
+    g.stroke(grid);
+    g.strokeStyle = TICK_COLOUR;
+    g.stroke(marks);
     // The axes' labels: x under its numbers, y turned, left of its numbers.
     g.font = `${LABEL_FONT_PX}px system-ui, sans-serif`;
     g.textAlign = 'center';
