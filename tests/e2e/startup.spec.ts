@@ -209,13 +209,22 @@ test(
   'ready rejects within 20 s, saying where start-up stopped, when the wasm never arrives',
   ON_BOTH_BACKENDS,
   async ({ page, pageErrors }) => {
+    let requested = (): void => undefined;
+    const wasmRequested = new Promise<void>((resolve) => {
+      requested = resolve;
+    });
     await page.route(/\/assets\/(webgpu|webgl2)-[^/]*\.wasm$/, () => {
       // Never answered: the fetch hangs as on a dead connection.
+      requested();
     });
-    // The page's own clock, moved on by 20 s once the page waits on the fetch: the deadline is
-    // the page's timer, so the test need not sit through it.
-    await page.clock.install();
+    // The page's own clock, held still from the start and moved on by 20 s only once the page
+    // waits on the fetch (on a slow device the adapter may take a while): the deadline is the
+    // page's timer, so the test need not sit through it, and no real time leaks into it.
+    const start = new Date('2026-01-01T00:00:00Z');
+    await page.clock.install({ time: start });
+    await page.clock.pauseAt(new Date(start.getTime() + 1));
     await page.goto('/');
+    await wasmRequested;
     await page.clock.runFor(19_000);
     await expect(page.locator('#fatal'), 'not given up before 20 s').toBeHidden();
     await page.clock.runFor(1_000);
