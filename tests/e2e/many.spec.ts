@@ -379,10 +379,12 @@ test.describe('the butterfly', () => {
     }
     // Just past the CPU's limit, fanned out by the largest ε so they show at once (SwiftShader
     // draws their 3·10⁴ overlapping capsules at a frame or two a second, so the page lowers
-    // them after 2 s: keep them, as the notice offers).
+    // them after 2 s of slow frames: keep them, as the notice offers). A loaded machine takes a
+    // while to start them and draw those 2 s, so the notice is waited for up to 30 s; a device
+    // that draws them at 10 fps never lowers them, and the test goes on after that wait.
     const app = await open({ path: '/#mode=butterfly&copies=10001&epsilon=0.1&theta_a=2.6&theta_b=2.2' });
     const keep = page.locator('#message button', { hasText: 'Keep 10001' });
-    await keep.click({ timeout: 8_000 }).catch(() => undefined);
+    await keep.click({ timeout: 30_000 }).catch(() => undefined);
     await poll(() => page.evaluate(() => window.twolinks.pendulums()?.engine ?? null)).toBe('gpu');
     const first = await page.evaluate(() => window.twolinks.pendulums());
     expect(first?.count).toBe(10001);
@@ -419,12 +421,17 @@ test.describe('the butterfly', () => {
     await poll(() => page.evaluate(() => window.twolinks.pendulums()?.count ?? 0), { message: 'the lowered copies run' }).toBeGreaterThan(
       0,
     );
-    const lowered = (await page.evaluate(() => window.twolinks.pendulums()?.count)) ?? 0;
-    expect(lowered, 'fewer copies').toBeLessThan(20000);
-    expect(lowered, 'but not none').toBeGreaterThanOrEqual(100);
-    await expect(page.locator('#message')).toContainText(`20000 copies drew`);
-    await expect(page.locator('#message')).toContainText(`now ${lowered}`);
-    await expect(page.locator('#butterfly-copies')).toHaveValue(String(lowered));
+    // A loaded machine may lower the lowered copies again: the notice names the last two counts
+    // and still offers the count asked for.
+    await poll(
+      async () => {
+        const count = (await page.evaluate(() => window.twolinks.pendulums()?.count)) ?? 0;
+        const text = (await page.locator('#message').textContent()) ?? '';
+        const field = await page.locator('#butterfly-copies').inputValue();
+        return count < 20000 && count >= 100 && /\d+ copies drew/.test(text) && text.includes(`now ${count}`) && field === String(count);
+      },
+      { message: 'fewer copies, but not none, named by the notice and the field' },
+    ).toBe(true);
     // The person's choice: the asked count again, and it stays however slowly it draws.
     await page.locator('#message button', { hasText: 'Keep 20000' }).click();
     await poll(() => page.evaluate(() => window.twolinks.pendulums()?.count ?? 0)).toBe(20000);

@@ -64,6 +64,8 @@ export class ButterflyMode implements CanvasMode<ButterflySettings> {
   private frames = { count: 0, sinceMs: null as number | null, slowSinceMs: null as number | null, fps: 0 };
   /** A count the person chose to keep however slowly it draws. */
   private keptCopies: number | null = null;
+  /** What the person asked for, while the page runs fewer copies (lowered, maybe more than once). */
+  private loweredFrom: ButterflySpec | null = null;
 
   constructor(
     private readonly services: ModeServices<ButterflySettings>,
@@ -82,6 +84,7 @@ export class ButterflyMode implements CanvasMode<ButterflySettings> {
 
   /** New copies and spread from the panel: a refused field is marked there. */
   private askSpec(session: Session, spec: ButterflySpec): void {
+    this.loweredFrom = null;
     const copiesBefore = session.modeSettings.butterflyCopies;
     void this.setSpec(session, spec).then((accepted) => {
       if (!accepted) this.panel.refused(spec.copies !== copiesBefore ? 'copies' : 'epsilon');
@@ -190,19 +193,25 @@ export class ButterflyMode implements CanvasMode<ButterflySettings> {
     this.lower(session, spec, f.fps);
   }
 
-  /** Fewer copies, for TARGET_FPS; the notice offers to keep the count asked for. */
-  private lower(session: Session, asked: ButterflySpec, fps: number): void {
-    const copies = Math.max(FEWEST_LOWERED, Math.floor((asked.copies * fps) / TARGET_FPS));
+  /**
+   * Fewer copies, for TARGET_FPS; the notice offers to keep the count the person asked for, also
+   * when copies already lowered are lowered again.
+   */
+  private lower(session: Session, running: ButterflySpec, fps: number): void {
+    const copies = Math.max(FEWEST_LOWERED, Math.floor((running.copies * fps) / TARGET_FPS));
+    const asked = this.loweredFrom ?? running;
     this.frames.slowSinceMs = null;
-    void this.setSpec(session, { ...asked, copies }).then((accepted) => {
+    void this.setSpec(session, { ...running, copies }).then((accepted) => {
       if (!accepted) return;
+      this.loweredFrom = asked;
       this.services.notify(
-        `${asked.copies} copies drew ${fps.toFixed(1)} fps here: now ${copies}, for about ${TARGET_FPS} fps.`,
+        `${running.copies} copies drew ${fps.toFixed(1)} fps here: now ${copies}, for about ${TARGET_FPS} fps.`,
         'butterfly-lowered',
         {
           label: `Keep ${asked.copies}`,
           run: () => {
             this.keptCopies = asked.copies;
+            this.loweredFrom = null;
             void this.setSpec(session, asked);
           },
         },
