@@ -3,51 +3,19 @@
 // on a phone; the log colour scale spreads ten seconds of flips over the whole bar; "PNG" and
 // "CSV" save the map as shown, the CSV in `twolinks map`'s columns.
 import { readFileSync } from 'node:fs';
-import type { Page } from '@playwright/test';
-import { expect, RUST, test, ON_BOTH_BACKENDS } from './fixtures';
+import { expect, RUST, test, ON_BOTH_BACKENDS, type TwoLinks } from './fixtures';
+import { readLegendInk, settledLegendInk, type LegendInk } from './legend-ink';
 import { decodePng } from './png';
-import { mapNow, waitMapTime } from './map-helpers';
+import { waitMapTime } from './map-helpers';
 
 const SIZE = 32;
 
-interface LegendInk {
-  leftAxis: number;
-  bottomAxis: number;
-  insideMap: number;
-  strip: number;
-}
-
-/** Pixels of ink on the legend's overlay: left of the map, under it, over it, and in the colour bar's strip. */
-async function legendInk(page: Page): Promise<LegendInk> {
-  const map = await mapNow(page);
-  if (map === null) throw new Error('no map');
-  return page.evaluate((square) => {
-    const legend = document.getElementById('map-legend');
-    if (!(legend instanceof HTMLCanvasElement) || legend.hidden) throw new Error('no legend shown');
-    const g = legend.getContext('2d');
-    if (g === null) throw new Error('no 2D context');
-    const scale = legend.width / legend.getBoundingClientRect().width;
-    const count = (x: number, y: number, w: number, h: number): number => {
-      const [px, py] = [Math.max(0, Math.round(x * scale)), Math.max(0, Math.round(y * scale))];
-      const data = g.getImageData(px, py, Math.max(1, Math.round(w * scale)), Math.max(1, Math.round(h * scale))).data;
-      let n = 0;
-      for (let k = 3; k < data.length; k += 4) if ((data[k] ?? 0) > 100) n += 1;
-      return n;
-    };
-    const { leftCss: x, topCss: y, sideCss: side } = square;
-    const width = legend.getBoundingClientRect().width;
-    const height = legend.getBoundingClientRect().height;
-    const right = width - (x + side);
-    const below = height - (y + side + 36);
-    // The strip is where there is more room: at the right or below.
-    const strip = right > below ? count(x + side + 2, y, right - 2, side) : count(x, y + side + 36, side, below);
-    return {
-      leftAxis: count(x - 40, y, 38, side),
-      bottomAxis: count(x, y + side + 2, side, 30),
-      insideMap: count(x + 2, y + 2, side - 4, side - 4),
-      strip,
-    };
-  }, map.square);
+/** The legend as it settles (see `settledLegendInk`). */
+function legendInk(app: TwoLinks): Promise<LegendInk> {
+  return settledLegendInk(
+    () => app.page.evaluate(readLegendInk),
+    () => app.waitFrames(2),
+  );
 }
 
 /** Where on the colour bar (0..1) a flip time sits: Rust's log scale, from tMinSecs to tMaxSecs. */
@@ -66,7 +34,7 @@ for (const viewport of [
     test('axes and a colour bar beside the map, none over it; the map is not one colour', async ({ open, page }) => {
       const app = await open({ path: `/#mode=map&map_size=${SIZE}` });
       await waitMapTime(page, 1);
-      const ink = await legendInk(page);
+      const ink = await legendInk(app);
       expect(ink.leftAxis, 'θb ticks and labels left of the map').toBeGreaterThan(40);
       expect(ink.bottomAxis, 'θa ticks and labels under the map').toBeGreaterThan(40);
       expect(ink.strip, 'the colour bar, its labels and swatches').toBeGreaterThan(400);
@@ -77,7 +45,7 @@ for (const viewport of [
       // The second colouring has its own key (on a phone, the panel opens first).
       if (viewport.isMobile) await page.locator('#panel > summary').click();
       await page.locator('#map-colouring').selectOption('angles');
-      await expect.poll(async () => (await legendInk(page)).strip).toBeGreaterThan(400);
+      await expect.poll(async () => (await legendInk(app)).strip).toBeGreaterThan(400);
       await page.screenshot({ path: test.info().outputPath(`map-angles-${viewport.name}.png`) });
     });
   });

@@ -4,6 +4,7 @@
 // on any error the probe recorded in the page.
 import assert from 'node:assert/strict';
 import { describe } from 'node:test';
+import { readLegendInk, settledLegendInk } from '../e2e/legend-ink.js';
 import { HUE_SECTORS } from '../e2e/png.js';
 import { App, SEED, angleBetweenDeg, distance, poll, type Engine } from './harness.js';
 import type { Vec2 } from './page.js';
@@ -438,37 +439,11 @@ export function engineSuite(engine: Engine): void {
     test("the chaos map's legend: axes and a colour bar beside the map's pixels", async (app, note) => {
       await app.open('/#mode=map&map_size=32');
       const map = () => app.browser.execute(() => window.twolinks?.map() ?? null);
-      const running = await poll(map, (m) => m !== null && m.t >= 0.5, { message: 'the map runs', timeoutMs: 90_000 });
-      // The legend's overlay: ink left of and under the square (the axes) and in the strip (the bar).
-      const ink = await app.browser.execute(
-        (square: { leftCss: number; topCss: number; sideCss: number }) => {
-          const legend = document.getElementById('map-legend');
-          if (!(legend instanceof HTMLCanvasElement) || legend.hidden) return null;
-          const g = legend.getContext('2d');
-          if (g === null) return null;
-          const scale = legend.width / legend.getBoundingClientRect().width;
-          const count = (x: number, y: number, w: number, h: number): number => {
-            const data = g.getImageData(
-              Math.round(x * scale),
-              Math.round(y * scale),
-              Math.max(1, Math.round(w * scale)),
-              Math.max(1, Math.round(h * scale)),
-            ).data;
-            let n = 0;
-            for (let k = 3; k < data.length; k += 4) if ((data[k] ?? 0) > 100) n += 1;
-            return n;
-          };
-          const { leftCss: x, topCss: y, sideCss: side } = square;
-          return {
-            leftAxis: count(x - 40, y, 38, side),
-            bottomAxis: count(x, y + side + 2, side, 30),
-            insideMap: count(x + 2, y + 2, side - 4, side - 4),
-            wholeLegend: count(0, 0, legend.getBoundingClientRect().width, legend.getBoundingClientRect().height),
-          };
-        },
-        running?.square ?? { leftCss: 0, topCss: 0, sideCss: 0 },
+      await poll(map, (m) => m !== null && m.t >= 0.5, { message: 'the map runs', timeoutMs: 90_000 });
+      const ink = await settledLegendInk(
+        () => app.browser.execute(readLegendInk),
+        () => app.waitFrames(2),
       );
-      assert.ok(ink !== null, 'the legend is shown with the map');
       assert.ok(ink.leftAxis > 30, `θb ticks and labels left of the map (${ink.leftAxis} px of ink)`);
       assert.ok(ink.bottomAxis > 30, `θa ticks and labels under the map (${ink.bottomAxis} px of ink)`);
       assert.equal(ink.insideMap, 0, "nothing drawn over the map's pixels");
