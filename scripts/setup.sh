@@ -103,6 +103,9 @@ apt_install chromium chromium-driver mesa-vulkan-drivers libvulkan1
 # --- GNU parallel: the CLI's test runs a tiled map through it, as docs/map-cluster.md does ----
 apt_install parallel
 
+# --- ffmpeg's ffprobe and ffmpeg: the recording tests read the clips the page makes -----------
+apt_install ffmpeg
+
 # --- npm packages (vite, typescript, playwright, binaryen's wasm-opt) ------------------------
 # (only once package-lock.json lists packages beyond the project itself)
 if [ -f package-lock.json ] && node -e 'process.exit(Object.keys(require("./package-lock.json").packages || {}).length > 1 ? 0 : 1)'; then

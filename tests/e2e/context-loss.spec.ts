@@ -2,22 +2,7 @@
 // through WEBGL_lose_context as the browser would: drawing waits for the context, starts again
 // on it, and nothing but what lived on the GPU is lost. (A lost WebGPU device: many.spec.ts.)
 import type { Page } from '@playwright/test';
-import { expect, poll, test, ON_BOTH_BACKENDS } from './fixtures';
-
-/** Takes the canvas's WebGL2 context away (`lose`) or gives it back. */
-async function loseContext(page: Page, action: 'lose' | 'restore'): Promise<void> {
-  await page.evaluate((action) => {
-    // The page's own context (getContext hands back the one the renderer made); its extension
-    // is kept, since a lost context hands out none.
-    const held = window as Window & { loseContextExtension?: WEBGL_lose_context | null };
-    const canvas = document.getElementById('canvas') as HTMLCanvasElement;
-    held.loseContextExtension ??= canvas.getContext('webgl2')?.getExtension('WEBGL_lose_context') ?? null;
-    const extension = held.loseContextExtension;
-    if (extension == null) throw new Error('no WEBGL_lose_context on the page’s context');
-    if (action === 'lose') extension.loseContext();
-    else extension.restoreContext();
-  }, action);
-}
+import { expect, loseContext, poll, test, ON_BOTH_BACKENDS } from './fixtures';
 
 const frames = (page: Page): Promise<number> => page.evaluate(() => window.twolinks.frames);
 const simTime = (page: Page): Promise<number> => page.evaluate(() => window.twolinks.state().t);

@@ -211,6 +211,21 @@ export class TwoLinks {
   }
 }
 
+/** Takes the canvas's WebGL2 context away (`lose`) or gives it back, through WEBGL_lose_context as a browser would. */
+export async function loseContext(page: Page, action: 'lose' | 'restore'): Promise<void> {
+  await page.evaluate((action) => {
+    // The page's own context (getContext hands back the one the renderer made); its extension
+    // is kept, since a lost context hands out none.
+    const held = window as Window & { loseContextExtension?: WEBGL_lose_context | null };
+    const canvas = document.getElementById('canvas') as HTMLCanvasElement;
+    held.loseContextExtension ??= canvas.getContext('webgl2')?.getExtension('WEBGL_lose_context') ?? null;
+    const extension = held.loseContextExtension;
+    if (extension == null) throw new Error('no WEBGL_lose_context on the page’s context');
+    if (action === 'lose') extension.loseContext();
+    else extension.restoreContext();
+  }, action);
+}
+
 /** expect.poll, re-checking every 50–100 ms (the default backs off to 1 s: slow for a 20 fps app). */
 export function poll<T>(
   check: () => T | Promise<T>,

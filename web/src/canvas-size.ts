@@ -25,13 +25,23 @@ export class CanvasSizeTracker {
     });
   }
 
-  /** The size to apply if it changed since the last call, else null. */
-  takeChange(): CanvasSize | null {
-    const size: CanvasSize = {
+  /** The size the canvas should have now. */
+  current(): CanvasSize {
+    return {
       cssWidth: Math.max(1, this.cssWidth),
       cssHeight: Math.max(1, this.cssHeight),
       devicePixelRatio: window.devicePixelRatio || 1,
     };
+  }
+
+  /** The next `takeChange` gives the size again (a frame was drawn at another size). */
+  reapply(): void {
+    this.applied = null;
+  }
+
+  /** The size to apply if it changed since the last call, else null. */
+  takeChange(): CanvasSize | null {
+    const size = this.current();
     const previous = this.applied;
     if (
       previous !== null &&

@@ -25,7 +25,11 @@ export type Command =
   /** A mode's own work (its panel's buttons and fields), run in the mode's guard. */
   | { readonly kind: 'modeAction'; readonly run: (session: Session, nowMs: number) => void }
   /** A start a mode picked: the home view swings it, at rest, and the link carries it. */
-  | { readonly kind: 'openStart'; readonly thetaARad: number; readonly thetaBRad: number };
+  | { readonly kind: 'openStart'; readonly thetaARad: number; readonly thetaBRad: number }
+  /** Start or stop a clip of the canvas, or save a snapshot of it. */
+  | { readonly kind: 'capture'; readonly action: TapAction };
+
+export type TapAction = 'record' | 'snapshot';
 
 export class CommandQueue {
   private queue: Command[] = [];

@@ -3,7 +3,7 @@
 // so in #fatal; any other error is shown as a notice and the loop goes on. The optional parts
 // (plots, the modes other than the home one, storage, wake lock) run inside their own guards
 // (optional.ts): one that throws stops alone. The loop knows the modes only as CanvasModes.
-import type { CommandQueue, Command } from './commands';
+import type { CommandQueue, Command, TapAction } from './commands';
 import { errorMessage } from './errors';
 import { LowPassVec2, TiltSignCheck, chosenTiltGravity, type TiltChoice } from './gravity';
 import { screenAngleDeg, type TiltInput } from './input/tilt';
@@ -27,7 +27,7 @@ import type { CanvasSizeTracker } from './canvas-size';
 import { panicMessage } from './wasm/loader';
 import type { DeviceRecovery } from './recovery';
 import type { PendulumSnapshot } from './wasm/pendulum';
-import type { Renderer } from './wasm/renderer';
+import type { CanvasSize, Renderer } from './wasm/renderer';
 import type { WakeLockKeeper } from './wake-lock';
 
 /** A single step advances one 60 Hz frame of simulated time. */
@@ -61,6 +61,27 @@ export interface LoopParts {
   readonly onFirstFrame: () => void;
 }
 
+/** A frame's clock: the modes' time, ms (performance.now()'s timebase), and the simulation's step, s of wall time. */
+export interface FramePace {
+  readonly timeMs: number;
+  readonly dtSecs: number;
+}
+
+/**
+ * A part that sees every frame (a recording): it may pace the frames, draw one frame at another
+ * size, and takes each frame right after it is drawn, while the canvas still holds it.
+ */
+export interface FrameTap {
+  /** This frame's clock (`device` is the browser's), or null to skip the frame. */
+  pace(device: FramePace): FramePace | null;
+  /** A drawing-buffer size for this frame only (a larger snapshot), else null. */
+  frameSize(current: CanvasSize): CanvasSize | null;
+  /** The mode has drawn this frame (same task: the canvas holds it). */
+  drawn(pace: FramePace): void;
+  /** A command for the tap: start or stop a clip, or take a snapshot. */
+  act(action: TapAction): void;
+}
+
 /** Who gives the loop its frames: the browser's animation frames, or a test, one at a time. */
 export interface FrameClock {
   /** The browser's frames are ignored until `release`; `step` runs each frame instead. */
@@ -88,11 +109,17 @@ export class FrameLoop implements FrameClock {
   private tiltChoice: TiltChoice | null = null;
   /** Live plots: attached after the first frame, when their chunk has arrived (main.ts). */
   private plots: Plots | null = null;
+  /** Clips and snapshots: attached after the first frame, like the plots. */
+  private tap: FrameTap | null = null;
 
   constructor(private readonly parts: LoopParts) {}
 
   attachPlots(plots: Plots): void {
     this.plots = plots;
+  }
+
+  attachTap(tap: FrameTap): void {
+    this.tap = tap;
   }
 
   start(): void {
@@ -131,12 +158,24 @@ export class FrameLoop implements FrameClock {
     if (this.stopped) return;
     const wallDtSecs = this.lastFrameMs === null ? 0 : Math.max(0, (nowMs - this.lastFrameMs) / 1000);
     this.lastFrameMs = nowMs;
-    const { session, renderer, status, modes, optional } = this.parts;
-
+    const { session, renderer, status, modes, optional, canvasSize } = this.parts;
+    const tap = this.tap;
+    const device: FramePace = { timeMs: nowMs, dtSecs: wallDtSecs };
+    const pace = tap === null ? device : optional.ask('capture', () => tap.pace(device), device);
     this.guard(() => this.applyCommands(nowMs));
+    // Not one of a recording's frames: the keys and buttons still act (Stop among them).
+    if (pace === null) return;
+    const { timeMs, dtSecs } = pace;
+
     this.guard(() => {
-      const size = this.parts.canvasSize.takeChange();
-      if (size !== null) renderer.resize(size);
+      const size = canvasSize.takeChange();
+      const oneFrame = tap === null ? null : optional.ask('capture', () => tap.frameSize(canvasSize.current()), null);
+      if (oneFrame === null) {
+        if (size !== null) renderer.resize(size);
+        return;
+      }
+      renderer.resize(oneFrame);
+      canvasSize.reapply();
     });
     let snapshot: PendulumSnapshot | null = null;
     this.guard(() => {
@@ -146,13 +185,14 @@ export class FrameLoop implements FrameClock {
       if (mode.takePointer !== undefined) mode.takePointer(samples, renderer, session, nowMs);
       else this.parts.interaction.apply(samples, renderer.framing(), nowMs, mode.grabs);
       this.steerGravity();
-      this.advance(wallDtSecs);
+      this.advance(dtSecs);
       snapshot = session.pendulum.snapshot();
       this.parts.trajectory.record(snapshot);
     });
     this.guard(() => {
       if (!this.parts.recovery.canDraw()) return;
-      modes.current(session).draw(renderer, session, nowMs);
+      modes.current(session).draw(renderer, session, timeMs);
+      if (tap !== null) optional.run('capture', () => tap.drawn(pace));
       this.frames += 1;
       if (this.frames === 1) {
         // Navigation → first frame, for scripts/bench-web.mjs (startTime: ms since navigation).
@@ -263,6 +303,12 @@ export class FrameLoop implements FrameClock {
       case 'openStart':
         this.openStart(command.thetaARad, command.thetaBRad);
         break;
+      case 'capture': {
+        const tap = this.tap;
+        if (tap === null) this.parts.status.notify('Clips and snapshots are still loading: try again in a moment.', 'capture-loading');
+        else this.parts.optional.run('capture', () => tap.act(command.action));
+        break;
+      }
     }
   }
 

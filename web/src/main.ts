@@ -2,6 +2,8 @@
 // loop; then the optional parts, each in its own guard (optional.ts). Anything that stops the
 // pendulum before its first frame is said in words in #fatal, within READY_TIMEOUT_MS.
 import './style.css';
+import type { Capture } from './capture';
+import { idleRecording } from './capture/support';
 import { CommandQueue } from './commands';
 import { listenToKeyboard } from './input/keyboard';
 import { PointerInput } from './input/pointer';
@@ -17,7 +19,7 @@ import { OptionalParts, faultInjected, type PartName } from './optional';
 import { DeviceRecovery } from './recovery';
 import { Session } from './session';
 import { seedSettings, type ParsedSettings, type Settings } from './settings/schema';
-import { readHash } from './settings/share';
+import { formatHash, readHash } from './settings/share';
 import { SettingsStore } from './settings/store';
 import { Trajectory } from './trajectory';
 import { CanvasSizeTracker } from './canvas-size';
@@ -169,6 +171,16 @@ async function main(): Promise<void> {
   const paramsPanel = new ParamsPanel(byId('params', HTMLElement), () => session);
   optional.run('share', () => listenToLinks(commands, status, optional));
   const interaction = new Interaction(session);
+  let capture: Capture | null = null;
+  const recovery = new DeviceRecovery({
+    renderer,
+    canvas,
+    status,
+    onLost: (why) => {
+      for (const mode of canvasModes.all()) mode.deviceLost?.(why);
+      capture?.deviceLost();
+    },
+  });
   // What the canvas can show: the home mode; the other modes are added as their chunks arrive.
   const canvasModes = new CanvasModes(() => {
     interaction.forget();
@@ -191,14 +203,7 @@ async function main(): Promise<void> {
     modes: canvasModes,
     optional,
     store: storage,
-    recovery: new DeviceRecovery({
-      renderer,
-      canvas,
-      status,
-      onLost: (why) => {
-        for (const mode of canvasModes.all()) mode.deviceLost?.(why);
-      },
-    }),
+    recovery,
     onFirstFrame: () => {
       testApi.resolveReady();
       // After the first frame, each in a chunk of its own: the plots, the modes other
@@ -211,7 +216,27 @@ async function main(): Promise<void> {
         ),
       );
       const modesStarting = [...modeChunks.values()].map((load) => load());
-      void Promise.allSettled([startPlots(loop, optional), ...modesStarting, exportsStarting]).finally(() => testApi.resolveStarted());
+      const captureStarting = startLazily(optional, 'capture', () =>
+        import('./capture').then(
+          ({ Capture }) =>
+            () =>
+              new Capture({
+                canvas,
+                notices: status,
+                push: (action) => commands.push({ kind: 'capture', action }),
+                mode: () => session.mode,
+                link: () => `${location.origin}${location.pathname}${formatHash(session.settings())}`,
+                canDraw: () => recovery.canDraw(),
+                timeRate: () => session.timeRate,
+              }),
+        ),
+      ).then((started) => {
+        capture = started;
+        if (started !== null) loop.attachTap(started);
+      });
+      void Promise.allSettled([startPlots(loop, optional), ...modesStarting, exportsStarting, captureStarting]).finally(() =>
+        testApi.resolveStarted(),
+      );
       void startLazily(optional, 'offline', () =>
         import('./offline').then(
           ({ registerOffline }) =>
@@ -221,7 +246,16 @@ async function main(): Promise<void> {
       );
     },
   });
-  const running: RunningApp = { session, renderer, canvas, trajectory, frames: () => loop.frames, modes: canvasModes, frameClock: loop };
+  const running: RunningApp = {
+    session,
+    renderer,
+    canvas,
+    trajectory,
+    frames: () => loop.frames,
+    modes: canvasModes,
+    frameClock: loop,
+    recording: () => capture?.now() ?? idleRecording(),
+  };
   testApi.attach(running);
 
   // What the page lends a mode when its chunk starts it.
@@ -338,6 +372,9 @@ function hidePart(name: PartName, commands: CommandQueue): void {
       break;
     case 'exports':
       disable('btn-csv', 'btn-json', 'btn-share', 'btn-reset-seed');
+      break;
+    case 'capture':
+      disable('btn-record', 'btn-snapshot');
       break;
     default: {
       const mode = MODES.find((m) => m.name === name);

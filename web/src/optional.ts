@@ -6,7 +6,7 @@
 import { errorMessage } from './errors';
 import { MODES, type ModeName } from './modes/registry';
 
-export type PartName = 'plots' | 'exports' | 'share' | 'storage' | 'offline' | 'wake-lock' | ModeName;
+export type PartName = 'plots' | 'exports' | 'share' | 'storage' | 'offline' | 'wake-lock' | 'capture' | ModeName;
 
 const PART_LABELS: Record<PartName, string> = {
   plots: 'Plots',
@@ -15,6 +15,7 @@ const PART_LABELS: Record<PartName, string> = {
   storage: 'Saved settings',
   offline: 'Offline use',
   'wake-lock': 'Keeping the screen awake',
+  capture: 'Clips and snapshots',
   ...(Object.fromEntries(MODES.map((mode) => [mode.name, mode.label])) as Record<ModeName, string>),
 };
 
@@ -22,9 +23,10 @@ const PART_LABELS: Record<PartName, string> = {
  * Parts a test asks to fail (`window.twolinksFaults = ['plots', …]`, set before the page's
  * scripts run, e.g. by Playwright's `addInitScript`). Also `'webgpu-renderer'`: the WebGPU
  * build's renderer refuses to start, so the page must fall back to the WebGL2 build; and
- * `'gpu-map'`: the GPU refuses the chaos map, so the worker must compute it on the CPU.
+ * `'gpu-map'`: the GPU refuses the chaos map, so the worker must compute it on the CPU; and
+ * `'record-encoder'`: a clip's encoder fails after its first frames.
  */
-export function faultInjected(name: PartName | 'webgpu-renderer' | 'gpu-map' | 'gpu-lost'): boolean {
+export function faultInjected(name: PartName | 'webgpu-renderer' | 'gpu-map' | 'gpu-lost' | 'record-encoder'): boolean {
   const faults: unknown = (window as Window & { twolinksFaults?: unknown }).twolinksFaults;
   return Array.isArray(faults) && faults.includes(name);
 }
@@ -60,6 +62,17 @@ export class OptionalParts {
     } catch (error) {
       this.fail(name, error);
       return false;
+    }
+  }
+
+  /** A started part's answer, or `otherwise` once the part has failed (now or before). */
+  ask<T>(name: PartName, work: () => T, otherwise: T): T {
+    if (this.failed.has(name)) return otherwise;
+    try {
+      return work();
+    } catch (error) {
+      this.fail(name, error);
+      return otherwise;
     }
   }
 

@@ -1,6 +1,7 @@
 // `window.twolinks`: a read-only view of the running app for browser tests (see the README). The
 // modes add their own parts (their manifests' test interfaces, modes/registry.ts).
 import type { Vec2 } from './gravity';
+import { idleRecording, type RecordingNow } from './capture/support';
 import type { CanvasModes } from './modes/canvas-modes';
 import type { FrameClock } from './loop';
 import type { EngineKind, ModeTestHooks, PendulumsNow } from './modes/mode';
@@ -11,7 +12,7 @@ import { constants, type Constants } from './wasm/constants';
 import type { Energies } from './wasm/pendulum';
 import type { Backend, Renderer } from './wasm/renderer';
 
-export type { Backend, Constants, Energies, ModeName };
+export type { Backend, Constants, Energies, ModeName, RecordingNow };
 // The modes' types of the test interface (the map's `MapNow`, `MapPixelReport`).
 export type * from './modes/registry';
 
@@ -72,6 +73,8 @@ export interface TwoLinksTestApi extends ModesTestApi {
   holdFrames(): void;
   stepFrame(nowMs: number): void;
   releaseFrames(): void;
+  /** The clip: idle, recording or finishing; its length (s), size (bytes), simulated seconds, API and why it stopped. */
+  recording(): RecordingNow;
 }
 
 export interface RunningApp {
@@ -82,6 +85,8 @@ export interface RunningApp {
   frames(): number;
   readonly modes: CanvasModes;
   readonly frameClock: FrameClock;
+  /** The clip being recorded, or the last one. */
+  recording(): RecordingNow;
 }
 
 export interface TestApiHandle {
@@ -178,6 +183,9 @@ export function installTestApi(): TestApiHandle {
     },
     releaseFrames(): void {
       running().frameClock.release();
+    },
+    recording(): RecordingNow {
+      return app?.recording() ?? idleRecording();
     },
     ...modesTestApi(shownHooks),
   });

@@ -11,6 +11,10 @@ const COMMANDS: Readonly<Record<string, Command>> = {
   R: { kind: 'reset' },
   c: { kind: 'clearTrace' },
   C: { kind: 'clearTrace' },
+  v: { kind: 'capture', action: 'record' },
+  V: { kind: 'capture', action: 'record' },
+  p: { kind: 'capture', action: 'snapshot' },
+  P: { kind: 'capture', action: 'snapshot' },
   // Each mode's key (and its capital) shows it, or the home mode again.
   ...Object.fromEntries(
     MODES.flatMap((mode) => {

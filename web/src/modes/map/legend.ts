@@ -51,6 +51,8 @@ export class MapLegend {
   constructor(canvas: HTMLCanvasElement) {
     this.overlay = document.createElement('canvas');
     this.overlay.id = 'map-legend';
+    // Part of the picture: clips and snapshots draw it over the canvas (capture/frame.ts).
+    this.overlay.className = 'canvas-overlay';
     this.overlay.setAttribute('aria-hidden', 'true');
     this.overlay.hidden = true;
     canvas.after(this.overlay);
