@@ -203,6 +203,45 @@ async function firstFrameOnce(browser, expectedBackend, label) {
   }
 }
 
+/** Seconds the page's frame rate is counted over, with and without a clip recording. */
+const RECORDING_WINDOW_SECS = 5;
+
+/**
+ * The live view's frame rate over RECORDING_WINDOW_SECS, then again while a 30 fps clip records
+ * (V), and the main thread's cost per clip frame (the page's own count: composing the picture
+ * and handing it to the encoder). A device that keeps up should keep ≥ 90 % of its rate.
+ */
+async function recordingOnce(browser, expectedBackend, label) {
+  const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: 1, acceptDownloads: true });
+  try {
+    const page = await context.newPage();
+    const pageErrors = [];
+    page.on('pageerror', (error) => pageErrors.push(error.message));
+    await page.goto(`${BASE_URL}/`);
+    await page.evaluate(() => window.twolinks.started);
+    const framesPerSec = () =>
+      page.evaluate(async (secs) => {
+        const [frames, atMs] = [window.twolinks.frames, performance.now()];
+        await new Promise((resolve) => setTimeout(resolve, secs * 1000));
+        return ((window.twolinks.frames - frames) * 1000) / (performance.now() - atMs);
+      }, RECORDING_WINDOW_SECS);
+    const withoutFps = await framesPerSec();
+    await page.keyboard.press('v');
+    await page.waitForFunction(() => window.twolinks.recording().state === 'recording', null, { timeout: 30_000 });
+    const withFps = await framesPerSec();
+    const saved = page.waitForEvent('download', { timeout: 60_000 });
+    await page.keyboard.press('v');
+    await saved;
+    await page.waitForFunction(() => window.twolinks.recording().state === 'idle', null, { timeout: 60_000 });
+    const clip = await page.evaluate(() => window.twolinks.recording());
+    for (const message of pageErrors) failures.push(`${label}: recording page error: ${message}`);
+    if (clip.api === null) failures.push(`${label}: no recording API`);
+    return { expectedBackend, withoutFps, withFps, keptFraction: withFps / withoutFps, clip };
+  } finally {
+    await context.close();
+  }
+}
+
 /**
  * Opening the chaos map with no size asked for, in a fresh context: from navigation to the first
  * picture with structure (map time ≥ 1 s and at least 10 % of its pixels flipped), the level
@@ -363,7 +402,13 @@ async function runBrowser({ expectedBackend, flags }, sizes) {
     for (let i = 0; i < MAP_LOADS; i++) maps.push(await firstStructuredMapOnce(browser, expectedBackend, label));
     log(`${label}: first structured map ${maps.map((m) => (m.structuredMs ?? NaN).toFixed(0)).join(', ')} ms`);
     const bench = await benchPage(browser, expectedBackend, label);
+    const recording = await recordingOnce(browser, expectedBackend, label);
+    log(
+      `${label}: ${recording.withoutFps.toFixed(1)} fps, ${recording.withFps.toFixed(1)} fps recording ` +
+        `(${(100 * recording.keptFraction).toFixed(0)} %), ${recording.clip.frameCostMs.toFixed(2)} ms a clip frame`,
+    );
     return {
+      recording,
       expectedBackend,
       flags,
       browserVersion: browser.version(),
@@ -527,6 +572,16 @@ function markdown(report) {
   rowOf("GPU butterfly 10⁴ copies stepped and drawn: frame interval mean / median / p95, ms; copies' s per s", (r) =>
     gpuButterfly(r) ? `${triple(gpuButterfly(r).frameInterval)}; ${gpuButterfly(r).copiesSecsPerSec.toFixed(3)}` : '—',
   );
+  rowOf(`live view, page fps over ${RECORDING_WINDOW_SECS} s: without / recording a 30 fps clip (target: keeps ≥ 90 %)`, (r) => {
+    const rec = r.recording;
+    if (!rec) return '—';
+    const kept = rec.keptFraction;
+    return `${rec.withoutFps.toFixed(1)} / ${rec.withFps.toFixed(1)} (${(100 * kept).toFixed(0)} % ${kept >= 0.9 ? '✔' : '✘'})`;
+  });
+  rowOf('… clip: API, main-thread ms per clip frame (compose + hand to the encoder), s, MB', (r) => {
+    const clip = r.recording?.clip;
+    return clip ? `${clip.api}, ${ms(clip.frameCostMs)}, ${clip.secs.toFixed(1)}, ${(clip.bytes / 1e6).toFixed(2)}` : '—';
+  });
   lines.push('');
   const sample = runs[0]?.bench;
   if (sample?.frameCost && sample.rk4) {

@@ -153,6 +153,9 @@ export default defineConfig({
           // The benchmark page's own copies of the physics chunks, and the scalar build.
           'assets/physics-*.js',
           'assets/worker-physics-scalar-*',
+          // The clips' encoder and muxer (~31 KB gzipped): kept once Record is first pressed
+          // (runtime cache below), so a visit that never records never fetches it.
+          'assets/recorder-*.js',
         ],
         runtimeCaching: [
           {
@@ -168,6 +171,12 @@ export default defineConfig({
             urlPattern: /\/assets\/(worker-)?physics-scalar-[^/]*\.(js|wasm)$/,
             handler: 'CacheFirst',
             options: { cacheName: 'twolinks-physics', matchOptions: { ignoreVary: true } },
+          },
+          {
+            // The clips' encoder and muxer, kept once fetched (content-hashed too).
+            urlPattern: /\/assets\/recorder-[^/]*\.js$/,
+            handler: 'CacheFirst',
+            options: { cacheName: 'twolinks-recorder', matchOptions: { ignoreVary: true } },
           },
         ],
         // Navigations (any query, e.g. ?renderer=webgl2) get the precached index.html; the

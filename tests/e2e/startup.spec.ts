@@ -1,6 +1,7 @@
 // Start-up: one wasm build per backend (the other is never fetched, not even by the service
 // worker), the WebGPU build falling back to the WebGL2 build once when it cannot draw, the
-// optional parts each failing alone, and `ready` always settling with the reason in words.
+// optional parts each failing alone (clips and snapshots among them), and `ready` always
+// settling with the reason in words.
 import type { BrowserContext, Page } from '@playwright/test';
 import { expect, poll, test, type Backend, type TwoLinks, ON_BOTH_BACKENDS } from './fixtures';
 
@@ -134,6 +135,13 @@ const PARTS = [
   { part: 'storage', gone: async (page: Page) => expect(page.locator('#param-l_a')).toHaveValue('0.2') },
   { part: 'offline', gone: async (page: Page) => expect(page.locator('html')).not.toHaveAttribute('data-offline', 'ready') },
   { part: 'wake-lock', gone: () => Promise.resolve() },
+  {
+    part: 'capture',
+    gone: async (page: Page) => {
+      await expect(page.locator('#btn-record')).toBeDisabled();
+      await expect(page.locator('#btn-snapshot')).toBeDisabled();
+    },
+  },
 ] as const;
 
 for (const { part, gone } of PARTS) {

@@ -23,6 +23,7 @@ export interface ScreenPoints {
 
 export interface TwoLinksTestApi {
   readonly ready: Promise<void>;
+  readonly started: Promise<void>;
   readonly backend: 'webgpu' | 'webgl2' | null;
   state(): PendulumState;
   gravity(): Vec2;
@@ -41,6 +42,14 @@ export interface TwoLinksTestApi {
   } | null;
   mapPixel(i: number, j: number): Promise<{ thetaA0: number; thetaB0: number; flipTimeSecs: number | null }>;
   pendulums(): { count: number; engine: 'gpu' | 'cpu-simd' | 'cpu'; spreadRad: number | null } | null;
+  recording(): {
+    state: 'idle' | 'recording' | 'finishing';
+    secs: number;
+    bytes: number;
+    simSecs: number;
+    api: 'webcodecs' | 'mediarecorder' | null;
+    reason: string;
+  };
 }
 
 declare global {
@@ -53,5 +62,7 @@ declare global {
     /** Set by the tilt test: the sample a synthetic sensor keeps sending, and its timer. */
     __enginesMotion?: { x: number; y: number; z: number };
     __enginesMotionTimer?: number | undefined;
+    /** Set by the clip test: the last file the page saved. */
+    __enginesSaved?: Blob;
   }
 }

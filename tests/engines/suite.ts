@@ -5,6 +5,7 @@
 import assert from 'node:assert/strict';
 import { describe } from 'node:test';
 import { readLegendInk, settledLegendInk } from '../e2e/legend-ink.js';
+import { probe } from '../e2e/clip-probe.js';
 import { HUE_SECTORS } from '../e2e/png.js';
 import { App, SEED, angleBetweenDeg, distance, poll, type Engine } from './harness.js';
 import type { Vec2 } from './page.js';
@@ -452,6 +453,61 @@ export function engineSuite(engine: Engine): void {
       saveArtifact(`${engine.name}-map-legend.png`, png);
       assert.ok(stats.distinctColours > 20, `the map is drawn, not one colour: ${JSON.stringify(stats)}`);
       note(`legend ink: ${JSON.stringify(ink)}`);
+    });
+
+    test('a 2 s clip through whichever API the engine has: a file ffprobe reads, or Record disabled with its reason', async (app, note) => {
+      await app.open('/');
+      await app.browser.execute(() => window.twolinks?.started);
+      const recording = () => app.browser.execute(() => window.twolinks?.recording() ?? null);
+      const before = await recording();
+      assert.ok(before !== null, 'the test interface has recording()');
+      const disabled = async (): Promise<void> => {
+        assert.equal(await app.browser.execute(() => (document.getElementById('btn-record') as HTMLButtonElement).disabled), true);
+        const why = await app.text('record-readout');
+        assert.match(why ?? '', /^Recording is not available: .+\.$/);
+        note(`Record is disabled here: ${why}`);
+      };
+      if (before.api === null) {
+        await disabled();
+        return;
+      }
+      // The file the page saves is kept in the page (its object URL's blob), not downloaded.
+      await app.browser.execute(() => {
+        const create = URL.createObjectURL.bind(URL);
+        URL.createObjectURL = (blob: Blob | MediaSource) => {
+          if (blob instanceof Blob) window.__enginesSaved = blob;
+          return create(blob);
+        };
+        HTMLAnchorElement.prototype.click = () => undefined;
+      });
+      await app.click('btn-record');
+      await poll(recording, (r) => r !== null && r.state === 'recording' && r.secs >= 2, { message: '2 s of clip', timeoutMs: 90_000 });
+      await app.click('btn-record');
+      const after = await poll(recording, (r) => r !== null && r.state === 'idle', { message: 'the clip is finished', timeoutMs: 60_000 });
+      // A recorder that gave nothing: Record is off from then on, with the reason beside it.
+      if (after?.api === null) {
+        note(`the clip was refused: ${await app.text('message')}`);
+        await disabled();
+        return;
+      }
+      const base64 = await app.browser.execute(async () => {
+        const blob = window.__enginesSaved;
+        if (blob === undefined) return null;
+        const bytes = new Uint8Array(await blob.arrayBuffer());
+        let text = '';
+        for (let k = 0; k < bytes.length; k += 0x8000) text += String.fromCharCode(...bytes.subarray(k, k + 0x8000));
+        return { data: btoa(text), type: blob.type };
+      });
+      assert.ok(base64 !== null, `the page saved a file (${await app.text('message')})`);
+      const path = saveArtifact(`${engine.name}-clip.${base64.type.includes('webm') ? 'webm' : 'mp4'}`, Buffer.from(base64.data, 'base64'));
+      const clip = probe(path);
+      assert.match(clip.formatName, /mp4|webm|matroska/);
+      assert.ok(clip.frames > 10, `frames in the clip: ${clip.frames}`);
+      if (after?.api === 'webcodecs')
+        assert.ok(Math.abs(clip.frames - after.secs * 30) <= 1, `${clip.frames} frames for ${after.secs} s at 30 fps`);
+      note(
+        `${after?.api}: ${clip.codecName} in ${clip.formatName}, ${clip.width} × ${clip.height}, ${clip.frames} frames, ${clip.durationSecs} s`,
+      );
     });
 
     test('a screenshot shows the starry sky, the links and a rainbow trace', async (app, note) => {

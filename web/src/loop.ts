@@ -76,8 +76,8 @@ export interface FrameTap {
   pace(device: FramePace): FramePace | null;
   /** A drawing-buffer size for this frame only (a larger snapshot), else null. */
   frameSize(current: CanvasSize): CanvasSize | null;
-  /** The mode has drawn this frame (same task: the canvas holds it). */
-  drawn(pace: FramePace): void;
+  /** The mode has drawn this frame (same task: the canvas holds it), at simulated time `simTimeSecs`. */
+  drawn(pace: FramePace, simTimeSecs: number): void;
   /** A command for the tap: start or stop a clip, or take a snapshot. */
   act(action: TapAction): void;
 }
@@ -163,7 +163,7 @@ export class FrameLoop implements FrameClock {
     const device: FramePace = { timeMs: nowMs, dtSecs: wallDtSecs };
     const pace = tap === null ? device : optional.ask('capture', () => tap.pace(device), device);
     this.guard(() => this.applyCommands(nowMs));
-    // Not one of a recording's frames: the keys and buttons still act (Stop among them).
+    // The encoder is behind and the page waits for it: the keys and buttons still act (Stop among them).
     if (pace === null) return;
     const { timeMs, dtSecs } = pace;
 
@@ -192,7 +192,8 @@ export class FrameLoop implements FrameClock {
     this.guard(() => {
       if (!this.parts.recovery.canDraw()) return;
       modes.current(session).draw(renderer, session, timeMs);
-      if (tap !== null) optional.run('capture', () => tap.drawn(pace));
+      const simTimeSecs = snapshot?.tSecs;
+      if (tap !== null && simTimeSecs !== undefined) optional.run('capture', () => tap.drawn(pace, simTimeSecs));
       this.frames += 1;
       if (this.frames === 1) {
         // Navigation → first frame, for scripts/bench-web.mjs (startTime: ms since navigation).

@@ -15,7 +15,9 @@ import type { CanvasSize } from '../wasm/renderer';
 import { clipSize, composeFrame, frameCanvas } from './frame';
 import type { ClipRecorder } from './recorder';
 import { captureFileName, formatBytes, shareOrDownload, type Notices } from './share';
-import { encodableCodec, recordingApi, type RecordingApi, type RecordingNow, type RecordingState } from './support';
+import { faultInjected } from '../optional';
+import { encodableCodec } from './codecs';
+import { recordingApi, type RecordingApi, type RecordingNow, type RecordingState } from './support';
 
 export type { RecordingNow };
 
@@ -24,6 +26,8 @@ export const CLIP_BYTES_MAX = 256e6;
 export const CLIP_SECS_MIN = 1;
 export const CLIP_SECS_MAX = 300;
 const CLIP_SECS_DEFAULT = 60;
+/** A frame this close before the clip's next instant (in frames of the clip) is drawn at that instant. */
+const SLOT_SNAP = 0.25;
 /** Frames handed to the encoder and not yet taken: past this the page waits for it. */
 const BACKLOG_MAX = 3;
 /** An encoder that takes no frame for this long has stopped answering. */
@@ -59,13 +63,19 @@ interface Recording {
   readonly limitBytes: number;
   readonly mode: string;
   readonly startedMs: number;
-  /** The clip's clock (paced clips): the modes' time of the last frame taken, ms. */
+  /** The clip's clock (paced clips): the modes' time of the frame now, ms. */
   clockMs: number;
+  /** Whether the frame now is one of the clip's (every frame of an unpaced clip). */
+  takeThisFrame: boolean;
   frames: number;
+  /** The simulated time of the clip's first frame, s. */
+  simStartSecs: number | null;
   /** Simulated seconds recorded. */
   simSecs: number;
   lastTakenMs: number;
   backlogSinceMs: number | null;
+  /** The main thread's time spent taking the clip's frames (composing, handing over), ms. */
+  takingMs: number;
 }
 
 export class Capture implements FrameTap {
@@ -83,10 +93,12 @@ export class Capture implements FrameTap {
   private recording: Recording | null = null;
   private limitSecs = CLIP_SECS_DEFAULT;
   private reason = '';
-  /** The last clip's length, size and simulated seconds, once it is finished. */
-  private last = { secs: 0, bytes: 0, simSecs: 0 };
+  /** The last clip's length, size, simulated seconds and cost per frame, once it is finished. */
+  private last = { secs: 0, bytes: 0, simSecs: 0, frameCostMs: 0 };
   /** The encoder's words when it failed, for the notice. */
   private encoderError = '';
+  /** Why there is no recording here, once that is known. */
+  private unavailable = 'this browser encodes no video (neither WebCodecs nor MediaRecorder)';
   private snapshotScale: number | null = null;
   private shownMs = 0;
 
@@ -104,9 +116,10 @@ export class Capture implements FrameTap {
   /** The test interface's view. */
   now(): RecordingNow {
     const r = this.recording;
-    const secs = r === null ? this.last.secs : r.frames / r.fps;
+    const secs = r === null ? this.last.secs : clipSecs(r, r.lastTakenMs);
     const [bytes, simSecs] = r === null ? [this.last.bytes, this.last.simSecs] : [r.recorder.bytes, r.simSecs];
-    return { state: this.state, secs, bytes, simSecs, api: this.api, reason: this.reason };
+    const frameCostMs = r === null ? this.last.frameCostMs : r.takingMs / Math.max(1, r.frames);
+    return { state: this.state, secs, bytes, simSecs, frameCostMs, api: this.api, reason: this.reason };
   }
 
   act(action: TapAction): void {
@@ -136,11 +149,16 @@ export class Capture implements FrameTap {
       return null;
     }
     r.backlogSinceMs = null;
+    // The clip's frame n shows the modes' time start + n/fps exactly. A device that keeps up
+    // follows its own clock between those instants and lands on each (a 60 Hz display and a
+    // 30 fps clip: every other frame is the clip's); one that does not steps 1/fps a frame,
+    // and the page runs slower than real time while it records.
     const stepMs = 1000 / r.fps;
-    // Ahead of the device's clock (a display faster than the clip): this frame is not one of the clip's.
-    if (r.clockMs + stepMs > device.timeMs + stepMs / 2) return null;
-    r.clockMs += stepMs;
-    return { timeMs: r.clockMs, dtSecs: stepMs / 1000 };
+    const slotMs = r.startedMs + r.frames * stepMs;
+    const previousMs = r.clockMs;
+    r.takeThisFrame = device.timeMs >= slotMs - stepMs * SLOT_SNAP;
+    r.clockMs = r.takeThisFrame ? slotMs : Math.max(previousMs, device.timeMs);
+    return { timeMs: r.clockMs, dtSecs: (r.clockMs - previousMs) / 1000 };
   }
 
   frameSize(current: CanvasSize): CanvasSize | null {
@@ -150,19 +168,23 @@ export class Capture implements FrameTap {
     return factor > 1 ? { ...current, devicePixelRatio: current.devicePixelRatio * factor } : null;
   }
 
-  drawn(pace: FramePace): void {
+  drawn(pace: FramePace, simTimeSecs: number): void {
     if (this.snapshotScale !== null) {
       this.snapshotScale = null;
       this.snapshot();
     }
     const r = this.recording;
-    if (r === null || this.state !== 'recording') return;
+    if (r === null || this.state !== 'recording' || !r.takeThisFrame) return;
+    const takingMs = performance.now();
     composeFrame(r.g, this.parts.canvas, this.burnReadout.checked);
     if (r.recorder.paced) r.recorder.add(r.frames / r.fps, 1 / r.fps);
+    r.takingMs += performance.now() - takingMs;
     r.frames += 1;
-    r.simSecs += pace.dtSecs * this.parts.timeRate();
+    // From the first frame's simulated time to this one's, and this frame's own share (1/fps).
+    r.simStartSecs ??= simTimeSecs;
+    r.simSecs = simTimeSecs - r.simStartSecs + (r.recorder.paced ? this.parts.timeRate() / r.fps : 0);
     r.lastTakenMs = pace.timeMs;
-    const secs = r.recorder.paced ? r.frames / r.fps : (pace.timeMs - r.startedMs) / 1000;
+    const secs = clipSecs(r, pace.timeMs);
     if (secs >= r.limitSecs) this.stop('limit');
     else if (r.recorder.bytes >= r.limitBytes) this.stop('size-limit');
     else if (pace.timeMs - this.shownMs >= READOUT_EVERY_MS) {
@@ -205,7 +227,12 @@ export class Capture implements FrameTap {
       const { canvas, g } = frameCanvas(clipSize(this.parts.canvas));
       composeFrame(g, this.parts.canvas, this.burnReadout.checked);
       const { startRecorder } = await import('./recorder');
-      const recorder = await startRecorder(canvas, { api, fps, onError: (error) => this.fail(error) });
+      const recorder = await startRecorder(canvas, {
+        api,
+        fps,
+        onError: (error) => this.fail(error),
+        faultInjected: faultInjected('record-encoder'),
+      });
       const nowMs = performance.now();
       this.recording = {
         recorder,
@@ -216,10 +243,13 @@ export class Capture implements FrameTap {
         mode: this.parts.mode(),
         startedMs: nowMs,
         clockMs: nowMs,
+        takeThisFrame: true,
         frames: 0,
+        simStartSecs: null,
         simSecs: 0,
         lastTakenMs: nowMs,
         backlogSinceMs: null,
+        takingMs: 0,
       };
       this.state = 'recording';
       this.reason = '';
@@ -258,17 +288,23 @@ export class Capture implements FrameTap {
     this.badge.hidden = true;
     this.button.disabled = true;
     setText(this.readout, 'Finishing the clip…');
-    const secs = r.recorder.paced ? r.frames / r.fps : (r.lastTakenMs - r.startedMs) / 1000;
+    const secs = clipSecs(r, r.lastTakenMs);
     const said = stopSentence(reason, r, this.encoderError);
     r.recorder.finish().then(
       (clip) => {
-        this.last = { secs, bytes: clip.blob.size, simSecs: r.simSecs };
+        this.last = { secs, bytes: clip.blob.size, simSecs: r.simSecs, frameCostMs: r.takingMs / Math.max(1, r.frames) };
         const file = new File([clip.blob], captureFileName(r.mode, clip.extension), { type: clip.blob.type });
         shareOrDownload(file, 'clip', this.parts.link(), this.parts.notices, said);
         this.finished();
       },
       (error: unknown) => {
-        this.last = { secs: 0, bytes: 0, simSecs: 0 };
+        this.last = { secs: 0, bytes: 0, simSecs: 0, frameCostMs: 0 };
+        if (!r.recorder.paced && r.recorder.bytes === 0) {
+          // A MediaRecorder that gave nothing (one with no encoder behind it, as WebKitGTK
+          // without GStreamer's H.264 one) never will: Record says so from now on.
+          this.unavailable = "this browser's MediaRecorder recorded nothing";
+          this.api = null;
+        }
         this.parts.notices.notify(`${said}The clip could not be finished: ${errorMessage(error)}. The pendulum runs on.`, 'record-failed');
         this.finished();
       },
@@ -306,7 +342,7 @@ export class Capture implements FrameTap {
     this.badge.hidden = true;
     const text =
       this.api === null
-        ? 'Recording is not available: this browser encodes no video (neither WebCodecs nor MediaRecorder).'
+        ? `Recording is not available: ${this.unavailable}.`
         : this.api === 'mediarecorder'
           ? "This browser records with MediaRecorder: the clip follows this device's frame rate."
           : '';
@@ -323,6 +359,11 @@ export class Capture implements FrameTap {
     setText(this.badge, text);
     setText(this.readout, `Recording ${r.recorder.format}: ${text}. Press Stop or V to end it (at most ${r.limitSecs} s).`);
   }
+}
+
+/** The clip's length so far, s: its frames at its rate, or (MediaRecorder) the time recorded up to `atMs`. */
+function clipSecs(r: Recording, atMs: number): number {
+  return r.recorder.paced ? r.frames / r.fps : (atMs - r.startedMs) / 1000;
 }
 
 /** What the notice says first about why a clip stopped ('' for the person's own stop). */

@@ -1,4 +1,5 @@
-// The clips' encoders, in a chunk fetched when Record is first pressed. With WebCodecs each frame
+// The clips' encoders, in a chunk fetched when Record is first pressed (it imports nothing that
+// lives in the page's first chunk, which Firefox would fetch again as a module preload). With WebCodecs each frame
 // is encoded as the page hands it over, stamped with the clip's own clock, and written into an
 // MP4 by Mediabunny's muxer (H.264, else VP9 or AV1: the first this browser encodes at the
 // clip's size, support.ts). Else MediaRecorder records the composed canvas's stream as drawn:
@@ -6,8 +7,8 @@
 // mp4-muxer, by the same author; the page's own VideoEncoder feeds it packets, so only its MP4
 // writer is bundled, not its encoding and pixel-conversion machinery.
 import { BufferTarget, EncodedPacket, EncodedVideoPacketSource, Mp4OutputFormat, Output } from 'mediabunny';
-import { faultInjected } from '../optional';
-import { encodableCodec, encoderConfig, type ClipCodec, type RecordingApi } from './support';
+import { encodableCodec, encoderConfig, type ClipCodec } from './codecs';
+import type { RecordingApi } from './support';
 
 /** A finished clip: the file's bytes and its extension. */
 export interface Clip {
@@ -37,6 +38,8 @@ export interface RecorderOptions {
   readonly fps: number;
   /** Called when encoding fails during the clip (what was recorded may still finish). */
   readonly onError: (error: unknown) => void;
+  /** A test's fault (`record-encoder`): the encoder fails after its first frames. */
+  readonly faultInjected: boolean;
 }
 
 /** A key frame at least this often, s (a clip can be cut or seeked). */
@@ -79,6 +82,7 @@ class WebCodecsRecorder implements ClipRecorder {
     codec: ClipCodec,
     private readonly fps: number,
     private readonly onError: (error: unknown) => void,
+    private readonly faultInjected: boolean,
   ) {
     this.format = `${codec.words} MP4`;
     this.encoder = new VideoEncoder({
@@ -99,7 +103,7 @@ class WebCodecsRecorder implements ClipRecorder {
     const packets = new EncodedVideoPacketSource(codec.name);
     output.addVideoTrack(packets, { frameRate: options.fps });
     await output.start();
-    return new WebCodecsRecorder(canvas, output, target, packets, codec, options.fps, options.onError);
+    return new WebCodecsRecorder(canvas, output, target, packets, codec, options.fps, options.onError, options.faultInjected);
   }
 
   get backlog(): number {
@@ -109,7 +113,7 @@ class WebCodecsRecorder implements ClipRecorder {
   add(timestampSecs: number, durationSecs: number): void {
     if (this.failed) return;
     this.added += 1;
-    if (this.added > INJECTED_FAULT_AFTER_FRAMES && faultInjected('record-encoder')) {
+    if (this.faultInjected && this.added > INJECTED_FAULT_AFTER_FRAMES) {
       this.fail(new Error('a fault injected for testing'));
       return;
     }
