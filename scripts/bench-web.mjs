@@ -207,9 +207,11 @@ async function firstFrameOnce(browser, expectedBackend, label) {
 const RECORDING_WINDOW_SECS = 5;
 
 /**
- * The live view's frame rate over RECORDING_WINDOW_SECS, then again while a 30 fps clip records
- * (V), and the main thread's cost per clip frame (the page's own count: composing the picture
- * and handing it to the encoder). A device that keeps up should keep ≥ 90 % of its rate.
+ * The live view's frame rate over RECORDING_WINDOW_SECS while a 30 fps clip records (V), against
+ * the mean of the windows just before and just after it (the page's rate drifts as its trace
+ * and plots fill: a before-only baseline would count that against the clip), and the main
+ * thread's cost per clip frame (the page's own count: composing the picture and handing it to
+ * the encoder). A device that keeps up should keep ≥ 90 % of its rate.
  */
 async function recordingOnce(browser, expectedBackend, label) {
   const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: 1, acceptDownloads: true });
@@ -225,7 +227,7 @@ async function recordingOnce(browser, expectedBackend, label) {
         await new Promise((resolve) => setTimeout(resolve, secs * 1000));
         return ((window.twolinks.frames - frames) * 1000) / (performance.now() - atMs);
       }, RECORDING_WINDOW_SECS);
-    const withoutFps = await framesPerSec();
+    const beforeFps = await framesPerSec();
     await page.keyboard.press('v');
     await page.waitForFunction(() => window.twolinks.recording().state === 'recording', null, { timeout: 30_000 });
     const withFps = await framesPerSec();
@@ -234,6 +236,8 @@ async function recordingOnce(browser, expectedBackend, label) {
     await saved;
     await page.waitForFunction(() => window.twolinks.recording().state === 'idle', null, { timeout: 60_000 });
     const clip = await page.evaluate(() => window.twolinks.recording());
+    const afterFps = await framesPerSec();
+    const withoutFps = (beforeFps + afterFps) / 2;
     for (const message of pageErrors) failures.push(`${label}: recording page error: ${message}`);
     if (clip.api === null) failures.push(`${label}: no recording API`);
     return { expectedBackend, withoutFps, withFps, keptFraction: withFps / withoutFps, clip };
@@ -572,12 +576,15 @@ function markdown(report) {
   rowOf("GPU butterfly 10⁴ copies stepped and drawn: frame interval mean / median / p95, ms; copies' s per s", (r) =>
     gpuButterfly(r) ? `${triple(gpuButterfly(r).frameInterval)}; ${gpuButterfly(r).copiesSecsPerSec.toFixed(3)}` : '—',
   );
-  rowOf(`live view, page fps over ${RECORDING_WINDOW_SECS} s: without / recording a 30 fps clip (target: keeps ≥ 90 %)`, (r) => {
-    const rec = r.recording;
-    if (!rec) return '—';
-    const kept = rec.keptFraction;
-    return `${rec.withoutFps.toFixed(1)} / ${rec.withFps.toFixed(1)} (${(100 * kept).toFixed(0)} % ${kept >= 0.9 ? '✔' : '✘'})`;
-  });
+  rowOf(
+    `live view, page fps over ${RECORDING_WINDOW_SECS} s: without (mean of before and after) / recording a 30 fps clip (target: keeps ≥ 90 % where the device keeps up)`,
+    (r) => {
+      const rec = r.recording;
+      if (!rec) return '—';
+      const kept = rec.keptFraction;
+      return `${rec.withoutFps.toFixed(1)} / ${rec.withFps.toFixed(1)} (${(100 * kept).toFixed(0)} % ${kept >= 0.9 ? '✔' : '✘'})`;
+    },
+  );
   rowOf('… clip: API, main-thread ms per clip frame (compose + hand to the encoder), s, MB', (r) => {
     const clip = r.recording?.clip;
     return clip ? `${clip.api}, ${ms(clip.frameCostMs)}, ${clip.secs.toFixed(1)}, ${(clip.bytes / 1e6).toFixed(2)}` : '—';

@@ -12,12 +12,20 @@ export function recordingNow(page: Page): Promise<RecordingNow> {
   return page.evaluate(() => window.twolinks.recording());
 }
 
-/** Presses V, waits for `secs` of clip, presses V again: the download the page gives, and the clip's report. */
-export async function recordClip(page: Page, secs: number): Promise<{ download: Download; report: RecordingNow }> {
+/**
+ * Presses V, waits for `secs` of clip (then runs `during`, while it still records), presses V
+ * again: the download the page gives, and the clip's report.
+ */
+export async function recordClip(
+  page: Page,
+  secs: number,
+  during: () => Promise<void> = () => Promise.resolve(),
+): Promise<{ download: Download; report: RecordingNow }> {
   await page.evaluate(() => window.twolinks.started);
   await page.keyboard.press('v');
   await poll(async () => (await recordingNow(page)).state, { message: 'the clip starts', timeout: 20_000 }).toBe('recording');
   await poll(async () => (await recordingNow(page)).secs, { message: `${secs} s of clip`, timeout: 60_000 }).toBeGreaterThanOrEqual(secs);
+  await during();
   const saved = page.waitForEvent('download', { timeout: 30_000 });
   await page.keyboard.press('v');
   const download = await saved;

@@ -3,7 +3,8 @@
 // makes a smooth clip; a phone's share sheet gets the file; whatever stops a clip early, the
 // part recorded is offered and the pendulum runs on.
 import type { Download } from '@playwright/test';
-import { canvasPixels, clipSize, downloadedPng, frameAt, probe, recordClip, recordingNow } from './capture-helpers';
+import { pathToFileURL } from 'node:url';
+import { canvasPixels, CLIP_LONG_SIDE_MAX_PX, clipSize, downloadedPng, frameAt, probe, recordClip, recordingNow } from './capture-helpers';
 import { expect, loseContext, poll, test, ON_BOTH_BACKENDS } from './fixtures';
 import { colourStats } from './png';
 
@@ -48,10 +49,97 @@ for (const mode of MODES) {
       if (mode === 'live') {
         const hues = Object.values(middle.sectors).filter((n) => n >= 30).length;
         expect(hues, `the rainbow trace in the middle frame: ${JSON.stringify(middle.sectors)}`).toBeGreaterThanOrEqual(4);
+        // The clip plays in the browser that made it, opened as a person opens a saved file.
+        const player = await page.context().newPage();
+        await player.goto(pathToFileURL(path).href);
+        const played = await player
+          .waitForFunction(() => {
+            const video = document.querySelector('video');
+            return video !== null && video.readyState >= 2 ? { durationSecs: video.duration, width: video.videoWidth } : null;
+          })
+          .then((handle) => handle.jsonValue());
+        await player.close();
+        if (played === null) throw new Error('the browser shows no video for the clip');
+        expect(played.width).toBe(clip.width);
+        expect(Math.abs(played.durationSecs - clip.durationSecs)).toBeLessThan(0.1);
       }
     },
   );
 }
+
+test('the encoder and muxer are fetched only when Record is first pressed, after the first frame', async ({ open, page }) => {
+  const fetched: string[] = [];
+  page.on('request', (request) => {
+    if (/\/assets\/recorder-[^/]*\.js$/.test(request.url())) fetched.push(request.url());
+  });
+  await open();
+  await page.evaluate(() => window.twolinks.started);
+  await page.waitForTimeout(1000);
+  expect(fetched, 'nothing of the recorder before Record').toEqual([]);
+  await page.keyboard.press('v');
+  await poll(async () => (await recordingNow(page)).state, { timeout: 20_000 }).toBe('recording');
+  expect(fetched).toHaveLength(1);
+  const saved = page.waitForEvent('download');
+  await page.keyboard.press('v');
+  await saved;
+});
+
+test.describe('on a high-density screen', () => {
+  test.use({ viewport: { width: 1920, height: 1080 }, deviceScaleFactor: 2 });
+
+  test('a clip of a 2560-px canvas is 1920 px on its long side, both sides even', async ({ open, page }) => {
+    test.setTimeout(120_000);
+    await open();
+    const canvas = await canvasPixels(page);
+    expect(Math.max(canvas.width, canvas.height)).toBeGreaterThan(CLIP_LONG_SIDE_MAX_PX);
+    const { download } = await recordClip(page, 1);
+    const clip = probe(await keptClip(download));
+    expect({ width: clip.width, height: clip.height }).toEqual(clipSize(canvas));
+    expect(Math.max(clip.width, clip.height)).toBe(CLIP_LONG_SIDE_MAX_PX);
+  });
+});
+
+test('"Include read-out" writes the read-out into the clip: light text in its corner, none without it', async ({ open, page }) => {
+  test.setTimeout(120_000);
+  await open();
+  /** Light, grey pixels (text) in the clip's top-left corner, where the HUD sits. */
+  const cornerText = async (): Promise<number> => {
+    const { download } = await recordClip(page, 1);
+    const frame = frameAt(await keptClip(download), 0.5);
+    let light = 0;
+    for (let y = 0; y < Math.min(110, frame.height); y++) {
+      for (let x = 0; x < Math.min(200, frame.width); x++) {
+        const k = 4 * (y * frame.width + x);
+        const [r, g, b] = [frame.rgba[k] ?? 0, frame.rgba[k + 1] ?? 0, frame.rgba[k + 2] ?? 0];
+        if (r > 170 && g > 170 && b > 170 && Math.max(r, g, b) - Math.min(r, g, b) < 40) light += 1;
+      }
+    }
+    return light;
+  };
+  const without = await cornerText();
+  await page.locator('#record-readout-burn').check();
+  await page.locator('#record-readout-burn').blur(); // V typed in the switch is the switch's
+  const withReadout = await cornerText();
+  expect(withReadout, `light pixels in the corner: ${without} without, ${withReadout} with`).toBeGreaterThan(without + 300);
+});
+
+test('a mode switch while recording is recorded: the clip begins in the live view and ends in the chaos map', async ({ open, page }) => {
+  test.setTimeout(120_000);
+  await open();
+  await page.evaluate(() => window.twolinks.started);
+  await page.keyboard.press('v');
+  await poll(async () => (await recordingNow(page)).secs, { timeout: 30_000 }).toBeGreaterThan(1);
+  await page.keyboard.press('m');
+  await poll(async () => (await page.evaluate(() => window.twolinks.map()))?.t ?? 0, { timeout: 30_000 }).toBeGreaterThan(1);
+  const saved = page.waitForEvent('download');
+  await page.keyboard.press('v');
+  const path = await keptClip(await saved);
+  const clip = probe(path);
+  const first = colourStats(frameAt(path, 0.2));
+  const last = colourStats(frameAt(path, clip.durationSecs - 0.1));
+  expect(first.darkFraction, 'the live view: mostly night sky').toBeGreaterThan(0.8);
+  expect(last.darkFraction, 'the map: its square of colours').toBeLessThan(first.darkFraction - 0.15);
+});
 
 test('a page held to a few frames a second still makes a clip that plays smoothly: its frames 1/30 s apart, the page saying it runs slower', async ({
   open,
@@ -67,7 +155,10 @@ test('a page held to a few frames a second still makes a clip that plays smoothl
     const after = await page.evaluate(() => ({ frames: window.twolinks.frames, atMs: performance.now() }));
     const pageFps = ((after.frames - before.frames) * 1000) / (after.atMs - before.atMs);
     expect(pageFps, 'the throttled page draws fewer frames than the clip needs').toBeLessThan(FPS * 0.8);
-    const { download, report } = await recordClip(page, CLIP_SECS);
+    const { download, report } = await recordClip(page, CLIP_SECS, async () => {
+      await expect(page.locator('#record-badge'), 'the badge says the page runs slower').toContainText(/page at 0\.\d\d×$/);
+      await expect(page.locator('#record-readout')).toContainText(/The page runs at 0\.\d\d× so the clip plays smoothly\./);
+    });
     const clip = probe(await keptClip(download));
     const steps = clip.frameTimesSecs.slice(1).map((t, k) => t - (clip.frameTimesSecs[k] ?? 0));
     expect(steps.length).toBeGreaterThanOrEqual(CLIP_SECS * FPS - 1);

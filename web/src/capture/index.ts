@@ -354,10 +354,11 @@ export class Capture implements FrameTap {
     const realSecs = (performance.now() - r.startedMs) / 1000;
     // Slower than real time: the page waits for the frames the clip needs (paced clips only).
     const pageRate = r.recorder.paced && realSecs > 1 ? (pace.timeMs - r.startedMs) / 1000 / realSecs : 1;
-    const slow = pageRate < 0.95 ? ` · the page runs at ${pageRate.toFixed(2)}× so the clip plays smoothly` : '';
-    const text = `${secs.toFixed(1)} s · ${formatBytes(r.recorder.bytes)}${slow}`;
-    setText(this.badge, text);
-    setText(this.readout, `Recording ${r.recorder.format}: ${text}. Press Stop or V to end it (at most ${r.limitSecs} s).`);
+    const slow = pageRate < 0.95;
+    const text = `${secs.toFixed(1)} s · ${formatBytes(r.recorder.bytes)}`;
+    setText(this.badge, slow ? `${text} · page at ${pageRate.toFixed(2)}×` : text);
+    const why = slow ? ` The page runs at ${pageRate.toFixed(2)}× so the clip plays smoothly.` : '';
+    setText(this.readout, `Recording ${r.recorder.format}: ${text}.${why} Press Stop or V to end it (at most ${r.limitSecs} s).`);
   }
 }
 
