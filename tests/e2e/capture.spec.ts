@@ -84,15 +84,16 @@ test('the encoder and muxer are fetched only when Record is first pressed, after
   await saved;
 });
 
-test.describe('on a high-density screen', () => {
-  test.use({ viewport: { width: 1920, height: 1080 }, deviceScaleFactor: 2 });
+test.describe('on a phone with a 3× screen', () => {
+  test.use({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 3, isMobile: true, hasTouch: true });
 
-  test('a clip of a 2560-px canvas is 1920 px on its long side, both sides even', async ({ open, page }) => {
+  test('a clip of a canvas taller than 1920 px is 1920 px on its long side, both sides even', async ({ open, page }) => {
+    // A few frames are enough, and this size is slow to draw on a software GPU.
     test.setTimeout(120_000);
     await open();
     const canvas = await canvasPixels(page);
     expect(Math.max(canvas.width, canvas.height)).toBeGreaterThan(CLIP_LONG_SIDE_MAX_PX);
-    const { download } = await recordClip(page, 1);
+    const { download } = await recordClip(page, 0.2);
     const clip = probe(await keptClip(download));
     expect({ width: clip.width, height: clip.height }).toEqual(clipSize(canvas));
     expect(Math.max(clip.width, clip.height)).toBe(CLIP_LONG_SIDE_MAX_PX);
