@@ -4,7 +4,7 @@ import { readFile } from 'node:fs/promises';
 import type { Download, Page } from '@playwright/test';
 import type { RecordingNow } from '../../web/src/test-api';
 export { clipSize, CLIP_LONG_SIDE_MAX_PX } from '../../web/src/capture/frame';
-import { expect, poll } from './fixtures';
+import { poll } from './fixtures';
 import { decodePng, type Image } from './png';
 export { frameAt, probe, type Probe } from './clip-probe';
 
@@ -44,5 +44,3 @@ export function canvasPixels(page: Page): Promise<{ width: number; height: numbe
 export async function downloadedPng(download: Download): Promise<Image> {
   return decodePng(await readFile(await download.path()));
 }
-
-export { expect };

@@ -2,10 +2,11 @@
 // (Android Chrome, iOS Safari), with the run's link in its text; elsewhere it downloads. A
 // refused or cancelled share loses nothing: the notice then offers the file for download.
 import { download } from '../ui/download';
+import type { NoticeAction } from '../ui/status';
 
 /** What the page's notices need: a line, and a choice where there is one. */
 export interface Notices {
-  notify(text: string, reason: string, action?: { readonly label: string; readonly run: () => void }): void;
+  notify(text: string, reason: string, action?: NoticeAction): void;
 }
 
 /** "1.4 MB", "320 kB": the size a person reads. */
