@@ -6,8 +6,8 @@
 //!                   [--samples N] [--format csv|json]
 //! twolinks icon [--params FILE.json] [--state θa,θb,ωa,ωb] [--duration T] [--size PX] --out FILE.png
 //! twolinks map --size N [--duration T] [--params FILE.json] [--gravity GX,GY]
-//!              [--format png|csv|tiles] [--bare] [--tile I,J,K] --out FILE
-//! twolinks map --join TILE.csv... [--format png|csv|tiles] [--bare] --out FILE
+//!              [--format png|svg|csv|tiles] [--bare] [--tile I,J,K] --out FILE
+//! twolinks map --join TILE.csv... [--format png|svg|csv|tiles] [--bare] --out FILE
 //! twolinks bench [--quick] [--seed-pipeline-secs S --seed-pipeline-error E]
 //! ```
 //! `twolinks <COMMAND> --help` explains each flag (the parsing is clap's: [`Cli`] here joins
@@ -80,7 +80,7 @@ enum Command {
     /// stitches them by the run each tile records. --format tiles: a folder of 256-px z/x/y.png.
     #[command(
         verbatim_doc_comment,
-        override_usage = "twolinks map --size N [OPTIONS] --out FILE\n       twolinks map --join TILE.csv... [--format png|csv|tiles] [--bare] --out FILE"
+        override_usage = "twolinks map --size N [OPTIONS] --out FILE\n       twolinks map --join TILE.csv... [--format png|svg|csv|tiles] [--bare] --out FILE"
     )]
     Map(MapArgs),
 }

@@ -17,6 +17,18 @@ fn twolinks(args: &[&str]) -> Output {
         .expect("the twolinks binary starts")
 }
 
+/// Runs `twolinks ARGS`, which must succeed.
+fn twolinks_ok(args: &[&str]) -> Output {
+    let output = twolinks(args);
+    assert_eq!(
+        output.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    output
+}
+
 fn temp(name: &str) -> PathBuf {
     std::env::temp_dir().join(format!("twolinks-map-test-{}-{name}", std::process::id()))
 }
@@ -153,7 +165,7 @@ fn bad_input_exits_2_with_one_named_line() {
         ),
         (
             vec!["map", "--size", "8", "--format", "bmp", "--out", "x.png"],
-            "twolinks: --format: expected png, csv or tiles",
+            "twolinks: --format: expected png, svg, csv or tiles",
         ),
         (
             vec![
@@ -292,7 +304,7 @@ fn flip_times_agree_with_dop853_within_a_millisecond() {
 fn tile_file(size: &str, duration: &str, tile: &str, name: &str) -> String {
     let path = temp(name);
     let path_text = path.to_str().expect("UTF-8").to_owned();
-    let output = twolinks(&[
+    twolinks_ok(&[
         "map",
         "--size",
         size,
@@ -305,12 +317,6 @@ fn tile_file(size: &str, duration: &str, tile: &str, name: &str) -> String {
         "--out",
         &path_text,
     ]);
-    assert_eq!(
-        output.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
     path_text
 }
 
@@ -335,13 +341,7 @@ fn map_png(args: &[&str], name: &str) -> (usize, usize, Vec<[u8; 3]>) {
     let out = temp(name);
     let mut all = args.to_vec();
     all.extend(["--out", out.to_str().expect("UTF-8")]);
-    let output = twolinks(&all);
-    assert_eq!(
-        output.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
+    twolinks_ok(&all);
     let decoded = decode_png(&out);
     let _ = std::fs::remove_file(&out);
     decoded
@@ -626,4 +626,101 @@ fn the_tile_pyramid_holds_the_map_at_its_deepest_zoom_and_halves_it_above() {
     assert_eq!(top[4 * (256 * 200 + 200) + 3], 0, "beyond the halved map");
     assert!(dir.join("legend.png").is_file() && dir.join("tiles.json").is_file());
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The frame round the map and the colour bar (the legend's `FRAME_SRGB`).
+const FRAME: [u8; 3] = [150, 156, 170];
+
+/// Rows of the title: those above the first frame (the map's and the bar's tops) holding
+/// text's ink, a pixel more than half way from the background to the light grey text.
+fn title_ink_rows(image: &(usize, usize, Vec<[u8; 3]>)) -> usize {
+    let (width, _, pixels) = image;
+    let background = pixels[0];
+    let rows: Vec<&[[u8; 3]]> = pixels.chunks_exact(*width).collect();
+    let first_frame = rows
+        .iter()
+        .position(|row| row.contains(&FRAME))
+        .expect("a framed map");
+    let inked = |p: &[u8; 3]| {
+        p.iter()
+            .zip(background)
+            .all(|(&c, b)| u16::from(c) * 2 > u16::from(b) + 232)
+    };
+    rows[..first_frame]
+        .iter()
+        .filter(|row| row.iter().any(inked))
+        .count()
+}
+
+#[test]
+fn the_title_is_as_large_a_share_of_a_big_map_as_of_a_small_one() {
+    let mut shares = Vec::new();
+    for size in [256_usize, 2048] {
+        let side = size.to_string();
+        let picture = map_png(
+            &["map", "--size", &side, "--duration", "0.01"],
+            &format!("title-{size}.png"),
+        );
+        let ink = title_ink_rows(&picture);
+        #[allow(clippy::cast_precision_loss)]
+        let share = ink as f64 / size as f64;
+        eprintln!("{size}²: the title is {ink} px tall, {share:.4} of the side");
+        assert!(ink >= 10, "{size}²: the title is {ink} px tall");
+        assert!(
+            share >= 0.01,
+            "{size}²: the title is {share:.4} of the side"
+        );
+        shares.push(share);
+    }
+    // The small map's text is at its floor, so it is the larger share.
+    assert!(shares[0] >= shares[1], "{shares:?}");
+}
+
+#[test]
+fn the_svg_is_the_png_figure_as_vector_graphics_with_the_map_inside() {
+    use base64::Engine;
+    let run = ["map", "--size", "40", "--duration", "2"];
+    let (_, _, bare) = map_png(&[&run[..], &["--bare"]].concat(), "svg-bare.png");
+    let (width, height, _) = map_png(&run, "svg-twin.png");
+    let out = temp("figure.svg");
+    let mut args = run.to_vec();
+    args.extend(["--format", "svg", "--out", out.to_str().expect("UTF-8")]);
+    twolinks_ok(&args);
+    let svg = std::fs::read_to_string(&out).expect("the SVG was written");
+    let _ = std::fs::remove_file(&out);
+    assert!(
+        svg.starts_with(&format!(
+            "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{width}\" height=\"{height}\""
+        )),
+        "{svg:.200}"
+    );
+    assert!(svg.trim_end().ends_with("</svg>"));
+    // The labels are text, with their symbols.
+    for words in [
+        ">first flip time, T = 2 s, g = (0, −9.8) m/s²</text>",
+        ">θa from down (°)</text>",
+        ">θb from down (°)</text>",
+        ">−180</text>",
+        ">10τ</text>",
+        ">2 s</text>",
+        ">never (energy bound)</text>",
+    ] {
+        assert!(svg.contains(words), "{words} is not in the SVG");
+    }
+    assert!(svg.contains("rotate(-90 "), "θb's title reads upwards");
+    // The map inside is the bare PNG, pixel for pixel.
+    let data = svg
+        .split("href=\"data:image/png;base64,")
+        .nth(1)
+        .and_then(|rest| rest.split('"').next())
+        .expect("the map as a PNG data URL");
+    let png_bytes = base64::engine::general_purpose::STANDARD
+        .decode(data)
+        .expect("base64");
+    let inner = temp("svg-inner.png");
+    std::fs::write(&inner, png_bytes).expect("written");
+    let (w, h, pixels) = decode_png(&inner);
+    let _ = std::fs::remove_file(&inner);
+    assert_eq!((w, h), (40, 40));
+    assert_eq!(pixels, bare);
 }

@@ -3,11 +3,16 @@
 //! on a dark background that is neither of those two. The map's own pixels are never scaled
 //! or touched: they sit as one block inside a thin frame.
 //!
-//! The picture is a list of shapes drawn one row at a time ([`Canvas::row`]), so a PNG of any
-//! size is written as a stream, the map's rows arriving as they are computed or read.
+//! Every size comes from one rule ([`Metrics`]): text is a fixed share of the map's side, never
+//! under a floor, and tick lengths, line widths, gaps and the colour bar's width follow the text.
+//! So a 8192² map seen whole on a screen reads as a 512² map does at its own size.
+//!
+//! The picture is a list of shapes, drawn one row at a time ([`Canvas::row`]) so a PNG of any
+//! size is written as a stream, the map's rows arriving as they are computed or read; the SVG
+//! writer ([`super::svg`]) writes the same shapes as vector graphics.
 
+use super::font::{self, Coverage};
 use super::run::MapRun;
-use font8x8::{BASIC_FONTS, GREEK_FONTS, LATIN_FONTS, UnicodeFonts};
 use twolinks_colour::{
     FlipState, flip_time_fraction, flip_time_min_secs, flip_time_srgb8, flip_time_ticks_secs,
     to_srgb8, viridis,
@@ -18,35 +23,179 @@ pub const BACKGROUND_SRGB: [u8; 3] = [24, 30, 46];
 /// Text, ticks and frames.
 pub const INK_SRGB: [u8; 3] = [232, 232, 236];
 /// The frame around the map and the swatches.
-const FRAME_SRGB: [u8; 3] = [150, 156, 170];
-/// Glyphs are 8×8 cells of the bitmap font, scaled by a whole number.
-const GLYPH_PX: usize = 8;
+pub const FRAME_SRGB: [u8; 3] = [150, 156, 170];
+
+/// The legend's sizes, all from the text's: px.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Metrics {
+    /// The text's em, px.
+    pub text_px: f64,
+}
+
+impl Metrics {
+    /// Text's share of the map's side.
+    pub const TEXT_SHARE_OF_SIDE: f64 = 0.016;
+    /// The smallest text, px: readable beside the smallest maps.
+    pub const MIN_TEXT_PX: f64 = 12.0;
+    /// The text of a legend without a map (a tile pyramid's, for a viewer's corner), px.
+    pub const CORNER_TEXT_PX: f64 = 14.0;
+
+    /// The legend of a map `side_px` a side.
+    pub fn for_map(side_px: usize) -> Self {
+        #[allow(clippy::cast_precision_loss)] // a side of at most 65536
+        let share = Self::TEXT_SHARE_OF_SIDE * side_px as f64;
+        Self {
+            text_px: share.max(Self::MIN_TEXT_PX),
+        }
+    }
+
+    /// The legend alone, whatever the map's size.
+    pub fn for_corner() -> Self {
+        Self {
+            text_px: Self::CORNER_TEXT_PX,
+        }
+    }
+
+    /// `share` of the text's size, in whole px, at least one.
+    fn of_text(self, share: f64) -> usize {
+        px(share * self.text_px).max(1)
+    }
+
+    /// Frames and tick marks, px wide.
+    pub fn line_px(self) -> usize {
+        self.of_text(1.0 / 12.0)
+    }
+
+    /// A tick mark's length, px.
+    pub fn tick_px(self) -> usize {
+        self.of_text(0.45)
+    }
+
+    /// The space between a tick mark and its label, px.
+    pub fn gap_px(self) -> usize {
+        self.of_text(0.35)
+    }
+
+    /// The colour bar's width, px.
+    pub fn bar_width_px(self) -> usize {
+        self.of_text(1.5)
+    }
+
+    /// The margin round the picture, px.
+    pub fn margin_px(self) -> usize {
+        self.of_text(1.0)
+    }
+}
+
+/// Where a label's anchor is along it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Align {
+    /// The anchor is where the text starts.
+    Start,
+    /// The anchor is the text's middle.
+    Middle,
+    /// The anchor is where the text ends.
+    End,
+}
+
+/// A line of text: anchored on its baseline at (x, y) px, or for `vertical` text, turned a
+/// quarter anticlockwise to read upwards, its baseline running up through (x, y).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Label {
+    /// The words.
+    pub text: String,
+    /// Its em, px.
+    pub em_px: f64,
+    /// The anchor across, px.
+    pub x: f64,
+    /// The anchor down, px.
+    pub y: f64,
+    /// Where the anchor is along the text.
+    pub align: Align,
+    /// Read upwards.
+    pub vertical: bool,
+}
+
+impl Label {
+    /// How far along the text the anchor is from its start, px.
+    fn anchor_along_px(&self) -> f64 {
+        let width = font::width_px(&self.text, self.em_px);
+        match self.align {
+            Align::Start => 0.0,
+            Align::Middle => 0.5 * width,
+            Align::End => width,
+        }
+    }
+
+    /// Where the pen starts, px, rounded to whole pixels so the glyphs stay crisp.
+    fn pen_start(&self) -> (i64, i64) {
+        let along = self.anchor_along_px();
+        let (x, y) = if self.vertical {
+            (self.x, self.y + along)
+        } else {
+            (self.x - along, self.y)
+        };
+        #[allow(clippy::cast_possible_truncation)] // a picture's coordinates
+        (x.round() as i64, y.round() as i64)
+    }
+
+    /// Its ink and that ink's top-left corner, px.
+    fn ink(&self) -> (i64, i64, Coverage) {
+        let flat = font::rasterise(&self.text, self.em_px);
+        let coverage = if self.vertical {
+            flat.turned_anticlockwise()
+        } else {
+            flat
+        };
+        let (x, y) = self.pen_start();
+        (x + coverage.left, y + coverage.top, coverage)
+    }
+
+    /// The box its ink covers: left, top, right, bottom, px.
+    pub fn ink_box(&self) -> [i64; 4] {
+        let (x, y, c) = self.ink();
+        let to_i64 = |n: usize| i64::try_from(n).unwrap_or(i64::MAX);
+        [x, y, x + to_i64(c.width), y + to_i64(c.height)]
+    }
+}
 
 /// One shape of the picture.
 #[derive(Clone, Debug)]
-enum Shape {
+pub enum Shape {
+    /// A filled rectangle, px.
     Rect {
+        /// Left.
         x: usize,
+        /// Top.
         y: usize,
+        /// Width.
         width: usize,
+        /// Height.
         height: usize,
+        /// Its colour.
         rgb: [u8; 3],
-    },
-    /// A line of text with its top-left corner at (x, y), or for `vertical` text turned a
-    /// quarter anticlockwise (read upwards), its bottom-left corner at (x, y).
-    Text {
-        x: usize,
-        y: usize,
-        scale: usize,
-        glyphs: Vec<[u8; 8]>,
-        vertical: bool,
     },
     /// The colour bar: viridis from 1 at the top to 0 at the bottom.
     Bar {
+        /// Left.
         x: usize,
+        /// Top.
         y: usize,
+        /// Width.
         width: usize,
+        /// Height.
         height: usize,
+    },
+    /// Text in [`INK_SRGB`], with its ink rasterised once for the rows.
+    Text {
+        /// What and where.
+        label: Label,
+        /// Its ink's left, px.
+        ink_x: i64,
+        /// Its ink's top, px.
+        ink_y: i64,
+        /// Its ink.
+        ink: Coverage,
     },
 }
 
@@ -73,49 +222,8 @@ pub struct Canvas {
     shapes: Vec<Shape>,
 }
 
-/// A full-height θ: the font's is x-height, too like an `e` at small scales.
-const THETA_GLYPH: [u8; 8] = [0x1C, 0x36, 0x63, 0x7F, 0x63, 0x36, 0x1C, 0x00];
-
-/// The glyph of `c`, from the font's basic Latin, Latin-1 and Greek; `?` for any other.
-fn glyph(c: char) -> [u8; 8] {
-    if c == 'θ' {
-        return THETA_GLYPH;
-    }
-    BASIC_FONTS
-        .get(c)
-        .or_else(|| LATIN_FONTS.get(c))
-        .or_else(|| GREEK_FONTS.get(c))
-        .or_else(|| BASIC_FONTS.get('?'))
-        .unwrap_or([0; 8])
-}
-
-fn text_shape(x: usize, y: usize, scale: usize, text: &str, vertical: bool) -> Shape {
-    Shape::Text {
-        x,
-        y,
-        scale,
-        glyphs: text.chars().map(glyph).collect(),
-        vertical,
-    }
-}
-
-/// Width of `text` in px at `scale`.
-fn text_px(text: &str, scale: usize) -> usize {
-    text.chars().count() * GLYPH_PX * scale
-}
-
-/// The glyph scale for a map of `size` cells: labels stay readable beside small maps and
-/// stay a fixed size beside huge ones.
-pub fn glyph_scale(size: usize) -> usize {
-    match size {
-        0..128 => 1,
-        128..1024 => 2,
-        1024..2048 => 3,
-        _ => 4,
-    }
-}
-
-/// A number for a label: three significant digits, no trailing zeros (`0.1`, `10`, `-9.8`).
+/// A number for a label: three significant digits, no trailing zeros (`0.1`, `10`, `−9.8`),
+/// negative with a minus sign, not a hyphen.
 pub fn number_label(value: f64) -> String {
     if value == 0.0 || !value.is_finite() {
         return format!("{}", if value == 0.0 { 0.0 } else { value });
@@ -124,7 +232,7 @@ pub fn number_label(value: f64) -> String {
     let digits = 2 - value.abs().log10().floor() as i32;
     let unit = 10_f64.powi(digits);
     let rounded = (value * unit).round() / unit;
-    format!("{rounded}")
+    format!("{rounded}").replace('-', "−")
 }
 
 /// Keeps the labels (centre, text), from the lowest centre up, that do not come within `gap`
@@ -152,14 +260,20 @@ fn px(value: f64) -> usize {
     value.round().max(0.0) as usize
 }
 
+#[allow(clippy::cast_precision_loss)] // a picture's coordinates
+fn f(value: usize) -> f64 {
+    value as f64
+}
+
 /// The degree ticks of an axis `length_px` long: all five where their labels fit apart,
 /// else the ends and the middle, else the middle alone.
 fn degree_ticks(length_px: usize, label_px: impl Fn(&str) -> f64, gap: f64) -> Vec<(f64, String)> {
-    #[allow(clippy::cast_precision_loss)]
-    let along = |deg: i32| (f64::from(deg) + 180.0) / 360.0 * length_px as f64;
+    let along = |deg: i32| (f64::from(deg) + 180.0) / 360.0 * f(length_px);
     for choice in [&[-180, -90, 0, 90, 180][..], &[-180, 0, 180], &[0]] {
-        let labels: Vec<(f64, String)> =
-            choice.iter().map(|&d| (along(d), d.to_string())).collect();
+        let labels: Vec<(f64, String)> = choice
+            .iter()
+            .map(|&d| (along(d), number_label(f64::from(d))))
+            .collect();
         let count = labels.len();
         let kept = spaced(labels, |t| label_px(t), gap);
         if kept.len() == count {
@@ -179,6 +293,61 @@ pub fn title(run: &MapRun) -> String {
     )
 }
 
+/// Shapes being laid out, with the extent their ink reaches.
+struct Layout {
+    metrics: Metrics,
+    shapes: Vec<Shape>,
+    right: usize,
+    bottom: usize,
+}
+
+impl Layout {
+    fn rect(&mut self, x: usize, y: usize, width: usize, height: usize, rgb: [u8; 3]) {
+        self.right = self.right.max(x + width);
+        self.bottom = self.bottom.max(y + height);
+        self.shapes.push(Shape::Rect {
+            x,
+            y,
+            width,
+            height,
+            rgb,
+        });
+    }
+
+    /// `rect` in [`FRAME_SRGB`] one line wider all round.
+    fn frame(&mut self, x: usize, y: usize, width: usize, height: usize) {
+        let line = self.metrics.line_px();
+        self.rect(
+            x.saturating_sub(line),
+            y.saturating_sub(line),
+            width + 2 * line,
+            height + 2 * line,
+            FRAME_SRGB,
+        );
+    }
+
+    fn text(&mut self, text: &str, x: f64, y: f64, align: Align, vertical: bool) {
+        let label = Label {
+            text: text.to_owned(),
+            em_px: self.metrics.text_px,
+            x,
+            y,
+            align,
+            vertical,
+        };
+        let (ink_x, ink_y, ink) = label.ink();
+        let [_, _, right, bottom] = label.ink_box();
+        self.right = self.right.max(usize::try_from(right).unwrap_or(0));
+        self.bottom = self.bottom.max(usize::try_from(bottom).unwrap_or(0));
+        self.shapes.push(Shape::Text {
+            label,
+            ink_x,
+            ink_y,
+            ink,
+        });
+    }
+}
+
 impl Canvas {
     /// The map alone: one pixel per cell, nothing else.
     pub fn bare(size: usize) -> Self {
@@ -192,155 +361,156 @@ impl Canvas {
 
     /// The map of `run` with its axes, colour bar, swatches and title; `swing_time_secs` is τ.
     pub fn with_legend(run: &MapRun, swing_time_secs: Option<f64>) -> Self {
-        Self::compose(run, swing_time_secs, Some(run.size))
+        Self::compose(
+            run,
+            swing_time_secs,
+            Some(run.size),
+            Metrics::for_map(run.size),
+        )
     }
 
-    /// The legend without a map: title, colour bar and swatches (beside a tile pyramid).
+    /// The legend without a map, sized for a viewer's corner: title, colour bar and swatches
+    /// (beside a tile pyramid).
     pub fn legend_only(run: &MapRun, swing_time_secs: Option<f64>) -> Self {
-        Self::compose(run, swing_time_secs, None)
+        Self::compose(run, swing_time_secs, None, Metrics::for_corner())
+    }
+
+    /// The shapes, in drawing order.
+    pub fn shapes(&self) -> &[Shape] {
+        &self.shapes
     }
 
     #[allow(clippy::too_many_lines)] // one layout, read top to bottom
-    fn compose(run: &MapRun, swing_time_secs: Option<f64>, map_size: Option<usize>) -> Self {
-        let scale = glyph_scale(map_size.unwrap_or(256));
-        let g = GLYPH_PX * scale;
-        let half = g / 2;
-        let frame = scale.div_ceil(2);
-        #[allow(clippy::cast_precision_loss)] // a few pixels
-        let half_px = half as f64;
-        let mut shapes = Vec::new();
-        let title = title(run);
-        shapes.push(text_shape(g, g, scale, &title, false));
-        let y0 = 3 * g;
-        // Left of the map: the vertical axis title, then the tick labels (up to "-180").
-        let x0 = if map_size.is_some() { 8 * g } else { g };
+    fn compose(
+        run: &MapRun,
+        swing_time_secs: Option<f64>,
+        map_size: Option<usize>,
+        metrics: Metrics,
+    ) -> Self {
+        let t = metrics.text_px;
+        let (ascent, descent) = font::extent_px(t);
+        // Digits' height: labels centred on a tick put half of it each side.
+        #[allow(clippy::cast_precision_loss)] // a glyph's height
+        let digit_px = -font::rasterise("0", t).top as f64;
+        let (line, tick, gap, margin) = (
+            metrics.line_px(),
+            metrics.tick_px(),
+            metrics.gap_px(),
+            metrics.margin_px(),
+        );
+        let line_height = px(ascent + descent);
+        let mut layout = Layout {
+            metrics,
+            shapes: Vec::new(),
+            right: 0,
+            bottom: 0,
+        };
+        layout.text(
+            &title(run),
+            f(margin),
+            f(margin) + ascent,
+            Align::Start,
+            false,
+        );
+        let y0 = margin + line_height + px(0.9 * t);
         let size = map_size.unwrap_or(0);
-        let mut bottom = y0;
-        let mut right = g + text_px(&title, scale);
+        let width_of = |text: &str| font::width_px(text, t);
+        let x0 = if map_size.is_some() {
+            let widest = ["−180", "−90", "0", "90", "180"]
+                .iter()
+                .map(|l| width_of(l))
+                .fold(0.0, f64::max);
+            margin + line_height + px(0.6 * t) + px(widest) + gap + tick + line
+        } else {
+            margin
+        };
         if let Some(size) = map_size {
-            shapes.push(Shape::Rect {
-                x: x0 - frame,
-                y: y0 - frame,
-                width: size + 2 * frame,
-                height: size + 2 * frame,
-                rgb: FRAME_SRGB,
-            });
             // The frame is drawn first and the map over its middle.
+            layout.frame(x0, y0, size, size);
             // θa across, under the map.
-            let tick_top = y0 + size + frame;
-            let label_y = tick_top + half + half / 2;
-            #[allow(clippy::cast_precision_loss)]
-            let label_px = |t: &str| text_px(t, scale) as f64;
-            for (along, label) in degree_ticks(size, label_px, half_px) {
-                #[allow(clippy::cast_precision_loss)]
-                let x = x0 as f64 + along;
-                let tick_x = px(x).min(x0 + size).saturating_sub(scale / 2);
-                shapes.push(Shape::Rect {
-                    x: tick_x,
-                    y: tick_top,
-                    width: scale,
-                    height: half,
-                    rgb: INK_SRGB,
-                });
-                let width = text_px(&label, scale);
-                shapes.push(text_shape(
-                    px(x - width as f64 / 2.0),
-                    label_y,
-                    scale,
-                    &label,
-                    false,
-                ));
+            let tick_top = y0 + size + line;
+            let label_baseline = f(tick_top + tick + gap) + digit_px;
+            let label_gap = 0.5 * t;
+            for (along, label) in degree_ticks(size, width_of, label_gap) {
+                let x = f(x0) + along;
+                let tick_x = px(x).min(x0 + size).saturating_sub(line / 2);
+                layout.rect(tick_x, tick_top, line, tick, INK_SRGB);
+                layout.text(&label, x, label_baseline, Align::Middle, false);
             }
-            let axis_title = "θa from down (°)";
-            let axis_y = label_y + g + half;
-            let title_x = (x0 + size / 2)
-                .saturating_sub(text_px(axis_title, scale) / 2)
-                .max(g);
-            shapes.push(text_shape(title_x, axis_y, scale, axis_title, false));
-            bottom = bottom.max(axis_y + g);
-            right = right.max(title_x + text_px(axis_title, scale));
+            let axis_baseline = label_baseline + descent + f(px(0.5 * t)) + ascent;
+            layout.text(
+                "θa from down (°)",
+                f(x0) + 0.5 * f(size),
+                axis_baseline,
+                Align::Middle,
+                false,
+            );
             // θb up, left of the map.
-            let tick_left = x0 - frame - half;
-            #[allow(clippy::cast_precision_loss)]
-            let line_px = |_: &str| g as f64;
-            for (along, label) in degree_ticks(size, line_px, half_px) {
-                #[allow(clippy::cast_precision_loss)]
-                let y = (y0 + size) as f64 - along;
-                let tick_y = px(y).min(y0 + size).saturating_sub(scale / 2);
-                shapes.push(Shape::Rect {
-                    x: tick_left,
-                    y: tick_y,
-                    width: half,
-                    height: scale,
-                    rgb: INK_SRGB,
-                });
-                let width = text_px(&label, scale);
-                shapes.push(text_shape(
-                    tick_left.saturating_sub(scale + width),
-                    px(y - g as f64 / 2.0),
-                    scale,
+            let tick_left = x0 - line - tick;
+            for (along, label) in degree_ticks(size, |_| digit_px, label_gap) {
+                let y = f(y0 + size) - along;
+                let tick_y = px(y).min(y0 + size).saturating_sub(line / 2);
+                layout.rect(tick_left, tick_y, tick, line, INK_SRGB);
+                layout.text(
                     &label,
+                    f(tick_left - gap),
+                    y + 0.5 * digit_px,
+                    Align::End,
                     false,
-                ));
+                );
             }
+            // Centred on the map, or starting at its top beside a map shorter than the words.
             let axis_title = "θb from down (°)";
-            let length = text_px(axis_title, scale);
-            let below = (y0 + size / 2 + length / 2).max(y0 + length);
-            shapes.push(text_shape(g, below, scale, axis_title, true));
-            bottom = bottom.max(below);
+            let middle = f(size).max(width_of(axis_title));
+            layout.text(
+                axis_title,
+                f(margin) + ascent,
+                f(y0) + 0.5 * middle,
+                Align::Middle,
+                true,
+            );
         }
         // The colour bar, right of the map, with τ marks on its left and seconds on its right.
-        let bar_x = if map_size.is_some() {
-            x0 + size + frame + 6 * g
+        let tau_room = if swing_time_secs.is_some() {
+            px(width_of("100τ")) + gap + tick + line
         } else {
-            x0 + 5 * g
+            0
         };
-        let bar_width = 2 * g;
-        let bar_height = size.max(14 * g);
+        let bar_x = if map_size.is_some() {
+            x0 + size + line + px(1.2 * t) + tau_room
+        } else {
+            margin + tau_room
+        };
+        let bar_width = metrics.bar_width_px();
+        let bar_height = size.max(px(14.0 * t));
         let bar_y = y0;
-        shapes.push(Shape::Rect {
-            x: bar_x - frame,
-            y: bar_y - frame,
-            width: bar_width + 2 * frame,
-            height: bar_height + 2 * frame,
-            rgb: FRAME_SRGB,
-        });
-        shapes.push(Shape::Bar {
+        layout.frame(bar_x, bar_y, bar_width, bar_height);
+        layout.shapes.push(Shape::Bar {
             x: bar_x,
             y: bar_y,
             width: bar_width,
             height: bar_height,
         });
-        #[allow(clippy::cast_precision_loss)]
-        let bar_at = |t: f64| {
-            bar_y as f64
-                + (1.0 - f64::from(flip_time_fraction(t, run.duration_secs)))
-                    * (bar_height - 1) as f64
+        let bar_at = |t_secs: f64| {
+            f(bar_y)
+                + (1.0 - f64::from(flip_time_fraction(t_secs, run.duration_secs)))
+                    * f(bar_height - 1)
         };
         let labels = flip_time_ticks_secs(run.duration_secs)
             .into_iter()
-            .map(|t| (bar_at(t), format!("{} s", number_label(t))))
+            .map(|t_secs| (bar_at(t_secs), format!("{} s", number_label(t_secs))))
             .collect();
-        let label_x = bar_x + bar_width + frame + half + scale;
-        let mut widest = 0;
-        for (y, label) in spaced(labels, |_| g as f64, scale as f64) {
-            shapes.push(Shape::Rect {
-                x: bar_x + bar_width + frame,
-                y: px(y).saturating_sub(scale / 2),
-                width: half,
-                height: scale,
-                rgb: INK_SRGB,
-            });
-            shapes.push(text_shape(
-                label_x,
-                px(y - g as f64 / 2.0),
-                scale,
+        let tick_x = bar_x + bar_width + line;
+        for (y, label) in spaced(labels, |_| digit_px, 0.4 * t) {
+            layout.rect(tick_x, px(y).saturating_sub(line / 2), tick, line, INK_SRGB);
+            layout.text(
                 &label,
+                f(tick_x + tick + gap),
+                y + 0.5 * digit_px,
+                Align::Start,
                 false,
-            ));
-            widest = widest.max(text_px(&label, scale));
+            );
         }
-        right = right.max(label_x + widest);
         if let Some(tau) = swing_time_secs {
             let t_min = flip_time_min_secs(run.duration_secs);
             let marks = [(1.0, "τ"), (10.0, "10τ"), (100.0, "100τ")]
@@ -348,27 +518,28 @@ impl Canvas {
                 .filter(|&(k, _)| (t_min..=run.duration_secs).contains(&(k * tau)))
                 .map(|(k, label)| (bar_at(k * tau), label))
                 .collect();
-            for (y, label) in spaced(marks, |_| g as f64, scale as f64) {
-                let mark_x = bar_x - frame - half;
-                shapes.push(Shape::Rect {
-                    x: mark_x,
-                    y: px(y).saturating_sub(scale / 2),
-                    width: half + frame + bar_width / 4,
-                    height: scale,
-                    rgb: INK_SRGB,
-                });
-                let width = text_px(label, scale);
-                shapes.push(text_shape(
-                    mark_x.saturating_sub(scale + width),
-                    px(y - g as f64 / 2.0),
-                    scale,
+            let mark_x = bar_x - line - tick;
+            for (y, label) in spaced(marks, |_| digit_px, 0.4 * t) {
+                // The mark runs into the bar a quarter of its width, so it reads as the bar's.
+                layout.rect(
+                    mark_x,
+                    px(y).saturating_sub(line / 2),
+                    tick + line + bar_width / 4,
+                    line,
+                    INK_SRGB,
+                );
+                layout.text(
                     label,
+                    f(mark_x - gap),
+                    y + 0.5 * digit_px,
+                    Align::End,
                     false,
-                ));
+                );
             }
         }
         // The swatches, under the bar.
-        let swatch_y = bar_y + bar_height + frame + g;
+        let swatch = px(t);
+        let swatch_y = bar_y + bar_height + line + px(0.8 * t);
         for (row, (state, label)) in [
             (FlipState::NotYet, "not yet"),
             (FlipState::Never, "never (energy bound)"),
@@ -376,31 +547,28 @@ impl Canvas {
         .into_iter()
         .enumerate()
         {
-            let y = swatch_y + row * (g + half);
-            shapes.push(Shape::Rect {
-                x: bar_x - frame,
-                y: y - frame,
-                width: g + 2 * frame,
-                height: g + 2 * frame,
-                rgb: FRAME_SRGB,
-            });
-            shapes.push(Shape::Rect {
-                x: bar_x,
+            let y = swatch_y + row * px(1.6 * t);
+            layout.frame(bar_x, y, swatch, swatch);
+            layout.rect(
+                bar_x,
                 y,
-                width: g,
-                height: g,
-                rgb: flip_time_srgb8(state, run.duration_secs),
-            });
-            let x = bar_x + g + g;
-            shapes.push(text_shape(x, y, scale, label, false));
-            right = right.max(x + text_px(label, scale));
-            bottom = bottom.max(y + g);
+                swatch,
+                swatch,
+                flip_time_srgb8(state, run.duration_secs),
+            );
+            layout.text(
+                label,
+                f(bar_x + swatch + px(0.6 * t)),
+                f(y) + 0.5 * (f(swatch) + digit_px),
+                Align::Start,
+                false,
+            );
         }
         Self {
-            width: right + g,
-            height: bottom + g,
+            width: layout.right + margin,
+            height: layout.bottom + margin,
             map: map_size.map(|size| MapBlock { x: x0, y: y0, size }),
-            shapes,
+            shapes: layout.shapes,
         }
     }
 
@@ -410,8 +578,9 @@ impl Canvas {
         for pixel in rgb.chunks_exact_mut(3) {
             pixel.copy_from_slice(&BACKGROUND_SRGB);
         }
-        let mut fill = |x: usize, width: usize, colour: [u8; 3]| {
-            let end = (x + width).min(self.width);
+        let width = self.width;
+        let mut fill = |x: usize, span: usize, colour: [u8; 3]| {
+            let end = (x + span).min(width);
             for pixel in rgb[3 * x.min(end)..3 * end].chunks_exact_mut(3) {
                 pixel.copy_from_slice(&colour);
             }
@@ -441,49 +610,15 @@ impl Canvas {
                         fill(*x, *width, to_srgb8(viridis(fraction)));
                     }
                 }
-                Shape::Text {
-                    x,
-                    y: anchor,
-                    scale,
-                    glyphs,
-                    vertical: false,
-                } => {
-                    let cell = GLYPH_PX * scale;
-                    if !(*anchor..anchor + cell).contains(&y) {
-                        continue;
-                    }
-                    let bits = (y - anchor) / scale;
-                    for (k, glyph) in glyphs.iter().enumerate() {
-                        for column in 0..GLYPH_PX {
-                            if glyph[bits] >> column & 1 == 1 {
-                                fill(x + k * cell + column * scale, *scale, INK_SRGB);
-                            }
-                        }
-                    }
-                }
-                Shape::Text {
-                    x,
-                    y: anchor,
-                    scale,
-                    glyphs,
-                    vertical: true,
-                } => {
-                    let cell = GLYPH_PX * scale;
-                    let length = glyphs.len() * cell;
-                    if y >= *anchor || y + length < *anchor {
-                        continue;
-                    }
-                    // Up from the anchor: glyph k, and within it the glyph's column.
-                    let up = anchor - 1 - y;
-                    let (k, column) = (up / cell, (up % cell) / scale);
-                    if let Some(glyph) = glyphs.get(k) {
-                        for (row, bits) in glyph.iter().enumerate() {
-                            if bits >> column & 1 == 1 {
-                                fill(x + row * scale, *scale, INK_SRGB);
-                            }
-                        }
-                    }
-                }
+                Shape::Text { .. } => {}
+            }
+        }
+        for shape in &self.shapes {
+            if let Shape::Text {
+                ink_x, ink_y, ink, ..
+            } = shape
+            {
+                blend_ink_row(rgb, width, y, *ink_x, *ink_y, ink);
             }
         }
         if let (Some(block), Some(map_row)) = (self.map, map_row)
@@ -494,41 +629,33 @@ impl Canvas {
     }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use twolinks_core::Params;
-
-    #[test]
-    fn labels_are_short_numbers() {
-        assert_eq!(number_label(0.1), "0.1");
-        assert_eq!(number_label(10.0), "10");
-        assert_eq!(number_label(-9.8), "-9.8");
-        assert_eq!(number_label(0.0), "0");
-        assert_eq!(number_label(0.3 * 3.0), "0.9");
+/// Lays row `y` of `ink` (its top-left at `ink_x`, `ink_y`) over `rgb`, [`INK_SRGB`] by its
+/// coverage.
+fn blend_ink_row(rgb: &mut [u8], width: usize, y: usize, ink_x: i64, ink_y: i64, ink: &Coverage) {
+    let Ok(row) = usize::try_from(i64::try_from(y).unwrap_or(i64::MAX) - ink_y) else {
+        return;
+    };
+    if row >= ink.height {
+        return;
     }
-
-    #[test]
-    fn the_legend_surrounds_the_map_without_covering_it() {
-        for size in [4, 63, 256, 2000] {
-            let run = MapRun {
-                size,
-                duration_secs: 10.0,
-                params: Params::SEED,
-            };
-            let canvas = Canvas::with_legend(&run, Some(0.13));
-            let block = canvas.map.expect("the map is in it");
-            assert!(block.x + size < canvas.width && block.y + size < canvas.height);
-            let map_row = vec![7_u8; 3 * size];
-            let mut rgb = vec![0; 3 * canvas.width];
-            canvas.row(block.y, Some(&map_row), &mut rgb);
-            assert_eq!(&rgb[3 * block.x..3 * (block.x + size)], &map_row[..]);
-            // Some text is light somewhere.
-            let lit = (0..canvas.height).any(|y| {
-                canvas.row(y, Some(&map_row), &mut rgb);
-                rgb.chunks_exact(3).any(|p| p == INK_SRGB)
-            });
-            assert!(lit);
+    let coverage = &ink.alpha[row * ink.width..(row + 1) * ink.width];
+    for (column, &alpha) in coverage.iter().enumerate() {
+        let Ok(x) = usize::try_from(ink_x + i64::try_from(column).unwrap_or(0)) else {
+            continue;
+        };
+        if alpha == 0 || x >= width {
+            continue;
+        }
+        let a = u32::from(alpha);
+        for (channel, ink_channel) in rgb[3 * x..3 * x + 3].iter_mut().zip(INK_SRGB) {
+            let mixed = (u32::from(*channel) * (255 - a) + u32::from(ink_channel) * a + 127) / 255;
+            // A weighted mean of two bytes is a byte.
+            #[allow(clippy::cast_possible_truncation)]
+            let byte = mixed as u8;
+            *channel = byte;
         }
     }
 }
+
+#[cfg(test)]
+mod tests;

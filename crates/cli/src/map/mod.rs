@@ -7,15 +7,18 @@
 //! them as the seed's absolute angles `θ = δ + φ`, `δ = atan2(g_y, g_x)`. Pixels the energy
 //! bound rules out are not integrated ("never"); those with no flip within T are "not yet".
 //!
-//! The modules: [`compute`] the pixels, [`csv`] and [`png`] (with [`legend`]) the outputs,
-//! [`tiles`] the zoomable pyramid, [`run`] what made a map, [`join`] the tiles stitched.
+//! The modules: [`compute`] the pixels, [`csv`], [`png`] and [`svg`] (with [`legend`] laid out
+//! in [`font`]) the outputs, [`tiles`] the zoomable pyramid, [`run`] what made a map, [`join`]
+//! the tiles stitched.
 
 pub mod compute;
 mod csv;
+mod font;
 mod join;
 mod legend;
 mod png;
 pub mod run;
+mod svg;
 mod tiles;
 
 use crate::CliError;
@@ -63,8 +66,11 @@ pub struct MapArgs {
     /// Gravity, m/s² [default: the parameters' g_x, g_y]
     #[arg(long, value_name = "GX,GY", allow_hyphen_values = true, value_parser = gravity)]
     gravity: Option<[f64; 2]>,
-    /// Output format: png, csv, or tiles (a folder of 256-px tiles z/x/y.png) [default: png]
-    #[arg(long, value_name = "png|csv|tiles")]
+    /// Output format [default: png]: png (the map, one pixel a cell, with its axes and colour
+    /// bar, their text 1.6 % of the map's side and never under 12 px, so a big map seen whole
+    /// reads like a small one), svg (the same figure as vector graphics, the map's pixels
+    /// inside it), csv, or tiles (a folder of 256-px tiles z/x/y.png and a legend.png)
+    #[arg(long, value_name = "png|svg|csv|tiles")]
     format: Option<Format>,
     /// PNG: only the map's pixels, one per cell, no axes or legend
     #[arg(long)]
@@ -89,6 +95,7 @@ pub struct MapArgs {
 #[derive(Clone, Copy, PartialEq, clap::ValueEnum)]
 enum Format {
     Png,
+    Svg,
     Csv,
     Tiles,
 }
@@ -268,6 +275,16 @@ impl MapArgs {
                 };
                 let mut writer =
                     png::PngWriter::new(Output::create(&out)?, canvas, run.duration_secs)?;
+                source.for_each_row(RowOrder::TopFirst, &mut |row| {
+                    count(&row);
+                    writer.map_row(&row)
+                })?;
+                writer.finish()?;
+            }
+            Format::Svg => {
+                let tau = run.model().ok().and_then(|m| m.swing_time_secs());
+                let canvas = Canvas::with_legend(&run, tau);
+                let mut writer = svg::SvgWriter::new(Output::create(&out)?, &canvas, &run)?;
                 source.for_each_row(RowOrder::TopFirst, &mut |row| {
                     count(&row);
                     writer.map_row(&row)

@@ -17,9 +17,10 @@ pub fn row_rgb(row: &MapRow, duration_secs: f64, rgb: &mut Vec<u8>) {
     }
 }
 
-/// Encodes a canvas row by row; map rows are pushed top first.
-pub struct PngWriter {
-    writer: png::StreamWriter<'static, Output>,
+/// Encodes a canvas row by row into `W` (a file, or the SVG's data URL); map rows are pushed
+/// top first.
+pub struct PngWriter<W: Write + 'static = Output> {
+    writer: png::StreamWriter<'static, W>,
     canvas: Canvas,
     duration_secs: f64,
     next_y: usize,
@@ -36,6 +37,18 @@ impl PngWriter {
     /// Writes the header and the canvas down to the map's first row.
     pub fn new(out: Output, canvas: Canvas, duration_secs: f64) -> Result<Self, CliError> {
         let subject = out.subject().to_owned();
+        Self::into_writer(out, subject, canvas, duration_secs)
+    }
+}
+
+impl<W: Write + 'static> PngWriter<W> {
+    /// As [`PngWriter::new`], into any writer; `subject` names it in errors.
+    pub fn into_writer(
+        out: W,
+        subject: String,
+        canvas: Canvas,
+        duration_secs: f64,
+    ) -> Result<Self, CliError> {
         let side = |n: usize| u32::try_from(n).map_err(|e| encode_error(&subject, e));
         let mut encoder = png::Encoder::new(out, side(canvas.width)?, side(canvas.height)?);
         encoder.set_color(png::ColorType::Rgb);
