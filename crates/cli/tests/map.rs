@@ -5,7 +5,9 @@
 use std::f64::consts::PI;
 use std::path::PathBuf;
 use std::process::{Command, Output};
-use twolinks_colour::{FlipState, flip_time_fraction, flip_time_srgb8};
+use twolinks_colour::{
+    FIGURE_FRAME_SRGB, FIGURE_INK_SRGB, FlipState, flip_time_fraction, flip_time_srgb8,
+};
 use twolinks_core::ensemble::can_flip;
 use twolinks_core::integrate::{Adaptive, Dop853, Tolerances};
 use twolinks_core::{Model, Params, State};
@@ -628,9 +630,6 @@ fn the_tile_pyramid_holds_the_map_at_its_deepest_zoom_and_halves_it_above() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// The frame round the map and the colour bar (the legend's `FRAME_SRGB`).
-const FRAME: [u8; 3] = [150, 156, 170];
-
 /// Rows of the title: those above the first frame (the map's and the bar's tops) holding
 /// text's ink, a pixel more than half way from the background to the light grey text.
 fn title_ink_rows(image: &(usize, usize, Vec<[u8; 3]>)) -> usize {
@@ -639,12 +638,13 @@ fn title_ink_rows(image: &(usize, usize, Vec<[u8; 3]>)) -> usize {
     let rows: Vec<&[[u8; 3]]> = pixels.chunks_exact(*width).collect();
     let first_frame = rows
         .iter()
-        .position(|row| row.contains(&FRAME))
+        .position(|row| row.contains(&FIGURE_FRAME_SRGB))
         .expect("a framed map");
     let inked = |p: &[u8; 3]| {
         p.iter()
             .zip(background)
-            .all(|(&c, b)| u16::from(c) * 2 > u16::from(b) + 232)
+            .zip(FIGURE_INK_SRGB)
+            .all(|((&c, b), i)| u16::from(c) * 2 > u16::from(b) + u16::from(i))
     };
     rows[..first_frame]
         .iter()

@@ -2,10 +2,15 @@
 //! and the angle colouring of the chaos map. The constants are [`maps`]'s; the renderer hands
 //! them to its shaders when it makes their pipelines, and the core's CPU map, the worker and the
 //! CLI's PNG call these functions.
+//!
+//! Also what a map's figure shares with the page: its palette and text size ([`maps`]'s
+//! `FIGURE_*`), its axis ticks and its number labels ([`ticks`]).
 
 pub mod maps;
+pub mod ticks;
 
 pub use maps::*;
+pub use ticks::{degree_ticks, number_label};
 
 /// matplotlib's `rainbow` map, which the seed's trace uses (`cmap='rainbow'`): purple at 0,
 /// through blue, cyan, green and yellow, to red at 1.

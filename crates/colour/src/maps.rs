@@ -32,3 +32,16 @@ pub const FLIP_TIME_DECADES: f32 = 2.0;
 pub const NOT_YET_SRGB: [f32; 3] = [0.3, 0.3, 0.3];
 /// "Never: the energy bound proves it cannot flip": black.
 pub const NEVER_SRGB: [f32; 3] = [0.0, 0.0, 0.0];
+
+/// A map's figure (the CLI's PNG and SVG, the page's exported PNG): its background, dark
+/// blue-grey, neither "never" black nor "not yet" grey.
+pub const FIGURE_BACKGROUND_SRGB: [u8; 3] = [24, 30, 46];
+/// The figure's text, tick marks and axis lines.
+pub const FIGURE_INK_SRGB: [u8; 3] = [232, 232, 236];
+/// The frame round the map and the swatches.
+pub const FIGURE_FRAME_SRGB: [u8; 3] = [150, 156, 170];
+/// The figure's text (its em) as a share of the map's side, so a big map seen whole reads as a
+/// small one does at its own size; tick lengths, lines and gaps follow the text.
+pub const FIGURE_TEXT_SHARE_OF_SIDE: f64 = 0.016;
+/// The figure's smallest text, px: readable beside the smallest maps.
+pub const FIGURE_MIN_TEXT_PX: f64 = 12.0;

@@ -32,12 +32,14 @@ export interface ConstantsObject {
    * ends (s, on a log scale), its tick times (s), `colourBarSamples` sRGB8 colours from its
    * bottom to its top (flat r, g, b…), the "not yet" and "never" colours, and the angle
    * colouring's key (`angleKeySize`² sRGB8 colours, φa across from −π, φb up from −π, row by row
-   * from the bottom). */
+   * from the bottom). `figure`: a saved picture's background, ink and frame (sRGB8) and its
+   * text size, a share of the map's side with a floor (px), as `twolinks map` draws them. */
   map: {
     sizeMin: number; sizeMax: number; sizeGpuDefault: number; sizeCpuDefault: number;
     dtSecs: number; tMaxSecs: number; tMinSecs: number; ticksSecs: number[];
     colourBar: number[]; colourBarSamples: number; notYetSrgb: number[]; neverSrgb: number[];
     angleKey: number[]; angleKeySize: number;
+    figure: { backgroundSrgb: number[]; inkSrgb: number[]; frameSrgb: number[]; textShareOfSide: number; minTextPx: number };
   };
   /** The butterfly: copies (the CPU's and the GPU's limits, the default), their spread ε (rad), their step (s). */
   butterfly: {
@@ -133,6 +135,25 @@ fn map_constants() -> JsValue {
             twolinks_colour::to_srgb8(twolinks_colour::angle_colour(key_angle(i), key_angle(j)))
         })),
     );
+    let figure = Object::new();
+    for (key, colour) in [
+        ("backgroundSrgb", twolinks_colour::FIGURE_BACKGROUND_SRGB),
+        ("inkSrgb", twolinks_colour::FIGURE_INK_SRGB),
+        ("frameSrgb", twolinks_colour::FIGURE_FRAME_SRGB),
+    ] {
+        set(&figure, key, &srgb(&mut std::iter::once(colour)));
+    }
+    set(
+        &figure,
+        "textShareOfSide",
+        &JsValue::from_f64(twolinks_colour::FIGURE_TEXT_SHARE_OF_SIDE),
+    );
+    set(
+        &figure,
+        "minTextPx",
+        &JsValue::from_f64(twolinks_colour::FIGURE_MIN_TEXT_PX),
+    );
+    set(&map, "figure", &figure);
     map.into()
 }
 

@@ -4,6 +4,8 @@
 // (`draw`), at the device's pixel ratio. About 2 KB gzipped, where a charting library was about
 // 25: the plots come in the service worker's precache of a first visit.
 
+import { niceTicks } from './ticks';
+
 /** One line: its name in the legend, its colour and width (CSS px). */
 export interface ChartSeries {
   readonly label: string;
@@ -45,23 +47,6 @@ const X_TICK_SPACING_PX = 70;
 const Y_TICK_SPACING_PX = 36;
 /** Asked of niceTicks however small the chart: it then gives at least two. */
 const MIN_TICKS = 4;
-
-/**
- * Ticks at round numbers (1, 2, 2.5 or 5 times a power of ten) from `lo` to `hi`: the finest
- * such step that puts at most `count` + 1 steps between them (so at most `count` + 2 ticks, and
- * at least 2 when `count` is 4 or more: the step chosen is under twice `(hi − lo) / (count + 1)`).
- */
-export function niceTicks(lo: number, hi: number, count: number): number[] {
-  if (!(Number.isFinite(lo) && Number.isFinite(hi)) || hi <= lo || count < 1) return [];
-  const power = 10 ** Math.floor(Math.log10((hi - lo) / count));
-  const step = ([1, 2, 2.5, 5, 10].find((m) => (hi - lo) / (m * power) <= count + 1) ?? 10) * power;
-  const ticks: number[] = [];
-  // The ends within rounding of a step count, and each tick rounded to the step's decimals
-  // (−3 × 0.1 is −0.30000000000000004); `+ 0` turns −0, which would print as "-0", into 0.
-  const decimals = Math.min(20, Math.max(0, 1 - Math.floor(Math.log10(step))));
-  for (let k = Math.ceil(lo / step - 1e-9); k * step <= hi + step * 1e-9; k++) ticks.push(Number((k * step).toFixed(decimals)) + 0);
-  return ticks;
-}
 
 /** The smallest and largest of the lines' `key` values (NaN skipped), or nulls when there is none. */
 function extent(lines: readonly ChartLine[], key: 'xs' | 'ys'): [number | null, number | null] {

@@ -14,16 +14,10 @@
 use super::font::{self, Coverage};
 use super::run::MapRun;
 use twolinks_colour::{
-    FlipState, flip_time_fraction, flip_time_min_secs, flip_time_srgb8, flip_time_ticks_secs,
+    FIGURE_BACKGROUND_SRGB, FIGURE_FRAME_SRGB, FIGURE_INK_SRGB, FlipState, degree_ticks,
+    flip_time_fraction, flip_time_min_secs, flip_time_srgb8, flip_time_ticks_secs, number_label,
     to_srgb8, viridis,
 };
-
-/// The background: dark blue-grey, neither "never" black nor "not yet" grey.
-pub const BACKGROUND_SRGB: [u8; 3] = [24, 30, 46];
-/// Text, ticks and frames.
-pub const INK_SRGB: [u8; 3] = [232, 232, 236];
-/// The frame around the map and the swatches.
-pub const FRAME_SRGB: [u8; 3] = [150, 156, 170];
 
 /// The legend's sizes, all from the text's: px.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -33,10 +27,10 @@ pub struct Metrics {
 }
 
 impl Metrics {
-    /// Text's share of the map's side.
-    pub const TEXT_SHARE_OF_SIDE: f64 = 0.016;
+    /// Text's share of the map's side (the page's exported PNG follows the same rule).
+    pub const TEXT_SHARE_OF_SIDE: f64 = twolinks_colour::FIGURE_TEXT_SHARE_OF_SIDE;
     /// The smallest text, px: readable beside the smallest maps.
-    pub const MIN_TEXT_PX: f64 = 12.0;
+    pub const MIN_TEXT_PX: f64 = twolinks_colour::FIGURE_MIN_TEXT_PX;
     /// The text of a legend without a map (a tile pyramid's, for a viewer's corner), px.
     pub const CORNER_TEXT_PX: f64 = 14.0;
 
@@ -186,7 +180,7 @@ pub enum Shape {
         /// Height.
         height: usize,
     },
-    /// Text in [`INK_SRGB`], with its ink rasterised once for the rows.
+    /// Text in [`FIGURE_INK_SRGB`], with its ink rasterised once for the rows.
     Text {
         /// What and where.
         label: Label,
@@ -222,19 +216,6 @@ pub struct Canvas {
     shapes: Vec<Shape>,
 }
 
-/// A number for a label: three significant digits, no trailing zeros (`0.1`, `10`, `−9.8`),
-/// negative with a minus sign, not a hyphen.
-pub fn number_label(value: f64) -> String {
-    if value == 0.0 || !value.is_finite() {
-        return format!("{}", if value == 0.0 { 0.0 } else { value });
-    }
-    #[allow(clippy::cast_possible_truncation)] // a decade exponent
-    let digits = 2 - value.abs().log10().floor() as i32;
-    let unit = 10_f64.powi(digits);
-    let rounded = (value * unit).round() / unit;
-    format!("{rounded}").replace('-', "−")
-}
-
 /// Keeps the labels (centre, text), from the lowest centre up, that do not come within `gap`
 /// of the one kept before, each `extent` long.
 fn spaced<T>(mut labels: Vec<(f64, T)>, extent: impl Fn(&T) -> f64, gap: f64) -> Vec<(f64, T)> {
@@ -265,14 +246,16 @@ fn f(value: usize) -> f64 {
     value as f64
 }
 
-/// The degree ticks of an axis `length_px` long: all five where their labels fit apart,
-/// else the ends and the middle, else the middle alone.
-fn degree_ticks(length_px: usize, label_px: impl Fn(&str) -> f64, gap: f64) -> Vec<(f64, String)> {
-    let along = |deg: i32| (f64::from(deg) + 180.0) / 360.0 * f(length_px);
-    for choice in [&[-180, -90, 0, 90, 180][..], &[-180, 0, 180], &[0]] {
+/// The degree ticks of the whole circle on an axis `length_px` long, the page's
+/// ([`degree_ticks`]): all where their labels fit apart, else every other, else the middle alone.
+fn axis_ticks(length_px: usize, label_px: impl Fn(&str) -> f64, gap: f64) -> Vec<(f64, String)> {
+    let ticks_deg = degree_ticks(-std::f64::consts::PI, std::f64::consts::PI);
+    let along = |deg: f64| (deg + 180.0) / 360.0 * f(length_px);
+    let every_other: Vec<f64> = ticks_deg.iter().copied().step_by(2).collect();
+    for choice in [&ticks_deg[..], &every_other, &[0.0]] {
         let labels: Vec<(f64, String)> = choice
             .iter()
-            .map(|&d| (along(d), number_label(f64::from(d))))
+            .map(|&d| (along(d), number_label(d)))
             .collect();
         let count = labels.len();
         let kept = spaced(labels, |t| label_px(t), gap);
@@ -314,7 +297,7 @@ impl Layout {
         });
     }
 
-    /// `rect` in [`FRAME_SRGB`] one line wider all round.
+    /// `rect` in [`FIGURE_FRAME_SRGB`] one line wider all round.
     fn frame(&mut self, x: usize, y: usize, width: usize, height: usize) {
         let line = self.metrics.line_px();
         self.rect(
@@ -322,7 +305,7 @@ impl Layout {
             y.saturating_sub(line),
             width + 2 * line,
             height + 2 * line,
-            FRAME_SRGB,
+            FIGURE_FRAME_SRGB,
         );
     }
 
@@ -416,9 +399,9 @@ impl Canvas {
         let size = map_size.unwrap_or(0);
         let width_of = |text: &str| font::width_px(text, t);
         let x0 = if map_size.is_some() {
-            let widest = ["−180", "−90", "0", "90", "180"]
-                .iter()
-                .map(|l| width_of(l))
+            let widest = degree_ticks(-std::f64::consts::PI, std::f64::consts::PI)
+                .into_iter()
+                .map(|d| width_of(&number_label(d)))
                 .fold(0.0, f64::max);
             margin + line_height + px(0.6 * t) + px(widest) + gap + tick + line
         } else {
@@ -431,10 +414,10 @@ impl Canvas {
             let tick_top = y0 + size + line;
             let label_baseline = f(tick_top + tick + gap) + digit_px;
             let label_gap = 0.5 * t;
-            for (along, label) in degree_ticks(size, width_of, label_gap) {
+            for (along, label) in axis_ticks(size, width_of, label_gap) {
                 let x = f(x0) + along;
                 let tick_x = px(x).min(x0 + size).saturating_sub(line / 2);
-                layout.rect(tick_x, tick_top, line, tick, INK_SRGB);
+                layout.rect(tick_x, tick_top, line, tick, FIGURE_INK_SRGB);
                 layout.text(&label, x, label_baseline, Align::Middle, false);
             }
             let axis_baseline = label_baseline + descent + f(px(0.5 * t)) + ascent;
@@ -447,10 +430,10 @@ impl Canvas {
             );
             // θb up, left of the map.
             let tick_left = x0 - line - tick;
-            for (along, label) in degree_ticks(size, |_| digit_px, label_gap) {
+            for (along, label) in axis_ticks(size, |_| digit_px, label_gap) {
                 let y = f(y0 + size) - along;
                 let tick_y = px(y).min(y0 + size).saturating_sub(line / 2);
-                layout.rect(tick_left, tick_y, tick, line, INK_SRGB);
+                layout.rect(tick_left, tick_y, tick, line, FIGURE_INK_SRGB);
                 layout.text(
                     &label,
                     f(tick_left - gap),
@@ -502,7 +485,13 @@ impl Canvas {
             .collect();
         let tick_x = bar_x + bar_width + line;
         for (y, label) in spaced(labels, |_| digit_px, 0.4 * t) {
-            layout.rect(tick_x, px(y).saturating_sub(line / 2), tick, line, INK_SRGB);
+            layout.rect(
+                tick_x,
+                px(y).saturating_sub(line / 2),
+                tick,
+                line,
+                FIGURE_INK_SRGB,
+            );
             layout.text(
                 &label,
                 f(tick_x + tick + gap),
@@ -526,7 +515,7 @@ impl Canvas {
                     px(y).saturating_sub(line / 2),
                     tick + line + bar_width / 4,
                     line,
-                    INK_SRGB,
+                    FIGURE_INK_SRGB,
                 );
                 layout.text(
                     label,
@@ -576,7 +565,7 @@ impl Canvas {
     /// image row at this height (its RGB), where the map is.
     pub fn row(&self, y: usize, map_row: Option<&[u8]>, rgb: &mut [u8]) {
         for pixel in rgb.chunks_exact_mut(3) {
-            pixel.copy_from_slice(&BACKGROUND_SRGB);
+            pixel.copy_from_slice(&FIGURE_BACKGROUND_SRGB);
         }
         let width = self.width;
         let mut fill = |x: usize, span: usize, colour: [u8; 3]| {
@@ -629,7 +618,7 @@ impl Canvas {
     }
 }
 
-/// Lays row `y` of `ink` (its top-left at `ink_x`, `ink_y`) over `rgb`, [`INK_SRGB`] by its
+/// Lays row `y` of `ink` (its top-left at `ink_x`, `ink_y`) over `rgb`, [`FIGURE_INK_SRGB`] by its
 /// coverage.
 fn blend_ink_row(rgb: &mut [u8], width: usize, y: usize, ink_x: i64, ink_y: i64, ink: &Coverage) {
     let Ok(row) = usize::try_from(i64::try_from(y).unwrap_or(i64::MAX) - ink_y) else {
@@ -647,7 +636,7 @@ fn blend_ink_row(rgb: &mut [u8], width: usize, y: usize, ink_x: i64, ink_y: i64,
             continue;
         }
         let a = u32::from(alpha);
-        for (channel, ink_channel) in rgb[3 * x..3 * x + 3].iter_mut().zip(INK_SRGB) {
+        for (channel, ink_channel) in rgb[3 * x..3 * x + 3].iter_mut().zip(FIGURE_INK_SRGB) {
             let mixed = (u32::from(*channel) * (255 - a) + u32::from(ink_channel) * a + 127) / 255;
             // A weighted mean of two bytes is a byte.
             #[allow(clippy::cast_possible_truncation)]

@@ -4,7 +4,7 @@
 //! image's base64 data URL as they arrive.
 
 use super::font::SVG_FONT_FAMILY;
-use super::legend::{Align, BACKGROUND_SRGB, Canvas, INK_SRGB, Label, Shape, number_label, title};
+use super::legend::{Align, Canvas, Label, Shape, title};
 use super::png::PngWriter;
 use super::run::MapRun;
 use super::{MapRow, Output};
@@ -15,7 +15,7 @@ use std::cell::RefCell;
 use std::fmt::Write as _;
 use std::io::Write;
 use std::rc::Rc;
-use twolinks_colour::{to_srgb8, viridis};
+use twolinks_colour::{FIGURE_BACKGROUND_SRGB, FIGURE_INK_SRGB, number_label, to_srgb8, viridis};
 
 /// Stops of the colour bar's gradient: viridis is smooth, and 65 keep it within a level of
 /// the PNG's bar.
@@ -105,7 +105,7 @@ fn head(canvas: &Canvas, run: &MapRun) -> String {
     let _ = writeln!(
         svg,
         "<rect width=\"{width}\" height=\"{height}\" fill=\"{}\"/>",
-        hex(BACKGROUND_SRGB)
+        hex(FIGURE_BACKGROUND_SRGB)
     );
     let mut texts = String::new();
     for shape in canvas.shapes() {
@@ -140,7 +140,7 @@ fn head(canvas: &Canvas, run: &MapRun) -> String {
     let _ = write!(
         svg,
         "<g font-family=\"{SVG_FONT_FAMILY}\" fill=\"{}\">\n{texts}</g>\n",
-        hex(INK_SRGB)
+        hex(FIGURE_INK_SRGB)
     );
     if let Some(block) = canvas.map {
         let _ = write!(

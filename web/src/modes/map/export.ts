@@ -1,17 +1,17 @@
 // The chaos map as shown, kept: a PNG with the page's legend and axes around the map's pixels
-// (each cell a block of whole pixels, at least 512 px a side), and a CSV in `twolinks map`'s
+// (each cell a block of whole pixels, at least 512 px a side), its text a share of the map's
+// side in the colours `twolinks map` draws (Rust's figure constants), and a CSV in `twolinks map`'s
 // columns (i, j, theta_a0, theta_b0 in the seed's absolute angles, flip_time in s, empty where
 // none). Both come from the engine that computes the map (a GPU read-back or the worker's frame).
 import { download } from '../../ui/download';
+import { constants } from '../../wasm/constants';
 import { cellStart, type MapWindow } from '../../wasm/map-grid';
 import { mapLayoutFor, mapPictureSize, type MapColouring } from '../../wasm/renderer';
-import { drawLegend } from './legend';
+import { drawLegend, LEGEND_FONT_PX, type LegendPalette } from './legend';
 import type { MapEngine } from './engine';
 
 /** The map's side in the PNG is at least this, px (each cell a square of whole pixels). */
 const PNG_MIN_SIDE_PX = 512;
-/** The PNG's background, the page's (not the "never" black, which the frame sets apart). */
-const PNG_BACKGROUND = '#05060b';
 /** The CSV's header: `twolinks map`'s. */
 export const MAP_CSV_HEADER = 'i,j,theta_a0,theta_b0,flip_time';
 
@@ -31,29 +31,46 @@ function fileStem(shown: MapShown): string {
   return `twolinks-map-${shown.size}-t${shown.engine.tSecs.toFixed(2)}s`;
 }
 
+/** How a picture with a map `sidePx` a side is laid out: the legend's side in its own CSS px,
+ * and the scale from those to the picture's px, so the text is the figure's share of the side. */
+export function figureScale(sidePx: number, figure: { textShareOfSide: number; minTextPx: number }): { legendSideCss: number; scale: number } {
+  const textPx = Math.max(figure.minTextPx, figure.textShareOfSide * sidePx);
+  // A whole number of CSS px a side, so the layout's square is the map's exactly.
+  const legendSideCss = Math.max(1, Math.round((sidePx * LEGEND_FONT_PX) / textPx));
+  return { legendSideCss, scale: sidePx / legendSideCss };
+}
+
+function cssColour(srgb: readonly number[], alpha = 1): string {
+  return `rgba(${srgb[0] ?? 0}, ${srgb[1] ?? 0}, ${srgb[2] ?? 0}, ${alpha})`;
+}
+
 /** Saves the map as shown, with its legend, as a PNG. */
 export async function exportMapPng(shown: MapShown): Promise<void> {
   const { size } = shown;
   const rgba = await shown.engine.picture(shown.colouring);
-  const scale = Math.max(1, Math.ceil(PNG_MIN_SIDE_PX / size));
-  const side = size * scale;
+  const side = size * Math.max(1, Math.ceil(PNG_MIN_SIDE_PX / size));
+  const figure = constants().map.figure;
+  const { legendSideCss, scale } = figureScale(side, figure);
   // Room for the axes and the colour bar as the page lays them out, the strip at the right.
-  const { widthCss, heightCss } = mapPictureSize(side);
+  const { widthCss, heightCss } = mapPictureSize(legendSideCss);
   const layout = mapLayoutFor(widthCss, heightCss);
   const canvas = document.createElement('canvas');
-  canvas.width = widthCss;
-  canvas.height = heightCss;
+  canvas.width = Math.ceil(widthCss * scale);
+  canvas.height = Math.ceil(heightCss * scale);
   const g = canvas.getContext('2d');
   if (g === null) throw new Error('this browser cannot draw pictures (no 2D canvas)');
-  g.fillStyle = PNG_BACKGROUND;
+  g.fillStyle = cssColour(figure.backgroundSrgb);
   g.fillRect(0, 0, canvas.width, canvas.height);
   const cells = document.createElement('canvas');
   cells.width = size;
   cells.height = size;
   cells.getContext('2d')?.putImageData(new ImageData(new Uint8ClampedArray(rgba), size, size), 0, 0);
   g.imageSmoothingEnabled = false;
-  g.drawImage(cells, layout.leftCss, layout.topCss, layout.sideCss, layout.sideCss);
-  drawLegend(g, { square: layout, window: shown.window, colouring: shown.colouring, tauSecs: shown.tauSecs });
+  // The map at whole pixels, each cell a block; the legend scaled round it.
+  g.drawImage(cells, Math.round(layout.leftCss * scale), Math.round(layout.topCss * scale), side, side);
+  g.setTransform(scale, 0, 0, scale, 0, 0);
+  const palette: LegendPalette = { ink: cssColour(figure.inkSrgb), faint: cssColour(figure.frameSrgb) };
+  drawLegend(g, { square: layout, window: shown.window, colouring: shown.colouring, tauSecs: shown.tauSecs }, palette);
   const png = await new Promise<Blob>((resolve, reject) =>
     canvas.toBlob((blob) => (blob === null ? reject(new Error('the PNG could not be encoded')) : resolve(blob)), 'image/png'),
   );

@@ -4,17 +4,22 @@
 // mapPlacement): the flip-time colour bar on its log scale with tick labels in seconds and
 // marks at 1, 10, 100 τ, and the "not yet" and "never" swatches; or the angle colouring's key.
 // Its colours are Rust's (constants().map), so it is the same legend `twolinks map` draws.
+import { degreeLabel, degreeTicks } from '../../ui/ticks';
 import { constants } from '../../wasm/constants';
 import type { MapWindow } from '../../wasm/map-grid';
 import type { MapColouring, MapSquare } from '../../wasm/renderer';
 
-const INK = '#cfd6e4';
-const FAINT = 'rgba(207, 214, 228, 0.45)';
-const FONT_PX = 11;
+/** The colours a legend is drawn in: its text, ticks and frames, and its fainter marks. */
+export interface LegendPalette {
+  readonly ink: string;
+  readonly faint: string;
+}
+/** The page's own, over the canvas. */
+const SCREEN_PALETTE: LegendPalette = { ink: '#cfd6e4', faint: 'rgba(207, 214, 228, 0.45)' };
+/** The legend's text, CSS px: the layout's margins (Rust's mapLayoutFor) are made for it. */
+export const LEGEND_FONT_PX = 11;
 const BAR_CSS = 14;
 const TICK_CSS = 4;
-/** How many degree ticks an axis aims for. */
-const AXIS_TICKS = 5;
 
 /** What a legend shows. */
 export interface LegendContent {
@@ -33,15 +38,15 @@ export interface LegendView extends LegendContent {
 }
 
 /** Draws the legend of `content` on `g` (CSS px): the frame, both axes, the colouring's key. */
-export function drawLegend(g: CanvasRenderingContext2D, content: LegendContent): void {
-  g.font = `${FONT_PX}px system-ui, sans-serif`;
-  g.fillStyle = INK;
-  g.strokeStyle = INK;
+export function drawLegend(g: CanvasRenderingContext2D, content: LegendContent, palette = SCREEN_PALETTE): void {
+  g.font = `${LEGEND_FONT_PX}px system-ui, sans-serif`;
+  g.fillStyle = palette.ink;
+  g.strokeStyle = palette.ink;
   g.lineWidth = 1;
-  drawFrameAndAxes(g, content.square, content.window);
+  drawFrameAndAxes(g, content.square, content.window, palette);
   if (content.square.strip.widthCss <= 0) return;
-  if (content.colouring === 'flip') drawColourBar(g, content.square, content.tauSecs);
-  else drawAngleKey(g, content.square);
+  if (content.colouring === 'flip') drawColourBar(g, content.square, content.tauSecs, palette);
+  else drawAngleKey(g, content.square, palette);
 }
 
 export class MapLegend {
@@ -79,31 +84,31 @@ export class MapLegend {
   }
 }
 
-function drawFrameAndAxes(g: CanvasRenderingContext2D, square: MapSquare, w: MapWindow): void {
+function drawFrameAndAxes(g: CanvasRenderingContext2D, square: MapSquare, w: MapWindow, palette: LegendPalette): void {
   const { leftCss: x, topCss: y, sideCss: side } = square;
-  g.strokeStyle = FAINT;
+  g.strokeStyle = palette.faint;
   g.strokeRect(x - 0.5, y - 0.5, side + 1, side + 1);
   if (square.strip.widthCss <= 0) return;
-  g.strokeStyle = INK;
+  g.strokeStyle = palette.ink;
   // θa across, under the square.
   g.textAlign = 'center';
   g.textBaseline = 'top';
   const labels = new LabelRow();
-  for (const degrees of niceTicks(w.phiAMinRad, w.phiAMaxRad)) {
+  for (const degrees of degreeTicks(w.phiAMinRad, w.phiAMaxRad)) {
     const u = (degrees * DEG - w.phiAMinRad) / (w.phiAMaxRad - w.phiAMinRad);
     const px = Math.round(x + u * side) + 0.5;
     line(g, px, y + side + 1, px, y + side + 1 + TICK_CSS);
-    labels.fill(g, formatDegrees(degrees), px, y + side + TICK_CSS + 2, g.canvas.width / g.getTransform().a);
+    labels.fill(g, degreeLabel(degrees), px, y + side + TICK_CSS + 2, g.canvas.width / g.getTransform().a);
   }
-  g.fillText('θa from down (°)', x + side / 2, y + side + TICK_CSS + FONT_PX + 6);
+  g.fillText('θa from down (°)', x + side / 2, y + side + TICK_CSS + LEGEND_FONT_PX + 6);
   // θb up, left of the square.
   g.textAlign = 'right';
   g.textBaseline = 'middle';
-  for (const degrees of niceTicks(w.phiBMinRad, w.phiBMaxRad)) {
+  for (const degrees of degreeTicks(w.phiBMinRad, w.phiBMaxRad)) {
     const v = (degrees * DEG - w.phiBMinRad) / (w.phiBMaxRad - w.phiBMinRad);
     const py = Math.round(y + (1 - v) * side) + 0.5;
     line(g, x - 1 - TICK_CSS, py, x - 1, py);
-    g.fillText(formatDegrees(degrees), x - TICK_CSS - 3, py);
+    g.fillText(degreeLabel(degrees), x - TICK_CSS - 3, py);
   }
   g.save();
   g.translate(x - 36, y + side / 2);
@@ -115,13 +120,13 @@ function drawFrameAndAxes(g: CanvasRenderingContext2D, square: MapSquare, w: Map
 }
 
 /** The flip-time colour bar: log time from tMinSecs to tMaxSecs, bottom to top (or left to right). */
-function drawColourBar(g: CanvasRenderingContext2D, square: MapSquare, tauSecs: number): void {
+function drawColourBar(g: CanvasRenderingContext2D, square: MapSquare, tauSecs: number, palette: LegendPalette): void {
   const c = constants().map;
   const s = square.strip;
   const right = square.stripRight;
   // The bar: along the strip's length, leaving room for the title and the swatches.
   const bar = right
-    ? { x: s.leftCss + 16, y: s.topCss + FONT_PX + 8, w: BAR_CSS, h: Math.max(40, s.heightCss - 2 * FONT_PX - 56) }
+    ? { x: s.leftCss + 16, y: s.topCss + LEGEND_FONT_PX + 8, w: BAR_CSS, h: Math.max(40, s.heightCss - 2 * LEGEND_FONT_PX - 56) }
     : { x: s.leftCss, y: s.topCss + 6, w: Math.max(40, s.widthCss - 150), h: BAR_CSS - 2 };
   const along = (t: number): number => {
     const f = Math.log(t / c.tMinSecs) / Math.log(c.tMaxSecs / c.tMinSecs);
@@ -132,8 +137,8 @@ function drawColourBar(g: CanvasRenderingContext2D, square: MapSquare, tauSecs: 
   for (let k = 0; k < samples; k++) gradient.addColorStop(k / (samples - 1), rgb(c.colourBar, k));
   g.fillStyle = gradient;
   g.fillRect(bar.x, bar.y, bar.w, bar.h);
-  g.fillStyle = INK;
-  g.strokeStyle = INK;
+  g.fillStyle = palette.ink;
+  g.strokeStyle = palette.ink;
   if (right) {
     g.textAlign = 'left';
     g.textBaseline = 'bottom';
@@ -156,8 +161,8 @@ function drawColourBar(g: CanvasRenderingContext2D, square: MapSquare, tauSecs: 
     }
   });
   if (Number.isFinite(tauSecs)) {
-    g.fillStyle = FAINT;
-    g.strokeStyle = FAINT;
+    g.fillStyle = palette.faint;
+    g.strokeStyle = palette.faint;
     g.textAlign = right ? 'right' : 'center';
     g.textBaseline = right ? 'middle' : 'bottom';
     for (const [multiple, label] of [
@@ -176,8 +181,8 @@ function drawColourBar(g: CanvasRenderingContext2D, square: MapSquare, tauSecs: 
         line(g, p, bar.y - TICK_CSS + 2, p, bar.y);
       }
     }
-    g.fillStyle = INK;
-    g.strokeStyle = INK;
+    g.fillStyle = palette.ink;
+    g.strokeStyle = palette.ink;
   }
   // The two colours that are not times.
   const swatches: [string, number[]][] = [
@@ -188,24 +193,24 @@ function drawColourBar(g: CanvasRenderingContext2D, square: MapSquare, tauSecs: 
   g.textBaseline = 'middle';
   swatches.forEach(([label, colour], k) => {
     const sx = right ? s.leftCss + 4 : bar.x + bar.w + 24;
-    const sy = right ? bar.y + bar.h + FONT_PX + 14 + k * (FONT_PX + 8) : s.topCss + 4 + k * (FONT_PX + 8);
+    const sy = right ? bar.y + bar.h + LEGEND_FONT_PX + 14 + k * (LEGEND_FONT_PX + 8) : s.topCss + 4 + k * (LEGEND_FONT_PX + 8);
     g.fillStyle = rgb(colour, 0);
     g.fillRect(sx, sy, 12, 12);
-    g.strokeStyle = FAINT;
+    g.strokeStyle = palette.faint;
     g.strokeRect(sx - 0.5, sy - 0.5, 13, 13);
-    g.fillStyle = INK;
+    g.fillStyle = palette.ink;
     g.fillText(label, sx + 17, sy + 6);
   });
 }
 
 /** The angle colouring's key: red as link A swings up, green as link B does. */
-function drawAngleKey(g: CanvasRenderingContext2D, square: MapSquare): void {
+function drawAngleKey(g: CanvasRenderingContext2D, square: MapSquare, palette: LegendPalette): void {
   const c = constants().map;
   const s = square.strip;
   const n = c.angleKeySize;
   const side = Math.min(square.stripRight ? s.widthCss - 24 : s.heightCss - 8, 72);
   const x = square.stripRight ? s.leftCss + 16 : s.leftCss;
-  const y = square.stripRight ? s.topCss + FONT_PX + 8 : s.topCss + 4;
+  const y = square.stripRight ? s.topCss + LEGEND_FONT_PX + 8 : s.topCss + 4;
   const cell = side / n;
   for (let j = 0; j < n; j++) {
     for (let i = 0; i < n; i++) {
@@ -214,7 +219,7 @@ function drawAngleKey(g: CanvasRenderingContext2D, square: MapSquare): void {
       g.fillRect(x + i * cell, y + (n - 1 - j) * cell, Math.ceil(cell), Math.ceil(cell));
     }
   }
-  g.fillStyle = INK;
+  g.fillStyle = palette.ink;
   g.textAlign = 'left';
   g.textBaseline = 'bottom';
   if (square.stripRight) g.fillText('angles now', s.leftCss + 4, y - 3);
@@ -222,32 +227,12 @@ function drawAngleKey(g: CanvasRenderingContext2D, square: MapSquare): void {
   const notes = ['φa →, φb ↑ (from down)', 'red: A up', 'green: B up'];
   notes.forEach((note, k) => {
     const tx = square.stripRight ? s.leftCss + 4 : x + side + 10;
-    const ty = square.stripRight ? y + side + 6 + k * (FONT_PX + 3) : y + k * (FONT_PX + 3);
+    const ty = square.stripRight ? y + side + 6 + k * (LEGEND_FONT_PX + 3) : y + k * (LEGEND_FONT_PX + 3);
     g.fillText(note, tx, ty);
   });
 }
 
 const DEG = Math.PI / 180;
-
-/** About AXIS_TICKS round degree values within [minRad, maxRad]. */
-export function niceTicks(minRad: number, maxRad: number): number[] {
-  const lo = minRad / DEG;
-  const hi = maxRad / DEG;
-  const raw = (hi - lo) / (AXIS_TICKS - 1);
-  const power = 10 ** Math.floor(Math.log10(raw));
-  const step = [1, 2, 5, 10].map((m) => m * power).find((candidate) => candidate >= raw) ?? 10 * power;
-  // 90° steps for the whole circle, as a reader expects.
-  const usedStep = raw > 60 && raw <= 90 ? 90 : step;
-  const ticks: number[] = [];
-  for (let t = Math.ceil(lo / usedStep - 1e-9) * usedStep; t <= hi + 1e-9 * usedStep; t += usedStep) ticks.push(t);
-  return ticks;
-}
-
-function formatDegrees(degrees: number): string {
-  const rounded = Math.abs(degrees) < 1e-9 ? 0 : degrees;
-  const text = Number.isInteger(rounded) ? String(rounded) : rounded.toPrecision(4).replace(/\.?0+$/, '');
-  return text.replace('-', '−');
-}
 
 function formatNumber(t: number): string {
   return t >= 1 ? String(Math.round(t)) : String(Number(t.toPrecision(2)));

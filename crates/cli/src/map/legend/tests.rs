@@ -25,8 +25,8 @@ fn rows(canvas: &Canvas, top: usize, bottom: usize) -> Vec<Vec<u8>> {
 fn inked(pixel: &[u8]) -> bool {
     pixel
         .iter()
-        .zip(BACKGROUND_SRGB)
-        .zip(INK_SRGB)
+        .zip(FIGURE_BACKGROUND_SRGB)
+        .zip(FIGURE_INK_SRGB)
         .all(|((&p, b), i)| u16::from(p) * 2 > u16::from(b) + u16::from(i))
 }
 
@@ -131,7 +131,7 @@ fn the_text_is_anti_aliased() {
     let between = rows(&canvas, 0, top)
         .iter()
         .flat_map(|row| row.chunks_exact(3).map(<[u8]>::to_vec).collect::<Vec<_>>())
-        .filter(|p| p[..] != BACKGROUND_SRGB && p[..] != INK_SRGB)
+        .filter(|p| p[..] != FIGURE_BACKGROUND_SRGB && p[..] != FIGURE_INK_SRGB)
         .count();
     assert!(between > 50, "{between} partly covered pixels in the title");
 }
@@ -165,7 +165,7 @@ fn the_colour_bar_ticks_stand_clear_of_their_labels() {
                         x,
                         y,
                         width,
-                        rgb: INK_SRGB,
+                        rgb: FIGURE_INK_SRGB,
                         ..
                     } => Some((x + width, y)),
                     _ => None,

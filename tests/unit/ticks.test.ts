@@ -1,8 +1,11 @@
-// The plots' axis ticks (web/src/ui/chart.ts niceTicks): round numbers inside the axis, evenly
-// spaced, at most two more than the steps asked for, at least two, never "-0". The charts as drawn: tests/e2e/plots.spec.ts.
+// The axes' ticks (web/src/ui/ticks.ts): the plots' niceTicks: round numbers inside the axis, evenly
+// spaced, at most two more than the steps asked for, at least two, never "-0" (the charts as drawn:
+// tests/e2e/plots.spec.ts); and the chaos map's degree ticks and labels, from the table
+// tests/fixtures/ticks.json that `twolinks map`'s tests (crates/colour ticks.rs) read too.
+import { readFileSync } from 'node:fs';
 import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
-import { niceTicks } from '../../web/src/ui/chart';
+import { degreeLabel, degreeTicks, niceTicks } from '../../web/src/ui/ticks';
 
 describe('niceTicks', () => {
   test('round steps for the spans the plots show', () => {
@@ -50,5 +53,28 @@ describe('niceTicks', () => {
         },
       ),
     );
+  });
+});
+
+interface DegreeCase {
+  readonly minDeg: number;
+  readonly maxDeg: number;
+  readonly ticksDeg: number[];
+  readonly labels: string[];
+}
+
+describe('degreeTicks and degreeLabel: the table twolinks map is tested against', () => {
+  const table = JSON.parse(readFileSync(new URL('../fixtures/ticks.json', import.meta.url), 'utf8')) as { degreeTicks: DegreeCase[] };
+
+  test.each(table.degreeTicks)('$minDeg° to $maxDeg°', ({ minDeg, maxDeg, ticksDeg, labels }) => {
+    const ticks = degreeTicks((minDeg * Math.PI) / 180, (maxDeg * Math.PI) / 180);
+    expect(ticks).toEqual(ticksDeg);
+    expect(ticks.map(degreeLabel)).toEqual(labels);
+  });
+
+  test('labels of finer steps keep their digits and drop trailing zeros', () => {
+    expect(degreeLabel(-0.25)).toBe('−0.25');
+    expect(degreeLabel(12.5)).toBe('12.5');
+    expect(degreeLabel(1e-12)).toBe('0');
   });
 });
