@@ -38,6 +38,7 @@
 //! ```
 
 pub mod decimal;
+pub mod dual;
 pub mod energy;
 pub mod ensemble;
 
@@ -55,6 +56,7 @@ pub mod trajectory;
 pub mod trig;
 
 pub use decimal::Decimal;
+pub use dual::Dual;
 pub use energy::EnergyLedger;
 pub use error::{ParamError, ParamRule, StateError};
 pub use model::{JointDamping, LinkPoints, Model};

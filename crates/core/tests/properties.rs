@@ -2,7 +2,7 @@
 
 use proptest::prelude::*;
 use twolinks_core::integrate::{FixedMethod, MethodSettings, Tolerances, sample_trajectory};
-use twolinks_core::{Model, Params, State};
+use twolinks_core::{Dual, JointDamping, Model, Params, State};
 
 fn valid_params() -> impl Strategy<Value = Params> {
     (
@@ -43,8 +43,87 @@ fn state() -> impl Strategy<Value = State> {
         .prop_map(|(a, b, c, d)| [a, b, c, d])
 }
 
+fn damping() -> impl Strategy<Value = JointDamping> {
+    (0.0..1e-2_f64, 0.0..1e-2_f64).prop_map(|(c_a, c_b)| JointDamping { c_a, c_b })
+}
+
+/// `f(x)` and the Jacobian-vector products `J(x)·v` from one run of `derivative` in dual numbers.
+fn derivative_with_tangents<const N: usize>(
+    model: &Model,
+    x: &State,
+    directions: &[State; N],
+) -> (State, [State; N]) {
+    let x_dual: State<Dual<N>> = std::array::from_fn(|i| Dual::new(x[i], directions.map(|v| v[i])));
+    let f = model.derivative(&x_dual);
+    (
+        f.map(|component| component.value),
+        std::array::from_fn(|j| f.map(|component| component.tangent[j])),
+    )
+}
+
+fn max_abs(v: &State) -> f64 {
+    v.iter().fold(0.0, |acc, x| acc.max(x.abs()))
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+
+    /// The dual numbers' `J·v` against a central difference of `derivative` along `v`.
+    #[test]
+    fn dual_numbers_give_the_jacobian_of_the_right_hand_side(
+        params in valid_params(),
+        damping in damping(),
+        x in state(),
+        v in state(),
+    ) {
+        let mut model = Model::new(params).expect("valid");
+        model.set_damping(damping).expect("valid");
+        let (f, [jv]) = derivative_with_tangents(&model, &x, &[v]);
+        let f_f64: State = model.derivative(&x);
+        prop_assert_eq!(f, f_f64, "the value part is the f64 derivative, bit for bit");
+        let eps = 1e-6 / max_abs(&v).max(1e-3);
+        let at = |sign: f64| -> State {
+            model.derivative(&std::array::from_fn(|i| x[i] + sign * eps * v[i]))
+        };
+        let (plus, minus) = (at(1.0), at(-1.0));
+        let difference: State = std::array::from_fn(|i| (plus[i] - minus[i]) / (2.0 * eps));
+        let scale = max_abs(&jv).max(1e-12);
+        for i in 0..4 {
+            prop_assert!(
+                (jv[i] - difference[i]).abs() <= 1e-7 * scale,
+                "component {}: {} against {}", i, jv[i], difference[i]
+            );
+        }
+    }
+
+    /// `tr J` from the dual numbers against its closed form: `−d(ln det M)/dt` of the
+    /// Hamiltonian part, and the damping's `tr(M⁻¹D)` (see `crate::lyapunov`).
+    #[test]
+    fn the_jacobians_trace_is_the_closed_form_divergence(
+        params in valid_params(),
+        damping in damping(),
+        x in state(),
+    ) {
+        let mut model = Model::new(params).expect("valid");
+        model.set_damping(damping).expect("valid");
+        let identity = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]];
+        let (_, columns) = derivative_with_tangents(&model, &x, &identity);
+        let trace: f64 = (0..4).map(|i| columns[i][i]).sum();
+        let [theta_a, theta_b, omega_a, omega_b] = x;
+        let [[m_aa, m_ab], [_, m_bb]] = model.speed_mass_matrix(&x);
+        let det = m_aa * m_bb - m_ab * m_ab;
+        let k_ab = params.m_b * params.x_p * params.x_b;
+        // d(det M)/dt = 2·M₃₄·k_ab·sin(θa − θb)·(ωa − ωb).
+        let d_det_dt = 2.0 * m_ab * k_ab * (theta_a - theta_b).sin() * (omega_a - omega_b);
+        let JointDamping { c_a, c_b } = damping;
+        let damping_part = -((c_a + c_b) * m_bb + c_b * (m_aa + 2.0 * m_ab)) / det;
+        let closed_form = -d_det_dt / det + damping_part;
+        let scale = max_abs(&columns.map(|column| max_abs(&column)));
+        prop_assert!(
+            (trace - closed_form).abs() <= 1e-9 * scale.max(1.0),
+            "{} against {}", trace, closed_form
+        );
+    }
 
     #[test]
     fn valid_pendulums_never_produce_non_finite_values(params in valid_params(), x0 in state()) {
