@@ -14,6 +14,8 @@
 //! - [`ensemble`]: many pendulums stepped together in SIMD lanes ([`lanes`]), each watched
 //!   for its first flip, with the energy bound that rules flips out.
 //! - [`scenario`]: the seed's icon run, the solver's own steps as its figure plots them.
+//! - [`lyapunov`]: Lyapunov exponents (the spectrum, and one finite-time exponent) from the
+//!   tangent dynamics, which [`Dual`] numbers differentiate out of [`Model::derivative`].
 //!
 //! No web, rendering or wasm-bindgen code lives here; the crate builds and tests natively.
 //!
@@ -46,6 +48,7 @@ pub mod error;
 pub mod grab;
 pub mod integrate;
 pub mod lanes;
+pub mod lyapunov;
 pub mod model;
 pub mod params;
 pub mod realtime;

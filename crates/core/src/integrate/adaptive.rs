@@ -5,10 +5,12 @@
 use super::Rhs;
 use crate::Decimal;
 use crate::State;
+use crate::scalar::Real;
 use thiserror::Error;
 
 /// Stage storage: up to 16 derivatives (DOP853's extended tableau); pairs use what they need.
-pub type Stages = [State; 16];
+/// `S` is the number type stepped: `f64`, or dual numbers for the tangent stepper.
+pub type Stages<S = f64> = [State<S>; 16];
 
 /// Relative and absolute tolerance, as `solve_ivp(rtol=…, atol=…)`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -250,19 +252,21 @@ impl<P: AdaptivePair, F: Rhs> Adaptive<P, F> {
 
 /// Explicit stages `k[s] = f(y + h·Σ_{j<s} a[s][j]·k[j])` for `s` in `stages`.
 #[inline(always)]
-pub(crate) fn explicit_stages<const W: usize>(
-    f: &impl Rhs,
-    y: &State,
+pub(crate) fn explicit_stages<S: Real, const W: usize>(
+    f: &impl Rhs<S>,
+    y: &State<S>,
     h: f64,
     a: &[[f64; W]],
     stages: std::ops::Range<usize>,
-    k: &mut Stages,
+    k: &mut Stages<S>,
 ) {
+    let h = S::splat(h);
     for s in stages {
-        let mut dy = [0.0; 4];
+        let mut dy = [S::splat(0.0); 4];
         for (j, &a_sj) in a[s][..s].iter().enumerate() {
+            let a_sj = S::splat(a_sj);
             for i in 0..4 {
-                dy[i] += a_sj * k[j][i];
+                dy[i] = dy[i] + a_sj * k[j][i];
             }
         }
         k[s] = f.eval(&std::array::from_fn(|i| y[i] + h * dy[i]));
@@ -271,12 +275,14 @@ pub(crate) fn explicit_stages<const W: usize>(
 
 /// `y + h·Σ_j b[j]·k[j]`.
 #[inline(always)]
-pub(crate) fn combine(y: &State, h: f64, b: &[f64], k: &Stages) -> State {
-    let mut sum = [0.0; 4];
+pub(crate) fn combine<S: Real>(y: &State<S>, h: f64, b: &[f64], k: &Stages<S>) -> State<S> {
+    let mut sum = [S::splat(0.0); 4];
     for (j, &b_j) in b.iter().enumerate() {
+        let b_j = S::splat(b_j);
         for i in 0..4 {
-            sum[i] += b_j * k[j][i];
+            sum[i] = sum[i] + b_j * k[j][i];
         }
     }
+    let h = S::splat(h);
     std::array::from_fn(|i| y[i] + h * sum[i])
 }

@@ -7,6 +7,45 @@ use super::dop853_coefficients::{
     A, B, D, E3, E5, INTERPOLATOR_POWER, N_STAGES, N_STAGES_EXTENDED,
 };
 use crate::State;
+use crate::scalar::Real;
+
+/// One DOP853 step of `h` from `y` with `k[0] = f(y)` given: fills `k[1..N_STAGES]`, returns
+/// the 8th-order `y_new` and leaves `f(y_new)` in `k[N_STAGES]` (first same as last). Generic,
+/// so the tangent stepper takes exactly the adaptive solver's steps in dual numbers.
+#[inline(always)]
+pub(crate) fn dop853_step<S: Real>(
+    f: &impl Rhs<S>,
+    y: &State<S>,
+    h: f64,
+    k: &mut Stages<S>,
+) -> State<S> {
+    explicit_stages(f, y, h, &A, 1..N_STAGES, k);
+    let y_new = combine(y, h, &B, k);
+    k[N_STAGES] = f.eval(&y_new);
+    y_new
+}
+
+/// DOP853 steps of sizes the caller chooses, in any number type, keeping `f(y)` from the
+/// end of one step for the start of the next.
+pub(crate) struct Dop853Steps<S: Real> {
+    k: Stages<S>,
+}
+
+impl<S: Real> Dop853Steps<S> {
+    /// Ready to step from `y`.
+    pub(crate) fn new(f: &impl Rhs<S>, y: &State<S>) -> Self {
+        let mut k = [[S::splat(0.0); 4]; 16];
+        k[0] = f.eval(y);
+        Self { k }
+    }
+
+    /// `y ← y_new` over `h`; `N_STAGES` evaluations of `f`.
+    #[inline]
+    pub(crate) fn step(&mut self, f: &impl Rhs<S>, y: &mut State<S>, h: f64) {
+        *y = dop853_step(f, y, h, &mut self.k);
+        self.k[0] = self.k[N_STAGES];
+    }
+}
 
 /// The DOP853 method (`solve_ivp(method='DOP853')`).
 #[derive(Clone, Copy, Debug)]
@@ -19,10 +58,7 @@ impl AdaptivePair for Dop853 {
 
     #[inline]
     fn step(f: &impl Rhs, y: &State, h: f64, k: &mut Stages) -> (State, u64) {
-        explicit_stages(f, y, h, &A, 1..N_STAGES, k);
-        let y_new = combine(y, h, &B, k);
-        k[N_STAGES] = f.eval(&y_new);
-        (y_new, N_STAGES as u64)
+        (dop853_step(f, y, h, k), N_STAGES as u64)
     }
 
     /// scipy's `_estimate_error_norm`: `|h|·‖e₅‖² / √((‖e₅‖² + 0.01‖e₃‖²)·n)`.

@@ -20,11 +20,13 @@ mod sample;
 
 pub use adaptive::{Adaptive, AdaptivePair, IntegrationError, StepStats, Tolerances};
 pub use dop853::Dop853;
+pub(crate) use dop853::Dop853Steps;
 pub use dopri5::Dopri5;
 pub use gauss_legendre::{
     GL4_MAX_ITERATIONS, gauss_legendre_step, gauss_legendre_step_with_stages,
 };
 pub use rk4::{rk4_step, rk4_step_batch, rk4_step_with_stages};
+pub(crate) use sample::positive;
 pub use sample::{Method, MethodSettings, SolveError, sample_trajectory};
 
 use crate::State;

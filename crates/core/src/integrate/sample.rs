@@ -63,10 +63,10 @@ pub enum MethodSettings {
     Dop853(Tolerances),
 }
 
-/// Why a trajectory could not be computed.
+/// Why a trajectory (or its Lyapunov exponents, [`crate::lyapunov`]) could not be computed.
 #[derive(Clone, Copy, Debug, PartialEq, Error)]
 pub enum SolveError {
-    /// A setting (`duration`, `samples`, `dt`, `rtol`, `atol`) broke its rule.
+    /// A setting (`duration`, `samples`, `dt`, `rtol`, `atol`, `renorm_interval`) broke its rule.
     #[error(transparent)]
     Setting(#[from] ParamError),
     /// The initial state is not finite.
@@ -77,7 +77,8 @@ pub enum SolveError {
     Integration(#[from] IntegrationError),
 }
 
-fn positive(field: &'static str, value: f64) -> Result<(), ParamError> {
+/// Checks `value` is finite and > 0, naming `field` if not.
+pub(crate) fn positive(field: &'static str, value: f64) -> Result<(), ParamError> {
     if !value.is_finite() {
         Err(ParamError {
             field,
