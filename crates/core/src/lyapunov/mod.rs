@@ -12,9 +12,10 @@
 //!
 //! **The spectrum** ([`lyapunov_spectrum`]): four tangent vectors, the scaled unit vectors at
 //! the start, re-orthonormalised by Gram–Schmidt (QR) at least every `renorm_interval_secs`
-//! (at the end of the first step that reaches it). `λᵢ = (1/T)·Σ ln Rᵢᵢ`, per second, sorted
-//! descending. In exact arithmetic the sums do not depend on where the renormalisations fall;
-//! renormalising keeps the vectors apart in floating point.
+//! (at the end of the first step that reaches it, and sooner if a vector nears overflow).
+//! `λᵢ = (1/T)·Σ ln Rᵢᵢ`, per second, sorted descending. In exact arithmetic the sums do not
+//! depend on where the renormalisations fall; renormalising keeps the vectors apart in
+//! floating point.
 //!
 //! Without damping, under fixed gravity, the flow is Hamiltonian: `λ₁ = −λ₄`, `λ₂ = λ₃ = 0`,
 //! and `Σλ·T = ln det M(x₀) − ln det M(x_T)` exactly (phase volume is kept in `(θ, p)`, not in
@@ -169,15 +170,21 @@ pub fn lyapunov_spectrum(
     }
     let tangents = units.map(|unit| from_scaled(&unit, tau_secs));
     let mut flow = TangentFlow::new(model, start, &tangents, duration_secs, method)?;
+    let big = 2f64.powi(RESCALE_EXPONENT);
     let mut ln_sums = [0.0; 4];
     let mut renormalisations = 0;
     let mut t_renormalised_secs = 0.0;
     while !flow.finished() {
         flow.step()?;
-        if flow.t_secs() - t_renormalised_secs < renorm_interval_secs && !flow.finished() {
+        let mut scaled = flow.tangents().map(|delta| to_scaled(&delta, tau_secs));
+        // However long the interval, the vectors are renormalised before they overflow.
+        let near_overflow = scaled.iter().any(|q| dot_self(q) > big);
+        if flow.t_secs() - t_renormalised_secs < renorm_interval_secs
+            && !near_overflow
+            && !flow.finished()
+        {
             continue;
         }
-        let mut scaled = flow.tangents().map(|delta| to_scaled(&delta, tau_secs));
         let ln_r = orthonormalise(&mut scaled);
         for (sum, ln_r_i) in ln_sums.iter_mut().zip(ln_r) {
             *sum += ln_r_i;
