@@ -8,6 +8,9 @@
 //! twolinks map --size N [--duration T] [--params FILE.json] [--gravity GX,GY]
 //!              [--format png|csv|tiles] [--bare] [--tile I,J,K] --out FILE
 //! twolinks map --join TILE.csv... [--format png|csv|tiles] [--bare] --out FILE
+//! twolinks lyapunov [--params FILE.json] [--state θa,θb,ωa,ωb] [--duration T]
+//!                   [--renorm-interval S] [--damping C_A,C_B] [--method dop853|rk4]
+//!                   [--rtol R] [--atol A] [--dt H] [--format text|csv]
 //! twolinks bench [--quick] [--seed-pipeline-secs S --seed-pipeline-error E]
 //! ```
 //! `twolinks <COMMAND> --help` explains each flag (the parsing is clap's: [`Cli`] here joins
@@ -17,6 +20,7 @@
 mod args;
 mod bench;
 mod icon;
+mod lyapunov;
 mod map;
 mod output;
 mod simulate;
@@ -25,6 +29,7 @@ use args::Parsed;
 use bench::BenchArgs;
 use clap::{Parser, Subcommand};
 use icon::IconArgs;
+use lyapunov::LyapunovArgs;
 use map::MapArgs;
 use simulate::SimulateArgs;
 use std::io::Write;
@@ -83,6 +88,15 @@ enum Command {
         override_usage = "twolinks map --size N [OPTIONS] --out FILE\n       twolinks map --join TILE.csv... [--format png|csv|tiles] [--bare] --out FILE"
     )]
     Map(MapArgs),
+    /// The four Lyapunov exponents of one start, and its finite-time exponent λ_T
+    ///
+    /// Tangent vectors are stepped with the state (dual numbers through the equations of
+    /// motion) and measured in (θa, θb, τ·ωa, τ·ωb), τ the swing time (1 s without gravity).
+    /// λ1..λ4: four vectors re-orthonormalised by Gram–Schmidt every --renorm-interval,
+    /// λ = (1/T)·Σ ln R_ii, sorted descending. λ_T = (1/T)·ln(‖δ(T)‖/‖δ(0)‖) with
+    /// δ(0) = (1, 1, 1, 1)/2. With no flags: the seed's start over 1000 s, dop853 at 1e-10.
+    #[command(verbatim_doc_comment)]
+    Lyapunov(LyapunovArgs),
 }
 
 /// A command-line error: the flag (or file) it concerns and what was wrong, on one line.
@@ -125,6 +139,12 @@ fn main() -> ExitCode {
         Parsed::Run(Cli {
             command: Command::Bench(args),
         }) => bench::run(&args),
+        Parsed::Run(Cli {
+            command: Command::Lyapunov(args),
+        }) => args
+            .check()
+            .and_then(|run| run.execute())
+            .map(|text| write_stdout(&text)),
         Parsed::Run(Cli {
             command: Command::Map(args),
         }) => args.run().map(|summary| {

@@ -667,3 +667,87 @@ fn each_command_names_the_flag_of_an_unknown_flag_a_missing_value_and_a_bad_valu
         failures.join("\n")
     );
 }
+
+/// `lyapunov --format csv`'s rows: `(name, per_sec, per_tau)`.
+fn lyapunov_csv_rows(text: &str) -> Vec<(String, f64, f64)> {
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some("name,per_sec,per_tau"), "{text}");
+    lines
+        .map(|line| {
+            let fields: Vec<&str> = line.split(',').collect();
+            assert_eq!(fields.len(), 3, "{line}");
+            let number = |field: &str| field.parse::<f64>().expect("a number");
+            (fields[0].to_owned(), number(fields[1]), number(fields[2]))
+        })
+        .collect()
+}
+
+#[test]
+fn lyapunov_prints_the_spectrum_and_lambda_t_as_text_and_csv() {
+    let run = ["lyapunov", "--duration", "20"];
+    let rows = lyapunov_csv_rows(&twolinks_ok(&[&run[..], &["--format", "csv"]].concat()));
+    let names: Vec<&str> = rows.iter().map(|(name, ..)| name.as_str()).collect();
+    assert_eq!(
+        names,
+        ["lambda_1", "lambda_2", "lambda_3", "lambda_4", "lambda_T"]
+    );
+    let per_sec: Vec<f64> = rows.iter().map(|&(_, value, _)| value).collect();
+    assert!(per_sec[..4].is_sorted_by(|a, b| a >= b), "{per_sec:?}");
+    // The seed's start is chaotic, and one vector grows at λ1.
+    assert!(per_sec[0] > 1.0 && (per_sec[4] - per_sec[0]).abs() < 0.05 * per_sec[0]);
+    // Per τ is per s times the one swing time.
+    let tau_secs = rows[0].2 / rows[0].1;
+    assert!((tau_secs - 0.130_475).abs() < 1e-6, "{tau_secs}");
+    for (name, value, per_tau) in &rows {
+        assert!(
+            (per_tau - value * tau_secs).abs() <= 1e-12 * value.abs(),
+            "{name}"
+        );
+    }
+    // The text table: the same numbers, rounded to six decimals.
+    let text = twolinks_ok(&run);
+    let table: Vec<(String, f64)> = text
+        .lines()
+        .filter(|line| line.starts_with('λ'))
+        .map(|line| {
+            let fields: Vec<&str> = line.split_whitespace().collect();
+            (fields[0].to_owned(), fields[1].parse().expect("a number"))
+        })
+        .collect();
+    assert_eq!(table.len(), 5, "{text}");
+    for ((name, value), (_, csv_value, _)) in table.iter().zip(&rows) {
+        assert!(
+            (value - csv_value).abs() <= 5e-7,
+            "{name}: {value} against {csv_value}"
+        );
+    }
+    assert_eq!(table[4].0, "λ_T");
+
+    let cases: &[(&[&str], &str)] = &[
+        (&["lyapunov", "--duration", "0"], "--duration"),
+        (
+            &["lyapunov", "--renorm-interval", "-1"],
+            "--renorm-interval",
+        ),
+        (&["lyapunov", "--damping", "1e-4"], "--damping"),
+        (&["lyapunov", "--damping", "-1,0"], "--damping"),
+        (&["lyapunov", "--method", "gl4"], "--method"),
+        (&["lyapunov", "--dt", "1e-3"], "--dt"),
+        (&["lyapunov", "--method", "rk4", "--atol", "1e-9"], "--atol"),
+        (&["lyapunov", "--format", "json"], "--format"),
+        (&["lyapunov", "--state", "0,0,0"], "--state"),
+        (&["lyapunov", "--bogus"], "--bogus"),
+    ];
+    for (args, name) in cases {
+        let problems = bad_input_problems(args, name, None);
+        assert!(
+            problems.is_empty(),
+            "twolinks {}: {problems:?}",
+            args.join(" ")
+        );
+    }
+    let help = twolinks_ok(&["lyapunov", "--help"]);
+    for flag in ["--renorm-interval", "--damping", "--format", "text|csv"] {
+        assert!(help.contains(flag), "lyapunov --help names {flag}:\n{help}");
+    }
+}
