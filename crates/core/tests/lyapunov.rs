@@ -4,6 +4,7 @@
 //! finite-time exponent of a regular and a chaotic start.
 
 use std::f64::consts::FRAC_PI_2;
+use std::sync::OnceLock;
 use twolinks_core::integrate::{
     Adaptive, Dop853, FixedMethod, MethodSettings, SolveError, Tolerances, sample_trajectory,
 };
@@ -24,6 +25,12 @@ const RENORM_INTERVAL_SECS: f64 = 0.1;
 
 fn seed_model() -> Model {
     Model::new(Params::SEED).expect("the seed's constants are valid")
+}
+
+/// The seed's spectrum at the default interval, computed once for the tests that share it.
+fn seed_spectrum_default() -> &'static LyapunovSpectrum {
+    static SPECTRUM: OnceLock<LyapunovSpectrum> = OnceLock::new();
+    SPECTRUM.get_or_init(|| seed_spectrum(RENORM_INTERVAL_SECS))
 }
 
 fn seed_spectrum(renorm_interval_secs: f64) -> LyapunovSpectrum {
@@ -121,7 +128,7 @@ fn the_dop853_tangent_stepper_steps_exactly_the_adaptive_solvers_trajectory() {
 #[test]
 fn the_hamiltonian_spectrum_sums_to_zero_in_opposite_pairs() {
     let model = seed_model();
-    let spectrum = seed_spectrum(RENORM_INTERVAL_SECS);
+    let spectrum = seed_spectrum_default();
     let [l1, l2, l3, l4] = spectrum.exponents_per_sec;
     assert!(l1 > 1.0, "{:?}", spectrum.exponents_per_sec);
     let sum = l1 + l2 + l3 + l4;
@@ -145,7 +152,7 @@ fn the_hamiltonian_spectrum_sums_to_zero_in_opposite_pairs() {
 
 #[test]
 fn the_largest_exponent_does_not_depend_on_the_renormalisation_interval() {
-    let l1_often = seed_spectrum(RENORM_INTERVAL_SECS).exponents_per_sec[0];
+    let l1_often = seed_spectrum_default().exponents_per_sec[0];
     let l1_seldom = seed_spectrum(10.0 * RENORM_INTERVAL_SECS).exponents_per_sec[0];
     assert!(
         (l1_often - l1_seldom).abs() < 0.01 * l1_often,
