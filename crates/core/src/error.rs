@@ -24,6 +24,9 @@ pub enum ParamRule {
         /// Given.
         got: usize,
     },
+    /// A list of times that goes back.
+    #[error("must be in increasing order")]
+    NotIncreasing,
     /// The outer link has no inertia about its own pivot: `I_b + m_b·x_b² = 0`.
     #[error("gives a singular mass matrix: the outer link needs I_b > 0 or x_b != 0")]
     OuterLinkSingular,

@@ -2,7 +2,7 @@
 
 use twolinks_core::integrate::{
     Adaptive, Dop853, Dopri5, FixedMethod, GL4_MAX_ITERATIONS, MethodSettings, Rhs, Tolerances,
-    gauss_legendre_step, rk4_step, sample_trajectory,
+    gauss_legendre_step, rk4_step, sample_trajectory, sample_trajectory_at,
 };
 use twolinks_core::{Model, Params, SEED_INITIAL_STATE, State};
 
@@ -190,4 +190,70 @@ fn batch_and_f32_lanes_step_like_the_single_f64_path() {
         "f32 lanes took {worst_iterations} iterations"
     );
     assert!(worst_error < 16.0, "f32 lanes {worst_error} epsilons off");
+}
+
+#[test]
+fn samples_at_given_times_equal_the_evenly_spaced_samples_bit_for_bit() {
+    let model = Model::new(Params::SEED).expect("seed");
+    let tolerances = Tolerances {
+        rtol: 1e-10,
+        atol: 1e-10,
+    };
+    let fixed = MethodSettings::Fixed {
+        method: FixedMethod::Rk4,
+        dt_secs: 1e-3,
+    };
+    for settings in [MethodSettings::Dop853(tolerances), fixed] {
+        let mut even = Vec::new();
+        sample_trajectory(&model, &SEED_INITIAL_STATE, 1.75, 8, settings, |t, x| {
+            even.push((t, *x));
+        })
+        .expect("runs");
+        let times: Vec<f64> = even.iter().map(|(t, _)| *t).collect();
+        let mut given = Vec::new();
+        sample_trajectory_at(&model, &SEED_INITIAL_STATE, &times, settings, |t, x| {
+            given.push((t, *x));
+        })
+        .expect("runs");
+        assert_eq!(given, even, "{settings:?}");
+        // A repeated time and a start later than 0 sample the same trajectory.
+        let mut repeated = Vec::new();
+        let later = [times[2], times[2], times[7]];
+        sample_trajectory_at(&model, &SEED_INITIAL_STATE, &later, settings, |_, x| {
+            repeated.push(*x);
+        })
+        .expect("runs");
+        assert_eq!(repeated[0], repeated[1]);
+        let scale = if matches!(settings, MethodSettings::Fixed { .. }) {
+            1e-6
+        } else {
+            1e-8
+        };
+        assert!(max_error(&repeated[2], &even[7].1) < scale, "{settings:?}");
+    }
+}
+
+#[test]
+fn sample_times_that_go_back_or_are_not_finite_are_refused_by_name() {
+    let model = Model::new(Params::SEED).expect("seed");
+    let settings = MethodSettings::Dop853(Tolerances {
+        rtol: 1e-10,
+        atol: 1e-10,
+    });
+    let refuse = |times: &[f64]| {
+        sample_trajectory_at(&model, &SEED_INITIAL_STATE, times, settings, |_, _| {})
+            .expect_err("refused")
+            .to_string()
+    };
+    assert_eq!(
+        refuse(&[0.0, 1.0, 0.5]),
+        "times must be in increasing order"
+    );
+    assert_eq!(
+        refuse(&[0.0, f64::NAN]),
+        "times must be a finite number (got NaN)"
+    );
+    assert_eq!(refuse(&[-1.0, 1.0]), "times must be >= 0 (got -1)");
+    assert_eq!(refuse(&[0.0, 0.0]), "times must be > 0 (got 0)");
+    assert_eq!(refuse(&[]), "times must be > 0 (got 0)");
 }

@@ -9,19 +9,11 @@ use indicatif::ProgressBar;
 use rayon::prelude::*;
 use std::io::IsTerminal;
 use std::ops::Range;
-use twolinks_colour::FlipState;
+use twolinks_core::State;
 use twolinks_core::ensemble::{Ensemble, MapGrid, MapWindow, down_rad};
-use twolinks_core::{Model, State};
 
-/// The map's time step, s.
-pub const DT_SECS: f64 = 1e-3;
-
-/// The steps of [`DT_SECS`] that cover `duration_secs`.
-pub fn step_count(duration_secs: f64) -> u64 {
-    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // T/dt, positive, checked
-    let steps = (duration_secs / DT_SECS).ceil() as u64;
-    steps
-}
+// The pixels' definition, shared with the Python package's `flip_map`.
+pub use twolinks_core::ensemble::{flip_states, offline_map_steps as step_count};
 
 /// The grid of a run: both start angles from the down of its gravity.
 pub fn grid(run: &MapRun) -> Result<MapGrid, CliError> {
@@ -92,42 +84,4 @@ pub fn compute(
         bar.finish_and_clear();
     }
     Ok(())
-}
-
-/// What `starts` know of their first flip within `duration_secs`, by `steps` RK4 steps of 1 ms,
-/// each taken by `step` (the map takes [`Ensemble::step_widest`]; the bench races it against
-/// the baseline): the energy bound's pendulums are [`FlipState::Never`] and are not integrated.
-pub fn flip_states(
-    model: &Model,
-    starts: &[State],
-    steps: u64,
-    duration_secs: f64,
-    step: fn(&mut Ensemble),
-) -> Vec<FlipState> {
-    let Ok(mut ensemble) = Ensemble::new(*model, starts, DT_SECS) else {
-        // The grid's starts are finite by construction.
-        return vec![FlipState::NotYet; starts.len()];
-    };
-    ensemble.retire_unreachable();
-    let mut reachable = vec![false; starts.len()];
-    for &i in ensemble.live() {
-        reachable[i] = true;
-    }
-    for _ in 0..steps {
-        if ensemble.live().is_empty() {
-            break;
-        }
-        step(&mut ensemble);
-        ensemble.retire_flipped();
-    }
-    ensemble
-        .flips()
-        .iter()
-        .zip(reachable)
-        .map(|(flip, reachable)| match flip {
-            Some(f) if f.time_secs <= duration_secs => FlipState::At(f.time_secs),
-            _ if reachable => FlipState::NotYet,
-            _ => FlipState::Never,
-        })
-        .collect()
 }

@@ -25,6 +25,7 @@ mod bound;
 mod butterfly;
 mod grid;
 mod map;
+mod offline_map;
 
 pub use bound::{can_flip, flip_energy_threshold};
 pub use butterfly::{
@@ -37,6 +38,7 @@ pub use grid::{
     MAP_SIZE_MAX, MAP_SIZE_MIN, MAP_T_MAX_SECS, MapGrid, MapWindow, down_rad,
 };
 pub use map::{Colouring, CpuMap, CpuMapError, MapGravity, UnknownMapGravity, image_row};
+pub use offline_map::{OFFLINE_MAP_DT_SECS, flip_states, offline_map_steps};
 
 use crate::Decimal;
 use crate::error::{ParamError, StateError};

@@ -25,7 +25,7 @@ pub use gauss_legendre::{
     GL4_MAX_ITERATIONS, gauss_legendre_step, gauss_legendre_step_with_stages,
 };
 pub use rk4::{rk4_step, rk4_step_batch, rk4_step_with_stages};
-pub use sample::{Method, MethodSettings, SolveError, sample_trajectory};
+pub use sample::{Method, MethodSettings, SolveError, sample_trajectory, sample_trajectory_at};
 
 use crate::State;
 use crate::scalar::Real;

@@ -115,7 +115,7 @@ pub fn sample_trajectory(
     duration_secs: f64,
     samples: usize,
     settings: MethodSettings,
-    mut emit: impl FnMut(f64, &State),
+    emit: impl FnMut(f64, &State),
 ) -> Result<StepStats, SolveError> {
     positive("duration", duration_secs)?;
     if samples < 2 {
@@ -129,8 +129,6 @@ pub fn sample_trajectory(
         }
         .into());
     }
-    settings.validate()?;
-    validate_state(x0)?;
     #[allow(clippy::cast_precision_loss)] // sample counts stay far below 2^52
     let sample_time = |i: usize| {
         if i == samples - 1 {
@@ -139,47 +137,108 @@ pub fn sample_trajectory(
             duration_secs * i as f64 / (samples - 1) as f64
         }
     };
-    emit(0.0, x0);
+    sample_at(model, x0, samples, sample_time, settings, emit)
+}
+
+/// Integrates from `x0` at t = 0 and calls `emit(t, x)` at each of `times_secs` (scipy's
+/// `t_eval`): finite, ≥ 0, in increasing order (repeats allowed), the last > 0. Each sample is
+/// reached as in [`sample_trajectory`], which is this with evenly spaced times.
+pub fn sample_trajectory_at(
+    model: &Model,
+    x0: &State,
+    times_secs: &[f64],
+    settings: MethodSettings,
+    emit: impl FnMut(f64, &State),
+) -> Result<StepStats, SolveError> {
+    let field = "times";
+    for &t in times_secs {
+        if !t.is_finite() {
+            let rule = ParamRule::NotFinite(t);
+            return Err(ParamError { field, rule }.into());
+        }
+        if t < 0.0 {
+            let rule = ParamRule::Negative(t);
+            return Err(ParamError { field, rule }.into());
+        }
+    }
+    if times_secs.windows(2).any(|pair| pair[1] < pair[0]) {
+        let rule = ParamRule::NotIncreasing;
+        return Err(ParamError { field, rule }.into());
+    }
+    positive(field, times_secs.last().copied().unwrap_or(0.0))?;
+    sample_at(
+        model,
+        x0,
+        times_secs.len(),
+        |i| times_secs[i],
+        settings,
+        emit,
+    )
+}
+
+/// The samples at `sample_time(0..samples)`: non-decreasing, from ≥ 0 to a last time > 0.
+fn sample_at(
+    model: &Model,
+    x0: &State,
+    samples: usize,
+    sample_time: impl Fn(usize) -> f64,
+    settings: MethodSettings,
+    mut emit: impl FnMut(f64, &State),
+) -> Result<StepStats, SolveError> {
+    settings.validate()?;
+    validate_state(x0)?;
+    // The samples at t = 0 are the start itself.
+    let mut first = 0;
+    while first < samples && sample_time(first) == 0.0 {
+        emit(0.0, x0);
+        first += 1;
+    }
+    let duration_secs = sample_time(samples - 1);
     match settings {
         MethodSettings::Fixed { method, dt_secs } => {
             let mut x = *x0;
             let mut stats = StepStats::default();
-            for i in 1..samples {
-                let (t_from, t_to) = (sample_time(i - 1), sample_time(i));
-                #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
-                // ≥ 1, bounded by duration/dt
-                let steps = ((t_to - t_from) / dt_secs).ceil().max(1.0) as u64;
-                #[allow(clippy::cast_precision_loss)]
-                let h = (t_to - t_from) / steps as f64;
-                for _ in 0..steps {
-                    stats.rhs_evaluations += u64::from(method.step(model, &mut x, h));
+            let mut t_from = 0.0;
+            for i in first..samples {
+                let t_to = sample_time(i);
+                if t_to > t_from {
+                    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+                    // ≥ 1, bounded by duration/dt
+                    let steps = ((t_to - t_from) / dt_secs).ceil().max(1.0) as u64;
+                    #[allow(clippy::cast_precision_loss)]
+                    let h = (t_to - t_from) / steps as f64;
+                    for _ in 0..steps {
+                        stats.rhs_evaluations += u64::from(method.step(model, &mut x, h));
+                    }
+                    if !x.iter().all(|v| v.is_finite()) {
+                        return Err(IntegrationError::NonFinite { t_secs: t_from }.into());
+                    }
+                    stats.accepted += steps;
                 }
-                if !x.iter().all(|v| v.is_finite()) {
-                    return Err(IntegrationError::NonFinite { t_secs: t_from }.into());
-                }
-                stats.accepted += steps;
                 emit(t_to, &x);
+                t_from = t_to;
             }
             Ok(stats)
         }
         MethodSettings::Dopri5(tolerances) => {
             let solver = Adaptive::<Dopri5, _>::new(model, 0.0, *x0, duration_secs, tolerances);
-            run_adaptive(solver, samples, sample_time, emit)
+            run_adaptive(solver, first, samples, sample_time, emit)
         }
         MethodSettings::Dop853(tolerances) => {
             let solver = Adaptive::<Dop853, _>::new(model, 0.0, *x0, duration_secs, tolerances);
-            run_adaptive(solver, samples, sample_time, emit)
+            run_adaptive(solver, first, samples, sample_time, emit)
         }
     }
 }
 
 fn run_adaptive<P: super::AdaptivePair, F: super::Rhs>(
     mut solver: Adaptive<P, F>,
+    first: usize,
     samples: usize,
     sample_time: impl Fn(usize) -> f64,
     mut emit: impl FnMut(f64, &State),
 ) -> Result<StepStats, SolveError> {
-    let mut next = 1;
+    let mut next = first;
     while next < samples {
         solver.step()?;
         while next < samples

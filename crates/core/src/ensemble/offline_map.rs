@@ -1,0 +1,57 @@
+//! The offline flip map's pixels (`twolinks map` and the Python package's `flip_map`): each
+//! start at rest stepped by RK4 at [`OFFLINE_MAP_DT_SECS`] in f64 until its first flip, the
+//! starts the energy bound rules out never integrated. One definition, so both give the same
+//! numbers.
+
+use super::Ensemble;
+use crate::{Model, State};
+use twolinks_colour::FlipState;
+
+/// The offline map's time step, s (the page's is [`super::MAP_DT_SECS`]).
+pub const OFFLINE_MAP_DT_SECS: f64 = 1e-3;
+
+/// The steps of [`OFFLINE_MAP_DT_SECS`] that cover `duration_secs` (finite and > 0).
+pub fn offline_map_steps(duration_secs: f64) -> u64 {
+    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // T/dt, positive, checked
+    let steps = (duration_secs / OFFLINE_MAP_DT_SECS).ceil() as u64;
+    steps
+}
+
+/// What `starts` know of their first flip within `duration_secs`, by `steps` RK4 steps of
+/// [`OFFLINE_MAP_DT_SECS`], each taken by `step` (the map takes [`Ensemble::step_widest`]; the
+/// CLI's bench races it against the baseline): the energy bound's pendulums are
+/// [`FlipState::Never`] and are not integrated.
+pub fn flip_states(
+    model: &Model,
+    starts: &[State],
+    steps: u64,
+    duration_secs: f64,
+    step: fn(&mut Ensemble),
+) -> Vec<FlipState> {
+    let Ok(mut ensemble) = Ensemble::new(*model, starts, OFFLINE_MAP_DT_SECS) else {
+        // The grid's starts are finite by construction.
+        return vec![FlipState::NotYet; starts.len()];
+    };
+    ensemble.retire_unreachable();
+    let mut reachable = vec![false; starts.len()];
+    for &i in ensemble.live() {
+        reachable[i] = true;
+    }
+    for _ in 0..steps {
+        if ensemble.live().is_empty() {
+            break;
+        }
+        step(&mut ensemble);
+        ensemble.retire_flipped();
+    }
+    ensemble
+        .flips()
+        .iter()
+        .zip(reachable)
+        .map(|(flip, reachable)| match flip {
+            Some(f) if f.time_secs <= duration_secs => FlipState::At(f.time_secs),
+            _ if reachable => FlipState::NotYet,
+            _ => FlipState::Never,
+        })
+        .collect()
+}
