@@ -132,6 +132,10 @@ then
     || fail "pip could not install tests/reference/requirements.txt"
 fi
 
+# --- The Python package (python/, PyO3 + maturin) built into the project's venv .venv-python -
+# (the venv, its pinned maturin and test stack, and the build when a Rust source is newer).
+bash scripts/build-python.sh || fail "building the Python package failed"
+
 # --- Other browser engines for tests/engines (WebKitGTK and Firefox ESR through W3C WebDriver) -
 # WebKitWebDriver + MiniBrowser, Firefox ESR, and Xvfb for both (headless Firefox has no WebGL2
 # here); geckodriver is not packaged in Debian 12, so cargo builds it. See tests/engines/README.md.

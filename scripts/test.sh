@@ -11,10 +11,14 @@ stage "set-up (scripts/setup.sh)"
 bash scripts/setup.sh
 export PATH="$HOME/.cargo/bin:$PATH"
 
+# The Python package's crate is its own workspace (Cargo.toml's `exclude`), built in target/ too.
+python_crate() { CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-$PWD/target}" cargo "$1" --manifest-path python/Cargo.toml "${@:2}"; }
 stage "cargo fmt --check"
 cargo fmt --all --check
+python_crate fmt --check
 stage "cargo clippy -D warnings"
 cargo clippy --workspace --all-targets --quiet -- -D warnings
+python_crate clippy --all-targets --quiet -- -D warnings
 stage "cargo test"
 cargo test --workspace --quiet
 stage "reference tests (sympy KanesMethod, scipy solve_ivp)"
@@ -24,6 +28,9 @@ stage "reference tests (sympy KanesMethod, scipy solve_ivp)"
 # again, since the tests' dev-dependencies add features to naga, serde and syn.
 export TWOLINKS_CLI=target/debug/twolinks
 python3 -m pytest -q -p no:cacheprovider tests/reference
+stage "Python package (maturin into .venv-python when stale; pytest python/tests against the reference and the CLI)"
+bash scripts/build-python.sh
+.venv-python/bin/python -m pytest -q -p no:cacheprovider python/tests
 stage "production build (wasm, tsc, vite)"
 bash scripts/build-web.sh
 stage "the physics builds: SIMD opcodes in the SIMD build's ensemble code, none in the scalar build"

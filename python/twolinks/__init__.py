@@ -1,0 +1,452 @@
+"""The seed notebook's double pendulum from TwoLinks' Rust core.
+
+Two compound links in a vertical plane under gravity ``(g_x, g_y)``, with the seed's
+symbols and conventions: angles in rad from the inertial +x axis, counter-clockwise; rates
+in rad/s; SI units throughout. The Rust core does the work with the GIL released.
+
+- :class:`Params`: the seed's eleven constants (and optional joint damping), validated.
+- :func:`simulate`: trajectories at ``t_eval`` times, like ``scipy.integrate.solve_ivp``;
+  many starts at once run on every core.
+- :func:`flip_map`: ``twolinks map``'s flip-time map as a numpy array.
+- :func:`butterfly`: how fast copies started a hair apart separate.
+
+Examples
+--------
+>>> import numpy as np, twolinks
+>>> run = twolinks.simulate(twolinks.Params(), theta0=np.radians([44, 44]),
+...                         t_eval=np.linspace(0, 1.75, 8))
+>>> run.y.shape
+(4, 8)
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Callable, Optional, Sequence, Tuple
+
+import numpy as np
+
+from . import _core
+from ._core import Params
+from ._errors import IntegrationError, ParameterError
+
+__all__ = [
+    "Params",
+    "ParameterError",
+    "IntegrationError",
+    "Trajectory",
+    "FlipMap",
+    "Butterfly",
+    "simulate",
+    "flip_map",
+    "butterfly",
+    "SEED_THETA0_RAD",
+    "SEED_DURATION_SECS",
+]
+
+#: The seed's start: both links at 44°, rad.
+SEED_THETA0_RAD: Tuple[float, float] = _core.SEED_THETA0_RAD
+#: The seed's simulated span, ``solve_ivp(ode, [0, 1.75], ...)``, s.
+SEED_DURATION_SECS: float = _core.SEED_DURATION_SECS
+
+_DEFAULT_SAMPLES = 101
+
+
+@dataclass(frozen=True)
+class Trajectory:
+    """Samples of one run, or of a batch of runs, like scipy's ``OdeResult``.
+
+    Attributes
+    ----------
+    t : numpy.ndarray
+        The sample times, shape ``(m,)``, s.
+    y : numpy.ndarray
+        The states ``(θa, θb, ωa, ωb)`` at those times: shape ``(4, m)`` for one start,
+        ``(n, 4, m)`` for a batch of ``n``. Angles in rad from +x counter-clockwise, never
+        wrapped; rates in rad/s.
+    energy : numpy.ndarray
+        Total energy ``T + V`` at each sample, J: shape ``(m,)`` or ``(n, m)``.
+    nfev : int or numpy.ndarray
+        Right-hand-side evaluations of the run (an array of ``n`` for a batch).
+    method : str
+        The integrator used.
+    """
+
+    t: np.ndarray
+    y: np.ndarray
+    energy: np.ndarray
+    nfev: "int | np.ndarray"
+    method: str
+
+    @property
+    def theta_a(self) -> np.ndarray:
+        """θa, rad: shape ``(m,)`` or ``(n, m)``."""
+        return self.y[..., 0, :]
+
+    @property
+    def theta_b(self) -> np.ndarray:
+        """θb, rad: shape ``(m,)`` or ``(n, m)``."""
+        return self.y[..., 1, :]
+
+    @property
+    def omega_a(self) -> np.ndarray:
+        """ωa, rad/s: shape ``(m,)`` or ``(n, m)``."""
+        return self.y[..., 2, :]
+
+    @property
+    def omega_b(self) -> np.ndarray:
+        """ωb, rad/s: shape ``(m,)`` or ``(n, m)``."""
+        return self.y[..., 3, :]
+
+    @property
+    def success(self) -> bool:
+        """Always True: a failed run raises :class:`IntegrationError` instead."""
+        return True
+
+
+def _pairs(name: str, value, count: Optional[int] = None) -> np.ndarray:
+    """``value`` as float64 of shape ``(2,)`` or ``(n, 2)``, else a ParameterError naming it."""
+    array = np.asarray(value, dtype=np.float64)
+    if array.shape == (2,) or (array.ndim == 2 and array.shape[1] == 2 and array.shape[0] >= 1):
+        if count is not None and array.ndim == 2 and array.shape[0] != count:
+            raise ParameterError(name, f"{name} must have shape (2,) or ({count}, 2) to match theta0 (got {array.shape})")
+        return array
+    raise ParameterError(name, f"{name} must have shape (2,) or (n, 2) (got {array.shape})")
+
+
+def _sample_times(t_eval, duration_secs: Optional[float], samples: int) -> np.ndarray:
+    if t_eval is None:
+        duration = SEED_DURATION_SECS if duration_secs is None else float(duration_secs)
+        if not (math.isfinite(duration) and duration > 0):
+            raise ParameterError("duration_secs", f"duration_secs must be a finite number > 0 (got {duration})")
+        if isinstance(samples, bool) or not isinstance(samples, (int, np.integer)) or samples < 2:
+            raise ParameterError("samples", f"samples must be a whole number of at least 2 (got {samples!r})")
+        # The same times as `twolinks simulate --samples N` (and the last exactly T).
+        times = duration * np.arange(samples, dtype=np.float64) / (samples - 1)
+        times[-1] = duration
+        return times
+    if duration_secs is not None:
+        raise ParameterError("duration_secs", "give duration_secs or t_eval, not both (t_eval's last time is the end)")
+    times = np.ascontiguousarray(t_eval, dtype=np.float64)
+    if times.ndim != 1 or times.size == 0:
+        raise ParameterError("t_eval", f"t_eval must be a non-empty 1-D sequence of times (got shape {times.shape})")
+    return times
+
+
+def simulate(
+    params: Optional[Params] = None,
+    theta0=SEED_THETA0_RAD,
+    omega0=(0.0, 0.0),
+    t_eval=None,
+    method: str = "dop853",
+    rtol: float = 1e-10,
+    atol: float = 1e-10,
+    *,
+    duration_secs: Optional[float] = None,
+    samples: int = _DEFAULT_SAMPLES,
+    dt_secs: float = 1e-4,
+) -> Trajectory:
+    """Integrates the pendulum from ``(theta0, omega0)`` and samples it at ``t_eval``.
+
+    Parameters
+    ----------
+    params : Params, optional
+        The model; the seed's constants by default.
+    theta0 : array_like, shape (2,) or (n, 2)
+        Start angles ``(θa, θb)``, rad from +x counter-clockwise (the seed's: 44°, 44°).
+        ``n`` rows run ``n`` starts at once, on every core.
+    omega0 : array_like, shape (2,) or (n, 2)
+        Start rates ``(ωa, ωb)``, rad/s; one pair applies to every start.
+    t_eval : array_like, shape (m,), optional
+        Sample times, s: finite, ≥ 0, increasing; integration runs from t = 0 to the last.
+        Without it: ``samples`` times evenly spaced over ``[0, duration_secs]``, as
+        ``twolinks simulate`` prints them.
+    method : {"dop853", "dopri5", "rk4", "gl4"}
+        Adaptive DOP853 or Dormand–Prince 5(4) (scipy's ``RK45``, same error norm and step
+        control), or fixed-step RK4 or 2-stage Gauss–Legendre at steps of at most ``dt_secs``.
+    rtol, atol : float
+        Tolerances of the adaptive methods, with scipy's meaning.
+    duration_secs : float, optional
+        End time without ``t_eval``, s (default: the seed's 1.75).
+    samples : int
+        Sample count without ``t_eval`` (default 101, both ends included).
+    dt_secs : float
+        Largest step of the fixed-step methods, s.
+
+    Returns
+    -------
+    Trajectory
+        ``t``, ``y`` (shape ``(4, m)``, or ``(n, 4, m)`` for a batch), ``energy`` and the
+        named rows ``theta_a``, ``theta_b``, ``omega_a``, ``omega_b``.
+
+    Raises
+    ------
+    ParameterError
+        A parameter or argument broke its rule; ``.field`` names it.
+    IntegrationError
+        The integrator failed part-way.
+    """
+    if params is None:
+        params = Params()
+    if not isinstance(params, Params):
+        raise ParameterError("params", f"params must be a twolinks.Params (got {type(params).__name__})")
+    theta = _pairs("theta0", theta0)
+    batch = theta.ndim == 2
+    omega = _pairs("omega0", omega0, count=theta.shape[0] if batch else None)
+    if omega.ndim == 2 and not batch:
+        raise ParameterError("omega0", f"omega0 must have shape (2,) for a single theta0 (got {omega.shape})")
+    theta_rows = np.atleast_2d(theta)
+    omega_rows = np.broadcast_to(omega, theta_rows.shape)
+    starts = np.ascontiguousarray(np.hstack([theta_rows, omega_rows]))
+    times = _sample_times(t_eval, duration_secs, samples)
+    if not isinstance(method, str):
+        raise ParameterError("method", f"method must be a string (got {type(method).__name__})")
+    states, energies, nfev = _core.simulate(
+        params, starts, times, method, float(rtol), float(atol), float(dt_secs)
+    )
+    if batch:
+        return Trajectory(t=times, y=states, energy=energies, nfev=nfev, method=method)
+    return Trajectory(t=times, y=states[0], energy=energies[0], nfev=int(nfev[0]), method=method)
+
+
+@dataclass(frozen=True)
+class FlipMap:
+    """The time each start at rest takes to first bring a link over its pivot.
+
+    Attributes
+    ----------
+    flip_time_secs : numpy.ndarray
+        Shape ``(size, size)``, indexed ``[j, i]``: row ``j`` is θb₀ (``theta_b_deg[j]``),
+        column ``i`` is θa₀ (``theta_a_deg[i]``), so ``imshow(..., origin="lower")`` draws
+        it as ``twolinks map`` does. Values: the flip time, s; **NaN** where no link flipped
+        within ``duration_secs`` (not yet); **+inf** where the energy bound proves no link
+        can ever flip (never; those starts are not integrated). ``twolinks map --format csv``
+        writes an empty flip_time for both.
+    theta_a_deg, theta_b_deg : numpy.ndarray
+        The columns' θa₀ and the rows' θb₀, degrees, the seed's absolute angles.
+    theta_a_rad, theta_b_rad : numpy.ndarray
+        The same in rad, exactly as the CSV's ``theta_a0``, ``theta_b0``.
+    down_deg : float
+        The direction of gravity, ``atan2(g_y, g_x)``, degrees: the window is measured from it.
+    duration_secs : float
+        Simulated time per start, s.
+    """
+
+    flip_time_secs: np.ndarray
+    theta_a_rad: np.ndarray
+    theta_b_rad: np.ndarray
+    down_deg: float
+    duration_secs: float
+
+    @property
+    def theta_a_deg(self) -> np.ndarray:
+        """θa₀ of each column, degrees."""
+        return np.degrees(self.theta_a_rad)
+
+    @property
+    def theta_b_deg(self) -> np.ndarray:
+        """θb₀ of each row, degrees."""
+        return np.degrees(self.theta_b_rad)
+
+    @property
+    def flipped(self) -> np.ndarray:
+        """Boolean mask of the starts that flipped within the duration."""
+        return np.isfinite(self.flip_time_secs)
+
+    @property
+    def never(self) -> np.ndarray:
+        """Boolean mask of the starts that can never flip (the energy bound)."""
+        return np.isposinf(self.flip_time_secs)
+
+
+def _progress_bar(total: int, enabled: bool):
+    """A tqdm bar over map rows when tqdm is importable and wanted, else None."""
+    if not enabled:
+        return None
+    try:
+        from tqdm.auto import tqdm
+    except ImportError:
+        return None
+    return tqdm(total=total, unit="row", desc="flip_map", leave=False)
+
+
+def flip_map(
+    params: Optional[Params] = None,
+    size: int = 256,
+    duration_secs: float = 10.0,
+    window_deg: Optional[Tuple[Tuple[float, float], Tuple[float, float]]] = None,
+    gravity: Optional[Tuple[float, float]] = None,
+    *,
+    progress: "bool | Callable[[int], object]" = True,
+) -> FlipMap:
+    """``twolinks map``'s flip-time map: a ``size × size`` grid of starts at rest.
+
+    Every start is integrated by RK4 at 1 ms (f64) until a link first passes over its
+    pivot, exactly as ``twolinks map`` computes it, on every core with the GIL released.
+    Ctrl-C (``KeyboardInterrupt``) stops it between bands of rows.
+
+    Parameters
+    ----------
+    params : Params, optional
+        The model; the seed's constants by default.
+    size : int
+        Cells along each side, 1 to 4096.
+    duration_secs : float
+        Simulated time per start, s (``twolinks map --duration``, default 10).
+    window_deg : ((float, float), (float, float)), optional
+        ``((φa_min, φa_max), (φb_min, φb_max))``: the start angles' range, degrees measured
+        from down (the direction of gravity). Default ``((-180, 180), (-180, 180))``: every
+        start, the rest pose in the middle, as ``twolinks map``.
+    gravity : (float, float), optional
+        ``(g_x, g_y)``, m/s², in place of the params' (``twolinks map --gravity``).
+    progress : bool or callable
+        True: a tqdm bar if tqdm is importable, silence otherwise. False: silence. A
+        callable is called with the number of rows finished since its last call.
+
+    Returns
+    -------
+    FlipMap
+        ``flip_time_secs`` (NaN: not yet; +inf: never) with its axes.
+
+    Raises
+    ------
+    ParameterError
+        A parameter or argument broke its rule; ``.field`` names it.
+    KeyboardInterrupt
+        Interrupted; nothing is returned.
+    """
+    if params is None:
+        params = Params()
+    if not isinstance(params, Params):
+        raise ParameterError("params", f"params must be a twolinks.Params (got {type(params).__name__})")
+    if isinstance(size, bool) or not isinstance(size, (int, np.integer)) or not 1 <= size <= _core.MAP_SIZE_MAX:
+        raise ParameterError("size", f"size must be a whole number from 1 to {_core.MAP_SIZE_MAX} (got {size!r})")
+    window_rad = None
+    if window_deg is not None:
+        window = np.asarray(window_deg, dtype=np.float64)
+        if window.shape != (2, 2):
+            raise ParameterError("window_deg", f"window_deg must be ((φa_min, φa_max), (φb_min, φb_max)) (got shape {window.shape})")
+        # Exactly ±π for the full window, so the default and ±180° give the same grid.
+        (a_min, a_max), (b_min, b_max) = (tuple(_deg_to_rad(v) for v in row) for row in window)
+        window_rad = ((a_min, a_max), (b_min, b_max))
+    if gravity is not None:
+        gravity = tuple(float(v) for v in _pairs("gravity", gravity))
+        if len(gravity) != 2:
+            raise ParameterError("gravity", "gravity must be (g_x, g_y)")
+    bar = None
+    callback = None
+    if callable(progress):
+        callback = progress
+    else:
+        bar = _progress_bar(int(size), bool(progress))
+        if bar is not None:
+            callback = bar.update
+    try:
+        flips, theta_a, theta_b, down_rad = _core.flip_map(
+            params, int(size), float(duration_secs), window_rad, gravity, callback
+        )
+    finally:
+        if bar is not None:
+            bar.close()
+    return FlipMap(
+        flip_time_secs=flips,
+        theta_a_rad=theta_a,
+        theta_b_rad=theta_b,
+        down_deg=math.degrees(down_rad),
+        duration_secs=float(duration_secs),
+    )
+
+
+def _deg_to_rad(degrees: float) -> float:
+    """Degrees to rad, ±180 exactly ±π."""
+    if degrees == 180.0:
+        return math.pi
+    if degrees == -180.0:
+        return -math.pi
+    return math.radians(degrees)
+
+
+@dataclass(frozen=True)
+class Butterfly:
+    """A twin and ``copies`` copies started ``epsilon_rad`` from it, and how they spread.
+
+    Attributes
+    ----------
+    t : numpy.ndarray
+        Times ``k·dt`` (dt = 1 ms), s, from 0 to the duration.
+    spread_rad : numpy.ndarray
+        The largest angle distance of a copy from the twin at each time,
+        ``√(Δθa² + Δθb²)`` with each Δ wrapped into (−π, π], rad; it starts at ε.
+    epsilon_rad : float
+        ε, each copy's start distance from the twin in (θa, θb), rad.
+    copies : int
+        K, the copies besides the twin.
+    """
+
+    t: np.ndarray
+    spread_rad: np.ndarray
+    epsilon_rad: float
+    copies: int
+
+    @property
+    def ftle_per_sec(self) -> np.ndarray:
+        """The finite-time Lyapunov exponent estimate ``ln(spread/ε)/t``, 1/s (NaN at t = 0)."""
+        with np.errstate(divide="ignore", invalid="ignore"):
+            rates = np.log(self.spread_rad / self.epsilon_rad) / self.t
+        rates[self.t == 0] = np.nan
+        return rates
+
+
+def butterfly(
+    params: Optional[Params] = None,
+    copies: int = 100,
+    epsilon_rad: float = 1e-6,
+    duration_secs: float = 10.0,
+    *,
+    theta0=SEED_THETA0_RAD,
+    omega0=(0.0, 0.0),
+) -> Butterfly:
+    """The butterfly: the spread of ``copies`` pendulums started ``epsilon_rad`` from a twin.
+
+    Copy ``k = 1..K`` starts at the twin's state with ``(ε·cos(2πk/K), ε·sin(2πk/K))`` added
+    to ``(θa, θb)``; all are stepped together by RK4 at 1 ms, as the page's butterfly mode.
+
+    Parameters
+    ----------
+    params : Params, optional
+        The model; the seed's constants by default.
+    copies : int
+        K, 1 to 10000.
+    epsilon_rad : float
+        ε, rad, in (0, 0.1].
+    duration_secs : float
+        Simulated time, s.
+    theta0 : array_like, shape (2,)
+        The twin's start angles, rad (the seed's by default).
+    omega0 : array_like, shape (2,)
+        The twin's start rates, rad/s.
+
+    Returns
+    -------
+    Butterfly
+        ``t``, ``spread_rad`` and the ``ftle_per_sec`` estimate.
+
+    Raises
+    ------
+    ParameterError
+        A parameter or argument broke its rule; ``.field`` names it.
+    """
+    if params is None:
+        params = Params()
+    if not isinstance(params, Params):
+        raise ParameterError("params", f"params must be a twolinks.Params (got {type(params).__name__})")
+    theta = _pairs("theta0", theta0)
+    omega = _pairs("omega0", omega0)
+    if theta.ndim != 1 or omega.ndim != 1:
+        raise ParameterError("theta0", "a butterfly has one twin: theta0 and omega0 must have shape (2,)")
+    if isinstance(copies, bool) or not isinstance(copies, (int, np.integer)) or copies < 1:
+        raise ParameterError("copies", f"copies must be a whole number from 1 to {_core.BUTTERFLY_MAX_COPIES} (got {copies!r})")
+    start = [float(theta[0]), float(theta[1]), float(omega[0]), float(omega[1])]
+    t, spread = _core.butterfly(params, start, int(copies), float(epsilon_rad), float(duration_secs))
+    return Butterfly(t=t, spread_rad=spread, epsilon_rad=float(epsilon_rad), copies=int(copies))
