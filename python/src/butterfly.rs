@@ -9,6 +9,9 @@ use twolinks_core::ensemble::{BUTTERFLY_DT_SECS, Butterfly, ButterflyError, Butt
 /// Times, s, and the spread at each, rad.
 type Series<'py> = (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>);
 
+/// The longest run, s: its series hold one sample per 1 ms step (10⁷ samples, 160 MB).
+const MAX_DURATION_SECS: f64 = 1e4;
+
 /// Steps between two chances for Python to raise a pending `KeyboardInterrupt`.
 const STEPS_PER_CHECK: u64 = 1000;
 
@@ -25,11 +28,13 @@ pub fn butterfly<'py>(
     duration_secs: f64,
 ) -> PyResult<Series<'py>> {
     let model = params.get().model(py)?;
-    if !(duration_secs.is_finite() && duration_secs > 0.0) {
+    if !(duration_secs.is_finite() && duration_secs > 0.0 && duration_secs <= MAX_DURATION_SECS) {
         return Err(parameter_error(
             py,
             "duration_secs",
-            format!("duration_secs must be a finite number > 0 (got {duration_secs})"),
+            format!(
+                "duration_secs must be a finite number > 0 and at most {MAX_DURATION_SECS} (got {duration_secs})"
+            ),
         ));
     }
     let spec = ButterflySpec {

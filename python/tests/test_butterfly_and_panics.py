@@ -18,6 +18,7 @@ def test_the_spread_starts_at_epsilon_and_grows_on_a_chaotic_start():
 def test_butterfly_refusals_name_the_argument():
     for kwargs, field in [({"copies": 0}, "copies"), ({"copies": 20_000}, "copies"),
                           ({"epsilon_rad": 0.5}, "epsilon_rad"), ({"duration_secs": -1}, "duration_secs"),
+                          ({"duration_secs": 1e5}, "duration_secs"),
                           ({"theta0": (np.nan, 0)}, "theta0")]:
         with pytest.raises(twolinks.ParameterError) as caught:
             twolinks.butterfly(**kwargs)

@@ -421,7 +421,7 @@ def butterfly(
     epsilon_rad : float
         ε, rad, in (0, 0.1].
     duration_secs : float
-        Simulated time, s.
+        Simulated time, s, at most 1e4 (one sample per 1 ms step is kept).
     theta0 : array_like, shape (2,)
         The twin's start angles, rad (the seed's by default).
     omega0 : array_like, shape (2,)
