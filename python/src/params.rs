@@ -44,8 +44,32 @@ fn python_name(core_field: &'static str) -> &'static str {
     }
 }
 
-/// The seed notebook's constants (SI units), each defaulting to the seed's value, and the
-/// viscous joint damping (not in the seed; none by default).
+/// The seed notebook's constants (SI units) and the joint damping, validated when made.
+///
+/// Parameters
+/// ----------
+/// l_a, l_b : float
+///     Link lengths, m (> 0). Seed: 0.2, 0.15.
+/// m_a, m_b : float
+///     Link masses, kg (> 0). Seed: 0.1, 0.1.
+/// I_a, I_b : float
+///     Inertias about each link's CG, kg·m² (≥ 0). Seed: 5e-6, 5e-6.
+/// x_a : float
+///     O to link A's CG along A, m. Seed: 0.1.
+/// x_b : float
+///     p to link B's CG along B, m. Seed: 0.075.
+/// x_p : float
+///     O to the second pivot p along A, m (> 0). Seed: 0.2.
+/// g : (float, float)
+///     Gravity ``(g_x, g_y)`` in the inertial frame, m/s² (y up). Seed: (0, -9.8).
+/// damping : (float, float)
+///     Viscous joint damping ``(c_a, c_b)``, N·m·s/rad (≥ 0): at O on ωa, at p on ωb − ωa.
+///     Not in the seed; (0, 0) by default.
+///
+/// Raises
+/// ------
+/// twolinks.ParameterError
+///     A value broke its rule (a ``ValueError``; ``.field`` is the symbol, e.g. ``"m_b"``).
 #[pyclass(frozen, eq, name = "Params", module = "twolinks")]
 #[derive(Clone, Copy, PartialEq)]
 pub struct PyParams {

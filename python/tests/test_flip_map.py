@@ -4,8 +4,10 @@ import _thread
 import json
 import math
 import subprocess
+import sys
 import threading
 import time
+import types
 
 import numpy as np
 import pytest
@@ -74,27 +76,56 @@ def test_progress_is_reported_in_rows():
     assert sum(counts) == 40 and len(counts) >= 1
 
 
+def test_progress_goes_to_tqdm_where_it_is_installed(monkeypatch):
+    updates = []
+
+    class Bar:
+        def __init__(self, total, **options):
+            updates.append(("total", total))
+
+        def update(self, rows):
+            updates.append(rows)
+
+        def close(self):
+            updates.append("closed")
+
+    auto = types.ModuleType("tqdm.auto")
+    auto.tqdm = Bar
+    monkeypatch.setitem(sys.modules, "tqdm", types.ModuleType("tqdm"))
+    monkeypatch.setitem(sys.modules, "tqdm.auto", auto)
+    twolinks.flip_map(size=20, duration_secs=0.2)
+    assert updates[0] == ("total", 20) and updates[-1] == "closed"
+    assert sum(updates[1:-1]) == 20
+
+
+def test_without_tqdm_a_map_is_silent(monkeypatch, capfd):
+    monkeypatch.setitem(sys.modules, "tqdm", None)  # `import tqdm` raises ImportError
+    monkeypatch.setitem(sys.modules, "tqdm.auto", None)
+    twolinks.flip_map(size=8, duration_secs=0.2)
+    assert capfd.readouterr() == ("", "")
+
+
 def test_another_python_thread_runs_while_a_map_computes():
-    result = {}
+    stamps = {}
 
     def compute():
-        started = time.perf_counter()
-        result["map"] = twolinks.flip_map(size=96, duration_secs=10.0, progress=False)
-        result["secs"] = time.perf_counter() - started
+        stamps["start"] = time.perf_counter()
+        twolinks.flip_map(size=96, duration_secs=10.0, progress=False)
+        stamps["end"] = time.perf_counter()
 
     worker = threading.Thread(target=compute)
     worker.start()
-    ticks, longest_gap, last = 0, 0.0, time.perf_counter()
+    ticks = []
     while worker.is_alive():
         sum(range(200))  # Python bytecode: runs only while this thread holds the GIL
-        now = time.perf_counter()
-        longest_gap, last = max(longest_gap, now - last), now
-        ticks += 1
+        ticks.append(time.perf_counter())
     worker.join()
-    # Held for the whole map, the GIL would stop this loop for all of it.
-    assert result["secs"] > 0.3, result["secs"]
-    assert longest_gap < result["secs"] / 3, (longest_gap, result["secs"])
-    assert ticks > 100
+    start, end = stamps["start"], stamps["end"]
+    inside = [start] + [t for t in ticks if start < t < end] + [end]
+    longest_gap = max(b - a for a, b in zip(inside, inside[1:]))
+    # Held for the whole map, the GIL would let no tick fall inside it.
+    assert end - start > 0.3, end - start
+    assert longest_gap < (end - start) / 3, (longest_gap, end - start)
 
 
 def test_keyboard_interrupt_stops_a_long_map():
