@@ -2,7 +2,8 @@
 # Benchmarks on this machine, in one run: Criterion benches of the core, `twolinks bench`
 # (step costs, the seed scenario per method with its angle error, energy drift over 1 h
 # simulated, pendulum-steps per second of the map's ensemble by scalar step, lanes and GPU
-# kernel), the seed notebook's own pipeline timed beside them, with the ratios, and the
+# kernel), the seed notebook's own pipeline timed beside them (and beside `twolinks.simulate`
+# from Python, in one process: python/bench_seed.py), with the ratios, and the
 # browser benchmark (sizes, per-frame costs, WASM against TypeScript RK4, first frame) in
 # headless Chromium on both backends.
 # Each part writes its figures into its dated block of docs/BENCHMARKS.md (`bench` here,
@@ -28,6 +29,9 @@ native() {
   seed_secs=$(python3 -c 'import json,sys; print(json.loads(sys.argv[1])["seed_pipeline_secs"])' "$seed_json")
   seed_error=$(python3 -c 'import json,sys; print(json.loads(sys.argv[1])["angle_error_rad"])' "$seed_json")
 
+  echo "== from Python (python/bench_seed.py: twolinks.simulate beside the seed's pipeline, one process)"
+  .venv-python/bin/python python/bench_seed.py
+
   echo "== twolinks bench"
   ./target/release/twolinks bench "${quick[@]}" --seed-pipeline-secs "$seed_secs" --seed-pipeline-error "$seed_error"
 
@@ -40,6 +44,7 @@ native() {
 }
 
 cargo build --release --quiet -p twolinks-cli
+bash scripts/build-python.sh
 # The load before the first measurement: other work on this shared machine skews every figure.
 read -r load1 load5 load15 _ < /proc/loadavg
 native_log=$(mktemp)

@@ -16,6 +16,9 @@ use twolinks_core::ensemble::{
 /// The largest map side one call computes: `twolinks map`'s largest untiled job.
 pub const MAP_SIZE_MAX: usize = 4096;
 
+/// Pixels per band, above the one row a core: the bands are where `KeyboardInterrupt` lands.
+const BAND_PIXELS: usize = 16_384;
+
 /// A pixel's flip time as a float: the time, s; NaN for "not yet within the duration";
 /// +∞ for "never" (the energy bound proves no link can reach its top).
 fn flip_time_secs(flip: FlipState) -> f64 {
@@ -69,14 +72,16 @@ pub fn flip_map<'py>(
         let field = if !(1..=MAP_SIZE_MAX).contains(&size) {
             "size"
         } else {
-            "window"
+            "window_deg"
         };
         parameter_error(py, field, error.to_string())
     })?;
     let steps = offline_map_steps(duration_secs);
     let mut flip_times = Array2::from_elem((size, size), f64::NAN);
-    // As `twolinks map`: enough rows per band that every core stays busy.
-    let band_rows = 8 * rayon::current_num_threads().max(1);
+    // As `twolinks map`, enough rows per band that every core stays busy, but a band of at most
+    // BAND_PIXELS (a second or so at T = 10 s on two cores), so Ctrl-C lands soon on big maps.
+    let threads = rayon::current_num_threads().max(1);
+    let band_rows = (8 * threads).min(BAND_PIXELS / size).max(threads);
     let rows: Vec<usize> = (0..size).collect();
     for band in rows.chunks(band_rows) {
         let computed: Vec<Vec<FlipState>> = py.detach(|| {

@@ -112,14 +112,22 @@ pub fn simulate<'py>(
         .map(|row| [row[0], row[1], row[2], row[3]])
         .collect();
     let times_secs: Vec<f64> = t_eval.as_array().to_vec();
-    let runs: Result<Vec<Run>, (usize, SolveError)> = py.detach(|| {
-        starts
-            .par_iter()
-            .enumerate()
-            .map(|(index, start)| run(&model, start, &times_secs, settings).map_err(|e| (index, e)))
-            .collect()
-    });
-    let runs = runs.map_err(|(index, error)| solve_error(py, starts.len(), index, &error))?;
+    // Chunks of a few starts a core, so Ctrl-C lands between them on a long batch.
+    let chunk = 4 * rayon::current_num_threads().max(1);
+    let mut runs = Vec::with_capacity(starts.len());
+    for (first, group) in (0..starts.len()).step_by(chunk).zip(starts.chunks(chunk)) {
+        let done: Result<Vec<Run>, (usize, SolveError)> = py.detach(|| {
+            group
+                .par_iter()
+                .enumerate()
+                .map(|(k, start)| {
+                    run(&model, start, &times_secs, settings).map_err(|e| (first + k, e))
+                })
+                .collect()
+        });
+        runs.extend(done.map_err(|(index, error)| solve_error(py, starts.len(), index, &error))?);
+        py.check_signals()?;
+    }
     let (n, m) = (runs.len(), times_secs.len());
     let mut states = Vec::with_capacity(n * 4 * m);
     let mut energies = Vec::with_capacity(n * m);

@@ -146,7 +146,8 @@ def test_bad_input_names_the_field():
         (lambda: twolinks.flip_map(size=0), "size"),
         (lambda: twolinks.flip_map(size=5000), "size"),
         (lambda: twolinks.flip_map(size=4, duration_secs=0), "duration_secs"),
-        (lambda: twolinks.flip_map(size=4, window_deg=((10, 0), (0, 10))), "window"),
+        (lambda: twolinks.flip_map(size=4, window_deg=((10, 0), (0, 10))), "window_deg"),
+        (lambda: twolinks.flip_map(size=4, window_deg=((0, 10), (0, np.nan))), "window_deg"),
         (lambda: twolinks.flip_map(size=4, window_deg=(1, 2, 3)), "window_deg"),
         (lambda: twolinks.flip_map(size=4, gravity=(np.inf, 0)), "g_x"),
     ]:

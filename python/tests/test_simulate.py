@@ -96,6 +96,22 @@ def test_a_batch_equals_the_same_starts_run_one_at_a_time(method):
     np.testing.assert_array_equal(shared.y[3], alone.y)
 
 
+def test_keyboard_interrupt_stops_a_long_batch():
+    import _thread
+    import threading
+    import time
+    timer = threading.Timer(0.3, _thread.interrupt_main)
+    started = time.perf_counter()
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            # 4000 starts of 20 s at 1e-12: about a minute of work on two cores.
+            twolinks.simulate(None, np.zeros((4000, 2)) + (2.0, 2.5), duration_secs=20.0, rtol=1e-12, atol=1e-12)
+    finally:
+        timer.cancel()
+    assert time.perf_counter() - started < 5.0
+
+
 def test_damping_takes_energy_out():
     damped = twolinks.simulate(twolinks.Params(damping=(1e-3, 1e-3)))
     free = twolinks.simulate(twolinks.Params())

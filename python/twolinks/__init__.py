@@ -53,7 +53,7 @@ SEED_DURATION_SECS: float = _core.SEED_DURATION_SECS
 _DEFAULT_SAMPLES = 101
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Trajectory:
     """Samples of one run, or of a batch of runs, like scipy's ``OdeResult``.
 
@@ -210,7 +210,7 @@ def simulate(
     return Trajectory(t=times, y=states[0], energy=energies[0], nfev=int(nfev[0]), method=method)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class FlipMap:
     """The time each start at rest takes to first bring a link over its pivot.
 
@@ -327,6 +327,9 @@ def flip_map(
         window = np.asarray(window_deg, dtype=np.float64)
         if window.shape != (2, 2):
             raise ParameterError("window_deg", f"window_deg must be ((φa_min, φa_max), (φb_min, φb_max)) (got shape {window.shape})")
+        for axis, (low, high) in zip(("φa", "φb"), window):
+            if not (math.isfinite(low) and math.isfinite(high) and high > low):
+                raise ParameterError("window_deg", f"window_deg's {axis} must run from a finite angle to a larger one (got {low} to {high})")
         # Exactly ±π for the full window, so the default and ±180° give the same grid.
         (a_min, a_max), (b_min, b_max) = (tuple(_deg_to_rad(v) for v in row) for row in window)
         window_rad = ((a_min, a_max), (b_min, b_max))
@@ -367,7 +370,7 @@ def _deg_to_rad(degrees: float) -> float:
     return math.radians(degrees)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Butterfly:
     """A twin and ``copies`` copies started ``epsilon_rad`` from it, and how they spread.
 
