@@ -1,7 +1,11 @@
 """Shared paths: the seed's reference derivation (tests/reference) and the `twolinks` CLI."""
 
+import _thread
+import contextlib
 import os
 import sys
+import threading
+import time
 from pathlib import Path
 
 import pytest
@@ -21,3 +25,18 @@ def twolinks_cli():
     if not path.exists():
         pytest.fail(f"{path} is missing: cargo build -p twolinks-cli, or set TWOLINKS_CLI")
     return path
+
+
+@contextlib.contextmanager
+def interrupted_soon(after_secs=0.3, within_secs=5.0):
+    """Expects the block to raise KeyboardInterrupt from a Ctrl-C sent after `after_secs`,
+    within `within_secs` of the start (the block's work must take far longer than that)."""
+    timer = threading.Timer(after_secs, _thread.interrupt_main)
+    started = time.perf_counter()
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            yield
+    finally:
+        timer.cancel()
+    assert time.perf_counter() - started < within_secs

@@ -1,6 +1,5 @@
 """`twolinks.flip_map` gives `twolinks map`'s numbers, releases the GIL, and stops on Ctrl-C."""
 
-import _thread
 import json
 import math
 import subprocess
@@ -13,6 +12,7 @@ import numpy as np
 import pytest
 
 import twolinks
+from conftest import interrupted_soon
 
 
 def cli_map(cli, tmp_path, *flags):
@@ -129,16 +129,9 @@ def test_another_python_thread_runs_while_a_map_computes():
 
 
 def test_keyboard_interrupt_stops_a_long_map():
-    timer = threading.Timer(0.3, _thread.interrupt_main)
-    started = time.perf_counter()
-    timer.start()
-    try:
-        with pytest.raises(KeyboardInterrupt):
-            # About a minute of work on two cores; the interrupt lands between bands of rows.
-            twolinks.flip_map(size=1024, duration_secs=10.0, progress=False)
-    finally:
-        timer.cancel()
-    assert time.perf_counter() - started < 5.0
+    with interrupted_soon():
+        # About a minute of work on two cores; the interrupt lands between bands of rows.
+        twolinks.flip_map(size=1024, duration_secs=10.0, progress=False)
 
 
 def test_bad_input_names_the_field():

@@ -9,7 +9,7 @@ from scipy.integrate import solve_ivp
 import twolinks
 from generate import REFERENCE_TOL, random_params, random_state
 from seed_model import PARAM_NAMES, evaluate, ode_function
-from conftest import REFERENCE
+from conftest import REFERENCE, interrupted_soon
 
 SYMBOLS = ["l_a", "l_b", "m_a", "m_b", "I_a", "I_b", "x_a", "x_b", "x_p"]
 ANGLE_TOLERANCE_RAD = 1e-9
@@ -97,19 +97,9 @@ def test_a_batch_equals_the_same_starts_run_one_at_a_time(method):
 
 
 def test_keyboard_interrupt_stops_a_long_batch():
-    import _thread
-    import threading
-    import time
-    timer = threading.Timer(0.3, _thread.interrupt_main)
-    started = time.perf_counter()
-    timer.start()
-    try:
-        with pytest.raises(KeyboardInterrupt):
-            # 4000 starts of 20 s at 1e-12: about a minute of work on two cores.
-            twolinks.simulate(None, np.zeros((4000, 2)) + (2.0, 2.5), duration_secs=20.0, rtol=1e-12, atol=1e-12)
-    finally:
-        timer.cancel()
-    assert time.perf_counter() - started < 5.0
+    with interrupted_soon():
+        # 4000 starts of 20 s at 1e-12: about 20 s of work on two cores.
+        twolinks.simulate(None, np.zeros((4000, 2)) + (2.0, 2.5), duration_secs=20.0, rtol=1e-12, atol=1e-12)
 
 
 def test_damping_takes_energy_out():
