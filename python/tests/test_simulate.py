@@ -144,3 +144,8 @@ def test_params_read_back_and_replace():
     assert params.replace(m_b=0.1, g=(0.0, -9.8), damping=(0, 0)) == twolinks.Params()
     assert params.to_dict()["I_b"] == 5e-6
     assert "m_b=0.2" in repr(params)
+
+
+def test_the_package_docstring_example_runs():
+    import doctest
+    assert doctest.testmod(twolinks).failed == 0
