@@ -27,7 +27,7 @@ pub use gauss_legendre::{
 };
 pub use rk4::{rk4_step, rk4_step_batch, rk4_step_with_stages};
 pub(crate) use sample::positive;
-pub use sample::{Method, MethodSettings, SolveError, sample_trajectory};
+pub use sample::{Method, MethodSettings, SolveError, sample_trajectory, sample_trajectory_at};
 
 use crate::State;
 use crate::scalar::Real;
