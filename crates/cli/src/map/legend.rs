@@ -144,13 +144,17 @@ impl Label {
         let (x, y) = self.pen_start();
         (x + coverage.left, y + coverage.top, coverage)
     }
+}
 
-    /// The box its ink covers: left, top, right, bottom, px.
-    pub fn ink_box(&self) -> [i64; 4] {
-        let (x, y, c) = self.ink();
-        let to_i64 = |n: usize| i64::try_from(n).unwrap_or(i64::MAX);
-        [x, y, x + to_i64(c.width), y + to_i64(c.height)]
-    }
+/// The box `coverage` covers with its top-left at (x, y): left, top, right, bottom, px.
+fn ink_box(x: i64, y: i64, coverage: &Coverage) -> [i64; 4] {
+    let to_i64 = |n: usize| i64::try_from(n).unwrap_or(i64::MAX);
+    [
+        x,
+        y,
+        x + to_i64(coverage.width),
+        y + to_i64(coverage.height),
+    ]
 }
 
 /// One shape of the picture.
@@ -319,7 +323,7 @@ impl Layout {
             vertical,
         };
         let (ink_x, ink_y, ink) = label.ink();
-        let [_, _, right, bottom] = label.ink_box();
+        let [_, _, right, bottom] = ink_box(ink_x, ink_y, &ink);
         self.right = self.right.max(usize::try_from(right).unwrap_or(0));
         self.bottom = self.bottom.max(usize::try_from(bottom).unwrap_or(0));
         self.shapes.push(Shape::Text {

@@ -74,8 +74,14 @@ fn the_legend_surrounds_the_map_without_covering_it() {
         let (x0, y0, side) = (to_i64(block.x), to_i64(block.y), to_i64(size));
         let mut boxes = Vec::new();
         for shape in canvas.shapes() {
-            if let Shape::Text { label, .. } = shape {
-                let [left, top, right, bottom] = label.ink_box();
+            if let Shape::Text {
+                label,
+                ink_x,
+                ink_y,
+                ink,
+            } = shape
+            {
+                let [left, top, right, bottom] = ink_box(*ink_x, *ink_y, ink);
                 let apart = right <= x0 || left >= x0 + side || bottom <= y0 || top >= y0 + side;
                 assert!(apart, "{size}²: {:?} is over the map", label.text);
                 assert!(left >= 0 && top >= 0, "{:?} leaves the picture", label.text);
@@ -142,11 +148,16 @@ fn the_colour_bar_ticks_stand_clear_of_their_labels() {
     for size in [16, 256, 4096] {
         let canvas = Canvas::with_legend(&run(size), Some(0.13));
         let t = Metrics::for_map(size).text_px;
-        let seconds: Vec<&Label> = canvas
+        let seconds: Vec<(&Label, [i64; 4])> = canvas
             .shapes()
             .iter()
             .filter_map(|s| match s {
-                Shape::Text { label, .. } if label.text.ends_with(" s") => Some(label),
+                Shape::Text {
+                    label,
+                    ink_x,
+                    ink_y,
+                    ink,
+                } if label.text.ends_with(" s") => Some((label, ink_box(*ink_x, *ink_y, ink))),
                 _ => None,
             })
             .collect();
@@ -155,8 +166,7 @@ fn the_colour_bar_ticks_stand_clear_of_their_labels() {
             "{size}²: {} second labels",
             seconds.len()
         );
-        for label in seconds {
-            let [left, top, _, bottom] = label.ink_box();
+        for (label, [left, top, _, bottom]) in seconds {
             let tick_end = canvas
                 .shapes()
                 .iter()
