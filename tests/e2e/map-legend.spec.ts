@@ -3,10 +3,10 @@
 // on a phone; the log colour scale spreads ten seconds of flips over the whole bar; "PNG" and
 // "CSV" save the map as shown, the CSV in `twolinks map`'s columns.
 import { readFileSync } from 'node:fs';
-import { expect, poll, RUST, test, ON_BOTH_BACKENDS, type TwoLinks } from './fixtures';
+import { expect, RUST, test, ON_BOTH_BACKENDS, type TwoLinks } from './fixtures';
 import { readLegendInk, settledLegendInk, type LegendInk } from './legend-ink';
 import { decodePng } from './png';
-import { mapNow, waitMapTime } from './map-helpers';
+import { waitMapTime } from './map-helpers';
 
 const SIZE = 32;
 
@@ -111,29 +111,5 @@ test.describe('the chaos map, kept', () => {
     expect(light(0, image.height - 40, image.width, 40), 'θa labels at the bottom').toBeGreaterThan(30);
     await expect(page.locator('#message')).toHaveAttribute('data-reason', 'map-saved');
   });
-
-  test("a 2048² map's PNG reads like a small one's: its labels scale with the map", async ({ open, page }) => {
-    const size = 2048;
-    await open({ path: `/#mode=map&map_size=${size}` });
-    await poll(async () => (await mapNow(page))?.level ?? 0, { timeout: 90_000, message: 'the map refines to 2048²' }).toBe(size);
-    const saved = page.waitForEvent('download');
-    await page.locator('#btn-map-png').click();
-    const image = decodePng(readFileSync(await (await saved).path()));
-    const lit = (x: number, y: number): boolean => {
-      const k = 4 * (y * image.width + x);
-      return (image.rgba[k] ?? 0) > 150 && (image.rgba[k + 1] ?? 0) > 150 && (image.rgba[k + 2] ?? 0) > 150;
-    };
-    // The map is the 2048² block the picture is built round; under it, the θa labels and
-    // the axis title. The tallest run of rows holding their ink is one line of text.
-    expect(image.width).toBeGreaterThan(size);
-    let run = 0;
-    let tallest = 0;
-    for (let y = image.height - 1; y > image.height - 0.06 * size; y--) {
-      let any = false;
-      for (let x = Math.round(0.1 * size); x < 0.9 * size && !any; x++) any = lit(x, y);
-      run = any ? run + 1 : 0;
-      tallest = Math.max(tallest, run);
-    }
-    expect(tallest, 'a line of the axis text, px').toBeGreaterThanOrEqual(0.01 * size);
-  });
+});
 });

@@ -37,7 +37,12 @@ export function degreeTicks(minRad: number, maxRad: number): number[] {
  * minus sign, not a hyphen (`twolinks map`'s number_label gives the same for the ticks above). */
 export function degreeLabel(degrees: number): string {
   const rounded = Math.abs(degrees) < 1e-9 ? 0 : degrees;
-  const text = Number.isInteger(rounded) ? String(rounded) : rounded.toPrecision(4).replace(/(\.\d*?)0+$/, '$1').replace(/\.$/, '');
+  const text = Number.isInteger(rounded)
+    ? String(rounded)
+    : rounded
+        .toPrecision(4)
+        .replace(/(\.\d*?)0+$/, '$1')
+        .replace(/\.$/, '');
   return text.replace('-', '−');
 }
 

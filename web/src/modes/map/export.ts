@@ -33,7 +33,10 @@ function fileStem(shown: MapShown): string {
 
 /** How a picture with a map `sidePx` a side is laid out: the legend's side in its own CSS px,
  * and the scale from those to the picture's px, so the text is the figure's share of the side. */
-export function figureScale(sidePx: number, figure: { textShareOfSide: number; minTextPx: number }): { legendSideCss: number; scale: number } {
+export function figureScale(
+  sidePx: number,
+  figure: { textShareOfSide: number; minTextPx: number },
+): { legendSideCss: number; scale: number } {
   const textPx = Math.max(figure.minTextPx, figure.textShareOfSide * sidePx);
   // A whole number of CSS px a side, so the layout's square is the map's exactly.
   const legendSideCss = Math.max(1, Math.round((sidePx * LEGEND_FONT_PX) / textPx));
