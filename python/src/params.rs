@@ -40,6 +40,7 @@ fn python_name(core_field: &'static str) -> &'static str {
         "dt" => "dt_secs",
         "times" => "t_eval",
         "duration" => "duration_secs",
+        "renorm_interval" => "renorm_interval_secs",
         other => other,
     }
 }

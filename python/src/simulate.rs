@@ -149,7 +149,7 @@ pub fn simulate<'py>(
 }
 
 /// A failed run, naming the argument and, in a batch, the start (`theta0[3]: theta_b …`).
-fn solve_error(py: Python<'_>, count: usize, index: usize, error: &SolveError) -> PyErr {
+pub fn solve_error(py: Python<'_>, count: usize, index: usize, error: &SolveError) -> PyErr {
     let at = |argument: &str| {
         if count > 1 {
             format!("{argument}[{index}]")

@@ -9,6 +9,7 @@ in rad/s; SI units throughout. The Rust core does the work with the GIL released
   many starts at once run on every core.
 - :func:`flip_map`: ``twolinks map``'s flip-time map as a numpy array.
 - :func:`butterfly`: how fast copies started a hair apart separate.
+- :func:`lyapunov`: the four Lyapunov exponents of a start, and its finite-time exponent.
 
 Examples
 --------
@@ -38,9 +39,11 @@ __all__ = [
     "Trajectory",
     "FlipMap",
     "Butterfly",
+    "LyapunovSpectrum",
     "simulate",
     "flip_map",
     "butterfly",
+    "lyapunov",
     "SEED_THETA0_RAD",
     "SEED_DURATION_SECS",
 ]
@@ -115,6 +118,24 @@ def _pairs(name: str, value, count: Optional[int] = None) -> np.ndarray:
     raise ParameterError(name, f"{name} must have shape (2,) or (n, 2) (got {array.shape})")
 
 
+def _params_or_seed(params: Optional[Params]) -> Params:
+    """``params``, or the seed's when None; else a ParameterError naming it."""
+    if params is None:
+        return Params()
+    if not isinstance(params, Params):
+        raise ParameterError("params", f"params must be a twolinks.Params (got {type(params).__name__})")
+    return params
+
+
+def _one_start(theta0, omega0, why: str) -> list:
+    """``[θa, θb, ωa, ωb]`` from one pair each, else a ParameterError naming theta0 (``why``)."""
+    theta = _pairs("theta0", theta0)
+    omega = _pairs("omega0", omega0)
+    if theta.ndim != 1 or omega.ndim != 1:
+        raise ParameterError("theta0", f"{why}: theta0 and omega0 must have shape (2,)")
+    return [float(theta[0]), float(theta[1]), float(omega[0]), float(omega[1])]
+
+
 def _sample_times(t_eval, duration_secs: Optional[float], samples: int) -> np.ndarray:
     if t_eval is None:
         duration = SEED_DURATION_SECS if duration_secs is None else float(duration_secs)
@@ -187,10 +208,7 @@ def simulate(
     IntegrationError
         The integrator failed part-way.
     """
-    if params is None:
-        params = Params()
-    if not isinstance(params, Params):
-        raise ParameterError("params", f"params must be a twolinks.Params (got {type(params).__name__})")
+    params = _params_or_seed(params)
     theta = _pairs("theta0", theta0)
     batch = theta.ndim == 2
     omega = _pairs("omega0", omega0, count=theta.shape[0] if batch else None)
@@ -316,10 +334,7 @@ def flip_map(
     KeyboardInterrupt
         Interrupted; nothing is returned.
     """
-    if params is None:
-        params = Params()
-    if not isinstance(params, Params):
-        raise ParameterError("params", f"params must be a twolinks.Params (got {type(params).__name__})")
+    params = _params_or_seed(params)
     if isinstance(size, bool) or not isinstance(size, (int, np.integer)) or not 1 <= size <= _core.MAP_SIZE_MAX:
         raise ParameterError("size", f"size must be a whole number from 1 to {_core.MAP_SIZE_MAX} (got {size!r})")
     window_rad = None
@@ -440,16 +455,124 @@ def butterfly(
     ParameterError
         A parameter or argument broke its rule; ``.field`` names it.
     """
-    if params is None:
-        params = Params()
-    if not isinstance(params, Params):
-        raise ParameterError("params", f"params must be a twolinks.Params (got {type(params).__name__})")
-    theta = _pairs("theta0", theta0)
-    omega = _pairs("omega0", omega0)
-    if theta.ndim != 1 or omega.ndim != 1:
-        raise ParameterError("theta0", "a butterfly has one twin: theta0 and omega0 must have shape (2,)")
+    params = _params_or_seed(params)
+    start = _one_start(theta0, omega0, "a butterfly has one twin")
     if isinstance(copies, bool) or not isinstance(copies, (int, np.integer)) or copies < 1:
         raise ParameterError("copies", f"copies must be a whole number from 1 to {_core.BUTTERFLY_MAX_COPIES} (got {copies!r})")
-    start = [float(theta[0]), float(theta[1]), float(omega[0]), float(omega[1])]
     t, spread = _core.butterfly(params, start, int(copies), float(epsilon_rad), float(duration_secs))
     return Butterfly(t=t, spread_rad=spread, epsilon_rad=float(epsilon_rad), copies=int(copies))
+
+
+@dataclass(frozen=True, eq=False)
+class LyapunovSpectrum:
+    """The Lyapunov exponents of one start, and its finite-time exponent.
+
+    Tangent vectors are measured in the scaled coordinates ``(θa, θb, τ·ωa, τ·ωb)``, with τ
+    the swing time (1 s without gravity), so that an angle and a rate count alike.
+
+    Attributes
+    ----------
+    exponents_per_sec : numpy.ndarray
+        λ₁ ≥ λ₂ ≥ λ₃ ≥ λ₄, shape ``(4,)``, 1/s: the mean of ``ln Rᵢᵢ`` per second over
+        repeated Gram–Schmidt renormalisations of four tangent vectors.
+    exponents_per_tau : numpy.ndarray
+        The same per τ, ``λᵢ·τ`` (dimensionless).
+    ftle_per_sec : float
+        λ_T = (1/T)·ln(‖δ(T)‖/‖δ(0)‖), 1/s, with δ(0) = (1, 1, 1, 1)/2 in the scaled
+        coordinates: the finite-time exponent of one tangent vector.
+    tau_secs : float
+        τ, s, the time unit of the scaled coordinates.
+    duration_secs : float
+        T, s.
+    renormalisations : int
+        Gram–Schmidt renormalisations made, the last one at T included.
+    """
+
+    exponents_per_sec: np.ndarray
+    exponents_per_tau: np.ndarray
+    ftle_per_sec: float
+    tau_secs: float
+    duration_secs: float
+    renormalisations: int
+
+    @property
+    def ftle_per_tau(self) -> float:
+        """λ_T·τ (dimensionless)."""
+        return self.ftle_per_sec * self.tau_secs
+
+
+def lyapunov(
+    params: Optional[Params] = None,
+    theta0=SEED_THETA0_RAD,
+    omega0=(0.0, 0.0),
+    duration_secs: float = 1000.0,
+    renorm_interval_secs: float = 0.1,
+    method: str = "dop853",
+    rtol: float = 1e-10,
+    atol: float = 1e-10,
+    dt_secs: float = 1e-3,
+) -> LyapunovSpectrum:
+    """The four Lyapunov exponents of a start and its finite-time exponent λ_T.
+
+    ``twolinks lyapunov``'s numbers: the state and its tangent vectors are stepped together
+    (the variational equation, exact to round-off), the spectrum's four vectors
+    re-orthonormalised at least every ``renorm_interval_secs``. Without damping the flow is
+    Hamiltonian: λ₁ = −λ₄, λ₂ = λ₃ = 0, and the sum falls as 1/T. The GIL is released;
+    Ctrl-C is seen only when the run ends (the core runs it in one call), so ``duration_secs``
+    is bounded by 1e5 s.
+
+    Parameters
+    ----------
+    params : Params, optional
+        The model, its damping included; the seed's constants by default.
+    theta0 : array_like, shape (2,)
+        Start angles ``(θa, θb)``, rad from +x counter-clockwise (the seed's: 44°, 44°).
+    omega0 : array_like, shape (2,)
+        Start rates ``(ωa, ωb)``, rad/s.
+    duration_secs : float
+        T, s, in (0, 1e5].
+    renorm_interval_secs : float
+        Longest time between Gram–Schmidt renormalisations of the spectrum's vectors, s (> 0).
+    method : {"dop853", "rk4"}
+        Adaptive DOP853 (the step control on the state alone) or fixed-step RK4.
+    rtol, atol : float
+        Tolerances of dop853, with scipy's meaning.
+    dt_secs : float
+        Largest step of rk4, s (at most 1e8 steps over T).
+
+    Returns
+    -------
+    LyapunovSpectrum
+        ``exponents_per_sec`` (sorted descending), ``exponents_per_tau``, ``ftle_per_sec``
+        and ``tau_secs``.
+
+    Raises
+    ------
+    ParameterError
+        A parameter or argument broke its rule; ``.field`` names it.
+    IntegrationError
+        The integrator failed part-way.
+
+    Examples
+    --------
+    >>> import twolinks
+    >>> result = twolinks.lyapunov(duration_secs=20)
+    >>> bool(result.exponents_per_sec[0] > 1.0)
+    True
+    """
+    params = _params_or_seed(params)
+    start = _one_start(theta0, omega0, "lyapunov takes one start")
+    if not isinstance(method, str):
+        raise ParameterError("method", f"method must be a string (got {type(method).__name__})")
+    per_sec, per_tau, ftle_per_sec, tau_secs, renormalisations = _core.lyapunov(
+        params, start, float(duration_secs), float(renorm_interval_secs), method,
+        float(rtol), float(atol), float(dt_secs),
+    )
+    return LyapunovSpectrum(
+        exponents_per_sec=np.array(per_sec),
+        exponents_per_tau=np.array(per_tau),
+        ftle_per_sec=ftle_per_sec,
+        tau_secs=tau_secs,
+        duration_secs=float(duration_secs),
+        renormalisations=int(renormalisations),
+    )

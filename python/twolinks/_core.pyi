@@ -115,5 +115,16 @@ def butterfly(
     epsilon_rad: float,
     duration_secs: float,
 ) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
+def lyapunov(
+    params: Params,
+    start: Tuple[float, float, float, float] | list[float],
+    duration_secs: float,
+    renorm_interval_secs: float,
+    method: str,
+    rtol: float,
+    atol: float,
+    dt_secs: float,
+) -> Tuple[Tuple[float, float, float, float], Tuple[float, float, float, float], float, float, int]:
+    """λ₁…λ₄ per s and per τ, λ_T per s, τ in s, and the renormalisations made."""
 def _panic_for_tests() -> None:
     """Panics in Rust on purpose (tests only): raises pyo3's PanicException."""
