@@ -28,9 +28,10 @@ stage "reference tests (sympy KanesMethod, scipy solve_ivp)"
 # again, since the tests' dev-dependencies add features to naga, serde and syn.
 export TWOLINKS_CLI=target/debug/twolinks
 python3 -m pytest -q -p no:cacheprovider tests/reference
-stage "Python package (maturin into .venv-python when stale; pytest python/tests against the reference and the CLI)"
+stage "Python package (maturin into .venv-python when stale; pytest python/tests against the reference and the CLI; the example notebook run by nbmake)"
 bash scripts/build-python.sh
 .venv-python/bin/python -m pytest -q -p no:cacheprovider python/tests
+MPLBACKEND=Agg .venv-python/bin/python -m pytest -q -p no:cacheprovider --nbmake examples/seed-notebook.ipynb
 stage "production build (wasm, tsc, vite)"
 bash scripts/build-web.sh
 stage "the physics builds: SIMD opcodes in the SIMD build's ensemble code, none in the scalar build"
