@@ -40,3 +40,28 @@ def interrupted_soon(after_secs=0.3, within_secs=5.0):
     finally:
         timer.cancel()
     assert time.perf_counter() - started < within_secs
+
+
+def assert_gil_released(work, min_secs=0.3):
+    """Runs `work()` on a second thread while this one runs Python bytecode, and checks that
+    this thread ran throughout: the GIL held for the whole call would let no tick fall inside
+    it. `work` must take at least `min_secs`."""
+    stamps = {}
+
+    def timed():
+        stamps["start"] = time.perf_counter()
+        work()
+        stamps["end"] = time.perf_counter()
+
+    worker = threading.Thread(target=timed)
+    worker.start()
+    ticks = []
+    while worker.is_alive():
+        sum(range(200))  # Python bytecode: runs only while this thread holds the GIL
+        ticks.append(time.perf_counter())
+    worker.join()
+    start, end = stamps["start"], stamps["end"]
+    inside = [start] + [t for t in ticks if start < t < end] + [end]
+    longest_gap = max(b - a for a, b in zip(inside, inside[1:]))
+    assert end - start > min_secs, end - start
+    assert longest_gap < (end - start) / 3, (longest_gap, end - start)

@@ -4,15 +4,13 @@ import json
 import math
 import subprocess
 import sys
-import threading
-import time
 import types
 
 import numpy as np
 import pytest
 
 import twolinks
-from conftest import interrupted_soon
+from conftest import assert_gil_released, interrupted_soon
 
 
 def cli_map(cli, tmp_path, *flags):
@@ -106,26 +104,7 @@ def test_without_tqdm_a_map_is_silent(monkeypatch, capfd):
 
 
 def test_another_python_thread_runs_while_a_map_computes():
-    stamps = {}
-
-    def compute():
-        stamps["start"] = time.perf_counter()
-        twolinks.flip_map(size=96, duration_secs=10.0, progress=False)
-        stamps["end"] = time.perf_counter()
-
-    worker = threading.Thread(target=compute)
-    worker.start()
-    ticks = []
-    while worker.is_alive():
-        sum(range(200))  # Python bytecode: runs only while this thread holds the GIL
-        ticks.append(time.perf_counter())
-    worker.join()
-    start, end = stamps["start"], stamps["end"]
-    inside = [start] + [t for t in ticks if start < t < end] + [end]
-    longest_gap = max(b - a for a, b in zip(inside, inside[1:]))
-    # Held for the whole map, the GIL would let no tick fall inside it.
-    assert end - start > 0.3, end - start
-    assert longest_gap < (end - start) / 3, (longest_gap, end - start)
+    assert_gil_released(lambda: twolinks.flip_map(size=96, duration_secs=10.0, progress=False))
 
 
 def test_keyboard_interrupt_stops_a_long_map():

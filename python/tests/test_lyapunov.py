@@ -1,4 +1,4 @@
-"""`twolinks.lyapunov` gives `twolinks lyapunov`'s numbers, and the spectrum keeps phase volume."""
+"""`twolinks.lyapunov` gives `twolinks lyapunov`'s numbers, keeps phase volume, releases the GIL."""
 
 import json
 import math
@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 import twolinks
+from conftest import assert_gil_released
 
 
 def cli_lyapunov(cli, *flags):
@@ -73,6 +74,10 @@ def test_the_sum_is_near_zero_without_damping_and_negative_with_it():
     # Damped: phase volume shrinks at every step, far beyond what ln det M can account for.
     damped = twolinks.lyapunov(params.replace(damping=(1e-3, 1e-3)), duration_secs=20.0)
     assert damped.exponents_per_sec.sum() * 20.0 < -10 * (high - low)
+
+
+def test_another_python_thread_runs_while_the_exponents_compute():
+    assert_gil_released(lambda: twolinks.lyapunov(duration_secs=1000))
 
 
 @pytest.mark.parametrize("kwargs, field", [
