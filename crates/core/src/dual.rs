@@ -16,37 +16,39 @@
 use crate::scalar::Real;
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
-/// `value + Σ tangent[j]·εⱼ`: a number and its derivatives along `N` directions.
+/// `value + Σ tangent[j]·εⱼ`: a number and its derivatives along `N` directions. `S` is the
+/// number type of both parts: `f64` for one start, or a lane type ([`crate::lanes`]) for
+/// several starts stepped in lock-step, each lane carrying its own value and tangent.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Dual<const N: usize> {
+pub struct Dual<const N: usize, S = f64> {
     /// The number itself.
-    pub value: f64,
+    pub value: S,
     /// Its derivative along each of the `N` directions.
-    pub tangent: [f64; N],
+    pub tangent: [S; N],
 }
 
-impl<const N: usize> Dual<N> {
+impl<const N: usize, S: Real> Dual<N, S> {
     /// A value with the given derivatives.
     #[inline(always)]
-    pub fn new(value: f64, tangent: [f64; N]) -> Self {
+    pub fn new(value: S, tangent: [S; N]) -> Self {
         Self { value, tangent }
     }
 
     /// A constant: every derivative zero.
     #[inline(always)]
-    pub fn constant(value: f64) -> Self {
-        Self::new(value, [0.0; N])
+    pub fn constant(value: S) -> Self {
+        Self::new(value, [S::splat(0.0); N])
     }
 
     /// `self` with each tangent component `d` replaced by `df·d`: the chain rule for a
     /// function of one argument whose derivative at `self.value` is `df`.
     #[inline(always)]
-    fn chain(self, value: f64, df: f64) -> Self {
+    fn chain(self, value: S, df: S) -> Self {
         Self::new(value, self.tangent.map(|d| df * d))
     }
 }
 
-impl<const N: usize> Add for Dual<N> {
+impl<const N: usize, S: Real> Add for Dual<N, S> {
     type Output = Self;
     #[inline(always)]
     fn add(self, other: Self) -> Self {
@@ -57,7 +59,7 @@ impl<const N: usize> Add for Dual<N> {
     }
 }
 
-impl<const N: usize> Sub for Dual<N> {
+impl<const N: usize, S: Real> Sub for Dual<N, S> {
     type Output = Self;
     #[inline(always)]
     fn sub(self, other: Self) -> Self {
@@ -70,7 +72,7 @@ impl<const N: usize> Sub for Dual<N> {
 
 // The product and quotient rules use `+`, `−` and `*` on the parts by design.
 #[allow(clippy::suspicious_arithmetic_impl)]
-impl<const N: usize> Mul for Dual<N> {
+impl<const N: usize, S: Real> Mul for Dual<N, S> {
     type Output = Self;
     /// `(uv)′ = u′v + uv′`.
     #[inline(always)]
@@ -83,7 +85,7 @@ impl<const N: usize> Mul for Dual<N> {
 }
 
 #[allow(clippy::suspicious_arithmetic_impl)]
-impl<const N: usize> Div for Dual<N> {
+impl<const N: usize, S: Real> Div for Dual<N, S> {
     type Output = Self;
     /// `(u/v)′ = (u′ − (u/v)·v′)/v`.
     #[inline(always)]
@@ -96,7 +98,7 @@ impl<const N: usize> Div for Dual<N> {
     }
 }
 
-impl<const N: usize> Neg for Dual<N> {
+impl<const N: usize, S: Real> Neg for Dual<N, S> {
     type Output = Self;
     #[inline(always)]
     fn neg(self) -> Self {
@@ -104,66 +106,71 @@ impl<const N: usize> Neg for Dual<N> {
     }
 }
 
-/// One number per value, as `f64`: the lane methods mirror `f64`'s on the value part.
-impl<const N: usize> Real for Dual<N> {
-    const EPSILON: f64 = f64::EPSILON;
-    const LANES: usize = 1;
-    type Mask = bool;
+/// As many numbers per value as `S`: the lane methods mirror `S`'s on the value part.
+impl<const N: usize, S: Real> Real for Dual<N, S> {
+    const EPSILON: f64 = S::EPSILON;
+    const LANES: usize = S::LANES;
+    type Mask = S::Mask;
 
     #[inline(always)]
     fn splat(value: f64) -> Self {
-        Self::constant(value)
+        Self::constant(S::splat(value))
     }
     /// `sin′ = cos`, `cos′ = −sin`.
     #[inline(always)]
     fn sin_cos(self) -> (Self, Self) {
-        let (sin, cos) = crate::trig::sin_cos(self.value);
+        let (sin, cos) = self.value.sin_cos();
         (self.chain(sin, cos), self.chain(cos, -sin))
     }
-    /// Both values through `f64`'s two-lane kernel, so they match it bit for bit.
+    /// Both values through `S`'s own pair kernel, so they match it bit for bit.
     #[inline(always)]
     fn sin_cos_pair(x: [Self; 2]) -> ([Self; 2], [Self; 2]) {
-        let (sin, cos) = crate::trig::sin_cos_lanes([x[0].value, x[1].value]);
+        let (sin, cos) = S::sin_cos_pair([x[0].value, x[1].value]);
         (
             [x[0].chain(sin[0], cos[0]), x[1].chain(sin[1], cos[1])],
             [x[0].chain(cos[0], -sin[0]), x[1].chain(cos[1], -sin[1])],
         )
     }
-    /// `|x|′ = sign(x)·x′`, taking the sign of `+0` as `+1` (`|x|` has no derivative at 0).
+    /// `|x|′ = sign(x)·x′`, taking the sign of zero (and of NaN) as `+1` (`|x|` has no
+    /// derivative at 0).
     #[inline(always)]
     fn abs(self) -> Self {
-        self.chain(self.value.abs(), self.value.signum())
+        let sign = S::select(self.value.lt(S::splat(0.0)), S::splat(-1.0), S::splat(1.0));
+        self.chain(self.value.abs(), sign)
     }
-    /// The largest of `|value|` and every `|tangent|`: an iteration (Gauss–Legendre's stages)
-    /// has converged only when its derivatives have too.
+    /// The largest of `|value|` and every `|tangent|`, over the lanes: an iteration
+    /// (Gauss–Legendre's stages) has converged only when its derivatives have too.
     #[inline(always)]
     fn max_abs(self) -> f64 {
-        // `f64::max` skips a NaN operand, as `f64`'s lanes do.
+        // `f64::max` skips a NaN operand, as the lanes do.
         self.tangent
             .iter()
-            .fold(self.value.abs(), |acc, d| acc.max(d.abs()))
+            .fold(self.value.max_abs(), |acc, d| acc.max(d.max_abs()))
     }
     #[inline(always)]
     fn all_finite(self) -> bool {
-        self.value.is_finite() && self.tangent.iter().all(|d| d.is_finite())
+        self.value.all_finite() && self.tangent.iter().all(|d| d.all_finite())
     }
-    /// A constant from the first value.
+    /// A constant from the first values.
     #[inline(always)]
     fn load(values: &[f64]) -> Self {
-        Self::constant(values[0])
+        Self::constant(S::load(values))
     }
     /// The value; the tangent is not stored.
     #[inline(always)]
     fn store(self, out: &mut [f64]) {
-        out[0] = self.value;
+        self.value.store(out);
     }
     #[inline(always)]
-    fn lt(self, other: Self) -> bool {
-        self.value < other.value
+    fn lt(self, other: Self) -> S::Mask {
+        self.value.lt(other.value)
     }
     #[inline(always)]
-    fn select(mask: bool, a: Self, b: Self) -> Self {
-        if mask { a } else { b }
+    fn select(mask: S::Mask, a: Self, b: Self) -> Self {
+        Self::new(
+            S::select(mask, a.value, b.value),
+            std::array::from_fn(|j| S::select(mask, a.tangent[j], b.tangent[j])),
+        )
     }
 }
 
@@ -218,7 +225,7 @@ mod tests {
 
     #[test]
     fn lane_methods_mirror_f64_on_the_value() {
-        let (a, b) = (Dual::new(1.0, [5.0]), Dual::new(2.0, [-9.0]));
+        let (a, b): (Dual<1>, Dual<1>) = (Dual::new(1.0, [5.0]), Dual::new(2.0, [-9.0]));
         assert!(a.lt(b) && !b.lt(a));
         assert_eq!(Dual::select(false, a, b), b);
         assert_eq!(b.max_abs(), 9.0);
@@ -226,5 +233,28 @@ mod tests {
         let mut out = [0.0];
         Dual::<1>::load(&[4.5]).store(&mut out);
         assert_eq!(out, [4.5]);
+    }
+
+    #[test]
+    fn over_lanes_each_lane_is_its_own_dual_number() {
+        use crate::lanes::F64x4;
+        let xs = [-2.0, 0.0, 0.7, 3.0];
+        let lanes = Dual::<1, F64x4>::new(F64x4::from_array(xs), [F64x4::splat(1.0)]);
+        let f = |u: Dual<1, F64x4>| (u * u).sin_cos().0 / (u.abs() + Dual::splat(1.0));
+        let g = |u: Dual<1>| (u * u).sin_cos().0 / (u.abs() + Dual::splat(1.0));
+        let out = f(lanes);
+        for (lane, x) in xs.into_iter().enumerate() {
+            let one = g(variable(x));
+            assert_eq!(out.value.to_array()[lane], one.value, "lane {lane}");
+            assert_eq!(
+                out.tangent[0].to_array()[lane],
+                one.tangent[0],
+                "lane {lane}"
+            );
+        }
+        let chosen = Dual::select(lanes.lt(Dual::splat(0.5)), Dual::splat(9.0), lanes);
+        assert_eq!(chosen.value.to_array(), [9.0, 9.0, 0.7, 3.0]);
+        assert_eq!(chosen.tangent[0].to_array(), [0.0, 0.0, 1.0, 1.0]);
+        assert_eq!(lanes.max_abs(), 3.0);
     }
 }

@@ -20,6 +20,19 @@
 //! pendulum's motion and follows the direction of gravity continuously for turns under π. A
 //! shift that takes `|φ|` to π or beyond is a flip at the time of the change (link A is
 //! reported if both cross). Zero gravity has no direction: `δ` keeps its last value.
+//!
+//! # Finite-time Lyapunov exponents
+//!
+//! An ensemble made by [`Ensemble::with_tangents`] steps one tangent vector `δ` beside each
+//! state, for the finite-time exponent `λ_T` of [`crate::lyapunov`] (one definition: `δ` in
+//! scaled coordinates `(θa, θb, τ·ωa, τ·ωb)`, `δ(0) = (1, 1, 1, 1)/2`, `τ` the start's
+//! [`crate::lyapunov::time_unit_secs`]). Each step runs the same RK4 on dual numbers over the
+//! lanes ([`Dual`]`<1, L>`): the value part is the plain step, bit for bit, so the states and
+//! the flips are those of an ensemble without tangents, and the tangent part is the derivative
+//! of that step, as [`crate::lyapunov::finite_time_lyapunov`] steps it with
+//! [`TangentMethod::Rk4`](crate::lyapunov::TangentMethod::Rk4). Every
+//! [`TANGENT_RESCALE_CHECK_STEPS`] steps a `δ` nearing overflow or underflow is rescaled by a
+//! power of two, which is exact.
 
 mod bound;
 mod butterfly;
@@ -39,6 +52,7 @@ pub use grid::{
 pub use map::{Colouring, CpuMap, CpuMapError, MapGravity, UnknownMapGravity, image_row};
 
 use crate::Decimal;
+use crate::dual::Dual;
 use crate::error::{ParamError, StateError};
 use crate::integrate::rk4_step;
 use crate::params::validate_state;
@@ -65,6 +79,10 @@ pub type WideLanes = crate::lanes::Lanes<8>;
 const MAX_LANES: usize = 16;
 /// Bisection halvings of the step when locating a flip: past `f64` resolution of a step.
 const FLIP_BISECTIONS: u32 = 64;
+/// Steps between checks of the tangents' norms: a norm of `2^256` (the rescale threshold)
+/// needs λ above 700 s⁻¹ to overflow in 64 steps of 1 ms, and checking every step would cost
+/// a pass over the arrays per step.
+pub const TANGENT_RESCALE_CHECK_STEPS: u32 = 64;
 
 /// One of the two links.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -128,6 +146,46 @@ pub struct Ensemble {
     /// Indices of the pendulums still stepped, in increasing order.
     live: Vec<usize>,
     energy_retired: bool,
+    /// The tangent vectors, for an ensemble made by [`Ensemble::with_tangents`].
+    tangents: Option<Box<Tangents>>,
+}
+
+/// One tangent vector `δ` per pendulum, in the state's own units, structure of arrays.
+#[derive(Clone, Debug)]
+struct Tangents {
+    /// `δ`'s components `(δθa, δθb, δωa, δωb)`, each a column over the pendulums.
+    delta: [Vec<f64>; 4],
+    /// `‖δ‖ = ‖stored δ‖ · 2^(256 · rescales)`.
+    rescales: Vec<i32>,
+    /// `τ`, s, of the scaled coordinates: the start's gravity's.
+    tau_secs: f64,
+    steps_since_check: u32,
+}
+
+impl Tangents {
+    /// Rescales the `δ` of `live` pendulums that near overflow or underflow.
+    fn rescale(&mut self, live: &[usize]) {
+        for &i in live {
+            let delta = std::array::from_fn(|k| self.delta[k][i]);
+            let norm = crate::lyapunov::scaled_norm(&delta, self.tau_secs);
+            if let Some((factor, count)) = crate::lyapunov::rescale(norm) {
+                for column in &mut self.delta {
+                    column[i] *= factor;
+                }
+                self.rescales[i] += count;
+            }
+        }
+    }
+}
+
+/// One RK4 step of `x` and of its tangent `delta`: the step on dual numbers, whose value part
+/// is [`rk4_step`] on `x` bit for bit and whose tangent part is that step's derivative.
+#[inline(always)]
+fn rk4_tangent_step<L: Real>(model: &Model, x: &mut State<L>, delta: &mut State<L>, h_secs: f64) {
+    let mut dual: State<Dual<1, L>> = std::array::from_fn(|k| Dual::new(x[k], [delta[k]]));
+    rk4_step(model, &mut dual, h_secs);
+    *x = dual.map(|component| component.value);
+    *delta = dual.map(|component| component.tangent[0]);
 }
 
 /// `x` wrapped into (−π, π].
@@ -226,7 +284,46 @@ impl Ensemble {
             watching: vec![1.0; starts.len()],
             live: (0..starts.len()).collect(),
             energy_retired: false,
+            tangents: None,
         })
+    }
+
+    /// [`Self::new`], each pendulum with a tangent vector for its finite-time Lyapunov
+    /// exponent (the module's "Finite-time Lyapunov exponents").
+    pub fn with_tangents(
+        model: Model,
+        starts: &[State],
+        dt_secs: f64,
+    ) -> Result<Self, EnsembleError> {
+        let mut ensemble = Self::new(model, starts, dt_secs)?;
+        let tau_secs = crate::lyapunov::time_unit_secs(&model);
+        let delta_0 = crate::lyapunov::finite_time_delta_0(tau_secs);
+        ensemble.tangents = Some(Box::new(Tangents {
+            delta: delta_0.map(|component| vec![component; starts.len()]),
+            rescales: vec![0; starts.len()],
+            tau_secs,
+            steps_since_check: 0,
+        }));
+        Ok(ensemble)
+    }
+
+    /// Whether the ensemble steps tangent vectors ([`Self::with_tangents`]).
+    pub fn has_tangents(&self) -> bool {
+        self.tangents.is_some()
+    }
+
+    /// Pendulum `index`'s finite-time Lyapunov exponent over the time stepped so far,
+    /// `λ_t = (1/t)·ln(‖δ(t)‖/‖δ(0)‖)`, s⁻¹ ([`crate::lyapunov`]'s definition); `None` without
+    /// tangents, before the first step, past the end, or once the pendulum was retired (its
+    /// tangent stopped with it).
+    pub fn finite_time_lyapunov_per_sec(&self, index: usize) -> Option<f64> {
+        let tangents = self.tangents.as_deref()?;
+        if self.t_secs <= 0.0 || self.live.binary_search(&index).is_err() {
+            return None;
+        }
+        let delta = std::array::from_fn(|k| tangents.delta[k][index]);
+        let norm = crate::lyapunov::scaled_norm(&delta, tangents.tau_secs);
+        Some(crate::lyapunov::ln_growth(norm, tangents.rescales[index]) / self.t_secs)
     }
 
     /// Number of pendulums.
@@ -409,6 +506,13 @@ impl Ensemble {
         if !remainder.is_empty() {
             self.step_gathered::<L>(remainder);
         }
+        if let Some(tangents) = &mut self.tangents {
+            tangents.steps_since_check += 1;
+            if tangents.steps_since_check >= TANGENT_RESCALE_CHECK_STEPS {
+                tangents.rescale(&live);
+                tangents.steps_since_check = 0;
+            }
+        }
         self.live = live;
         self.t_secs += self.dt_secs;
     }
@@ -425,7 +529,16 @@ impl Ensemble {
             L::load(&self.omega_b[range.clone()]),
         ];
         let mut x = old;
-        rk4_step(&self.model, &mut x, self.dt_secs);
+        if let Some(tangents) = &mut self.tangents {
+            let mut delta: State<L> =
+                std::array::from_fn(|k| L::load(&tangents.delta[k][range.clone()]));
+            rk4_tangent_step(&self.model, &mut x, &mut delta, self.dt_secs);
+            for (component, column) in delta.iter().zip(&mut tangents.delta) {
+                component.store(&mut column[range.clone()]);
+            }
+        } else {
+            rk4_step(&self.model, &mut x, self.dt_secs);
+        }
         x[0].store(&mut self.theta_a[range.clone()]);
         x[1].store(&mut self.theta_b[range.clone()]);
         x[2].store(&mut self.omega_a[range.clone()]);
@@ -457,7 +570,26 @@ impl Ensemble {
         }
         let old: State<L> = std::array::from_fn(|k| L::load(&old[k]));
         let mut x = old;
-        rk4_step(&self.model, &mut x, self.dt_secs);
+        if let Some(tangents) = &mut self.tangents {
+            let mut gathered = [[0.0; MAX_LANES]; 4];
+            for (lanes, column) in gathered.iter_mut().zip(&tangents.delta) {
+                for (lane, &i) in chunk.iter().enumerate() {
+                    lanes[lane] = column[i];
+                }
+            }
+            let mut delta: State<L> = std::array::from_fn(|k| L::load(&gathered[k]));
+            rk4_tangent_step(&self.model, &mut x, &mut delta, self.dt_secs);
+            for k in 0..4 {
+                delta[k].store(&mut gathered[k]);
+            }
+            for (lanes, column) in gathered.iter().zip(&mut tangents.delta) {
+                for (lane, &i) in chunk.iter().enumerate() {
+                    column[i] = lanes[lane];
+                }
+            }
+        } else {
+            rk4_step(&self.model, &mut x, self.dt_secs);
+        }
         let mut new = [[0.0; MAX_LANES]; 4];
         for k in 0..4 {
             x[k].store(&mut new[k]);
@@ -512,7 +644,15 @@ impl Ensemble {
     fn step_one(&mut self, i: usize) {
         let before = self.state_unchecked(i);
         let mut after = before;
-        rk4_step::<f64>(&self.model, &mut after, self.dt_secs);
+        if let Some(tangents) = &mut self.tangents {
+            let mut delta = std::array::from_fn(|k| tangents.delta[k][i]);
+            rk4_tangent_step::<f64>(&self.model, &mut after, &mut delta, self.dt_secs);
+            for (component, column) in delta.iter().zip(&mut tangents.delta) {
+                column[i] = *component;
+            }
+        } else {
+            rk4_step::<f64>(&self.model, &mut after, self.dt_secs);
+        }
         self.theta_a[i] = after[0];
         self.theta_b[i] = after[1];
         self.omega_a[i] = after[2];

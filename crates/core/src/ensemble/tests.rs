@@ -321,3 +321,126 @@ fn the_widest_lanes_step_and_flip_as_the_baseline_does() {
         }
     }
 }
+
+/// Every start's λ_T from an ensemble with tangents, stepped `steps` times by `step`.
+fn lanes_lyapunov(starts: &[State], steps: u64, step: fn(&mut Ensemble)) -> Vec<f64> {
+    let mut ensemble = Ensemble::with_tangents(seed_model(), starts, 1e-3).expect("valid");
+    for _ in 0..steps {
+        step(&mut ensemble);
+    }
+    (0..starts.len())
+        .map(|i| {
+            ensemble
+                .finite_time_lyapunov_per_sec(i)
+                .expect("stepped and live")
+        })
+        .collect()
+}
+
+/// The starts at rest a grid's cell apart on both links, within `half_width_deg` of down.
+fn starts_near_down(half_width_deg: f64) -> Vec<State> {
+    let down = down_rad(seed_model().params().gravity());
+    let window = MapWindow::around([0.0, 0.0], half_width_deg.to_radians());
+    MapGrid::new(3, window, down, 1..=3)
+        .expect("a valid grid")
+        .starts()
+}
+
+#[test]
+fn tangents_leave_the_states_and_flips_as_they_are_and_agree_across_lane_widths() {
+    let model = seed_model();
+    let mut rng = Rng(0x5eed);
+    // 37: runs of eight lanes, of four and two, and a tail for each.
+    let starts: Vec<State> = (0..37).map(|_| rng.state()).collect();
+    let mut plain = Ensemble::new(model, &starts, 1e-3).expect("valid");
+    let mut native = Ensemble::with_tangents(model, &starts, 1e-3).expect("valid");
+    let (mut widest, mut pairs, mut scalar) = (native.clone(), native.clone(), native.clone());
+    // Past one rescale check, and with a gap in the lanes: the gathered path too.
+    for step in 0..300 {
+        plain.step();
+        native.step();
+        widest.step_widest();
+        pairs.step_lanes::<F64x2>();
+        scalar.step_lanes::<f64>();
+        if step == 100 {
+            for ensemble in [
+                &mut plain,
+                &mut native,
+                &mut widest,
+                &mut pairs,
+                &mut scalar,
+            ] {
+                ensemble.retire_flipped();
+                ensemble.live.retain(|&i| i != 5);
+            }
+        }
+    }
+    assert!(plain.flips().iter().any(Option::is_some));
+    for i in 0..starts.len() {
+        assert_eq!(native.state(i), plain.state(i), "start {i}: the value part");
+        assert_eq!(native.flips()[i], plain.flips()[i], "start {i}");
+        let lambda = native.finite_time_lyapunov_per_sec(i);
+        for other in [&widest, &pairs, &scalar] {
+            assert_eq!(other.state(i), native.state(i), "start {i}");
+            assert_eq!(
+                other.finite_time_lyapunov_per_sec(i).map(f64::to_bits),
+                lambda.map(f64::to_bits),
+                "start {i}: λ by another lane width"
+            );
+        }
+        assert_eq!(lambda.is_some(), native.live().contains(&i), "start {i}");
+    }
+    assert_eq!(plain.finite_time_lyapunov_per_sec(0), None, "no tangents");
+}
+
+#[test]
+fn the_lanes_lambda_is_the_single_start_rk4_tangent_flow_s() {
+    use crate::lyapunov::{TangentMethod, finite_time_lyapunov};
+    let model = seed_model();
+    let mut starts = starts_near_down(10.0);
+    starts.truncate(2);
+    starts.extend(flipping_starts(2.0).into_iter().take(3));
+    let duration_secs = 5.0;
+    let lanes = lanes_lyapunov(&starts, 5000, Ensemble::step_widest);
+    for (start, lambda) in starts.iter().zip(lanes) {
+        let single = finite_time_lyapunov(
+            &model,
+            start,
+            duration_secs,
+            TangentMethod::Rk4 { dt_secs: 1e-3 },
+        )
+        .expect("integrates");
+        let relative = ((lambda - single) / single).abs();
+        assert!(
+            relative <= 1e-9,
+            "{start:?}: λ_T {lambda} s⁻¹ in lanes, {single} s⁻¹ alone ({relative:e})"
+        );
+    }
+}
+
+#[test]
+fn near_down_the_exponent_is_small_and_falls_with_t_and_in_the_chaotic_band_it_is_large() {
+    let near_down = starts_near_down(10.0);
+    let at_20_secs = lanes_lyapunov(&near_down, 20_000, Ensemble::step_widest);
+    let at_50_secs = lanes_lyapunov(&near_down, 50_000, Ensemble::step_widest);
+    eprintln!("within 10° of down: λ_20 {at_20_secs:?}, λ_50 {at_50_secs:?} s⁻¹");
+    for (start, late) in near_down.iter().zip(&at_50_secs) {
+        assert!(*late < 0.2, "{start:?}: λ_50 = {late} s⁻¹");
+    }
+    // A regular orbit's ‖δ‖ grows about linearly and breathes as it goes round, so one start's
+    // λ_T may rise for a while; the largest, which bounds them all, falls as ln(T)/T does.
+    let largest = |lambdas: &[f64]| lambdas.iter().copied().fold(f64::MIN, f64::max);
+    let (early, late) = (largest(&at_20_secs), largest(&at_50_secs));
+    assert!(
+        late < early,
+        "the largest λ_20 = {early}, λ_50 = {late} s⁻¹"
+    );
+    assert!(late < 50_f64.ln() / 50.0, "λ_50 = {late} s⁻¹ over ln(T)/T");
+    // Starts that flip within 2 s are in the chaotic band.
+    let chaotic: Vec<State> = flipping_starts(2.0).into_iter().step_by(4).collect();
+    let lambdas = lanes_lyapunov(&chaotic, 20_000, Ensemble::step_widest);
+    eprintln!("flipping within 2 s: λ_20 {lambdas:?} s⁻¹");
+    for (start, lambda) in chaotic.iter().zip(lambdas) {
+        assert!(lambda > 1.0, "{start:?}: λ_20 = {lambda} s⁻¹");
+    }
+}

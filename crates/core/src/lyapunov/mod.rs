@@ -74,6 +74,35 @@ fn dot_self(a: &State) -> f64 {
 /// Norms beyond `2^±RESCALE_EXPONENT` are brought back by that power of two (exact).
 const RESCALE_EXPONENT: i32 = 256;
 
+/// `δ(0)` of the finite-time exponent, in the state's own units: `(1, 1, 1, 1)/2` in scaled
+/// coordinates, a unit vector there.
+pub(crate) fn finite_time_delta_0(tau_secs: f64) -> State {
+    from_scaled(&[0.5; 4], tau_secs)
+}
+
+/// `‖δ‖` in scaled coordinates, `δ` in the state's own units.
+pub(crate) fn scaled_norm(delta: &State, tau_secs: f64) -> f64 {
+    dot_self(&to_scaled(delta, tau_secs)).sqrt()
+}
+
+/// The power of two that brings a norm nearing overflow or underflow back, and what it adds
+/// to the count of rescales (`‖δ‖ = norm · 2^(RESCALE_EXPONENT · rescales)`); `None` while
+/// the norm is in range.
+pub(crate) fn rescale(norm: f64) -> Option<(f64, i32)> {
+    if norm > 2f64.powi(RESCALE_EXPONENT) {
+        Some((2f64.powi(-RESCALE_EXPONENT), 1))
+    } else if norm < 2f64.powi(-RESCALE_EXPONENT) {
+        Some((2f64.powi(RESCALE_EXPONENT), -1))
+    } else {
+        None
+    }
+}
+
+/// `ln(‖δ(T)‖/‖δ(0)‖)` from the norm reached and the rescales made (`‖δ(0)‖ = 1`).
+pub(crate) fn ln_growth(norm: f64, rescales: i32) -> f64 {
+    norm.ln() + f64::from(rescales) * f64::from(RESCALE_EXPONENT) * std::f64::consts::LN_2
+}
+
 /// The finite-time Lyapunov exponent `λ_T`, s⁻¹, of `start` over `duration_secs` (see the
 /// module's definition): `δ(0) = (1, 1, 1, 1)/2` in scaled coordinates.
 pub fn finite_time_lyapunov(
@@ -83,31 +112,22 @@ pub fn finite_time_lyapunov(
     method: TangentMethod,
 ) -> Result<f64, SolveError> {
     let tau_secs = time_unit_secs(model);
-    let delta_0 = from_scaled(&[0.5; 4], tau_secs);
+    let delta_0 = finite_time_delta_0(tau_secs);
     let mut flow = TangentFlow::new(model, start, &[delta_0], duration_secs, method)?;
-    let (big, small) = (2f64.powi(RESCALE_EXPONENT), 2f64.powi(-RESCALE_EXPONENT));
-    // ‖δ‖ = norm · big^rescales.
     let mut rescales = 0_i32;
     let mut norm = 1.0;
     while !flow.finished() {
         flow.step()?;
         let [delta] = flow.tangents();
-        norm = dot_self(&to_scaled(&delta, tau_secs)).sqrt();
-        let factor = if norm > big {
-            rescales += 1;
-            small
-        } else if norm < small {
-            rescales -= 1;
-            big
-        } else {
+        norm = scaled_norm(&delta, tau_secs);
+        let Some((factor, count)) = rescale(norm) else {
             continue;
         };
+        rescales += count;
         flow.set_tangents(&[delta.map(|d| d * factor)]);
         norm *= factor;
     }
-    let ln_growth =
-        norm.ln() + f64::from(rescales) * f64::from(RESCALE_EXPONENT) * std::f64::consts::LN_2;
-    Ok(ln_growth / duration_secs)
+    Ok(ln_growth(norm, rescales) / duration_secs)
 }
 
 /// The four Lyapunov exponents of one start.
