@@ -110,8 +110,9 @@ struct SeedPipeline {
 #[command(args_override_self = true)]
 pub struct BenchArgs {
     /// Short runs: 20,000 steps instead of 1,000,000, 60 s of drift instead of an hour,
-    /// 4,096 pendulums in runs of 0.3 s instead of 16,384 in runs of 1 s, 16 of the map's
-    /// rows three times instead of 64 five times
+    /// 4,096 pendulums in runs of 0.3 s instead of 16,384 in runs of 1 s, 8 of the map's
+    /// rows once instead of 64 five times, and the tangent's cost on 4 rows for 0.5 s once
+    /// instead of 16 for 10 s three times
     #[arg(long)]
     quick: bool,
     /// The seed pipeline's time for the seed scenario, s (with --seed-pipeline-error)
@@ -289,5 +290,11 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
     }
     ensemble::run(&model, ensemble_side, ensemble_min_secs, ensemble_repeats)?;
     let (map_row_stride, map_repeats) = if quick { (64, 1) } else { (8, 5) };
-    map::run(map_row_stride, map_repeats)
+    map::run(map_row_stride, map_repeats)?;
+    let (tangent_row_stride, tangent_steps, tangent_repeats) = if quick {
+        (128, 500, 1)
+    } else {
+        (32, 10_000, 3)
+    };
+    map::tangent_cost(tangent_row_stride, tangent_steps, tangent_repeats)
 }

@@ -183,6 +183,22 @@ fn bad_input_exits_2_with_one_named_line() {
             vec!["map", "--join", "no-such-tile.csv", "--out", "x.csv"],
             "twolinks: --join no-such-tile.csv:",
         ),
+        (
+            vec!["map", "--size", "8", "--quantity", "foo", "--out", "x.png"],
+            "twolinks: --quantity: expected flip or lyapunov",
+        ),
+        (
+            vec![
+                "map",
+                "--join",
+                "a.csv",
+                "--quantity",
+                "lyapunov",
+                "--out",
+                "x.csv",
+            ],
+            "twolinks: --quantity: cannot be combined with --join",
+        ),
     ] {
         let output = twolinks(&args);
         let stderr = String::from_utf8_lossy(&output.stderr);
@@ -491,7 +507,7 @@ fn joined_tiles_are_coloured_by_their_own_run_and_other_runs_are_refused() {
     let first = std::fs::read_to_string(&tiles[0]).expect("a tile");
     assert!(
         first.starts_with(
-            "# twolinks map size=8 duration_secs=3.0 gravity=0.0,-9.8 tile=0,0,2 params={"
+            "# twolinks map quantity=flip size=8 duration_secs=3.0 gravity=0.0,-9.8 tile=0,0,2 params={"
         ),
         "{first}"
     );
@@ -561,7 +577,7 @@ fn a_tile_of_a_map_beyond_one_job_is_computed() {
     assert!(
         lines
             .next()
-            .is_some_and(|l| l.starts_with("# twolinks map size=8192 "))
+            .is_some_and(|l| l.starts_with("# twolinks map quantity=flip size=8192 "))
     );
     assert_eq!(lines.next(), Some("i,j,theta_a0,theta_b0,flip_time"));
     assert_eq!(lines.clone().count(), 512 * 512);
@@ -723,4 +739,162 @@ fn the_svg_is_the_png_figure_as_vector_graphics_with_the_map_inside() {
     let _ = std::fs::remove_file(&inner);
     assert_eq!((w, h), (40, 40));
     assert_eq!(pixels, bare);
+}
+
+/// One Lyapunov CSV line: `(i, j, flip time, λ_T)`.
+type LyapunovRow = (usize, usize, Option<f64>, f64);
+
+/// Runs `twolinks map ARGS --quantity lyapunov --format csv` into `name`; returns its first
+/// line and its pixels.
+fn lyapunov_csv(args: &[&str], name: &str) -> (String, Vec<LyapunovRow>) {
+    let path = temp(name);
+    let mut all = args.to_vec();
+    all.extend(["--quantity", "lyapunov", "--format", "csv", "--out"]);
+    all.push(path.to_str().expect("UTF-8"));
+    twolinks_ok(&all);
+    let text = std::fs::read_to_string(&path).expect("the CSV was written");
+    let _ = std::fs::remove_file(&path);
+    let mut lines = text.lines();
+    let first = lines.next().expect("a first line").to_owned();
+    let rows = lines
+        .filter(|line| !line.starts_with('i'))
+        .map(|line| {
+            let fields: Vec<&str> = line.split(',').collect();
+            assert_eq!(fields.len(), 6, "{line}");
+            let flip = (!fields[4].is_empty()).then(|| fields[4].parse().expect("a time"));
+            (
+                fields[0].parse().expect("i"),
+                fields[1].parse().expect("j"),
+                flip,
+                fields[5].parse().expect("λ_T"),
+            )
+        })
+        .collect();
+    (first, rows)
+}
+
+#[test]
+fn a_lyapunov_map_has_the_lambda_column_beside_the_flip_times_and_sane_values() {
+    let args = ["map", "--size", "9", "--duration", "5"];
+    let (header, rows) = lyapunov_csv(&args, "lyapunov.csv");
+    assert_eq!(header, "i,j,theta_a0,theta_b0,flip_time,lyapunov_per_s");
+    assert_eq!(rows.len(), 81);
+    // The flip times are the flip map's, to the bit: the tangent leaves the states alone.
+    let (_, flips) = map_csv(&args, "flips-beside-lyapunov.csv");
+    for ((i, j, flip, lambda), (fi, fj, .., flip_map)) in rows.iter().zip(&flips) {
+        assert_eq!((i, j), (fi, fj));
+        assert_eq!(flip, flip_map, "({i}, {j})");
+        assert!(
+            lambda.is_finite() && (-1.0..20.0).contains(lambda),
+            "({i}, {j}): {lambda}"
+        );
+    }
+    // The middle pixel hangs straight down; the flipping ones are chaotic.
+    let middle = rows
+        .iter()
+        .find(|r| (r.0, r.1) == (4, 4))
+        .expect("the middle");
+    assert!(middle.3 < 0.5, "λ_T at rest: {}", middle.3);
+    let flipping: Vec<f64> = rows.iter().filter(|r| r.2.is_some()).map(|r| r.3).collect();
+    let median = {
+        let mut sorted = flipping.clone();
+        sorted.sort_by(f64::total_cmp);
+        sorted[sorted.len() / 2]
+    };
+    assert!(
+        median > 1.0,
+        "the flipping pixels' median λ_T is {median} s⁻¹"
+    );
+}
+
+#[test]
+fn lyapunov_tiles_join_into_the_whole_map_and_a_flip_tile_is_refused() {
+    let args = ["map", "--size", "6", "--duration", "1"];
+    let (_, whole) = lyapunov_csv(&args, "lyapunov-whole.csv");
+    let mut tiles = Vec::new();
+    for n in 0..4 {
+        let tile = format!("{},{},2", n % 2, n / 2);
+        let name = format!("lyapunov-tile-{n}.csv");
+        let path = temp(&name);
+        let mut all = args.to_vec();
+        all.extend(["--tile", &tile, "--quantity", "lyapunov", "--format", "csv"]);
+        all.extend(["--out", path.to_str().expect("UTF-8")]);
+        twolinks_ok(&all);
+        let text = std::fs::read_to_string(&path).expect("the tile");
+        assert!(
+            text.starts_with("# twolinks map quantity=lyapunov size=6 "),
+            "{text}"
+        );
+        tiles.push(path.to_str().expect("UTF-8").to_owned());
+    }
+    let joined = temp("lyapunov-joined.csv");
+    let mut join = vec!["map", "--join"];
+    join.extend(tiles.iter().map(String::as_str));
+    join.extend(["--format", "csv", "--out", joined.to_str().expect("UTF-8")]);
+    twolinks_ok(&join);
+    let text = std::fs::read_to_string(&joined).expect("joined");
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next(),
+        Some("i,j,theta_a0,theta_b0,flip_time,lyapunov_per_s")
+    );
+    let joined_lambdas: Vec<f64> = lines
+        .map(|line| line.rsplit(',').next().expect("λ").parse().expect("λ"))
+        .collect();
+    let whole_lambdas: Vec<f64> = whole.iter().map(|r| r.3).collect();
+    assert_eq!(joined_lambdas, whole_lambdas);
+    // A flip map's tile in the place of one of them.
+    let flip_tile = tile_file("6", "1", "1,1,2", "flip-among-lyapunov.csv");
+    let mut mixed = vec!["map", "--join"];
+    mixed.extend(tiles[..3].iter().map(String::as_str));
+    mixed.extend([flip_tile.as_str(), "--format", "csv", "--out", "x.csv"]);
+    let output = twolinks(&mixed);
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(2), "{stderr}");
+    assert_eq!(stderr.lines().count(), 1, "{stderr}");
+    assert!(
+        stderr.starts_with(&format!(
+            "twolinks: --join {flip_tile}: a tile of a flip map, not lyapunov"
+        )),
+        "{stderr}"
+    );
+    for path in tiles.iter().map(String::as_str).chain([flip_tile.as_str()]) {
+        let _ = std::fs::remove_file(path);
+    }
+    let _ = std::fs::remove_file(joined);
+}
+
+#[test]
+fn the_lyapunov_png_is_coloured_by_lambda_and_titled_so() {
+    let args = ["map", "--size", "8", "--duration", "2"];
+    let (_, rows) = lyapunov_csv(&args, "lyapunov-colours.csv");
+    let mut bare = args.to_vec();
+    bare.extend(["--quantity", "lyapunov", "--bare"]);
+    let (width, height, pixels) = map_png(&bare, "lyapunov-bare.png");
+    assert_eq!((width, height), (8, 8));
+    let model = Model::new(Params::SEED).expect("seed");
+    let tau = twolinks_core::lyapunov::time_unit_secs(&model);
+    let top = twolinks_colour::LYAPUNOV_TOP_PER_SWING / tau;
+    for (i, j, _, lambda) in rows {
+        let expected = twolinks_colour::lyapunov_srgb8(Some(lambda), top);
+        assert_eq!(pixels[(7 - j) * 8 + i], expected, "({i}, {j})");
+    }
+    let svg = temp("lyapunov.svg");
+    let mut figure = args.to_vec();
+    figure.extend([
+        "--quantity",
+        "lyapunov",
+        "--format",
+        "svg",
+        "--out",
+        svg.to_str().expect("UTF-8"),
+    ]);
+    twolinks_ok(&figure);
+    let text = std::fs::read_to_string(&svg).expect("the SVG");
+    let _ = std::fs::remove_file(&svg);
+    assert!(
+        text.contains("finite-time Lyapunov exponent, T = 2 s, g = (0, −9.8) m/s²"),
+        "the title"
+    );
+    assert!(text.contains(" s⁻¹</text>") && text.contains("/τ</text>"));
 }

@@ -110,9 +110,66 @@ pub fn flip_time_ticks_secs(t_max_secs: f64) -> Vec<f64> {
     ticks
 }
 
+/// Where a finite-time Lyapunov exponent `λ_T` (s⁻¹) sits on the colour map, 0..=1:
+/// `λ_T / top_per_sec`, linear (λ is already the logarithm of a growth, per second), clamped,
+/// so a negative λ_T (a tangent that shrank) is at the dark end with zero.
+pub fn lyapunov_fraction(lambda_per_sec: f64, top_per_sec: f64) -> f32 {
+    // A share of a colour bar needs no more than f32.
+    #[allow(clippy::cast_possible_truncation)]
+    let fraction = (lambda_per_sec / top_per_sec) as f32;
+    fraction.clamp(0.0, 1.0)
+}
+
+/// A Lyapunov pixel: viridis by [`lyapunov_fraction`]; [`NOT_YET_SRGB`] where there is no
+/// finite `λ_T`.
+pub fn lyapunov_srgb8(lambda_per_sec: Option<f64>, top_per_sec: f64) -> [u8; 3] {
+    match lambda_per_sec {
+        Some(lambda) if lambda.is_finite() => {
+            to_srgb8(viridis(lyapunov_fraction(lambda, top_per_sec)))
+        }
+        _ => to_srgb8(NOT_YET_SRGB),
+    }
+}
+
+/// Tick marks for a Lyapunov colour bar over `[0, top]`: multiples of the 1-2-5 step that
+/// gives three to five of them, increasing, from 0 (the ends themselves are not added).
+pub fn round_ticks_from_zero(top: f64) -> Vec<f64> {
+    if !(top.is_finite() && top > 0.0) {
+        return Vec::new();
+    }
+    let power = 10_f64.powf((top / 4.0).log10().floor());
+    let step = [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .map(|m| m * power)
+        .find(|&step| top / step < 5.0)
+        .unwrap_or(10.0 * power);
+    // Counted in whole steps, each rounded to the step's decimals.
+    let count = (top / step * (1.0 + 1e-9)).floor();
+    let unit = 10_f64.powf((1.0 - step.log10().floor()).clamp(0.0, 20.0));
+    (0..)
+        .map(f64::from)
+        .take_while(|&k| k <= count)
+        .map(|k| (k * step * unit).round() / unit)
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn lyapunov_exponents_are_coloured_linearly_from_zero() {
+        assert_eq!(lyapunov_fraction(-0.3, 6.0), 0.0);
+        assert!((lyapunov_fraction(3.0, 6.0) - 0.5).abs() < 1e-7);
+        assert_eq!(lyapunov_fraction(9.0, 6.0), 1.0);
+        assert_eq!(lyapunov_srgb8(Some(6.0), 6.0), to_srgb8(viridis(1.0)));
+        assert_eq!(lyapunov_srgb8(None, 6.0), to_srgb8(NOT_YET_SRGB));
+        assert_eq!(lyapunov_srgb8(Some(f64::NAN), 6.0), to_srgb8(NOT_YET_SRGB));
+        assert_eq!(round_ticks_from_zero(5.77), [0.0, 2.0, 4.0]);
+        assert_eq!(round_ticks_from_zero(0.75), [0.0, 0.2, 0.4, 0.6]);
+        assert_eq!(round_ticks_from_zero(4.0), [0.0, 1.0, 2.0, 3.0, 4.0]);
+        assert!(round_ticks_from_zero(0.0).is_empty());
+    }
 
     #[test]
     fn viridis_runs_from_dark_purple_to_yellow() {

@@ -28,6 +28,10 @@ pub const VIRIDIS_COEFFS: [[f32; 3]; 7] = [
 /// Decades of flip time the flip-time colouring spans below its top `T`: flip times are placed
 /// on viridis by `log10(t)` over `[T / 10^DECADES, T]`, earlier ones at its dark end.
 pub const FLIP_TIME_DECADES: f32 = 2.0;
+/// The top of the Lyapunov colouring (yellow), per swing time: `λ_T·τ` = 0.75, 5.8 s⁻¹ at
+/// the seed's τ = 0.13 s, over the chaotic band's λ_T (about 1 to 4 s⁻¹ there over 20 s) so
+/// that band spreads over most of viridis; larger values saturate.
+pub const LYAPUNOV_TOP_PER_SWING: f64 = 0.75;
 /// "Not flipped yet": a neutral grey, none of viridis's hues.
 pub const NOT_YET_SRGB: [f32; 3] = [0.3, 0.3, 0.3];
 /// "Never: the energy bound proves it cannot flip": black.

@@ -37,14 +37,16 @@ impl<const N: usize, S: Real> Dual<N, S> {
     /// A constant: every derivative zero.
     #[inline(always)]
     pub fn constant(value: S) -> Self {
-        Self::new(value, [S::splat(0.0); N])
+        Self::new(value, std::array::from_fn(|_| S::splat(0.0)))
     }
 
     /// `self` with each tangent component `d` replaced by `df·d`: the chain rule for a
     /// function of one argument whose derivative at `self.value` is `df`.
     #[inline(always)]
     fn chain(self, value: S, df: S) -> Self {
-        Self::new(value, self.tangent.map(|d| df * d))
+        // `from_fn`, not `map`, which is not always inlined: a call out of a caller compiled
+        // for AVX2 (the ensemble's widest lanes) runs on the baseline's registers.
+        Self::new(value, std::array::from_fn(|j| df * self.tangent[j]))
     }
 }
 
@@ -102,7 +104,7 @@ impl<const N: usize, S: Real> Neg for Dual<N, S> {
     type Output = Self;
     #[inline(always)]
     fn neg(self) -> Self {
-        Self::new(-self.value, self.tangent.map(|d| -d))
+        Self::new(-self.value, std::array::from_fn(|j| -self.tangent[j]))
     }
 }
 

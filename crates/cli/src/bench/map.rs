@@ -1,11 +1,12 @@
 //! The map section of `twolinks bench`: the work of `twolinks map --size 512 --duration 10` on
 //! a sample of its rows, by the map's own code, once with the baseline lanes and once with the
 //! widest this CPU has, on one thread. A map's time is the sum of its rows', so the ratio of
-//! the samples is the map's.
+//! the samples is the map's. Then the tangent's cost ([`tangent_cost`]): a Lyapunov map's
+//! pixel-step against a flip map's, on the same rows and the same lanes.
 
 use crate::CliError;
 use crate::map::compute::{self, flip_states, step_count};
-use crate::map::run::MapRun;
+use crate::map::run::{MapRun, Quantity};
 use std::time::{Duration, Instant};
 use twolinks_colour::FlipState;
 use twolinks_core::ensemble::{Ensemble, NativeLanes, widest_lanes};
@@ -19,6 +20,7 @@ const DURATION_SECS: f64 = 10.0;
 /// machine is shared), and prints the medians and how far the two maps differ.
 pub fn run(row_stride: usize, repeats: usize) -> Result<(), CliError> {
     let map = MapRun {
+        quantity: Quantity::Flip,
         size: SIZE,
         duration_secs: DURATION_SECS,
         params: Params::SEED,
@@ -92,4 +94,62 @@ fn compare(a: &[FlipState], b: &[FlipState]) -> (usize, f64, usize) {
         }
     }
     (flipped, worst, disagreeing)
+}
+
+/// Times `steps` steps of the map's rows every `row_stride`th, every pixel live (nothing
+/// retired, so both count the same pixel-steps), once as a flip map steps them and once with
+/// the Lyapunov map's tangents, both by [`Ensemble::step_widest`], `repeats` times in turn;
+/// prints each one's time per pixel-step and their ratio.
+pub fn tangent_cost(row_stride: usize, steps: u64, repeats: usize) -> Result<(), CliError> {
+    let map = MapRun {
+        quantity: Quantity::Lyapunov,
+        size: SIZE,
+        duration_secs: DURATION_SECS,
+        params: Params::SEED,
+    };
+    let model = map.model().map_err(|e| CliError::new("bench", e))?;
+    let grid = compute::grid(&map)?;
+    let rows: Vec<Vec<State>> = (0..SIZE)
+        .step_by(row_stride)
+        .map(|j| (0..SIZE).map(|i| grid.start(i, j)).collect())
+        .collect();
+    #[allow(clippy::cast_precision_loss)] // far below 2^52 pixel-steps
+    let pixel_steps = (rows.len() * SIZE) as f64 * steps as f64;
+    let time = |with_tangents: bool| -> Result<Duration, CliError> {
+        let start = Instant::now();
+        for starts in &rows {
+            let made = if with_tangents {
+                Ensemble::with_tangents(model, starts, compute::DT_SECS)
+            } else {
+                Ensemble::new(model, starts, compute::DT_SECS)
+            };
+            let mut ensemble = made.map_err(|e| CliError::new("bench", e))?;
+            for _ in 0..steps {
+                ensemble.step_widest();
+            }
+            std::hint::black_box(&ensemble);
+        }
+        Ok(start.elapsed())
+    };
+    let (mut flip_times, mut tangent_times) = (Vec::new(), Vec::new());
+    for _ in 0..repeats.max(1) {
+        flip_times.push(time(false)?);
+        tangent_times.push(time(true)?);
+    }
+    let median_ns = |times: &mut Vec<Duration>| {
+        times.sort();
+        times[times.len() / 2].as_secs_f64() * 1e9 / pixel_steps
+    };
+    let (flip_ns, tangent_ns) = (median_ns(&mut flip_times), median_ns(&mut tangent_times));
+    println!(
+        "map tangent: {} rows of --size {SIZE} for {steps} steps, every pixel live, Ensemble::step_widest, 1 thread:",
+        rows.len()
+    );
+    println!("  {:42} {flip_ns:7.2} ns per pixel-step", "flip map");
+    println!(
+        "  {:42} {tangent_ns:7.2} ns per pixel-step   {:5.2}x the flip map",
+        "lyapunov map (state and tangent)",
+        tangent_ns / flip_ns
+    );
+    Ok(())
 }

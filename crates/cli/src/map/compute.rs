@@ -1,8 +1,8 @@
-//! The map's pixels by RK4 at 1 ms in f64: each row of a tile is one [`Ensemble`], a band of
-//! rows runs in parallel on every core, and the bands go to the output one after another, in
+//! The map's pixels by RK4 at 1 ms in f64: each row of a tile is one [`Ensemble`] (with a
+//! tangent per pixel for a Lyapunov map), a band of rows runs in parallel on every core, and the bands go to the output one after another, in
 //! the order it needs (a PNG from the top), so memory holds a band, never the map.
 
-use super::run::MapRun;
+use super::run::{MapRun, Quantity};
 use super::{Cell, MapRow, RowOrder};
 use crate::CliError;
 use indicatif::ProgressBar;
@@ -10,7 +10,7 @@ use rayon::prelude::*;
 use std::io::IsTerminal;
 use std::ops::Range;
 use twolinks_colour::FlipState;
-use twolinks_core::ensemble::{Ensemble, MapGrid, MapWindow, down_rad};
+use twolinks_core::ensemble::{Ensemble, MapGrid, MapWindow, can_flip, down_rad};
 use twolinks_core::{Model, State};
 
 /// The map's time step, s.
@@ -59,13 +59,25 @@ pub fn compute(
             .par_iter()
             .map(|&j| {
                 let starts: Vec<State> = columns.clone().map(|i| grid.start(i, j)).collect();
-                let flips = flip_states(
-                    &model,
-                    &starts,
-                    steps,
-                    run.duration_secs,
-                    Ensemble::step_widest,
-                );
+                let pixels = match run.quantity {
+                    Quantity::Flip => flip_states(
+                        &model,
+                        &starts,
+                        steps,
+                        run.duration_secs,
+                        Ensemble::step_widest,
+                    )
+                    .into_iter()
+                    .map(|flip| (flip, None))
+                    .collect(),
+                    Quantity::Lyapunov => lyapunov_states(
+                        &model,
+                        &starts,
+                        steps,
+                        run.duration_secs,
+                        Ensemble::step_widest,
+                    ),
+                };
                 if let Some(bar) = &progress {
                     bar.inc(1);
                 }
@@ -74,11 +86,12 @@ pub fn compute(
                     theta_b0: grid.theta_b0(j),
                     cells: columns
                         .clone()
-                        .zip(flips)
-                        .map(|(i, flip)| Cell {
+                        .zip(pixels)
+                        .map(|(i, (flip, lyapunov_per_sec))| Cell {
                             i,
                             theta_a0: grid.theta_a0(i),
                             flip,
+                            lyapunov_per_sec,
                         })
                         .collect(),
                 }
@@ -128,6 +141,41 @@ pub fn flip_states(
             Some(f) if f.time_secs <= duration_secs => FlipState::At(f.time_secs),
             _ if reachable => FlipState::NotYet,
             _ => FlipState::Never,
+        })
+        .collect()
+}
+
+/// What `starts` know of their first flip within `duration_secs` and their finite-time
+/// Lyapunov exponent λ_T, s⁻¹, over the `steps` RK4 steps of 1 ms that cover it, each taken by
+/// `step` with a tangent vector beside every state: no pendulum is retired, the energy
+/// bound's included (their λ_T is the regular end of the map), and those are
+/// [`FlipState::Never`] as in [`flip_states`].
+pub fn lyapunov_states(
+    model: &Model,
+    starts: &[State],
+    steps: u64,
+    duration_secs: f64,
+    step: fn(&mut Ensemble),
+) -> Vec<(FlipState, Option<f64>)> {
+    let Ok(mut ensemble) = Ensemble::with_tangents(*model, starts, DT_SECS) else {
+        // The grid's starts are finite by construction.
+        return vec![(FlipState::NotYet, None); starts.len()];
+    };
+    for _ in 0..steps {
+        step(&mut ensemble);
+    }
+    ensemble
+        .flips()
+        .iter()
+        .zip(starts)
+        .enumerate()
+        .map(|(index, (flip, start))| {
+            let flip = match flip {
+                Some(f) if f.time_secs <= duration_secs => FlipState::At(f.time_secs),
+                _ if can_flip(model, start) => FlipState::NotYet,
+                _ => FlipState::Never,
+            };
+            (flip, ensemble.finite_time_lyapunov_per_sec(index))
         })
         .collect()
 }

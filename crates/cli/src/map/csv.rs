@@ -1,30 +1,43 @@
 //! The map as CSV, `i,j,theta_a0,theta_b0,flip_time`, one line per pixel in increasing j, then
-//! i. The angles are the seed's absolute θ (rad), so a line can be integrated as it is; the
-//! flip time is in s, empty for none within T (not yet, or never). A tile's CSV starts with the
-//! comment line of its run ([`super::run`]); a whole map's starts with the header.
+//! i; a Lyapunov map adds `lyapunov_per_s`, λ_T in s⁻¹. The angles are the seed's absolute θ
+//! (rad), so a line can be integrated as it is; the flip time is in s, empty for none within T
+//! (not yet, or never). A tile's CSV starts with the comment line of its run ([`super::run`]);
+//! a whole map's starts with the header.
 
+use super::run::Quantity;
 use super::{MapRow, Output};
 use crate::CliError;
 use twolinks_colour::FlipState;
 
-/// The CSV's header.
-pub const HEADER: &str = "i,j,theta_a0,theta_b0,flip_time";
+/// The CSV's header for a map of `quantity`.
+pub fn header(quantity: Quantity) -> &'static str {
+    match quantity {
+        Quantity::Flip => "i,j,theta_a0,theta_b0,flip_time",
+        Quantity::Lyapunov => "i,j,theta_a0,theta_b0,flip_time,lyapunov_per_s",
+    }
+}
 
 /// Writes rows as they come (in increasing j).
 pub struct CsvWriter {
     out: Output,
+    quantity: Quantity,
     line: String,
 }
 
 impl CsvWriter {
-    /// Starts the file: `comment` (a tile's run line) if any, then the header.
-    pub fn new(mut out: Output, comment: Option<&str>) -> Result<Self, CliError> {
+    /// Starts the file: `comment` (a tile's run line) if any, then the header of `quantity`.
+    pub fn new(
+        mut out: Output,
+        comment: Option<&str>,
+        quantity: Quantity,
+    ) -> Result<Self, CliError> {
         if let Some(comment) = comment {
             out.write(format!("{comment}\n").as_bytes())?;
         }
-        out.write(format!("{HEADER}\n").as_bytes())?;
+        out.write(format!("{}\n", header(quantity)).as_bytes())?;
         Ok(Self {
             out,
+            quantity,
             line: String::new(),
         })
     }
@@ -43,6 +56,12 @@ impl CsvWriter {
             if let FlipState::At(t) = cell.flip {
                 let _ = write!(self.line, "{t:?}");
             }
+            if self.quantity == Quantity::Lyapunov {
+                self.line.push(',');
+                if let Some(lambda) = cell.lyapunov_per_sec {
+                    let _ = write!(self.line, "{lambda:?}");
+                }
+            }
             self.line.push('\n');
         }
         self.out.write(self.line.as_bytes())
@@ -54,21 +73,52 @@ impl CsvWriter {
     }
 }
 
-/// One CSV line read back: `(i, j, θa₀, θb₀, flip time)`; `None` if it is not one.
-pub fn parse_line(line: &str) -> Option<(usize, usize, f64, f64, Option<f64>)> {
+/// One CSV line read back.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CsvPixel {
+    /// Column.
+    pub i: usize,
+    /// Row.
+    pub j: usize,
+    /// θa₀, rad.
+    pub theta_a0: f64,
+    /// θb₀, rad.
+    pub theta_b0: f64,
+    /// The flip time within T, s.
+    pub flip_secs: Option<f64>,
+    /// λ_T, s⁻¹ (a Lyapunov map's).
+    pub lyapunov_per_sec: Option<f64>,
+}
+
+/// One line of a `quantity` map's CSV read back; `None` if it is not one.
+pub fn parse_line(line: &str, quantity: Quantity) -> Option<CsvPixel> {
     let mut fields = line.split(',');
     let i = fields.next()?.parse().ok()?;
     let j = fields.next()?.parse().ok()?;
     let theta_a0 = fields.next()?.parse().ok()?;
     let theta_b0 = fields.next()?.parse().ok()?;
-    let flip = fields.next()?;
+    let flip_secs = optional_finite(fields.next()?)?;
+    let lyapunov_per_sec = match quantity {
+        Quantity::Flip => None,
+        Quantity::Lyapunov => optional_finite(fields.next()?)?,
+    };
     if fields.next().is_some() {
         return None;
     }
-    let flip = if flip.is_empty() {
-        None
-    } else {
-        Some(flip.parse().ok().filter(|t: &f64| t.is_finite())?)
-    };
-    Some((i, j, theta_a0, theta_b0, flip))
+    Some(CsvPixel {
+        i,
+        j,
+        theta_a0,
+        theta_b0,
+        flip_secs,
+        lyapunov_per_sec,
+    })
+}
+
+/// An empty field as `Some(None)`, a finite number as `Some(Some(x))`, anything else `None`.
+fn optional_finite(field: &str) -> Option<Option<f64>> {
+    if field.is_empty() {
+        return Some(None);
+    }
+    field.parse().ok().filter(|x: &f64| x.is_finite()).map(Some)
 }

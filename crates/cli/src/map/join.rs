@@ -5,7 +5,7 @@
 //! from the top), from the K tiles of one band at a time. Memory holds one map row and 8 bytes
 //! per tile row (K·N offsets), never the map.
 
-use super::csv::{HEADER, parse_line};
+use super::csv::{CsvPixel, header, parse_line};
 use super::run::{MapRun, Tile};
 use super::{Cell, MapRow, RowOrder};
 use crate::CliError;
@@ -94,7 +94,7 @@ impl JoinedTiles {
                     ),
                 ));
             }
-            let row_offsets = index_rows(&mut reader, run.size, tile, &subject)?;
+            let row_offsets = index_rows(&mut reader, &run, tile, &subject)?;
             *slot = Some(TileFile {
                 path: path.clone(),
                 tile,
@@ -171,7 +171,14 @@ impl JoinedTiles {
                     for _ in file.tile.columns(size) {
                         next_line(reader, &mut line, subject)?;
                         // The first pass checked every line.
-                        let Some((i, _, theta_a0, theta_b0, flip)) = parse_line(line.trim_end())
+                        let Some(CsvPixel {
+                            i,
+                            theta_a0,
+                            theta_b0,
+                            flip_secs,
+                            lyapunov_per_sec,
+                            ..
+                        }) = parse_line(line.trim_end(), self.run.quantity)
                         else {
                             return Err(CliError::new(
                                 subject.as_str(),
@@ -179,14 +186,19 @@ impl JoinedTiles {
                             ));
                         };
                         row.theta_b0 = theta_b0;
-                        let flip = match flip {
+                        let flip = match flip_secs {
                             Some(t) => FlipState::At(t),
                             None if can_flip(&self.model, &[theta_a0, theta_b0, 0.0, 0.0]) => {
                                 FlipState::NotYet
                             }
                             None => FlipState::Never,
                         };
-                        row.cells.push(Cell { i, theta_a0, flip });
+                        row.cells.push(Cell {
+                            i,
+                            theta_a0,
+                            flip,
+                            lyapunov_per_sec,
+                        });
                     }
                     *next_row = local + 1;
                 }
@@ -201,19 +213,20 @@ impl JoinedTiles {
 /// should be, and returns where each row starts.
 fn index_rows(
     reader: &mut BufReader<File>,
-    size: usize,
+    run: &MapRun,
     tile: Tile,
     subject: &str,
 ) -> Result<Vec<u64>, CliError> {
+    let (size, header) = (run.size, header(run.quantity));
     let mut line = String::new();
     let mut offset = reader
         .stream_position()
         .map_err(|e| CliError::new(subject, e))?;
     let mut line_number = 2;
-    if !next_line(reader, &mut line, subject)? || line.trim_end() != HEADER {
+    if !next_line(reader, &mut line, subject)? || line.trim_end() != header {
         return Err(CliError::new(
             subject,
-            format!("line 2: expected the header {HEADER}"),
+            format!("line 2: expected the header {header}"),
         ));
     }
     offset += line.len() as u64;
@@ -233,9 +246,9 @@ fn index_rows(
                 ));
             }
             offset += line.len() as u64;
-            match parse_line(line.trim_end()) {
-                Some((line_i, line_j, ..)) if (line_i, line_j) == (i, j) => {}
-                Some((line_i, line_j, ..)) => {
+            match parse_line(line.trim_end(), run.quantity).map(|pixel| (pixel.i, pixel.j)) {
+                Some(place) if place == (i, j) => {}
+                Some((line_i, line_j)) => {
                     return Err(CliError::new(
                         subject,
                         format!(
@@ -246,7 +259,7 @@ fn index_rows(
                 None => {
                     return Err(CliError::new(
                         subject,
-                        format!("line {line_number}: expected {HEADER}"),
+                        format!("line {line_number}: expected {header}"),
                     ));
                 }
             }

@@ -1,6 +1,8 @@
-//! The picture around the map: a title, both axes with degree ticks, the colour bar on its log
-//! scale with ticks in seconds and in swing times τ, and the "not yet" and "never" swatches,
-//! on a dark background that is neither of those two. The map's own pixels are never scaled
+//! The picture around the map: a title, both axes with degree ticks, and the colour bar: for
+//! flip times on its log scale with ticks in seconds and in swing times τ, and the "not yet"
+//! and "never" swatches; for λ_T linear from 0 (λ is already a logarithm: of the tangent's
+//! growth, per second), ticks in s⁻¹ and per τ, and the regular end `λ_T ≲ ln(T)/T` marked
+//! across it. All on a dark background that is neither "never" nor "not yet". The map's own pixels are never scaled
 //! or touched: they sit as one block inside a thin frame.
 //!
 //! Every size comes from one rule ([`Metrics`]): text is a fixed share of the map's side, never
@@ -12,11 +14,11 @@
 //! writer ([`super::svg`]) writes the same shapes as vector graphics.
 
 use super::font::{self, Coverage};
-use super::run::MapRun;
+use super::run::{MapRun, Quantity};
 use twolinks_colour::{
     FIGURE_BACKGROUND_SRGB, FIGURE_FRAME_SRGB, FIGURE_INK_SRGB, FlipState, degree_ticks,
-    flip_time_fraction, flip_time_min_secs, flip_time_srgb8, flip_time_ticks_secs, number_label,
-    to_srgb8, viridis,
+    flip_time_fraction, flip_time_min_secs, flip_time_srgb8, flip_time_ticks_secs,
+    lyapunov_fraction, number_label, round_ticks_from_zero, to_srgb8, viridis,
 };
 
 /// The legend's sizes, all from the text's: px.
@@ -266,10 +268,17 @@ fn axis_ticks(length_px: usize, label_px: impl Fn(&str) -> f64, gap: f64) -> Vec
     Vec::new()
 }
 
+/// The θa axis's title, under the map.
+const THETA_A_TITLE: &str = "θa from down (°)";
+
 /// The title line: what the colours mean and the run they come from.
 pub fn title(run: &MapRun) -> String {
+    let quantity = match run.quantity {
+        Quantity::Flip => "first flip time",
+        Quantity::Lyapunov => "finite-time Lyapunov exponent",
+    };
     format!(
-        "first flip time, T = {} s, g = ({}, {}) m/s²",
+        "{quantity}, T = {} s, g = ({}, {}) m/s²",
         number_label(run.duration_secs),
         number_label(run.params.g_x),
         number_label(run.params.g_y)
@@ -422,7 +431,7 @@ impl Canvas {
             }
             let axis_baseline = label_baseline + descent + f(px(0.5 * t)) + ascent;
             layout.text(
-                "θa from down (°)",
+                THETA_A_TITLE,
                 f(x0) + 0.5 * f(size),
                 axis_baseline,
                 Align::Middle,
@@ -453,14 +462,25 @@ impl Canvas {
                 true,
             );
         }
-        // The colour bar, right of the map, with τ marks on its left and seconds on its right.
-        let tau_room = if swing_time_secs.is_some() {
-            px(width_of("100τ")) + gap + tick + line
-        } else {
-            0
+        // The colour bar, right of the map, with τ marks on its left and its quantity's units
+        // on its right.
+        let tau_room = match (swing_time_secs, run.quantity) {
+            (None, _) => 0,
+            (Some(_), Quantity::Flip) => px(width_of("100τ")) + gap + tick + line,
+            (Some(tau), Quantity::Lyapunov) => {
+                let widest = per_swing_ticks(run, tau)
+                    .iter()
+                    .map(|(_, label)| width_of(label))
+                    .fold(0.0, f64::max);
+                px(widest) + gap + tick + line
+            }
         };
         let bar_x = if map_size.is_some() {
-            x0 + size + line + px(1.2 * t) + tau_room
+            // Clear of the map, and of the θa axis's title under a map narrower than it.
+            let map_right = x0 + size + line + px(1.2 * t);
+            let axis_title_right =
+                px(f(x0) + 0.5 * f(size) + 0.5 * width_of(THETA_A_TITLE) + 0.6 * t);
+            map_right.max(axis_title_right) + tau_room
         } else {
             margin + tau_room
         };
@@ -474,84 +494,16 @@ impl Canvas {
             width: bar_width,
             height: bar_height,
         });
-        let bar_at = |t_secs: f64| {
-            f(bar_y)
-                + (1.0 - f64::from(flip_time_fraction(t_secs, run.duration_secs)))
-                    * f(bar_height - 1)
+        let bar = ColourBar {
+            x: bar_x,
+            y: bar_y,
+            width: bar_width,
+            height: bar_height,
+            digit_px,
         };
-        let labels = flip_time_ticks_secs(run.duration_secs)
-            .into_iter()
-            .map(|t_secs| (bar_at(t_secs), format!("{} s", number_label(t_secs))))
-            .collect();
-        let tick_x = bar_x + bar_width + line;
-        for (y, label) in spaced(labels, |_| digit_px, 0.4 * t) {
-            layout.rect(
-                tick_x,
-                px(y).saturating_sub(line / 2),
-                tick,
-                line,
-                FIGURE_INK_SRGB,
-            );
-            layout.text(
-                &label,
-                f(tick_x + tick + gap),
-                y + 0.5 * digit_px,
-                Align::Start,
-                false,
-            );
-        }
-        if let Some(tau) = swing_time_secs {
-            let t_min = flip_time_min_secs(run.duration_secs);
-            let marks = [(1.0, "τ"), (10.0, "10τ"), (100.0, "100τ")]
-                .into_iter()
-                .filter(|&(k, _)| (t_min..=run.duration_secs).contains(&(k * tau)))
-                .map(|(k, label)| (bar_at(k * tau), label))
-                .collect();
-            let mark_x = bar_x - line - tick;
-            for (y, label) in spaced(marks, |_| digit_px, 0.4 * t) {
-                // The mark runs into the bar a quarter of its width, so it reads as the bar's.
-                layout.rect(
-                    mark_x,
-                    px(y).saturating_sub(line / 2),
-                    tick + line + bar_width / 4,
-                    line,
-                    FIGURE_INK_SRGB,
-                );
-                layout.text(
-                    label,
-                    f(mark_x - gap),
-                    y + 0.5 * digit_px,
-                    Align::End,
-                    false,
-                );
-            }
-        }
-        // The swatches, under the bar.
-        let swatch = px(t);
-        let swatch_y = bar_y + bar_height + line + px(0.8 * t);
-        for (row, (state, label)) in [
-            (FlipState::NotYet, "not yet"),
-            (FlipState::Never, "never (energy bound)"),
-        ]
-        .into_iter()
-        .enumerate()
-        {
-            let y = swatch_y + row * px(1.6 * t);
-            layout.frame(bar_x, y, swatch, swatch);
-            layout.rect(
-                bar_x,
-                y,
-                swatch,
-                swatch,
-                flip_time_srgb8(state, run.duration_secs),
-            );
-            layout.text(
-                label,
-                f(bar_x + swatch + px(0.6 * t)),
-                f(y) + 0.5 * (f(swatch) + digit_px),
-                Align::Start,
-                false,
-            );
+        match run.quantity {
+            Quantity::Flip => bar.flip_scale(&mut layout, run, swing_time_secs),
+            Quantity::Lyapunov => bar.lyapunov_scale(&mut layout, run, swing_time_secs),
         }
         Self {
             width: layout.right + margin,
@@ -616,6 +568,188 @@ impl Canvas {
             rgb[3 * block.x..3 * (block.x + block.size)].copy_from_slice(map_row);
         }
     }
+}
+
+/// The colour bar's place, for the scale beside it.
+struct ColourBar {
+    x: usize,
+    y: usize,
+    width: usize,
+    height: usize,
+    /// Digits' height, px.
+    digit_px: f64,
+}
+
+impl ColourBar {
+    /// The height of `fraction` (0 at the bottom, 1 at the top) on the bar, px.
+    fn at(&self, fraction: f32) -> f64 {
+        f(self.y) + (1.0 - f64::from(fraction)) * f(self.height - 1)
+    }
+
+    /// Ticks on the bar's right, each with its label beside it.
+    fn right_labels(&self, layout: &mut Layout, labels: Vec<(f64, String)>) {
+        let metrics = layout.metrics;
+        let (line, tick, gap) = (metrics.line_px(), metrics.tick_px(), metrics.gap_px());
+        let tick_x = self.x + self.width + line;
+        for (y, label) in spaced(labels, |_| self.digit_px, 0.4 * metrics.text_px) {
+            layout.rect(
+                tick_x,
+                px(y).saturating_sub(line / 2),
+                tick,
+                line,
+                FIGURE_INK_SRGB,
+            );
+            layout.text(
+                &label,
+                f(tick_x + tick + gap),
+                y + 0.5 * self.digit_px,
+                Align::Start,
+                false,
+            );
+        }
+    }
+
+    /// Marks on the bar's left, each running into the bar a quarter of its width so it reads
+    /// as the bar's, with its label left of it.
+    fn left_marks(&self, layout: &mut Layout, marks: Vec<(f64, String)>) {
+        let metrics = layout.metrics;
+        let (line, tick, gap) = (metrics.line_px(), metrics.tick_px(), metrics.gap_px());
+        let mark_x = self.x - line - tick;
+        for (y, label) in spaced(marks, |_| self.digit_px, 0.4 * metrics.text_px) {
+            layout.rect(
+                mark_x,
+                px(y).saturating_sub(line / 2),
+                tick + line + self.width / 4,
+                line,
+                FIGURE_INK_SRGB,
+            );
+            layout.text(
+                &label,
+                f(mark_x - gap),
+                y + 0.5 * self.digit_px,
+                Align::End,
+                false,
+            );
+        }
+    }
+
+    /// Flip times: seconds on the right on the log scale, τ, 10τ and 100τ on the left, and the
+    /// "not yet" and "never" swatches under the bar.
+    fn flip_scale(&self, layout: &mut Layout, run: &MapRun, swing_time_secs: Option<f64>) {
+        let t = layout.metrics.text_px;
+        let line = layout.metrics.line_px();
+        let bar_at = |t_secs: f64| self.at(flip_time_fraction(t_secs, run.duration_secs));
+        let labels = flip_time_ticks_secs(run.duration_secs)
+            .into_iter()
+            .map(|t_secs| (bar_at(t_secs), format!("{} s", number_label(t_secs))))
+            .collect();
+        self.right_labels(layout, labels);
+        if let Some(tau) = swing_time_secs {
+            let t_min = flip_time_min_secs(run.duration_secs);
+            let marks = [(1.0, "τ"), (10.0, "10τ"), (100.0, "100τ")]
+                .into_iter()
+                .filter(|&(k, _)| (t_min..=run.duration_secs).contains(&(k * tau)))
+                .map(|(k, label)| (bar_at(k * tau), label.to_owned()))
+                .collect();
+            self.left_marks(layout, marks);
+        }
+        // The swatches, under the bar.
+        let swatch = px(t);
+        let swatch_y = self.y + self.height + line + px(0.8 * t);
+        for (row, (state, label)) in [
+            (FlipState::NotYet, "not yet"),
+            (FlipState::Never, "never (energy bound)"),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            let y = swatch_y + row * px(1.6 * t);
+            layout.frame(self.x, y, swatch, swatch);
+            layout.rect(
+                self.x,
+                y,
+                swatch,
+                swatch,
+                flip_time_srgb8(state, run.duration_secs),
+            );
+            layout.text(
+                label,
+                f(self.x + swatch + px(0.6 * t)),
+                f(y) + 0.5 * (f(swatch) + self.digit_px),
+                Align::Start,
+                false,
+            );
+        }
+    }
+
+    /// λ_T: s⁻¹ on the right, linear from 0, per τ on the left, and the regular end
+    /// `λ_T ≲ ln(T)/T` marked across the bar, with a key under it.
+    fn lyapunov_scale(&self, layout: &mut Layout, run: &MapRun, swing_time_secs: Option<f64>) {
+        let t = layout.metrics.text_px;
+        let line = layout.metrics.line_px();
+        let top = run.lyapunov_top_per_sec();
+        let bar_at = |lambda: f64| self.at(lyapunov_fraction(lambda, top));
+        let labels = round_ticks_from_zero(top)
+            .into_iter()
+            .map(|lambda| (bar_at(lambda), format!("{} s⁻¹", number_label(lambda))))
+            .collect();
+        self.right_labels(layout, labels);
+        if let Some(tau) = swing_time_secs {
+            let marks = per_swing_ticks(run, tau)
+                .into_iter()
+                .map(|(lambda, label)| (bar_at(lambda), label))
+                .collect();
+            self.left_marks(layout, marks);
+        }
+        // A regular orbit's ‖δ‖ grows about linearly in t, so its λ_T is about ln(T)/T and falls
+        // with T; a chaotic one's stays put.
+        let regular_per_sec = run.duration_secs.ln() / run.duration_secs;
+        if regular_per_sec > 0.0 {
+            layout.rect(
+                self.x,
+                px(bar_at(regular_per_sec)).saturating_sub(line / 2),
+                self.width,
+                line.max(2),
+                FIGURE_INK_SRGB,
+            );
+            let key = px(t);
+            let key_y = self.y + self.height + line + px(0.8 * t);
+            layout.frame(self.x, key_y, key, key);
+            layout.rect(self.x, key_y, key, key, to_srgb8(viridis(0.0)));
+            layout.rect(
+                self.x,
+                key_y + key / 2 - line.max(2) / 2,
+                key,
+                line.max(2),
+                FIGURE_INK_SRGB,
+            );
+            layout.text(
+                &format!(
+                    "regular: λ_T ≲ ln(T)/T = {} s⁻¹",
+                    number_label(regular_per_sec)
+                ),
+                f(self.x + key + px(0.6 * t)),
+                f(key_y) + 0.5 * (f(key) + self.digit_px),
+                Align::Start,
+                false,
+            );
+        }
+    }
+}
+
+/// The Lyapunov bar's marks per τ: `(λ, s⁻¹; label)`, the round values of `λ·τ` up to the top.
+fn per_swing_ticks(run: &MapRun, tau_secs: f64) -> Vec<(f64, String)> {
+    round_ticks_from_zero(run.lyapunov_top_per_sec() * tau_secs)
+        .into_iter()
+        .map(|per_swing| {
+            let label = if per_swing == 0.0 {
+                "0".to_owned()
+            } else {
+                format!("{}/τ", number_label(per_swing))
+            };
+            (per_swing / tau_secs, label)
+        })
+        .collect()
 }
 
 /// Lays row `y` of `ink` (its top-left at `ink_x`, `ink_y`) over `rgb`, [`FIGURE_INK_SRGB`] by its

@@ -1,11 +1,14 @@
-//! `twolinks map`: the flip-time map. Every pixel is a start at rest, integrated by RK4 until
-//! a link first passes over its pivot.
+//! `twolinks map`: the flip-time map, or the finite-time Lyapunov map. Every pixel is a start
+//! at rest, integrated by RK4 at 1 ms until a link first passes over its pivot (`--quantity
+//! flip`), or over all of T with a tangent vector beside it for its `λ_T` (`--quantity
+//! lyapunov`, the core's `Ensemble::with_tangents`), its flip time noted on the way.
 //!
 //! Both start angles are measured from the downward direction of the gravity in force, so the
 //! rest pose (both links hanging) is the middle of the map: column `i` starts at
 //! `φa₀ = −π + (i + ½)·2π/N` from down, row `j` at `φb₀ = −π + (j + ½)·2π/N`; the CSV writes
 //! them as the seed's absolute angles `θ = δ + φ`, `δ = atan2(g_y, g_x)`. Pixels the energy
-//! bound rules out are not integrated ("never"); those with no flip within T are "not yet".
+//! bound rules out are not integrated ("never") in a flip map; those with no flip within T are
+//! "not yet".
 //!
 //! The modules: [`compute`] the pixels, [`csv`], [`png`] and [`svg`] (with [`legend`] laid out
 //! in [`font`]) the outputs, [`tiles`] the zoomable pyramid, [`run`] what made a map, [`join`]
@@ -27,7 +30,7 @@ use clap::Args;
 use clap::builder::{OsStringValueParser, TypedValueParser};
 use join::JoinedTiles;
 use legend::Canvas;
-use run::{MapRun, Tile};
+use run::{MapRun, Quantity, Tile};
 use std::io::{BufWriter, Write};
 use std::ops::Range;
 use std::path::{Path, PathBuf};
@@ -44,6 +47,12 @@ const DEFAULT_DURATION_SECS: f64 = 10.0;
 /// `twolinks map`'s flags, each value parsed; [`MapArgs::run`] checks them together.
 #[derive(Args)]
 pub struct MapArgs {
+    /// What the pixels show [default: flip]: flip (the first flip time; the energy bound's
+    /// pixels are not integrated) or lyapunov (the finite-time Lyapunov exponent λ_T over T,
+    /// s⁻¹, every pixel integrated; the CSV adds a lyapunov_per_s column and still fills
+    /// flip_time, and the pictures are coloured by λ_T)
+    #[arg(long, value_name = "flip|lyapunov")]
+    quantity: Option<Quantity>,
     /// Pixels along each side, 1 to 4096, or up to 65536 with --tile
     #[arg(
         long = "size",
@@ -118,6 +127,38 @@ pub struct Cell {
     pub theta_a0: f64,
     /// Its first flip within T, or not yet, or never.
     pub flip: FlipState,
+    /// Its finite-time Lyapunov exponent λ_T, s⁻¹, in a Lyapunov map.
+    pub lyapunov_per_sec: Option<f64>,
+}
+
+/// How a run's pixels are coloured: flip times on viridis by their logarithm ("not yet" grey,
+/// "never" black), or λ_T on viridis, linear from 0 to the run's top.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PixelColours {
+    quantity: Quantity,
+    duration_secs: f64,
+    lyapunov_top_per_sec: f64,
+}
+
+impl PixelColours {
+    /// The colouring of `run`'s pixels.
+    pub fn of(run: &MapRun) -> Self {
+        Self {
+            quantity: run.quantity,
+            duration_secs: run.duration_secs,
+            lyapunov_top_per_sec: run.lyapunov_top_per_sec(),
+        }
+    }
+
+    /// One pixel's colour, sRGB.
+    pub fn srgb8(&self, cell: &Cell) -> [u8; 3] {
+        match self.quantity {
+            Quantity::Flip => twolinks_colour::flip_time_srgb8(cell.flip, self.duration_secs),
+            Quantity::Lyapunov => {
+                twolinks_colour::lyapunov_srgb8(cell.lyapunov_per_sec, self.lyapunov_top_per_sec)
+            }
+        }
+    }
 }
 
 /// One row of a map (or of a tile's columns).
@@ -226,6 +267,7 @@ impl MapArgs {
         } else {
             for (flag, given) in [
                 ("--size", self.size.is_some()),
+                ("--quantity", self.quantity.is_some()),
                 ("--tile", self.tile.is_some()),
                 ("--duration", self.duration_secs.is_some()),
                 ("--params", self.params.is_some()),
@@ -248,6 +290,7 @@ impl MapArgs {
         }
         let run = *source.run();
         let (mut pixels, mut flipped) = (0_usize, 0_usize);
+        let mut lambda_range_per_sec = [f64::INFINITY, f64::NEG_INFINITY];
         let mut count = |row: &MapRow| {
             pixels += row.cells.len();
             flipped += row
@@ -255,11 +298,16 @@ impl MapArgs {
                 .iter()
                 .filter(|c| matches!(c.flip, FlipState::At(_)))
                 .count();
+            for lambda in row.cells.iter().filter_map(|c| c.lyapunov_per_sec) {
+                lambda_range_per_sec[0] = lambda_range_per_sec[0].min(lambda);
+                lambda_range_per_sec[1] = lambda_range_per_sec[1].max(lambda);
+            }
         };
         match format {
             Format::Csv => {
                 let comment = tile.map(|tile| run.comment_line(tile));
-                let mut writer = csv::CsvWriter::new(Output::create(&out)?, comment.as_deref())?;
+                let mut writer =
+                    csv::CsvWriter::new(Output::create(&out)?, comment.as_deref(), run.quantity)?;
                 source.for_each_row(RowOrder::BottomFirst, &mut |row| {
                     count(&row);
                     writer.row(&row)
@@ -274,7 +322,7 @@ impl MapArgs {
                     Canvas::with_legend(&run, tau)
                 };
                 let mut writer =
-                    png::PngWriter::new(Output::create(&out)?, canvas, run.duration_secs)?;
+                    png::PngWriter::new(Output::create(&out)?, canvas, PixelColours::of(&run))?;
                 source.for_each_row(RowOrder::TopFirst, &mut |row| {
                     count(&row);
                     writer.map_row(&row)
@@ -292,7 +340,7 @@ impl MapArgs {
                 writer.finish()?;
             }
             Format::Tiles => {
-                let mut writer = tiles::TileWriter::new(&out, run.size, run.duration_secs)?;
+                let mut writer = tiles::TileWriter::new(&out, run.size, PixelColours::of(&run))?;
                 source.for_each_row(RowOrder::TopFirst, &mut |row| {
                     count(&row);
                     writer.map_row(&row)
@@ -303,20 +351,27 @@ impl MapArgs {
                 let writer = png::PngWriter::new(
                     Output::create(&out.join("legend.png"))?,
                     legend,
-                    run.duration_secs,
+                    PixelColours::of(&run),
                 )?;
                 writer.finish()?;
             }
         }
+        let lambdas = match run.quantity {
+            Quantity::Flip => String::new(),
+            Quantity::Lyapunov => format!(
+                ", λ_T from {:.3} to {:.3} s⁻¹",
+                lambda_range_per_sec[0], lambda_range_per_sec[1]
+            ),
+        };
         let summary = match source {
             Source::Join(_) => format!(
-                "joined {} tiles into a {size}x{size} map, {flipped} flip within {} s",
+                "joined {} tiles into a {size}x{size} map, {flipped} flip within {} s{lambdas}",
                 self.join.len(),
                 run.duration_secs,
                 size = run.size
             ),
             Source::Compute { .. } => format!(
-                "{pixels} pixels, {flipped} flip within {} s",
+                "{pixels} pixels, {flipped} flip within {} s{lambdas}",
                 run.duration_secs
             ),
         };
@@ -360,6 +415,7 @@ impl MapArgs {
             ));
         }
         let run = MapRun {
+            quantity: self.quantity.unwrap_or(Quantity::Flip),
             size,
             duration_secs,
             params,

@@ -1,19 +1,19 @@
 //! The map as an RGB PNG, streamed: the canvas's rows are encoded as the map's rows arrive
 //! from the top (θb₀ up, the CPU map's `image_row`), so memory holds one row whatever the
-//! size. Flip times are on viridis by their logarithm, "not yet" grey and "never" black
-//! (twolinks-colour, the page's colouring).
+//! size. Pixels are coloured by their run's quantity ([`PixelColours`]: flip times on viridis
+//! by their logarithm, "not yet" grey and "never" black, the page's colouring; or λ_T on
+//! viridis, linear).
 
 use super::legend::Canvas;
-use super::{MapRow, Output};
+use super::{MapRow, Output, PixelColours};
 use crate::CliError;
 use std::io::Write;
-use twolinks_colour::flip_time_srgb8;
 
 /// The colours of one map row, RGB.
-pub fn row_rgb(row: &MapRow, duration_secs: f64, rgb: &mut Vec<u8>) {
+pub fn row_rgb(row: &MapRow, colours: PixelColours, rgb: &mut Vec<u8>) {
     rgb.clear();
     for cell in &row.cells {
-        rgb.extend_from_slice(&flip_time_srgb8(cell.flip, duration_secs));
+        rgb.extend_from_slice(&colours.srgb8(cell));
     }
 }
 
@@ -22,7 +22,7 @@ pub fn row_rgb(row: &MapRow, duration_secs: f64, rgb: &mut Vec<u8>) {
 pub struct PngWriter<W: Write + 'static = Output> {
     writer: png::StreamWriter<'static, W>,
     canvas: Canvas,
-    duration_secs: f64,
+    colours: PixelColours,
     next_y: usize,
     row: Vec<u8>,
     map_rgb: Vec<u8>,
@@ -35,9 +35,9 @@ fn encode_error(subject: &str, error: impl std::fmt::Display) -> CliError {
 
 impl PngWriter {
     /// Writes the header and the canvas down to the map's first row.
-    pub fn new(out: Output, canvas: Canvas, duration_secs: f64) -> Result<Self, CliError> {
+    pub fn new(out: Output, canvas: Canvas, colours: PixelColours) -> Result<Self, CliError> {
         let subject = out.subject().to_owned();
-        Self::into_writer(out, subject, canvas, duration_secs)
+        Self::into_writer(out, subject, canvas, colours)
     }
 }
 
@@ -47,7 +47,7 @@ impl<W: Write + 'static> PngWriter<W> {
         out: W,
         subject: String,
         canvas: Canvas,
-        duration_secs: f64,
+        colours: PixelColours,
     ) -> Result<Self, CliError> {
         let side = |n: usize| u32::try_from(n).map_err(|e| encode_error(&subject, e));
         let mut encoder = png::Encoder::new(out, side(canvas.width)?, side(canvas.height)?);
@@ -61,7 +61,7 @@ impl<W: Write + 'static> PngWriter<W> {
             writer,
             row: vec![0; 3 * canvas.width],
             canvas,
-            duration_secs,
+            colours,
             next_y: 0,
             map_rgb: Vec::new(),
             subject,
@@ -84,7 +84,7 @@ impl<W: Write + 'static> PngWriter<W> {
 
     /// The map's next row from the top.
     pub fn map_row(&mut self, row: &MapRow) -> Result<(), CliError> {
-        row_rgb(row, self.duration_secs, &mut self.map_rgb);
+        row_rgb(row, self.colours, &mut self.map_rgb);
         self.canvas
             .row(self.next_y, Some(&self.map_rgb), &mut self.row);
         self.writer

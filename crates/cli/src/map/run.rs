@@ -1,22 +1,55 @@
-//! What made a map: its size, its duration and the model's parameters (gravity included), and
-//! for a tile which tile of which tiling. A tile's CSV starts with this as one comment line,
+//! What made a map: its quantity, its size, its duration and the model's parameters (gravity
+//! included), and for a tile which tile of which tiling. A tile's CSV starts with this as one
+//! comment line,
 //!
 //! ```text
-//! # twolinks map size=8192 duration_secs=10.0 gravity=0.0,-9.8 tile=0,0,16 params={"l_a":…}
+//! # twolinks map quantity=flip size=8192 duration_secs=10.0 gravity=0.0,-9.8 tile=0,0,16 params={"l_a":…}
 //! ```
+//!
+//! (a line without `quantity=`, from before there was a choice, is a flip map's)
 //!
 //! so `--join` colours and checks the tiles by the run that made them, not by its own flags.
 //! Numbers are written by Rust's shortest round-trip form, so a run read back is the same run.
 
 use std::ops::Range;
+use twolinks_colour::LYAPUNOV_TOP_PER_SWING;
+use twolinks_core::lyapunov::time_unit_secs;
 use twolinks_core::{Model, Params};
 
 /// How a tile's comment line starts.
 const PREFIX: &str = "# twolinks map ";
 
+/// What a map's pixels show.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Quantity {
+    /// The first flip time (the energy bound's pixels are not integrated).
+    Flip,
+    /// The finite-time Lyapunov exponent λ_T over T, every pixel integrated, with its first
+    /// flip time too.
+    Lyapunov,
+}
+
+impl Quantity {
+    /// The name `--quantity` and the comment line spell.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Flip => "flip",
+            Self::Lyapunov => "lyapunov",
+        }
+    }
+
+    fn from_name(name: &str) -> Option<Self> {
+        [Self::Flip, Self::Lyapunov]
+            .into_iter()
+            .find(|quantity| quantity.name() == name)
+    }
+}
+
 /// The run a map (or a tile of it) comes from.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct MapRun {
+    /// What the pixels show.
+    pub quantity: Quantity,
     /// Cells along each side of the whole map.
     pub size: usize,
     /// Seconds simulated per pixel, T.
@@ -59,13 +92,27 @@ impl MapRun {
         Model::new(self.params).map_err(|e| e.to_string())
     }
 
+    /// The top of the Lyapunov colouring, s⁻¹: [`LYAPUNOV_TOP_PER_SWING`] per τ
+    /// ([`time_unit_secs`]).
+    pub fn lyapunov_top_per_sec(&self) -> f64 {
+        let tau_secs = self.model().map_or(1.0, |model| time_unit_secs(&model));
+        LYAPUNOV_TOP_PER_SWING / tau_secs
+    }
+
     /// The comment line a tile's CSV starts with (no newline).
     pub fn comment_line(&self, tile: Tile) -> String {
         // Params serialise to JSON without fail: eleven finite numbers.
         let params = serde_json::to_string(&self.params).unwrap_or_default();
         format!(
-            "{PREFIX}size={} duration_secs={:?} gravity={:?},{:?} tile={},{},{} params={params}",
-            self.size, self.duration_secs, self.params.g_x, self.params.g_y, tile.i, tile.j, tile.k
+            "{PREFIX}quantity={} size={} duration_secs={:?} gravity={:?},{:?} tile={},{},{} params={params}",
+            self.quantity.name(),
+            self.size,
+            self.duration_secs,
+            self.params.g_x,
+            self.params.g_y,
+            tile.i,
+            tile.j,
+            tile.k
         )
     }
 
@@ -80,12 +127,14 @@ impl MapRun {
         let params: Params = serde_json::from_str(params).map_err(|e| format!("params=: {e}"))?;
         params.validate().map_err(|e| format!("params=: {e}"))?;
         let (mut size, mut duration_secs, mut tile) = (None, None, None);
+        let mut quantity = Quantity::Flip;
         for field in fields.split(' ') {
             let (key, value) = field
                 .split_once('=')
                 .ok_or_else(|| format!("expected key=value (got {field})"))?;
             let bad = || format!("{key}= is not valid (got {value})");
             match key {
+                "quantity" => quantity = Quantity::from_name(value).ok_or_else(bad)?,
                 "size" => size = Some(value.parse::<usize>().map_err(|_| bad())?),
                 "duration_secs" => {
                     duration_secs = Some(
@@ -127,6 +176,7 @@ impl MapRun {
         }
         Ok((
             Self {
+                quantity,
                 size,
                 duration_secs,
                 params,
@@ -137,7 +187,13 @@ impl MapRun {
 
     /// How `other` differs from this run, in words; `None` when it is the same run.
     pub fn difference(&self, other: &Self) -> Option<String> {
-        if self.size != other.size {
+        if self.quantity != other.quantity {
+            Some(format!(
+                "a tile of a {} map, not {}",
+                other.quantity.name(),
+                self.quantity.name()
+            ))
+        } else if self.size != other.size {
             Some(format!(
                 "a tile of a {}x{} map, not {}x{}",
                 other.size, other.size, self.size, self.size
@@ -167,6 +223,7 @@ mod tests {
     #[test]
     fn a_comment_line_reads_back_as_the_same_run() {
         let run = MapRun {
+            quantity: Quantity::Lyapunov,
             size: 8192,
             duration_secs: 0.1 + 0.2,
             params: Params {
@@ -185,6 +242,17 @@ mod tests {
         let words = run.difference(&other).expect("differs");
         assert!(words.contains("duration_secs=30.0"), "{words}");
         assert_eq!(run.difference(&run), None);
+        let flip = MapRun {
+            quantity: Quantity::Flip,
+            ..run
+        };
+        assert_eq!(
+            run.difference(&flip).as_deref(),
+            Some("a tile of a flip map, not lyapunov")
+        );
+        // A line from before the quantity was written is a flip map's.
+        let old_line = flip.comment_line(tile).replace("quantity=flip ", "");
+        assert_eq!(MapRun::parse_comment_line(&old_line), Ok((flip, tile)));
     }
 
     #[test]

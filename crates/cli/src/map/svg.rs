@@ -7,7 +7,7 @@ use super::font::SVG_FONT_FAMILY;
 use super::legend::{Align, Canvas, Label, Shape, title};
 use super::png::PngWriter;
 use super::run::MapRun;
-use super::{MapRow, Output};
+use super::{MapRow, Output, PixelColours};
 use crate::CliError;
 use base64::engine::general_purpose::STANDARD;
 use base64::write::EncoderWriter;
@@ -165,7 +165,7 @@ impl SvgWriter {
             data_url.clone(),
             subject.clone(),
             Canvas::bare(size),
-            run.duration_secs,
+            PixelColours::of(run),
         )?;
         Ok(Self {
             png,

@@ -7,7 +7,7 @@
 //! width (4 bytes a pixel), never the map.
 
 use super::png::row_rgb;
-use super::{MapRow, Output};
+use super::{MapRow, Output, PixelColours};
 use crate::CliError;
 use std::path::{Path, PathBuf};
 
@@ -32,7 +32,7 @@ struct Level {
 /// Writes the pyramid as rows arrive, top first.
 pub struct TileWriter {
     dir: PathBuf,
-    duration_secs: f64,
+    colours: PixelColours,
     /// Deepest zoom first.
     levels: Vec<Level>,
     rgb: Vec<u8>,
@@ -49,7 +49,7 @@ pub fn max_zoom(size: usize) -> u32 {
 
 impl TileWriter {
     /// Starts the pyramid in `dir` (created) for a map of `size` cells.
-    pub fn new(dir: &Path, size: usize, duration_secs: f64) -> Result<Self, CliError> {
+    pub fn new(dir: &Path, size: usize, colours: PixelColours) -> Result<Self, CliError> {
         let subject = format!("--out {}", dir.display());
         std::fs::create_dir_all(dir).map_err(|e| CliError::new(&subject, e))?;
         let deepest = max_zoom(size);
@@ -75,7 +75,7 @@ impl TileWriter {
         std::fs::write(dir.join("tiles.json"), json).map_err(|e| CliError::new(&subject, e))?;
         Ok(Self {
             dir: dir.to_owned(),
-            duration_secs,
+            colours,
             levels,
             rgb: Vec::new(),
         })
@@ -83,7 +83,7 @@ impl TileWriter {
 
     /// The map's next row from the top.
     pub fn map_row(&mut self, row: &MapRow) -> Result<(), CliError> {
-        row_rgb(row, self.duration_secs, &mut self.rgb);
+        row_rgb(row, self.colours, &mut self.rgb);
         let rgba: Vec<u8> = self
             .rgb
             .chunks_exact(3)

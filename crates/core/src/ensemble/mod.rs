@@ -182,15 +182,25 @@ impl Tangents {
 /// is [`rk4_step`] on `x` bit for bit and whose tangent part is that step's derivative.
 #[inline(always)]
 fn rk4_tangent_step<L: Real>(model: &Model, x: &mut State<L>, delta: &mut State<L>, h_secs: f64) {
-    let mut dual: State<Dual<1, L>> = std::array::from_fn(|k| Dual::new(x[k], [delta[k]]));
+    let mut dual: State<Dual<1, L>> = [
+        Dual::new(x[0], [delta[0]]),
+        Dual::new(x[1], [delta[1]]),
+        Dual::new(x[2], [delta[2]]),
+        Dual::new(x[3], [delta[3]]),
+    ];
     rk4_step(model, &mut dual, h_secs);
-    *x = dual.map(|component| component.value);
-    *delta = dual.map(|component| component.tangent[0]);
+    *x = [dual[0].value, dual[1].value, dual[2].value, dual[3].value];
+    *delta = [
+        dual[0].tangent[0],
+        dual[1].tangent[0],
+        dual[2].tangent[0],
+        dual[3].tangent[0],
+    ];
 }
 
 /// `x` wrapped into (−π, π].
 /// How many pendulums [`Ensemble::step_widest`] steps together on this CPU: [`WideLanes`]'
-/// where it has AVX2 and FMA, else [`NativeLanes`]'.
+/// where it has AVX2 and FMA, else [`NativeLanes`]' (always [`NativeLanes`]' with tangents).
 pub fn widest_lanes() -> usize {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
@@ -201,13 +211,19 @@ pub fn widest_lanes() -> usize {
 
 /// [`Ensemble::step_widest`] on x86-64: one clone of this body compiled for AVX2 + FMA and
 /// one for the baseline, the CPU's features detected once; the inlined step then runs on the
-/// clone's registers.
+/// clone's registers. With tangents the AVX2 clone steps [`NativeLanes`]: a dual number over
+/// four lanes fills the two registers a plain [`WideLanes`] value does, where one over eight
+/// spilled to the stack and cost about 7× the plain step instead of about 1.3×.
 #[cfg(target_arch = "x86_64")]
 #[multiversion::multiversion(targets("x86_64+avx+avx2+fma"))]
 fn step_widest_x86(ensemble: &mut Ensemble) {
     // Chosen as the clone is compiled, not at each call.
     multiversion::target::match_target! {
-        "x86_64+avx2+fma" => ensemble.step_lanes::<WideLanes>(),
+        "x86_64+avx2+fma" => if ensemble.tangents.is_some() {
+            ensemble.step_lanes::<NativeLanes>()
+        } else {
+            ensemble.step_lanes::<WideLanes>()
+        },
         _ => ensemble.step_lanes::<NativeLanes>(),
     }
 }
@@ -468,8 +484,8 @@ impl Ensemble {
     }
 
     /// [`Self::step`] with the widest lanes the CPU it runs on has: [`WideLanes`] compiled for
-    /// AVX2 and FMA where the CPU has both (checked once, at the first call), else
-    /// [`Self::step`]. Each lane computes what [`Self::step`] computes, in the same order of
+    /// AVX2 and FMA where the CPU has both (checked once, at the first call; [`NativeLanes`]
+    /// in those registers for an ensemble with tangents), else [`Self::step`]. Each lane computes what [`Self::step`] computes, in the same order of
     /// operations (Rust never fuses a multiply and an add by itself), so the two agree bit for
     /// bit.
     pub fn step_widest(&mut self) {

@@ -1,8 +1,17 @@
 use super::*;
 use twolinks_core::Params;
 
+fn lyapunov_run(size: usize, duration_secs: f64) -> MapRun {
+    MapRun {
+        quantity: Quantity::Lyapunov,
+        duration_secs,
+        ..run(size)
+    }
+}
+
 fn run(size: usize) -> MapRun {
     MapRun {
+        quantity: Quantity::Flip,
         size,
         duration_secs: 10.0,
         params: Params::SEED,
@@ -62,8 +71,16 @@ fn labels_are_short_numbers_with_a_minus_sign() {
 
 #[test]
 fn the_legend_surrounds_the_map_without_covering_it() {
-    for size in [4, 63, 256, 2000] {
-        let canvas = Canvas::with_legend(&run(size), Some(0.13));
+    let runs = [4, 63, 256, 2000].into_iter().flat_map(|size| {
+        [
+            run(size),
+            lyapunov_run(size, 10.0),
+            lyapunov_run(size, 50.0),
+        ]
+    });
+    for run in runs {
+        let size = run.size;
+        let canvas = Canvas::with_legend(&run, Some(0.13));
         let block = canvas.map.expect("the map is in it");
         assert!(block.x + size < canvas.width && block.y + size < canvas.height);
         let map_row = vec![7_u8; 3 * size];
@@ -197,4 +214,54 @@ fn the_corner_legend_is_one_size_whatever_the_map() {
     assert!(small.map.is_none());
     let ink = title_ink_rows(&small);
     assert!((12..=20).contains(&ink), "the corner's title is {ink} px");
+}
+
+#[test]
+fn the_lyapunov_bar_has_seconds_per_tau_and_the_regular_end_marked() {
+    for (size, duration_secs) in [(16, 10.0), (512, 50.0)] {
+        let run = lyapunov_run(size, duration_secs);
+        let canvas = Canvas::with_legend(&run, Some(0.13));
+        let texts: Vec<&str> = canvas
+            .shapes()
+            .iter()
+            .filter_map(|s| match s {
+                Shape::Text { label, .. } => Some(label.text.as_str()),
+                _ => None,
+            })
+            .collect();
+        assert_eq!(
+            texts[0],
+            format!(
+                "finite-time Lyapunov exponent, T = {} s, g = (0, −9.8) m/s²",
+                number_label(duration_secs)
+            )
+        );
+        let per_sec = texts.iter().filter(|t| t.ends_with(" s⁻¹")).count();
+        let per_tau = texts.iter().filter(|t| t.ends_with("/τ")).count();
+        assert!(per_sec >= 3 && per_tau >= 2, "{texts:?}");
+        let regular = duration_secs.ln() / duration_secs;
+        let key = format!("regular: λ_T ≲ ln(T)/T = {} s⁻¹", number_label(regular));
+        assert!(texts.contains(&key.as_str()), "{texts:?}");
+        // The mark crosses the bar at ln(T)/T: an ink line as wide as the bar.
+        let Some(&Shape::Bar {
+            x,
+            y,
+            width,
+            height,
+            ..
+        }) = canvas
+            .shapes()
+            .iter()
+            .find(|s| matches!(s, Shape::Bar { .. }))
+        else {
+            panic!("a colour bar");
+        };
+        let top = run.lyapunov_top_per_sec();
+        let expected_y = f(y) + (1.0 - regular / top) * f(height - 1);
+        let mark = canvas.shapes().iter().any(|s| {
+            matches!(*s, Shape::Rect { x: mx, y: my, width: mw, rgb: FIGURE_INK_SRGB, .. }
+                if mx == x && mw == width && (f(my) - expected_y).abs() <= 2.0)
+        });
+        assert!(mark, "{size}²: no mark at ln(T)/T");
+    }
 }
