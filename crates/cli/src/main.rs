@@ -72,7 +72,7 @@ enum Command {
     Icon(IconArgs),
     /// Measure the core on this machine and print the figures
     Bench(BenchArgs),
-    /// Map the first flip time over a grid of starts at rest, φa₀ by φb₀
+    /// Map the first flip time (or λ_T) over a grid of starts at rest, φa₀ by φb₀
     ///
     /// Both start angles are measured from the downward direction of the gravity in force, so
     /// the rest pose is in the middle: column i starts at φa₀ = -π + (i + ½)·2π/N from down, row
@@ -83,6 +83,10 @@ enum Command {
     /// energy bound rules it out). One job computes at most 4096² pixels: `--tile I,J,K`
     /// computes tile (I, J) of K×K (CSV, from zero, up to --size 65536); `--join TILE.csv...`
     /// stitches them by the run each tile records. --format tiles: a folder of 256-px z/x/y.png.
+    /// --quantity lyapunov: every pixel integrated to T with a tangent vector beside it, the
+    /// CSV's extra column lyapunov_per_s its finite-time Lyapunov exponent λ_T (s⁻¹, as
+    /// `twolinks lyapunov` defines it), the pictures λ_T on viridis, linear from 0, the
+    /// regular end ln(T)/T marked on the bar.
     #[command(
         verbatim_doc_comment,
         override_usage = "twolinks map --size N [OPTIONS] --out FILE\n       twolinks map --join TILE.csv... [--format png|svg|csv|tiles] [--bare] --out FILE"

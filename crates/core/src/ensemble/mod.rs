@@ -157,6 +157,8 @@ struct Tangents {
     delta: [Vec<f64>; 4],
     /// `‖δ‖ = ‖stored δ‖ · 2^(256 · rescales)`.
     rescales: Vec<i32>,
+    /// How a step is taken: [`step_tangents`].
+    step: fn(&mut Ensemble, usize),
     /// `τ`, s, of the scaled coordinates: the start's gravity's.
     tau_secs: f64,
     steps_since_check: u32,
@@ -211,20 +213,39 @@ pub fn widest_lanes() -> usize {
 
 /// [`Ensemble::step_widest`] on x86-64: one clone of this body compiled for AVX2 + FMA and
 /// one for the baseline, the CPU's features detected once; the inlined step then runs on the
-/// clone's registers. With tangents the AVX2 clone steps [`NativeLanes`]: a dual number over
-/// four lanes fills the two registers a plain [`WideLanes`] value does, where one over eight
-/// spilled to the stack and cost about 7× the plain step instead of about 1.3×.
+/// clone's registers.
 #[cfg(target_arch = "x86_64")]
 #[multiversion::multiversion(targets("x86_64+avx+avx2+fma"))]
 fn step_widest_x86(ensemble: &mut Ensemble) {
     // Chosen as the clone is compiled, not at each call.
     multiversion::target::match_target! {
-        "x86_64+avx2+fma" => if ensemble.tangents.is_some() {
-            ensemble.step_lanes::<NativeLanes>()
-        } else {
-            ensemble.step_lanes::<WideLanes>()
-        },
+        "x86_64+avx2+fma" => ensemble.step_lanes::<WideLanes>(),
         _ => ensemble.step_lanes::<NativeLanes>(),
+    }
+}
+
+/// The tangent steps of [`Ensemble::step_widest`] on x86-64, cloned as [`step_widest_x86`] is:
+/// the AVX2 clone steps [`NativeLanes`], as a dual number over four lanes fills the two
+/// registers a plain [`WideLanes`] value does, where one over eight spilled to the stack and
+/// cost about 7× the plain step instead of about 1.3×.
+#[cfg(target_arch = "x86_64")]
+#[multiversion::multiversion(targets("x86_64+avx+avx2+fma"))]
+fn step_tangents_widest_x86(ensemble: &mut Ensemble) {
+    ensemble.step_lanes_with::<NativeLanes, true>();
+}
+
+/// An ensemble with tangents steps here, `width` the lanes its caller asked for (1, 2, 4, or
+/// more for the widest): reached only through the pointer [`Ensemble::with_tangents`] stores,
+/// so a program that never makes one (the page's worker) carries none of this code.
+fn step_tangents(ensemble: &mut Ensemble, width: usize) {
+    match width {
+        1 => ensemble.step_lanes_with::<f64, true>(),
+        2 => ensemble.step_lanes_with::<crate::lanes::Lanes<2>, true>(),
+        4 => ensemble.step_lanes_with::<NativeLanes, true>(),
+        #[cfg(target_arch = "x86_64")]
+        _ => step_tangents_widest_x86(ensemble),
+        #[cfg(not(target_arch = "x86_64"))]
+        _ => ensemble.step_lanes_with::<NativeLanes, true>(),
     }
 }
 
@@ -318,6 +339,7 @@ impl Ensemble {
             delta: delta_0.map(|component| vec![component; starts.len()]),
             rescales: vec![0; starts.len()],
             tau_secs,
+            step: step_tangents,
             steps_since_check: 0,
         }));
         Ok(ensemble)
@@ -498,31 +520,43 @@ impl Ensemble {
     }
 
     /// [`Self::step`] through the lane type `L` (any [`Real`]; `f64` steps one at a time).
-    /// Inlined so that a caller compiled for more CPU features steps with them.
+    /// Inlined so that a caller compiled for more CPU features steps with them. With tangents,
+    /// a lane type of `L`'s width steps them (the same results at every width).
     #[inline(always)]
     pub fn step_lanes<L: Real>(&mut self) {
+        if let Some(step) = self.tangents.as_ref().map(|tangents| tangents.step) {
+            step(self, L::LANES);
+        } else {
+            self.step_lanes_with::<L, false>();
+        }
+    }
+
+    /// [`Self::step_lanes`], the tangents stepped too when `TANGENTS` (a constant, so the plain
+    /// steps carry no tangent code).
+    #[inline(always)]
+    fn step_lanes_with<L: Real, const TANGENTS: bool>(&mut self) {
         let live = std::mem::take(&mut self.live);
         let width = L::LANES;
         let lane_count = if width <= MAX_LANES { width } else { 1 };
         let mut chunks = live.chunks_exact(lane_count);
         for chunk in &mut chunks {
             if lane_count == 1 {
-                self.step_one(chunk[0]);
+                self.step_one::<TANGENTS>(chunk[0]);
             } else if chunk[lane_count - 1] - chunk[0] == lane_count - 1 {
                 // Consecutive pendulums (all of them, unless some were retired): straight from
                 // and to the arrays, no gather.
-                self.step_run::<L>(chunk[0]);
+                self.step_run::<L, TANGENTS>(chunk[0]);
             } else {
-                self.step_gathered::<L>(chunk);
+                self.step_gathered::<L, TANGENTS>(chunk);
             }
         }
         // The last few in lanes too, padded: a map's row is a few hundred pendulums, so one
         // at a time they would cost as much as a tenth of its step.
         let remainder = chunks.remainder();
         if !remainder.is_empty() {
-            self.step_gathered::<L>(remainder);
+            self.step_gathered::<L, TANGENTS>(remainder);
         }
-        if let Some(tangents) = &mut self.tangents {
+        if TANGENTS && let Some(tangents) = &mut self.tangents {
             tangents.steps_since_check += 1;
             if tangents.steps_since_check >= TANGENT_RESCALE_CHECK_STEPS {
                 tangents.rescale(&live);
@@ -536,7 +570,7 @@ impl Ensemble {
     /// One step of the `L::LANES` pendulums from `first` on, loaded from and stored to the
     /// arrays directly.
     #[inline(always)]
-    fn step_run<L: Real>(&mut self, first: usize) {
+    fn step_run<L: Real, const TANGENTS: bool>(&mut self, first: usize) {
         let range = first..first + L::LANES;
         let old: State<L> = [
             L::load(&self.theta_a[range.clone()]),
@@ -545,7 +579,7 @@ impl Ensemble {
             L::load(&self.omega_b[range.clone()]),
         ];
         let mut x = old;
-        if let Some(tangents) = &mut self.tangents {
+        if TANGENTS && let Some(tangents) = &mut self.tangents {
             let mut delta: State<L> =
                 std::array::from_fn(|k| L::load(&tangents.delta[k][range.clone()]));
             rk4_tangent_step(&self.model, &mut x, &mut delta, self.dt_secs);
@@ -571,7 +605,7 @@ impl Ensemble {
     /// gathered into lanes and scattered back. Lanes past the chunk's end hold a pendulum at
     /// rest, watched by no one and stored nowhere.
     #[inline(always)]
-    fn step_gathered<L: Real>(&mut self, chunk: &[usize]) {
+    fn step_gathered<L: Real, const TANGENTS: bool>(&mut self, chunk: &[usize]) {
         let mut old = [[0.0; MAX_LANES]; 4];
         let mut offsets = [[0.0; MAX_LANES]; 2];
         let mut watching = [0.0; MAX_LANES];
@@ -586,7 +620,7 @@ impl Ensemble {
         }
         let old: State<L> = std::array::from_fn(|k| L::load(&old[k]));
         let mut x = old;
-        if let Some(tangents) = &mut self.tangents {
+        if TANGENTS && let Some(tangents) = &mut self.tangents {
             let mut gathered = [[0.0; MAX_LANES]; 4];
             for (lanes, column) in gathered.iter_mut().zip(&tangents.delta) {
                 for (lane, &i) in chunk.iter().enumerate() {
@@ -657,10 +691,10 @@ impl Ensemble {
     }
 
     /// The scalar step of pendulum `i`.
-    fn step_one(&mut self, i: usize) {
+    fn step_one<const TANGENTS: bool>(&mut self, i: usize) {
         let before = self.state_unchecked(i);
         let mut after = before;
-        if let Some(tangents) = &mut self.tangents {
+        if TANGENTS && let Some(tangents) = &mut self.tangents {
             let mut delta = std::array::from_fn(|k| tangents.delta[k][i]);
             rk4_tangent_step::<f64>(&self.model, &mut after, &mut delta, self.dt_secs);
             for (component, column) in delta.iter().zip(&mut tangents.delta) {
