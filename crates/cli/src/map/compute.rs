@@ -1,8 +1,9 @@
-//! The map's pixels by RK4 at 1 ms in f64: each row of a tile is one [`Ensemble`], a band of
-//! rows runs in parallel on every core, and the bands go to the output one after another, in
-//! the order it needs (a PNG from the top), so memory holds a band, never the map.
+//! The map's pixels by RK4 at 1 ms in f64: each row of a tile is one [`Ensemble`] (with a
+//! tangent per pixel for a Lyapunov map), a band of rows runs in parallel on every core, and
+//! the bands go to the output one after another, in the order it needs (a PNG from the top), so
+//! memory holds a band, never the map.
 
-use super::run::MapRun;
+use super::run::{MapRun, Quantity};
 use super::{Cell, MapRow, RowOrder};
 use crate::CliError;
 use indicatif::ProgressBar;
@@ -13,7 +14,7 @@ use twolinks_core::State;
 use twolinks_core::ensemble::{Ensemble, MapGrid, MapWindow, down_rad};
 
 // The pixels' definition, shared with the Python package's `flip_map`.
-pub use twolinks_core::ensemble::{flip_states, offline_map_steps as step_count};
+pub use twolinks_core::ensemble::{flip_states, lyapunov_states, offline_map_steps as step_count};
 
 /// The grid of a run: both start angles from the down of its gravity.
 pub fn grid(run: &MapRun) -> Result<MapGrid, CliError> {
@@ -51,13 +52,25 @@ pub fn compute(
             .par_iter()
             .map(|&j| {
                 let starts: Vec<State> = columns.clone().map(|i| grid.start(i, j)).collect();
-                let flips = flip_states(
-                    &model,
-                    &starts,
-                    steps,
-                    run.duration_secs,
-                    Ensemble::step_widest,
-                );
+                let pixels = match run.quantity {
+                    Quantity::Flip => flip_states(
+                        &model,
+                        &starts,
+                        steps,
+                        run.duration_secs,
+                        Ensemble::step_widest,
+                    )
+                    .into_iter()
+                    .map(|flip| (flip, None))
+                    .collect(),
+                    Quantity::Lyapunov => lyapunov_states(
+                        &model,
+                        &starts,
+                        steps,
+                        run.duration_secs,
+                        Ensemble::step_widest,
+                    ),
+                };
                 if let Some(bar) = &progress {
                     bar.inc(1);
                 }
@@ -66,11 +79,12 @@ pub fn compute(
                     theta_b0: grid.theta_b0(j),
                     cells: columns
                         .clone()
-                        .zip(flips)
-                        .map(|(i, flip)| Cell {
+                        .zip(pixels)
+                        .map(|(i, (flip, lyapunov_per_sec))| Cell {
                             i,
                             theta_a0: grid.theta_a0(i),
                             flip,
+                            lyapunov_per_sec,
                         })
                         .collect(),
                 }

@@ -20,6 +20,19 @@
 //! pendulum's motion and follows the direction of gravity continuously for turns under π. A
 //! shift that takes `|φ|` to π or beyond is a flip at the time of the change (link A is
 //! reported if both cross). Zero gravity has no direction: `δ` keeps its last value.
+//!
+//! # Finite-time Lyapunov exponents
+//!
+//! An ensemble made by [`Ensemble::with_tangents`] steps one tangent vector `δ` beside each
+//! state, for the finite-time exponent `λ_T` of [`crate::lyapunov`] (one definition: `δ` in
+//! scaled coordinates `(θa, θb, τ·ωa, τ·ωb)`, `δ(0) = (1, 1, 1, 1)/2`, `τ` the start's
+//! [`crate::lyapunov::time_unit_secs`]). Each step runs the same RK4 on dual numbers over the
+//! lanes ([`Dual`]`<1, L>`): the value part is the plain step, bit for bit, so the states and
+//! the flips are those of an ensemble without tangents, and the tangent part is the derivative
+//! of that step, as [`crate::lyapunov::finite_time_lyapunov`] steps it with
+//! [`TangentMethod::Rk4`](crate::lyapunov::TangentMethod::Rk4). Every
+//! [`TANGENT_RESCALE_CHECK_STEPS`] steps a `δ` nearing overflow or underflow is rescaled by a
+//! power of two, which is exact.
 
 mod bound;
 mod butterfly;
@@ -38,9 +51,10 @@ pub use grid::{
     MAP_SIZE_MAX, MAP_SIZE_MIN, MAP_T_MAX_SECS, MapGrid, MapWindow, down_rad,
 };
 pub use map::{Colouring, CpuMap, CpuMapError, MapGravity, UnknownMapGravity, image_row};
-pub use offline_map::{OFFLINE_MAP_DT_SECS, flip_states, offline_map_steps};
+pub use offline_map::{OFFLINE_MAP_DT_SECS, flip_states, lyapunov_states, offline_map_steps};
 
 use crate::Decimal;
+use crate::dual::Dual;
 use crate::error::{ParamError, StateError};
 use crate::integrate::rk4_step;
 use crate::params::validate_state;
@@ -67,6 +81,10 @@ pub type WideLanes = crate::lanes::Lanes<8>;
 const MAX_LANES: usize = 16;
 /// Bisection halvings of the step when locating a flip: past `f64` resolution of a step.
 const FLIP_BISECTIONS: u32 = 64;
+/// Steps between checks of the tangents' norms: a norm of `2^256` (the rescale threshold)
+/// needs λ above 700 s⁻¹ to overflow in 64 steps of 1 ms, and checking every step would cost
+/// a pass over the arrays per step.
+pub const TANGENT_RESCALE_CHECK_STEPS: u32 = 64;
 
 /// One of the two links.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -130,11 +148,63 @@ pub struct Ensemble {
     /// Indices of the pendulums still stepped, in increasing order.
     live: Vec<usize>,
     energy_retired: bool,
+    /// The tangent vectors, for an ensemble made by [`Ensemble::with_tangents`].
+    tangents: Option<Box<Tangents>>,
+}
+
+/// One tangent vector `δ` per pendulum, in the state's own units, structure of arrays.
+#[derive(Clone, Debug)]
+struct Tangents {
+    /// `δ`'s components `(δθa, δθb, δωa, δωb)`, each a column over the pendulums.
+    delta: [Vec<f64>; 4],
+    /// `‖δ‖ = ‖stored δ‖ · 2^(256 · rescales)`.
+    rescales: Vec<i32>,
+    /// How a step is taken: [`step_tangents`].
+    step: fn(&mut Ensemble, usize),
+    /// `τ`, s, of the scaled coordinates: the start's gravity's.
+    tau_secs: f64,
+    steps_since_check: u32,
+}
+
+impl Tangents {
+    /// Rescales the `δ` of `live` pendulums that near overflow or underflow.
+    fn rescale(&mut self, live: &[usize]) {
+        for &i in live {
+            let delta = std::array::from_fn(|k| self.delta[k][i]);
+            let norm = crate::lyapunov::scaled_norm(&delta, self.tau_secs);
+            if let Some((factor, count)) = crate::lyapunov::rescale(norm) {
+                for column in &mut self.delta {
+                    column[i] *= factor;
+                }
+                self.rescales[i] += count;
+            }
+        }
+    }
+}
+
+/// One RK4 step of `x` and of its tangent `delta`: the step on dual numbers, whose value part
+/// is [`rk4_step`] on `x` bit for bit and whose tangent part is that step's derivative.
+#[inline(always)]
+fn rk4_tangent_step<L: Real>(model: &Model, x: &mut State<L>, delta: &mut State<L>, h_secs: f64) {
+    let mut dual: State<Dual<1, L>> = [
+        Dual::new(x[0], [delta[0]]),
+        Dual::new(x[1], [delta[1]]),
+        Dual::new(x[2], [delta[2]]),
+        Dual::new(x[3], [delta[3]]),
+    ];
+    rk4_step(model, &mut dual, h_secs);
+    *x = [dual[0].value, dual[1].value, dual[2].value, dual[3].value];
+    *delta = [
+        dual[0].tangent[0],
+        dual[1].tangent[0],
+        dual[2].tangent[0],
+        dual[3].tangent[0],
+    ];
 }
 
 /// `x` wrapped into (−π, π].
 /// How many pendulums [`Ensemble::step_widest`] steps together on this CPU: [`WideLanes`]'
-/// where it has AVX2 and FMA, else [`NativeLanes`]'.
+/// where it has AVX2 and FMA, else [`NativeLanes`]' (always [`NativeLanes`]' with tangents).
 pub fn widest_lanes() -> usize {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
@@ -153,6 +223,31 @@ fn step_widest_x86(ensemble: &mut Ensemble) {
     multiversion::target::match_target! {
         "x86_64+avx2+fma" => ensemble.step_lanes::<WideLanes>(),
         _ => ensemble.step_lanes::<NativeLanes>(),
+    }
+}
+
+/// The tangent steps of [`Ensemble::step_widest`] on x86-64, cloned as [`step_widest_x86`] is:
+/// the AVX2 clone steps [`NativeLanes`], as a dual number over four lanes fills the two
+/// registers a plain [`WideLanes`] value does, where one over eight spilled to the stack and
+/// cost about 7× the plain step instead of about 1.3×.
+#[cfg(target_arch = "x86_64")]
+#[multiversion::multiversion(targets("x86_64+avx+avx2+fma"))]
+fn step_tangents_widest_x86(ensemble: &mut Ensemble) {
+    ensemble.step_lanes_with::<NativeLanes, true>();
+}
+
+/// An ensemble with tangents steps here, `width` the lanes its caller asked for (1, 2, 4, or
+/// more for the widest): reached only through the pointer [`Ensemble::with_tangents`] stores,
+/// so a program that never makes one (the page's worker) carries none of this code.
+fn step_tangents(ensemble: &mut Ensemble, width: usize) {
+    match width {
+        1 => ensemble.step_lanes_with::<f64, true>(),
+        2 => ensemble.step_lanes_with::<crate::lanes::Lanes<2>, true>(),
+        4 => ensemble.step_lanes_with::<NativeLanes, true>(),
+        #[cfg(target_arch = "x86_64")]
+        _ => step_tangents_widest_x86(ensemble),
+        #[cfg(not(target_arch = "x86_64"))]
+        _ => ensemble.step_lanes_with::<NativeLanes, true>(),
     }
 }
 
@@ -228,7 +323,47 @@ impl Ensemble {
             watching: vec![1.0; starts.len()],
             live: (0..starts.len()).collect(),
             energy_retired: false,
+            tangents: None,
         })
+    }
+
+    /// [`Self::new`], each pendulum with a tangent vector for its finite-time Lyapunov
+    /// exponent (the module's "Finite-time Lyapunov exponents").
+    pub fn with_tangents(
+        model: Model,
+        starts: &[State],
+        dt_secs: f64,
+    ) -> Result<Self, EnsembleError> {
+        let mut ensemble = Self::new(model, starts, dt_secs)?;
+        let tau_secs = crate::lyapunov::time_unit_secs(&model);
+        let delta_0 = crate::lyapunov::finite_time_delta_0(tau_secs);
+        ensemble.tangents = Some(Box::new(Tangents {
+            delta: delta_0.map(|component| vec![component; starts.len()]),
+            rescales: vec![0; starts.len()],
+            tau_secs,
+            step: step_tangents,
+            steps_since_check: 0,
+        }));
+        Ok(ensemble)
+    }
+
+    /// Whether the ensemble steps tangent vectors ([`Self::with_tangents`]).
+    pub fn has_tangents(&self) -> bool {
+        self.tangents.is_some()
+    }
+
+    /// Pendulum `index`'s finite-time Lyapunov exponent over the time stepped so far,
+    /// `λ_t = (1/t)·ln(‖δ(t)‖/‖δ(0)‖)`, s⁻¹ ([`crate::lyapunov`]'s definition); `None` without
+    /// tangents, before the first step, past the end, or once the pendulum was retired (its
+    /// tangent stopped with it).
+    pub fn finite_time_lyapunov_per_sec(&self, index: usize) -> Option<f64> {
+        let tangents = self.tangents.as_deref()?;
+        if self.t_secs <= 0.0 || self.live.binary_search(&index).is_err() {
+            return None;
+        }
+        let delta = std::array::from_fn(|k| tangents.delta[k][index]);
+        let norm = crate::lyapunov::scaled_norm(&delta, tangents.tau_secs);
+        Some(crate::lyapunov::ln_growth(norm, tangents.rescales[index]) / self.t_secs)
     }
 
     /// Number of pendulums.
@@ -373,8 +508,8 @@ impl Ensemble {
     }
 
     /// [`Self::step`] with the widest lanes the CPU it runs on has: [`WideLanes`] compiled for
-    /// AVX2 and FMA where the CPU has both (checked once, at the first call), else
-    /// [`Self::step`]. Each lane computes what [`Self::step`] computes, in the same order of
+    /// AVX2 and FMA where the CPU has both (checked once, at the first call; [`NativeLanes`]
+    /// in those registers for an ensemble with tangents), else [`Self::step`]. Each lane computes what [`Self::step`] computes, in the same order of
     /// operations (Rust never fuses a multiply and an add by itself), so the two agree bit for
     /// bit.
     pub fn step_widest(&mut self) {
@@ -387,29 +522,48 @@ impl Ensemble {
     }
 
     /// [`Self::step`] through the lane type `L` (any [`Real`]; `f64` steps one at a time).
-    /// Inlined so that a caller compiled for more CPU features steps with them.
+    /// Inlined so that a caller compiled for more CPU features steps with them. With tangents,
+    /// a lane type of `L`'s width steps them (the same results at every width).
     #[inline(always)]
     pub fn step_lanes<L: Real>(&mut self) {
+        if let Some(step) = self.tangents.as_ref().map(|tangents| tangents.step) {
+            step(self, L::LANES);
+        } else {
+            self.step_lanes_with::<L, false>();
+        }
+    }
+
+    /// [`Self::step_lanes`], the tangents stepped too when `TANGENTS` (a constant, so the plain
+    /// steps carry no tangent code).
+    #[inline(always)]
+    fn step_lanes_with<L: Real, const TANGENTS: bool>(&mut self) {
         let live = std::mem::take(&mut self.live);
         let width = L::LANES;
         let lane_count = if width <= MAX_LANES { width } else { 1 };
         let mut chunks = live.chunks_exact(lane_count);
         for chunk in &mut chunks {
             if lane_count == 1 {
-                self.step_one(chunk[0]);
+                self.step_one::<TANGENTS>(chunk[0]);
             } else if chunk[lane_count - 1] - chunk[0] == lane_count - 1 {
                 // Consecutive pendulums (all of them, unless some were retired): straight from
                 // and to the arrays, no gather.
-                self.step_run::<L>(chunk[0]);
+                self.step_run::<L, TANGENTS>(chunk[0]);
             } else {
-                self.step_gathered::<L>(chunk);
+                self.step_gathered::<L, TANGENTS>(chunk);
             }
         }
         // The last few in lanes too, padded: a map's row is a few hundred pendulums, so one
         // at a time they would cost as much as a tenth of its step.
         let remainder = chunks.remainder();
         if !remainder.is_empty() {
-            self.step_gathered::<L>(remainder);
+            self.step_gathered::<L, TANGENTS>(remainder);
+        }
+        if TANGENTS && let Some(tangents) = &mut self.tangents {
+            tangents.steps_since_check += 1;
+            if tangents.steps_since_check >= TANGENT_RESCALE_CHECK_STEPS {
+                tangents.rescale(&live);
+                tangents.steps_since_check = 0;
+            }
         }
         self.live = live;
         self.t_secs += self.dt_secs;
@@ -418,7 +572,7 @@ impl Ensemble {
     /// One step of the `L::LANES` pendulums from `first` on, loaded from and stored to the
     /// arrays directly.
     #[inline(always)]
-    fn step_run<L: Real>(&mut self, first: usize) {
+    fn step_run<L: Real, const TANGENTS: bool>(&mut self, first: usize) {
         let range = first..first + L::LANES;
         let old: State<L> = [
             L::load(&self.theta_a[range.clone()]),
@@ -427,7 +581,16 @@ impl Ensemble {
             L::load(&self.omega_b[range.clone()]),
         ];
         let mut x = old;
-        rk4_step(&self.model, &mut x, self.dt_secs);
+        if TANGENTS && let Some(tangents) = &mut self.tangents {
+            let mut delta: State<L> =
+                std::array::from_fn(|k| L::load(&tangents.delta[k][range.clone()]));
+            rk4_tangent_step(&self.model, &mut x, &mut delta, self.dt_secs);
+            for (component, column) in delta.iter().zip(&mut tangents.delta) {
+                component.store(&mut column[range.clone()]);
+            }
+        } else {
+            rk4_step(&self.model, &mut x, self.dt_secs);
+        }
         x[0].store(&mut self.theta_a[range.clone()]);
         x[1].store(&mut self.theta_b[range.clone()]);
         x[2].store(&mut self.omega_a[range.clone()]);
@@ -444,7 +607,7 @@ impl Ensemble {
     /// gathered into lanes and scattered back. Lanes past the chunk's end hold a pendulum at
     /// rest, watched by no one and stored nowhere.
     #[inline(always)]
-    fn step_gathered<L: Real>(&mut self, chunk: &[usize]) {
+    fn step_gathered<L: Real, const TANGENTS: bool>(&mut self, chunk: &[usize]) {
         let mut old = [[0.0; MAX_LANES]; 4];
         let mut offsets = [[0.0; MAX_LANES]; 2];
         let mut watching = [0.0; MAX_LANES];
@@ -459,7 +622,26 @@ impl Ensemble {
         }
         let old: State<L> = std::array::from_fn(|k| L::load(&old[k]));
         let mut x = old;
-        rk4_step(&self.model, &mut x, self.dt_secs);
+        if TANGENTS && let Some(tangents) = &mut self.tangents {
+            let mut gathered = [[0.0; MAX_LANES]; 4];
+            for (lanes, column) in gathered.iter_mut().zip(&tangents.delta) {
+                for (lane, &i) in chunk.iter().enumerate() {
+                    lanes[lane] = column[i];
+                }
+            }
+            let mut delta: State<L> = std::array::from_fn(|k| L::load(&gathered[k]));
+            rk4_tangent_step(&self.model, &mut x, &mut delta, self.dt_secs);
+            for k in 0..4 {
+                delta[k].store(&mut gathered[k]);
+            }
+            for (lanes, column) in gathered.iter().zip(&mut tangents.delta) {
+                for (lane, &i) in chunk.iter().enumerate() {
+                    column[i] = lanes[lane];
+                }
+            }
+        } else {
+            rk4_step(&self.model, &mut x, self.dt_secs);
+        }
         let mut new = [[0.0; MAX_LANES]; 4];
         for k in 0..4 {
             x[k].store(&mut new[k]);
@@ -511,10 +693,18 @@ impl Ensemble {
     }
 
     /// The scalar step of pendulum `i`.
-    fn step_one(&mut self, i: usize) {
+    fn step_one<const TANGENTS: bool>(&mut self, i: usize) {
         let before = self.state_unchecked(i);
         let mut after = before;
-        rk4_step::<f64>(&self.model, &mut after, self.dt_secs);
+        if TANGENTS && let Some(tangents) = &mut self.tangents {
+            let mut delta = std::array::from_fn(|k| tangents.delta[k][i]);
+            rk4_tangent_step::<f64>(&self.model, &mut after, &mut delta, self.dt_secs);
+            for (component, column) in delta.iter().zip(&mut tangents.delta) {
+                column[i] = *component;
+            }
+        } else {
+            rk4_step::<f64>(&self.model, &mut after, self.dt_secs);
+        }
         self.theta_a[i] = after[0];
         self.theta_b[i] = after[1];
         self.omega_a[i] = after[2];

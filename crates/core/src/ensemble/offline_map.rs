@@ -1,9 +1,9 @@
-//! The offline flip map's pixels (`twolinks map` and the Python package's `flip_map`): each
-//! start at rest stepped by RK4 at [`OFFLINE_MAP_DT_SECS`] in f64 until its first flip, the
-//! starts the energy bound rules out never integrated. One definition, so both give the same
-//! numbers.
+//! The offline map's pixels (`twolinks map` and the Python package's `flip_map`): each start
+//! at rest stepped by RK4 at [`OFFLINE_MAP_DT_SECS`] in f64 until its first flip, the starts
+//! the energy bound rules out never integrated; or, for a Lyapunov map, every start stepped to
+//! T with a tangent beside it. One definition, so both give the same numbers.
 
-use super::Ensemble;
+use super::{Ensemble, can_flip};
 use crate::{Model, State};
 use twolinks_colour::FlipState;
 
@@ -52,6 +52,41 @@ pub fn flip_states(
             Some(f) if f.time_secs <= duration_secs => FlipState::At(f.time_secs),
             _ if reachable => FlipState::NotYet,
             _ => FlipState::Never,
+        })
+        .collect()
+}
+
+/// What `starts` know of their first flip within `duration_secs` and their finite-time
+/// Lyapunov exponent λ_T, s⁻¹, over the `steps` RK4 steps of [`OFFLINE_MAP_DT_SECS`] that cover it, each taken by
+/// `step` with a tangent vector beside every state: no pendulum is retired, the energy
+/// bound's included (their λ_T is the regular end of the map), and those are
+/// [`FlipState::Never`] as in [`flip_states`].
+pub fn lyapunov_states(
+    model: &Model,
+    starts: &[State],
+    steps: u64,
+    duration_secs: f64,
+    step: fn(&mut Ensemble),
+) -> Vec<(FlipState, Option<f64>)> {
+    let Ok(mut ensemble) = Ensemble::with_tangents(*model, starts, OFFLINE_MAP_DT_SECS) else {
+        // The grid's starts are finite by construction.
+        return vec![(FlipState::NotYet, None); starts.len()];
+    };
+    for _ in 0..steps {
+        step(&mut ensemble);
+    }
+    ensemble
+        .flips()
+        .iter()
+        .zip(starts)
+        .enumerate()
+        .map(|(index, (flip, start))| {
+            let flip = match flip {
+                Some(f) if f.time_secs <= duration_secs => FlipState::At(f.time_secs),
+                _ if can_flip(model, start) => FlipState::NotYet,
+                _ => FlipState::Never,
+            };
+            (flip, ensemble.finite_time_lyapunov_per_sec(index))
         })
         .collect()
 }
