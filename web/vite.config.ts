@@ -37,7 +37,7 @@ function rebuildWasmOnRustChange(): Plugin {
     name: 'twolinks-rebuild-wasm',
     apply: 'serve',
     configureServer(server) {
-      const source = /[\\/]crates[\\/][^\\/]+[\\/](src|shaders)[\\/].*\.(rs|wgsl)$/;
+      const source = /[\\/]crates[\\/][^\\/]+[\\/]src[\\/].*\.(rs|wgsl)$/;
       let running = false;
       let again = false;
       const rebuild = (): void => {

@@ -10,7 +10,7 @@ import type { Page } from '@playwright/test';
 import { RUST, expect, openApp, poll, test, type TwoLinks, ON_BOTH_BACKENDS } from './fixtures';
 import { HUE_SECTORS, colourStats, decodePng, type Image, type Rect } from './png';
 
-/** The seed's colours (crates/render/src/icon.rs), 0–255. */
+/** The seed's colours (crates/render/src/icon/mod.rs), 0–255. */
 const INNER_PATH = [252, 229, 112] as const;
 const MOON_SHADOW = [0.03 * 255, 0.07 * 255, 0.05 * 255] as const;
 

@@ -4,7 +4,7 @@ import type { Vec2 } from './gravity';
 import { idleRecording, type RecordingNow } from './capture/support';
 import type { CanvasModes } from './modes/canvas-modes';
 import type { FrameClock } from './loop';
-import type { EngineKind, ModeTestHooks, PendulumsNow } from './modes/mode';
+import type { ModeTestHooks, PendulumsNow } from './modes/mode';
 import { modesTestApi, type ModeName, type ModesTestApi } from './modes/registry';
 import type { Session } from './session';
 import type { Trajectory } from './trajectory';
@@ -16,8 +16,6 @@ export type { Backend, Constants, Energies, ModeName, RecordingNow };
 // The modes' types of the test interface (the map's `MapNow`, `MapPixelReport`).
 export type * from './modes/registry';
 
-/** Which engine computes the pendulums of the mode showing. */
-export type PendulumsEngine = EngineKind;
 /** The many pendulums of the mode showing: how many, who computes them, the butterfly's spread (rad). */
 export type { PendulumsNow };
 
