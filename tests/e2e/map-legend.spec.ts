@@ -112,4 +112,3 @@ test.describe('the chaos map, kept', () => {
     await expect(page.locator('#message')).toHaveAttribute('data-reason', 'map-saved');
   });
 });
-});
