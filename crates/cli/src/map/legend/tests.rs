@@ -57,12 +57,8 @@ fn title_ink_rows(canvas: &Canvas) -> usize {
 }
 
 #[test]
-fn labels_are_short_numbers_with_a_minus_sign() {
-    assert_eq!(number_label(0.1), "0.1");
-    assert_eq!(number_label(10.0), "10");
-    assert_eq!(number_label(-9.8), "−9.8");
-    assert_eq!(number_label(0.0), "0");
-    assert_eq!(number_label(0.3 * 3.0), "0.9");
+fn the_title_names_the_run_with_its_symbols() {
+    // Its numbers are twolinks-colour's number_label, tested there.
     assert_eq!(
         title(&run(8)),
         "first flip time, T = 10 s, g = (0, −9.8) m/s²"
