@@ -32,6 +32,8 @@ stage "Python package (maturin into .venv-python when stale; pytest python/tests
 bash scripts/build-python.sh
 .venv-python/bin/python -m pytest -q -p no:cacheprovider python/tests
 MPLBACKEND=Agg .venv-python/bin/python -m pytest -q -p no:cacheprovider --nbmake examples/seed-notebook.ipynb
+stage "the Python wheel as a user gets it (maturin build, pip into a fresh venv, a smoke test outside the source tree)"
+bash scripts/check-wheel.sh
 stage "production build (wasm, tsc, vite)"
 bash scripts/build-web.sh
 stage "the physics builds: SIMD opcodes in the SIMD build's ensemble code, none in the scalar build"
