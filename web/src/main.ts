@@ -28,7 +28,7 @@ import { Controls } from './ui/controls';
 import { byId } from './ui/dom';
 import { ModeButtons } from './ui/mode-buttons';
 import { ParamsPanel } from './ui/params-panel';
-import { isDesktopLayout } from './ui/layout';
+import { isDesktopLayout, stylesApplied } from './ui/layout';
 import { StatusView, showFatal } from './ui/status';
 import { chooseBuild, loadWasm, loadedBuild, requestedRenderer } from './wasm/loader';
 import { Renderer } from './wasm/renderer';
@@ -119,6 +119,7 @@ function storedSettings(store: SettingsStore, status: StatusView): Settings | nu
 
 async function main(): Promise<void> {
   const app = byId('app', HTMLElement);
+  await stylesApplied();
   // On phones the panel shares the screen with the canvas: start it folded (one tap opens it).
   if (!isDesktopLayout()) byId('panel', HTMLDetailsElement).open = false;
   // On a desktop the plots open as soon as their chunk arrives (after the first frame) and the

@@ -5,3 +5,15 @@
 export function isDesktopLayout(): boolean {
   return getComputedStyle(document.documentElement).getPropertyValue('--layout').trim() === 'desktop';
 }
+
+/**
+ * Resolves once style.css applies (`--layout` is set), or at the window's load event, which
+ * waits for the stylesheets (so a stylesheet that fails cannot hold the page). The built page
+ * runs its module before the stylesheet it links has loaded where the network or the machine is
+ * slow, and a layout read then is neither: a desktop would start with its panel folded.
+ */
+export function stylesApplied(): Promise<void> {
+  const known = (): boolean => getComputedStyle(document.documentElement).getPropertyValue('--layout').trim() !== '';
+  if (known() || document.readyState === 'complete') return Promise.resolve();
+  return new Promise((resolve) => window.addEventListener('load', () => resolve(), { once: true }));
+}
