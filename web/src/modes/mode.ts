@@ -111,6 +111,11 @@ export interface ModeManifest<N extends string, S, T extends object = object, F 
   readonly name: N;
   /** How `#unavailable` names it when it fails. */
   readonly label: string;
+  /**
+   * How to read it: two or three sentences on what the view shows and how to read it, behind
+   * the info button over the canvas (ui/mode-info.ts) while it shows.
+   */
+  readonly info: string;
   /** The key that shows it, or the live view again (its capital too), and what the key help calls it. */
   readonly shortcut?: { readonly key: string; readonly help: string };
   /**

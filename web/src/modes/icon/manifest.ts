@@ -7,6 +7,7 @@ import { iconSettings, type IconSettings } from './settings';
 export const iconManifest: ModeManifest<'icon', IconSettings> = {
   name: 'icon',
   label: 'The icon view',
+  info: "The seed notebook's last figure, for this run: the path of both link ends from the start over the icon run's seconds, the trace that became the apps' icon. The markers are the link ends at the start and at the end; change the run's length in the panel and save it as a PNG.",
   shortcut: { key: 'i', help: 'icon' },
   panel: { html: panelHtml, button: 'btn-icon' },
   controls: ['btn-icon', 'btn-icon-512', 'btn-icon-1024', 'icon-duration'],

@@ -6,6 +6,7 @@ import type { CanvasMode, ModeManifest } from '../mode';
 export const liveManifest: ModeManifest<'live', object> = {
   name: 'live',
   label: 'The live pendulum',
+  info: "The seed's two compound links swinging in real time; the rainbow trace follows the end of the outer link, its colour running with time. Gravity is the arrow you steer: tilt the phone, or drag the background with the mouse. Press near a link to grab it and fling it.",
   controls: [],
   settings: { entries: () => [], of: () => ({}) },
 };

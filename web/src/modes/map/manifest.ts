@@ -9,6 +9,7 @@ import { mapTestApi, type MapTestApi } from './test-api';
 export const mapManifest: ModeManifest<'map', MapSettings, MapTestApi, 'gpu-map' | 'gpu-lost'> = {
   name: 'map',
   label: 'The chaos map',
+  info: 'Each pixel is a start at rest: θa across and θb up, both from down, so rest is the middle. Coloured by flip time, it shows how long that pendulum swings before either link first goes over the top (black: never, proved by its energy); coloured by λ_T, it shows how fast starts next to it part: dark is regular, bright is chaotic, and the bar marks ln(T)/T, below which a start is not told from a regular one. Click a pixel to swing that start live.',
   shortcut: { key: 'm', help: 'map' },
   panel: { html: panelHtml, button: 'btn-mode-map' },
   controls: ['btn-mode-map', 'map-size'],
