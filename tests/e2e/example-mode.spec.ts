@@ -18,8 +18,9 @@ test('the example mode appears, draws, keeps its link and leaves', async ({ open
   await expect.poll(() => page.evaluate(() => window.twolinks.mode)).toBe('example');
   await expect(page.locator('#btn-mode-example')).toHaveAttribute('aria-pressed', 'true');
   await expect(page.locator('#example-controls')).toBeVisible();
-  // One colour where the live view drew sky, links and stars.
-  await expect.poll(async () => (await app.canvasStats()).darkFraction).toBeLessThan(0.5 * live.darkFraction);
+  // One colour where the live view drew sky, links and stars: the map's square, which keeps
+  // clear of the read-out's corner (at 900 × 520 a third of the canvas or more).
+  await expect.poll(async () => (await app.canvasStats()).darkFraction).toBeLessThan(0.75 * live.darkFraction);
   await expect(page.locator('#status-mode')).toContainText('θa');
 
   const brightness = page.locator('#example-brightness');

@@ -188,7 +188,7 @@ export class TwoLinks {
         height: r.height,
       });
       return extra.map(toCanvas).concat(
-        ['hud', 'message']
+        ['read-out', 'message']
           .map((id) => document.getElementById(id))
           .filter((element): element is HTMLElement => element !== null && !element.hidden)
           .map((element) => toCanvas(element.getBoundingClientRect())),

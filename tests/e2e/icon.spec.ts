@@ -93,8 +93,8 @@ test('the icon view draws the seed figure for this run, and "Back to live" retur
   expect(p.pivot.x - (box?.x ?? NaN)).toBeCloseTo(width / 2, 0);
   expect(p.pivot.y - (box?.y ?? NaN)).toBeCloseTo(height / 2, 0);
   const image = await canvasImage(app);
-  // The read-out overlay (its accent-blue text would count as rainbow blue).
-  const hud = await page.locator('#hud').boundingBox();
+  // The read-out's corner (its accent-blue text would count as rainbow blue).
+  const hud = await page.locator('#read-out').boundingBox();
   const overlays = hud === null ? [] : [{ ...hud, x: hud.x - (box?.x ?? 0), y: hud.y - (box?.y ?? 0) }];
   expectSeedIcon(image, { x: width / 2, y: height / 2 }, Math.min(width, height), overlays);
 

@@ -53,7 +53,8 @@ test.describe('the chaos map in the hand', ON_BOTH_BACKENDS, () => {
     const seen: MapNow[] = [];
     const gravityX: number[] = [];
     const wallStart = Date.now();
-    while (Date.now() - wallStart < 8_000) {
+    // 8 s of wobble, and at least a dozen samples however slowly a loaded machine answers.
+    while (Date.now() - wallStart < 8_000 || seen.length <= 10) {
       const now = await mapNow(page);
       if (now !== null) seen.push(now);
       gravityX.push((await app.gravity()).x);

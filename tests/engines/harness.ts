@@ -450,7 +450,7 @@ export class App {
           height: r.height,
         });
         return extraRects.map(toCanvas).concat(
-          ['hud', 'message']
+          ['read-out', 'message']
             .map((id) => document.getElementById(id))
             .filter((element): element is HTMLElement => element !== null && !element.hidden)
             .map((element) => toCanvas(element.getBoundingClientRect())),

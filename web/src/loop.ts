@@ -20,6 +20,7 @@ import type { SettingsStore } from './settings/store';
 import type { Trajectory } from './trajectory';
 import type { Controls } from './ui/controls';
 import type { ModeButtons } from './ui/mode-buttons';
+import type { ModeInfo } from './ui/mode-info';
 import type { ParamsPanel } from './ui/params-panel';
 import type { Plots } from './ui/plots';
 import { showFatal, type StatusView } from './ui/status';
@@ -47,6 +48,7 @@ export interface LoopParts {
   readonly wakeLock: WakeLockKeeper | null;
   readonly controls: Controls;
   readonly modeButtons: ModeButtons;
+  readonly modeInfo: ModeInfo;
   readonly paramsPanel: ParamsPanel;
   readonly status: StatusView;
   readonly trajectory: Trajectory;
@@ -170,6 +172,7 @@ export class FrameLoop implements FrameClock {
     this.guard(() => {
       const size = canvasSize.takeChange();
       const oneFrame = tap === null ? null : optional.ask('capture', () => tap.frameSize(canvasSize.current()), null);
+      renderer.coverCorner(oneFrame === null ? status.coveredCorner() : [0, 0]);
       if (oneFrame === null) {
         if (size !== null) renderer.resize(size);
         return;
@@ -212,6 +215,7 @@ export class FrameLoop implements FrameClock {
     // Each mode's panel (a mode runs in its own guard, modes/mode.ts guardedMode).
     const shownMode = modes.current(session);
     for (const mode of modes.all()) mode.sync?.(session, mode === shownMode);
+    this.parts.modeInfo.sync(shownMode.name);
     status.showModeReadout(shownMode.hud ? shownMode.name : '', shownMode.hud ? shownMode.readout() : '');
     if (wakeLock !== null) optional.run('wake-lock', () => wakeLock.want(session.source === 'tilt'));
   };

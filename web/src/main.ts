@@ -36,6 +36,7 @@ import { installTestApi, type RunningApp } from './test-api';
 import { Controls } from './ui/controls';
 import { byId } from './ui/dom';
 import { ModeButtons } from './ui/mode-buttons';
+import { ModeInfo } from './ui/mode-info';
 import { ParamsPanel } from './ui/params-panel';
 import { isDesktopLayout, stylesApplied } from './ui/layout';
 import { StatusView, showFatal } from './ui/status';
@@ -209,6 +210,7 @@ async function main(): Promise<void> {
     wakeLock: optional.start('wake-lock', () => new WakeLockKeeper()),
     controls,
     modeButtons: new ModeButtons(commands),
+    modeInfo: new ModeInfo(),
     paramsPanel,
     status,
     trajectory,

@@ -1,21 +1,18 @@
 //! The worker's handle on TwoLinks' many-pendulum CPU path: the chaos map ([`MapRun`]) and
-//! the butterfly ([`ButterflyRun`]) over `twolinks-core`'s ensembles, plus the limits the page
-//! validates against, and a stepping loop and an RK4 run ([`rk4_steps`]) for the benchmark
-//! page. No wgpu: this wasm is small and is built twice (`scripts/build-wasm.sh`):
-//! `physics-simd` with `+simd128` (the core's f64x2 lanes) and `physics-scalar` for browsers
-//! without wasm SIMD.
+//! the butterfly ([`ButterflyRun`]) over `twolinks-core`'s ensembles, and a stepping loop
+//! ([`ensemble_steps`]) and an RK4 run ([`rk4_steps`]) for the benchmark page. No wgpu: this
+//! wasm is small and is built twice (`scripts/build-wasm.sh`): `physics-simd` with
+//! `+simd128` (the core's f64x2 lanes) and `physics-scalar` for browsers without wasm SIMD.
 //!
 //! Each JavaScript method is a thin shim over a Rust method that returns a `String` error, so
 //! the boundary is tested natively; the shims turn those into JS `Error`s with the same words.
 
 mod bench;
 mod butterfly;
-mod limits;
 mod map;
 
-pub use bench::rk4_steps;
+pub use bench::{ensemble_steps, ensemble_steps_native, rk4_steps};
 pub use butterfly::ButterflyRun;
-pub use limits::{ensemble_steps, ensemble_steps_native, physics_limits};
 pub use map::MapRun;
 pub use twolinks_js::panic_message;
 

@@ -6,8 +6,8 @@
 use crate::whole_in;
 use glam::DVec2;
 use twolinks_core::ensemble::{
-    Colouring, CpuMap, MAP_SIZE_MAX, MAP_SIZE_MIN, MapGravity, MapGrid, MapQuantity, MapWindow,
-    down_rad,
+    Colouring, CpuMap, MAP_SIZE_MAX, MAP_SIZE_MIN, MapColouring, MapGravity, MapGrid, MapQuantity,
+    MapWindow, UnknownMapColouring, down_rad,
 };
 use twolinks_core::{Model, Params};
 use twolinks_js::js_error;
@@ -79,17 +79,15 @@ impl MapRun {
         colouring: &str,
         t_max_secs: f64,
     ) -> Result<(), String> {
-        let colouring = match colouring {
-            "flip" => Colouring::FlipTime { t_max_secs },
-            "angles" => Colouring::Angles,
-            "lyapunov" => Colouring::Lyapunov {
+        let colouring = match colouring
+            .parse()
+            .map_err(|e: UnknownMapColouring| e.to_string())?
+        {
+            MapColouring::FlipTime => Colouring::FlipTime { t_max_secs },
+            MapColouring::Angles => Colouring::Angles,
+            MapColouring::Lyapunov => Colouring::Lyapunov {
                 top_per_sec: self.map.lyapunov_top_per_sec(),
             },
-            other => {
-                return Err(format!(
-                    "the map's colouring must be \"flip\", \"angles\" or \"lyapunov\" (got \"{other}\")"
-                ));
-            }
         };
         self.map.colour(colouring, rgba).map_err(|e| e.to_string())
     }

@@ -3,8 +3,8 @@
 //! renderer's GPU device (WebGPU) for more than the worker steps, made by
 //! `Renderer.startGpuButterfly`.
 
+use crate::pendulum::Pendulum;
 use crate::renderer::Renderer;
-use crate::simulation::Simulation;
 use twolinks_core::ensemble::{BUTTERFLY_MAX_COPIES_GPU, ButterflySpec};
 use twolinks_js::js_error;
 use twolinks_render::butterfly::ButterflyCopies;
@@ -23,23 +23,23 @@ pub struct GpuButterfly {
 
 #[wasm_bindgen]
 impl Renderer {
-    /// Draws `simulation` with the butterfly's copies under it: `anglesRad` holds θa, θb of
+    /// Draws `pendulum` with the butterfly's copies under it: `anglesRad` holds θa, θb of
     /// each copy (rad). A different count of copies starts their traces over.
     #[wasm_bindgen(js_name = drawButterfly)]
     pub fn draw_butterfly(
         &mut self,
-        simulation: &Simulation,
+        pendulum: &Pendulum,
         #[wasm_bindgen(js_name = anglesRad)] angles_rad: &[f64],
     ) -> Result<(), JsError> {
         let copies = angles_rad.len() / 2;
-        let stepper = simulation.stepper();
+        let stepper = pendulum.stepper();
         let model = stepper.model();
         let butterfly = match &mut self.butterfly {
             Some(b) if b.len() == copies => b,
             slot => slot.insert(ButterflyCopies::new(copies)),
         };
         butterfly.update(model, angles_rad).map_err(js_error)?;
-        let main = self.fit_main_pendulum(simulation);
+        let main = self.fit_main_pendulum(pendulum);
         let style = self.surface.style();
         let dpr = self.surface.viewport().device_pixel_ratio;
         let Some(butterfly) = &self.butterfly else {
@@ -60,18 +60,18 @@ impl Renderer {
         }
     }
 
-    /// Starts `copies` copies within `epsilonRad` of `simulation`'s present state on the GPU
+    /// Starts `copies` copies within `epsilonRad` of `pendulum`'s present state on the GPU
     /// (up to `BUTTERFLY_MAX_COPIES_GPU`); refuses by name.
     #[wasm_bindgen(js_name = startGpuButterfly)]
     pub fn start_gpu_butterfly(
         &self,
-        simulation: &Simulation,
+        pendulum: &Pendulum,
         copies: f64,
         #[wasm_bindgen(js_name = epsilonRad)] epsilon_rad: f64,
     ) -> Result<GpuButterfly, JsError> {
         let spec = ButterflySpec::from_numbers_up_to(copies, epsilon_rad, BUTTERFLY_MAX_COPIES_GPU)
             .map_err(js_error)?;
-        let stepper = simulation.stepper();
+        let stepper = pendulum.stepper();
         let copies = twolinks_render::butterfly::gpu::GpuButterfly::new(
             self.surface.device(),
             self.surface.queue(),
@@ -87,13 +87,13 @@ impl Renderer {
 #[wasm_bindgen]
 impl GpuButterfly {
     /// Steps the copies toward `elapsedSecs` (the main pendulum's time since they started)
-    /// under `simulation`'s gravity now; returns the steps taken (fewer when far behind).
+    /// under `pendulum`'s gravity now; returns the steps taken (fewer when far behind).
     pub fn advance(
         &mut self,
-        simulation: &Simulation,
+        pendulum: &Pendulum,
         #[wasm_bindgen(js_name = elapsedSecs)] elapsed_secs: f64,
     ) -> Result<u32, JsError> {
-        let gravity = simulation.stepper().model().params().gravity().to_array();
+        let gravity = pendulum.stepper().model().params().gravity().to_array();
         self.copies
             .advance_to(elapsed_secs, gravity, MAX_STEPS_PER_FRAME)
             .map_err(js_error)
@@ -105,9 +105,9 @@ impl GpuButterfly {
         self.copies.time_secs()
     }
 
-    /// Draws `simulation` on `renderer` with the copies under it.
-    pub fn draw(&mut self, renderer: &mut Renderer, simulation: &Simulation) {
-        let main = renderer.fit_main_pendulum(simulation);
+    /// Draws `pendulum` on `renderer` with the copies under it.
+    pub fn draw(&mut self, renderer: &mut Renderer, pendulum: &Pendulum) {
+        let main = renderer.fit_main_pendulum(pendulum);
         let dpr = renderer.surface.viewport().device_pixel_ratio;
         let style = renderer.surface.style();
         let view = renderer.view;
@@ -115,7 +115,7 @@ impl GpuButterfly {
         renderer.surface.render_layers_over(
             &view,
             &main,
-            Some(simulation.stepper().trace()),
+            Some(pendulum.stepper().trace()),
             Some(self.copies.capsules()),
         );
     }

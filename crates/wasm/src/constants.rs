@@ -24,7 +24,7 @@ export interface ConstantsObject {
   iconRunMaxSecs: number;
   /** The trajectory's columns, as the CLI prints them. */
   trajectoryColumns: string[];
-  /** The names of `Simulation.snapshot()`'s numbers, in order. */
+  /** The names of `Pendulum.snapshot()`'s numbers, in order. */
   snapshotFields: string[];
   /** The names of `Renderer.framing()`'s numbers, in order. */
   framingFields: string[];

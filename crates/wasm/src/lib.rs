@@ -9,9 +9,9 @@ mod constants;
 #[cfg(target_arch = "wasm32")]
 mod map;
 mod map_grid;
+mod pendulum;
 #[cfg(target_arch = "wasm32")]
 mod renderer;
-mod simulation;
 pub mod snapshot;
 
 #[cfg(target_arch = "wasm32")]
@@ -20,9 +20,9 @@ pub use constants::constants;
 #[cfg(target_arch = "wasm32")]
 pub use map::GpuMap;
 pub use map_grid::{map_cell_start, map_window_resolves};
+pub use pendulum::Pendulum;
 #[cfg(target_arch = "wasm32")]
 pub use renderer::Renderer;
-pub use simulation::Simulation;
 pub use twolinks_js::panic_message;
 
 #[wasm_bindgen::prelude::wasm_bindgen(typescript_custom_section)]

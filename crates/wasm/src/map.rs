@@ -2,8 +2,8 @@
 //! (WebGPU), made by `Renderer.startGpuMap`; the CPU-coloured map's picture from the worker
 //! (WebGL2, `Renderer.drawPicture`); and where the map and its legend go (`mapLayout`).
 
+use crate::pendulum::Pendulum;
 use crate::renderer::Renderer;
-use crate::simulation::Simulation;
 use twolinks_core::Decimal;
 use twolinks_core::ensemble::{
     MAP_SIZE_MAX, MAP_SIZE_MIN, MapGravity, MapGrid, MapQuantity, MapWindow, down_rad,
@@ -17,14 +17,7 @@ use twolinks_render::pendulums::{GpuPendulum, NEVER_FLIPS};
 use wasm_bindgen::prelude::*;
 
 fn colouring(name: &str) -> Result<MapColouring, JsError> {
-    match name {
-        "flip" => Ok(MapColouring::FlipTime),
-        "angles" => Ok(MapColouring::Angles),
-        "lyapunov" => Ok(MapColouring::Lyapunov),
-        other => Err(JsError::new(&format!(
-            "the map's colouring must be \"flip\", \"angles\" or \"lyapunov\" (got \"{other}\")"
-        ))),
-    }
+    name.parse().map_err(js_error)
 }
 
 /// Pixel `(i, j)` of the GPU map as `[θa, θb, ωa, ωb, flip_a_secs, flip_b_secs]` (negative
@@ -52,7 +45,7 @@ impl Renderer {
         self.surface.supports_compute()
     }
 
-    /// Starts a chaos map on the GPU for `simulation`'s model and gravity now: `size × size`
+    /// Starts a chaos map on the GPU for `pendulum`'s model and gravity now: `size × size`
     /// starts at rest over φa ∈ [aMin, aMax], φb ∈ [bMin, bMax] (rad from down), stepped by
     /// `dtSecs`, flip times coloured up to `tMaxSecs`, gravity `"follow"` (each change acts
     /// on every pixel) or `"hold"` (the energy bound's pixels skipped), computing `quantity`:
@@ -63,7 +56,7 @@ impl Renderer {
     #[wasm_bindgen(js_name = startGpuMap)]
     pub fn start_gpu_map(
         &self,
-        simulation: &Simulation,
+        pendulum: &Pendulum,
         size: usize,
         #[wasm_bindgen(js_name = aMinRad)] a_min_rad: f64,
         #[wasm_bindgen(js_name = aMaxRad)] a_max_rad: f64,
@@ -86,7 +79,7 @@ impl Renderer {
             phi_a_rad: [a_min_rad, a_max_rad],
             phi_b_rad: [b_min_rad, b_max_rad],
         };
-        let model = simulation.stepper().model();
+        let model = pendulum.stepper().model();
         let down = down_rad(model.params().gravity());
         let grid =
             MapGrid::new(size, window, down, MAP_SIZE_MIN..=MAP_SIZE_MAX).map_err(js_error)?;
@@ -108,16 +101,37 @@ impl Renderer {
         Ok(GpuMap { run })
     }
 
-    /// Where the maps are drawn on this canvas, CSS px: as [`map_layout`] gives it.
+    /// Where the maps are drawn on this canvas, CSS px: as [`map_layout`] gives it, clear of
+    /// the corner the page covers.
     #[wasm_bindgen(js_name = mapPlacement)]
     pub fn map_placement(&self) -> Vec<f64> {
-        layout_numbers(self.surface.viewport())
+        layout_numbers(
+            self.map_layout(),
+            self.surface.viewport().device_pixel_ratio,
+        )
+    }
+
+    /// Keeps the map and its legend clear of the canvas's top-left corner, `widthCss ×
+    /// heightCss`, that the page covers with its read-out (0 × 0: nothing covered).
+    #[wasm_bindgen(js_name = setCoveredCorner)]
+    pub fn set_covered_corner(
+        &mut self,
+        #[wasm_bindgen(js_name = widthCss)] width_css: f32,
+        #[wasm_bindgen(js_name = heightCss)] height_css: f32,
+    ) {
+        self.covered_css = [width_css, height_css];
+    }
+
+    /// The map's frame on this canvas.
+    pub(crate) fn map_layout(&self) -> MapLayout {
+        MapLayout::framed_clear_of(self.surface.viewport(), self.covered_css)
     }
 
     /// Draws a CPU-coloured map: `size × size` RGBA8 sRGB pixels, top row first (the
     /// largest θb₀), in the map's square.
     #[wasm_bindgen(js_name = drawPicture)]
     pub fn draw_picture(&mut self, size: u32, rgba: &[u8]) -> Result<(), JsError> {
+        let placement = self.map_layout().square;
         let format = self.surface.format();
         let device = self.surface.device().clone();
         let queue = self.surface.queue().clone();
@@ -127,7 +141,7 @@ impl Renderer {
         picture
             .upload(&device, &queue, size, rgba)
             .map_err(js_error)?;
-        picture.prepare(&queue, MapLayout::framed(self.surface.viewport()).square);
+        picture.prepare(&queue, placement);
         let picture = &*picture;
         self.surface
             .render_with(|encoder, target| picture.encode(encoder, target));
@@ -137,13 +151,11 @@ impl Renderer {
     /// Draws the last CPU picture again (nothing new from the worker this frame).
     #[wasm_bindgen(js_name = redrawPicture)]
     pub fn redraw_picture(&mut self) {
+        let placement = self.map_layout().square;
         let Some(picture) = &self.picture else {
             return;
         };
-        picture.prepare(
-            self.surface.queue(),
-            MapLayout::framed(self.surface.viewport()).square,
-        );
+        picture.prepare(self.surface.queue(), placement);
         self.surface
             .render_with(|encoder, target| picture.encode(encoder, target));
     }
@@ -212,8 +224,8 @@ impl GpuMap {
     pub fn draw(&self, renderer: &mut Renderer, colouring_name: &str) -> Result<(), JsError> {
         let colouring = colouring(colouring_name)?;
         self.run.check_colouring(colouring).map_err(js_error)?;
+        let placement = renderer.map_layout().square;
         let surface = &mut renderer.surface;
-        let placement = MapLayout::framed(surface.viewport()).square;
         self.run.prepare(surface.queue(), placement, colouring);
         surface.render_with(|encoder, target| self.run.encode(encoder, target));
         Ok(())
@@ -357,11 +369,12 @@ pub fn map_layout(
     #[wasm_bindgen(js_name = widthCss)] width_css: u32,
     #[wasm_bindgen(js_name = heightCss)] height_css: u32,
 ) -> Vec<f64> {
-    layout_numbers(Viewport {
+    let picture = Viewport {
         width_px: width_css,
         height_px: height_css,
         device_pixel_ratio: 1.0,
-    })
+    };
+    layout_numbers(MapLayout::framed(picture), 1.0)
 }
 
 /// The smallest picture `[width, height]`, CSS px, whose [`map_layout`] holds a `sideCss` map
@@ -371,9 +384,7 @@ pub fn map_picture_size(#[wasm_bindgen(js_name = sideCss)] side_css: f32) -> Vec
     MapLayout::picture_size_css(side_css).to_vec()
 }
 
-fn layout_numbers(viewport: Viewport) -> Vec<f64> {
-    let layout = MapLayout::framed(viewport);
-    let dpr = viewport.device_pixel_ratio;
+fn layout_numbers(layout: MapLayout, dpr: f64) -> Vec<f64> {
     let [x, y, w, h] = layout.strip_px;
     let square = &layout.square;
     let mut numbers: Vec<f64> = [

@@ -1,6 +1,6 @@
-//! `Renderer`: the picture of a `Simulation` on a canvas, through WebGPU or WebGL2.
+//! `Renderer`: the picture of a `Pendulum` on a canvas, through WebGPU or WebGL2.
 
-use crate::simulation::Simulation;
+use crate::pendulum::Pendulum;
 use twolinks_render::Viewport;
 use twolinks_render::butterfly::ButterflyCopies;
 use twolinks_render::icon::{IconComposer, icon_view, icon_viewport};
@@ -11,7 +11,7 @@ use twolinks_render::{Scene, SurfaceRenderer, View, backend_name};
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
-/// Draws a simulation on one canvas: the scene and the icon. The GPU map and butterfly are
+/// Draws a pendulum on one canvas: the scene and the icon. The GPU map and butterfly are
 /// handles of their own (`startGpuMap`, `startGpuButterfly`: map.rs, butterfly.rs), made on
 /// this renderer's device when their mode starts.
 #[wasm_bindgen]
@@ -25,6 +25,9 @@ pub struct Renderer {
     pub(crate) butterfly: Option<ButterflyCopies>,
     /// The CPU map's picture renderer, from its first picture (map.rs).
     pub(crate) picture: Option<PictureRenderer>,
+    /// The canvas's top-left corner the page covers with its read-out, CSS px `[width,
+    /// height]`: the map and its legend keep clear of it (map.rs).
+    pub(crate) covered_css: [f32; 2],
 }
 
 #[wasm_bindgen]
@@ -48,10 +51,11 @@ impl Renderer {
             offscreen: None,
             butterfly: None,
             picture: None,
+            covered_css: [0.0; 2],
         })
     }
 
-    /// Why the GPU device was lost, once it has been; until `recoverFrom`, nothing should be drawn.
+    /// Why the GPU device was lost, once it has been; until `recover`, nothing should be drawn.
     #[wasm_bindgen(js_name = deviceLost)]
     pub fn device_lost(&self) -> Option<String> {
         self.surface.device_lost()
@@ -67,13 +71,13 @@ impl Renderer {
     /// The view, the drawing size and the composed icon stay; what lived on the lost device (the
     /// copies' traces, the CPU map's texture, the export target) is dropped and made again on
     /// first use. A `GpuMap` or `GpuButterfly` of the lost device is the page's to free.
-    #[wasm_bindgen(js_name = recoverFrom)]
-    pub fn recover_from(&mut self, fresh: Renderer) {
+    pub fn recover(&mut self, fresh: Renderer) {
         let viewport = self.surface.viewport();
         let icon = std::mem::take(&mut self.icon);
         *self = Renderer {
             view: self.view,
             icon,
+            covered_css: self.covered_css,
             ..fresh
         };
         self.surface.resize(viewport);
@@ -105,9 +109,9 @@ impl Renderer {
         });
     }
 
-    /// Draws the simulation's current state, trace and gravity.
-    pub fn draw(&mut self, simulation: &Simulation) {
-        let stepper = simulation.stepper();
+    /// Draws the pendulum's current state, trace and gravity.
+    pub fn draw(&mut self, pendulum: &Pendulum) {
+        let stepper = pendulum.stepper();
         let params = stepper.model().params();
         let (css_width, css_height) = self.surface.viewport().css_size();
         self.view = View::fit(css_width, css_height, params.reach_m());
@@ -130,17 +134,17 @@ impl Renderer {
         ]
     }
 
-    /// Composes the seed notebook's icon figure for `simulation`'s run: its parameters, gravity
+    /// Composes the seed notebook's icon figure for `pendulum`'s run: its parameters, gravity
     /// and joint damping now, from its initial state, over `durationSecs`, integrated as the seed does
     /// (RK45, rtol 1e-9). Only recomputed when one of those changed. Returns the markers per
     /// path. A bad duration or a failed run throws, and the last picture stays.
     #[wasm_bindgen(js_name = composeIcon)]
     pub fn compose_icon(
         &mut self,
-        simulation: &Simulation,
+        pendulum: &Pendulum,
         #[wasm_bindgen(js_name = durationSecs)] duration_secs: f64,
     ) -> Result<usize, JsError> {
-        let stepper = simulation.stepper();
+        let stepper = pendulum.stepper();
         self.icon
             .compose(stepper.model(), *stepper.initial_state(), duration_secs)
             .map_err(|e| JsError::new(&e.to_string()))
@@ -203,10 +207,10 @@ impl Renderer {
         self.offscreen.get_or_insert_with(|| surface.offscreen())
     }
 
-    /// Fits the view to `simulation`'s pendulum (as `draw` does) and returns its capsules, to
+    /// Fits the view to `pendulum` (as `draw` does) and returns its capsules, to
     /// draw over the copies.
-    pub(crate) fn fit_main_pendulum(&mut self, simulation: &Simulation) -> Vec<Capsule> {
-        let stepper = simulation.stepper();
+    pub(crate) fn fit_main_pendulum(&mut self, pendulum: &Pendulum) -> Vec<Capsule> {
+        let stepper = pendulum.stepper();
         let model = stepper.model();
         let params = model.params();
         let viewport = self.surface.viewport();

@@ -3,11 +3,11 @@
 
 use glam::DVec2;
 use twolinks_core::{JointDamping, Params, SEED_INITIAL_STATE};
-use twolinks_wasm::Simulation;
+use twolinks_wasm::Pendulum;
 use twolinks_wasm::snapshot::{SNAPSHOT_FIELDS, SNAPSHOT_LEN};
 
-fn seed() -> Simulation {
-    Simulation::with_params(Params::SEED, SEED_INITIAL_STATE).expect("the seed starts")
+fn seed() -> Pendulum {
+    Pendulum::with_params(Params::SEED, SEED_INITIAL_STATE).expect("the seed starts")
 }
 
 /// The snapshot's value named `name`.
@@ -112,7 +112,7 @@ fn a_refused_input_names_its_field_and_changes_nothing() {
     let error = sim.advance_frame(-0.1).expect_err("negative dt");
     assert!(error.to_string().contains("frame_dt_secs"), "{error}");
     assert_eq!(sim.snapshot(), before, "nothing changed");
-    let error = Simulation::with_params(
+    let error = Pendulum::with_params(
         Params {
             m_b: 0.0,
             ..Params::SEED

@@ -6,7 +6,7 @@ import { exampleSettings, type ExampleSettings } from './settings';
 export const exampleManifest: ModeManifest<'example', ExampleSettings> = {
   name: 'example',
   label: 'The example mode',
-  info: "An example of a mode: the whole canvas painted in one hue, the inner link's angle θa round the colour wheel.",
+  info: "An example of a mode: the map's square painted in one hue, the inner link's angle θa round the colour wheel.",
   shortcut: { key: 'x', help: 'example' },
   panel: { html: panelHtml, button: 'btn-mode-example' },
   controls: ['btn-mode-example', 'example-brightness'],

@@ -13,6 +13,8 @@ export interface NoticeAction {
   readonly run: () => void;
 }
 const FPS_WINDOW_MS = 500;
+/** The covered corner grows in steps this large, CSS px: a read-out's changing digits do not move the map. */
+const COVER_STEP_CSS = 24;
 
 export interface StatusSnapshot {
   readonly source: GravitySource;
@@ -21,6 +23,8 @@ export interface StatusSnapshot {
 }
 
 export class StatusView {
+  /** The corner over the canvas that holds the read-out. */
+  private readonly corner = byId('read-out', HTMLElement);
   private readonly backend = byId('status-backend', HTMLElement);
   private readonly source = byId('gravity-source', HTMLElement);
   private readonly gravity = byId('status-gravity', HTMLElement);
@@ -34,6 +38,26 @@ export class StatusView {
   private messageTimer: number | undefined;
   private fpsWindowStartMs: number | null = null;
   private fpsFrames = 0;
+  private coveredCss: readonly [number, number] = [0, 0];
+
+  constructor() {
+    new ResizeObserver(() => this.measureCover()).observe(this.corner);
+  }
+
+  /**
+   * The canvas's top-left corner the read-out covers, CSS px `[width, height]` (the map and its
+   * legend keep clear of it), in steps of COVER_STEP_CSS; [0, 0] while it is hidden.
+   */
+  coveredCorner(): readonly [number, number] {
+    return this.coveredCss;
+  }
+
+  private measureCover(): void {
+    const hud = this.corner;
+    const step = (css: number): number => (css > 0 ? Math.ceil(css / COVER_STEP_CSS) * COVER_STEP_CSS : 0);
+    const shown = hud.offsetWidth > 0 && hud.offsetHeight > 0;
+    this.coveredCss = shown ? [step(hud.offsetLeft + hud.offsetWidth), step(hud.offsetTop + hud.offsetHeight)] : [0, 0];
+  }
 
   setBackend(backend: string): void {
     setText(this.backend, backend);

@@ -2,7 +2,7 @@
 // wrapping the generated `GpuButterfly`. Its buffers live on its renderer's device: the renderer
 // frees it when that device is lost, and every call after that throws.
 import type { GpuButterfly as RawGpuButterfly } from '../../../crates/wasm/pkg/webgpu/twolinks_wasm.js';
-import { rawSimulation, type Pendulum } from './pendulum';
+import { rawPendulum, type Pendulum } from './pendulum';
 import { adoptOnDevice, forgetOnDevice, rawRenderer, type Renderer } from './renderer';
 
 export class GpuButterfly {
@@ -17,7 +17,7 @@ export class GpuButterfly {
 
   /** Starts `copies` copies within `epsilonRad` of `pendulum` on `renderer`'s GPU; throws the refusal. */
   static start(renderer: Renderer, pendulum: Pendulum, copies: number, epsilonRad: number): GpuButterfly {
-    const raw = rawRenderer(renderer).startGpuButterfly(rawSimulation(pendulum), copies, epsilonRad);
+    const raw = rawRenderer(renderer).startGpuButterfly(rawPendulum(pendulum), copies, epsilonRad);
     const butterfly = new GpuButterfly(renderer, raw);
     adoptOnDevice(renderer, butterfly);
     return butterfly;
@@ -25,7 +25,7 @@ export class GpuButterfly {
 
   /** Steps the copies toward `elapsedSecs` since they started, under `pendulum`'s gravity; returns the steps. */
   advance(pendulum: Pendulum, elapsedSecs: number): number {
-    return this.running().advance(rawSimulation(pendulum), elapsedSecs);
+    return this.running().advance(rawPendulum(pendulum), elapsedSecs);
   }
 
   /** The copies' time since they started, s (NaN once stopped). */
@@ -35,7 +35,7 @@ export class GpuButterfly {
 
   /** Draws `pendulum` with the copies under it. */
   draw(pendulum: Pendulum): void {
-    this.running().draw(rawRenderer(this.renderer), rawSimulation(pendulum));
+    this.running().draw(rawRenderer(this.renderer), rawPendulum(pendulum));
   }
 
   /** Reads back the copies' spread, rad. */

@@ -3,7 +3,7 @@
 // the renderer frees it when that device is lost, and every call after that throws.
 import type { GpuMap as RawGpuMap } from '../../../crates/wasm/pkg/webgpu/twolinks_wasm.js';
 import type { MapGravityMode, MapQuantity } from './map-grid';
-import { rawSimulation, type Pendulum } from './pendulum';
+import { rawPendulum, type Pendulum } from './pendulum';
 import { adoptOnDevice, forgetOnDevice, rawRenderer, type MapColouring, type Renderer } from './renderer';
 
 /** A GPU map's start: its cells a side, the window of start angles from down (rad), its step, colour scale and gravity mode. */
@@ -44,7 +44,7 @@ export class GpuMap {
   /** Starts a chaos map on `renderer`'s GPU for the pendulum's model and gravity now; throws, naming the problem. */
   static start(renderer: Renderer, pendulum: Pendulum, start: GpuMapStart): GpuMap {
     const raw = rawRenderer(renderer).startGpuMap(
-      rawSimulation(pendulum),
+      rawPendulum(pendulum),
       start.size,
       start.phiAMinRad,
       start.phiAMaxRad,

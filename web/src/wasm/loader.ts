@@ -12,7 +12,7 @@ export type Build = 'webgpu' | 'webgl2';
 /** The generated API, the same in both builds. */
 export type RawBindings = Pick<
   typeof Bindings,
-  | 'Simulation'
+  | 'Pendulum'
   | 'Renderer'
   | 'panicMessage'
   | 'constants'

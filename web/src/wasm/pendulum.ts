@@ -1,8 +1,8 @@
 // `Pendulum`: the page's typed handle on one simulated pendulum, wrapping the generated
-// `Simulation` (as rapier.js wraps its Raw* types). Values in and out are named objects in SI
+// `Pendulum` of the bindings (as rapier.js wraps its Raw* types). Values in and out are named objects in SI
 // units and physics axes (m from the pivot O, y up; rad from +x counter-clockwise). A refused
 // input throws an Error naming the field, and nothing changes.
-import type { GrabTarget, Simulation as RawSimulation } from '../../../crates/wasm/pkg/webgpu/twolinks_wasm.js';
+import type { GrabTarget, Pendulum as RawPendulum } from '../../../crates/wasm/pkg/webgpu/twolinks_wasm.js';
 import type { Vec2 } from '../gravity';
 import { layoutReader, type LinkParams, type ParamsObject, type StartState } from './constants';
 import { bindings } from './loader';
@@ -110,23 +110,23 @@ function energies(get: (name: SnapshotName) => number): Energies {
 }
 
 /** The handles behind the wrappers, for renderer.ts. */
-const raws = new WeakMap<Pendulum, RawSimulation>();
+const raws = new WeakMap<Pendulum, RawPendulum>();
 
-export function rawSimulation(pendulum: Pendulum): RawSimulation {
+export function rawPendulum(pendulum: Pendulum): RawPendulum {
   const raw = raws.get(pendulum);
   if (raw === undefined) throw new Error('this pendulum was freed');
   return raw;
 }
 
 export class Pendulum {
-  private readonly raw: RawSimulation;
+  private readonly raw: RawPendulum;
   /** The gravity last handed to the simulation (the loop compares it every frame). */
   private appliedGravity: Vec2;
   private linkChanges = 0;
 
   /** A pendulum with `params` (the seed's for missing keys) at `start`, t = 0, undamped. */
   constructor(params: Partial<ParamsObject>, start: StartState) {
-    this.raw = new (bindings().Simulation)(params, start.thetaARad, start.thetaBRad, start.omegaARadps, start.omegaBRadps);
+    this.raw = new (bindings().Pendulum)(params, start.thetaARad, start.thetaBRad, start.omegaARadps, start.omegaBRadps);
     raws.set(this, this.raw);
     this.appliedGravity = gravityOf(this.raw.params());
   }

@@ -4,7 +4,7 @@ import type { Backend, Renderer as RawRenderer } from '../../../crates/wasm/pkg/
 import type { Vec2 } from '../gravity';
 import { layoutReader } from './constants';
 import { bindings } from './loader';
-import { rawSimulation, type Pendulum } from './pendulum';
+import { rawPendulum, type Pendulum } from './pendulum';
 
 export type { Backend };
 
@@ -99,6 +99,8 @@ export function forgetOnDevice(renderer: Renderer, handle: OnDevice): void {
 export class Renderer {
   /** The last CPU map picture, kept to upload again to a new device (its texture died with the old). */
   private picture: { readonly size: number; readonly rgba: Uint8Array; uploaded: boolean } | null = null;
+  /** The corner the page's read-out covers, as last told to Rust (coverCorner). */
+  private coveredCss: readonly [number, number] = [0, 0];
 
   private constructor(private readonly raw: RawRenderer) {
     raws.set(this, raw);
@@ -129,10 +131,17 @@ export class Renderer {
    * through it from now on, with the same view; rejects with the reason in words.
    */
   async recover(canvas: HTMLCanvasElement): Promise<void> {
-    this.raw.recoverFrom(await bindings().Renderer.create(canvas));
+    this.raw.recover(await bindings().Renderer.create(canvas));
     if (this.picture !== null) this.picture.uploaded = false;
     // What ran on the lost device went with it: started again on first use.
     this.freeOnDevice();
+  }
+
+  /** Keeps the map and its legend clear of the canvas's top-left corner `[width, height]`, CSS px, that the page's read-out covers. */
+  coverCorner([widthCss, heightCss]: readonly [number, number]): void {
+    if (widthCss === this.coveredCss[0] && heightCss === this.coveredCss[1]) return;
+    this.coveredCss = [widthCss, heightCss];
+    this.raw.setCoveredCorner(widthCss, heightCss);
   }
 
   /** Follows the canvas's CSS size and the device pixel ratio. */
@@ -142,7 +151,7 @@ export class Renderer {
 
   /** Draws the pendulum's links, trace and gravity. */
   draw(pendulum: Pendulum): void {
-    this.raw.draw(rawSimulation(pendulum));
+    this.raw.draw(rawPendulum(pendulum));
   }
 
   framing(): Framing {
@@ -159,7 +168,7 @@ export class Renderer {
    * when something it depends on changed); returns the markers per path. Throws when refused.
    */
   composeIcon(pendulum: Pendulum, durationSecs: number): number {
-    return this.raw.composeIcon(rawSimulation(pendulum), durationSecs);
+    return this.raw.composeIcon(rawPendulum(pendulum), durationSecs);
   }
 
   /** Draws the composed icon; `framing()` is then the icon's. */
@@ -179,7 +188,7 @@ export class Renderer {
 
   /** Draws the pendulum with the butterfly's copies under it (θa, θb per copy, rad). */
   drawButterfly(pendulum: Pendulum, anglesRad: Float64Array): void {
-    this.raw.drawButterfly(rawSimulation(pendulum), anglesRad);
+    this.raw.drawButterfly(rawPendulum(pendulum), anglesRad);
   }
 
   /** Forgets the CPU copies' traces. */

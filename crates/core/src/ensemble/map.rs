@@ -79,6 +79,38 @@ impl std::str::FromStr for MapQuantity {
     }
 }
 
+/// How a map's pixels are painted, by name: the time to the first flip (`flip`), the links'
+/// present angles (`angles`), or λ_T (`lyapunov`, a Lyapunov map's). [`Colouring`] is one
+/// with its scale.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MapColouring {
+    /// Time to the first flip, viridis on a log scale; grey for none yet, black for never.
+    FlipTime,
+    /// The links' present angles from down.
+    Angles,
+    /// The finite-time Lyapunov exponent so far, viridis from 0 to the top; grey before the
+    /// first step (a [`MapQuantity::Lyapunov`] map's).
+    Lyapunov,
+}
+
+/// A colouring other than `flip`, `angles` or `lyapunov` (the names the bindings use).
+#[derive(Clone, Debug, PartialEq, Eq, Error)]
+#[error("the map's colouring must be \"flip\", \"angles\" or \"lyapunov\" (got \"{0}\")")]
+pub struct UnknownMapColouring(pub String);
+
+impl std::str::FromStr for MapColouring {
+    type Err = UnknownMapColouring;
+
+    fn from_str(name: &str) -> Result<Self, Self::Err> {
+        match name {
+            "flip" => Ok(Self::FlipTime),
+            "angles" => Ok(Self::Angles),
+            "lyapunov" => Ok(Self::Lyapunov),
+            other => Err(UnknownMapColouring(other.to_owned())),
+        }
+    }
+}
+
 /// The top of a Lyapunov map's colours (yellow), s⁻¹, for `model`'s start:
 /// `twolinks_colour::LYAPUNOV_TOP_PER_SWING` per `τ` ([`time_unit_secs`]), as `twolinks map`
 /// colours it.

@@ -51,8 +51,8 @@ pub use grid::{
     MAP_SIZE_MAX, MAP_SIZE_MIN, MAP_T_MAX_SECS, MapGrid, MapWindow, down_rad,
 };
 pub use map::{
-    Colouring, CpuMap, CpuMapError, MapGravity, MapQuantity, UnknownMapGravity, UnknownMapQuantity,
-    image_row, lyapunov_top_per_sec,
+    Colouring, CpuMap, CpuMapError, MapColouring, MapGravity, MapQuantity, UnknownMapColouring,
+    UnknownMapGravity, UnknownMapQuantity, image_row, lyapunov_top_per_sec,
 };
 pub use offline_map::{OFFLINE_MAP_DT_SECS, flip_states, lyapunov_states, offline_map_steps};
 

@@ -66,11 +66,48 @@ impl MapLayout {
     /// The largest square that leaves room for the axes and the colour bar in `viewport`,
     /// with the strip where the square comes out larger; the plain centred square when even
     /// that would be under [`LEGEND_MIN_SIDE_CSS`].
-    #[allow(clippy::cast_possible_truncation)] // a pixel ratio in f32
     pub fn framed(viewport: Viewport) -> Self {
-        let dpr = viewport.device_pixel_ratio as f32;
+        Self::framed_clear_of(viewport, [0.0, 0.0])
+    }
+
+    /// As [`Self::framed`], kept clear of the target's top-left corner `[width, height]`, CSS
+    /// px, that the page covers with its read-out: the frame goes under the corner or right of
+    /// it, whichever leaves the larger map.
+    pub fn framed_clear_of(viewport: Viewport, covered_css: [f32; 2]) -> Self {
         let (w, h) = viewport.css_size();
+        #[allow(clippy::cast_possible_truncation)] // CSS sizes in f32
         let (w, h) = (w as f32, h as f32);
+        let [covered_w, covered_h] =
+            covered_css.map(|v| if v.is_finite() { v.max(0.0) } else { 0.0 });
+        let under = Self::framed_in(
+            viewport,
+            [0.0, covered_h.min(h), w, (h - covered_h).max(0.0)],
+        );
+        let beside = Self::framed_in(
+            viewport,
+            [covered_w.min(w), 0.0, (w - covered_w).max(0.0), h],
+        );
+        let best = match (under, beside) {
+            (Some(a), Some(b)) => Some(if b.square.side_px > a.square.side_px {
+                b
+            } else {
+                a
+            }),
+            (a, b) => a.or(b),
+        };
+        best.unwrap_or_else(|| Self {
+            square: MapPlacement::centred(viewport),
+            strip_px: [0.0; 4],
+            strip_right: w >= h,
+        })
+    }
+
+    /// The framed layout inside `area` `[left, top, width, height]`, CSS px, of the target;
+    /// `None` when the square would be under [`LEGEND_MIN_SIDE_CSS`].
+    #[allow(clippy::cast_possible_truncation)] // a pixel ratio in f32
+    fn framed_in(viewport: Viewport, area: [f32; 4]) -> Option<Self> {
+        let dpr = viewport.device_pixel_ratio as f32;
+        let [area_left, area_top, w, h] = area;
         let free_w = w - LEGEND_AXIS_LEFT_CSS - LEGEND_PAD_CSS;
         let free_h = h - LEGEND_AXIS_BOTTOM_CSS - LEGEND_PAD_CSS;
         let side_right = (free_w - LEGEND_STRIP_RIGHT_CSS).min(free_h);
@@ -78,13 +115,9 @@ impl MapLayout {
         let strip_right = side_right >= side_below;
         let side = side_right.max(side_below).floor();
         if side < LEGEND_MIN_SIDE_CSS {
-            return Self {
-                square: MapPlacement::centred(viewport),
-                strip_px: [0.0; 4],
-                strip_right,
-            };
+            return None;
         }
-        // The whole frame (axes, square, strip) centred in the target.
+        // The whole frame (axes, square, strip) centred in the area.
         let (frame_w, frame_h) = if strip_right {
             (
                 LEGEND_AXIS_LEFT_CSS + side + LEGEND_STRIP_RIGHT_CSS,
@@ -96,8 +129,8 @@ impl MapLayout {
                 side + LEGEND_AXIS_BOTTOM_CSS + LEGEND_STRIP_BELOW_CSS,
             )
         };
-        let left = ((w - frame_w) / 2.0).floor() + LEGEND_AXIS_LEFT_CSS;
-        let top = ((h - frame_h) / 2.0).floor();
+        let left = area_left + ((w - frame_w) / 2.0).floor() + LEGEND_AXIS_LEFT_CSS;
+        let top = area_top + ((h - frame_h) / 2.0).floor();
         let strip = if strip_right {
             [left + side, top, LEGEND_STRIP_RIGHT_CSS, side]
         } else {
@@ -108,14 +141,14 @@ impl MapLayout {
                 LEGEND_STRIP_BELOW_CSS,
             ]
         };
-        Self {
+        Some(Self {
             square: MapPlacement {
                 origin_px: [left * dpr, top * dpr],
                 side_px: side * dpr,
             },
             strip_px: strip.map(|v| v * dpr),
             strip_right,
-        }
+        })
     }
 }
 
@@ -183,6 +216,35 @@ mod tests {
             assert_eq!(layout.square.side_px, side, "{layout:?}");
             assert!(layout.strip_right);
         }
+    }
+
+    #[test]
+    fn the_map_and_its_legend_keep_clear_of_the_corner_the_read_out_covers() {
+        let desktop = viewport(768, 800, 1.0);
+        let covered = [300.0_f32, 130.0];
+        let layout = MapLayout::framed_clear_of(desktop, covered);
+        check(&layout, desktop);
+        let [x, y] = layout.square.origin_px;
+        // The θb axis's labels stand left of the square, in its margin: clear of the corner
+        // as well, so the frame starts under it or right of it.
+        assert!(
+            y >= covered[1] || x - LEGEND_AXIS_LEFT_CSS >= covered[0],
+            "{layout:?}"
+        );
+        assert!(layout.square.side_px > 500.0, "{layout:?}");
+        // A landscape phone keeps the larger map by standing right of the read-out.
+        let landscape = viewport(844, 390, 3.0);
+        let beside = MapLayout::framed_clear_of(landscape, covered);
+        check(&beside, landscape);
+        assert!(
+            beside.square.origin_px[0] / 3.0 - LEGEND_AXIS_LEFT_CSS >= covered[0] - 0.5,
+            "{beside:?}"
+        );
+        // Nothing covered is the plain framed layout.
+        assert_eq!(
+            MapLayout::framed_clear_of(desktop, [0.0, 0.0]),
+            MapLayout::framed(desktop)
+        );
     }
 
     #[test]

@@ -78,17 +78,8 @@ pub enum MapError {
     NotLyapunov,
 }
 
-/// What the map's colours say.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum MapColouring {
-    /// Time to the first flip, viridis on a log scale; grey for none yet, black for never.
-    FlipTime,
-    /// The links' present angles from down.
-    Angles,
-    /// The finite-time Lyapunov exponent so far, viridis from 0 to the top; grey before the
-    /// first step (a [`MapQuantity::Lyapunov`] map's).
-    Lyapunov,
-}
+/// What the map's colours say: the core's names, one enum from the core to the page.
+pub use twolinks_core::ensemble::MapColouring;
 
 /// The uniform block of `map.wgsl` (`Map`), 48 bytes.
 #[derive(Clone, Copy, Debug, Default, Pod, Zeroable)]

@@ -20,6 +20,11 @@ const SCREEN_PALETTE: LegendPalette = { ink: '#cfd6e4', faint: 'rgba(207, 214, 2
 export const LEGEND_FONT_PX = 11;
 const BAR_CSS = 14;
 const TICK_CSS = 4;
+/**
+ * A standing bar's left edge from its strip's, CSS px: room for the marks labelled on its left
+ * ("10τ", "regular"), which must not reach over the map's pixels.
+ */
+const BAR_INSET_CSS = 46;
 
 /** What a legend shows. */
 export interface LegendContent {
@@ -130,7 +135,7 @@ function drawColourBar(g: CanvasRenderingContext2D, square: MapSquare, tauSecs: 
   const right = square.stripRight;
   // The bar: along the strip's length, leaving room for the title and the swatches.
   const bar = right
-    ? { x: s.leftCss + 16, y: s.topCss + LEGEND_FONT_PX + 8, w: BAR_CSS, h: Math.max(40, s.heightCss - 2 * LEGEND_FONT_PX - 56) }
+    ? { x: s.leftCss + BAR_INSET_CSS, y: s.topCss + LEGEND_FONT_PX + 8, w: BAR_CSS, h: Math.max(40, s.heightCss - 2 * LEGEND_FONT_PX - 56) }
     : { x: s.leftCss, y: s.topCss + 6, w: Math.max(40, s.widthCss - 150), h: BAR_CSS - 2 };
   const along = (t: number): number => {
     const f = Math.log(t / c.tMinSecs) / Math.log(c.tMaxSecs / c.tMinSecs);
@@ -223,7 +228,7 @@ function drawLyapunovBar(
   const s = square.strip;
   const right = square.stripRight;
   const bar = right
-    ? { x: s.leftCss + 16, y: s.topCss + LEGEND_FONT_PX + 8, w: BAR_CSS, h: Math.max(40, s.heightCss - 2 * LEGEND_FONT_PX - 40) }
+    ? { x: s.leftCss + BAR_INSET_CSS, y: s.topCss + LEGEND_FONT_PX + 8, w: BAR_CSS, h: Math.max(40, s.heightCss - 2 * LEGEND_FONT_PX - 40) }
     : { x: s.leftCss, y: s.topCss + 6, w: Math.max(40, s.widthCss - 150), h: BAR_CSS - 2 };
   const top = scale.topPerSec;
   const along = (lambda: number): number => {

@@ -1,4 +1,4 @@
-//! `Simulation`: one pendulum stepped in real time, with its trace and the hand that grabs it.
+//! `Pendulum`: one pendulum stepped in real time, with its trace and the hand that grabs it.
 //! Each JavaScript method is a thin shim over a Rust method of the same name (tested natively
 //! in `tests/boundary.rs`); the shims only convert values and errors.
 
@@ -15,13 +15,13 @@ use wasm_bindgen::prelude::*;
 /// The handle JavaScript holds on one pendulum. Methods that can refuse input throw an
 /// `Error` naming the field; on error nothing changes.
 #[wasm_bindgen]
-pub struct Simulation {
+pub struct Pendulum {
     stepper: RealtimeStepper,
     last_fault: Option<String>,
 }
 
 /// The Rust side of each binding, callable natively.
-impl Simulation {
+impl Pendulum {
     /// A pendulum with `params` at `state`, t = 0, undamped.
     pub fn with_params(params: Params, state: State) -> Result<Self, ConfigError> {
         let stepper = RealtimeStepper::new(params, state, RealtimeConfig::default())?;
@@ -79,7 +79,7 @@ impl Simulation {
 }
 
 #[wasm_bindgen]
-impl Simulation {
+impl Pendulum {
     /// A pendulum with `params` (seed values for missing keys) at `(θa, θb, ωa, ωb)`, t = 0.
     #[wasm_bindgen(constructor)]
     pub fn new(
@@ -88,7 +88,7 @@ impl Simulation {
         theta_b: f64,
         omega_a: f64,
         omega_b: f64,
-    ) -> Result<Simulation, JsError> {
+    ) -> Result<Pendulum, JsError> {
         let params = params_from_js(params, Params::SEED)?;
         Self::with_params(params, [theta_a, theta_b, omega_a, omega_b]).map_err(js_error)
     }
