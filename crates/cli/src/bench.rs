@@ -111,8 +111,9 @@ struct SeedPipeline {
 pub struct BenchArgs {
     /// Short runs: 20,000 steps instead of 1,000,000, 60 s of drift instead of an hour,
     /// 4,096 pendulums in runs of 0.3 s instead of 16,384 in runs of 1 s, 8 of the map's
-    /// rows once instead of 64 five times, and the tangent's cost on 4 rows for 0.5 s once
-    /// instead of 16 for 10 s three times
+    /// rows once instead of 64 five times, the tangent's cost on 4 rows for 0.5 s once
+    /// instead of 16 for 10 s three times, and the whole map at 64² over 2 s once instead of
+    /// 512² over 10 s three times
     #[arg(long)]
     quick: bool,
     /// The seed pipeline's time for the seed scenario, s (with --seed-pipeline-error)
@@ -296,5 +297,8 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
     } else {
         (32, 10_000, 3)
     };
-    map::tangent_cost(tangent_row_stride, tangent_steps, tangent_repeats)
+    map::tangent_cost(tangent_row_stride, tangent_steps, tangent_repeats)?;
+    let (whole_size, whole_duration_secs, whole_repeats) =
+        if quick { (64, 2.0, 1) } else { (512, 10.0, 3) };
+    map::whole(whole_size, whole_duration_secs, whole_repeats)
 }

@@ -96,6 +96,9 @@ fn compare(a: &[FlipState], b: &[FlipState]) -> (usize, f64, usize) {
     (flipped, worst, disagreeing)
 }
 
+/// The most a Lyapunov map's pixel-step may cost, in flip-map pixel-steps on the same lanes.
+const TANGENT_COST_TARGET: f64 = 2.5;
+
 /// Times `steps` steps of the map's rows every `row_stride`th, every pixel live (nothing
 /// retired, so both count the same pixel-steps), once as a flip map steps them and once with
 /// the Lyapunov map's tangents, both by [`Ensemble::step_widest`], `repeats` times in turn;
@@ -146,10 +149,83 @@ pub fn tangent_cost(row_stride: usize, steps: u64, repeats: usize) -> Result<(),
         rows.len()
     );
     println!("  {:42} {flip_ns:7.2} ns per pixel-step", "flip map");
+    let ratio = tangent_ns / flip_ns;
+    let verdict = if ratio <= TANGENT_COST_TARGET {
+        "✔"
+    } else {
+        "✘"
+    };
     println!(
-        "  {:42} {tangent_ns:7.2} ns per pixel-step   {:5.2}x the flip map",
+        "  {:42} {tangent_ns:7.2} ns per pixel-step   {ratio:5.2}x the flip map (target ≤ {TANGENT_COST_TARGET}x {verdict})",
         "lyapunov map (state and tangent)",
-        tangent_ns / flip_ns
+    );
+    Ok(())
+}
+
+/// CPU time this process has used so far, user + system, s: `/proc/self/stat`'s utime and
+/// stime, in the kernel's fixed 100 ticks a second. `None` where there is no procfs.
+fn process_cpu_secs() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/self/stat").ok()?;
+    // The fields after the command's name, which is in parentheses and may hold spaces.
+    let fields: Vec<&str> = stat.rsplit_once(')')?.1.split_whitespace().collect();
+    let ticks = |k: usize| fields.get(k)?.parse::<u64>().ok();
+    #[allow(clippy::cast_precision_loss)] // ticks of a process's life, far below 2^52
+    let secs = (ticks(11)? + ticks(12)?) as f64 / 100.0;
+    Some(secs)
+}
+
+/// The whole `twolinks map --size SIZE --duration T` as the command runs it (every core, the
+/// PNG with its legend written to a file in the temporary folder), `repeats` times: prints the
+/// median wall time, the map's pixel-steps (size² × T/dt, the retired and skipped ones
+/// counted as the map's) per second of it, and the CPU time per pixel-step with the cores
+/// kept busy, (user + system) / wall.
+pub fn whole(size: usize, duration_secs: f64, repeats: usize) -> Result<(), CliError> {
+    use clap::{Args, FromArgMatches};
+    let out = std::env::temp_dir().join(format!("twolinks-bench-map-{}.png", std::process::id()));
+    let argv = [
+        "map".to_owned(),
+        format!("--size={size}"),
+        format!("--duration={duration_secs}"),
+        format!("--out={}", out.display()),
+    ];
+    let matches = crate::map::MapArgs::augment_args(clap::Command::new("map"))
+        .try_get_matches_from(argv)
+        .map_err(|e| CliError::new("bench", e))?;
+    let args =
+        crate::map::MapArgs::from_arg_matches(&matches).map_err(|e| CliError::new("bench", e))?;
+    let mut runs: Vec<(f64, Option<f64>)> = Vec::new();
+    let mut summary = String::new();
+    for _ in 0..repeats.max(1) {
+        let cpu_before = process_cpu_secs();
+        let start = Instant::now();
+        summary = args.run()?;
+        let wall_secs = start.elapsed().as_secs_f64();
+        let cpu_secs = cpu_before.zip(process_cpu_secs()).map(|(a, b)| b - a);
+        runs.push((wall_secs, cpu_secs));
+    }
+    let _ = std::fs::remove_file(&out);
+    runs.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let (wall_secs, cpu_secs) = runs[runs.len() / 2];
+    #[allow(clippy::cast_precision_loss)] // far below 2^52 pixel-steps
+    let pixel_steps = (size * size) as f64 * step_count(duration_secs) as f64;
+    println!(
+        "map, whole: twolinks map --size {size} --duration {duration_secs} (PNG), {} threads, median of {}: {summary}",
+        rayon::current_num_threads(),
+        runs.len()
+    );
+    let cpu = cpu_secs.map_or_else(
+        || "CPU time unknown here (no /proc)".to_owned(),
+        |cpu| {
+            format!(
+                "{cpu:.3} s CPU, {:.2} ns CPU per pixel-step, {:.2} of the cores busy",
+                cpu * 1e9 / pixel_steps,
+                cpu / wall_secs
+            )
+        },
+    );
+    println!(
+        "  {wall_secs:7.3} s wall   {:6.1} M pixel-steps/s   {cpu}",
+        pixel_steps / wall_secs / 1e6
     );
     Ok(())
 }
