@@ -2,8 +2,11 @@
 # Benchmarks on this machine, in one run: Criterion benches of the core, `twolinks bench`
 # (step costs, the seed scenario per method with its angle error, energy drift over 1 h
 # simulated, pendulum-steps per second of the map's ensemble by scalar step, lanes and GPU
-# kernel), the seed notebook's own pipeline timed beside them (and beside `twolinks.simulate`
-# from Python, in one process: python/bench_seed.py), with the ratios, and the
+# kernel, the map's rows by lanes, the tangent's cost, and the whole `twolinks map` on every
+# core with its CPU time and cores busy), the seed notebook's own pipeline timed beside them
+# (and beside `twolinks.simulate` from Python, in one process: python/bench_seed.py, the least
+# time a call by timeit, then a batch of 10⁴ starts with the cores it kept busy), with the
+# ratios, and the
 # browser benchmark (sizes, per-frame costs, WASM against TypeScript RK4, first frame) in
 # headless Chromium on both backends.
 # Each part writes its figures into its dated block of docs/BENCHMARKS.md (`bench` here,
@@ -29,7 +32,7 @@ native() {
   seed_secs=$(python3 -c 'import json,sys; print(json.loads(sys.argv[1])["seed_pipeline_secs"])' "$seed_json")
   seed_error=$(python3 -c 'import json,sys; print(json.loads(sys.argv[1])["angle_error_rad"])' "$seed_json")
 
-  echo "== from Python (python/bench_seed.py: twolinks.simulate beside the seed's pipeline, one process)"
+  echo "== from Python (python/bench_seed.py: twolinks.simulate beside the seed's pipeline, one process; a batch of 10⁴ starts)"
   .venv-python/bin/python python/bench_seed.py
 
   echo "== twolinks bench"

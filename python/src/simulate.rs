@@ -11,13 +11,6 @@ use twolinks_core::integrate::{
 };
 use twolinks_core::{Model, State};
 
-/// One start's samples: the state's four rows over the times, the energy, the RHS evaluations.
-struct Run {
-    rows: [Vec<f64>; 4],
-    energy_j: Vec<f64>,
-    rhs_evaluations: u64,
-}
-
 /// The integrator named `method` with its settings (tolerances for the adaptive ones, the
 /// step for the fixed ones).
 fn settings(
@@ -55,26 +48,31 @@ fn settings(
     Ok(settings)
 }
 
-fn run(
+/// One start's samples into `states` (its four rows of `m` times, one after another) and
+/// `energies_j` (`m`); returns the right-hand-side evaluations.
+fn run_into(
     model: &Model,
     start: &State,
     times_secs: &[f64],
     settings: MethodSettings,
-) -> Result<Run, SolveError> {
-    let mut rows: [Vec<f64>; 4] = std::array::from_fn(|_| Vec::with_capacity(times_secs.len()));
-    let mut energy_j = Vec::with_capacity(times_secs.len());
+    states: &mut [f64],
+    energies_j: &mut [f64],
+) -> Result<u64, SolveError> {
+    let m = times_secs.len();
+    let mut sample = 0;
     let stats = sample_trajectory_at(model, start, times_secs, settings, |_t, x| {
-        for (row, value) in rows.iter_mut().zip(x) {
-            row.push(*value);
+        for (row, value) in x.iter().enumerate() {
+            states[row * m + sample] = *value;
         }
-        energy_j.push(model.energy(x));
+        energies_j[sample] = model.energy(x);
+        sample += 1;
     })?;
-    Ok(Run {
-        rows,
-        energy_j,
-        rhs_evaluations: stats.rhs_evaluations,
-    })
+    Ok(stats.rhs_evaluations)
 }
+
+/// How long one batch chunk should take, s: the GIL is taken between chunks to let Python
+/// raise a pending `KeyboardInterrupt`, and a chunk's last start leaves the other cores idle.
+const CHUNK_SECS: f64 = 0.05;
 
 /// The states `(n, 4, m)` at the `m` times from each of the `n` starts `(θa, θb, ωa, ωb)`,
 /// their energies `(n, m)`, J, and each run's right-hand-side evaluations `(n,)`.
@@ -112,32 +110,63 @@ pub fn simulate<'py>(
         .map(|row| [row[0], row[1], row[2], row[3]])
         .collect();
     let times_secs: Vec<f64> = t_eval.as_array().to_vec();
-    // Chunks of a few starts a core, so Ctrl-C lands between them on a long batch.
-    let chunk = 4 * rayon::current_num_threads().max(1);
-    let mut runs = Vec::with_capacity(starts.len());
-    for (first, group) in (0..starts.len()).step_by(chunk).zip(starts.chunks(chunk)) {
-        let done: Result<Vec<Run>, (usize, SolveError)> = py.detach(|| {
-            group
-                .par_iter()
-                .enumerate()
-                .map(|(k, start)| {
-                    run(&model, start, &times_secs, settings).map_err(|e| (first + k, e))
-                })
-                .collect()
-        });
-        runs.extend(done.map_err(|(index, error)| solve_error(py, starts.len(), index, &error))?);
-        py.check_signals()?;
+    let (n, m) = (starts.len(), times_secs.len());
+    if m == 0 {
+        return Err(parameter_error(
+            py,
+            "t_eval",
+            "t_eval must be a non-empty 1-D sequence of times (got none)",
+        ));
     }
-    let (n, m) = (runs.len(), times_secs.len());
-    let mut states = Vec::with_capacity(n * 4 * m);
-    let mut energies = Vec::with_capacity(n * m);
-    let mut rhs_evaluations = Vec::with_capacity(n);
-    for run in runs {
-        for row in run.rows {
-            states.extend(row);
+    let mut states = vec![0.0; n * 4 * m];
+    let mut energies = vec![0.0; n * m];
+    let mut rhs_evaluations = vec![0_u64; n];
+    if n == 1 {
+        // One start: on this thread, no hand-over to the pool and back.
+        rhs_evaluations[0] = py
+            .detach(|| {
+                run_into(
+                    &model,
+                    &starts[0],
+                    &times_secs,
+                    settings,
+                    &mut states,
+                    &mut energies,
+                )
+            })
+            .map_err(|error| solve_error(py, n, 0, &error))?;
+    } else if n > 1 {
+        // Chunks sized to last about CHUNK_SECS by the last one's pace, a few starts a core
+        // to begin with.
+        let threads = rayon::current_num_threads().max(1);
+        let mut chunk = threads;
+        let mut first = 0;
+        while first < n {
+            let last = (first + chunk).min(n);
+            let began = std::time::Instant::now();
+            let done: Result<(), (usize, SolveError)> = py.detach(|| {
+                states[first * 4 * m..last * 4 * m]
+                    .par_chunks_mut(4 * m)
+                    .zip(energies[first * m..last * m].par_chunks_mut(m))
+                    .zip(&mut rhs_evaluations[first..last])
+                    .zip(&starts[first..last])
+                    .enumerate()
+                    .try_for_each(|(k, (((states, energies), evaluations), start))| {
+                        *evaluations =
+                            run_into(&model, start, &times_secs, settings, states, energies)
+                                .map_err(|e| (first + k, e))?;
+                        Ok(())
+                    })
+            });
+            done.map_err(|(index, error)| solve_error(py, n, index, &error))?;
+            py.check_signals()?;
+            #[allow(clippy::cast_precision_loss)] // a chunk's starts, far below 2^52
+            let secs_per_start = began.elapsed().as_secs_f64() / (last - first) as f64;
+            #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // clamped below
+            let paced = (CHUNK_SECS * threads as f64 / secs_per_start.max(1e-9)) as usize;
+            chunk = paced.clamp(threads, 1 << 16);
+            first = last;
         }
-        energies.extend(run.energy_j);
-        rhs_evaluations.push(run.rhs_evaluations);
     }
     let states = Array3::from_shape_vec((n, 4, m), states).map_err(shape_bug)?;
     let energies = Array2::from_shape_vec((n, m), energies).map_err(shape_bug)?;

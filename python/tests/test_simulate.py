@@ -96,6 +96,20 @@ def test_a_batch_equals_the_same_starts_run_one_at_a_time(method):
     np.testing.assert_array_equal(shared.y[3], alone.y)
 
 
+def test_a_batch_of_many_chunks_lands_each_start_in_its_own_row():
+    # Enough starts for the batch to be cut into chunks of different sizes, an odd count so
+    # the last is short: each row must still be its own start's run.
+    rng = np.random.default_rng(11)
+    theta0 = rng.uniform(-np.pi, np.pi, (1001, 2))
+    t_eval = np.linspace(0, 0.2, 5)
+    batch = twolinks.simulate(None, theta0, t_eval=t_eval)
+    for k in [0, 1, 2, 500, 999, 1000]:
+        single = twolinks.simulate(None, theta0[k], t_eval=t_eval)
+        np.testing.assert_array_equal(batch.y[k], single.y, err_msg=f"start {k}")
+        np.testing.assert_array_equal(batch.energy[k], single.energy, err_msg=f"start {k}")
+        assert batch.nfev[k] == single.nfev
+
+
 def test_keyboard_interrupt_stops_a_long_batch():
     with interrupted_soon():
         # 4000 starts of 20 s at 1e-12: about 20 s of work on two cores.

@@ -243,9 +243,10 @@ def simulate(
     omega = _pairs("omega0", omega0, count=theta.shape[0] if batch else None)
     if omega.ndim == 2 and not batch:
         raise ParameterError("omega0", f"omega0 must have shape (2,) for a single theta0 (got {omega.shape})")
-    theta_rows = np.atleast_2d(theta)
-    omega_rows = np.broadcast_to(omega, theta_rows.shape)
-    starts = np.ascontiguousarray(np.hstack([theta_rows, omega_rows]))
+    # Filled in place: one array made, where stacking made four.
+    starts = np.empty((theta.shape[0] if batch else 1, 4))
+    starts[:, :2] = theta
+    starts[:, 2:] = omega
     times = _sample_times(t_eval, duration_secs, samples)
     if not isinstance(method, str):
         raise ParameterError("method", f"method must be a string (got {type(method).__name__})")
