@@ -124,6 +124,21 @@ fn in_order<T: Send>(
         next_written: usize,
         stopped: bool,
     }
+    struct StopOnPanic<'a> {
+        places: &'a Mutex<Places>,
+        room: &'a Condvar,
+    }
+    impl Drop for StopOnPanic<'_> {
+        fn drop(&mut self) {
+            if std::thread::panicking() {
+                self.places
+                    .lock()
+                    .unwrap_or_else(PoisonError::into_inner)
+                    .stopped = true;
+                self.room.notify_all();
+            }
+        }
+    }
     let places = Mutex::new(Places {
         next_start: 0,
         next_written: 0,
@@ -136,12 +151,14 @@ fn in_order<T: Send>(
             let done = done.clone();
             let (places, room, work) = (&places, &room, &work);
             scope.spawn(move || {
+                // A panicking worker stops the others, which would wait for its row forever.
+                let _stop_on_panic = StopOnPanic { places, room };
                 loop {
                     let place = {
                         let mut guard = places.lock().unwrap_or_else(PoisonError::into_inner);
                         while !guard.stopped
                             && guard.next_start < items.len()
-                            && guard.next_start >= guard.next_written + ahead
+                            && guard.next_start >= guard.next_written + ahead.max(1)
                         {
                             guard = room.wait(guard).unwrap_or_else(PoisonError::into_inner);
                         }
