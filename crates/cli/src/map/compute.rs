@@ -218,7 +218,7 @@ mod tests {
         let mut seen = Vec::new();
         // Uneven work: every third item takes far longer, so later items finish first.
         let work = |j: usize| {
-            if j % 3 == 0 {
+            if j.is_multiple_of(3) {
                 std::thread::sleep(std::time::Duration::from_millis(5));
             }
             j * 10
