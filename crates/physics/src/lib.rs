@@ -10,11 +10,13 @@
 
 mod bench;
 mod butterfly;
+mod chaos_by_energy;
 mod limits;
 mod map;
 
 pub use bench::rk4_steps;
 pub use butterfly::ButterflyRun;
+pub use chaos_by_energy::ChaosByEnergyRun;
 pub use limits::{ensemble_steps, ensemble_steps_native, physics_limits};
 pub use map::MapRun;
 pub use twolinks_js::panic_message;
