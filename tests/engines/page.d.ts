@@ -41,6 +41,14 @@ export interface TwoLinksTestApi {
     square: { leftCss: number; topCss: number; sideCss: number };
   } | null;
   mapPixel(i: number, j: number): Promise<{ thetaA0: number; thetaB0: number; flipTimeSecs: number | null }>;
+  chaosByEnergy(): {
+    thresholdPerSec: number;
+    startsDone: number;
+    startsTotal: number;
+    points: { energyJ: number; samples: number; chaoticFraction: number; standardError: number }[];
+    marks: { minimumJ: number; outerFlipJ: number; innerFlipJ: number; maximumJ: number };
+    engine: string;
+  } | null;
   pendulums(): { count: number; engine: 'gpu' | 'cpu-simd' | 'cpu'; spreadRad: number | null } | null;
   recording(): {
     state: 'idle' | 'recording' | 'finishing';

@@ -404,6 +404,22 @@ export function engineSuite(engine: Engine): void {
       note(`${ensemble.engine}; ${await app.text('map-readout')}; pixel (2, 16) flipped at ${pixel.flipTimeSecs} s`);
     });
 
+    test('chaos by energy: its curve comes from the worker, none chaotic at the minimum, most between the flip energies', async (app, note) => {
+      await app.open('/#mode=energy&energy.samples=16&energy.duration=3');
+      const curve = () => app.browser.execute(() => window.twolinks?.chaosByEnergy() ?? null);
+      const done = await poll(curve, (c) => c !== null && c.points.length === 24 && c.startsDone === c.startsTotal, {
+        message: 'the curve is computed',
+        timeoutMs: 120_000,
+      });
+      assert.ok(done !== null);
+      assert.equal(done.points[0]?.chaoticFraction, 0, 'regular at the minimum');
+      const between = done.points.filter((p) => p.energyJ > done.marks.outerFlipJ + 0.05 && p.energyJ < done.marks.innerFlipJ);
+      const mean = between.reduce((sum, p) => sum + p.chaoticFraction, 0) / between.length;
+      assert.ok(mean > 0.5, `mostly chaotic between the flip energies (${mean})`);
+      assert.equal(await app.isHidden('energy-view'), false, 'the plot shows');
+      note(`${done.engine}; ${await app.text('energy-readout')}; mean fraction between the flips ${mean.toFixed(2)}`);
+    });
+
     test("the chaos map grows on under a hand-held phone's wobble (where there is a motion sensor API)", async (app, note) => {
       const size = 32;
       await app.open(`/#mode=map&map_size=${size}`);

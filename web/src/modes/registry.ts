@@ -5,6 +5,7 @@
 // and a line in MODES.
 import type { Entry } from '../settings/entry';
 import { butterflyManifest } from './butterfly/manifest';
+import { energyManifest } from './energy/manifest';
 import { iconManifest } from './icon/manifest';
 import { liveManifest, liveMode } from './live';
 import { mapManifest } from './map/manifest';
@@ -14,7 +15,7 @@ export type { MapNow, MapPixelReport } from './map/test-api';
 export { MAP_CENTRE_MAX_RAD, mapSizeProblem } from './map/settings';
 
 /** Every mode, in the order the page lists them (and links write their settings). */
-export const MODES = [liveManifest, iconManifest, butterflyManifest, mapManifest] as const;
+export const MODES = [liveManifest, iconManifest, butterflyManifest, mapManifest, energyManifest] as const;
 
 type AnyManifest = (typeof MODES)[number];
 /** The intersection of a union's members. */

@@ -1,6 +1,7 @@
 // A line chart on a canvas, for the live plots: lines through points in the order given (a
 // time series, or a phase portrait that turns back on itself), axes with round-number ticks
-// and a label each, a light grid, and a legend of the series under it. It draws only when told
+// and a label each, a light grid, a legend of the series under it, and where asked shaded bands
+// and labelled vertical marks (an error band, landmarks on the x axis). It draws only when told
 // (`draw`), at the device's pixel ratio. About 2 KB gzipped, where a charting library was about
 // 25: the plots come in the service worker's precache of a first visit.
 
@@ -25,6 +26,27 @@ export interface ChartOptions {
   readonly formatTick: (value: number) => string;
 }
 
+/** A shaded band from `lows[i]` to `highs[i]` at `xs[i]` (an error band under a series). */
+export interface ChartBand {
+  readonly xs: Float64Array;
+  readonly lows: Float64Array;
+  readonly highs: Float64Array;
+  readonly colour: string;
+}
+
+/** A labelled vertical line at `x` (a landmark on the x axis). */
+export interface ChartMark {
+  readonly x: number;
+  readonly label: string;
+  readonly colour: string;
+}
+
+/** What `draw` may add under and over the lines. */
+export interface ChartExtras {
+  readonly bands?: readonly ChartBand[];
+  readonly marks?: readonly ChartMark[];
+}
+
 /** One series' points: `xs[i]`, `ys[i]`. */
 export interface ChartLine {
   readonly xs: Float64Array;
@@ -42,6 +64,9 @@ const BOTTOM_PX = 34;
 const TOP_PX = 8;
 const RIGHT_PX = 10;
 const TICK_PX = 4;
+/** A mark's label row, CSS px: the labels sit over the plot, in as many rows as they need to not overlap. */
+const MARK_ROW_PX = 14;
+const MARK_ROWS_MAX = 3;
 /** About one tick every this many CSS px. */
 const X_TICK_SPACING_PX = 70;
 const Y_TICK_SPACING_PX = 36;
@@ -108,8 +133,8 @@ export class LineChart {
     this.root.remove();
   }
 
-  /** Draws `lines` (one per series, in the options' order) on fresh axes. */
-  draw(lines: readonly ChartLine[]): void {
+  /** Draws `lines` (one per series, in the options' order) on fresh axes, with `extras` under and over them. */
+  draw(lines: readonly ChartLine[], extras: ChartExtras = {}): void {
     const g = this.context;
     if (g === null) return;
     const { options } = this;
@@ -118,17 +143,18 @@ export class LineChart {
     g.clearRect(0, 0, this.widthPx, this.heightPx);
     const [x0, x1] = options.xRange(...extent(lines, 'xs'));
     const [y0, y1] = options.yRange(...extent(lines, 'ys'));
+    const marks = extras.marks ?? [];
     const left = LEFT_PX;
-    const top = TOP_PX;
+    const top = TOP_PX + (marks.length > 0 ? MARK_ROWS_MAX * MARK_ROW_PX : 0);
     const plotW = Math.max(1, this.widthPx - LEFT_PX - RIGHT_PX);
-    const plotH = Math.max(1, this.heightPx - TOP_PX - BOTTOM_PX);
+    const plotH = Math.max(1, this.heightPx - top - BOTTOM_PX);
     const px = (x: number): number => left + ((x - x0) / (x1 - x0)) * plotW;
     const py = (y: number): number => top + plotH - ((y - y0) / (y1 - y0)) * plotH;
 
     // The grid lines and the tick marks each go into one path, stroked once: a stroke per line
     // costs more than the lines.
     const grid = new Path2D();
-    const marks = new Path2D();
+    const tickMarks = new Path2D();
     const segment = (path: Path2D, ax: number, ay: number, bx: number, by: number): void => {
       path.moveTo(ax, ay);
       path.lineTo(bx, by);
@@ -142,7 +168,7 @@ export class LineChart {
     for (const x of niceTicks(x0, x1, Math.max(MIN_TICKS, Math.round(plotW / X_TICK_SPACING_PX)))) {
       const at = px(x);
       segment(grid, at, top, at, top + plotH);
-      segment(marks, at, top + plotH, at, top + plotH + TICK_PX);
+      segment(tickMarks, at, top + plotH, at, top + plotH + TICK_PX);
       g.fillText(options.formatTick(x), at, top + plotH + TICK_PX + 1);
     }
     // The y ticks.
@@ -151,13 +177,13 @@ export class LineChart {
     for (const y of niceTicks(y0, y1, Math.max(MIN_TICKS, Math.round(plotH / Y_TICK_SPACING_PX)))) {
       const at = py(y);
       segment(grid, left, at, left + plotW, at);
-      segment(marks, left - TICK_PX, at, left, at);
+      segment(tickMarks, left - TICK_PX, at, left, at);
       g.fillText(options.formatTick(y), left - TICK_PX - 2, at);
     }
     g.strokeStyle = GRID_COLOUR;
     g.stroke(grid);
     g.strokeStyle = TICK_COLOUR;
-    g.stroke(marks);
+    g.stroke(tickMarks);
     // The axes' labels: x under its numbers, y turned, left of its numbers.
     g.font = `${LABEL_FONT_PX}px system-ui, sans-serif`;
     g.textAlign = 'center';
@@ -170,11 +196,48 @@ export class LineChart {
     g.fillText(options.yLabel, 0, 0);
     g.restore();
 
-    // The lines, clipped to the plot's box.
+    // The marks' labels over the plot: each in the first row where it overlaps no label before it.
+    g.font = `${FONT_PX}px system-ui, sans-serif`;
+    g.textBaseline = 'bottom';
+    const rowEnds: number[] = [];
+    for (const mark of marks) {
+      const at = px(mark.x);
+      if (at < left - 0.5 || at > left + plotW + 0.5) continue;
+      const width = g.measureText(mark.label).width;
+      const from = Math.min(Math.max(left - LEFT_PX / 2, at - width / 2), this.widthPx - width);
+      let row = rowEnds.findIndex((end) => end + 4 <= from);
+      if (row < 0) row = Math.min(rowEnds.length, MARK_ROWS_MAX - 1);
+      rowEnds[row] = from + width;
+      g.fillStyle = mark.colour;
+      g.textAlign = 'left';
+      g.fillText(mark.label, from, top - (MARK_ROWS_MAX - 1 - row) * MARK_ROW_PX - 2);
+    }
+
+    // The bands, marks and lines, clipped to the plot's box.
     g.save();
     g.beginPath();
     g.rect(left, top, plotW, plotH);
     g.clip();
+    for (const band of extras.bands ?? []) {
+      const count = Math.min(band.xs.length, band.lows.length, band.highs.length);
+      if (count === 0) continue;
+      g.fillStyle = band.colour;
+      g.beginPath();
+      for (let i = 0; i < count; i++) g.lineTo(px(band.xs[i] ?? NaN), py(band.highs[i] ?? NaN));
+      for (let i = count - 1; i >= 0; i--) g.lineTo(px(band.xs[i] ?? NaN), py(band.lows[i] ?? NaN));
+      g.closePath();
+      g.fill();
+    }
+    g.setLineDash([4, 4]);
+    g.lineWidth = 1;
+    for (const mark of marks) {
+      g.strokeStyle = mark.colour;
+      g.beginPath();
+      g.moveTo(px(mark.x), top);
+      g.lineTo(px(mark.x), top + plotH);
+      g.stroke();
+    }
+    g.setLineDash([]);
     g.lineJoin = 'round';
     lines.forEach((line, k) => {
       const series = options.series[k];
