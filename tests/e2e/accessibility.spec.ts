@@ -1,5 +1,5 @@
 // Accessibility: axe-core (WCAG 2.x A and AA rules and its best practices) over the page in each
-// mode (live, icon, butterfly, map; switched with the page's own keys I, B and M) on a desktop
+// mode (live, icon, butterfly, map, energy; switched with the page's own keys I, B, M and E) on a desktop
 // and on a phone. A violation of moderate, serious or critical impact fails the test; minor
 // ones are listed on it. The canvas keeps drawing while axe reads the document.
 import AxeBuilder from '@axe-core/playwright';
@@ -13,7 +13,7 @@ const VIEWPORTS = {
 } as const;
 
 /** The key that shows each mode (from live); live is where the page opens. */
-const MODE_KEYS: Readonly<Record<ModeName, string | null>> = { live: null, icon: 'i', butterfly: 'b', map: 'm' };
+const MODE_KEYS: Readonly<Record<ModeName, string | null>> = { live: null, icon: 'i', butterfly: 'b', map: 'm', energy: 'e' };
 
 /** Impacts a violation of which fails the test (axe's scale: minor, moderate, serious, critical). */
 const FAILING_IMPACTS: ReadonlySet<string> = new Set(['moderate', 'serious', 'critical']);

@@ -31,6 +31,7 @@ async function finished(page: Page): Promise<ChaosByEnergyNow> {
 const fractions = (now: ChaosByEnergyNow): number[] => now.points.map((p) => p.chaoticFraction);
 
 test('chaos by energy opens from its panel and leaves again', async ({ open, page }) => {
+  test.setTimeout(120_000);
   await open();
   await expect(page.locator('#key-help')).toContainText('E chaos by energy');
   await expect(page.locator('#energy-controls')).toBeHidden();
@@ -51,6 +52,8 @@ test(
   'the curve arrives, reads as the core reports, re-reads for a new threshold and refuses bad input',
   ON_BOTH_BACKENDS,
   async ({ open, page }) => {
+    // 768 starts over 5 s each in the worker, beside SwiftShader drawing on the same two cores.
+    test.setTimeout(240_000);
     await open({ path: `/#${SHORT}` });
     await page.keyboard.press('e');
     await expect.poll(() => page.evaluate(() => window.twolinks.mode)).toBe('energy');

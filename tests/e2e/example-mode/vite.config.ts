@@ -5,7 +5,8 @@ import { fileURLToPath } from 'node:url';
 import { mergeConfig, type Plugin } from 'vite';
 import site from '../../../web/vite.config.ts';
 
-const MODES_LINE = 'export const MODES = [liveManifest, iconManifest, butterflyManifest, mapManifest] as const;';
+/** The registry's list of modes, whatever modes it names: the example goes at its end. */
+const MODES_LINE = /export const MODES = \[([^\]]*)\] as const;/;
 
 function addExampleMode(): Plugin {
   return {
@@ -14,11 +15,11 @@ function addExampleMode(): Plugin {
     enforce: 'pre',
     transform(code, id) {
       if (!id.endsWith('/web/src/modes/registry.ts')) return null;
-      if (!code.includes(MODES_LINE)) throw new Error(`registry.ts no longer has the line the example extends: ${MODES_LINE}`);
+      if (!MODES_LINE.test(code)) throw new Error(`registry.ts no longer has the line the example extends: ${String(MODES_LINE)}`);
       const manifest = fileURLToPath(new URL('manifest.ts', import.meta.url));
       return `import { exampleManifest } from ${JSON.stringify(manifest)};\n${code.replace(
         MODES_LINE,
-        MODES_LINE.replace('mapManifest]', 'mapManifest, exampleManifest]'),
+        (_line, modes: string) => `export const MODES = [${modes}, exampleManifest] as const;`,
       )}`;
     },
   };

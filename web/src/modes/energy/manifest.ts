@@ -8,7 +8,7 @@ import { energyTestApi, type EnergyTestApi } from './test-api';
 export const energyManifest: ModeManifest<'energy', EnergySettings, EnergyTestApi> = {
   name: 'energy',
   label: 'Chaos by energy',
-  info: 'How much of the pendulum’s motion is chaotic at each energy, for these links and this |g|: at each energy E, starts are drawn evenly over every state with that energy, and the curve is the share whose finite-time Lyapunov exponent λ_T exceeds the threshold λ_c, with its standard error shaded. It is zero near the minimum (small swings are regular), rises before a link can flip and stays high between the dashed lines where the outer (B) and then the inner link (A) can first go over the top. It refines as more starts come in; a new threshold re-reads the same starts.',
+  info: "How much of the pendulum's motion is chaotic at each energy, for these links and this |g|: at each energy E, starts are drawn evenly over every state with that energy, and the curve is the share whose finite-time Lyapunov exponent λ_T exceeds the threshold λ_c (shaded: ± its standard error). It is zero near the minimum, where small swings are regular, and mostly chaotic around the dashed lines where the outer link B and then the inner link A can first go over the top. It refines as more starts come in, and a new threshold re-reads the same starts.",
   shortcut: { key: 'e', help: 'chaos by energy' },
   panel: { html: panelHtml, button: 'btn-mode-energy' },
   controls: ['btn-mode-energy', 'energy-threshold', 'energy-from', 'energy-to', 'energy-samples', 'energy-duration'],
