@@ -41,7 +41,8 @@ export class EnergyMode implements CanvasMode<EnergySettings> {
     return this.services.name;
   }
   readonly grabs = false;
-  readonly hud = true;
+  // Its progress is in the panel and under the plot; the read-out keeps the pendulum's lines.
+  readonly hud = false;
   readonly test: EnergyTestHooks = { report: () => this.report() };
   private readonly plot: EnergyPlot;
   private readonly fields = {
@@ -123,7 +124,12 @@ export class EnergyMode implements CanvasMode<EnergySettings> {
     const energies = run?.started.energiesJ;
     const rangeJ: [number, number] | null =
       energies === undefined || energies.length === 0 ? null : [energies[0] ?? 0, energies[energies.length - 1] ?? 1];
-    this.plot.draw(this.services.canvas, this.report(), rangeJ, this.caption());
+    const params = run?.spec.start.params;
+    const title =
+      params === undefined
+        ? 'Chaotic fraction against energy'
+        : `Chaotic fraction against energy (these links, |g| = ${Math.hypot(params.g_x, params.g_y).toFixed(2)} m/s²)`;
+    this.plot.draw(this.services.canvas, this.report(), rangeJ, title, this.caption());
   }
 
   readout(): string {
@@ -178,9 +184,9 @@ export class EnergyMode implements CanvasMode<EnergySettings> {
       this.thresholdPerSec === null ? `the default 2·ln(T/τ)/T = ${now.defaultThresholdPerSec.toPrecision(3)}` : now.thresholdPerSec;
     const progress = now.startsDone < now.startsTotal ? ` (refining toward ${now.samplesPerEnergy})` : '';
     return (
-      `${now.points.length} energies × ${per} starts${progress}, each integrated for T = ${now.durationSecs} s; ` +
-      `chaotic: λ_T > λ_c = ${threshold} s⁻¹. Dashed: the potential's minimum and maximum, and the least energy at which ` +
-      `the outer link B and the inner link A can go over the top.`
+      `${now.points.length} energies × ${per} starts${progress}, T = ${now.durationSecs} s each. ` +
+      `Chaotic: λ_T > λ_c = ${threshold} s⁻¹. Dashed: the potential's minimum and maximum, and the least ` +
+      `energies at which the outer link B and the inner link A can go over the top.`
     );
   }
 

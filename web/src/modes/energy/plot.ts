@@ -8,6 +8,11 @@ const CURVE_COLOUR = '#7aa2ff';
 const BAND_COLOUR = 'rgba(122,162,255,0.28)';
 const FLIP_COLOUR = '#ffb86b';
 const BOUND_COLOUR = '#9aa3c7';
+const CHART_HEIGHT_START_PX = 200;
+/** Space kept from the read-out, the panel and the canvas's sides, CSS px. */
+const GAP_PX = 8;
+/** The box's padding and border across, CSS px. */
+const BOX_EXTRA_PX = 22;
 
 /** Tick text: no "-0", at most three decimals. */
 function tick(value: number): string {
@@ -22,7 +27,11 @@ export class EnergyPlot {
   private readonly chart: LineChart;
   /** The run's energies, J: the x axis spans them before every energy has a point. */
   private rangeJ: [number, number] | null = null;
-  private drawn: { curve: ChaosByEnergyNow | null; widthPx: number; heightPx: number; note: string } | null = null;
+  private drawn: { curve: ChaosByEnergyNow | null; key: string } | null = null;
+  /** The chart's height now, CSS px. */
+  private chartHeightPx = CHART_HEIGHT_START_PX;
+  /** The placement and texts last laid out. */
+  private placed = '';
 
   constructor(stage: HTMLElement) {
     this.box = document.createElement('div');
@@ -58,7 +67,7 @@ export class EnergyPlot {
         formatTick: tick,
       },
       320,
-      200,
+      CHART_HEIGHT_START_PX,
     );
     this.box.append(this.caption);
     stage.append(this.box);
@@ -68,24 +77,32 @@ export class EnergyPlot {
     this.box.hidden = !shown;
   }
 
-  /** Places it over the canvas's free part (below the read-out; above the phone's panel) and draws `curve`. */
-  draw(canvas: HTMLCanvasElement, curve: ChaosByEnergyNow | null, rangeJ: [number, number] | null, note: string): void {
+  /** Places it over the canvas's free part (below the read-out; above the phone's folded panel) and draws `curve`. */
+  draw(canvas: HTMLCanvasElement, curve: ChaosByEnergyNow | null, rangeJ: [number, number] | null, title: string, note: string): void {
     this.rangeJ = rangeJ;
     const stage = canvas.getBoundingClientRect();
-    const phone = stage.width < 700;
+    const hud = document.getElementById('hud')?.getBoundingClientRect();
     const panel = document.getElementById('controls')?.getBoundingClientRect();
+    const topCss = Math.round((hud === undefined ? 0 : Math.max(0, hud.bottom - stage.top)) + GAP_PX);
     // On a phone the panel lies over the canvas's lower part; on a desktop it is beside it.
-    const bottomCss = phone && panel !== undefined && panel.top > stage.top ? Math.max(0, stage.bottom - panel.top) : 0;
-    const topCss = phone ? 150 : 90;
-    const widthPx = Math.round(Math.min(stage.width - 24, 900));
-    const heightPx = Math.round(Math.max(180, Math.min(520, stage.height - topCss - bottomCss - 110)));
-    Object.assign(this.box.style, { left: `${Math.round((stage.width - widthPx) / 2) - 10}px`, top: `${topCss}px` });
-    this.chart.setSize(widthPx, heightPx);
+    const over = panel !== undefined && panel.top > stage.top + topCss && panel.left < stage.right - 1;
+    const bottomCss = stage.bottom - (over ? panel.top : stage.bottom) + GAP_PX;
+    const widthPx = Math.round(Math.min(stage.width - 2 * GAP_PX - BOX_EXTRA_PX, 900));
+    const key = `${stage.width}×${stage.height}:${topCss}:${bottomCss}:${title}:${note}`;
+    if (key !== this.placed) {
+      this.placed = key;
+      this.title.textContent = title;
+      this.caption.textContent = note;
+      // The chart takes what the title, caption and legend leave of the free height.
+      const aroundPx = this.box.offsetHeight - this.chartHeightPx;
+      const heightPx = Math.round(Math.max(160, Math.min(560, stage.height - topCss - bottomCss - aroundPx)));
+      Object.assign(this.box.style, { left: `${Math.round((stage.width - widthPx - BOX_EXTRA_PX) / 2)}px`, top: `${topCss}px` });
+      this.chart.setSize(widthPx, heightPx);
+      this.chartHeightPx = heightPx;
+    }
     const last = this.drawn;
-    if (last?.curve === curve && last.widthPx === widthPx && last.heightPx === heightPx && last.note === note) return;
-    this.drawn = { curve, widthPx, heightPx, note };
-    this.title.textContent = 'Chaotic fraction of the energy surface, against energy';
-    this.caption.textContent = note;
+    if (last?.curve === curve && last.key === key) return;
+    this.drawn = { curve, key };
     const points = curve?.points ?? [];
     const xs = Float64Array.from(points, (p) => p.energyJ);
     const fractions = Float64Array.from(points, (p) => p.chaoticFraction);
