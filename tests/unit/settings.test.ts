@@ -43,6 +43,11 @@ describe('the table', () => {
       'map.gravity',
       'map.quantity',
       'map.window',
+      'energy.threshold',
+      'energy.from',
+      'energy.to',
+      'energy.samples',
+      'energy.duration',
     ]);
   });
 
@@ -54,9 +59,10 @@ describe('the table', () => {
     }
   });
 
-  test('the seed written: every key but the ones at their "none" (map size and window)', () => {
+  test('the seed written: every key but the ones at their "none" (map size and window, the energy curve\'s threshold and range)', () => {
     const record = toRecord(seedSettings());
-    expect(Object.keys(record)).toEqual(settingKeys().filter((key) => key !== 'map.size' && key !== 'map.window'));
+    const none = new Set(['map.size', 'map.window', 'energy.threshold', 'energy.from', 'energy.to']);
+    expect(Object.keys(record)).toEqual(settingKeys().filter((key) => !none.has(key)));
     expect(record).toMatchObject({ preset: 'seed', mode: 'live', invert: 0, rate: 1, 'map.gravity': 'follow' });
     expect(record['theta_a']).toBe(constants().seedState.thetaARad);
   });
