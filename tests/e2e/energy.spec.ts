@@ -30,7 +30,7 @@ async function finished(page: Page): Promise<ChaosByEnergyNow> {
 
 const fractions = (now: ChaosByEnergyNow): number[] => now.points.map((p) => p.chaoticFraction);
 
-test('chaos by energy opens from its panel and leaves again', async ({ open, page }) => {
+test('chaos by energy opens from its panel, starts again for a new |g|, and leaves', async ({ open, page }) => {
   test.setTimeout(120_000);
   await open();
   await expect(page.locator('#key-help')).toContainText('E chaos by energy');
@@ -41,6 +41,12 @@ test('chaos by energy opens from its panel and leaves again', async ({ open, pag
   await expect(page.locator('#energy-controls')).toBeVisible();
   await expect(page.locator('#energy-view')).toBeVisible();
   // The coarse curve: every energy with a first batch of starts.
+  await expect.poll(async () => (await curve(page))?.points.length ?? 0, { timeout: 60_000 }).toBe(24);
+  const first = await curve(page);
+  // A new |g| is a new well: a new run, its marks scaled with g (V_min = −0.3675 J at 9.8 m/s²).
+  await page.locator('#param-g').fill('4.9');
+  await expect.poll(async () => (await curve(page))?.runs, { timeout: 30_000 }).toBe((first?.runs ?? 0) + 1);
+  expect((await curve(page))?.marks.minimumJ).toBeCloseTo(-0.3675 / 2, 9);
   await expect.poll(async () => (await curve(page))?.points.length ?? 0, { timeout: 60_000 }).toBe(24);
   await page.locator('#btn-mode-energy').click();
   await expect.poll(() => page.evaluate(() => window.twolinks.mode)).toBe('live');
