@@ -9,10 +9,12 @@
 
 mod bench;
 mod butterfly;
+mod chaos_by_energy;
 mod map;
 
 pub use bench::{ensemble_steps, ensemble_steps_native, rk4_steps};
 pub use butterfly::ButterflyRun;
+pub use chaos_by_energy::ChaosByEnergyRun;
 pub use map::MapRun;
 pub use twolinks_js::panic_message;
 
