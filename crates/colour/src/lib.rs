@@ -4,8 +4,10 @@
 //! CLI's PNG call these functions.
 //!
 //! Also what a map's figure shares with the page: its palette and text size ([`maps`]'s
-//! `FIGURE_*`), its axis ticks and its number labels ([`ticks`]).
+//! `FIGURE_*`), its axis ticks and its number labels ([`ticks`]), and its legend's words and
+//! scales ([`legend`]).
 
+pub mod legend;
 pub mod maps;
 pub mod ticks;
 
