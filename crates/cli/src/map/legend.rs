@@ -2,23 +2,30 @@
 //! flip times on its log scale with ticks in seconds and in swing times τ, and the "not yet"
 //! and "never" swatches; for λ_T linear from 0 (λ is already a logarithm: of the tangent's
 //! growth, per second), ticks in s⁻¹ and per τ, and the regular end `λ_T ≲ ln(T)/T` marked
-//! across it. All on a dark background that is neither "never" nor "not yet". The map's own pixels are never scaled
-//! or touched: they sit as one block inside a thin frame.
+//! across it. The words and scales are the page's legend's ([`twolinks_colour::legend`]). All on
+//! a dark background that is neither "never" nor "not yet". The map's own pixels are never
+//! scaled or touched: they sit as one block inside a thin frame.
 //!
 //! Every size comes from one rule ([`Metrics`]): text is a fixed share of the map's side, never
 //! under a floor, and tick lengths, line widths, gaps and the colour bar's width follow the text.
 //! So a 8192² map seen whole on a screen reads as a 512² map does at its own size.
 //!
-//! The picture is a list of shapes, drawn one row at a time ([`Canvas::row`]) so a PNG of any
-//! size is written as a stream, the map's rows arriving as they are computed or read; the SVG
-//! writer ([`super::svg`]) writes the same shapes as vector graphics.
+//! plotters lays the axes and the colour bar out ([`super::plotting`]), recorded as a list of
+//! shapes that is drawn one row at a time ([`Canvas::row`]), so a PNG of any size is written as
+//! a stream, the map's rows arriving as they are computed or read; the SVG writer
+//! ([`super::svg`]) writes the same shapes as vector graphics.
 
+use super::plotting::{ColourBar, Shapes, digit_height_px, spaced, text_shape, text_style, ticked};
 use super::run::{MapRunSpec, Quantity};
 use crate::font::{self, Align, Coverage, Label, blend_ink_row, ink_box};
+use plotters::prelude::*;
+use twolinks_colour::legend::{
+    BarScale, NEVER_LABEL, NOT_YET_LABEL, THETA_A_AXIS_TITLE, THETA_B_AXIS_TITLE, flip_bar,
+    lyapunov_bar,
+};
 use twolinks_colour::{
     FIGURE_BACKGROUND_SRGB, FIGURE_FRAME_SRGB, FIGURE_INK_SRGB, FlipState, degree_ticks,
-    flip_time_fraction, flip_time_min_secs, flip_time_srgb8, flip_time_ticks_secs,
-    lyapunov_fraction, number_label, round_ticks_from_zero, to_srgb8, viridis,
+    flip_time_srgb8, number_label, to_srgb8, viridis,
 };
 
 /// The legend's sizes, all from the text's: px.
@@ -110,6 +117,39 @@ pub enum Shape {
         /// Height.
         height: usize,
     },
+    /// A straight line, anti-aliased, its ends' centres in px.
+    Line {
+        /// One end.
+        from: [f64; 2],
+        /// The other.
+        to: [f64; 2],
+        /// Across, px.
+        width_px: f64,
+        /// Its colour.
+        rgb: [u8; 3],
+        /// Its opacity, 0..=255.
+        alpha: u8,
+    },
+    /// A filled disc, anti-aliased: a scatter's point.
+    Dot {
+        /// Centre across, px.
+        x: f64,
+        /// Centre down, px.
+        y: f64,
+        /// Radius, px.
+        radius_px: f64,
+        /// Its colour.
+        rgb: [u8; 3],
+    },
+    /// A filled polygon (a band, a translucent backing), its corners in px.
+    Polygon {
+        /// Corners, in order.
+        points: Vec<[f64; 2]>,
+        /// Its colour.
+        rgb: [u8; 3],
+        /// Its opacity, 0..=255.
+        alpha: u8,
+    },
     /// Text in [`FIGURE_INK_SRGB`], with its ink rasterised once for the rows.
     Text {
         /// What and where.
@@ -146,28 +186,12 @@ pub struct Canvas {
     shapes: Vec<Shape>,
 }
 
-/// Keeps the labels (centre, text), from the lowest centre up, that do not come within `gap`
-/// of the one kept before, each `extent` long.
-fn spaced<T>(mut labels: Vec<(f64, T)>, extent: impl Fn(&T) -> f64, gap: f64) -> Vec<(f64, T)> {
-    labels.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let mut kept: Vec<(f64, T)> = Vec::new();
-    let mut last_end = f64::NEG_INFINITY;
-    for (centre, label) in labels {
-        let half = 0.5 * extent(&label);
-        if centre - half >= last_end + gap {
-            last_end = centre + half;
-            kept.push((centre, label));
-        }
-    }
-    kept
-}
-
 #[allow(
     clippy::cast_precision_loss,
     clippy::cast_possible_truncation,
     clippy::cast_sign_loss
 )]
-fn px(value: f64) -> usize {
+pub(crate) fn px(value: f64) -> usize {
     value.round().max(0.0) as usize
 }
 
@@ -178,7 +202,7 @@ fn f(value: usize) -> f64 {
 
 /// The degree ticks of the whole circle on an axis `length_px` long, the page's
 /// ([`degree_ticks`]): all where their labels fit apart, else every other, else the middle alone.
-fn axis_ticks(length_px: usize, label_px: impl Fn(&str) -> f64, gap: f64) -> Vec<(f64, String)> {
+fn axis_ticks_deg(length_px: usize, label_px: impl Fn(&str) -> f64, gap: f64) -> Vec<f64> {
     let ticks_deg = degree_ticks(-std::f64::consts::PI, std::f64::consts::PI);
     let along = |deg: f64| (deg + 180.0) / 360.0 * f(length_px);
     let every_other: Vec<f64> = ticks_deg.iter().copied().step_by(2).collect();
@@ -188,16 +212,12 @@ fn axis_ticks(length_px: usize, label_px: impl Fn(&str) -> f64, gap: f64) -> Vec
             .map(|&d| (along(d), number_label(d)))
             .collect();
         let count = labels.len();
-        let kept = spaced(labels, |t| label_px(t), gap);
-        if kept.len() == count {
-            return kept;
+        if spaced(labels, |t| label_px(t), gap).len() == count {
+            return choice.to_vec();
         }
     }
     Vec::new()
 }
-
-/// The θa axis's title, under the map.
-const THETA_A_TITLE: &str = "θa from down (°)";
 
 /// The title line: what the colours mean and the run they come from.
 pub fn title(run: &MapRunSpec) -> String {
@@ -213,99 +233,49 @@ pub fn title(run: &MapRunSpec) -> String {
     )
 }
 
-/// Shapes being laid out, with the extent their ink reaches (the section's figure lays out its
-/// own with the same shapes).
-pub(crate) struct Layout {
-    metrics: Metrics,
-    shapes: Vec<Shape>,
-    right: usize,
-    bottom: usize,
-}
-
-impl Layout {
-    /// Nothing laid out yet, at `metrics`.
-    pub(crate) fn new(metrics: Metrics) -> Self {
-        Self {
-            metrics,
-            shapes: Vec::new(),
-            right: 0,
-            bottom: 0,
+/// How far right and down the shapes reach, px.
+fn extent(shapes: &[Shape]) -> (usize, usize) {
+    let (mut right, mut bottom) = (0.0_f64, 0.0_f64);
+    let mut reach = |x: f64, y: f64| {
+        right = right.max(x);
+        bottom = bottom.max(y);
+    };
+    for shape in shapes {
+        match shape {
+            Shape::Rect {
+                x,
+                y,
+                width,
+                height,
+                ..
+            }
+            | Shape::Bar {
+                x,
+                y,
+                width,
+                height,
+            } => reach(f(x + width), f(y + height)),
+            Shape::Line {
+                from, to, width_px, ..
+            } => reach(from[0].max(to[0]) + width_px, from[1].max(to[1]) + width_px),
+            Shape::Dot {
+                x, y, radius_px, ..
+            } => reach(x + radius_px + 1.0, y + radius_px + 1.0),
+            Shape::Polygon { points, .. } => {
+                for p in points {
+                    reach(p[0], p[1]);
+                }
+            }
+            Shape::Text {
+                ink_x, ink_y, ink, ..
+            } => {
+                let [_, _, r, b] = ink_box(*ink_x, *ink_y, ink);
+                #[allow(clippy::cast_precision_loss)] // a picture's coordinates
+                reach(r.max(0) as f64, b.max(0) as f64);
+            }
         }
     }
-
-    /// How far right the ink reaches, px.
-    pub(crate) fn right(&self) -> usize {
-        self.right
-    }
-
-    /// The colour bar's gradient, viridis from 1 at the top to 0 at the bottom.
-    pub(crate) fn bar(&mut self, x: usize, y: usize, width: usize, height: usize) {
-        self.right = self.right.max(x + width);
-        self.bottom = self.bottom.max(y + height);
-        self.shapes.push(Shape::Bar {
-            x,
-            y,
-            width,
-            height,
-        });
-    }
-
-    /// The picture: what was laid out, `margin` px beyond its ink, with `map`'s block.
-    pub(crate) fn into_canvas(self, margin: usize, map: Option<MapBlock>) -> Canvas {
-        Canvas {
-            width: self.right + margin,
-            height: self.bottom + margin,
-            map,
-            shapes: self.shapes,
-        }
-    }
-
-    /// A filled rectangle, px.
-    pub(crate) fn rect(&mut self, x: usize, y: usize, width: usize, height: usize, rgb: [u8; 3]) {
-        self.right = self.right.max(x + width);
-        self.bottom = self.bottom.max(y + height);
-        self.shapes.push(Shape::Rect {
-            x,
-            y,
-            width,
-            height,
-            rgb,
-        });
-    }
-
-    /// `rect` in [`FIGURE_FRAME_SRGB`] one line wider all round.
-    pub(crate) fn frame(&mut self, x: usize, y: usize, width: usize, height: usize) {
-        let line = self.metrics.line_px();
-        self.rect(
-            x.saturating_sub(line),
-            y.saturating_sub(line),
-            width + 2 * line,
-            height + 2 * line,
-            FIGURE_FRAME_SRGB,
-        );
-    }
-
-    /// A line of text at the layout's size, anchored on its baseline at (x, y) px.
-    pub(crate) fn text(&mut self, text: &str, x: f64, y: f64, align: Align, vertical: bool) {
-        let label = Label {
-            text: text.to_owned(),
-            em_px: self.metrics.text_px,
-            x,
-            y,
-            align,
-            vertical,
-        };
-        let (ink_x, ink_y, ink) = label.ink();
-        let [_, _, right, bottom] = ink_box(ink_x, ink_y, &ink);
-        self.right = self.right.max(usize::try_from(right).unwrap_or(0));
-        self.bottom = self.bottom.max(usize::try_from(bottom).unwrap_or(0));
-        self.shapes.push(Shape::Text {
-            label,
-            ink_x,
-            ink_y,
-            ink,
-        });
-    }
+    (px(right.ceil()), px(bottom.ceil()))
 }
 
 impl Canvas {
@@ -340,6 +310,17 @@ impl Canvas {
         &self.shapes
     }
 
+    /// The picture of `shapes`, `margin` px beyond their reach, with `map`'s block.
+    pub fn from_shapes(shapes: Vec<Shape>, margin: usize, map: Option<MapBlock>) -> Self {
+        let (right, bottom) = extent(&shapes);
+        Self {
+            width: right + margin,
+            height: bottom + margin,
+            map,
+            shapes,
+        }
+    }
+
     #[allow(clippy::too_many_lines)] // one layout, read top to bottom
     fn compose(
         run: &MapRunSpec,
@@ -349,9 +330,7 @@ impl Canvas {
     ) -> Self {
         let t = metrics.text_px;
         let (ascent, descent) = font::extent_px(t);
-        // Digits' height: labels centred on a tick put half of it each side.
-        #[allow(clippy::cast_precision_loss)] // a glyph's height
-        let digit_px = -font::rasterise("0", t).top as f64;
+        let digit_px = digit_height_px(t);
         let (line, tick, gap, margin) = (
             metrics.line_px(),
             metrics.tick_px(),
@@ -359,111 +338,140 @@ impl Canvas {
             metrics.margin_px(),
         );
         let line_height = px(ascent + descent);
-        let mut layout = Layout::new(metrics);
-        layout.text(
+        let shapes = Shapes::default();
+        shapes.push(text_shape(
             &title(run),
-            f(margin),
-            f(margin) + ascent,
+            t,
+            (f(margin), f(margin) + ascent),
             Align::Start,
             false,
-        );
+        ));
         let y0 = margin + line_height + px(0.9 * t);
         let size = map_size.unwrap_or(0);
         let width_of = |text: &str| font::width_px(text, t);
+        // plotters puts a tick's label twice the tick's length from the axis.
+        let axis_tick = tick + line;
+        let widest_degrees = degree_ticks(-std::f64::consts::PI, std::f64::consts::PI)
+            .into_iter()
+            .map(|d| width_of(&number_label(d)))
+            .fold(0.0, f64::max);
+        let y_room = 2 * axis_tick + px(widest_degrees) + px(0.6 * t) + line_height;
+        let x_room = 2 * axis_tick + 2 * line_height + px(0.5 * t);
         let x0 = if map_size.is_some() {
-            let widest = degree_ticks(-std::f64::consts::PI, std::f64::consts::PI)
-                .into_iter()
-                .map(|d| width_of(&number_label(d)))
-                .fold(0.0, f64::max);
-            margin + line_height + px(0.6 * t) + px(widest) + gap + tick + line
+            margin + y_room
         } else {
             margin
         };
-        if let Some(size) = map_size {
-            // The frame is drawn first and the map over its middle.
-            layout.frame(x0, y0, size, size);
-            // θa across, under the map.
-            let tick_top = y0 + size + line;
-            let label_baseline = f(tick_top + tick + gap) + digit_px;
-            let label_gap = 0.5 * t;
-            for (along, label) in axis_ticks(size, width_of, label_gap) {
-                let x = f(x0) + along;
-                let tick_x = px(x).min(x0 + size).saturating_sub(line / 2);
-                layout.rect(tick_x, tick_top, line, tick, FIGURE_INK_SRGB);
-                layout.text(&label, x, label_baseline, Align::Middle, false);
-            }
-            let axis_baseline = label_baseline + descent + f(px(0.5 * t)) + ascent;
-            layout.text(
-                THETA_A_TITLE,
-                f(x0) + 0.5 * f(size),
-                axis_baseline,
-                Align::Middle,
-                false,
-            );
-            // θb up, left of the map.
-            let tick_left = x0 - line - tick;
-            for (along, label) in axis_ticks(size, |_| digit_px, label_gap) {
-                let y = f(y0 + size) - along;
-                let tick_y = px(y).min(y0 + size).saturating_sub(line / 2);
-                layout.rect(tick_left, tick_y, tick, line, FIGURE_INK_SRGB);
-                layout.text(
-                    &label,
-                    f(tick_left - gap),
-                    y + 0.5 * digit_px,
-                    Align::End,
-                    false,
-                );
-            }
-            // Centred on the map, or starting at its top beside a map shorter than the words.
-            let axis_title = "θb from down (°)";
-            let middle = f(size).max(width_of(axis_title));
-            layout.text(
-                axis_title,
-                f(margin) + ascent,
-                f(y0) + 0.5 * middle,
-                Align::Middle,
-                true,
-            );
-        }
-        // The colour bar, right of the map, with τ marks on its left and its quantity's units
-        // on its right.
-        let tau_room = match (swing_time_secs, run.quantity) {
-            (None, _) => 0,
-            (Some(_), Quantity::Flip) => px(width_of("100τ")) + gap + tick + line,
-            (Some(tau), Quantity::Lyapunov) => {
-                let widest = per_swing_ticks(run, tau)
-                    .iter()
-                    .map(|(_, label)| width_of(label))
-                    .fold(0.0, f64::max);
-                px(widest) + gap + tick + line
-            }
+        let scale = match run.quantity {
+            Quantity::Flip => flip_bar(run.duration_secs, swing_time_secs),
+            Quantity::Lyapunov => lyapunov_bar(
+                run.lyapunov_top_per_sec(),
+                run.duration_secs,
+                swing_time_secs,
+            ),
         };
+        let widest = |marks: &[twolinks_colour::legend::BarMark]| {
+            marks.iter().map(|m| width_of(&m.label)).fold(0.0, f64::max)
+        };
+        let left_room = if scale.left.is_empty() {
+            0
+        } else {
+            px(widest(&scale.left)) + 2 * tick + gap
+        };
+        let right_room = px(widest(&scale.right)) + 2 * tick + gap;
         let bar_x = if map_size.is_some() {
             // Clear of the map, and of the θa axis's title under a map narrower than it.
             let map_right = x0 + size + line + px(1.2 * t);
             let axis_title_right =
-                px(f(x0) + 0.5 * f(size) + 0.5 * width_of(THETA_A_TITLE) + 0.6 * t);
-            map_right.max(axis_title_right) + tau_room
+                px(f(x0) + 0.5 * f(size) + 0.5 * width_of(THETA_A_AXIS_TITLE) + 0.6 * t);
+            map_right.max(axis_title_right) + left_room
         } else {
-            margin + tau_room
+            margin + left_room
         };
         let bar_width = metrics.bar_width_px();
         let bar_height = size.max(px(14.0 * t));
-        let bar_y = y0;
-        layout.frame(bar_x, bar_y, bar_width, bar_height);
-        layout.bar(bar_x, bar_y, bar_width, bar_height);
+        // Room enough for everything; the canvas is cut to what is drawn.
+        let room = (
+            bar_x + bar_width + right_room + px(40.0 * t),
+            y0 + bar_height + x_room + px(10.0 * t),
+        );
+        if let Some(size) = map_size {
+            // The frame first, the map over its middle.
+            shapes.push(Shape::Rect {
+                x: x0 - line,
+                y: y0 - line,
+                width: size + 2 * line,
+                height: size + 2 * line,
+                rgb: FIGURE_FRAME_SRGB,
+            });
+            let label_gap = 0.5 * t;
+            let across = axis_ticks_deg(size, width_of, label_gap);
+            let up = axis_ticks_deg(size, |_| digit_px, label_gap);
+            let to_i32 = |n: usize| i32::try_from(n).unwrap_or(i32::MAX);
+            let area = shapes.area(room.0, room.1).shrink(
+                (to_i32(x0 - y_room), to_i32(y0)),
+                (to_i32(y_room + size), to_i32(size + x_room)),
+            );
+            let mut builder = ChartBuilder::on(&area);
+            builder
+                .set_label_area_size(LabelAreaPosition::Left, to_i32(y_room))
+                .set_label_area_size(LabelAreaPosition::Bottom, to_i32(x_room));
+            if let Ok(mut chart) =
+                builder.build_cartesian_2d(ticked(-180.0..180.0, across), ticked(-180.0..180.0, up))
+            {
+                let degrees = |d: &f64| number_label(*d);
+                let _ = chart
+                    .configure_mesh()
+                    .disable_mesh()
+                    .x_labels(64)
+                    .y_labels(64)
+                    .x_label_formatter(&degrees)
+                    .y_label_formatter(&degrees)
+                    .label_style(text_style(t))
+                    .axis_style(ShapeStyle {
+                        color: super::plotting::ink().to_rgba(),
+                        filled: true,
+                        stroke_width: u32::try_from(line).unwrap_or(1),
+                    })
+                    .set_all_tick_mark_size(to_i32(axis_tick))
+                    .draw();
+            }
+            // The axes' titles: θa centred under the map, θb up its left, centred on the map
+            // or starting at its top beside a map shorter than the words.
+            shapes.push(text_shape(
+                THETA_A_AXIS_TITLE,
+                t,
+                (f(x0) + 0.5 * f(size), f(y0 + size + x_room) - descent),
+                Align::Middle,
+                false,
+            ));
+            let middle = f(size).max(width_of(THETA_B_AXIS_TITLE));
+            shapes.push(text_shape(
+                THETA_B_AXIS_TITLE,
+                t,
+                (f(margin) + ascent, f(y0) + 0.5 * middle),
+                Align::Middle,
+                true,
+            ));
+        }
         let bar = ColourBar {
             x: bar_x,
-            y: bar_y,
+            y: y0,
             width: bar_width,
             height: bar_height,
-            digit_px,
+            text_px: t,
+            tick_px: tick,
+            line_px: line,
+            left_room_px: left_room,
+            right_room_px: right_room,
         };
-        match run.quantity {
-            Quantity::Flip => bar.flip_scale(&mut layout, run, swing_time_secs),
-            Quantity::Lyapunov => bar.lyapunov_scale(&mut layout, run, swing_time_secs),
-        }
-        layout.into_canvas(margin, map_size.map(|size| MapBlock { x: x0, y: y0, size }))
+        bar.draw(&shapes, room, &scale);
+        under_the_bar(&shapes, &bar, &scale, run, metrics);
+        Self::from_shapes(
+            shapes.take(),
+            margin,
+            map_size.map(|size| MapBlock { x: x0, y: y0, size }),
+        )
     }
 
     /// Draws canvas row `y` into `rgb` (3 bytes a pixel, `width` pixels); `map_row` is the map's
@@ -473,7 +481,7 @@ impl Canvas {
             pixel.copy_from_slice(&FIGURE_BACKGROUND_SRGB);
         }
         let width = self.width;
-        let mut fill = |x: usize, span: usize, colour: [u8; 3]| {
+        let fill = |rgb: &mut [u8], x: usize, span: usize, colour: [u8; 3]| {
             let end = (x + span).min(width);
             for pixel in rgb[3 * x.min(end)..3 * end].chunks_exact_mut(3) {
                 pixel.copy_from_slice(&colour);
@@ -489,7 +497,7 @@ impl Canvas {
                     rgb: colour,
                 } => {
                     if (*top..top + height).contains(&y) {
-                        fill(*x, *width, *colour);
+                        fill(rgb, *x, *width, *colour);
                     }
                 }
                 Shape::Bar {
@@ -501,9 +509,27 @@ impl Canvas {
                     if (*top..top + height).contains(&y) {
                         #[allow(clippy::cast_precision_loss)]
                         let fraction = 1.0 - (y - top) as f32 / (height - 1).max(1) as f32;
-                        fill(*x, *width, to_srgb8(viridis(fraction)));
+                        fill(rgb, *x, *width, to_srgb8(viridis(fraction)));
                     }
                 }
+                Shape::Line {
+                    from,
+                    to,
+                    width_px,
+                    rgb: colour,
+                    alpha,
+                } => line_row(rgb, width, y, [*from, *to], *width_px, *colour, *alpha),
+                Shape::Dot {
+                    x,
+                    y: centre_y,
+                    radius_px,
+                    rgb: colour,
+                } => dot_row(rgb, width, y, [*x, *centre_y], *radius_px, *colour),
+                Shape::Polygon {
+                    points,
+                    rgb: colour,
+                    alpha,
+                } => polygon_row(rgb, width, y, points, *colour, *alpha),
                 Shape::Text { .. } => {}
             }
         }
@@ -523,190 +549,191 @@ impl Canvas {
     }
 }
 
-/// The colour bar's place, for the scale beside it.
-pub(crate) struct ColourBar {
-    /// Left, px.
-    pub(crate) x: usize,
-    /// Top, px.
-    pub(crate) y: usize,
-    /// Width, px.
-    pub(crate) width: usize,
-    /// Height, px.
-    pub(crate) height: usize,
-    /// Digits' height, px.
-    pub(crate) digit_px: f64,
+/// Mixes `colour` into pixel `x` of `rgb` by `coverage` (0..=1) of `alpha` (0..=255).
+fn blend(rgb: &mut [u8], x: usize, colour: [u8; 3], coverage: f64, alpha: u8) {
+    let a = coverage.clamp(0.0, 1.0) * f64::from(alpha) / 255.0;
+    if a <= 0.0 {
+        return;
+    }
+    for (channel, c) in rgb[3 * x..3 * x + 3].iter_mut().zip(colour) {
+        let mixed = f64::from(*channel) * (1.0 - a) + f64::from(c) * a;
+        // A weighted mean of two bytes is a byte.
+        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+        let byte = mixed.round().clamp(0.0, 255.0) as u8;
+        *channel = byte;
+    }
 }
 
-impl ColourBar {
-    /// The height of `fraction` (0 at the bottom, 1 at the top) on the bar, px.
-    pub(crate) fn at(&self, fraction: f32) -> f64 {
-        f(self.y) + (1.0 - f64::from(fraction)) * f(self.height - 1)
-    }
+/// The columns `lo..hi` (px, fractional) clipped to a row `width` px wide.
+#[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // clamped to the row
+fn columns(lo: f64, hi: f64, width: usize) -> std::ops::Range<usize> {
+    let end = f(width);
+    (lo.floor().clamp(0.0, end) as usize)..(hi.ceil().clamp(0.0, end) as usize)
+}
 
-    /// Ticks on the bar's right, each with its label beside it.
-    pub(crate) fn right_labels(&self, layout: &mut Layout, labels: Vec<(f64, String)>) {
-        let metrics = layout.metrics;
-        let (line, tick, gap) = (metrics.line_px(), metrics.tick_px(), metrics.gap_px());
-        let tick_x = self.x + self.width + line;
-        for (y, label) in spaced(labels, |_| self.digit_px, 0.4 * metrics.text_px) {
-            layout.rect(
-                tick_x,
-                px(y).saturating_sub(line / 2),
-                tick,
-                line,
-                FIGURE_INK_SRGB,
-            );
-            layout.text(
-                &label,
-                f(tick_x + tick + gap),
-                y + 0.5 * self.digit_px,
-                Align::Start,
-                false,
-            );
+/// Row `y` of a line `width_px` across between the ends' centres, anti-aliased by the pixel
+/// centres' distance from it.
+fn line_row(
+    rgb: &mut [u8],
+    width: usize,
+    y: usize,
+    [from, to]: [[f64; 2]; 2],
+    width_px: f64,
+    colour: [u8; 3],
+    alpha: u8,
+) {
+    let half = 0.5 * width_px + 0.5;
+    let cy = f(y) + 0.5;
+    if cy < from[1].min(to[1]) - half || cy > from[1].max(to[1]) + half {
+        return;
+    }
+    let (dx, dy) = (to[0] - from[0], to[1] - from[1]);
+    let length_sq = (dx * dx + dy * dy).max(1e-12);
+    for x in columns(from[0].min(to[0]) - half, from[0].max(to[0]) + half, width) {
+        let cx = f(x) + 0.5;
+        let along = (((cx - from[0]) * dx + (cy - from[1]) * dy) / length_sq).clamp(0.0, 1.0);
+        let distance = (cx - from[0] - along * dx).hypot(cy - from[1] - along * dy);
+        blend(rgb, x, colour, half - distance, alpha);
+    }
+}
+
+/// Row `y` of a filled disc, anti-aliased by the pixel centres' distance from its edge.
+fn dot_row(
+    rgb: &mut [u8],
+    width: usize,
+    y: usize,
+    [x0, y0]: [f64; 2],
+    radius: f64,
+    colour: [u8; 3],
+) {
+    let reach = radius + 0.5;
+    let dy = f(y) + 0.5 - y0;
+    if dy.abs() > reach {
+        return;
+    }
+    for x in columns(x0 - reach, x0 + reach, width) {
+        let distance = (f(x) + 0.5 - x0).hypot(dy);
+        blend(rgb, x, colour, reach - distance, 255);
+    }
+}
+
+/// Row `y` of a filled polygon: the pixels whose centres it holds (even-odd).
+fn polygon_row(
+    rgb: &mut [u8],
+    width: usize,
+    y: usize,
+    points: &[[f64; 2]],
+    colour: [u8; 3],
+    alpha: u8,
+) {
+    let cy = f(y) + 0.5;
+    let mut crossings: Vec<f64> = Vec::new();
+    for (k, a) in points.iter().enumerate() {
+        let b = points[(k + 1) % points.len()];
+        if (a[1] <= cy) != (b[1] <= cy) {
+            crossings.push(a[0] + (cy - a[1]) / (b[1] - a[1]) * (b[0] - a[0]));
         }
     }
-
-    /// Marks on the bar's left, each running into the bar a quarter of its width so it reads
-    /// as the bar's, with its label left of it.
-    fn left_marks(&self, layout: &mut Layout, marks: Vec<(f64, String)>) {
-        let metrics = layout.metrics;
-        let (line, tick, gap) = (metrics.line_px(), metrics.tick_px(), metrics.gap_px());
-        let mark_x = self.x - line - tick;
-        for (y, label) in spaced(marks, |_| self.digit_px, 0.4 * metrics.text_px) {
-            layout.rect(
-                mark_x,
-                px(y).saturating_sub(line / 2),
-                tick + line + self.width / 4,
-                line,
-                FIGURE_INK_SRGB,
-            );
-            layout.text(
-                &label,
-                f(mark_x - gap),
-                y + 0.5 * self.digit_px,
-                Align::End,
-                false,
-            );
+    crossings.sort_by(f64::total_cmp);
+    for span in crossings.chunks_exact(2) {
+        for x in columns(span[0] - 0.5, span[1] - 0.5, width) {
+            blend(rgb, x, colour, 1.0, alpha);
         }
     }
+}
 
-    /// Flip times: seconds on the right on the log scale, τ, 10τ and 100τ on the left, and the
-    /// "not yet" and "never" swatches under the bar.
-    fn flip_scale(&self, layout: &mut Layout, run: &MapRunSpec, swing_time_secs: Option<f64>) {
-        let t = layout.metrics.text_px;
-        let line = layout.metrics.line_px();
-        let bar_at = |t_secs: f64| self.at(flip_time_fraction(t_secs, run.duration_secs));
-        let labels = flip_time_ticks_secs(run.duration_secs)
-            .into_iter()
-            .map(|t_secs| (bar_at(t_secs), format!("{} s", number_label(t_secs))))
-            .collect();
-        self.right_labels(layout, labels);
-        if let Some(tau) = swing_time_secs {
-            let t_min = flip_time_min_secs(run.duration_secs);
-            let marks = [(1.0, "τ"), (10.0, "10τ"), (100.0, "100τ")]
-                .into_iter()
-                .filter(|&(k, _)| (t_min..=run.duration_secs).contains(&(k * tau)))
-                .map(|(k, label)| (bar_at(k * tau), label.to_owned()))
-                .collect();
-            self.left_marks(layout, marks);
-        }
-        // The swatches, under the bar.
-        let swatch = px(t);
-        let swatch_y = self.y + self.height + line + px(0.8 * t);
-        for (row, (state, label)) in [
-            (FlipState::NotYet, "not yet"),
-            (FlipState::Never, "never (energy bound)"),
+/// Under the bar: the "not yet" and "never" swatches of a flip map, or the key of the regular
+/// end's line and the top per τ of a Lyapunov map.
+fn under_the_bar(
+    shapes: &Shapes,
+    bar: &ColourBar,
+    scale: &BarScale,
+    run: &MapRunSpec,
+    metrics: Metrics,
+) {
+    let t = metrics.text_px;
+    let line = metrics.line_px();
+    let digit_px = digit_height_px(t);
+    let swatch = px(t);
+    let first_y = bar.y + bar.height + line + px(0.8 * t);
+    let mut keys: Vec<(Vec<Shape>, String)> = Vec::new();
+    let framed = |colour: [u8; 3]| {
+        vec![
+            Shape::Rect {
+                x: 0,
+                y: 0,
+                width: swatch + 2 * line,
+                height: swatch + 2 * line,
+                rgb: FIGURE_FRAME_SRGB,
+            },
+            Shape::Rect {
+                x: line,
+                y: line,
+                width: swatch,
+                height: swatch,
+                rgb: colour,
+            },
         ]
-        .into_iter()
-        .enumerate()
-        {
-            let y = swatch_y + row * px(1.6 * t);
-            layout.frame(self.x, y, swatch, swatch);
-            layout.rect(
-                self.x,
-                y,
-                swatch,
-                swatch,
-                flip_time_srgb8(state, run.duration_secs),
-            );
-            layout.text(
-                label,
-                f(self.x + swatch + px(0.6 * t)),
-                f(y) + 0.5 * (f(swatch) + self.digit_px),
-                Align::Start,
-                false,
-            );
+    };
+    match run.quantity {
+        Quantity::Flip => {
+            for (state, label) in [
+                (FlipState::NotYet, NOT_YET_LABEL),
+                (FlipState::Never, NEVER_LABEL),
+            ] {
+                let colour = flip_time_srgb8(state, run.duration_secs);
+                keys.push((framed(colour), label.to_owned()));
+            }
+        }
+        Quantity::Lyapunov => {
+            if let Some(regular) = &scale.regular {
+                let mut key = framed(to_srgb8(viridis(0.0)));
+                key.push(Shape::Rect {
+                    x: line,
+                    y: line + swatch / 2 - line.max(2) / 2,
+                    width: swatch,
+                    height: line.max(2),
+                    rgb: FIGURE_INK_SRGB,
+                });
+                keys.push((key, regular.label.clone()));
+            }
+            if let Some(top) = &scale.top_per_tau {
+                keys.push((Vec::new(), top.clone()));
+            }
         }
     }
-
-    /// λ_T: s⁻¹ on the right, linear from 0, per τ on the left, and the regular end
-    /// `λ_T ≲ ln(T)/T` marked across the bar, with a key under it.
-    fn lyapunov_scale(&self, layout: &mut Layout, run: &MapRunSpec, swing_time_secs: Option<f64>) {
-        let t = layout.metrics.text_px;
-        let line = layout.metrics.line_px();
-        let top = run.lyapunov_top_per_sec();
-        let bar_at = |lambda: f64| self.at(lyapunov_fraction(lambda, top));
-        let labels = round_ticks_from_zero(top)
-            .into_iter()
-            .map(|lambda| (bar_at(lambda), format!("{} s⁻¹", number_label(lambda))))
-            .collect();
-        self.right_labels(layout, labels);
-        if let Some(tau) = swing_time_secs {
-            let marks = per_swing_ticks(run, tau)
-                .into_iter()
-                .map(|(lambda, label)| (bar_at(lambda), label))
-                .collect();
-            self.left_marks(layout, marks);
+    for (row, (key, label)) in keys.into_iter().enumerate() {
+        let y = first_y + row * px(1.6 * t);
+        let (x, key_y) = (bar.x - line, y - line);
+        for shape in key {
+            if let Shape::Rect {
+                x: dx,
+                y: dy,
+                width,
+                height,
+                rgb,
+            } = shape
+            {
+                shapes.push(Shape::Rect {
+                    x: x + dx,
+                    y: key_y + dy,
+                    width,
+                    height,
+                    rgb,
+                });
+            }
         }
-        // A regular orbit's ‖δ‖ grows about linearly in t, so its λ_T is about ln(T)/T and falls
-        // with T; a chaotic one's stays put.
-        let regular_per_sec = run.duration_secs.ln() / run.duration_secs;
-        if regular_per_sec > 0.0 {
-            layout.rect(
-                self.x,
-                px(bar_at(regular_per_sec)).saturating_sub(line / 2),
-                self.width,
-                line.max(2),
-                FIGURE_INK_SRGB,
-            );
-            let key = px(t);
-            let key_y = self.y + self.height + line + px(0.8 * t);
-            layout.frame(self.x, key_y, key, key);
-            layout.rect(self.x, key_y, key, key, to_srgb8(viridis(0.0)));
-            layout.rect(
-                self.x,
-                key_y + key / 2 - line.max(2) / 2,
-                key,
-                line.max(2),
-                FIGURE_INK_SRGB,
-            );
-            layout.text(
-                &format!(
-                    "regular: λ_T ≲ ln(T)/T = {} s⁻¹",
-                    number_label(regular_per_sec)
-                ),
-                f(self.x + key + px(0.6 * t)),
-                f(key_y) + 0.5 * (f(key) + self.digit_px),
-                Align::Start,
-                false,
-            );
-        }
+        shapes.push(text_shape(
+            &label,
+            t,
+            (
+                f(bar.x + swatch + px(0.6 * t)),
+                f(y) + 0.5 * (f(swatch) + digit_px),
+            ),
+            Align::Start,
+            false,
+        ));
     }
-}
-
-/// The Lyapunov bar's marks per τ: `(λ, s⁻¹; label)`, the round values of `λ·τ` up to the top.
-fn per_swing_ticks(run: &MapRunSpec, tau_secs: f64) -> Vec<(f64, String)> {
-    round_ticks_from_zero(run.lyapunov_top_per_sec() * tau_secs)
-        .into_iter()
-        .map(|per_swing| {
-            let label = if per_swing == 0.0 {
-                "0".to_owned()
-            } else {
-                format!("{}/τ", number_label(per_swing))
-            };
-            (per_swing / tau_secs, label)
-        })
-        .collect()
 }
 
 #[cfg(test)]

@@ -18,6 +18,7 @@ pub mod compute;
 mod csv;
 mod join;
 pub(crate) mod legend;
+pub(crate) mod plotting;
 mod png;
 pub mod run;
 mod svg;

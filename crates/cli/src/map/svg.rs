@@ -47,6 +47,18 @@ fn hex(rgb: [u8; 3]) -> String {
     format!("#{:02x}{:02x}{:02x}", rgb[0], rgb[1], rgb[2])
 }
 
+/// An opacity attribute, none for an opaque shape.
+fn opacity(alpha: u8, attribute: &str) -> String {
+    if alpha == 255 {
+        String::new()
+    } else {
+        format!(
+            " {attribute}=\"{}\"",
+            number_label(f64::from(alpha) / 255.0)
+        )
+    }
+}
+
 /// `value` px, with at most two decimals.
 fn coordinate(value: f64) -> String {
     let rounded = (value * 100.0).round() / 100.0;
@@ -132,6 +144,53 @@ fn head(canvas: &Canvas, run: &MapRunSpec) -> String {
                 let _ = writeln!(
                     svg,
                     "<rect x=\"{x}\" y=\"{y}\" width=\"{width}\" height=\"{height}\" fill=\"url(#colour-bar)\"/>"
+                );
+            }
+            Shape::Line {
+                from,
+                to,
+                width_px,
+                rgb,
+                alpha,
+            } => {
+                let _ = writeln!(
+                    svg,
+                    "<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"{}\" stroke-width=\"{}\" stroke-linecap=\"round\"{}/>",
+                    coordinate(from[0]),
+                    coordinate(from[1]),
+                    coordinate(to[0]),
+                    coordinate(to[1]),
+                    hex(*rgb),
+                    coordinate(*width_px),
+                    opacity(*alpha, "stroke-opacity")
+                );
+            }
+            Shape::Dot {
+                x,
+                y,
+                radius_px,
+                rgb,
+            } => {
+                let _ = writeln!(
+                    svg,
+                    "<circle cx=\"{}\" cy=\"{}\" r=\"{}\" fill=\"{}\"/>",
+                    coordinate(*x),
+                    coordinate(*y),
+                    coordinate(*radius_px + 0.5),
+                    hex(*rgb)
+                );
+            }
+            Shape::Polygon { points, rgb, alpha } => {
+                let corners: Vec<String> = points
+                    .iter()
+                    .map(|p| format!("{},{}", coordinate(p[0]), coordinate(p[1])))
+                    .collect();
+                let _ = writeln!(
+                    svg,
+                    "<polygon points=\"{}\" fill=\"{}\"{}/>",
+                    corners.join(" "),
+                    hex(*rgb),
+                    opacity(*alpha, "fill-opacity")
                 );
             }
             Shape::Text { label, .. } => texts.push_str(&text_element(label)),
