@@ -74,11 +74,16 @@ pub fn flip_bar(t_max_secs: f64, tau_secs: Option<f64>) -> BarScale {
         .collect();
     let t_min = flip_time_min_secs(t_max_secs);
     let left = tau_secs.map_or_else(Vec::new, |tau| {
-        [(1.0, "τ"), (10.0, "10τ"), (100.0, "100τ"), (1000.0, "1000τ")]
-            .into_iter()
-            .filter(|&(k, _)| (t_min..=t_max_secs).contains(&(k * tau)))
-            .map(|(k, label)| mark(at(k * tau), label.to_owned()))
-            .collect()
+        [
+            (1.0, "τ"),
+            (10.0, "10τ"),
+            (100.0, "100τ"),
+            (1000.0, "1000τ"),
+        ]
+        .into_iter()
+        .filter(|&(k, _)| (t_min..=t_max_secs).contains(&(k * tau)))
+        .map(|(k, label)| mark(at(k * tau), label.to_owned()))
+        .collect()
     });
     BarScale {
         title: FLIP_BAR_TITLE,
@@ -115,7 +120,10 @@ pub fn lyapunov_bar(top_per_sec: f64, t_secs: f64, tau_secs: Option<f64>) -> Bar
     let regular = (t_secs > 1.0 && regular_per_sec < top_per_sec).then(|| {
         mark(
             at(regular_per_sec),
-            format!("regular: λ_T ≲ ln(T)/T = {}", per_second_label(regular_per_sec)),
+            format!(
+                "regular: λ_T ≲ ln(T)/T = {}",
+                per_second_label(regular_per_sec)
+            ),
         )
     });
     BarScale {

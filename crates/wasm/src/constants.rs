@@ -40,12 +40,23 @@ export interface ConstantsObject {
     colourBar: number[]; colourBarSamples: number; notYetSrgb: number[]; neverSrgb: number[];
     angleKey: number[]; angleKeySize: number;
     figure: { backgroundSrgb: number[]; inkSrgb: number[]; frameSrgb: number[]; textShareOfSide: number; minTextPx: number };
+    /** The legend's words, as `twolinks map` writes them: the swatches' and the axes' titles. */
+    legend: { notYet: string; never: string; thetaATitle: string; thetaBTitle: string };
   };
   /** The butterfly: copies (the CPU's and the GPU's limits, the default), their spread ε (rad), their step (s). */
   butterfly: {
     copiesMaxCpu: number; copiesMaxGpu: number; copiesDefault: number; epsilonMaxRad: number; epsilonDefaultRad: number;
     dtSecs: number;
   };
+}
+
+/** A mark on a colour bar: its place (0 the bar's bottom, 1 its top) and its label. */
+export interface BarMarkObject { fraction: number; label: string }
+/** What `mapLegendScale` returns: the colour bar's heading, its ticks on the right, its marks in
+ * τ on the left, the regular end of a λ_T bar and its top per τ, as `twolinks map` draws them. */
+export interface MapLegendScaleObject {
+  title: string; right: BarMarkObject[]; left: BarMarkObject[];
+  regular: BarMarkObject | null; topPerTau: string | null;
 }
 "#;
 
@@ -154,7 +165,73 @@ fn map_constants() -> JsValue {
         &JsValue::from_f64(twolinks_colour::FIGURE_MIN_TEXT_PX),
     );
     set(&map, "figure", &figure);
+    let legend = Object::new();
+    for (key, words) in [
+        ("notYet", twolinks_colour::legend::NOT_YET_LABEL),
+        ("never", twolinks_colour::legend::NEVER_LABEL),
+        ("thetaATitle", twolinks_colour::legend::THETA_A_AXIS_TITLE),
+        ("thetaBTitle", twolinks_colour::legend::THETA_B_AXIS_TITLE),
+    ] {
+        set(&legend, key, &JsValue::from_str(words));
+    }
+    set(&map, "legend", &legend);
     map.into()
+}
+
+fn mark(m: &twolinks_colour::legend::BarMark) -> JsValue {
+    let object = Object::new();
+    set(&object, "fraction", &JsValue::from_f64(m.fraction));
+    set(&object, "label", &JsValue::from_str(&m.label));
+    object.into()
+}
+
+fn marks(list: &[twolinks_colour::legend::BarMark]) -> JsValue {
+    list.iter().map(mark).collect::<Array>().into()
+}
+
+/// The map legend's colour bar, from the scale `twolinks map` draws (twolinks-colour's legend):
+/// `quantity` "flip" (`top` the bar's top time, s) or "lyapunov" (`top` its top λ_T, s⁻¹, and
+/// `t_secs` the time integrated so far); `tau_secs` the swing time τ, NaN without gravity.
+#[wasm_bindgen(js_name = mapLegendScale, unchecked_return_type = "MapLegendScaleObject")]
+pub fn map_legend_scale(
+    quantity: &str,
+    top: f64,
+    t_secs: f64,
+    tau_secs: f64,
+) -> Result<JsValue, JsError> {
+    let tau = tau_secs.is_finite().then_some(tau_secs);
+    if !(top.is_finite() && top > 0.0) {
+        return Err(JsError::new(&format!(
+            "the colour bar's top must be a positive number, not {top}"
+        )));
+    }
+    let scale = match quantity {
+        "flip" => twolinks_colour::legend::flip_bar(top, tau),
+        "lyapunov" => twolinks_colour::legend::lyapunov_bar(top, t_secs, tau),
+        other => {
+            return Err(JsError::new(&format!(
+                "the legend's quantity is \"flip\" or \"lyapunov\", not {other:?}"
+            )));
+        }
+    };
+    let object = Object::new();
+    set(&object, "title", &JsValue::from_str(scale.title));
+    set(&object, "right", &marks(&scale.right));
+    set(&object, "left", &marks(&scale.left));
+    set(
+        &object,
+        "regular",
+        &scale.regular.as_ref().map_or(JsValue::NULL, mark),
+    );
+    set(
+        &object,
+        "topPerTau",
+        &scale
+            .top_per_tau
+            .as_deref()
+            .map_or(JsValue::NULL, JsValue::from_str),
+    );
+    Ok(object.into())
 }
 
 /// Colours the page's flip-time colour bar is drawn from (a gradient between them).

@@ -346,7 +346,8 @@ impl Canvas {
             Align::Start,
             false,
         ));
-        let y0 = margin + line_height + px(0.9 * t);
+        // The bar's heading has a line of its own between the title and the map's top.
+        let y0 = margin + 2 * line_height + px(1.2 * t);
         let size = map_size.unwrap_or(0);
         let width_of = |text: &str| font::width_px(text, t);
         // plotters puts a tick's label twice the tick's length from the axis.
@@ -466,6 +467,13 @@ impl Canvas {
             right_room_px: right_room,
         };
         bar.draw(&shapes, room, &scale);
+        shapes.push(text_shape(
+            scale.title,
+            t,
+            (f(bar_x), f(y0) - 0.5 * t - descent),
+            Align::Start,
+            false,
+        ));
         under_the_bar(&shapes, &bar, &scale, run, metrics);
         Self::from_shapes(
             shapes.take(),

@@ -41,15 +41,19 @@ fn inked(pixel: &[u8]) -> bool {
 
 /// How many rows of the title line hold ink, read from the picture's pixels above the map.
 fn title_ink_rows(canvas: &Canvas) -> usize {
-    // The map and the colour bar start under the title.
+    // The colour bar's heading, and under it the bar and the map, start under the title.
     let top = canvas
         .shapes()
         .iter()
-        .find_map(|s| match *s {
-            Shape::Bar { y, .. } => Some(y),
+        .find_map(|s| match s {
+            Shape::Text { label, ink_y, .. }
+                if label.text == twolinks_colour::legend::FLIP_BAR_TITLE =>
+            {
+                usize::try_from(*ink_y).ok()
+            }
             _ => None,
         })
-        .expect("a colour bar");
+        .expect("the colour bar's heading");
     rows(canvas, 0, top)
         .iter()
         .filter(|row| row.chunks_exact(3).any(inked))
@@ -269,5 +273,54 @@ fn the_lyapunov_bar_has_seconds_per_tau_and_the_regular_end_marked() {
                 if mx == x && mw == width && (f(my) - expected_y).abs() <= 2.0)
         });
         assert!(mark, "{size}²: no mark at ln(T)/T");
+    }
+}
+
+/// The legend's words and numbers of the runs in tests/fixtures/map-legend.json, which the page's
+/// legend is tested against too (tests/unit/map-legend.test.ts): the same window, the same text.
+#[test]
+fn the_legend_says_what_the_pages_says() {
+    let table: serde_json::Value = serde_json::from_str(include_str!(
+        "../../../../../tests/fixtures/map-legend.json"
+    ))
+    .expect("map-legend.json parses");
+    let cases = table["cases"].as_array().expect("a list of cases");
+    assert!(cases.len() >= 2);
+    for case in cases {
+        let number = |key: &str| case[key].as_f64().expect("a number");
+        let quantity = match case["quantity"].as_str() {
+            Some("flip") => Quantity::Flip,
+            Some("lyapunov") => Quantity::Lyapunov,
+            other => panic!("no quantity {other:?}"),
+        };
+        let run = MapRunSpec {
+            quantity,
+            duration_secs: number("tSecs"),
+            ..run(512)
+        };
+        let top = match quantity {
+            Quantity::Flip => run.duration_secs,
+            Quantity::Lyapunov => run.lyapunov_top_per_sec(),
+        };
+        assert!((top - number("top")).abs() < 1e-9, "the bar's top is {top}");
+        let canvas = Canvas::with_legend(&run, Some(number("tauSecs")));
+        let mut texts: Vec<String> = canvas
+            .shapes()
+            .iter()
+            .filter_map(|s| match s {
+                Shape::Text { label, .. } => Some(label.text.clone()),
+                _ => None,
+            })
+            .skip(1) // the title line, the CLI's alone
+            .collect();
+        texts.sort();
+        let mut expected: Vec<String> = case["labels"]
+            .as_array()
+            .expect("labels")
+            .iter()
+            .map(|v| v.as_str().expect("a label").to_owned())
+            .collect();
+        expected.sort();
+        assert_eq!(texts, expected, "{:?}", case["quantity"]);
     }
 }
