@@ -1,11 +1,11 @@
 // The numbers Rust owns, read once from the loaded build (`constants()`), typed and named for
 // the page. Nothing else restates them: the seed's scenario, the trajectory's columns, and the
 // layouts pendulum.ts and renderer.ts read the per-frame arrays with.
-import type { ConstantsObject, ParamsObject } from '../../../crates/wasm/pkg/webgpu/twolinks_wasm.js';
+import type { ConstantsObject, MapLegendScaleObject, ParamsObject } from '../../../crates/wasm/pkg/webgpu/twolinks_wasm.js';
 import type { Vec2 } from '../gravity';
 import { whenLoaded } from './loader';
 
-export type { ParamsObject };
+export type { MapLegendScaleObject, ParamsObject };
 /** A model constant of the links (gravity is steered separately). */
 export type ParamKey = Exclude<keyof ParamsObject, 'g_x' | 'g_y'>;
 /** The link constants, keyed by the seed's symbols, SI units. */
@@ -60,9 +60,19 @@ function fromRust(raw: ConstantsObject): Constants {
   });
 }
 
+let legendScale: ((quantity: string, top: number, tSecs: number, tauSecs: number) => MapLegendScaleObject) | null = null;
+
 whenLoaded((bindings) => {
   read = fromRust(bindings.constants());
+  legendScale = bindings.mapLegendScale;
 });
+
+/** The map legend's colour bar as `twolinks map` draws it: a "flip" bar topped at `top` s, or a
+ * "lyapunov" bar topped at `top` s⁻¹ after `tSecs`; `tauSecs` NaN without gravity. */
+export function mapLegendScale(quantity: 'flip' | 'lyapunov', top: number, tSecs: number, tauSecs: number): MapLegendScaleObject {
+  if (legendScale === null) throw new Error('the legend is read from the simulation: loadWasm first');
+  return legendScale(quantity, top, tSecs, tauSecs);
+}
 
 /** Rust's constants; throws before a build is loaded. */
 export function constants(): Constants {

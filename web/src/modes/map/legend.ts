@@ -3,9 +3,10 @@
 // θb up, both from down), and the colouring's key in the strip Rust lays out (renderer
 // mapPlacement): the flip-time colour bar on its log scale with tick labels in seconds and
 // marks at 1, 10, 100 τ, and the "not yet" and "never" swatches; or the angle colouring's key.
-// Its colours are Rust's (constants().map), so it is the same legend `twolinks map` draws.
-import { degreeLabel, degreeTicks, niceTicks } from '../../ui/ticks';
-import { constants } from '../../wasm/constants';
+// Its colours, words and scales are Rust's (constants().map, mapLegendScale: twolinks-colour's
+// legend), so it says what `twolinks map`'s figure says.
+import { degreeLabel, degreeTicks } from '../../ui/ticks';
+import { constants, mapLegendScale, type MapLegendScaleObject } from '../../wasm/constants';
 import type { MapWindow } from '../../wasm/map-grid';
 import type { MapColouring, MapSquare } from '../../wasm/renderer';
 
@@ -14,8 +15,11 @@ export interface LegendPalette {
   readonly ink: string;
   readonly faint: string;
 }
-/** The page's own, over the canvas. */
-const SCREEN_PALETTE: LegendPalette = { ink: '#cfd6e4', faint: 'rgba(207, 214, 228, 0.45)' };
+/** Over the canvas: the figure's ink and frame (Rust's figure constants), as in a saved picture. */
+function screenPalette(): LegendPalette {
+  const { inkSrgb, frameSrgb } = constants().map.figure;
+  return { ink: rgb(inkSrgb, 0), faint: rgb(frameSrgb, 0) };
+}
 /** The legend's text, CSS px: the layout's margins (Rust's mapLayoutFor) are made for it. */
 export const LEGEND_FONT_PX = 11;
 const BAR_CSS = 14;
@@ -40,7 +44,7 @@ export interface LegendView extends LegendContent {
 }
 
 /** Draws the legend of `content` on `g` (CSS px): the frame, both axes, the colouring's key. */
-export function drawLegend(g: CanvasRenderingContext2D, content: LegendContent, palette = SCREEN_PALETTE): void {
+export function drawLegend(g: CanvasRenderingContext2D, content: LegendContent, palette = screenPalette()): void {
   g.font = `${LEGEND_FONT_PX}px system-ui, sans-serif`;
   g.fillStyle = palette.ink;
   g.strokeStyle = palette.ink;
@@ -104,7 +108,7 @@ function drawFrameAndAxes(g: CanvasRenderingContext2D, square: MapSquare, w: Map
     line(g, px, y + side + 1, px, y + side + 1 + TICK_CSS);
     labels.fill(g, degreeLabel(degrees), px, y + side + TICK_CSS + 2, g.canvas.width / g.getTransform().a);
   }
-  g.fillText('θa from down (°)', x + side / 2, y + side + TICK_CSS + LEGEND_FONT_PX + 6);
+  g.fillText(constants().map.legend.thetaATitle, x + side / 2, y + side + TICK_CSS + LEGEND_FONT_PX + 6);
   // θb up, left of the square.
   g.textAlign = 'right';
   g.textBaseline = 'middle';
@@ -119,80 +123,22 @@ function drawFrameAndAxes(g: CanvasRenderingContext2D, square: MapSquare, w: Map
   g.rotate(-Math.PI / 2);
   g.textAlign = 'center';
   g.textBaseline = 'alphabetic';
-  g.fillText('θb from down (°)', 0, 0);
+  g.fillText(constants().map.legend.thetaBTitle, 0, 0);
   g.restore();
 }
 
 /** The flip-time colour bar: log time from tMinSecs to tMaxSecs, bottom to top (or left to right). */
 function drawColourBar(g: CanvasRenderingContext2D, square: MapSquare, tauSecs: number, palette: LegendPalette): void {
   const c = constants().map;
-  const s = square.strip;
-  const right = square.stripRight;
-  // The bar: along the strip's length, leaving room for the title and the swatches.
-  const bar = right
-    ? { x: s.leftCss + 16, y: s.topCss + LEGEND_FONT_PX + 8, w: BAR_CSS, h: Math.max(40, s.heightCss - 2 * LEGEND_FONT_PX - 56) }
-    : { x: s.leftCss, y: s.topCss + 6, w: Math.max(40, s.widthCss - 150), h: BAR_CSS - 2 };
-  const along = (t: number): number => {
-    const f = Math.log(t / c.tMinSecs) / Math.log(c.tMaxSecs / c.tMinSecs);
-    return right ? bar.y + (1 - f) * bar.h : bar.x + f * bar.w;
-  };
-  const gradient = right ? g.createLinearGradient(0, bar.y + bar.h, 0, bar.y) : g.createLinearGradient(bar.x, 0, bar.x + bar.w, 0);
-  const samples = c.colourBarSamples;
-  for (let k = 0; k < samples; k++) gradient.addColorStop(k / (samples - 1), rgb(c.colourBar, k));
-  g.fillStyle = gradient;
-  g.fillRect(bar.x, bar.y, bar.w, bar.h);
-  g.fillStyle = palette.ink;
-  g.strokeStyle = palette.ink;
-  if (right) {
-    g.textAlign = 'left';
-    g.textBaseline = 'bottom';
-    g.fillText('first flip', s.leftCss + 4, bar.y - 3);
-  }
-  // Seconds on one side, τ on the other. Across, only the last label carries the unit, and a
-  // label that would run into the one before it is left out (its tick stays).
-  g.textAlign = right ? 'left' : 'center';
-  g.textBaseline = right ? 'middle' : 'top';
-  const labels = new LabelRow();
-  c.ticksSecs.forEach((t, k) => {
-    const p = Math.round(along(t)) + 0.5;
-    if (right) {
-      line(g, bar.x + bar.w, p, bar.x + bar.w + TICK_CSS, p);
-      g.fillText(formatSecs(t), bar.x + bar.w + TICK_CSS + 3, p);
-    } else {
-      line(g, p, bar.y + bar.h, p, bar.y + bar.h + TICK_CSS);
-      const text = k === c.ticksSecs.length - 1 ? formatSecs(t) : formatNumber(t);
-      labels.fill(g, text, p, bar.y + bar.h + TICK_CSS + 1, bar.x + bar.w + 20);
-    }
-  });
-  if (Number.isFinite(tauSecs)) {
-    g.fillStyle = palette.faint;
-    g.strokeStyle = palette.faint;
-    g.textAlign = right ? 'right' : 'center';
-    g.textBaseline = right ? 'middle' : 'bottom';
-    for (const [multiple, label] of [
-      [1, 'τ'],
-      [10, '10τ'],
-      [100, '100τ'],
-      [1000, '1000τ'],
-    ] as const) {
-      const t = multiple * tauSecs;
-      if (t < c.tMinSecs || t > c.tMaxSecs) continue;
-      const p = Math.round(along(t)) + 0.5;
-      if (right) {
-        line(g, bar.x - TICK_CSS, p, bar.x, p);
-        g.fillText(label, bar.x - TICK_CSS - 1, p);
-      } else {
-        line(g, p, bar.y - TICK_CSS + 2, p, bar.y);
-      }
-    }
-    g.fillStyle = palette.ink;
-    g.strokeStyle = palette.ink;
-  }
+  const scale = mapLegendScale('flip', c.tMaxSecs, c.tMaxSecs, tauSecs);
+  const bar = drawBar(g, square, scale, palette, 56);
   // The two colours that are not times.
   const swatches: [string, number[]][] = [
-    ['not yet', c.notYetSrgb],
-    ['never (proved)', c.neverSrgb],
+    [c.legend.notYet, c.notYetSrgb],
+    [c.legend.never, c.neverSrgb],
   ];
+  const s = square.strip;
+  const right = square.stripRight;
   g.textAlign = 'left';
   g.textBaseline = 'middle';
   swatches.forEach(([label, colour], k) => {
@@ -203,33 +149,54 @@ function drawColourBar(g: CanvasRenderingContext2D, square: MapSquare, tauSecs: 
     g.strokeStyle = palette.faint;
     g.strokeRect(sx - 0.5, sy - 0.5, 13, 13);
     g.fillStyle = palette.ink;
-    g.fillText(label, sx + 17, sy + 6);
+    fitText(g, label, sx + 17, sy + 6, s.leftCss + s.widthCss - sx - 17);
   });
 }
 
 /**
  * The Lyapunov colouring's key: λ_T on viridis from 0 to its top (0.75 per τ), linear, ticked in
- * s⁻¹, the top also per τ, and the regular end marked: ln(T)/T, what a quasi-periodic orbit's
- * tangent, growing like T, gives over T.
+ * s⁻¹ and per τ, and the regular end marked: ln(T)/T, what a quasi-periodic orbit's tangent,
+ * growing like T, gives over T.
  */
 function drawLyapunovBar(
   g: CanvasRenderingContext2D,
   square: MapSquare,
-  scale: { readonly topPerSec: number; readonly tSecs: number },
+  lyapunov: { readonly topPerSec: number; readonly tSecs: number },
   tauSecs: number,
   palette: LegendPalette,
 ): void {
+  const scale = mapLegendScale('lyapunov', lyapunov.topPerSec, lyapunov.tSecs, tauSecs);
+  const bar = drawBar(g, square, scale, palette, 40);
+  const s = square.strip;
+  const right = square.stripRight;
+  const notes = [scale.regular?.label, scale.topPerTau].filter((note): note is string => note !== undefined && note !== null);
+  g.fillStyle = palette.ink;
+  g.textAlign = 'left';
+  g.textBaseline = 'top';
+  let y = right ? bar.y + bar.h + LEGEND_FONT_PX + 6 : s.topCss + LEGEND_FONT_PX + 8;
+  const x = right ? s.leftCss + 4 : bar.x + bar.w + 24;
+  for (const note of notes) y += fitText(g, note, x, y, s.leftCss + s.widthCss - x) * (LEGEND_FONT_PX + 3) + 3;
+}
+
+/**
+ * A colour bar of Rust's scale (`twolinks map`'s: mapLegendScale), along the strip: its
+ * gradient, its heading, its ticks on one side, its τ marks on the other, and the regular end
+ * across it; `roomBelow` CSS px are left under it for the key. Returns where the bar is.
+ */
+function drawBar(
+  g: CanvasRenderingContext2D,
+  square: MapSquare,
+  scale: MapLegendScaleObject,
+  palette: LegendPalette,
+  roomBelow: number,
+): { x: number; y: number; w: number; h: number } {
   const c = constants().map;
   const s = square.strip;
   const right = square.stripRight;
   const bar = right
-    ? { x: s.leftCss + 16, y: s.topCss + LEGEND_FONT_PX + 8, w: BAR_CSS, h: Math.max(40, s.heightCss - 2 * LEGEND_FONT_PX - 40) }
+    ? { x: s.leftCss + 16, y: s.topCss + LEGEND_FONT_PX + 8, w: BAR_CSS, h: Math.max(40, s.heightCss - 2 * LEGEND_FONT_PX - roomBelow) }
     : { x: s.leftCss, y: s.topCss + 6, w: Math.max(40, s.widthCss - 150), h: BAR_CSS - 2 };
-  const top = scale.topPerSec;
-  const along = (lambda: number): number => {
-    const f = Math.min(1, Math.max(0, lambda / top));
-    return right ? bar.y + (1 - f) * bar.h : bar.x + f * bar.w;
-  };
+  const along = (fraction: number): number => (right ? bar.y + (1 - fraction) * bar.h : bar.x + fraction * bar.w);
   const gradient = right ? g.createLinearGradient(0, bar.y + bar.h, 0, bar.y) : g.createLinearGradient(bar.x, 0, bar.x + bar.w, 0);
   const samples = c.colourBarSamples;
   for (let k = 0; k < samples; k++) gradient.addColorStop(k / (samples - 1), rgb(c.colourBar, k));
@@ -237,53 +204,64 @@ function drawLyapunovBar(
   g.fillRect(bar.x, bar.y, bar.w, bar.h);
   g.fillStyle = palette.ink;
   g.strokeStyle = palette.ink;
-  g.textAlign = 'left';
-  g.textBaseline = 'bottom';
-  const perTau = Number.isFinite(tauSecs) ? `top: ${(top * tauSecs).toFixed(2)}/τ` : '';
-  if (right) g.fillText('λ_T (s⁻¹)', s.leftCss + 4, bar.y - 3);
-  else {
-    g.fillText('λ_T (s⁻¹)', bar.x + bar.w + 24, s.topCss + LEGEND_FONT_PX + 4);
-    if (perTau !== '') g.fillText(perTau, bar.x + bar.w + 24, s.topCss + 2 * LEGEND_FONT_PX + 10);
+  if (right) {
+    g.textAlign = 'left';
+    g.textBaseline = 'bottom';
+    g.fillText(scale.title, s.leftCss + 4, bar.y - 3);
   }
+  // The quantity's ticks on one side, τ on the other. Across, a label that would run into the
+  // one before it is left out (its tick stays).
   g.textAlign = right ? 'left' : 'center';
   g.textBaseline = right ? 'middle' : 'top';
   const labels = new LabelRow();
-  for (const lambda of niceTicks(0, top, 5)) {
-    const p = Math.round(along(lambda)) + 0.5;
-    const text = String(Number(lambda.toPrecision(3)));
+  for (const { fraction, label } of scale.right) {
+    const p = Math.round(along(fraction)) + 0.5;
     if (right) {
       line(g, bar.x + bar.w, p, bar.x + bar.w + TICK_CSS, p);
-      g.fillText(text, bar.x + bar.w + TICK_CSS + 3, p);
+      g.fillText(label, bar.x + bar.w + TICK_CSS + 3, p);
     } else {
       line(g, p, bar.y + bar.h, p, bar.y + bar.h + TICK_CSS);
-      labels.fill(g, text, p, bar.y + bar.h + TICK_CSS + 1, bar.x + bar.w + 20);
+      labels.fill(g, label, p, bar.y + bar.h + TICK_CSS + 1, bar.x + bar.w + 20);
+    }
+  }
+  g.fillStyle = palette.faint;
+  g.strokeStyle = palette.faint;
+  g.textAlign = right ? 'right' : 'center';
+  g.textBaseline = right ? 'middle' : 'bottom';
+  for (const { fraction, label } of scale.left) {
+    const p = Math.round(along(fraction)) + 0.5;
+    if (right) {
+      line(g, bar.x - TICK_CSS, p, bar.x, p);
+      g.fillText(label, bar.x - TICK_CSS - 1, p);
+    } else {
+      line(g, p, bar.y - TICK_CSS + 2, p, bar.y);
     }
   }
   // The regular end: at or below ln(T)/T an orbit is not told from a regular one over T.
-  if (scale.tSecs > 1) {
-    const regular = Math.log(scale.tSecs) / scale.tSecs;
-    if (regular < top) {
-      const p = Math.round(along(regular)) + 0.5;
-      g.fillStyle = palette.faint;
-      g.strokeStyle = palette.faint;
-      g.textAlign = right ? 'right' : 'left';
-      g.textBaseline = right ? 'middle' : 'bottom';
-      if (right) {
-        line(g, bar.x - TICK_CSS, p, bar.x + bar.w, p);
-        g.fillText('regular', bar.x - TICK_CSS - 1, p);
-      } else {
-        line(g, p, bar.y - TICK_CSS + 2, p, bar.y + bar.h);
-        g.fillText('regular ≤', p + 2, bar.y - 1);
-      }
-      g.fillStyle = palette.ink;
-      g.strokeStyle = palette.ink;
-    }
+  if (scale.regular !== null) {
+    const p = Math.round(along(scale.regular.fraction)) + 0.5;
+    if (right) line(g, bar.x, p, bar.x + bar.w, p);
+    else line(g, p, bar.y, p, bar.y + bar.h);
   }
-  if (right && perTau !== '') {
-    g.textAlign = 'left';
-    g.textBaseline = 'top';
-    g.fillText(perTau, s.leftCss + 4, bar.y + bar.h + LEGEND_FONT_PX + 6);
+  g.fillStyle = palette.ink;
+  g.strokeStyle = palette.ink;
+  return bar;
+}
+
+/** Draws `text` from (x, y), broken at spaces into lines no wider than `maxWidth`; returns the lines drawn. */
+function fitText(g: CanvasRenderingContext2D, text: string, x: number, y: number, maxWidth: number): number {
+  const lines: string[] = [];
+  for (const word of text.split(' ')) {
+    const last = lines.length - 1;
+    const joined = last >= 0 ? `${lines[last]} ${word}` : word;
+    if (last >= 0 && g.measureText(joined).width > maxWidth) lines.push(word);
+    else if (last >= 0) lines[last] = joined;
+    else lines.push(word);
   }
+  const step = LEGEND_FONT_PX + 2;
+  const top = g.textBaseline === 'middle' ? y - ((lines.length - 1) * step) / 2 : y;
+  lines.forEach((words, k) => g.fillText(words, x, top + k * step));
+  return lines.length;
 }
 
 /** The angle colouring's key: red as link A swings up, green as link B does. */
@@ -316,14 +294,6 @@ function drawAngleKey(g: CanvasRenderingContext2D, square: MapSquare, palette: L
 }
 
 const DEG = Math.PI / 180;
-
-function formatNumber(t: number): string {
-  return t >= 1 ? String(Math.round(t)) : String(Number(t.toPrecision(2)));
-}
-
-function formatSecs(t: number): string {
-  return `${formatNumber(t)} s`;
-}
 
 /** Centred labels along a row, each kept clear of the one before and of the row's right end. */
 class LabelRow {
