@@ -21,6 +21,7 @@ export type RawBindings = Pick<
   | 'mapDownRad'
   | 'mapLayout'
   | 'mapPictureSize'
+  | 'mapLegendScale'
 >;
 
 /** The build in use and its files (the service worker keeps these for offline use). */
