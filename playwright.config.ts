@@ -13,7 +13,7 @@ import { EXAMPLE_PORT } from './tests/e2e/example-mode/port';
 // TWOLINKS_E2E_PORT serves this checkout's dist/ on another port (with its own preview server),
 // for a second checkout on the same machine while 4173 is another's.
 const PORT = Number(process.env['TWOLINKS_E2E_PORT'] ?? 4173);
-// Chromium's path and flags, shared with scripts/bench-web.mjs.
+// Chromium's path and flags, shared with scripts/bench-web.ts.
 const { executablePath: CHROMIUM, quietArgs: QUIET_ARGS, webgpuArgs: WEBGPU_ARGS } = chromiumLaunch;
 
 export default defineConfig<TwoLinksOptions>({

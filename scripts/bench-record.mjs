@@ -6,7 +6,7 @@
 // replaces its own block and leaves the rest of the file alone. A block that is not there yet
 // is added at the end of the file.
 //
-// From a script (scripts/bench-web.mjs):
+// From a script (scripts/bench-web.ts):
 //   import { recordRun } from './bench-record.mjs';
 //   recordRun({ name: 'bench-web', title: '…', command: 'node scripts/bench-web.mjs', body, loadBefore });
 // From the shell (scripts/bench.sh), the body on stdin:

@@ -10,7 +10,7 @@
 # browser benchmark (sizes, per-frame costs, WASM against TypeScript RK4, first frame) in
 # headless Chromium on both backends.
 # Each part writes its figures into its dated block of docs/BENCHMARKS.md (`bench` here,
-# `bench-web` by scripts/bench-web.mjs), with the command and the load average.
+# `bench-web` by scripts/bench-web.ts), with the command and the load average.
 #   scripts/bench.sh                   # full (a few minutes)
 #   scripts/bench.sh --quick           # short runs, for a look (still recorded, as --quick)
 #   BENCH_RECORD=0 scripts/bench.sh    # print only; docs/BENCHMARKS.md stays as it is

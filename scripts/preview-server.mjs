@@ -1,5 +1,5 @@
 // `vite preview` of dist/ on a port of its own, for the scripts that drive the production build
-// in a browser (bench-web.mjs, startup-webgl2.mjs).
+// in a browser (bench-web.ts, startup-webgl2.mjs).
 import { spawn } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
 

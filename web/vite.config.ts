@@ -80,7 +80,7 @@ export default defineConfig({
     // Never inline the wasm as a data: URL (a later CSP forbids it; it is large anyway).
     assetsInlineLimit: (filePath) => (filePath.endsWith('.wasm') ? false : undefined),
     rolldownOptions: {
-      // One entry per page: the app and the benchmark (scripts/bench-web.mjs).
+      // One entry per page: the app and the benchmark (scripts/bench-web.ts).
       input: {
         index: fileURLToPath(new URL('index.html', import.meta.url)),
         bench: fileURLToPath(new URL('bench.html', import.meta.url)),

@@ -199,7 +199,7 @@ export class FrameLoop implements FrameClock {
       if (tap !== null && simTimeSecs !== undefined) optional.run('capture', () => tap.drawn(pace, simTimeSecs));
       this.frames += 1;
       if (this.frames === 1) {
-        // Navigation → first frame, for scripts/bench-web.mjs (startTime: ms since navigation).
+        // Navigation → first frame, for scripts/bench-web.ts (startTime: ms since navigation).
         performance.mark('twolinks:first-frame');
         this.parts.onFirstFrame();
       }

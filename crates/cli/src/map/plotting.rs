@@ -267,21 +267,7 @@ impl DrawingBackend for Recorder {
             FontTransform::Rotate270 => (x + below, y, true),
             _ => (x, y + below, false),
         };
-        let label = Label {
-            text: text.to_owned(),
-            em_px,
-            x,
-            y,
-            align,
-            vertical,
-        };
-        let (ink_x, ink_y, ink) = label.ink();
-        self.push(Shape::Text {
-            label,
-            ink_x,
-            ink_y,
-            ink,
-        });
+        self.push(text_shape(text, em_px, (x, y), align, vertical));
         Ok(())
     }
 
