@@ -6,9 +6,11 @@ import math
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 
 import twolinks
+import twolinks.widget
 
 PNG = b"\x89PNG\r\n\x1a\n" + b"\0" * 64
 
@@ -73,14 +75,94 @@ def test_time_rate_keeps_the_pages_range():
     assert widget.time_rate == 0.5
 
 
-@pytest.mark.parametrize("mode", ["butterfly", "map"])
-def test_the_pages_other_modes_are_refused_in_words(mode):
-    widget = twolinks.Widget()
-    with pytest.raises(twolinks.ParameterError, match=f"mode '{mode}' is not in the widget yet"):
-        widget.mode = mode
-    with pytest.raises(twolinks.ParameterError, match="mode must be one of"):
+@pytest.mark.parametrize("mode", ["butterfly", "map", "live"])
+def test_the_pages_modes_are_taken(mode):
+    widget = twolinks.Widget(mode=mode)
+    assert widget.mode == mode
+
+
+def test_another_mode_is_refused_by_name():
+    widget = twolinks.Widget(mode="map")
+    with pytest.raises(twolinks.ParameterError, match="mode must be one of 'live', 'butterfly', 'map'") as refused:
         widget.mode = "icon"
-    assert widget.mode == "live"
+    assert refused.value.field == "mode" and widget.mode == "map"
+
+
+def test_mode_settings_start_at_the_pages_defaults():
+    from twolinks.widget import MODE_SETTINGS
+
+    widget = twolinks.Widget()
+    assert list(widget.mode_settings) == list(MODE_SETTINGS)
+    assert widget.mode_settings == {
+        "butterfly.copies": 100,
+        "butterfly.epsilon": 1e-6,
+        "map.size": None,
+        "map.gravity": "follow",
+        "map.quantity": "flip",
+        "map.window": None,
+    }
+
+
+def test_a_mode_settings_dict_changes_the_keys_it_names():
+    widget = twolinks.Widget(mode_settings={"map.size": 64})
+    widget.mode_settings = {"butterfly.copies": 500, "map.window": (0.5, -0.25, 1)}
+    assert widget.mode_settings["map.size"] == 64 and widget.mode_settings["butterfly.copies"] == 500
+    # The window as the page's link writes it.
+    assert widget.mode_settings["map.window"] == "0.5,-0.25,1"
+    widget.mode_settings = {"map.size": None, "map.window": None}
+    assert widget.mode_settings["map.size"] is None and widget.mode_settings["map.window"] is None
+
+
+@pytest.mark.parametrize(
+    "key, bad, words",
+    [
+        ("butterfly.copies", 0, "from 1 to 100000"),
+        ("butterfly.copies", 100001, "from 1 to 100000"),
+        ("butterfly.copies", 2.5, "whole number"),
+        ("butterfly.copies", True, "whole number"),
+        ("butterfly.epsilon", 0.0, "> 0 and at most 0.1 rad"),
+        ("butterfly.epsilon", 0.2, "> 0 and at most 0.1 rad"),
+        ("butterfly.epsilon", math.nan, "finite"),
+        ("butterfly.epsilon", "tiny", "finite"),
+        ("map.size", 8, "from 16 to 2048"),
+        ("map.size", 4096, "from 16 to 2048"),
+        ("map.size", "256", "whole number"),
+        ("map.gravity", "tilt", "'follow', 'hold'"),
+        ("map.quantity", "energy", "'flip', 'lyapunov'"),
+        ("map.window", "0,0,0", "width must be > 0"),
+        ("map.window", (0, 0, 7), "width must be > 0"),
+        ("map.window", (7, 0, 1), "centreA must be within"),
+        ("map.window", "0,0", "centreA, centreB, width"),
+        ("map.window", "a,b,c", "centreA, centreB, width"),
+        ("map.nothing", 1, "has no key 'map.nothing'"),
+    ],
+)
+def test_a_refused_mode_setting_names_its_key_and_changes_nothing(key, bad, words):
+    widget = twolinks.Widget(mode_settings={"map.size": 64, "butterfly.copies": 300})
+    before = dict(widget.mode_settings)
+    with pytest.raises(twolinks.ParameterError, match=words) as refused:
+        widget.mode_settings = {"map.quantity": "lyapunov", key: bad}
+    assert refused.value.field == key and key in str(refused.value)
+    assert widget.mode_settings == before
+
+
+def test_the_settings_table_bounds_are_taken():
+    from twolinks.widget import MODE_SETTINGS
+
+    widget = twolinks.Widget()
+    for key, row in MODE_SETTINGS.items():
+        rule = row["rule"]
+        if rule["kind"] == "whole":
+            for value in (rule["min"], rule["max"]):
+                widget.mode_settings = {key: value}
+                assert widget.mode_settings[key] == value
+        elif rule["kind"] == "number":
+            widget.mode_settings = {key: rule["max"]}
+            assert widget.mode_settings[key] == rule["max"]
+        elif rule["kind"] == "choice":
+            for choice in rule["choices"]:
+                widget.mode_settings = {key: choice}
+                assert widget.mode_settings[key] == choice
 
 
 def test_what_a_view_reports_reaches_python():
@@ -89,6 +171,16 @@ def test_what_a_view_reports_reaches_python():
     widget.set_state({"gravity": [-9.8, 0.0], "state": [0.1, 0.2, 0.3, 0.4, 5.0], "backend": "webgl2"})
     assert widget.gravity == (-9.8, 0.0)
     assert widget.state == [0.1, 0.2, 0.3, 0.4, 5.0] and widget.backend == "webgl2"
+
+
+def test_a_views_mode_and_settings_reach_python():
+    widget = twolinks.Widget(mode="map")
+    settings = {**widget.mode_settings, "map.window": "0.5,0.5,1"}
+    # A click on a map pixel opened its start live; a zoom came back as the window.
+    widget.set_state({"mode": "live", "mode_settings": settings, "notice": "the CPU computes the map",
+                      "mode_state": {"mode": "live", "readout": ""}})
+    assert widget.mode == "live" and widget.mode_settings["map.window"] == "0.5,0.5,1"
+    assert widget.notice == "the CPU computes the map" and widget.mode_state["mode"] == "live"
 
 
 def test_snapshot_needs_a_displayed_widget():
@@ -131,6 +223,56 @@ def test_snapshot_times_out_in_words_when_no_view_answers():
     widget = reported(twolinks.Widget())
     with pytest.raises(TimeoutError, match="no snapshot came back within 0.2 s"):
         asyncio.run(widget.snapshot(timeout_secs=0.2))
+
+
+def map_answer(size, lyapunov=False):
+    """A view's answer to map_values request 1: a size² map, "never" (−1) at (0, 0), none yet at (1, 0)."""
+    flips = np.arange(size * size, dtype="<f4") / 10
+    flips[0], flips[1] = -1, np.nan
+    header = {"size": size, "t_secs": 2.5, "quantity": "lyapunov" if lyapunov else "flip", "down_rad": -math.pi / 2,
+              "theta_a0_rad": list(np.linspace(-3, 0, size)), "theta_b0_rad": list(np.linspace(-2, 1, size)),
+              "lyapunov": lyapunov}
+    buffers = [memoryview(flips.tobytes())] + ([memoryview(np.full(size * size, 0.5, "<f4").tobytes())] if lyapunov else [])
+    return {"kind": "map_values", "id": 1, "error": None, "map": header}, buffers
+
+
+def answered(widget, content, buffers):
+    async def view_answers():
+        task = asyncio.ensure_future(widget.map_values(timeout_secs=5))
+        await asyncio.sleep(0.05)
+        widget._handle_custom_msg(content, buffers)
+        return await task
+
+    return asyncio.run(view_answers())
+
+
+def test_map_values_are_flip_maps_conventions():
+    widget = reported(twolinks.Widget(mode="map"))
+    result = answered(widget, *map_answer(4))
+    assert isinstance(result, twolinks.FlipMap) and result.flip_time_secs.shape == (4, 4)
+    assert np.isposinf(result.flip_time_secs[0, 0]) and np.isnan(result.flip_time_secs[0, 1])
+    # Row j, column i: the value the page keeps at j·size + i.
+    assert result.flip_time_secs[2, 3] == pytest.approx(np.float32(11 / 10))
+    assert result.never[0, 0] and not result.flipped[0, 1] and result.flipped[2, 3]
+    assert result.theta_a_deg == pytest.approx(np.degrees(np.linspace(-3, 0, 4)))
+    assert result.down_deg == pytest.approx(-90) and result.duration_secs == 2.5
+
+
+def test_a_lyapunov_maps_values_carry_lambda():
+    widget = reported(twolinks.Widget(mode="map"))
+    result = answered(widget, *map_answer(3, lyapunov=True))
+    assert isinstance(result, twolinks.widget.LyapunovMap) and result.lyapunov_per_s.shape == (3, 3)
+    assert np.all(result.lyapunov_per_s == 0.5) and np.isposinf(result.flip_time_secs[0, 0])
+
+
+def test_map_values_say_why_a_view_has_none():
+    widget = reported(twolinks.Widget())
+    with pytest.raises(RuntimeError, match="not the map"):
+        answered(widget, {"kind": "map_values", "id": 1, "error": "the widget shows live, not the map"}, [])
+    with pytest.raises(RuntimeError, match="needs a displayed widget"):
+        asyncio.run(twolinks.Widget().map_values())
+    with pytest.raises(TimeoutError, match="no map values came back within 0.2 s"):
+        asyncio.run(widget.map_values(timeout_secs=0.2))
 
 
 def test_the_package_works_without_anywidget():

@@ -10,7 +10,7 @@ import { liveManifest, liveMode } from './live';
 import { mapManifest } from './map/manifest';
 import type { CanvasMode, ModeManifest, ModeTestHooks, StartMode } from './mode';
 
-export type { MapNow, MapPixelReport } from './map/test-api';
+export type { MapNow, MapPixelReport, MapValues } from './map/test-api';
 export { MAP_CENTRE_MAX_RAD, mapSizeProblem } from './map/settings';
 
 /** Every mode, in the order the page lists them (and links write their settings). */

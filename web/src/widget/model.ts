@@ -15,19 +15,37 @@ export interface WidgetModel {
   send(content: Record<string, unknown>, callbacks?: unknown, buffers?: readonly (ArrayBuffer | DataView)[]): void;
 }
 
-/** A message from Python: a PNG of what the canvas shows, or back to the start. */
-export type PythonMessage = { readonly kind: 'snapshot'; readonly id: number } | { readonly kind: 'reset' };
+/** A message from Python: a PNG of what the canvas shows, the map's values, or back to the start. */
+export type PythonMessage =
+  { readonly kind: 'snapshot'; readonly id: number } | { readonly kind: 'map_values'; readonly id: number } | { readonly kind: 'reset' };
 
-/** A message to Python: the snapshot asked for (its PNG in the one buffer), or why there is none. */
+/** The map's values as they go to Python: their numbers here, the arrays in the buffers. */
+export interface MapValuesHeader {
+  readonly size: number;
+  readonly t_secs: number;
+  readonly quantity: string;
+  readonly theta_a0_rad: readonly number[];
+  readonly theta_b0_rad: readonly number[];
+  readonly down_rad: number;
+  /** Whether a second buffer holds λ_T (a Lyapunov map). */
+  readonly lyapunov: boolean;
+}
+
+/**
+ * A message to Python: the snapshot asked for (its PNG in the one buffer), the map's values
+ * (flip times as float32 in the first buffer, λ_T in a second), or why there is none.
+ */
 export type WidgetMessage =
   | { readonly kind: 'snapshot'; readonly id: number; readonly error: null }
-  | { readonly kind: 'snapshot'; readonly id: number; readonly error: string };
+  | { readonly kind: 'snapshot'; readonly id: number; readonly error: string }
+  | { readonly kind: 'map_values'; readonly id: number; readonly error: null; readonly map: MapValuesHeader }
+  | { readonly kind: 'map_values'; readonly id: number; readonly error: string };
 
 /** `content` as a message from Python, or null for one this widget does not know. */
 export function pythonMessage(content: unknown): PythonMessage | null {
   if (typeof content !== 'object' || content === null) return null;
   const { kind, id } = content as { kind?: unknown; id?: unknown };
-  if (kind === 'snapshot' && typeof id === 'number' && Number.isInteger(id)) return { kind, id };
+  if ((kind === 'snapshot' || kind === 'map_values') && typeof id === 'number' && Number.isInteger(id)) return { kind, id };
   if (kind === 'reset') return { kind };
   return null;
 }

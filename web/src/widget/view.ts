@@ -1,7 +1,9 @@
 // One view of the notebook widget: the page's live pendulum (its wasm, renderer, pointer and
-// grab) on a canvas in the cell's element, steered by the model's traits and reporting its
-// state back. The loop is the page's (loop.ts) cut to what a cell needs: pointer, gravity,
-// advance, draw; no tilt, plots, modes or storage.
+// grab) on a canvas in the cell's element, and the page's other modes on the same canvas (the
+// butterfly, the chaos map: modes.ts), steered by the model's traits and reporting back. The
+// loop is the page's (loop.ts) cut to what a cell needs: the modes' actions, pointer, gravity,
+// advance, draw; no tilt, plots or storage.
+import { composeFrame } from '../capture/frame';
 import { CanvasSizeTracker } from '../canvas-size';
 import { errorMessage } from '../errors';
 import { STANDARD_GRAVITY_MPS2, type Vec2 } from '../gravity';
@@ -11,7 +13,10 @@ import { constants } from '../wasm/constants';
 import { chooseBuild, loadWasm, panicMessage } from '../wasm/loader';
 import { Pendulum } from '../wasm/pendulum';
 import { Renderer } from '../wasm/renderer';
+import type { ModeSession } from '../modes/mode';
+import { modeSettings, type ModeSettings } from '../modes/registry';
 import { gravityOf, linkParamsOf, pythonMessage, runningOf, timeRateOf, type WidgetMessage, type WidgetModel } from './model';
+import { readSettings, widgetModeOf, WidgetModes, writtenSettings, type WidgetModeName } from './modes';
 
 /** How often the state goes back to Python (traitlets sync over the kernel's channel). */
 const STATE_PERIOD_MS = 100;
@@ -87,7 +92,13 @@ export class PendulumView {
   private lastStateMs = Number.NEGATIVE_INFINITY;
   private lastGravityMs = Number.NEGATIVE_INFINITY;
   private snapshots: number[] = [];
+  private mapValueRequests: number[] = [];
   private resetAsked = false;
+  /** `mode_settings` and `mode_state` as last sent to Python (JSON). */
+  private sentSettings = '';
+  private sentModeState = '';
+  private readonly panels: HTMLElement;
+  private readonly noticeLine: HTMLElement;
   private parts: {
     readonly renderer: Renderer;
     readonly canvas: HTMLCanvasElement;
@@ -95,6 +106,8 @@ export class PendulumView {
     readonly interaction: Interaction;
     readonly pointer: PointerInput;
     readonly size: CanvasSizeTracker;
+    readonly session: ModeSession<ModeSettings>;
+    readonly modes: WidgetModes;
   } | null = null;
   private readonly listeners: [string, (...args: never[]) => void][] = [];
 
@@ -115,7 +128,17 @@ export class PendulumView {
     this.status.className = 'twolinks-status';
     this.status.style.cssText = 'font-variant-numeric:tabular-nums;color:#7c869a;background:#05060b;padding:2px 6px;border-radius:4px';
     this.status.textContent = 'starting…';
-    root.append(this.stage, this.status);
+    this.noticeLine = document.createElement('div');
+    this.noticeLine.className = 'twolinks-notice';
+    this.noticeLine.setAttribute('aria-live', 'polite');
+    this.noticeLine.style.cssText = 'color:#e0c080;padding:0 6px;max-width:548px';
+    // The modes' panels: their fields are the modes' own, set from Python (mode_settings).
+    this.panels = document.createElement('div');
+    this.panels.className = 'twolinks-panels';
+    this.panels.hidden = true;
+    const style = document.createElement('style');
+    style.textContent = OVERLAY_CSS;
+    root.append(style, this.stage, this.status, this.noticeLine, this.panels);
     element.append(root);
     void this.start(canvas);
   }
@@ -127,7 +150,10 @@ export class PendulumView {
     for (const [event, callback] of this.listeners) this.model.off(event, callback);
     for (const id of this.snapshots) this.reply({ kind: 'snapshot', id, error: 'the widget was closed before it drew again' });
     this.snapshots = [];
+    for (const id of this.mapValueRequests) this.reply({ kind: 'map_values', id, error: 'the widget was closed before it drew again' });
+    this.mapValueRequests = [];
     if (this.parts !== null) {
+      this.parts.modes.backHome();
       this.parts.renderer.free();
       this.parts.target.pendulum.free();
       this.parts = null;
@@ -149,6 +175,34 @@ export class PendulumView {
       this.running = runningOf(this.model.get('running'));
       this.timeRate = timeRateOf(this.model.get('time_rate'));
       target.paused = !this.running;
+      // What a mode sees of the widget: its pendulum, clock and the modes' settings.
+      const clock = (): { running: boolean; timeRate: number } => ({ running: this.running, timeRate: this.timeRate });
+      const session: ModeSession<ModeSettings> = {
+        get pendulum() {
+          return target.pendulum;
+        },
+        get paused() {
+          return !clock().running;
+        },
+        get timeRate() {
+          return clock().timeRate;
+        },
+        modeSettings: modeSettings(),
+      };
+      const modes = new WidgetModes(
+        {
+          canvas,
+          renderer,
+          panels: this.panels,
+          notify: (text) => this.say(text),
+          openStart: (thetaARad, thetaBRad) => this.openStart(thetaARad, thetaBRad),
+          failed: (_name, why) => {
+            this.say(why);
+            this.setMode('live');
+          },
+        },
+        session,
+      );
       this.parts = {
         renderer,
         canvas,
@@ -156,10 +210,14 @@ export class PendulumView {
         interaction: new Interaction(target),
         pointer: new PointerInput(canvas),
         size: new CanvasSizeTracker(this.stage),
+        session,
+        modes,
       };
       this.model.set('backend', renderer.backend());
       this.model.save_changes();
       this.listen();
+      this.guard(() => this.takeSettings());
+      this.guard(() => this.takeMode());
       this.frameRequest = requestAnimationFrame(this.frame);
     } catch (error) {
       this.fail(`The pendulum could not start: ${errorMessage(error)}`);
@@ -182,11 +240,80 @@ export class PendulumView {
       }),
     );
     on('change:time_rate', () => this.guard(() => (this.timeRate = timeRateOf(this.model.get('time_rate')))));
+    on('change:mode', () => this.guard(() => this.takeMode()));
+    on('change:mode_settings', () => this.guard(() => this.takeSettings()));
     on('msg:custom', (content: unknown) => {
       const message = pythonMessage(content);
       if (message?.kind === 'snapshot') this.snapshots.push(message.id);
+      else if (message?.kind === 'map_values') this.mapValueRequests.push(message.id);
       else if (message?.kind === 'reset') this.resetAsked = true;
     });
+  }
+
+  /** The trait `mode`: the mode shows once it has started (its chunk is in this module). */
+  private takeMode(): void {
+    const parts = this.parts;
+    if (parts === null) return;
+    const name = widgetModeOf(this.model.get('mode'));
+    void parts.modes.show(name).then(
+      () => {
+        if (!parts.modes.shown.grabs) parts.interaction.forget();
+      },
+      (error: unknown) => {
+        this.say(`mode ${name} could not start: ${errorMessage(error)}`);
+        this.setMode('live');
+      },
+    );
+  }
+
+  /**
+   * The trait `mode_settings`, read by the page's own settings entries: taken whole, or refused
+   * whole (the notice names the key) with the last good settings kept and sent back to Python.
+   * The mode shown starts over when its settings changed.
+   */
+  private takeSettings(): void {
+    const parts = this.parts;
+    if (parts === null) return;
+    let next: ModeSettings;
+    try {
+      next = readSettings(this.model.get('mode_settings'));
+    } catch (error) {
+      this.say(`${errorMessage(error)}; the settings in use are kept`);
+      this.sentSettings = '';
+      return;
+    }
+    const settings = parts.session.modeSettings;
+    const before = writtenSettings(settings);
+    Object.assign(settings, next);
+    const after = writtenSettings(settings);
+    const shown = parts.modes.name;
+    if (Object.keys(after).some((key) => key.startsWith(`${shown}.`) && after[key] !== before[key])) parts.modes.restartShown();
+  }
+
+  /** Python's `mode`, set from here (a mode that failed, a start a map pixel opened). */
+  private setMode(name: WidgetModeName): void {
+    if (this.model.get('mode') === name) return;
+    this.model.set('mode', name);
+    this.model.save_changes();
+  }
+
+  /** A start a mode picked: the live view swings it, at rest, its trace cleared. */
+  private openStart(thetaARad: number, thetaBRad: number): void {
+    const parts = this.parts;
+    if (parts === null) return;
+    parts.interaction.forget();
+    parts.target.pendulum.setState({ thetaARad, thetaBRad, omegaARadps: 0, omegaBRadps: 0 });
+    parts.target.pendulum.clearTrace();
+    parts.modes.backHome();
+    parts.modes.startedOver();
+    this.setMode('live');
+  }
+
+  /** A notice: in the widget's message line, and in Python's `notice`. */
+  private say(text: string): void {
+    this.noticeLine.textContent = text;
+    this.model.set('notice', text);
+    this.model.save_changes();
   }
 
   private readonly frame = (nowMs: number): void => {
@@ -195,7 +322,7 @@ export class PendulumView {
     if (this.stopped || parts === null) return;
     const dtSecs = this.lastFrameMs === null ? 0 : Math.min(LONGEST_FRAME_SECS, Math.max(0, (nowMs - this.lastFrameMs) / 1000));
     this.lastFrameMs = nowMs;
-    const { renderer, target, interaction, pointer, size } = parts;
+    const { renderer, target, interaction, pointer, size, session, modes } = parts;
     this.guard(() => {
       const resized = size.takeChange();
       if (resized !== null) renderer.resize(resized);
@@ -203,15 +330,22 @@ export class PendulumView {
         this.resetAsked = false;
         interaction.forget();
         target.pendulum.reset();
+        modes.startedOver();
       }
-      interaction.apply(pointer.drain(), renderer.framing(), nowMs, true);
+      modes.runActions(nowMs);
+      const mode = modes.shown;
+      const samples = pointer.drain();
+      if (mode.takePointer !== undefined) mode.takePointer(samples, renderer, session, nowMs);
+      else interaction.apply(samples, renderer.framing(), nowMs, mode.grabs);
       const gravity = target.gravity();
       const applied = target.pendulum.gravity();
       if (applied.x !== gravity.x || applied.y !== gravity.y) target.pendulum.setGravity(gravity);
       if (this.running && dtSecs > 0) target.pendulum.advance(dtSecs * this.timeRate);
-      renderer.draw(target.pendulum);
+      mode.draw(renderer, session, nowMs);
+      modes.sync();
       // Same task as the draw: the canvas still holds the frame.
       if (this.snapshots.length > 0) this.takeSnapshots(parts.canvas);
+      if (this.mapValueRequests.length > 0) this.sendMapValues(modes);
       this.report(nowMs);
     });
     if (this.isLive()) this.frameRequest = requestAnimationFrame(this.frame);
@@ -226,7 +360,7 @@ export class PendulumView {
   private report(nowMs: number): void {
     const parts = this.parts;
     if (parts === null) return;
-    const { target, renderer } = parts;
+    const { target, renderer, modes, session } = parts;
     const snapshot = target.pendulum.snapshot();
     let changed = false;
     if (target.steered && nowMs - this.lastGravityMs >= GRAVITY_PERIOD_MS) {
@@ -241,17 +375,84 @@ export class PendulumView {
       this.model.set('state', [snapshot.thetaARad, snapshot.thetaBRad, snapshot.omegaARadps, snapshot.omegaBRadps, snapshot.tSecs]);
       changed = true;
       const g = snapshot.gravity;
+      const readout = modes.shown.readout();
       this.status.textContent =
         `${renderer.backend()} · t = ${snapshot.tSecs.toFixed(2)} s · g = (${g.x.toFixed(2)}, ${g.y.toFixed(2)}) m/s² · ` +
-        `E = ${snapshot.energy.totalJ.toFixed(4)} J${this.running ? '' : ' · paused'}`;
+        `E = ${snapshot.energy.totalJ.toFixed(4)} J${this.running ? '' : ' · paused'}${readout === '' ? '' : ` · ${modes.name}: ${readout}`}`;
+      const settings = JSON.stringify(writtenSettings(session.modeSettings));
+      if (settings !== this.sentSettings) {
+        this.sentSettings = settings;
+        this.model.set('mode_settings', JSON.parse(settings));
+      }
+      const modeState = JSON.stringify(this.modeState(modes, readout));
+      if (modeState !== this.sentModeState) {
+        this.sentModeState = modeState;
+        this.model.set('mode_state', JSON.parse(modeState));
+      }
     }
     if (changed) this.model.save_changes();
+  }
+
+  /** What Python's `mode_state` reads of the mode shown: its pendulums, the map's numbers, its read-out. */
+  private modeState(modes: WidgetModes, readout: string): Record<string, unknown> {
+    const pendulums = modes.shown.test?.pendulums?.() ?? null;
+    const map = modes.name === 'map' ? modes.read.map() : null;
+    return {
+      mode: modes.name,
+      readout,
+      ...(pendulums === null ? {} : { count: pendulums.count, engine: pendulums.engine, spread_rad: pendulums.spreadRad }),
+      ...(map === null
+        ? {}
+        : { size: map.width, level: map.level, t_secs: map.t, flipped_fraction: map.flippedFraction, quantity: map.quantity }),
+    };
+  }
+
+  /** The map's values for Python's `map_values()`: its flip times (and λ_T) as float32 buffers. */
+  private sendMapValues(modes: WidgetModes): void {
+    const ids = this.mapValueRequests;
+    this.mapValueRequests = [];
+    const fail = (error: string): void => {
+      for (const id of ids) this.reply({ kind: 'map_values', id, error });
+    };
+    if (modes.name !== 'map') {
+      fail(`the widget shows ${modes.name}, not the map: set mode = 'map' first`);
+      return;
+    }
+    modes.read.mapValues().then(
+      (values) => {
+        const map = {
+          size: values.size,
+          t_secs: values.tSecs,
+          quantity: values.quantity,
+          theta_a0_rad: values.thetaA0Rad,
+          theta_b0_rad: values.thetaB0Rad,
+          down_rad: values.downRad,
+          lyapunov: values.lyapunovPerSec !== null,
+        };
+        // Copies: the engine's arrays may be views into memory it keeps.
+        const buffers = [values.flipTimes, ...(values.lyapunovPerSec === null ? [] : [values.lyapunovPerSec])].map(
+          (array) => new Float32Array(array).buffer,
+        );
+        for (const id of ids) this.model.send({ kind: 'map_values', id, error: null, map } satisfies WidgetMessage, undefined, buffers);
+      },
+      (error: unknown) => fail(`the map could not be read: ${errorMessage(error)}`),
+    );
   }
 
   private takeSnapshots(canvas: HTMLCanvasElement): void {
     const ids = this.snapshots;
     this.snapshots = [];
-    canvas.toBlob((blob) => {
+    // The canvas with what is drawn over it (the map's legend), as the page's snapshots show it.
+    const picture = document.createElement('canvas');
+    picture.width = canvas.width;
+    picture.height = canvas.height;
+    const g = picture.getContext('2d');
+    if (g === null) {
+      for (const id of ids) this.reply({ kind: 'snapshot', id, error: 'the browser gave no 2D canvas to compose the picture' });
+      return;
+    }
+    composeFrame(g, canvas, false);
+    picture.toBlob((blob) => {
       if (blob === null) {
         for (const id of ids) this.reply({ kind: 'snapshot', id, error: 'the browser gave no PNG of the canvas' });
         return;
@@ -285,5 +486,17 @@ export class PendulumView {
     this.stopped = true;
     for (const id of this.snapshots) this.reply({ kind: 'snapshot', id, error: message });
     this.snapshots = [];
+    for (const id of this.mapValueRequests) this.reply({ kind: 'map_values', id, error: message });
+    this.mapValueRequests = [];
   }
 }
+
+/** The page's styles for what the modes draw over the canvas (style.css's), within the widget. */
+const OVERLAY_CSS = `
+.twolinks-widget .canvas-overlay { position: absolute; inset: 0; width: 100%; height: 100%; pointer-events: none; }
+.twolinks-widget [id='map-inset'] { position: absolute; width: 152px; padding: 6px; border-radius: 8px; background: #10131c;
+  border: 1px solid #2a3142; pointer-events: none; }
+.twolinks-widget [id='map-inset'] canvas { display: block; width: 152px; height: 152px; }
+.twolinks-widget [id='map-inset'] p { margin: 4px 0 0; font-size: 11px; line-height: 1.3; }
+.twolinks-widget [id='map-inset'][data-flipped='true'] { border-color: #ff4d4d; }
+`;

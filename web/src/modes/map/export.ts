@@ -84,14 +84,20 @@ export async function exportMapPng(shown: MapShown): Promise<void> {
   download(png, `${fileStem(shown)}.png`);
 }
 
+/** The grid's columns' θa₀ and rows' θb₀, rad (θa₀ depends on the column alone, θb₀ on the row). */
+export function mapAxes(size: number, window: MapWindow, downRad: number): { thetaA0Rad: number[]; thetaB0Rad: number[] } {
+  return {
+    thetaA0Rad: Array.from({ length: size }, (_, i) => cellStart(size, window, downRad, i, 0).thetaA0),
+    thetaB0Rad: Array.from({ length: size }, (_, j) => cellStart(size, window, downRad, 0, j).thetaB0),
+  };
+}
+
 /** The map's flip times so far as `twolinks map`'s CSV. */
 export async function mapCsv(shown: MapShown): Promise<string> {
   const { size, window, downRad } = shown;
   const times = await shown.engine.flipTimes();
   const exponents = shown.quantity === 'lyapunov' ? await shown.engine.lyapunovExponents() : null;
-  // θa₀ depends on the column alone, θb₀ on the row.
-  const thetaA = Array.from({ length: size }, (_, i) => cellStart(size, window, downRad, i, 0).thetaA0);
-  const thetaB = Array.from({ length: size }, (_, j) => cellStart(size, window, downRad, 0, j).thetaB0);
+  const { thetaA0Rad: thetaA, thetaB0Rad: thetaB } = mapAxes(size, window, downRad);
   const lines = [exponents === null ? MAP_CSV_HEADER : LYAPUNOV_MAP_CSV_HEADER];
   for (let j = 0; j < size; j++) {
     for (let i = 0; i < size; i++) {

@@ -36,7 +36,7 @@ import type { CanvasMode, EngineKind, ModeServices, ModeSession } from '../mode'
 import type { MapEngine, MapRunSpec } from './engine';
 import { GpuMapEngine } from './engine-gpu';
 import { WorkerMapEngine } from './engine-worker';
-import { exportMapCsv, exportMapPng } from './export';
+import { exportMapCsv, exportMapPng, mapAxes } from './export';
 import { MapGestures } from './gestures';
 import { MapInset } from './inset';
 import { MapLegend } from './legend';
@@ -44,7 +44,7 @@ import { decideLevel, firstLevel, PaceMeter } from './levels';
 import { MapPanel } from './panel';
 import { mapReadout } from './readout';
 import { mapSizeProblem, type MapSettings } from './settings';
-import type { MapPixelReport, MapReport, MapTestHooks } from './test-api';
+import type { MapPixelReport, MapReport, MapTestHooks, MapValues } from './test-api';
 import { anglesAt, cellAt, pannedWindow, sameWindow, zoomedWindow } from './window-math';
 import type { MapWorkerApi } from './worker-api';
 
@@ -91,6 +91,7 @@ export class MapMode implements CanvasMode<MapSettings> {
     },
     report: () => this.report(),
     pixel: (i, j) => this.pixel(i, j),
+    values: () => this.values(),
   };
   colouring: MapColouring = 'flip';
   private engine: MapEngine | null = null;
@@ -411,6 +412,22 @@ export class MapMode implements CanvasMode<MapSettings> {
       this.runQuantity === 'lyapunov' ? engine.pixelLyapunovPerSec(i, j) : Promise.resolve(null),
     ]);
     return { ...start, flipTimeSecs, lyapunovPerSec };
+  }
+
+  /** Every pixel of the picture shown (its level's grid), with the grid's axes. */
+  async values(): Promise<MapValues> {
+    const engine = this.engine;
+    if (engine === null || this.starting) throw new Error('the map is not running');
+    const frozen = this.frozen;
+    const size = frozen?.size ?? this.size;
+    const quantity = this.runQuantity;
+    // The time of the read-back below: the engine steps on only in later frames.
+    const tSecs = frozen?.tSecs ?? engine.tSecs;
+    const [flipTimes, lyapunovPerSec] =
+      frozen !== null
+        ? [frozen.flipTimes, frozen.lyapunovPerSec]
+        : await Promise.all([engine.flipTimes(), quantity === 'lyapunov' ? engine.lyapunovExponents() : Promise.resolve(null)]);
+    return { size, tSecs, quantity, ...mapAxes(size, this.window, this.runDownRad), downRad: this.runDownRad, flipTimes, lyapunovPerSec };
   }
 
   /** The map's cells a side (the size it refines to, once known), or null before one runs. */

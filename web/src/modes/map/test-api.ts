@@ -36,6 +36,24 @@ export interface MapPixelReport {
   readonly lyapunovPerSec: number | null;
 }
 
+/** Every pixel of the picture shown, with its grid's axes (`twolinks.Widget.map_values()` reads it). */
+export interface MapValues {
+  /** Cells a side of the picture shown. */
+  readonly size: number;
+  /** The map's simulated time, s: each pixel has been integrated this long. */
+  readonly tSecs: number;
+  readonly quantity: MapQuantity;
+  /** Column i's θa₀ and row j's θb₀, rad, the seed's absolute angles (`twolinks map`'s CSV's). */
+  readonly thetaA0Rad: readonly number[];
+  readonly thetaB0Rad: readonly number[];
+  /** The down the grid is measured from, rad. */
+  readonly downRad: number;
+  /** Each pixel's first flip so far, s, at j·size + i: NaN none yet, −1 never (the energy bound). */
+  readonly flipTimes: Float32Array;
+  /** A Lyapunov map's λ_T per pixel, s⁻¹, at j·size + i (NaN before its first step); null for a flip map. */
+  readonly lyapunovPerSec: Float32Array | null;
+}
+
 /** The chaos map now: its cells a side, its time (s) and the share of pixels that have flipped. */
 export interface MapNow {
   readonly width: number;
@@ -60,6 +78,7 @@ export interface MapNow {
 export interface MapTestHooks extends ModeTestHooks {
   report(): MapReport | null;
   pixel(i: number, j: number): Promise<MapPixelReport>;
+  values(): Promise<MapValues>;
 }
 
 export interface MapTestApi {
@@ -70,6 +89,8 @@ export interface MapTestApi {
    * zoomed): its start and first flip so far (null: none yet). A promise: the GPU reads it back.
    */
   mapPixel(i: number, j: number): Promise<MapPixelReport>;
+  /** Every pixel of the running map and its axes. A promise: the GPU reads it back. */
+  mapValues(): Promise<MapValues>;
 }
 
 /** The map's methods of the test interface; `shown` gives the map's hooks while it shows, else null. */
@@ -86,6 +107,11 @@ export function mapTestApi(shown: () => ModeTestHooks | null): MapTestApi {
       const map = hooks();
       if (map === null) return Promise.reject(new Error('the map is not showing'));
       return map.pixel(i, j);
+    },
+    mapValues(): Promise<MapValues> {
+      const map = hooks();
+      if (map === null) return Promise.reject(new Error('the map is not showing'));
+      return map.values();
     },
   };
 }
