@@ -1,7 +1,9 @@
 // twolinks.Widget in a real JupyterLab: the server from .venv-python on a free loopback port,
 // with a token and a temporary root; a notebook runs `w = twolinks.Widget(); w`, and Python and
 // the canvas are checked against each other: it draws, Python's gravity swings it, a drag on
-// it steers Python's gravity, and snapshot() brings back a PNG.
+// it steers Python's gravity, and snapshot() brings back a PNG. Another notebook shows the
+// page's butterfly and chaos map in the widget: the copies fan out and their spread reads back,
+// the map's values agree with twolinks.flip_map, and a bad mode or setting raises by name.
 // Once per backend (playwright.config.ts's projects: webgpu, webgl2). TWOLINKS_WIDGET_SCREENSHOT=PATH
 // also saves the WebGPU run's widget cells there (docs/widget-jupyterlab.png).
 import { spawn, type ChildProcess } from 'node:child_process';
@@ -47,17 +49,25 @@ async function startLab(): Promise<Lab> {
     JUPYTER_RUNTIME_DIR: join(dir, 'runtime'),
     IPYTHONDIR: join(dir, 'ipython'),
   };
+  // Every cell stays in the page: a widget scrolled far out of view keeps drawing (JupyterLab's
+  // windowing would take it out of the document as the test's cells pile up).
+  const notebookSettings = join(env.JUPYTER_CONFIG_DIR, 'lab', 'user-settings', '@jupyterlab', 'notebook-extension');
+  mkdirSync(notebookSettings, { recursive: true });
+  writeFileSync(join(notebookSettings, 'tracker.jupyterlab-settings'), JSON.stringify({ windowingMode: 'none' }));
   const notebooks = join(dir, 'notebooks');
   mkdirSync(notebooks);
-  writeFileSync(
-    join(notebooks, 'widget.ipynb'),
-    JSON.stringify({
-      cells: [{ cell_type: 'code', execution_count: null, metadata: {}, outputs: [], source: [] }],
-      metadata: { kernelspec: { name: 'python3', display_name: 'Python 3', language: 'python' } },
-      nbformat: 4,
-      nbformat_minor: 5,
-    }),
-  );
+  // One notebook (and kernel) per test.
+  for (const name of ['widget.ipynb', 'modes.ipynb']) {
+    writeFileSync(
+      join(notebooks, name),
+      JSON.stringify({
+        cells: [{ cell_type: 'code', execution_count: null, metadata: {}, outputs: [], source: [] }],
+        metadata: { kernelspec: { name: 'python3', display_name: 'Python 3', language: 'python' } },
+        nbformat: 4,
+        nbformat_minor: 5,
+      }),
+    );
+  }
   const child = spawn(
     join(venvBin, 'jupyter'),
     [
@@ -100,8 +110,8 @@ function stopLab(lab: Lab): void {
   rmSync(lab.dir, { recursive: true, force: true });
 }
 
-/** Types `code` into the notebook's last cell, runs it (Shift+Enter) and gives its output's text. */
-async function runCell(page: Page, code: string): Promise<string> {
+/** Types `code` into the notebook's last cell, runs it (Shift+Enter) and gives its output's text once it has run (within `timeoutMs`). */
+async function runCell(page: Page, code: string, timeoutMs = 60_000): Promise<string> {
   const cells = page.locator('.jp-NotebookPanel .jp-Notebook .jp-Cell');
   // By index: Shift+Enter adds a cell below, which `last()` would then name.
   const cell = cells.nth((await cells.count()) - 1);
@@ -117,7 +127,7 @@ async function runCell(page: Page, code: string): Promise<string> {
     await cell.locator('.cm-content').click();
     await page.keyboard.press('Control+Enter');
   }
-  await expect(prompt).toHaveText(/\[\d+\]/);
+  await expect(prompt).toHaveText(/\[\d+\]/, { timeout: timeoutMs });
   const errors = await cell.locator('.jp-OutputArea-output[data-mime-type="application/vnd.jupyter.stderr"]').allInnerTexts();
   if (errors.length > 0) throw new Error(`the cell \`${code}\` failed:\n${errors.join('\n')}`);
   return (await cell.locator('.jp-OutputArea-output').allInnerTexts()).join('\n');
@@ -233,4 +243,144 @@ test('the widget swings in JupyterLab, steered from Python and by the mouse', as
   expect(await runCell(page, "png = await w.snapshot(); print(len(png) > 1000, png[:8] == b'\\x89PNG\\r\\n\\x1a\\n')")).toContain(
     'True True',
   );
+});
+
+/** `w.mode_state` as Python holds it. */
+async function modeState(page: Page): Promise<Record<string, unknown>> {
+  return (await pythonValue(page, 'w.mode_state')) as Record<string, unknown>;
+}
+
+/** Runs `code`, which must raise; gives the error's type, field and message as Python says them. */
+async function refusal(page: Page, code: string): Promise<string> {
+  return runCell(
+    page,
+    `try:\n    ${code}\nexcept Exception as error:\n    print(type(error).__name__, getattr(error, 'field', None), error)\nelse:\n    print('no error')`,
+  );
+}
+
+// The map's pixels against twolinks.flip_map at the same size, duration and window, as the
+// page's map tests hold the page to `twolinks map`: forty of the early flips (before 0.8 s, of a
+// 1 s reference) within 0.01 s (the page steps the map's own step, f32 on the GPU; flip_map f64
+// at 1 ms); a pixel the reference never flips within 1 s has not flipped in the page before then.
+const MAP_SIZE = 32;
+const AGREEMENT = `
+import json, numpy as np
+m = await w.map_values()
+ref = twolinks.flip_map(size=${MAP_SIZE}, duration_secs=1.0, progress=False)
+page, want = m.flip_time_secs.ravel(), ref.flip_time_secs.ravel()
+early = np.flatnonzero(np.isfinite(want) & (want < 0.8))
+sample = early[::int(np.ceil(len(early) / 40))]
+late = ~np.isfinite(want)
+print(json.dumps({
+    "shape": list(m.flip_time_secs.shape),
+    "t": m.duration_secs,
+    "axes": bool(np.allclose(m.theta_a_deg, ref.theta_a_deg) and np.allclose(m.theta_b_deg, ref.theta_b_deg)),
+    "early": len(early),
+    "worst_sampled_secs": float(np.max(np.abs(page[sample] - want[sample]))),
+    "early_within_tolerance": int(np.sum(np.abs(page[early] - want[early]) < 0.01)),
+    "late_flipped_early": int(np.sum(np.isfinite(page[late]) & (page[late] < 1.0 - 0.01))),
+}))
+`;
+
+interface Agreement {
+  readonly shape: number[];
+  readonly t: number;
+  readonly axes: boolean;
+  readonly early: number;
+  readonly worst_sampled_secs: number;
+  readonly early_within_tolerance: number;
+  readonly late_flipped_early: number;
+}
+
+async function expectMapAgrees(page: Page): Promise<void> {
+  const agreement = JSON.parse((await runCell(page, AGREEMENT)).trim()) as Agreement;
+  const said = JSON.stringify(agreement);
+  expect(agreement.shape).toEqual([MAP_SIZE, MAP_SIZE]);
+  expect(agreement.t).toBeGreaterThanOrEqual(1);
+  expect(agreement.axes, "the map's axes are flip_map's").toBe(true);
+  expect(agreement.early, 'pixels that flip before 0.8 s').toBeGreaterThan(20);
+  expect(agreement.worst_sampled_secs, `the worst sampled early flip against flip_map, s: ${said}`).toBeLessThan(0.01);
+  expect(agreement.late_flipped_early, `pixels flip_map never flips within 1 s that flipped before it in the page: ${said}`).toBe(0);
+}
+
+/**
+ * Waits, in one cell, until `w.mode_state` satisfies the Python expression `condition` (of
+ * `state`), and gives it: while the cell awaits, the kernel takes the view's updates.
+ */
+async function waitModeState(page: Page, condition: string, timeoutSecs = 240): Promise<Record<string, unknown>> {
+  const text = await runCell(
+    page,
+    `import asyncio, json\nfor _ in range(${timeoutSecs * 4}):\n    state = w.mode_state\n    if ${condition}:\n        break\n    await asyncio.sleep(0.25)\nprint(json.dumps({"met": bool(${condition}), "state": state}))`,
+    (timeoutSecs + 30) * 1000,
+  );
+  const { met, state } = JSON.parse(text.trim()) as { met: boolean; state: Record<string, unknown> };
+  expect(met, `${condition} within ${timeoutSecs} s: ${JSON.stringify(state)}`).toBe(true);
+  return state;
+}
+
+/** Waits until the map shown has run `tSecs` of map time at `size` cells a side. */
+function waitMapTime(page: Page, size: number, tSecs: number): Promise<Record<string, unknown>> {
+  return waitModeState(page, `state.get("mode") == "map" and state.get("size") == ${size} and state.get("t_secs", 0) >= ${tSecs}`);
+}
+
+test("the widget shows the page's butterfly and chaos map, read back from Python", async ({ page }, testInfo) => {
+  if (lab === null) throw new Error('jupyter lab did not start');
+  const backend = testInfo.project.name;
+  await page.goto(`${lab.url}/lab/tree/modes.ipynb?token=${lab.token}`);
+  await expect(page.locator('.jp-Notebook-ExecutionIndicator[data-status="idle"]')).toBeVisible({ timeout: 120_000 });
+  await runCell(
+    page,
+    `import twolinks; w = twolinks.Widget(mode_settings={"butterfly.copies": 400, "butterfly.epsilon": 0.05, "map.size": ${MAP_SIZE}}); w`,
+  );
+  const widget = page.locator('.twolinks-widget');
+  const canvas = widget.locator('canvas').first();
+  await expect(widget.locator('.twolinks-status')).toHaveText(new RegExp(`${backend} · t = `));
+
+  // The butterfly: copies fanned out from the start, their spread read back in Python. A slow
+  // software GPU would have the page lower the copies (and say so): not in this test.
+  await page.evaluate(() => ((window as Window & { twolinksButterflyLowering?: object }).twolinksButterflyLowering = { slowFps: 0 }));
+  await runCell(page, "w.mode = 'butterfly'");
+  const butterfly = await waitModeState(
+    page,
+    'state.get("mode") == "butterfly" and state.get("count") == 400 and state.get("spread_rad") is not None',
+  );
+  expect(butterfly['engine'], 'up to 10 000 copies: the worker').toMatch(/^cpu/);
+  expect(butterfly['spread_rad'] as number, 'the copies start within ε = 0.05 rad and spread').toBeGreaterThan(0);
+  expect(butterfly['readout']).toContain('400 copies on the CPU');
+  await expect(widget.locator('.twolinks-status')).toContainText('butterfly: 400 copies');
+  await expect
+    .poll(async () => (await canvasStats(canvas)).distinctColours, { message: 'the copies in rainbow colours' })
+    .toBeGreaterThan(50);
+
+  // A bad mode or setting raises in Python naming it, and what the widget uses is kept.
+  expect(await refusal(page, "w.mode = 'icon'")).toContain("ParameterError mode mode must be one of 'live', 'butterfly', 'map'");
+  expect(await refusal(page, 'w.mode_settings = {"butterfly.copies": 0}')).toContain(
+    'ParameterError butterfly.copies butterfly.copies must be a whole number',
+  );
+  expect(await refusal(page, 'w.mode_settings = {"map.quantity": "energy"}')).toContain('ParameterError map.quantity');
+  expect(await pythonValue(page, '[w.mode, w.mode_settings["butterfly.copies"]]')).toEqual(['butterfly', 400]);
+
+  // The map: the grid of starts coloured by flip time, its values flip_map's.
+  await runCell(page, "w.mode = 'map'");
+  await waitMapTime(page, MAP_SIZE, 1.05);
+  await expect.poll(async () => (await canvasStats(canvas)).distinctColours, { message: 'the map and its legend' }).toBeGreaterThan(30);
+  expect((await modeState(page))['engine']).toBe(backend === 'webgpu' ? 'gpu' : 'cpu-simd');
+  await expectMapAgrees(page);
+
+  if (backend === 'webgpu') {
+    // The GPU refuses the map (the page's fault): the widget's worker computes it, and says so.
+    await page.evaluate(() => ((window as Window & { twolinksFaults?: string[] }).twolinksFaults = ['gpu-map']));
+    await runCell(page, 'w.mode_settings = {"map.gravity": "hold"}');
+    await waitModeState(page, 'state.get("engine") == "cpu-simd" and state.get("t_secs", 0) >= 1.05');
+    expect(await pythonValue(page, 'w.notice')).toContain('The GPU cannot compute this map (a fault injected for testing): the CPU does.');
+    await expectMapAgrees(page);
+  }
+
+  // A click on a pixel swings that start live, and Python's mode follows.
+  await canvas.scrollIntoViewIfNeeded();
+  const box = await canvas.boundingBox();
+  if (box === null) throw new Error('the canvas has no box');
+  await page.mouse.click(box.x + box.width * 0.4, box.y + box.height / 2);
+  await expect.poll(async () => pythonValue(page, 'w.mode')).toBe('live');
+  await expect(refusal(page, 'await w.map_values()')).resolves.toContain('not the map');
 });

@@ -132,13 +132,15 @@ export class PendulumView {
     this.noticeLine.className = 'twolinks-notice';
     this.noticeLine.setAttribute('aria-live', 'polite');
     this.noticeLine.style.cssText = 'color:#e0c080;padding:0 6px;max-width:548px';
-    // The modes' panels: their fields are the modes' own, set from Python (mode_settings).
+    // The modes' panels: their fields are the modes' own, set from Python (mode_settings). In the
+    // document itself, where a mode finds them by id, also when the cell is a shadow root (marimo).
     this.panels = document.createElement('div');
     this.panels.className = 'twolinks-panels';
     this.panels.hidden = true;
+    document.body.append(this.panels);
     const style = document.createElement('style');
     style.textContent = OVERLAY_CSS;
-    root.append(style, this.stage, this.status, this.noticeLine, this.panels);
+    root.append(style, this.stage, this.status, this.noticeLine);
     element.append(root);
     void this.start(canvas);
   }
@@ -146,6 +148,7 @@ export class PendulumView {
   /** Stops the loop and frees the GPU and the simulation (the cell was cleared or re-run). */
   dispose(): void {
     this.stopped = true;
+    this.panels.remove();
     if (this.frameRequest !== null) cancelAnimationFrame(this.frameRequest);
     for (const [event, callback] of this.listeners) this.model.off(event, callback);
     for (const id of this.snapshots) this.reply({ kind: 'snapshot', id, error: 'the widget was closed before it drew again' });
