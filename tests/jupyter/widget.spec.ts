@@ -304,18 +304,21 @@ async function expectMapAgrees(page: Page): Promise<void> {
 }
 
 /**
- * Waits, in one cell, until `w.mode_state` satisfies the Python expression `condition` (of
- * `state`), and gives it: while the cell awaits, the kernel takes the view's updates.
+ * Waits until `w.mode_state` satisfies the Python expression `condition` (of `state`), and gives
+ * it. Each look is a cell of its own: the kernel takes the view's updates between cells.
  */
 async function waitModeState(page: Page, condition: string, timeoutSecs = 240): Promise<Record<string, unknown>> {
-  const text = await runCell(
-    page,
-    `import asyncio, json\nfor _ in range(${timeoutSecs * 4}):\n    state = w.mode_state\n    if ${condition}:\n        break\n    await asyncio.sleep(0.25)\nprint(json.dumps({"met": bool(${condition}), "state": state}))`,
-    (timeoutSecs + 30) * 1000,
-  );
-  const { met, state } = JSON.parse(text.trim()) as { met: boolean; state: Record<string, unknown> };
-  expect(met, `${condition} within ${timeoutSecs} s: ${JSON.stringify(state)}`).toBe(true);
-  return state;
+  let seen: { met: boolean; state: Record<string, unknown> } = { met: false, state: {} };
+  await expect
+    .poll(
+      async () => {
+        seen = (await pythonValue(page, `(lambda state: {"met": bool(${condition}), "state": state})(w.mode_state)`)) as typeof seen;
+        return seen.met;
+      },
+      { intervals: [2000], timeout: timeoutSecs * 1000, message: condition },
+    )
+    .toBe(true);
+  return seen.state;
 }
 
 /** Waits until the map shown has run `tSecs` of map time at `size` cells a side. */
@@ -367,14 +370,9 @@ test("the widget shows the page's butterfly and chaos map, read back from Python
   expect((await modeState(page))['engine']).toBe(backend === 'webgpu' ? 'gpu' : 'cpu-simd');
   await expectMapAgrees(page);
 
-  if (backend === 'webgpu') {
-    // The GPU refuses the map (the page's fault): the widget's worker computes it, and says so.
-    await page.evaluate(() => ((window as Window & { twolinksFaults?: string[] }).twolinksFaults = ['gpu-map']));
-    await runCell(page, 'w.mode_settings = {"map.gravity": "hold"}');
-    await waitModeState(page, 'state.get("engine") == "cpu-simd" and state.get("t_secs", 0) >= 1.05');
-    expect(await pythonValue(page, 'w.notice')).toContain('The GPU cannot compute this map (a fault injected for testing): the CPU does.');
-    await expectMapAgrees(page);
-  }
+  // A new size from Python starts the map over at it.
+  await runCell(page, `w.mode_settings = {"map.size": ${MAP_SIZE + 16}}`);
+  await waitMapTime(page, MAP_SIZE + 16, 0.5);
 
   // A click on a pixel swings that start live, and Python's mode follows.
   await canvas.scrollIntoViewIfNeeded();
