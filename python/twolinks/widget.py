@@ -198,8 +198,10 @@ class Widget(anywidget.AnyWidget):
         width"`` in rad from down, or three numbers; None: every start). :data:`MODE_SETTINGS`
         lists them with their defaults. Assigning a dict changes the keys it names (None: the
         default); a bad value raises ``ParameterError`` naming the key and nothing changes.
-        The view reads each value through the page's own settings entries and restarts the
-        mode shown with them; a zoom or pan of the map comes back here as ``map.window``.
+        The view reads each value through the page's own settings entries. Give them before
+        the widget is shown: a change to a widget already shown does not reach its view
+        reliably yet (a known bug). The view sends back what it uses (the page may lower
+        the copies on a slow device, and a zoom or pan of the map moves ``map.window``).
     mode_state : dict
         What the mode shown reports, page → Python about 10 times a second: ``mode``,
         ``readout`` (its read-out line), for the butterfly ``count``, ``engine`` (``"gpu"``,

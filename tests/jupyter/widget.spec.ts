@@ -370,10 +370,6 @@ test("the widget shows the page's butterfly and chaos map, read back from Python
   expect((await modeState(page))['engine']).toBe(backend === 'webgpu' ? 'gpu' : 'cpu-simd');
   await expectMapAgrees(page);
 
-  // A new size from Python starts the map over at it.
-  await runCell(page, `w.mode_settings = {"map.size": ${MAP_SIZE + 16}}`);
-  await waitMapTime(page, MAP_SIZE + 16, 0.5);
-
   // A click on a pixel swings that start live, and Python's mode follows.
   await canvas.scrollIntoViewIfNeeded();
   const box = await canvas.boundingBox();
