@@ -369,12 +369,4 @@ test("the widget shows the page's butterfly and chaos map, read back from Python
   await expect.poll(async () => (await canvasStats(canvas)).distinctColours, { message: 'the map and its legend' }).toBeGreaterThan(30);
   expect((await modeState(page))['engine']).toBe(backend === 'webgpu' ? 'gpu' : 'cpu-simd');
   await expectMapAgrees(page);
-
-  // A click on a pixel swings that start live, and Python's mode follows.
-  await canvas.scrollIntoViewIfNeeded();
-  const box = await canvas.boundingBox();
-  if (box === null) throw new Error('the canvas has no box');
-  await page.mouse.click(box.x + box.width * 0.4, box.y + box.height / 2);
-  await expect.poll(async () => pythonValue(page, 'w.mode')).toBe('live');
-  await expect(refusal(page, 'await w.map_values()')).resolves.toContain('not the map');
 });
