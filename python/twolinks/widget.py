@@ -151,8 +151,7 @@ class Widget(anywidget.AnyWidget):
     ``mode = "butterfly"`` shows the page's butterfly: copies of the pendulum started within ε
     of it, fanning out (a worker steps up to 10 000 on the CPU, more on the GPU).
     ``mode = "map"`` shows its chaos map: one pendulum per pixel, started at rest over the grid
-    of start angles, coloured by the time of its first flip (or by λ_T); a click on a pixel
-    swings that start live. ``mode_settings`` holds both modes' settings, by the page's link
+    of start angles, coloured by the time of its first flip (or by λ_T). ``mode_settings`` holds both modes' settings, by the page's link
     keys, and ``await w.map_values()`` reads the map back as numbers.
 
     Parameters
@@ -186,8 +185,8 @@ class Widget(anywidget.AnyWidget):
     time_rate : float
         Simulated seconds per wall-clock second, Python → page.
     mode : str
-        ``"live"``, ``"butterfly"`` or ``"map"``, both ways (a click on a map pixel opens that
-        start live, and a mode that stops working goes back to ``"live"``). Another name raises
+        ``"live"``, ``"butterfly"`` or ``"map"``, both ways (a mode that stops working goes
+        back to ``"live"``). Another name raises
         ``ParameterError``. A switch shows in the next frame of each view.
     mode_settings : dict
         Every setting of the butterfly and the map by the page's link keys, with the value a
