@@ -37,6 +37,12 @@ pub const NOT_YET_SRGB: [f32; 3] = [0.3, 0.3, 0.3];
 /// "Never: the energy bound proves it cannot flip": black.
 pub const NEVER_SRGB: [f32; 3] = [0.0, 0.0, 0.0];
 
+/// A Poincaré section's ground (the CLI's PNG and the page's section): light, so the dark end
+/// of viridis (the regular orbits) shows.
+pub const SECTION_GROUND_SRGB: [u8; 3] = [246, 246, 248];
+/// The energy's boundary round a section's points.
+pub const SECTION_BOUNDARY_SRGB: [u8; 3] = [120, 124, 136];
+
 /// A map's figure (the CLI's PNG and SVG, the page's exported PNG): its background, dark
 /// blue-grey, neither "never" black nor "not yet" grey.
 pub const FIGURE_BACKGROUND_SRGB: [u8; 3] = [24, 30, 46];

@@ -1,5 +1,5 @@
-//! The worker's handle on TwoLinks' many-pendulum CPU path: the chaos map ([`MapRun`]) and
-//! the butterfly ([`ButterflyRun`]) over `twolinks-core`'s ensembles, plus the limits the page
+//! The worker's handle on TwoLinks' many-pendulum CPU path: the chaos map ([`MapRun`]), the
+//! butterfly ([`ButterflyRun`]) and the Poincaré section ([`SectionRun`]) over `twolinks-core`'s ensembles, plus the limits the page
 //! validates against, and a stepping loop and an RK4 run ([`rk4_steps`]) for the benchmark
 //! page. No wgpu: this wasm is small and is built twice (`scripts/build-wasm.sh`):
 //! `physics-simd` with `+simd128` (the core's f64x2 lanes) and `physics-scalar` for browsers
@@ -12,11 +12,13 @@ mod bench;
 mod butterfly;
 mod limits;
 mod map;
+mod section;
 
 pub use bench::rk4_steps;
 pub use butterfly::ButterflyRun;
 pub use limits::{ensemble_steps, ensemble_steps_native, physics_limits};
 pub use map::MapRun;
+pub use section::SectionRun;
 pub use twolinks_js::panic_message;
 
 use twolinks_core::Decimal;

@@ -11,16 +11,12 @@ use crate::map::Output;
 use crate::map::legend::{ColourBar, Layout, MapBlock, Metrics};
 use std::f64::consts::PI;
 use twolinks_colour::{
-    FIGURE_INK_SRGB, degree_ticks, lyapunov_fraction, lyapunov_srgb8, number_label, round_ticks,
-    round_ticks_from_zero,
+    FIGURE_INK_SRGB, SECTION_BOUNDARY_SRGB, SECTION_GROUND_SRGB, degree_ticks, lyapunov_fraction,
+    lyapunov_srgb8, number_label, round_ticks, round_ticks_from_zero,
 };
 
 /// The plot's side, px.
 const PLOT_PX: usize = 800;
-/// The plot's ground: light, so the dark end of viridis (the regular orbits) shows.
-const PLOT_GROUND_SRGB: [u8; 3] = [246, 246, 248];
-/// The energy's boundary.
-const BOUNDARY_SRGB: [u8; 3] = [120, 124, 136];
 
 #[allow(clippy::cast_precision_loss)] // a picture's coordinates
 fn f(value: usize) -> f64 {
@@ -40,19 +36,8 @@ struct Window {
 
 impl Window {
     fn of(run: &SectionRun) -> Self {
-        let (centre_rad, half_rad) = run.section.theta_b_reach_rad();
-        // Links confined near down get a window round their reach; else the whole circle.
-        let theta_b_rad = if centre_rad == 0.0 && half_rad < 0.8 * PI {
-            let half = (1.08 * half_rad).min(PI);
-            [-half, half]
-        } else {
-            [-PI, PI]
-        };
-        let p = 1.06 * run.section.p_b_max();
-        Self {
-            theta_b_rad,
-            p_b: [-p, p],
-        }
+        let (theta_b_rad, p_b) = run.section.plot_window();
+        Self { theta_b_rad, p_b }
     }
 
     /// The plot's pixel (x across, y down) of a point, fractional.
@@ -68,7 +53,7 @@ impl Window {
 
 /// The points drawn into the plot's pixels, RGB, row by row from the top.
 fn plot_pixels(run: &SectionRun, window: &Window, top_per_sec: f64) -> Vec<u8> {
-    let mut rgb = PLOT_GROUND_SRGB.repeat(PLOT_PX * PLOT_PX);
+    let mut rgb = SECTION_GROUND_SRGB.repeat(PLOT_PX * PLOT_PX);
     let mut dot = |x: f64, y: f64, radius: f64, colour: [u8; 3]| {
         // A dot's pixels: a few px wide, within the plot or just past its edge.
         #[allow(clippy::cast_possible_truncation)]
@@ -100,7 +85,7 @@ fn plot_pixels(run: &SectionRun, window: &Window, top_per_sec: f64) -> Vec<u8> {
         if limit > 0.0 {
             for p_b in [limit, -limit] {
                 let (x, y) = window.pixel(theta_b_rad, p_b);
-                dot(x, y, 0.8, BOUNDARY_SRGB);
+                dot(x, y, 0.8, SECTION_BOUNDARY_SRGB);
             }
         }
     }

@@ -386,6 +386,21 @@ impl Section {
         self.p_b_limit(self.theta_b_reach_rad().0)
     }
 
+    /// What a picture of the section shows: `(θb range, p_b range)`, rad from down and J·s.
+    /// Links confined near down get a window round their reach, else the whole circle; p_b a
+    /// little past its largest, so the boundary shows.
+    pub fn plot_window(&self) -> ([f64; 2], [f64; 2]) {
+        let (centre_rad, half_rad) = self.theta_b_reach_rad();
+        let theta_b_rad = if centre_rad == 0.0 && half_rad < 0.8 * PI {
+            let half = (1.08 * half_rad).min(PI);
+            [-half, half]
+        } else {
+            [-PI, PI]
+        };
+        let p = 1.06 * self.p_b_max();
+        (theta_b_rad, [-p, p])
+    }
+
     /// `orbits` seeds spread over the region of the section the energy allows, deterministic:
     /// the R2 low-discrepancy sequence (Roberts, the plastic number's powers) over the box
     /// `[φc − w, φc + w] × [−P, P]` that holds the region (φc the lowest potential's φb, w the
