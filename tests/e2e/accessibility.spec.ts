@@ -1,5 +1,5 @@
 // Accessibility: axe-core (WCAG 2.x A and AA rules and its best practices) over the page in each
-// mode (live, icon, butterfly, map; switched with the page's own keys I, B and M) on a desktop
+// mode (live, icon, butterfly, map, section; switched with the page's own keys I, B, M and S) on a desktop
 // and on a phone. A violation of moderate, serious or critical impact fails the test; minor
 // ones are listed on it. The canvas keeps drawing while axe reads the document.
 import AxeBuilder from '@axe-core/playwright';
@@ -13,7 +13,7 @@ const VIEWPORTS = {
 } as const;
 
 /** The key that shows each mode (from live); live is where the page opens. */
-const MODE_KEYS: Readonly<Record<ModeName, string | null>> = { live: null, icon: 'i', butterfly: 'b', map: 'm' };
+const MODE_KEYS: Readonly<Record<ModeName, string | null>> = { live: null, icon: 'i', butterfly: 'b', map: 'm', section: 's' };
 
 /** Impacts a violation of which fails the test (axe's scale: minor, moderate, serious, critical). */
 const FAILING_IMPACTS: ReadonlySet<string> = new Set(['moderate', 'serious', 'critical']);
@@ -25,7 +25,8 @@ async function showMode(app: TwoLinks, page: Page, mode: ModeName): Promise<void
     await page.keyboard.press(key);
   }
   await poll(() => page.evaluate(() => window.twolinks.mode)).toBe(mode);
-  if (mode === 'butterfly' || mode === 'map') await poll(() => page.evaluate(() => window.twolinks.pendulums() !== null)).toBe(true);
+  if (mode === 'butterfly' || mode === 'map' || mode === 'section')
+    await poll(() => page.evaluate(() => window.twolinks.pendulums() !== null)).toBe(true);
   await app.waitFrames(2);
 }
 

@@ -41,6 +41,13 @@ export interface TwoLinksTestApi {
     square: { leftCss: number; topCss: number; sideCss: number };
   } | null;
   mapPixel(i: number, j: number): Promise<{ thetaA0: number; thetaB0: number; flipTimeSecs: number | null }>;
+  section(): {
+    energyJ: number;
+    energyScaleJ: number;
+    done: boolean;
+    square: { leftCss: number; topCss: number; sideCss: number };
+    orbits: { seed: number[]; lyapunovPerSec: number | null; points: number[][]; energiesJ: number[] }[];
+  } | null;
   pendulums(): { count: number; engine: 'gpu' | 'cpu-simd' | 'cpu'; spreadRad: number | null } | null;
   recording(): {
     state: 'idle' | 'recording' | 'finishing';

@@ -404,6 +404,25 @@ export function engineSuite(engine: Engine): void {
       note(`${ensemble.engine}; ${await app.text('map-readout')}; pixel (2, 16) flipped at ${pixel.flipTimeSecs} s`);
     });
 
+    test('the Poincaré section fills in the worker: its points arrive at the energy, drawn', async (app, note) => {
+      await app.open('/#mode=section&section.energy=-0.25&section.orbits=8&section.crossings=15');
+      const section = () => app.browser.execute(() => window.twolinks?.section() ?? null);
+      const done = await poll(section, (s) => s?.done === true, { message: 'every orbit makes its crossings', timeoutMs: 120_000 });
+      assert.ok(done !== null && done.energyJ === -0.25, `the section's energy (${done?.energyJ})`);
+      assert.equal(done.orbits.length, 8);
+      const energies = done.orbits.flatMap((orbit) => orbit.energiesJ);
+      assert.equal(energies.length, 8 * 15);
+      const worst = Math.max(...energies.map((e) => Math.abs(e - done.energyJ) / done.energyScaleJ));
+      assert.ok(worst < 1e-6, `every point at the energy: worst relative error ${worst.toExponential(2)}`);
+      assert.ok(
+        done.orbits.every((orbit) => orbit.lyapunovPerSec !== null && Number.isFinite(orbit.lyapunovPerSec)),
+        'each orbit has its λ_T',
+      );
+      const { stats } = await app.canvasStats();
+      assert.ok(stats.distinctColours > 20, `the section is drawn, points on its ground: ${JSON.stringify(stats)}`);
+      note(`${await app.text('section-readout')}`);
+    });
+
     test("the chaos map grows on under a hand-held phone's wobble (where there is a motion sensor API)", async (app, note) => {
       const size = 32;
       await app.open(`/#mode=map&map_size=${size}`);

@@ -24,8 +24,16 @@ export type Command =
   | { readonly kind: 'toggleMode'; readonly mode: ModeName }
   /** A mode's own work (its panel's buttons and fields), run in the mode's guard. */
   | { readonly kind: 'modeAction'; readonly run: (session: Session, nowMs: number) => void }
-  /** A start a mode picked: the home view swings it, at rest, and the link carries it. */
-  | { readonly kind: 'openStart'; readonly thetaARad: number; readonly thetaBRad: number }
+  /** A start a mode picked: the home view swings it (at rest unless rates are given), and the link carries it. */
+  | {
+      readonly kind: 'openStart';
+      readonly thetaARad: number;
+      readonly thetaBRad: number;
+      readonly omegaARadps: number;
+      readonly omegaBRadps: number;
+    }
+  /** A mode shown by another, with some of its settings (its own link keys) first. */
+  | { readonly kind: 'showMode'; readonly mode: string; readonly settings: Readonly<Record<string, number>> }
   /** Start or stop a clip of the canvas, or save a snapshot of it. */
   | { readonly kind: 'capture'; readonly action: TapAction };
 

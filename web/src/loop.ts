@@ -10,7 +10,7 @@ import { screenAngleDeg, type TiltInput } from './input/tilt';
 import type { PointerInput } from './input/pointer';
 import type { Interaction } from './interaction';
 import type { CanvasModes } from './modes/canvas-modes';
-import { HOME_MODE } from './modes/registry';
+import { HOME_MODE, MODE_NAMES, modeSettingEntries } from './modes/registry';
 import type { OptionalParts } from './optional';
 import { presetById } from './presets';
 import type { Session } from './session';
@@ -302,7 +302,10 @@ export class FrameLoop implements FrameClock {
         command.run(session, nowMs);
         break;
       case 'openStart':
-        this.openStart(command.thetaARad, command.thetaBRad);
+        this.openStart(command);
+        break;
+      case 'showMode':
+        this.showMode(command.mode, command.settings);
         break;
       case 'capture': {
         const tap = this.tap;
@@ -313,11 +316,35 @@ export class FrameLoop implements FrameClock {
     }
   }
 
-  /** A start picked by a mode, at rest: a new run in the home view, and the address bar's link carries it. */
-  private openStart(thetaARad: number, thetaBRad: number): void {
+  /** A start picked by a mode: a new run in the home view, and the address bar's link carries it. */
+  private openStart(start: { thetaARad: number; thetaBRad: number; omegaARadps: number; omegaBRadps: number }): void {
     const { session, optional } = this.parts;
-    this.applySettings({ ...session.settings(), thetaARad, thetaBRad, omegaARadps: 0, omegaBRadps: 0, mode: HOME_MODE });
+    const { thetaARad, thetaBRad, omegaARadps, omegaBRadps } = start;
+    this.applySettings({ ...session.settings(), thetaARad, thetaBRad, omegaARadps, omegaBRadps, mode: HOME_MODE });
     optional.run('share', () => void writeHash(session.settings()));
+  }
+
+  /** Mode `mode` shown with `given` of its settings (its own link keys), each read as a link's; a refused one is named. */
+  private showMode(mode: string, given: Readonly<Record<string, number>>): void {
+    const { session, status, modes } = this.parts;
+    const name = MODE_NAMES.find((known) => known === mode);
+    if (name === undefined) {
+      status.notify(`There is no view called "${mode}".`, 'show-mode');
+      return;
+    }
+    const draft = { ...session.modeSettings };
+    const entries = modeSettingEntries();
+    for (const [key, value] of Object.entries(given)) {
+      const linkKey = `${name}.${key}`;
+      const entry = entries.find((candidate) => candidate.key === linkKey);
+      const problem = entry === undefined ? 'no such setting' : entry.read(value, draft, session.modeSettings);
+      if (problem !== null) {
+        status.notify(`${linkKey}: ${problem}`, 'show-mode');
+        return;
+      }
+    }
+    Object.assign(session.modeSettings, draft);
+    modes.switchTo(name, session);
   }
 
   private applySettings(settings: Settings): void {

@@ -277,7 +277,9 @@ async function main(): Promise<void> {
     renderer,
     notify: (text, reason, choice) => status.notify(text, reason, choice),
     act: (work) => commands.push({ kind: 'modeAction', run: (session, nowMs) => void optional.run(part, () => work(session, nowMs)) }),
-    openStart: (thetaARad, thetaBRad) => commands.push({ kind: 'openStart', thetaARad, thetaBRad }),
+    openStart: (thetaARad, thetaBRad, omegaARadps = 0, omegaBRadps = 0) =>
+      commands.push({ kind: 'openStart', thetaARad, thetaBRad, omegaARadps, omegaBRadps }),
+    showMode: (mode, settings) => commands.push({ kind: 'showMode', mode, settings }),
     faultInjected: (fault) => faultInjected(fault as ModeFault),
   });
   // Each mode but the home one comes with its panel in a chunk of its own; its button and key

@@ -5,7 +5,7 @@
 //! crossings, adds orbits a click asks for, and paints the picture: the points on the light
 //! ground of `twolinks section`'s figure, θb from down across and p_b up over
 //! [`Section::plot_window`], each coloured by its orbit's `λ_T` on the Lyapunov map's viridis
-//! (linear from 0 to 0.75 per τ), the energy's boundary round them.
+//! (linear from 0 to the largest `λ_T` so far, rounded up), the energy's boundary round them.
 
 use crate::whole_in;
 use twolinks_colour::{SECTION_BOUNDARY_SRGB, SECTION_GROUND_SRGB, lyapunov_srgb8};
@@ -270,9 +270,25 @@ impl SectionRun {
         Ok(())
     }
 
-    /// The top of the colouring, s⁻¹: the Lyapunov map's, 0.75 per τ.
+    /// The top of the colouring, s⁻¹: the largest `λ_T` so far rounded up to 1, 2, 2.5 or 5
+    /// times a power of ten (as `twolinks section` tops its bar at the run's largest), so the
+    /// sea and the islands of any energy spread over viridis and the bar changes seldom;
+    /// before any `λ_T`, the Lyapunov map's 0.75 per τ.
     pub fn lyapunov_top_per_sec(&self) -> f64 {
-        lyapunov_top_per_sec(self.section.model())
+        let largest = self
+            .lyapunov_per_sec_all()
+            .into_iter()
+            .filter(|l| l.is_finite())
+            .fold(f64::NEG_INFINITY, f64::max);
+        if largest <= 0.0 || !largest.is_finite() {
+            return lyapunov_top_per_sec(self.section.model());
+        }
+        let power = 10_f64.powf(largest.log10().floor());
+        let step = [1.0, 2.0, 2.5, 5.0, 10.0]
+            .into_iter()
+            .find(|&m| m * power >= largest)
+            .unwrap_or(10.0);
+        step * power
     }
 }
 
@@ -368,7 +384,7 @@ impl SectionRun {
         self.section.energy_scale_j()
     }
 
-    /// λ_T at the top of the colouring (yellow), s⁻¹.
+    /// λ_T at the top of the colouring (yellow) now, s⁻¹ (it rises with the largest λ_T).
     #[wasm_bindgen(getter, js_name = lyapunovTopPerSec)]
     pub fn top_per_sec(&self) -> f64 {
         self.lyapunov_top_per_sec()
@@ -378,6 +394,16 @@ impl SectionRun {
     #[wasm_bindgen(getter, js_name = tauSecs)]
     pub fn tau_secs(&self) -> f64 {
         time_unit_secs(self.section.model())
+    }
+
+    /// Each orbit's start, `[θb, p_b]` after another (rad from down, J·s): the seeds, then the
+    /// points added.
+    #[wasm_bindgen(getter)]
+    pub fn starts(&self) -> Vec<f64> {
+        self.starts
+            .iter()
+            .flat_map(|start| [start.theta_b_rad, start.p_b])
+            .collect()
     }
 
     /// Orbits in all, seeds and added.

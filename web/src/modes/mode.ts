@@ -40,8 +40,17 @@ export interface ModeServices<S> {
    * commands, inside this mode's guard (the mode's panel queues its buttons' work here).
    */
   act(work: (session: ModeSession<S>, nowMs: number) => void): void;
-  /** Opens a start, at rest, in the live view: a new run, and the address bar's link carries it. */
-  openStart(thetaARad: number, thetaBRad: number): void;
+  /**
+   * Opens a start in the live view (at rest unless rates are given, rad/s): a new run, and the
+   * address bar's link carries it.
+   */
+  openStart(thetaARad: number, thetaBRad: number, omegaARadps?: number, omegaBRadps?: number): void;
+  /**
+   * Shows mode `mode` with some of its settings first, named by their link keys without the
+   * mode's name (`{ energy: -0.2 }` is `section.energy`) and checked as a link's are: a refused
+   * one is named in a notice, and nothing changes.
+   */
+  showMode(mode: string, settings: Readonly<Record<string, number>>): void;
   /** Whether a test asked for `fault`, one its manifest names (`window.twolinksFaults`). */
   faultInjected(fault: string): boolean;
 }

@@ -8,13 +8,14 @@ import { butterflyManifest } from './butterfly/manifest';
 import { iconManifest } from './icon/manifest';
 import { liveManifest, liveMode } from './live';
 import { mapManifest } from './map/manifest';
+import { sectionManifest } from './section/manifest';
 import type { CanvasMode, ModeManifest, ModeTestHooks, StartMode } from './mode';
 
 export type { MapNow, MapPixelReport } from './map/test-api';
 export { MAP_CENTRE_MAX_RAD, mapSizeProblem } from './map/settings';
 
 /** Every mode, in the order the page lists them (and links write their settings). */
-export const MODES = [liveManifest, iconManifest, butterflyManifest, mapManifest] as const;
+export const MODES = [liveManifest, iconManifest, butterflyManifest, mapManifest, sectionManifest] as const;
 
 type AnyManifest = (typeof MODES)[number];
 /** The intersection of a union's members. */

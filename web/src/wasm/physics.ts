@@ -5,7 +5,13 @@
 import type * as Bindings from '../../../crates/physics/pkg/physics-simd/twolinks_physics.js';
 import { errorMessage } from '../errors';
 
-export type { ButterflyRun, MapRun, ParamsObject, PhysicsLimits } from '../../../crates/physics/pkg/physics-simd/twolinks_physics.js';
+export type {
+  ButterflyRun,
+  MapRun,
+  ParamsObject,
+  PhysicsLimits,
+  SectionRun,
+} from '../../../crates/physics/pkg/physics-simd/twolinks_physics.js';
 
 /** Which physics build. */
 export type PhysicsBuild = 'physics-simd' | 'physics-scalar';
@@ -13,7 +19,7 @@ export type PhysicsBuild = 'physics-simd' | 'physics-scalar';
 /** The generated API, the same in both builds. */
 export type PhysicsModule = Pick<
   typeof Bindings,
-  'MapRun' | 'ButterflyRun' | 'physicsLimits' | 'ensembleSteps' | 'rk4Steps' | 'panicMessage'
+  'MapRun' | 'ButterflyRun' | 'SectionRun' | 'physicsLimits' | 'ensembleSteps' | 'rk4Steps' | 'panicMessage'
 >;
 
 /** What each build's chunk (physics-simd.ts, physics-scalar.ts) gives. */

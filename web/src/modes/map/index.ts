@@ -158,6 +158,9 @@ export class MapMode implements CanvasMode<MapSettings> {
       restart: () => services.act(() => this.restart()),
       zoomOut: () => services.act(() => this.zoomOut()),
       export: (format) => services.act(() => this.export(format)),
+      section: () => {
+        if (this.pickedEnergyJ !== null) services.showMode('section', { energy: this.pickedEnergyJ });
+      },
     });
     canvas.addEventListener('pointermove', (event) => {
       if (!this.shown || event.pointerType !== 'mouse' || event.buttons !== 0) return;
@@ -218,6 +221,7 @@ export class MapMode implements CanvasMode<MapSettings> {
 
   sync(session: Session, shown: boolean): void {
     this.panel.sync(session.modeSettings, shown, this.sizeInUse(), this.colouring, this.readout());
+    this.panel.offerSection(this.pickedEnergyJ);
   }
 
   /** A map size from the panel: kept if Rust's limits allow it (the map starts over), else refused by name. */
@@ -534,6 +538,7 @@ export class MapMode implements CanvasMode<MapSettings> {
           canvas.clientWidth,
           canvas.clientHeight,
         );
+        this.pickedEnergyJ = this.inset.startEnergyJ();
       })
       .catch(() => this.inset.hide())
       .finally(() => (this.insetPending = false));
@@ -541,6 +546,8 @@ export class MapMode implements CanvasMode<MapSettings> {
 
   /** A pixel's start and flip are being read for the inset. */
   private insetPending = false;
+  /** The energy of the start last shown in the inset, J: a section can be taken at it. */
+  private pickedEnergyJ: number | null = null;
 
   private pick(xCss: number, yCss: number, renderer: Renderer): void {
     const cell = this.cellAt(xCss, yCss, renderer);

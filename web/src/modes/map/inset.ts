@@ -39,7 +39,7 @@ export class MapInset {
   private readonly box: HTMLDivElement;
   private readonly canvas: HTMLCanvasElement;
   private readonly caption: HTMLParagraphElement;
-  private replay: { pixel: InsetPixel; pendulum: Pendulum; extentM: number } | null = null;
+  private replay: { pixel: InsetPixel; pendulum: Pendulum; extentM: number; startEnergyJ: number } | null = null;
 
   constructor(stage: HTMLElement) {
     this.box = document.createElement('div');
@@ -49,6 +49,11 @@ export class MapInset {
     this.caption = document.createElement('p');
     this.box.append(this.canvas, this.caption);
     stage.append(this.box);
+  }
+
+  /** The energy of the start it replays, J (its pendulum at rest there); null: none. */
+  startEnergyJ(): number | null {
+    return this.replay?.startEnergyJ ?? null;
   }
 
   /** Whether it shows pixel (i, j) now. */
@@ -63,7 +68,8 @@ export class MapInset {
     try {
       const pendulum = new Pendulum(pixel.params, { thetaARad: pixel.thetaA0, thetaBRad: pixel.thetaB0, omegaARadps: 0, omegaBRadps: 0 });
       const p = pixel.params;
-      this.replay = { pixel, pendulum, extentM: 1.1 * Math.max(p.x_p + p.l_b, p.l_a) };
+      const startEnergyJ = pendulum.snapshot().energy.totalJ;
+      this.replay = { pixel, pendulum, extentM: 1.1 * Math.max(p.x_p + p.l_b, p.l_a), startEnergyJ };
     } catch (error) {
       this.caption.textContent = `This start cannot be replayed: ${errorMessage(error)}`;
       return;

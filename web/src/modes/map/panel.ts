@@ -20,6 +20,8 @@ export interface MapActions {
   zoomOut(): void;
   /** Save the map as shown: a PNG with its legend, or its flip times as CSV. */
   export(format: 'png' | 'csv'): void;
+  /** The Poincaré section at the energy of the pixel last hovered or long-pressed. */
+  section(): void;
 }
 
 export class MapPanel {
@@ -44,7 +46,18 @@ export class MapPanel {
     on('btn-map-zoom-out', () => actions.zoomOut());
     on('btn-map-png', () => actions.export('png'));
     on('btn-map-csv', () => actions.export('csv'));
+    on('btn-map-section', () => actions.section());
   }
+
+  /** The energy of the pixel last picked, J, which "Section at this energy" takes (null: none yet). */
+  offerSection(energyJ: number | null): void {
+    const button = this.sectionButton;
+    button.disabled = energyJ === null;
+    const text = energyJ === null ? 'Section at this energy' : `Section at ${energyJ.toFixed(4).replace('-', '−')} J`;
+    setText(button, text);
+  }
+
+  private readonly sectionButton = byId('btn-map-section', HTMLButtonElement);
 
   /** The size the map refused: the field shows the value in use again, marked. */
   refused(): void {
