@@ -43,6 +43,9 @@ describe('the table', () => {
       'map.gravity',
       'map.quantity',
       'map.window',
+      'section.energy',
+      'section.orbits',
+      'section.crossings',
     ]);
   });
 
@@ -54,9 +57,10 @@ describe('the table', () => {
     }
   });
 
-  test('the seed written: every key but the ones at their "none" (map size and window)', () => {
+  test('the seed written: every key but the ones at their "none" (map size and window, the section\'s energy)', () => {
     const record = toRecord(seedSettings());
-    expect(Object.keys(record)).toEqual(settingKeys().filter((key) => key !== 'map.size' && key !== 'map.window'));
+    const none = ['map.size', 'map.window', 'section.energy'];
+    expect(Object.keys(record)).toEqual(settingKeys().filter((key) => !none.includes(key)));
     expect(record).toMatchObject({ preset: 'seed', mode: 'live', invert: 0, rate: 1, 'map.gravity': 'follow' });
     expect(record['theta_a']).toBe(constants().seedState.thetaARad);
   });

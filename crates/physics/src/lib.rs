@@ -18,7 +18,7 @@ pub use bench::rk4_steps;
 pub use butterfly::ButterflyRun;
 pub use limits::{ensemble_steps, ensemble_steps_native, physics_limits};
 pub use map::MapRun;
-pub use section::{CROSSING_VALUES, SECTION_DT_SECS, SectionRun};
+pub use section::{CROSSING_VALUES, SectionRun, section_step_secs};
 pub use twolinks_js::panic_message;
 
 use twolinks_core::Decimal;

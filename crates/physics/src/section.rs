@@ -9,6 +9,7 @@
 
 use crate::whole_in;
 use twolinks_colour::{SECTION_BOUNDARY_SRGB, SECTION_GROUND_SRGB, lyapunov_srgb8};
+use twolinks_core::chaos_by_energy::step_for_energy_secs;
 use twolinks_core::ensemble::lyapunov_top_per_sec;
 use twolinks_core::lyapunov::time_unit_secs;
 use twolinks_core::section::{Rk4Sections, Section, SectionPoint};
@@ -16,9 +17,13 @@ use twolinks_core::{Model, Params};
 use twolinks_js::{js_error, params_from_js};
 use wasm_bindgen::prelude::*;
 
-/// The page's step, s: the map's order of step, with the energy projection that keeps RK4 on
-/// the section's energy (the core's tests hold its crossings to 1e-6 of the well's depth).
-pub const SECTION_DT_SECS: f64 = 2e-3;
+/// The page's step at `energy_j`, s: chaos by energy's, 1 ms, or shorter where the energy lets
+/// an angle turn fast (no angle turns more than 0.04 rad a step), so that with the projection
+/// onto the energy every crossing stays within 1e-6 of the well's depth (at 2 ms the seed's
+/// own energy, 0.255 J, drifted by 3.5e-3 of it in 40 crossings, 7 % on the page, measured).
+pub fn section_step_secs(model: &Model, energy_j: f64) -> f64 {
+    step_for_energy_secs(model, energy_j)
+}
 /// The most orbits a run starts with.
 pub const SECTION_ORBITS_MAX: usize = 2000;
 /// The most crossings kept per orbit.
@@ -56,13 +61,13 @@ pub struct SectionRun {
 /// The Rust side of each binding, callable natively.
 impl SectionRun {
     /// `orbits` orbits from the core's seeds at `energy_j` of `params`' links, each to make
-    /// `crossings` crossings, stepped by `dt_secs`.
+    /// `crossings` crossings, stepped by `dt_secs` (`None`: [`section_step_secs`]).
     pub fn with_params(
         params: Params,
         energy_j: f64,
         orbits: f64,
         crossings: f64,
-        dt_secs: f64,
+        dt_secs: Option<f64>,
     ) -> Result<Self, String> {
         let orbits = whole_in("the section's orbits", orbits, 1..=SECTION_ORBITS_MAX)?;
         let crossings_max = whole_in(
@@ -72,6 +77,7 @@ impl SectionRun {
         )?;
         let model = Model::new(params).map_err(|e| e.to_string())?;
         let section = Section::new(&model, energy_j).map_err(|e| e.to_string())?;
+        let dt_secs = dt_secs.unwrap_or_else(|| section_step_secs(&model, energy_j));
         let starts = section.seeds(orbits).map_err(|e| e.to_string())?;
         let batch = Rk4Sections::new(&section, &starts, dt_secs).map_err(|e| e.to_string())?;
         Ok(Self {
@@ -299,7 +305,7 @@ fn f64_of(value: usize) -> f64 {
 
 #[wasm_bindgen]
 impl SectionRun {
-    /// Seed parameters for missing keys, stepped at [`SECTION_DT_SECS`]; an energy at or
+    /// Seed parameters for missing keys, stepped at [`section_step_secs`]; an energy at or
     /// below the section's least, orbits (1..=2000) or crossings (1..=10⁴) not whole or out of
     /// range, or damping is refused with the rule named.
     #[wasm_bindgen(constructor)]
@@ -310,7 +316,7 @@ impl SectionRun {
         crossings: f64,
     ) -> Result<SectionRun, JsError> {
         let params = params_from_js(params, Params::SEED)?;
-        Self::with_params(params, energy_j, orbits, crossings, SECTION_DT_SECS).map_err(js_error)
+        Self::with_params(params, energy_j, orbits, crossings, None).map_err(js_error)
     }
 
     /// Steps every orbit still short of its crossings `steps` times; the new crossings, five
@@ -440,10 +446,11 @@ mod tests {
 
     #[test]
     fn every_point_is_at_the_energy_and_each_orbit_stops_at_its_crossings() {
-        for energy_j in [-0.3, -0.25, 0.0] {
+        // Near the bottom, the sea's energy, past the flip energies, the seed's own (0.255 J),
+        // and links whipping round.
+        for energy_j in [-0.3, -0.25, 0.0, 0.255_29, 1.0] {
             let mut run =
-                SectionRun::with_params(Params::SEED, energy_j, 8.0, 40.0, SECTION_DT_SECS)
-                    .expect("valid");
+                SectionRun::with_params(Params::SEED, energy_j, 8.0, 40.0, None).expect("valid");
             let found = run_out(&mut run);
             assert_eq!(found.len(), 8 * 40 * CROSSING_VALUES);
             let scale = run.section().energy_scale_j();
@@ -462,8 +469,7 @@ mod tests {
     fn a_point_started_again_from_its_coordinates_returns_at_the_orbits_next_point() {
         for energy_j in [-0.3, -0.2] {
             let mut run =
-                SectionRun::with_params(Params::SEED, energy_j, 4.0, 12.0, SECTION_DT_SECS)
-                    .expect("valid");
+                SectionRun::with_params(Params::SEED, energy_j, 4.0, 12.0, None).expect("valid");
             run_out(&mut run);
             for orbit in 0..4 {
                 let kept = run.kept(orbit).expect("orbit").to_vec();
@@ -496,8 +502,7 @@ mod tests {
 
     #[test]
     fn an_added_orbit_starts_on_the_section_at_the_energy() {
-        let mut run =
-            SectionRun::with_params(Params::SEED, -0.25, 2.0, 5.0, SECTION_DT_SECS).expect("valid");
+        let mut run = SectionRun::with_params(Params::SEED, -0.25, 2.0, 5.0, None).expect("valid");
         let state = run.state_at_point(0.3, 0.001).expect("allowed");
         assert!((run.section().model().energy(&state) + 0.25).abs() < 1e-12);
         assert!(state[2] > 0.0);
@@ -510,8 +515,7 @@ mod tests {
 
     #[test]
     fn the_picture_has_the_ground_the_boundary_and_the_points() {
-        let mut run = SectionRun::with_params(Params::SEED, -0.25, 6.0, 30.0, SECTION_DT_SECS)
-            .expect("valid");
+        let mut run = SectionRun::with_params(Params::SEED, -0.25, 6.0, 30.0, None).expect("valid");
         let side = 200;
         let mut rgba = vec![0; 4 * side * side];
         run.paint(&mut rgba, side).expect("fits");
@@ -532,40 +536,22 @@ mod tests {
     #[test]
     fn bad_input_is_named() {
         let message = |result: Result<SectionRun, String>| result.err().unwrap_or_default();
-        let low = message(SectionRun::with_params(
-            Params::SEED,
-            -1.0,
-            4.0,
-            4.0,
-            SECTION_DT_SECS,
-        ));
+        let low = message(SectionRun::with_params(Params::SEED, -1.0, 4.0, 4.0, None));
         assert!(low.starts_with("energy must be above -0.3675"), "{low}");
         let nan = message(SectionRun::with_params(
             Params::SEED,
             f64::NAN,
             4.0,
             4.0,
-            SECTION_DT_SECS,
+            None,
         ));
         assert!(nan.starts_with("energy must be a finite number"), "{nan}");
-        let orbits = message(SectionRun::with_params(
-            Params::SEED,
-            0.0,
-            0.0,
-            4.0,
-            SECTION_DT_SECS,
-        ));
+        let orbits = message(SectionRun::with_params(Params::SEED, 0.0, 0.0, 4.0, None));
         assert_eq!(
             orbits,
             "the section's orbits must be a whole number from 1 to 2000 (got 0)"
         );
-        let crossings = message(SectionRun::with_params(
-            Params::SEED,
-            0.0,
-            4.0,
-            2.5,
-            SECTION_DT_SECS,
-        ));
+        let crossings = message(SectionRun::with_params(Params::SEED, 0.0, 4.0, 2.5, None));
         assert!(crossings.starts_with("the section's crossings must be a whole number"));
     }
 }

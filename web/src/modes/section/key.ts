@@ -72,19 +72,24 @@ function drawAxes(g: CanvasRenderingContext2D, square: MapSquare, window: readon
   g.fillText('θb, link B from down (°)', x + side / 2, y + side + TICK_CSS + FONT_PX + 6);
   g.textAlign = 'right';
   g.textBaseline = 'middle';
+  // Small momenta are ticked in a power of ten of J·s (10⁻³ J·s for the seed's links), so the
+  // labels stay short beside the plot.
+  const power = p1 > 0 && p1 < 0.1 ? 3 * Math.floor(Math.log10(p1) / 3) : 0;
+  const unit = power === 0 ? 'J·s' : `10${superscript(power)} J·s`;
   const ticks = niceTicks(p0, p1, 4);
-  const decimals = Math.max(0, -Math.floor(Math.log10((ticks[1] ?? 1) - (ticks[0] ?? 0))));
+  const step = ((ticks[1] ?? 1) - (ticks[0] ?? 0)) / 10 ** power;
+  const decimals = Math.min(20, Math.max(0, -Math.floor(Math.log10(step))));
   for (const p of ticks) {
     const py = Math.round(y + ((p1 - p) / (p1 - p0)) * side) + 0.5;
     line(g, x - 1 - TICK_CSS, py, x - 1, py);
-    g.fillText(p.toFixed(decimals).replace('-', '−'), x - TICK_CSS - 3, py);
+    g.fillText((p / 10 ** power).toFixed(decimals).replace('-', '−'), x - TICK_CSS - 3, py);
   }
   g.save();
-  g.translate(x - 40, y + side / 2);
+  g.translate(x - 30, y + side / 2);
   g.rotate(-Math.PI / 2);
   g.textAlign = 'center';
   g.textBaseline = 'alphabetic';
-  g.fillText('p_b, link B’s momentum (J·s)', 0, 0);
+  g.fillText(`p_b, link B’s momentum (${unit})`, 0, 0);
   g.restore();
 }
 
@@ -101,20 +106,21 @@ function drawStrip(
   const surface = 'at θa = 0 (A straight down), ωa > 0';
   const bar = right
     ? { x: s.leftCss + 16, y: s.topCss + 4 * FONT_PX + 22, w: BAR_CSS, h: Math.max(40, s.heightCss - 5 * FONT_PX - 60) }
-    : { x: s.leftCss, y: s.topCss + 2 * FONT_PX + 14, w: Math.max(40, s.widthCss - 150), h: BAR_CSS - 2 };
+    : { x: s.leftCss, y: s.topCss + FONT_PX + 12, w: Math.max(40, s.widthCss - 150), h: BAR_CSS - 2 };
   g.fillStyle = INK;
   g.textAlign = 'left';
   g.textBaseline = 'top';
   g.font = `bold ${FONT_PX + 1}px system-ui, sans-serif`;
   g.fillText(energy, s.leftCss + (right ? 4 : 0), s.topCss + 2);
+  const energyWidth = g.measureText(energy).width;
   g.font = `${FONT_PX}px system-ui, sans-serif`;
   if (right) {
     g.fillText('at θa = 0', s.leftCss + 4, s.topCss + FONT_PX + 6);
     g.fillText('(A straight down)', s.leftCss + 4, s.topCss + 2 * FONT_PX + 8);
     g.fillText('λ_T (s⁻¹)', s.leftCss + 4, bar.y - FONT_PX - 6);
   } else {
-    g.fillText(`  ${surface}`, s.leftCss + g.measureText(energy).width + 8, s.topCss + 3);
-    g.fillText('λ_T (s⁻¹)', bar.x + bar.w + 24, bar.y - 2);
+    g.fillText(surface, s.leftCss + energyWidth + 8, s.topCss + 3);
+    g.fillText('λ_T (s⁻¹)', bar.x + bar.w + 24, bar.y - 3);
   }
   const top = section.topPerSec;
   const along = (lambda: number): number => {
@@ -149,9 +155,16 @@ function drawStrip(
   const words = ['dark: regular', 'bright: chaotic'];
   words.forEach((word, k) => {
     const wx = right ? s.leftCss + 4 : bar.x + bar.w + 24;
-    const wy = right ? bar.y + bar.h + 8 + k * (FONT_PX + 4) : bar.y + FONT_PX + 2 + k * (FONT_PX + 3);
+    const wy = right ? bar.y + bar.h + 8 + k * (FONT_PX + 4) : bar.y + FONT_PX - 1 + k * (FONT_PX + 2);
     g.fillText(word, wx, wy);
   });
+}
+
+/** An exponent in superscript digits, with a true minus sign. */
+function superscript(exponent: number): string {
+  const digits = '⁰¹²³⁴⁵⁶⁷⁸⁹';
+  const text = [...String(Math.abs(exponent))].map((d) => digits[Number(d)] ?? '').join('');
+  return exponent < 0 ? `⁻${text}` : text;
 }
 
 function line(g: CanvasRenderingContext2D, x0: number, y0: number, x1: number, y1: number): void {
