@@ -9,7 +9,6 @@ use crate::font;
 use crate::font::Align;
 use crate::map::Output;
 use crate::map::legend::{ColourBar, Layout, MapBlock, Metrics};
-use std::f64::consts::PI;
 use twolinks_colour::{
     FIGURE_INK_SRGB, SECTION_BOUNDARY_SRGB, SECTION_GROUND_SRGB, degree_ticks, lyapunov_fraction,
     lyapunov_srgb8, number_label, round_ticks, round_ticks_from_zero,

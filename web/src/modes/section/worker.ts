@@ -4,8 +4,14 @@ import type { SectionRun } from '../../wasm/physics';
 import { finite, stepWithin, type ModeWorker } from '../../worker/handler';
 import type { SectionWorkerApi } from './worker-api';
 
-/** Steps per chunk of a request: a crossing comes about every 300–500 steps of 2 ms. */
+/** Steps per chunk of a request: a crossing comes about every 500–1000 steps of 1 ms. */
 const STEPS_PER_CHUNK = 50;
+/**
+ * The most orbit-steps one request takes, whatever the clock says: where the worker's clock is
+ * coarse (Firefox and WebKit round performance.now()), a chunk can measure 0 ms and the budget
+ * alone would ask for endless steps.
+ */
+const MOST_ORBIT_STEPS = 400_000;
 
 let section: { run: number; sim: SectionRun } | null = null;
 
@@ -42,9 +48,10 @@ export const worker: ModeWorker<SectionWorkerApi> = {
       finite('budgetMs', budgetMs, 0);
       const { sim } = section;
       const found: Float64Array[] = [];
+      const mostChunks = Math.max(1, Math.floor(MOST_ORBIT_STEPS / (STEPS_PER_CHUNK * sim.orbits)));
       const chunks = sim.isDone
         ? 0
-        : stepWithin(Number.MAX_SAFE_INTEGER, budgetMs, loan.startMs, (n) => {
+        : stepWithin(mostChunks, budgetMs, loan.startMs, (n) => {
             for (let k = 0; k < n; k++) found.push(sim.advance(STEPS_PER_CHUNK));
             return sim.isDone ? 0 : n;
           });
