@@ -163,7 +163,7 @@ function drawStrip(
 /** An exponent in superscript digits, with a true minus sign. */
 function superscript(exponent: number): string {
   const digits = '⁰¹²³⁴⁵⁶⁷⁸⁹';
-  const text = [...String(Math.abs(exponent))].map((d) => digits[Number(d)] ?? '').join('');
+  const text = String(Math.abs(exponent)).replace(/\d/g, (d) => digits[Number(d)] ?? '');
   return exponent < 0 ? `⁻${text}` : text;
 }
 
