@@ -112,7 +112,10 @@ export class SectionMode implements CanvasMode<SectionSettings> {
   enter(session: Session): boolean {
     this.shown = true;
     this.session = session;
-    if (this.picture !== null) this.picture.drawn = false;
+    // The worker holds one run for every mode: another mode's may have freed this one, so the
+    // section starts again.
+    this.running = null;
+    this.picture = null;
     this.refusedKey = null;
     return true;
   }
@@ -225,7 +228,7 @@ export class SectionMode implements CanvasMode<SectionSettings> {
     this.stepping = true;
     const side = Math.min(PICTURE_MAX_PX, Math.max(16, Math.round(renderer.mapSquare().sideCss * (window.devicePixelRatio || 1))));
     channel
-      .call('step', { budgetMs: STEP_BUDGET_MS, side })
+      .call('step', { run: running.run, budgetMs: STEP_BUDGET_MS, side })
       .then((frame) => {
         if (this.running !== running || frame.run !== running.run) return;
         const { crossings } = frame;
@@ -243,12 +246,21 @@ export class SectionMode implements CanvasMode<SectionSettings> {
         running.done = frame.done;
         running.lyapunovTopPerSec = frame.lyapunovTopPerSec;
         this.picture = { side: frame.side, rgba: frame.rgba, drawn: false };
+        // The next slice at once, not at the next frame: software rendering draws a few frames
+        // a second, and the worker would wait on them.
+        if (this.shown && !running.done) {
+          this.stepping = false;
+          this.step(renderer);
+        }
       })
       .catch((error: unknown) => {
-        this.services.notify(`The section stopped: ${errorMessage(error)}`, 'section-failed');
+        // A run superseded meanwhile (a new energy, another mode's run) just stops.
+        if (this.running === running && this.shown) this.services.notify(`The section stopped: ${errorMessage(error)}`, 'section-failed');
         running.done = true;
       })
-      .finally(() => (this.stepping = false));
+      .finally(() => {
+        if (this.running !== running || running.done || !this.shown) this.stepping = false;
+      });
   }
 
   /** A click on the plot: an orbit from that point, and the offer to swing it live. */

@@ -31,8 +31,10 @@ export interface SectionStarted {
   seeds: number[];
 }
 
-/** A step: as many steps as `budgetMs` holds, then the picture at `side` px a side. */
+/** A step of run `run`: as many steps as `budgetMs` holds, then the picture at `side` px a side. */
 export interface SectionStep {
+  /** The run it is for: one superseded since is not stepped (its crossings would be lost). */
+  run: number;
   budgetMs: number;
   side: number;
 }

@@ -43,8 +43,9 @@ export const worker: ModeWorker<SectionWorkerApi> = {
         },
       };
     },
-    step({ budgetMs, side }, loan) {
+    step({ run, budgetMs, side }, loan) {
       if (section === null) throw new Error('there is no section run to step (start it first)');
+      if (section.run !== run) throw new Error(`section run ${run} was superseded by run ${section.run}`);
       finite('budgetMs', budgetMs, 0);
       const { sim } = section;
       const found: Float64Array[] = [];
