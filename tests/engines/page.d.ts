@@ -49,6 +49,13 @@ export interface TwoLinksTestApi {
     marks: { minimumJ: number; outerFlipJ: number; innerFlipJ: number; maximumJ: number };
     engine: string;
   } | null;
+  section(): {
+    energyJ: number;
+    energyScaleJ: number;
+    done: boolean;
+    square: { leftCss: number; topCss: number; sideCss: number };
+    orbits: { seed: number[]; lyapunovPerSec: number | null; points: number[][]; energiesJ: number[] }[];
+  } | null;
   pendulums(): { count: number; engine: 'gpu' | 'cpu-simd' | 'cpu'; spreadRad: number | null } | null;
   recording(): {
     state: 'idle' | 'recording' | 'finishing';

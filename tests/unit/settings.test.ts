@@ -48,6 +48,9 @@ describe('the table', () => {
       'energy.to',
       'energy.samples',
       'energy.duration',
+      'section.energy',
+      'section.orbits',
+      'section.crossings',
     ]);
   });
 
@@ -59,9 +62,9 @@ describe('the table', () => {
     }
   });
 
-  test('the seed written: every key but the ones at their "none" (map size and window, the energy curve\'s threshold and range)', () => {
+  test('the seed written: every key but the ones at their "none" (map size and window, the energy curve\'s threshold and range, the section\'s energy)', () => {
     const record = toRecord(seedSettings());
-    const none = new Set(['map.size', 'map.window', 'energy.threshold', 'energy.from', 'energy.to']);
+    const none = new Set(['map.size', 'map.window', 'energy.threshold', 'energy.from', 'energy.to', 'section.energy']);
     expect(Object.keys(record)).toEqual(settingKeys().filter((key) => !none.has(key)));
     expect(record).toMatchObject({ preset: 'seed', mode: 'live', invert: 0, rate: 1, 'map.gravity': 'follow' });
     expect(record['theta_a']).toBe(constants().seedState.thetaARad);

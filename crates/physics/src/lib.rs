@@ -1,5 +1,6 @@
-//! The worker's handle on TwoLinks' many-pendulum CPU path: the chaos map ([`MapRun`]) and
-//! the butterfly ([`ButterflyRun`]) over `twolinks-core`'s ensembles, and a stepping loop
+//! The worker's handle on TwoLinks' many-pendulum CPU path: the chaos map ([`MapRun`]), the
+//! butterfly ([`ButterflyRun`]), chaos by energy ([`ChaosByEnergyRun`]) and the Poincaré
+//! section ([`SectionRun`]) over `twolinks-core`'s ensembles, and a stepping loop
 //! ([`ensemble_steps`]) and an RK4 run ([`rk4_steps`]) for the benchmark page. No wgpu: this
 //! wasm is small and is built twice (`scripts/build-wasm.sh`): `physics-simd` with
 //! `+simd128` (the core's f64x2 lanes) and `physics-scalar` for browsers without wasm SIMD.
@@ -11,11 +12,13 @@ mod bench;
 mod butterfly;
 mod chaos_by_energy;
 mod map;
+mod section;
 
 pub use bench::{ensemble_steps, ensemble_steps_native, rk4_steps};
 pub use butterfly::ButterflyRun;
 pub use chaos_by_energy::ChaosByEnergyRun;
 pub use map::MapRun;
+pub use section::{CROSSING_VALUES, SectionRun, section_step_secs};
 pub use twolinks_js::panic_message;
 
 use twolinks_core::Decimal;

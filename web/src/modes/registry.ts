@@ -9,13 +9,14 @@ import { energyManifest } from './energy/manifest';
 import { iconManifest } from './icon/manifest';
 import { liveManifest, liveMode } from './live';
 import { mapManifest } from './map/manifest';
+import { sectionManifest } from './section/manifest';
 import type { CanvasMode, ModeManifest, ModeTestHooks, StartMode } from './mode';
 
 export type { MapNow, MapPixelReport, MapValues } from './map/test-api';
 export { MAP_CENTRE_MAX_RAD, mapSizeProblem } from './map/settings';
 
 /** Every mode, in the order the page lists them (and links write their settings). */
-export const MODES = [liveManifest, iconManifest, butterflyManifest, mapManifest, energyManifest] as const;
+export const MODES = [liveManifest, iconManifest, butterflyManifest, mapManifest, energyManifest, sectionManifest] as const;
 
 type AnyManifest = (typeof MODES)[number];
 /** The intersection of a union's members. */

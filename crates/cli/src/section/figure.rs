@@ -12,19 +12,14 @@ use crate::map::Output;
 use crate::map::legend::{Canvas, Metrics, Shape, px};
 use crate::map::plotting::{ColourBar, Shapes, ink, text_shape, text_style, ticked};
 use plotters::prelude::*;
-use std::f64::consts::PI;
 use twolinks_colour::legend::{BarMark, BarScale, LYAPUNOV_BAR_TITLE, per_second_label};
 use twolinks_colour::{
-    FIGURE_FRAME_SRGB, degree_ticks, lyapunov_fraction, lyapunov_srgb8, number_label, round_ticks,
-    round_ticks_from_zero,
+    FIGURE_FRAME_SRGB, SECTION_BOUNDARY_SRGB, SECTION_GROUND_SRGB, degree_ticks, lyapunov_fraction,
+    lyapunov_srgb8, number_label, round_ticks, round_ticks_from_zero,
 };
 
 /// The plot's side, px.
 const PLOT_PX: usize = 800;
-/// The plot's ground: light, so the dark end of viridis (the regular orbits) shows.
-const PLOT_GROUND_SRGB: [u8; 3] = [246, 246, 248];
-/// The energy's boundary.
-const BOUNDARY_SRGB: [u8; 3] = [120, 124, 136];
 
 #[allow(clippy::cast_precision_loss)] // a picture's coordinates
 fn f(value: usize) -> f64 {
@@ -39,19 +34,8 @@ struct Window {
 
 impl Window {
     fn of(run: &SectionRun) -> Self {
-        let (centre_rad, half_rad) = run.section.theta_b_reach_rad();
-        // Links confined near down get a window round their reach; else the whole circle.
-        let theta_b_rad = if centre_rad == 0.0 && half_rad < 0.8 * PI {
-            let half = (1.08 * half_rad).min(PI);
-            [-half, half]
-        } else {
-            [-PI, PI]
-        };
-        let p = 1.06 * run.section.p_b_max();
-        Self {
-            theta_b_rad,
-            p_b: [-p, p],
-        }
+        let (theta_b_rad, p_b) = run.section.plot_window();
+        Self { theta_b_rad, p_b }
     }
 }
 
@@ -166,7 +150,7 @@ pub fn write_png(run: &SectionRun, out: Output) -> Result<(), CliError> {
         y: y0,
         width: PLOT_PX,
         height: PLOT_PX,
-        rgb: PLOT_GROUND_SRGB,
+        rgb: SECTION_GROUND_SRGB,
     });
     let to_i32 = |n: usize| i32::try_from(n).unwrap_or(i32::MAX);
     let area = shapes.area(room.0, room.1).shrink(
@@ -205,7 +189,11 @@ pub fn write_png(run: &SectionRun, out: Output) -> Result<(), CliError> {
             .draw();
         // The energy's boundary first, a fine curve above and below.
         let samples = 2 * PLOT_PX;
-        let boundary_colour = RGBColor(BOUNDARY_SRGB[0], BOUNDARY_SRGB[1], BOUNDARY_SRGB[2]);
+        let boundary_colour = RGBColor(
+            SECTION_BOUNDARY_SRGB[0],
+            SECTION_BOUNDARY_SRGB[1],
+            SECTION_BOUNDARY_SRGB[2],
+        );
         for sign in [1.0, -1.0] {
             let mut piece: Vec<(f64, f64)> = Vec::new();
             for k in 0..=samples {
