@@ -182,6 +182,9 @@ export class WidgetModes {
       act: (work) => this.actions.push({ name, work }),
       openStart: (thetaARad, thetaBRad) => this.host.openStart(thetaARad, thetaBRad),
       faultInjected: (fault) => faultInjected(fault as ModeFault),
+      // The widget's modes are the live pendulum, the butterfly and the map: another mode a mode
+      // hands over to (the map's "Section at this energy") is the page's.
+      showMode: (mode) => this.host.notify(`the ${mode} view is the page's, not the widget's`, 'mode-unavailable'),
     };
     const mode = guardedMode(startMode(services), (work) => this.guard(name, work), homeMode);
     // The mode holds its fields now: their ids go, so that another view's panel is found by its own.
