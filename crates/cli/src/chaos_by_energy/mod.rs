@@ -1,18 +1,20 @@
 //! `twolinks chaos-by-energy`: the chaotic fraction of the energy surface at each energy of a
 //! grid (the core's `chaos_by_energy` holds the definitions), energies spread over every core,
-//! written as CSV or as a plot ([`plot`]).
+//! written as CSV or as a figure, PNG or SVG ([`plot`]).
 
 mod plot;
 
 use crate::CliError;
 use crate::args::{positive, read_params_or_seed, seconds_up_to, whole_number_in};
+use crate::map::Output;
+use crate::map::plotting::FigureFormat;
 use clap::Args;
 use clap::builder::{OsStringValueParser, TypedValueParser};
 use indicatif::ProgressBar;
 use rayon::prelude::*;
 use std::fmt::Write as _;
-use std::io::{IsTerminal, Write};
-use std::path::{Path, PathBuf};
+use std::io::IsTerminal;
+use std::path::PathBuf;
 use twolinks_core::chaos_by_energy::{
     ChaosSettings, DEFAULT_SEED, EnergyChaos, EnergyMarks, chaos_at_energy, energy_marks,
 };
@@ -83,6 +85,7 @@ fn energy_grid(text: &str) -> Result<EnergyGrid, String> {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
 enum Format {
     Png,
+    Svg,
     Csv,
 }
 
@@ -129,8 +132,9 @@ pub struct ChaosByEnergyArgs {
     #[arg(long, value_name = "S", value_parser = whole_number_in("whole number", 0, u64::MAX))]
     seed: Option<u64>,
     /// Output format [default: png]: png (the fraction against energy with its standard error,
-    /// the minimum and the flip energies marked) or csv
-    #[arg(long, value_name = "png|csv")]
+    /// the minimum and the flip energies marked), svg (the same figure as vector graphics, its
+    /// labels as text) or csv
+    #[arg(long, value_name = "png|svg|csv")]
     format: Option<Format>,
     /// Where to write it; required
     #[arg(
@@ -245,12 +249,17 @@ impl ChaosByEnergyRun {
             bar.finish_and_clear();
         }
         let seconds = started.elapsed().as_secs_f64();
-        let bytes = match self.format {
-            Format::Csv => self.csv(&model, &results).into_bytes(),
-            Format::Png => plot::png(self, &model, &results)
-                .map_err(|error| CliError::new(self.subject(), error))?,
-        };
-        write_file(&self.out, &bytes, &self.subject())?;
+        let figure =
+            |format| plot::write(self, &model, &results, format, Output::create(&self.out)?);
+        match self.format {
+            Format::Csv => {
+                let mut out = Output::create(&self.out)?;
+                out.write(self.csv(&model, &results).as_bytes())?;
+                out.finish()?;
+            }
+            Format::Png => figure(FigureFormat::Png)?,
+            Format::Svg => figure(FigureFormat::Svg)?,
+        }
         let peak = results
             .iter()
             .max_by(|a, b| a.chaotic_fraction.total_cmp(&b.chaotic_fraction));
@@ -267,10 +276,6 @@ impl ChaosByEnergyRun {
             self.settings.duration_secs,
             rayon::current_num_threads()
         ))
-    }
-
-    fn subject(&self) -> String {
-        format!("--out {}", self.out.display())
     }
 
     /// The CSV: `#` lines with the run and its marks, then one row per energy.
@@ -316,9 +321,3 @@ impl ChaosByEnergyRun {
 /// The CSV's columns: J, count, count, 1, 1, s⁻¹.
 pub const HEADER: &str =
     "energy_j,samples,chaotic,chaotic_fraction,standard_error,mean_lyapunov_per_s";
-
-fn write_file(path: &Path, bytes: &[u8], subject: &str) -> Result<(), CliError> {
-    std::fs::File::create(path)
-        .and_then(|mut file| file.write_all(bytes))
-        .map_err(|error| CliError::new(subject, error))
-}

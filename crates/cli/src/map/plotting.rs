@@ -3,9 +3,12 @@
 //! polygons, text with its anchor) instead of painting pixels, and answers plotters' text
 //! measurements from our font ([`crate::font`]). plotters lays out the axes, ticks, colour bars
 //! and series; the PNG writer then draws the shapes a row at a time (any size in a few MB, the
-//! map's pixels streamed into the room left for them) and the SVG writer as vector graphics.
+//! map's pixels streamed into the room left for them) and the SVG writer as vector graphics;
+//! a figure without a map is written whole by [`write_figure`].
 
-use super::legend::Shape;
+use super::Output;
+use super::legend::{Canvas, Shape};
+use crate::CliError;
 use crate::font::{self, Align, Label};
 use plotters::coord::Shift;
 use plotters::coord::ranged1d::{DefaultFormatting, KeyPointHint};
@@ -549,6 +552,46 @@ impl ColourBar {
                 height: line.max(2),
                 rgb: FIGURE_INK_SRGB,
             });
+        }
+    }
+}
+
+/// How a figure without a map is written.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FigureFormat {
+    /// Pixels, as the figure's rows are drawn.
+    Png,
+    /// Vector graphics, the text as text ([`super::svg::write_figure`]).
+    Svg,
+}
+
+/// Writes `canvas` (a figure with no map inside) to `out` as `format`; `title` names the SVG.
+pub fn write_figure(
+    canvas: &Canvas,
+    format: FigureFormat,
+    title: &str,
+    mut out: Output,
+) -> Result<(), CliError> {
+    match format {
+        FigureFormat::Svg => super::svg::write_figure(out, canvas, title),
+        FigureFormat::Png => {
+            let subject = out.subject().to_owned();
+            let failed = |e: &dyn std::fmt::Display| CliError::new(&subject, e);
+            let side = |n: usize| u32::try_from(n).map_err(|e| failed(&e));
+            let (width, height) = (side(canvas.width)?, side(canvas.height)?);
+            // Borrowed, so the file's buffer is flushed and its errors reported at the end.
+            let mut encoder = png::Encoder::new(&mut out, width, height);
+            encoder.set_color(png::ColorType::Rgb);
+            encoder.set_depth(png::BitDepth::Eight);
+            let mut writer = encoder.write_header().map_err(|e| failed(&e))?;
+            // A figure is a few MB whole; only the map, of any size, needs streaming.
+            let mut image = vec![0_u8; 3 * canvas.width * canvas.height];
+            for (y, row) in image.chunks_exact_mut(3 * canvas.width).enumerate() {
+                canvas.row(y, None, row);
+            }
+            writer.write_image_data(&image).map_err(|e| failed(&e))?;
+            writer.finish().map_err(|e| failed(&e))?;
+            out.finish()
         }
     }
 }

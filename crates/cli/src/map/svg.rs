@@ -1,7 +1,8 @@
 //! The map as an SVG, for papers: the legend's shapes as vector graphics (its labels as text,
 //! set in DejaVu Sans where the reader has it), and the map's pixels as a PNG inside it, one
 //! pixel a cell, drawn unsmoothed. Streamed like the PNG: the map's rows are encoded into the
-//! image's base64 data URL as they arrive.
+//! image's base64 data URL as they arrive. The figures without a map (the section, the
+//! chaos-by-energy curve) are their shapes alone ([`write_figure`]).
 
 use super::legend::{Canvas, Shape, title};
 use super::png::PngWriter;
@@ -93,15 +94,37 @@ fn text_element(label: &Label) -> String {
 
 /// Everything but the map's pixels, and the start of the image that holds them.
 fn head(canvas: &Canvas, run: &MapRunSpec) -> String {
+    let mut svg = shapes_svg(
+        canvas,
+        &format!("TwoLinks chaos map, {0}×{0}: {1}", run.size, title(run)),
+    );
+    if let Some(block) = canvas.map {
+        let _ = write!(
+            svg,
+            "<image x=\"{}\" y=\"{}\" width=\"{2}\" height=\"{2}\" preserveAspectRatio=\"none\" \
+             image-rendering=\"pixelated\" style=\"image-rendering:pixelated\" \
+             href=\"data:image/png;base64,",
+            block.x, block.y, block.size
+        );
+    }
+    svg
+}
+
+/// A figure without a map (a section, the chaos-by-energy curve): its shapes as SVG, to `out`.
+pub fn write_figure(mut out: Output, canvas: &Canvas, title: &str) -> Result<(), CliError> {
+    let mut svg = shapes_svg(canvas, title);
+    svg.push_str("</svg>\n");
+    out.write(svg.as_bytes())?;
+    out.finish()
+}
+
+/// The SVG's opening, titled `title`, and the canvas's shapes, its text last and on top.
+fn shapes_svg(canvas: &Canvas, title: &str) -> String {
     let (width, height) = (canvas.width, canvas.height);
     let mut svg = format!(
         "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{width}\" height=\"{height}\" \
          viewBox=\"0 0 {width} {height}\">\n<title>{}</title>\n",
-        escaped(&format!(
-            "TwoLinks chaos map, {0}×{0}: {1}",
-            run.size,
-            title(run)
-        ))
+        escaped(title)
     );
     svg.push_str("<defs><linearGradient id=\"colour-bar\" x1=\"0\" y1=\"1\" x2=\"0\" y2=\"0\">");
     for k in 0..GRADIENT_STOPS {
@@ -201,15 +224,6 @@ fn head(canvas: &Canvas, run: &MapRunSpec) -> String {
         "<g font-family=\"{SVG_FONT_FAMILY}\" fill=\"{}\">\n{texts}</g>\n",
         hex(FIGURE_INK_SRGB)
     );
-    if let Some(block) = canvas.map {
-        let _ = write!(
-            svg,
-            "<image x=\"{}\" y=\"{}\" width=\"{2}\" height=\"{2}\" preserveAspectRatio=\"none\" \
-             image-rendering=\"pixelated\" style=\"image-rendering:pixelated\" \
-             href=\"data:image/png;base64,",
-            block.x, block.y, block.size
-        );
-    }
     svg
 }
 

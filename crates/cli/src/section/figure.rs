@@ -1,4 +1,4 @@
-//! The section as a PNG: the points on a light square, θb from down across and p_b up, each
+//! The section as a PNG or an SVG: the points on a light square, θb from down across and p_b up, each
 //! coloured by its orbit's λ_T on the Lyapunov map's viridis (linear from 0), the energy's
 //! boundary `|p_b| = √(2·M₄₄·(E − V))` drawn round them, with a title, ticked axes and a colour
 //! bar. plotters lays out the axes and the scatter on the figures' recording backend, and the
@@ -10,7 +10,9 @@ use crate::font;
 use crate::font::Align;
 use crate::map::Output;
 use crate::map::legend::{Canvas, Metrics, Shape, px};
-use crate::map::plotting::{ColourBar, Shapes, ink, text_shape, text_style, ticked};
+use crate::map::plotting::{
+    ColourBar, FigureFormat, Shapes, ink, text_shape, text_style, ticked, write_figure,
+};
 use plotters::prelude::*;
 use std::f64::consts::PI;
 use twolinks_colour::legend::{BarMark, BarScale, LYAPUNOV_BAR_TITLE, per_second_label};
@@ -74,9 +76,9 @@ fn titles(run: &SectionRun) -> [String; 2] {
     ]
 }
 
-/// Lays the figure out and writes it to `out`.
+/// Lays the figure out and writes it to `out` as `format`.
 #[allow(clippy::too_many_lines)] // one layout, read top to bottom
-pub fn write_png(run: &SectionRun, out: Output) -> Result<(), CliError> {
+pub fn write(run: &SectionRun, format: FigureFormat, out: Output) -> Result<(), CliError> {
     let metrics = Metrics { text_px: 15.0 };
     let t = metrics.text_px;
     let (ascent, descent) = font::extent_px(t);
@@ -269,20 +271,5 @@ pub fn write_png(run: &SectionRun, out: Output) -> Result<(), CliError> {
         true,
     ));
     let canvas = Canvas::from_shapes(shapes.take(), margin, None);
-    let mut image = vec![0_u8; 3 * canvas.width * canvas.height];
-    for (y, row) in image.chunks_exact_mut(3 * canvas.width).enumerate() {
-        canvas.row(y, None, row);
-    }
-    let subject = out.subject().to_owned();
-    let side = |n: usize| u32::try_from(n).map_err(|e| CliError::new(&subject, e));
-    let mut encoder = png::Encoder::new(out, side(canvas.width)?, side(canvas.height)?);
-    encoder.set_color(png::ColorType::Rgb);
-    encoder.set_depth(png::BitDepth::Eight);
-    let mut writer = encoder
-        .write_header()
-        .map_err(|e| CliError::new(&subject, e))?;
-    writer
-        .write_image_data(&image)
-        .map_err(|e| CliError::new(&subject, e))?;
-    writer.finish().map_err(|e| CliError::new(&subject, e))
+    write_figure(&canvas, format, &title, out)
 }

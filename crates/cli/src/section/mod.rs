@@ -2,13 +2,14 @@
 //! `section` module holds the definitions): seeds spread over the region the energy allows,
 //! each orbit run by DOP853 through its next K passes of "link A straight down, swinging
 //! forward", every pass located on the step's dense output, each orbit's λ_T beside it. The
-//! orbits run in parallel; [`figure`] draws the PNG.
+//! orbits run in parallel; [`figure`] draws the PNG or SVG.
 
 mod figure;
 
 use crate::CliError;
 use crate::args::{number, numbers, seconds_up_to, whole_number_in};
 use crate::map::Output;
+use crate::map::plotting::FigureFormat;
 use clap::Args;
 use clap::builder::{OsStringValueParser, TypedValueParser};
 use rayon::prelude::*;
@@ -30,6 +31,8 @@ const MAX_MAX_DURATION_SECS: f64 = 1e5;
 pub enum Format {
     /// The figure.
     Png,
+    /// The figure as vector graphics.
+    Svg,
     /// One row per crossing.
     Csv,
 }
@@ -55,9 +58,10 @@ pub struct SectionArgs {
     /// Seconds an orbit may run before it stops short of K crossings, at most 1e5 [default: 3600]
     #[arg(long = "max-duration", value_name = "S", allow_hyphen_values = true, value_parser = seconds_up_to(MAX_MAX_DURATION_SECS))]
     max_duration_secs: Option<f64>,
-    /// Output [default: png]: png (the section, points coloured by their orbit's λ_T) or csv
+    /// Output [default: png]: png (the section, points coloured by their orbit's λ_T), svg (the
+    /// same figure as vector graphics, its labels as text) or csv
     /// (orbit,crossing,t_secs,theta_b_rad,p_b,energy_j,lyapunov_per_s)
-    #[arg(long, value_name = "png|csv")]
+    #[arg(long, value_name = "png|svg|csv")]
     format: Option<Format>,
     /// Where to write it (required)
     #[arg(long, value_name = "FILE", allow_hyphen_values = true, value_parser = OsStringValueParser::new().map(PathBuf::from))]
@@ -145,7 +149,8 @@ impl SectionArgs {
         };
         match format {
             Format::Csv => write_csv(&run, Output::create(&out)?)?,
-            Format::Png => figure::write_png(&run, Output::create(&out)?)?,
+            Format::Png => figure::write(&run, FigureFormat::Png, Output::create(&out)?)?,
+            Format::Svg => figure::write(&run, FigureFormat::Svg, Output::create(&out)?)?,
         }
         Ok(run.summary())
     }
