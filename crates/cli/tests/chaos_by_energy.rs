@@ -1,6 +1,6 @@
 //! `twolinks chaos-by-energy` end to end: the CSV's lines and columns against the core, the
 //! curve's shape for the seed's links (no chaos at the bottom of the well, mostly chaos
-//! between the flip energies), the PNG, and bad input named by its flag.
+//! between the flip energies), the PNG, the SVG, and bad input named by its flag.
 
 use std::path::PathBuf;
 use std::process::{Command, Output};
@@ -141,6 +141,63 @@ fn the_png_is_a_figure_of_the_plots_size() {
     let info = reader.info();
     assert!(info.width >= 800 && info.height >= 500, "{info:?}");
     let _ = std::fs::remove_file(&out);
+}
+
+#[test]
+fn the_svg_is_the_figure_with_its_words_as_text() {
+    let out = temp("plot.svg");
+    let path = out.to_str().expect("UTF-8 temp path");
+    let output = twolinks(&[
+        "chaos-by-energy",
+        "--energies",
+        "-0.36:0.5:4",
+        "--samples",
+        "8",
+        "--duration",
+        "2",
+        "--format",
+        "svg",
+        "--out",
+        path,
+    ]);
+    assert_eq!(
+        output.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let svg = std::fs::read_to_string(&out).expect("the SVG was written");
+    let _ = std::fs::remove_file(&out);
+    assert!(
+        svg.starts_with("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"1200\" height=\"800\""),
+        "{svg:.200}"
+    );
+    assert!(svg.trim_end().ends_with("</svg>"));
+    for words in [
+        ">Chaotic share of the energy surface, g = (0, −9.8) m/s²: λ_T &gt; ",
+        "kg·m², I_b 5e−6 kg·m², x_a 0.1 m, x_b 0.075 m, x_p 0.2 m</text>",
+        ">energy (J)</text>",
+        ">chaotic fraction</text>",
+        ">0.2</text>",
+        ">0</text>",
+        ">minimum: the rest pose</text>",
+        ">outer link B can first flip</text>",
+        ">inner link A can first flip</text>",
+        ">maximum: both links up</text>",
+        ">energies where the well changes</text>",
+    ] {
+        assert!(svg.contains(words), "{words} is not in the SVG");
+    }
+    assert!(
+        svg.contains("rotate(-90 "),
+        "the fraction's title reads upwards"
+    );
+    assert_eq!(
+        svg.matches("<text ").count(),
+        svg.matches("</text>").count()
+    );
+    // The band, translucent under the curve, and the curve through every energy.
+    assert!(svg.contains("fill-opacity=\"0.349\""), "the band");
 }
 
 /// Runs the command with `args`, which must fail with exit 2 and one line naming `flag`.

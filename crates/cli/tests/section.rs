@@ -1,6 +1,6 @@
 //! `twolinks section` end to end: the CSV's columns and its points on the energy, a point
 //! re-integrated from its (θb, p_b) alone meeting the next, λ_T low near the least energy and
-//! high past the flip energy, the PNG, and bad input.
+//! high past the flip energy, the PNG, the SVG, and bad input.
 
 use std::path::PathBuf;
 use std::process::{Command, Output};
@@ -197,6 +197,69 @@ fn the_png_is_a_figure_with_points_in_the_lyapunov_colours() {
 }
 
 #[test]
+fn the_svg_is_the_pngs_figure_with_its_words_as_text_and_every_point_a_circle() {
+    let run = [
+        "section",
+        "--energy",
+        "-0.15",
+        "--orbits",
+        "6",
+        "--crossings",
+        "100",
+    ];
+    let mut written = Vec::new();
+    for (format, name) in [("png", "twin.png"), ("svg", "section.svg")] {
+        let out = temp(name);
+        let mut args = run.to_vec();
+        args.extend(["--format", format, "--out", out.to_str().expect("UTF-8")]);
+        let output = twolinks(&args);
+        assert_eq!(
+            output.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&output.stderr)
+        );
+        written.push(std::fs::read(&out).expect("written"));
+        let _ = std::fs::remove_file(&out);
+    }
+    let info = png::Decoder::new(std::io::Cursor::new(&written[0]))
+        .read_info()
+        .expect("a PNG")
+        .info()
+        .clone();
+    let svg = String::from_utf8(written[1].clone()).expect("UTF-8");
+    assert!(
+        svg.starts_with(&format!(
+            "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\"",
+            info.width, info.height
+        )),
+        "{svg:.200}"
+    );
+    assert!(svg.trim_end().ends_with("</svg>"));
+    for words in [
+        ">Poincaré section at E = −0.15 J, the seed's links</text>",
+        "(θa = down, ωa &gt; 0); 6 orbits, up to 100 passes each, g = (0, −9.8) m/s²</text>",
+        ">θb from down (°)</text>",
+        ">p_b (J·s)</text>",
+        ">0 s⁻¹</text>",
+        ">λ_T of the point's orbit (finite-time Lyapunov exponent)</text>",
+    ] {
+        assert!(svg.contains(words), "{words} is not in the SVG");
+    }
+    assert!(
+        svg.contains(">−") && svg.contains("</text>"),
+        "negative ticks with a minus sign"
+    );
+    assert!(svg.contains("rotate(-90 "), "p_b's title reads upwards");
+    assert_eq!(
+        svg.matches("<text ").count(),
+        svg.matches("</text>").count()
+    );
+    // The PNG's 600 points, each a circle.
+    assert_eq!(svg.matches("<circle ").count(), 600);
+}
+
+#[test]
 fn bad_input_is_one_line_naming_the_flag() {
     let out = temp("bad.csv");
     let path = out.to_str().expect("UTF-8 temp path");
@@ -231,7 +294,7 @@ fn bad_input_is_one_line_naming_the_flag() {
         ),
         (
             vec!["--energy", "0", "--format", "gif", "--out", path],
-            "twolinks: --format: expected png or csv (got gif)",
+            "twolinks: --format: expected png, svg or csv (got gif)",
         ),
     ] {
         let mut all = vec!["section"];
