@@ -169,7 +169,9 @@ test.afterAll(() => {
 test('the widget swings in JupyterLab, steered from Python and by the mouse', async ({ page }, testInfo) => {
   if (lab === null) throw new Error('jupyter lab did not start');
   const backend = testInfo.project.name;
-  await page.goto(`${lab.url}/lab/tree/widget.ipynb?token=${lab.token}`);
+  // A workspace of its own: the server keeps each workspace's open tabs, and another test's
+  // notebook open beside this one would hold cells and a kernel indicator of its own.
+  await page.goto(`${lab.url}/lab/workspaces/widget/tree/widget.ipynb?token=${lab.token}`);
   await expect(page.locator('.jp-Notebook-ExecutionIndicator[data-status="idle"]')).toBeVisible({ timeout: 120_000 });
 
   await runCell(page, 'import twolinks; w = twolinks.Widget(); w');
@@ -329,7 +331,7 @@ function waitMapTime(page: Page, size: number, tSecs: number): Promise<Record<st
 test("the widget shows the page's butterfly and chaos map, read back from Python", async ({ page }, testInfo) => {
   if (lab === null) throw new Error('jupyter lab did not start');
   const backend = testInfo.project.name;
-  await page.goto(`${lab.url}/lab/tree/modes.ipynb?token=${lab.token}`);
+  await page.goto(`${lab.url}/lab/workspaces/modes/tree/modes.ipynb?token=${lab.token}`);
   await expect(page.locator('.jp-Notebook-ExecutionIndicator[data-status="idle"]')).toBeVisible({ timeout: 120_000 });
   await runCell(
     page,
