@@ -199,6 +199,7 @@ test('a bad energy is refused by the field’s name, and the last good section s
     expect(after?.orbits.reduce((sum, orbit) => sum + orbit.points.length, 0)).toBeGreaterThanOrEqual(
       good.orbits.reduce((sum, orbit) => sum + orbit.points.length, 0),
     );
+    // The field shows the energy in use again (a frame later, on a loaded machine) before the next try.
+    await expect(field).toHaveValue('-0.25');
   }
-  await expect(field).toHaveValue('-0.25');
 });
