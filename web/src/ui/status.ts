@@ -23,6 +23,7 @@ export interface StatusSnapshot {
 }
 
 export class StatusView {
+  private readonly hud = byId('hud', HTMLElement);
   /** The corner over the canvas that holds the read-out. */
   private readonly corner = byId('read-out', HTMLElement);
   private readonly backend = byId('status-backend', HTMLElement);
@@ -66,6 +67,9 @@ export class StatusView {
   /** The read-out of the mode shown, under its name (each frame); hidden while `text` is empty. */
   showModeReadout(name: string, text: string): void {
     this.modeRow.hidden = text === '';
+    // While a mode's line shows, the read-out keeps one size (styles.css), so that the corner
+    // the map keeps clear of does not move it as the line's numbers change.
+    this.hud.classList.toggle('with-mode', text !== '');
     setText(this.modeName, name);
     setText(this.modeValue, text);
   }
