@@ -6,6 +6,7 @@
 // Its colours, words and scales are Rust's (constants().map, mapLegendScale: twolinks-colour's
 // legend), so it says what `twolinks map`'s figure says.
 import { degreeLabel, degreeTicks } from '../../ui/ticks';
+import { CanvasOverlay, type OverlayView } from '../../ui/canvas-overlay';
 import { constants, mapLegendScale, type MapLegendScaleObject } from '../../wasm/constants';
 import type { MapWindow } from '../../wasm/map-grid';
 import type { MapColouring, MapSquare } from '../../wasm/renderer';
@@ -42,11 +43,7 @@ export interface LegendContent {
 }
 
 /** The legend over the canvas: redrawn only when one of these changes. */
-export interface LegendView extends LegendContent {
-  readonly cssWidth: number;
-  readonly cssHeight: number;
-  readonly dpr: number;
-}
+export interface LegendView extends LegendContent, OverlayView {}
 
 /** Draws the legend of `content` on `g` (CSS px): the frame, both axes, the colouring's key. */
 export function drawLegend(g: CanvasRenderingContext2D, content: LegendContent, palette = screenPalette()): void {
@@ -63,37 +60,19 @@ export function drawLegend(g: CanvasRenderingContext2D, content: LegendContent, 
 }
 
 export class MapLegend {
-  private readonly overlay: HTMLCanvasElement;
-  private drawnKey = '';
+  // Part of the picture: clips and snapshots draw it over the canvas (capture/frame.ts).
+  private readonly overlay: CanvasOverlay;
 
   constructor(canvas: HTMLCanvasElement) {
-    this.overlay = document.createElement('canvas');
-    this.overlay.id = 'map-legend';
-    // Part of the picture: clips and snapshots draw it over the canvas (capture/frame.ts).
-    this.overlay.className = 'canvas-overlay';
-    this.overlay.setAttribute('aria-hidden', 'true');
-    this.overlay.hidden = true;
-    canvas.after(this.overlay);
+    this.overlay = new CanvasOverlay(canvas, 'map-legend');
   }
 
   hide(): void {
-    this.overlay.hidden = true;
-    this.drawnKey = '';
+    this.overlay.hide();
   }
 
   show(view: LegendView): void {
-    this.overlay.hidden = false;
-    const key = JSON.stringify(view);
-    if (key === this.drawnKey) return;
-    this.drawnKey = key;
-    const { overlay } = this;
-    overlay.width = Math.round(view.cssWidth * view.dpr);
-    overlay.height = Math.round(view.cssHeight * view.dpr);
-    const g = overlay.getContext('2d');
-    if (g === null) return;
-    g.setTransform(view.dpr, 0, 0, view.dpr, 0, 0);
-    g.clearRect(0, 0, view.cssWidth, view.cssHeight);
-    drawLegend(g, view);
+    this.overlay.show(view, drawLegend);
   }
 }
 
