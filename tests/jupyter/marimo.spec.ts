@@ -5,11 +5,11 @@
 // Once per backend (playwright.config.ts's projects: webgpu, webgl2).
 import { spawn, type ChildProcess } from 'node:child_process';
 import { existsSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
-import { createServer } from 'node:net';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { expect, test } from '@playwright/test';
 import { colourStats, decodePng } from '../e2e/png';
+import { freePort } from './free-port';
 
 const venvBin = join(resolve(import.meta.dirname, '..', '..'), '.venv-python', 'bin');
 
@@ -37,17 +37,6 @@ def _(twolinks):
 if __name__ == "__main__":
     app.run()
 `;
-
-function freePort(): Promise<number> {
-  return new Promise((done, fail) => {
-    const server = createServer();
-    server.once('error', fail);
-    server.listen(0, '127.0.0.1', () => {
-      const address = server.address();
-      server.close(() => (typeof address === 'object' && address !== null ? done(address.port) : fail(new Error('no port'))));
-    });
-  });
-}
 
 let server: { process: ChildProcess; url: string; dir: string; log: string } | null = null;
 

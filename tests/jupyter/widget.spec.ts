@@ -8,26 +8,15 @@
 // also saves the WebGPU run's widget cells there (docs/widget-jupyterlab.png).
 import { spawn, type ChildProcess } from 'node:child_process';
 import { copyFileSync, mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
-import { createServer } from 'node:net';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { randomBytes } from 'node:crypto';
 import { expect, test, type Locator, type Page } from '@playwright/test';
 import { colourStats, decodePng } from '../e2e/png';
+import { freePort } from './free-port';
 
 const root = resolve(import.meta.dirname, '..', '..');
 const venvBin = join(root, '.venv-python', 'bin');
-
-function freePort(): Promise<number> {
-  return new Promise((done, fail) => {
-    const server = createServer();
-    server.once('error', fail);
-    server.listen(0, '127.0.0.1', () => {
-      const address = server.address();
-      server.close(() => (typeof address === 'object' && address !== null ? done(address.port) : fail(new Error('no port'))));
-    });
-  });
-}
 
 interface Lab {
   readonly url: string;
