@@ -2,24 +2,11 @@
 //! curve's shape for the seed's links (no chaos at the bottom of the well, mostly chaos
 //! between the flip energies), the PNG, the SVG, and bad input named by its flag.
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
+mod common;
+
+use common::{temp, twolinks, written};
 use twolinks_core::chaos_by_energy::{ChaosSettings, chaos_at_energy, energy_marks};
 use twolinks_core::{Model, Params};
-
-fn twolinks(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_twolinks"))
-        .args(args)
-        .output()
-        .expect("the twolinks binary starts")
-}
-
-fn temp(name: &str) -> PathBuf {
-    std::env::temp_dir().join(format!(
-        "twolinks-chaos-by-energy-test-{}-{name}",
-        std::process::id()
-    ))
-}
 
 /// Runs the command to a CSV and returns its `#` lines, header and rows.
 fn csv(args: &[&str], name: &str) -> (Vec<String>, String, Vec<Vec<f64>>) {
@@ -114,27 +101,20 @@ fn the_seeds_links_are_regular_at_the_bottom_and_mostly_chaotic_between_the_flip
     assert!(rows[1][3] > 0.5, "{rows:?}");
 }
 
+/// A run small enough for a figure's test.
+const SMALL_RUN: [&str; 7] = [
+    "chaos-by-energy",
+    "--energies",
+    "-0.36:0.5:4",
+    "--samples",
+    "8",
+    "--duration",
+    "2",
+];
+
 #[test]
 fn the_png_is_a_figure_of_the_plots_size() {
-    let out = temp("plot.png");
-    let path = out.to_str().expect("UTF-8 temp path");
-    let output = twolinks(&[
-        "chaos-by-energy",
-        "--energies",
-        "-0.36:0.5:4",
-        "--samples",
-        "8",
-        "--duration",
-        "2",
-        "--out",
-        path,
-    ]);
-    assert_eq!(
-        output.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
+    let (_, out) = written(&SMALL_RUN, "plot.png");
     let file = std::fs::File::open(&out).expect("the PNG was written");
     let decoder = png::Decoder::new(std::io::BufReader::new(file));
     let reader = decoder.read_info().expect("a PNG");
@@ -145,27 +125,9 @@ fn the_png_is_a_figure_of_the_plots_size() {
 
 #[test]
 fn the_svg_is_the_figure_with_its_words_as_text() {
-    let out = temp("plot.svg");
-    let path = out.to_str().expect("UTF-8 temp path");
-    let output = twolinks(&[
-        "chaos-by-energy",
-        "--energies",
-        "-0.36:0.5:4",
-        "--samples",
-        "8",
-        "--duration",
-        "2",
-        "--format",
-        "svg",
-        "--out",
-        path,
-    ]);
-    assert_eq!(
-        output.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
+    let mut args = SMALL_RUN.to_vec();
+    args.extend(["--format", "svg"]);
+    let (_, out) = written(&args, "plot.svg");
     let svg = std::fs::read_to_string(&out).expect("the SVG was written");
     let _ = std::fs::remove_file(&out);
     assert!(

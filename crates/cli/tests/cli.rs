@@ -4,8 +4,10 @@
 //! Only the built binary is exercised (through `std::process::Command`); no library code of
 //! the CLI is called directly. Nothing here measures time.
 
+mod common;
+
+use common::twolinks;
 use std::path::PathBuf;
-use std::process::{Command, Output};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// The CSV header `simulate` must print, in this exact order.
@@ -21,13 +23,6 @@ const COLUMNS: [&str; 10] = [
 const SEED_ANGLE_TEXT: &str = "0.767944870877505";
 
 /// Runs the binary with `args` and returns what it did.
-fn twolinks(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_twolinks"))
-        .args(args)
-        .output()
-        .expect("the twolinks binary starts")
-}
-
 /// Runs the binary, requires exit status 0 and an empty stderr, and returns stdout.
 fn twolinks_ok(args: &[&str]) -> String {
     let output = twolinks(args);

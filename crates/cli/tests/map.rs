@@ -3,37 +3,16 @@
 //! legend.
 
 use std::f64::consts::PI;
+mod common;
+
+use common::{temp, twolinks, twolinks_ok};
 use std::path::PathBuf;
-use std::process::{Command, Output};
 use twolinks_colour::{
     FIGURE_FRAME_SRGB, FIGURE_INK_SRGB, FlipState, flip_time_fraction, flip_time_srgb8,
 };
 use twolinks_core::ensemble::can_flip;
 use twolinks_core::integrate::{Adaptive, Dop853, Tolerances};
 use twolinks_core::{Model, Params, State};
-
-fn twolinks(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_twolinks"))
-        .args(args)
-        .output()
-        .expect("the twolinks binary starts")
-}
-
-/// Runs `twolinks ARGS`, which must succeed.
-fn twolinks_ok(args: &[&str]) -> Output {
-    let output = twolinks(args);
-    assert_eq!(
-        output.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-    output
-}
-
-fn temp(name: &str) -> PathBuf {
-    std::env::temp_dir().join(format!("twolinks-map-test-{}-{name}", std::process::id()))
-}
 
 /// One CSV row: `(i, j, θa₀, θb₀, flip time)`.
 type MapRow = (usize, usize, f64, f64, Option<f64>);

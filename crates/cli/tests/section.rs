@@ -2,24 +2,11 @@
 //! re-integrated from its (θb, p_b) alone meeting the next, λ_T low near the least energy and
 //! high past the flip energy, the PNG, the SVG, and bad input.
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
+mod common;
+
+use common::{temp, twolinks, written};
 use twolinks_core::section::{SECTION_TOLERANCES, Section, SectionPoint};
 use twolinks_core::{Model, Params};
-
-fn twolinks(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_twolinks"))
-        .args(args)
-        .output()
-        .expect("the twolinks binary starts")
-}
-
-fn temp(name: &str) -> PathBuf {
-    std::env::temp_dir().join(format!(
-        "twolinks-section-test-{}-{name}",
-        std::process::id()
-    ))
-}
 
 /// One CSV row: orbit, crossing, t, θb, p_b, E, λ_T.
 #[derive(Clone, Copy, Debug)]
@@ -143,24 +130,17 @@ fn near_the_least_energy_orbits_are_regular_and_past_the_flip_energy_chaotic() {
 
 #[test]
 fn the_png_is_a_figure_with_points_in_the_lyapunov_colours() {
-    let out = temp("section.png");
-    let path = out.to_str().expect("UTF-8 temp path");
-    let output = twolinks(&[
-        "section",
-        "--energy",
-        "-0.15",
-        "--orbits",
-        "6",
-        "--crossings",
-        "100",
-        "--out",
-        path,
-    ]);
-    assert_eq!(
-        output.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
+    let (output, out) = written(
+        &[
+            "section",
+            "--energy",
+            "-0.15",
+            "--orbits",
+            "6",
+            "--crossings",
+            "100",
+        ],
+        "section.png",
     );
     let summary = String::from_utf8_lossy(&output.stdout);
     assert!(
@@ -189,7 +169,7 @@ fn the_png_is_a_figure_with_points_in_the_lyapunov_colours() {
     ] {
         assert!(colours.contains(&colour), "{colour:?}");
     }
-    assert!(colours.contains(&[246, 246, 248]));
+    assert!(colours.contains(&twolinks_colour::SECTION_GROUND_SRGB));
     let viridis: Vec<[u8; 3]> = (0..=64)
         .map(|k| twolinks_colour::to_srgb8(twolinks_colour::viridis(k as f32 / 64.0)))
         .collect();
@@ -207,27 +187,20 @@ fn the_svg_is_the_pngs_figure_with_its_words_as_text_and_every_point_a_circle() 
         "--crossings",
         "100",
     ];
-    let mut written = Vec::new();
+    let mut figures = Vec::new();
     for (format, name) in [("png", "twin.png"), ("svg", "section.svg")] {
-        let out = temp(name);
         let mut args = run.to_vec();
-        args.extend(["--format", format, "--out", out.to_str().expect("UTF-8")]);
-        let output = twolinks(&args);
-        assert_eq!(
-            output.status.code(),
-            Some(0),
-            "{}",
-            String::from_utf8_lossy(&output.stderr)
-        );
-        written.push(std::fs::read(&out).expect("written"));
+        args.extend(["--format", format]);
+        let (_, out) = written(&args, name);
+        figures.push(std::fs::read(&out).expect("written"));
         let _ = std::fs::remove_file(&out);
     }
-    let info = png::Decoder::new(std::io::Cursor::new(&written[0]))
+    let info = png::Decoder::new(std::io::Cursor::new(&figures[0]))
         .read_info()
         .expect("a PNG")
         .info()
         .clone();
-    let svg = String::from_utf8(written[1].clone()).expect("UTF-8");
+    let svg = String::from_utf8(figures[1].clone()).expect("UTF-8");
     assert!(
         svg.starts_with(&format!(
             "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\"",
