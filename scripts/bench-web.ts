@@ -164,6 +164,16 @@ interface StructuredMap {
   readonly expectedBackend: Backend;
 }
 
+/** Cold loads of one of the map's quantities, to its first structured picture. */
+interface FirstMap {
+  readonly loads: number;
+  readonly structuredMs: readonly (number | null)[];
+  readonly medianStructuredMs: number;
+  readonly levels: readonly (number | null)[];
+  readonly settledSizes: readonly (number | null | undefined)[];
+  readonly readouts: readonly string[];
+}
+
 /** What `--startup` prints of a path. */
 interface StartupRun {
   readonly expectedBackend: Backend;
@@ -190,14 +200,8 @@ interface BrowserRun {
     readonly medianStagesMs: Record<string, number>;
     readonly backends: readonly (Backend | null)[];
   };
-  readonly firstMap: {
-    readonly loads: number;
-    readonly structuredMs: readonly (number | null)[];
-    readonly medianStructuredMs: number;
-    readonly levels: readonly (number | null)[];
-    readonly settledSizes: readonly (number | null | undefined)[];
-    readonly readouts: readonly string[];
-  };
+  readonly firstMap: FirstMap;
+  readonly firstLyapunovMap: FirstMap;
   readonly bench: BenchResults;
 }
 
@@ -357,23 +361,56 @@ async function recordingOnce(browser: Browser, expectedBackend: Backend, label: 
   }
 }
 
+/** What the map's pixels measure, and when its picture counts as having structure. */
+type MapQuantityMeasured = 'flip' | 'lyapunov';
+/** A Lyapunov picture has structure once λ_T is read over at least this long, s. */
+const LYAPUNOV_STRUCTURE_T_SECS = 2;
+/** The λ_T, s⁻¹, that parts the chaotic pixels from the rest in the lab's checks. */
+const LYAPUNOV_CHAOTIC_PER_SEC = 1;
+/** How often a Lyapunov map's pixels are read back while waiting for structure, ms. */
+const LYAPUNOV_READ_EVERY_MS = 400;
+
 /**
  * Opening the chaos map with no size asked for, in a fresh context: from navigation to the first
- * picture with structure (map time ≥ 1 s and at least 10 % of its pixels flipped), the level
- * shown then, and the size the map settled on and its pace MAP_SETTLE_MS later.
+ * picture with structure, the level shown then, and the size the map settled on and its pace
+ * MAP_SETTLE_MS later. A flip map has structure at map time ≥ 1 s with at least 10 % of its
+ * pixels flipped; a Lyapunov map at map time ≥ LYAPUNOV_STRUCTURE_T_SECS with at least 10 % of
+ * its pixels on each side of LYAPUNOV_CHAOTIC_PER_SEC (chaotic and not: not one colour).
  */
-async function firstStructuredMapOnce(browser: Browser, expectedBackend: Backend, label: string): Promise<Measured<StructuredMap>> {
+async function firstStructuredMapOnce(
+  browser: Browser,
+  expectedBackend: Backend,
+  label: string,
+  quantity: MapQuantityMeasured,
+): Promise<Measured<StructuredMap>> {
   const context = await freshContext(browser);
   try {
     const page = await context.newPage();
-    await page.goto(`${BASE_URL}/#mode=map`);
+    await page.goto(`${BASE_URL}/#mode=map${quantity === 'lyapunov' ? '&map.quantity=lyapunov' : ''}`);
     const result = await page.evaluate(
-      async ({ timeoutMs, settleMs }) => {
+      async ({ timeoutMs, settleMs, quantity, structureTSecs, chaoticPerSec, readEveryMs }) => {
         await window.twolinks.ready;
         const started = performance.now();
+        let lastRead = -Infinity;
+        const structured = async (map: NonNullable<ReturnType<typeof window.twolinks.map>>): Promise<boolean> => {
+          if (quantity === 'flip') return map.t >= 1 && map.flippedFraction >= 0.1;
+          if (map.quantity !== 'lyapunov' || map.t < structureTSecs) return false;
+          if (performance.now() - lastRead < readEveryMs) return false;
+          lastRead = performance.now();
+          const values = await window.twolinks.mapValues();
+          const lambdas = values.lyapunovPerSec;
+          if (lambdas === null || values.tSecs < structureTSecs) return false;
+          let chaotic = 0;
+          let calm = 0;
+          for (const lambda of lambdas) {
+            if (lambda > chaoticPerSec) chaotic++;
+            else if (!Number.isNaN(lambda)) calm++;
+          }
+          return chaotic >= 0.1 * lambdas.length && calm >= 0.1 * lambdas.length;
+        };
         for (;;) {
           const map = window.twolinks.map();
-          if (map !== null && map.t >= 1 && map.flippedFraction >= 0.1) {
+          if (map !== null && (await structured(map))) {
             const structuredMs = performance.now();
             await new Promise((resolve) => setTimeout(resolve, settleMs));
             const settled = window.twolinks.map();
@@ -392,9 +429,17 @@ async function firstStructuredMapOnce(browser: Browser, expectedBackend: Backend
           await new Promise((resolve) => requestAnimationFrame(resolve));
         }
       },
-      { timeoutMs: PAGE_READY_TIMEOUT_MS, settleMs: MAP_SETTLE_MS },
+      {
+        timeoutMs: PAGE_READY_TIMEOUT_MS,
+        settleMs: MAP_SETTLE_MS,
+        quantity,
+        structureTSecs: LYAPUNOV_STRUCTURE_T_SECS,
+        chaoticPerSec: LYAPUNOV_CHAOTIC_PER_SEC,
+        readEveryMs: LYAPUNOV_READ_EVERY_MS,
+      },
     );
-    const broken = result.structuredMs === null ? [`${label}: /#mode=map showed no structured picture in ${PAGE_READY_TIMEOUT_MS} ms`] : [];
+    const link = quantity === 'flip' ? '/#mode=map' : '/#mode=map&map.quantity=lyapunov';
+    const broken = result.structuredMs === null ? [`${label}: ${link} showed no structured picture in ${PAGE_READY_TIMEOUT_MS} ms`] : [];
     return { value: { ...result, expectedBackend }, broken };
   } finally {
     await context.close();
@@ -534,9 +579,21 @@ async function runBrowser(
     };
     if (startupOnly) return { value: { startup, full: null }, broken };
     log(`${label}: running the map and bench.html`);
-    const maps: StructuredMap[] = [];
-    for (let i = 0; i < MAP_LOADS; i++) maps.push(take(await firstStructuredMapOnce(browser, expectedBackend, label)));
-    log(`${label}: first structured map ${maps.map((m) => (m.structuredMs ?? NaN).toFixed(0)).join(', ')} ms`);
+    const mapLoads = async (quantity: MapQuantityMeasured): Promise<FirstMap> => {
+      const maps: StructuredMap[] = [];
+      for (let i = 0; i < MAP_LOADS; i++) maps.push(take(await firstStructuredMapOnce(browser, expectedBackend, label, quantity)));
+      log(`${label}: first structured ${quantity} map ${maps.map((m) => (m.structuredMs ?? NaN).toFixed(0)).join(', ')} ms`);
+      return {
+        loads: MAP_LOADS,
+        structuredMs: maps.map((m) => m.structuredMs),
+        medianStructuredMs: median(maps.map((m) => m.structuredMs).filter((v) => v !== null)),
+        levels: maps.map((m) => m.level),
+        settledSizes: maps.map((m) => m.settledSize),
+        readouts: maps.map((m) => m.readout),
+      };
+    };
+    const firstMap = await mapLoads('flip');
+    const firstLyapunovMap = await mapLoads('lyapunov');
     const bench = take(await benchPage(browser, expectedBackend, label));
     const recording = take(await recordingOnce(browser, expectedBackend, label));
     log(
@@ -559,14 +616,9 @@ async function runBrowser(
         medianStagesMs: startup.medianStagesMs,
         backends: loads.map((l) => l.backend),
       },
-      firstMap: {
-        loads: MAP_LOADS,
-        structuredMs: maps.map((m) => m.structuredMs),
-        medianStructuredMs: median(maps.map((m) => m.structuredMs).filter((v) => v !== null)),
-        levels: maps.map((m) => m.level),
-        settledSizes: maps.map((m) => m.settledSize),
-        readouts: maps.map((m) => m.readout),
-      },
+      firstMap,
+      firstLyapunovMap,
+
       bench,
     };
     return { value: { startup, full }, broken };
@@ -656,14 +708,26 @@ function markdown(report: Report): string {
     return `${ms(value, 0)}${budget === null || value === null ? '' : ` (budget ${budget.value} ${verdict(budget, value)})`}`;
   });
   rowOf('… each load, ms', (r) => r.firstFrame.firstFrameMs.map((v) => ms(v, 0)).join(', '));
-  rowOf(`opening → first structured picture (/#mode=map: map t ≥ 1 s, ≥ 10 % flipped), median of ${MAP_LOADS} cold loads, ms`, (r) =>
-    ms(r.firstMap.medianStructuredMs, 0),
+  const mapRows = (title: string, first: (run: BrowserRun) => FirstMap): void => {
+    rowOf(`opening → first structured picture (${title}), median of ${MAP_LOADS} cold loads, ms`, (r) =>
+      ms(first(r).medianStructuredMs, 0),
+    );
+    rowOf('… each load, ms', (r) =>
+      first(r)
+        .structuredMs.map((v) => ms(v, 0))
+        .join(', '),
+    );
+    rowOf(
+      '… the level shown then / the size settled on (cells a side)',
+      (r) => `${first(r).levels.join(', ')} / ${first(r).settledSizes.join(', ')}`,
+    );
+    rowOf(`… the map's read-out ${MAP_SETTLE_MS / 1000} s after`, (r) => first(r).readouts[0] ?? '—');
+  };
+  mapRows('/#mode=map: map t ≥ 1 s, ≥ 10 % flipped', (r) => r.firstMap);
+  mapRows(
+    `/#mode=map&map.quantity=lyapunov: map t ≥ ${LYAPUNOV_STRUCTURE_T_SECS} s, ≥ 10 % of pixels each side of λ_T = ${LYAPUNOV_CHAOTIC_PER_SEC} s⁻¹`,
+    (r) => r.firstLyapunovMap,
   );
-  rowOf(
-    '… the level shown then / the size settled on (cells a side)',
-    (r) => `${r.firstMap.levels.join(', ')} / ${r.firstMap.settledSizes.join(', ')}`,
-  );
-  rowOf(`… the map's read-out ${MAP_SETTLE_MS / 1000} s after`, (r) => r.firstMap.readouts[0] ?? '—');
   rowOf('… medians: DOM interactive / build chosen / wasm loaded / renderer created, ms', (r) =>
     Object.values(r.firstFrame.medianStagesMs)
       .map((v) => ms(v, 0))
