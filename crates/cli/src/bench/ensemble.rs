@@ -6,11 +6,11 @@
 use crate::CliError;
 use std::hint::black_box;
 use std::time::Instant;
-use twolinks_core::ensemble::{Ensemble, NativeLanes, widest_lanes};
+use twolinks_core::ensemble::{Ensemble, WidestLanes};
 use twolinks_core::ensemble::{MapGrid, MapWindow, down_rad};
 use twolinks_core::integrate::rk4_step;
 use twolinks_core::lanes::F64x2;
-use twolinks_core::{Model, Real, State};
+use twolinks_core::{Model, State};
 use twolinks_render::offscreen::Offscreen;
 use twolinks_render::pendulums::{GpuPendulums, ModelConstants};
 
@@ -83,10 +83,10 @@ fn figure_line(name: &str, pendulum_steps_per_sec: f64, scalar: f64, note: &str)
 }
 
 /// One way of stepping the core ensemble, and what the bench's line calls it.
-struct EnsembleStep {
+struct EnsembleStep<'a> {
     name: &'static str,
     step: fn(&mut Ensemble),
-    how: &'static str,
+    how: &'a str,
 }
 
 /// The core ensemble stepped by `stepper`, checked against `reference` after [`CHECK_STEPS`],
@@ -224,11 +224,7 @@ pub fn run(model: &Model, side: usize, min_secs: f64, repeats: usize) -> Result<
         "(the reference)",
     );
     let (starts, reference) = (starts.as_slice(), reference.as_slice());
-    let widest = if widest_lanes() > NativeLanes::LANES {
-        "Ensemble::step_widest, AVX2 + FMA"
-    } else {
-        "Ensemble::step_widest, this CPU's baseline"
-    };
+    let widest = format!("Ensemble::step_widest, {}", WidestLanes::detected().name());
     let steppers = [
         EnsembleStep {
             name: "ensemble f64 lanes, 1 thread",
@@ -248,7 +244,7 @@ pub fn run(model: &Model, side: usize, min_secs: f64, repeats: usize) -> Result<
         EnsembleStep {
             name: "ensemble widest lanes, 1 thread",
             step: Ensemble::step_widest,
-            how: widest,
+            how: &widest,
         },
     ];
     for stepper in &steppers {

@@ -9,7 +9,7 @@ use crate::map::compute::{self, flip_states, step_count};
 use crate::map::run::{MapRunSpec, Quantity};
 use std::time::{Duration, Instant};
 use twolinks_colour::FlipState;
-use twolinks_core::ensemble::{Ensemble, NativeLanes, widest_lanes};
+use twolinks_core::ensemble::{Ensemble, NativeLanes, WidestLanes, widest_lanes};
 use twolinks_core::{Params, Real, State};
 
 /// The map measured: `twolinks map --size 512 --duration 10`.
@@ -69,7 +69,11 @@ pub fn run(row_stride: usize, repeats: usize) -> Result<(), CliError> {
     );
     println!(
         "  {:42} {widest_secs:7.3} s   {:5.2}x the baseline",
-        format!("Ensemble::step_widest, {} lanes", widest_lanes()),
+        format!(
+            "Ensemble::step_widest, {} lanes, {}",
+            widest_lanes(),
+            WidestLanes::detected().name()
+        ),
         baseline_secs / widest_secs
     );
     println!(

@@ -77,7 +77,8 @@ pub type NativeLanes = crate::lanes::F64x2x2;
 pub type NativeLanes = crate::lanes::F64x4;
 
 /// The lane type [`Ensemble::step_widest`] uses where the CPU has AVX2 and FMA: two 256-bit
-/// registers per value, two independent chains per operation.
+/// registers per value, two independent chains per operation; or one 512-bit register where it
+/// has AVX-512 (sixteen lanes there spilled to the stack and ran slower than eight).
 pub type WideLanes = crate::lanes::Lanes<8>;
 
 /// Widest lane type the gather buffers hold; wider types are stepped one pendulum at a time.
@@ -205,22 +206,65 @@ fn rk4_tangent_step<L: Real>(model: &Model, x: &mut State<L>, delta: &mut State<
     ];
 }
 
-/// `x` wrapped into (−π, π].
-/// How many pendulums [`Ensemble::step_widest`] steps together on this CPU: [`WideLanes`]'
-/// where it has AVX2 and FMA, else [`NativeLanes`]' (always [`NativeLanes`]' with tangents).
-pub fn widest_lanes() -> usize {
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
-        return WideLanes::LANES;
-    }
-    NativeLanes::LANES
+/// The vector instructions [`Ensemble::step_widest`] steps with on this CPU, widest first.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum WidestLanes {
+    /// 512-bit registers: a [`WideLanes`] value in one.
+    Avx512,
+    /// 256-bit registers with fused multiply-add: a [`WideLanes`] value in two.
+    Avx2Fma,
+    /// This CPU's baseline: [`NativeLanes`].
+    Baseline,
 }
 
-/// [`Ensemble::step_widest`] on x86-64: one clone of this body compiled for AVX2 + FMA and
-/// one for the baseline, the CPU's features detected once; the inlined step then runs on the
-/// clone's registers.
+impl WidestLanes {
+    /// What this CPU has (checked each call; a caller that asks often keeps the answer).
+    pub fn detected() -> Self {
+        #[cfg(target_arch = "x86_64")]
+        {
+            use std::arch::is_x86_feature_detected as has;
+            if has!("avx512f") && has!("avx512vl") && has!("avx512dq") && has!("avx512bw") {
+                return Self::Avx512;
+            }
+            if has!("avx2") && has!("fma") {
+                return Self::Avx2Fma;
+            }
+        }
+        Self::Baseline
+    }
+
+    /// How many pendulums a step takes together.
+    pub fn lanes(self) -> usize {
+        match self {
+            Self::Avx512 | Self::Avx2Fma => WideLanes::LANES,
+            Self::Baseline => NativeLanes::LANES,
+        }
+    }
+
+    /// Its name, for a benchmark's line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Avx512 => "AVX-512",
+            Self::Avx2Fma => "AVX2 + FMA",
+            Self::Baseline => "this CPU's baseline",
+        }
+    }
+}
+
+/// How many pendulums [`Ensemble::step_widest`] steps together on this CPU: [`WideLanes`]'
+/// where it has AVX2 and FMA or AVX-512, else [`NativeLanes`]'.
+pub fn widest_lanes() -> usize {
+    WidestLanes::detected().lanes()
+}
+
+/// The clones [`Ensemble::step_widest`] picks from on x86-64, widest first: each body is
+/// compiled for its target's features, which are detected once; the inlined step then runs on
+/// the clone's registers.
 #[cfg(target_arch = "x86_64")]
-#[multiversion::multiversion(targets("x86_64+avx+avx2+fma"))]
+#[multiversion::multiversion(targets(
+    "x86_64+avx+avx2+fma+avx512f+avx512vl+avx512dq+avx512bw",
+    "x86_64+avx+avx2+fma"
+))]
 fn step_widest_x86(ensemble: &mut Ensemble) {
     // Chosen as the clone is compiled, not at each call.
     multiversion::target::match_target! {
@@ -229,12 +273,15 @@ fn step_widest_x86(ensemble: &mut Ensemble) {
     }
 }
 
-/// The tangent steps of [`Ensemble::step_widest`] on x86-64, cloned as [`step_widest_x86`] is:
-/// the AVX2 clone steps [`NativeLanes`], as a dual number over four lanes fills the two
-/// registers a plain [`WideLanes`] value does, where one over eight spilled to the stack and
-/// cost about 7× the plain step instead of about 1.3×.
+/// The tangent steps of [`Ensemble::step_widest`] on x86-64, cloned as [`step_widest_x86`] is,
+/// through [`NativeLanes`] in every clone: a dual number over four lanes fills the two 256-bit
+/// registers a plain [`WideLanes`] value does. One over eight spilled to the stack, with
+/// AVX-512 too, and cost 3–7× the plain step instead of about 2×.
 #[cfg(target_arch = "x86_64")]
-#[multiversion::multiversion(targets("x86_64+avx+avx2+fma"))]
+#[multiversion::multiversion(targets(
+    "x86_64+avx+avx2+fma+avx512f+avx512vl+avx512dq+avx512bw",
+    "x86_64+avx+avx2+fma"
+))]
 fn step_tangents_widest_x86(ensemble: &mut Ensemble) {
     ensemble.step_lanes_with::<NativeLanes, true>();
 }
@@ -263,6 +310,7 @@ fn step_tangents(ensemble: &mut Ensemble, _width: usize) {
     ensemble.step_lanes_with::<NativeLanes, true>();
 }
 
+/// `x` wrapped into (−π, π].
 fn wrap_pi(x: f64) -> f64 {
     let r = x - TAU * ((x + PI) / TAU).floor();
     if r <= -PI { r + TAU } else { r }
@@ -519,11 +567,11 @@ impl Ensemble {
         self.step_lanes::<NativeLanes>();
     }
 
-    /// [`Self::step`] with the widest lanes the CPU it runs on has: [`WideLanes`] compiled for
-    /// AVX2 and FMA where the CPU has both (checked once, at the first call; [`NativeLanes`]
-    /// in those registers for an ensemble with tangents), else [`Self::step`]. Each lane computes what [`Self::step`] computes, in the same order of
-    /// operations (Rust never fuses a multiply and an add by itself), so the two agree bit for
-    /// bit.
+    /// [`Self::step`] with the widest lanes the CPU it runs on has ([`WidestLanes`]):
+    /// [`WideLanes`] compiled for AVX-512, or for AVX2 and FMA (checked once, at the first
+    /// call; [`NativeLanes`] in those registers for an ensemble with tangents), else
+    /// [`Self::step`]. Each lane computes what [`Self::step`] computes, in the same order of
+    /// operations (Rust never fuses a multiply and an add by itself), so they agree bit for bit.
     pub fn step_widest(&mut self) {
         #[cfg(target_arch = "x86_64")]
         {
