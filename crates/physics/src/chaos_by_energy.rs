@@ -10,7 +10,8 @@
 use crate::whole_in;
 use twolinks_core::chaos_by_energy::{
     ChaosError, DEFAULT_SEED, EnergyMarks, default_threshold_per_sec, energy_marks,
-    energy_surface_starts, lyapunov_of_starts, step_for_energy_secs, summarise,
+    energy_surface_starts, evenly_spaced_energies_j, lyapunov_of_starts, step_for_energy_secs,
+    summarise,
 };
 use twolinks_core::lyapunov::time_unit_secs;
 use twolinks_core::{Decimal, Model, Params};
@@ -93,16 +94,7 @@ impl ChaosByEnergyRun {
                 Decimal(from_j)
             ));
         }
-        #[allow(clippy::cast_precision_loss)] // at most ENERGIES_MAX
-        let energies_j = (0..count)
-            .map(|k| {
-                if k + 1 == count {
-                    to_j
-                } else {
-                    from_j + k as f64 * (to_j - from_j) / (count - 1) as f64
-                }
-            })
-            .collect();
+        let energies_j = evenly_spaced_energies_j(from_j, to_j, count);
         Ok(Self {
             model,
             marks,

@@ -17,6 +17,7 @@ use std::io::IsTerminal;
 use std::path::PathBuf;
 use twolinks_core::chaos_by_energy::{
     ChaosSettings, DEFAULT_SEED, EnergyChaos, EnergyMarks, chaos_at_energy, energy_marks,
+    evenly_spaced_energies_j,
 };
 use twolinks_core::{Model, Params};
 
@@ -41,19 +42,7 @@ pub struct EnergyGrid {
 impl EnergyGrid {
     /// The N energies, J: `A + k·(B − A)/(N − 1)`, the last exactly B.
     pub fn energies_j(&self) -> Vec<f64> {
-        #[allow(clippy::cast_precision_loss)] // at most MAX_ENERGIES
-        let last = (self.count - 1) as f64;
-        (0..self.count)
-            .map(|k| {
-                if k + 1 == self.count {
-                    self.last_j
-                } else {
-                    #[allow(clippy::cast_precision_loss)]
-                    let k = k as f64;
-                    self.first_j + k * (self.last_j - self.first_j) / last
-                }
-            })
-            .collect()
+        evenly_spaced_energies_j(self.first_j, self.last_j, self.count)
     }
 }
 

@@ -268,6 +268,24 @@ pub fn step_for_energy_secs(model: &Model, energy_j: f64) -> f64 {
     }
 }
 
+/// `count` energies evenly spaced from `first_j` to `last_j`, J: `A + k·(B − A)/(N − 1)`, the
+/// last exactly `B` (the CLI's `--energies A:B:N`, the page's curve).
+pub fn evenly_spaced_energies_j(first_j: f64, last_j: f64, count: usize) -> Vec<f64> {
+    #[allow(clippy::cast_precision_loss)] // a curve's energies, far below 2^52
+    let last = count.saturating_sub(1).max(1) as f64;
+    (0..count)
+        .map(|k| {
+            if k + 1 == count {
+                last_j
+            } else {
+                #[allow(clippy::cast_precision_loss)]
+                let k = k as f64;
+                first_j + k * (last_j - first_j) / last
+            }
+        })
+        .collect()
+}
+
 /// The finite-time Lyapunov exponent `λ_T`, s⁻¹, of each of `starts` over `duration_secs`,
 /// by RK4 tangent lanes (the widest the CPU has) in equal steps of at most `max_dt_secs`;
 /// `None` where a start's `λ_T` is not finite.

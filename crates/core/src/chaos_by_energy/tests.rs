@@ -323,3 +323,15 @@ fn bad_requests_are_refused_by_name() {
     .expect("valid");
     assert_eq!(energy_marks(&weightless), Err(ChaosError::NoGravity));
 }
+
+#[test]
+fn a_grid_of_energies_runs_from_its_first_to_exactly_its_last() {
+    let energies_j = super::evenly_spaced_energies_j(-0.3675, 3.0, 46);
+    assert_eq!(energies_j.len(), 46);
+    assert_eq!(energies_j[0], -0.3675);
+    assert_eq!(energies_j[45], 3.0);
+    let step_j = (3.0 + 0.3675) / 45.0;
+    for pair in energies_j.windows(2) {
+        assert!((pair[1] - pair[0] - step_j).abs() < 1e-12, "{pair:?}");
+    }
+}
