@@ -76,7 +76,7 @@ pub fn flip_map<'py>(
         };
         parameter_error(py, field, error.to_string())
     })?;
-    let steps = offline_map_steps(duration_secs);
+    let steps = offline_map_steps(&model, duration_secs);
     let mut flip_times = Array2::from_elem((size, size), f64::NAN);
     // As `twolinks map`, enough rows per band that every core stays busy, but a band of at most
     // BAND_PIXELS (a second or so at T = 10 s on two cores), so Ctrl-C lands soon on big maps.

@@ -301,7 +301,7 @@ mod tests {
         let cli = lyapunov_states(
             &model,
             &sampled_starts,
-            offline_map_steps(duration_secs),
+            offline_map_steps(&model, duration_secs),
             duration_secs,
             Ensemble::step_widest,
         );

@@ -27,7 +27,7 @@ pub fn run(row_stride: usize, repeats: usize) -> Result<(), CliError> {
     };
     let model = map.model().map_err(|e| CliError::new("bench", e))?;
     let grid = compute::grid(&map)?;
-    let steps = step_count(DURATION_SECS);
+    let steps = step_count(&model, DURATION_SECS);
     let rows: Vec<Vec<State>> = (0..SIZE)
         .step_by(row_stride)
         .map(|j| (0..SIZE).map(|i| grid.start(i, j)).collect())
@@ -206,8 +206,9 @@ pub fn whole(size: usize, duration_secs: f64, repeats: usize) -> Result<(), CliE
     let _ = std::fs::remove_file(&out);
     runs.sort_by(|a, b| a.0.total_cmp(&b.0));
     let (wall_secs, cpu_secs) = runs[runs.len() / 2];
+    let seed = twolinks_core::Model::new(Params::SEED).map_err(|e| CliError::new("bench", e))?;
     #[allow(clippy::cast_precision_loss)] // far below 2^52 pixel-steps
-    let pixel_steps = (size * size) as f64 * step_count(duration_secs) as f64;
+    let pixel_steps = (size * size) as f64 * step_count(&seed, duration_secs) as f64;
     println!(
         "map, whole: twolinks map --size {size} --duration {duration_secs} (PNG), {} threads, median of {}: {summary}",
         rayon::current_num_threads(),

@@ -45,7 +45,7 @@ pub fn compute(
     let progress = std::io::stderr()
         .is_terminal()
         .then(|| ProgressBar::new(rows.len() as u64));
-    let steps = step_count(run.duration_secs);
+    let steps = step_count(&model, run.duration_secs);
     let mut ordered: Vec<usize> = rows.collect();
     if order == RowOrder::TopFirst {
         ordered.reverse();

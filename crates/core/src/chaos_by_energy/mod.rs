@@ -250,21 +250,36 @@ pub fn energy_surface_starts(
 pub const MAX_TURN_PER_STEP_RAD: f64 = 0.04;
 
 /// The RK4 step at `energy_j`, s: [`OFFLINE_MAP_DT_SECS`], or shorter so that the fastest any
-/// angle can turn at this energy, `ω_max`, turns it at most [`MAX_TURN_PER_STEP_RAD`] a step.
-/// With all of `K = E − V_min` kinetic, `|ωᵢ| ≤ √(2K·(M⁻¹)ᵢᵢ)`, and `(M⁻¹)ᵢᵢ` is largest where
-/// `det M` is smallest (the links aligned): `ω_max = √(2K·max(M₃₃, M₄₄)/det M_min)`.
+/// angle can turn at this energy turns it at most [`MAX_TURN_PER_STEP_RAD`] a step
+/// ([`step_for_turn_secs`]).
 pub fn step_for_energy_secs(model: &Model, energy_j: f64) -> f64 {
-    let Ok(marks) = energy_marks(model) else {
-        return OFFLINE_MAP_DT_SECS;
-    };
+    step_for_turn_secs(model, energy_j, OFFLINE_MAP_DT_SECS, MAX_TURN_PER_STEP_RAD)
+}
+
+/// `ω_max`, rad/s: the fastest any angle can turn at `energy_j`; `None` without gravity (no
+/// well to measure the energy from). With all of `K = E − V_min` kinetic,
+/// `|ωᵢ| ≤ √(2K·(M⁻¹)ᵢᵢ)`, and `(M⁻¹)ᵢᵢ` is largest where `det M` is smallest (the links
+/// aligned): `ω_max = √(2K·max(M₃₃, M₄₄)/det M_min)`.
+pub fn fastest_rate_rad_per_sec(model: &Model, energy_j: f64) -> Option<f64> {
+    let marks = energy_marks(model).ok()?;
     let [[m_aa, m_ab], [_, m_bb]] = model.speed_mass_matrix(&[0.0; 4]);
     let det_min = m_aa * m_bb - m_ab * m_ab;
     let kinetic_j = (energy_j - marks.minimum_j).max(0.0);
-    let omega_max = (2.0 * kinetic_j * m_aa.max(m_bb) / det_min).sqrt();
-    if omega_max * OFFLINE_MAP_DT_SECS <= MAX_TURN_PER_STEP_RAD {
-        OFFLINE_MAP_DT_SECS
-    } else {
-        MAX_TURN_PER_STEP_RAD / omega_max
+    Some((2.0 * kinetic_j * m_aa.max(m_bb) / det_min).sqrt())
+}
+
+/// The RK4 step at `energy_j`, s: `longest_dt_secs`, or shorter so that
+/// [`fastest_rate_rad_per_sec`] turns an angle at most `max_turn_rad` a step (without gravity,
+/// `longest_dt_secs`).
+pub fn step_for_turn_secs(
+    model: &Model,
+    energy_j: f64,
+    longest_dt_secs: f64,
+    max_turn_rad: f64,
+) -> f64 {
+    match fastest_rate_rad_per_sec(model, energy_j) {
+        Some(omega_max) if omega_max * longest_dt_secs > max_turn_rad => max_turn_rad / omega_max,
+        _ => longest_dt_secs,
     }
 }
 

@@ -8,7 +8,7 @@
 //! index `j·N + i`.
 
 use crate::Decimal;
-use crate::State;
+use crate::{Model, State};
 use std::f64::consts::PI;
 use thiserror::Error;
 
@@ -90,8 +90,37 @@ pub const MAP_SIZE_MAX: usize = 2048;
 pub const MAP_SIZE_GPU_DEFAULT: usize = 1024;
 /// The largest map the page picks by itself where the CPU (a worker) computes it.
 pub const MAP_SIZE_CPU_DEFAULT: usize = 256;
-/// The page's map step, s: RK4 at 2 ms keeps early flips within a few 1e-5 s of 1 ms steps.
+/// The page's longest map step, s: for the seed's links RK4 at 2 ms keeps early flips within
+/// a few 1e-5 s of 1 ms steps ([`map_step_secs`] shortens it for faster links).
 pub const MAP_DT_SECS: f64 = 2e-3;
+
+/// The fastest rate a map's longest step is good for, rad/s: the seed's links' `ω_max` at the
+/// potential's maximum under 9.81 m/s² (111.7 rad/s). There the CLI's 1 ms gives λ_T at 2 s
+/// within 5 % of DOP853's for 1012 of a 32² map's 1024 pixels and no flip of another kind;
+/// at |g| = 50 m/s² (`ω_max` 252 rad/s) 1 ms gives 500 of 1024 and the page's 2 ms changes
+/// 14 flips' kind.
+pub const MAP_FASTEST_RATE_RAD_PER_SEC: f64 = 112.0;
+
+/// A map's RK4 step, s: `longest_dt_secs` (the CLI's 1 ms, the page's 2 ms) split into the
+/// fewest equal parts that keep the fastest rate its starts can reach within
+/// [`MAP_FASTEST_RATE_RAD_PER_SEC`]'s turn per step. A map's starts are at rest, so their
+/// highest energy is the potential's maximum (both links up); the rate is chaos by energy's
+/// bound there ([`crate::chaos_by_energy::step_for_turn_secs`]). The seed's links keep the
+/// longest step; |g| = 50 m/s² takes a third of it. Without gravity: the longest step.
+pub fn map_step_secs(model: &Model, longest_dt_secs: f64) -> f64 {
+    let Ok(marks) = crate::chaos_by_energy::energy_marks(model) else {
+        return longest_dt_secs;
+    };
+    let good_for_secs = crate::chaos_by_energy::step_for_turn_secs(
+        model,
+        marks.maximum_j,
+        longest_dt_secs,
+        MAP_FASTEST_RATE_RAD_PER_SEC * longest_dt_secs,
+    );
+    // A whole number of steps fills each longest step, so durations of whole milliseconds
+    // end on a step.
+    longest_dt_secs / (longest_dt_secs / good_for_secs).ceil()
+}
 /// The flip time at the top of the page's viridis (yellow), s: `twolinks map`'s default T.
 pub const MAP_T_MAX_SECS: f64 = 10.0;
 

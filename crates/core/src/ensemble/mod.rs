@@ -47,14 +47,17 @@ pub use butterfly::{
     ButterflyAdvance, ButterflyError, ButterflySpec,
 };
 pub use grid::{
-    F32_RESOLVED_ULPS, GridError, MAP_DT_SECS, MAP_SIZE_CPU_DEFAULT, MAP_SIZE_GPU_DEFAULT,
-    MAP_SIZE_MAX, MAP_SIZE_MIN, MAP_T_MAX_SECS, MapGrid, MapWindow, down_rad,
+    F32_RESOLVED_ULPS, GridError, MAP_DT_SECS, MAP_FASTEST_RATE_RAD_PER_SEC, MAP_SIZE_CPU_DEFAULT,
+    MAP_SIZE_GPU_DEFAULT, MAP_SIZE_MAX, MAP_SIZE_MIN, MAP_T_MAX_SECS, MapGrid, MapWindow, down_rad,
+    map_step_secs,
 };
 pub use map::{
     Colouring, CpuMap, CpuMapError, MapColouring, MapGravity, MapQuantity, UnknownMapColouring,
     UnknownMapGravity, UnknownMapQuantity, image_row, lyapunov_top_per_sec,
 };
-pub use offline_map::{OFFLINE_MAP_DT_SECS, flip_states, lyapunov_states, offline_map_steps};
+pub use offline_map::{
+    OFFLINE_MAP_DT_SECS, flip_states, lyapunov_states, offline_map_dt_secs, offline_map_steps,
+};
 
 use crate::Decimal;
 use crate::dual::Dual;
