@@ -70,3 +70,16 @@ pub fn map_window_resolves(
         }
     })
 }
+
+/// The RK4 step of a map under `params` (gravity included), s: the page's 2 ms, or a whole
+/// fraction of it for links faster than the seed's (the core's `map_step_secs`); throws
+/// naming a bad parameter.
+#[wasm_bindgen(js_name = mapStepSecs)]
+pub fn map_step_secs(
+    #[wasm_bindgen(unchecked_param_type = "Partial<ParamsObject>")] params: &JsValue,
+) -> Result<f64, JsError> {
+    use twolinks_core::ensemble::MAP_DT_SECS;
+    let params = twolinks_js::params_from_js(params, twolinks_core::Params::SEED)?;
+    let model = twolinks_core::Model::new(params).map_err(twolinks_js::js_error)?;
+    Ok(twolinks_core::ensemble::map_step_secs(&model, MAP_DT_SECS))
+}

@@ -19,6 +19,7 @@ export type RawBindings = Pick<
   | 'mapCellStart'
   | 'mapWindowResolves'
   | 'mapDownRad'
+  | 'mapStepSecs'
   | 'mapLayout'
   | 'mapPictureSize'
   | 'mapLegendScale'

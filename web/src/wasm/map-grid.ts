@@ -1,6 +1,7 @@
 // The chaos map's grid as Rust defines it (crates/core ensemble/grid.rs): both start angles are
 // measured from "down", the direction of the gravity the map starts under, so the rest pose is
 // the middle of the full window; where a cell starts, and how deep f32 lets the map zoom.
+import type { ParamsObject } from './constants';
 import { bindings } from './loader';
 
 /** A rectangle of start angles from down, rad: φa across, φb up. */
@@ -57,6 +58,14 @@ export const MAP_QUANTITIES: readonly MapQuantity[] = ['flip', 'lyapunov'];
 /** The direction of down for gravity (x, y), rad: what a map started under it measures from. */
 export function downRad(gravity: { readonly x: number; readonly y: number }): number {
   return bindings().mapDownRad(gravity.x, gravity.y);
+}
+
+/**
+ * A map's RK4 step under `params` (gravity included), s: the page's 2 ms, or a whole fraction of
+ * it for links faster than the seed's (their fastest rate at the potential's maximum).
+ */
+export function mapStepSecs(params: Partial<ParamsObject>): number {
+  return bindings().mapStepSecs(params);
 }
 
 /**

@@ -23,6 +23,7 @@ import {
   FULL_WINDOW,
   cellStart,
   downRad,
+  mapStepSecs,
   viewOfWindow,
   windowOfView,
   windowResolves,
@@ -636,7 +637,8 @@ export class MapMode implements CanvasMode<MapSettings> {
     this.runQuantity = session.modeSettings.mapQuantity;
     this.sentGravity = gravity;
     this.runModel = { key: JSON.stringify(pendulum.linkParams()), pendulum, linksRevision: pendulum.linksRevision };
-    this.runParams = { ...pendulum.linkParams(), g_x: gravity.x, g_y: gravity.y };
+    const params = { ...pendulum.linkParams(), g_x: gravity.x, g_y: gravity.y };
+    this.runParams = params;
     const c = constants().map;
     const window = windowResolves(size, this.window, this.runDownRad, 64) ? this.window : FULL_WINDOW;
     // A window deeper than f32 resolves is the CPU's (f64), even where the GPU computes.
@@ -646,8 +648,8 @@ export class MapMode implements CanvasMode<MapSettings> {
       size,
       window,
       pendulum,
-      params: { ...pendulum.linkParams(), g_x: gravity.x, g_y: gravity.y },
-      dtSecs: c.dtSecs,
+      params,
+      dtSecs: mapStepSecs(params),
       tMaxSecs: c.tMaxSecs,
       gravity: session.modeSettings.mapGravity,
       quantity: this.runQuantity,
