@@ -203,3 +203,23 @@ test('a bad energy is refused by the field’s name, and the last good section s
     await expect(field).toHaveValue('-0.25');
   }
 });
+
+test('leaving the section for the live view and coming back keeps its orbits and points', async ({ open, page }) => {
+  await open({ path: `/#${SMALL}` });
+  await page.locator('#btn-mode-section').click();
+  await poll(() => page.evaluate(() => window.twolinks.mode)).toBe('section');
+  await setEnergy(page, '-0.25');
+  const before = await waitPoints(page, 24);
+  await page.locator('#btn-mode-section').click();
+  await poll(() => page.evaluate(() => window.twolinks.mode)).toBe('live');
+  await page.locator('#btn-mode-section').click();
+  await poll(() => page.evaluate(() => window.twolinks.mode)).toBe('section');
+  const back = await sectionNow(page);
+  expect(back?.energyJ).toBe(-0.25);
+  // The same orbits, each with at least the points it had: carried on, not started again.
+  expect(back?.orbits.map((orbit) => orbit.seed)).toEqual(before.orbits.map((orbit) => orbit.seed));
+  back?.orbits.forEach((orbit, k) => expect(orbit.points.length).toBeGreaterThanOrEqual(before.orbits[k]?.points.length ?? Infinity));
+  const done = await waitPoints(page, 12 * 25);
+  expect(done.done).toBe(true);
+  expectAtEnergy(done);
+});

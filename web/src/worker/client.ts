@@ -15,6 +15,8 @@ export interface ModeChannel<A extends WorkerApi<A>> {
   readonly engine: CpuEngine;
   /** Request `kind` of the mode's handler; rejects with the worker's message (Rust's words, or a panic's). */
   call<K extends keyof A & string>(kind: K, args: A[K]['args']): Promise<A[K]['result']>;
+  /** Whether run `run` (a start's) is still the one the worker holds, by its last answer. */
+  holds(run: number): boolean;
 }
 
 interface Pending {
@@ -35,6 +37,8 @@ export class PendulumWorker {
   /** Set when the worker failed as a whole: every request is refused with it. */
   #failure: Error | null = null;
   #engine: CpuEngine = 'cpu';
+  /** The run the worker held at its last answer. */
+  #latestRun = 0;
 
   private constructor(worker: Worker) {
     this.#worker = worker;
@@ -71,6 +75,7 @@ export class PendulumWorker {
       engine: this.#engine,
       // The handler's answer is its API's result for `kind` (the worker sends back what it returned).
       call: (kind, args) => this.#request({ kind: 'mode', mode, request: kind, args }),
+      holds: (run) => run === this.#latestRun,
     };
   }
 
@@ -95,6 +100,7 @@ export class PendulumWorker {
   }
 
   #answer(reply: WorkerReply): void {
+    this.#latestRun = Math.max(this.#latestRun, reply.latestRun);
     const pending = this.#pending.get(reply.id);
     if (pending === undefined) return;
     this.#pending.delete(reply.id);

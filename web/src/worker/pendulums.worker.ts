@@ -67,9 +67,9 @@ function modeRequest(mode: string, name: string, args: unknown, startMs: number)
 
 async function handle(request: WorkerRequest, startMs: number): Promise<{ reply: WorkerReply; transfer: Transferable[] }> {
   const { id } = request;
-  if (request.kind === 'load') return { reply: { id, ok: true, result: await load(request.forceScalar) }, transfer: [] };
+  if (request.kind === 'load') return { reply: { id, latestRun: runs, ok: true, result: await load(request.forceScalar) }, transfer: [] };
   const { result, transfer = [] } = modeRequest(request.mode, request.request, request.args, startMs);
-  return { reply: { id, ok: true, result }, transfer: [...transfer] };
+  return { reply: { id, latestRun: runs, ok: true, result }, transfer: [...transfer] };
 }
 
 // One request at a time, in order: a step waits for the start before it.
@@ -80,7 +80,7 @@ scope.onmessage = (event) => {
   queue = queue.then(async () => {
     const startMs = performance.now();
     if (panicked !== null) {
-      scope.postMessage({ id: request.id, ok: false, message: panicked }, []);
+      scope.postMessage({ id: request.id, latestRun: runs, ok: false, message: panicked }, []);
       return;
     }
     try {
@@ -89,7 +89,7 @@ scope.onmessage = (event) => {
     } catch (error) {
       const panic = physics?.panicMessage();
       if (panic !== undefined) panicked = panic;
-      scope.postMessage({ id: request.id, ok: false, message: panic ?? errorMessage(error) }, []);
+      scope.postMessage({ id: request.id, latestRun: runs, ok: false, message: panic ?? errorMessage(error) }, []);
     }
   });
 };

@@ -17,4 +17,8 @@ export type WorkerRequest =
   { id: number; kind: 'load'; forceScalar: boolean } | { id: number; kind: 'mode'; mode: string; request: string; args: unknown };
 
 /** What the worker answers. */
-export type WorkerReply = { id: number; ok: true; result: unknown } | { id: number; ok: false; message: string };
+/**
+ * An answer to a request. `latestRun` is the run the worker holds after it (each mode's start
+ * takes a new one and frees every other mode's): a mode whose run it is can carry on with it.
+ */
+export type WorkerReply = { id: number; latestRun: number } & ({ ok: true; result: unknown } | { ok: false; message: string });

@@ -112,10 +112,13 @@ export class SectionMode implements CanvasMode<SectionSettings> {
   enter(session: Session): boolean {
     this.shown = true;
     this.session = session;
-    // The worker holds one run for every mode: another mode's may have freed this one, so the
-    // section starts again.
-    this.running = null;
-    this.picture = null;
+    // The worker holds one run for every mode: the section goes on where it was unless another
+    // mode's run has freed it meanwhile.
+    const running = this.running;
+    if (running === null || this.channel?.holds(running.run) !== true) {
+      this.running = null;
+      this.picture = null;
+    } else if (this.picture !== null) this.picture.drawn = false;
     this.refusedKey = null;
     return true;
   }
@@ -254,8 +257,12 @@ export class SectionMode implements CanvasMode<SectionSettings> {
         }
       })
       .catch((error: unknown) => {
-        // A run superseded meanwhile (a new energy, another mode's run) just stops.
-        if (this.running === running && this.shown) this.services.notify(`The section stopped: ${errorMessage(error)}`, 'section-failed');
+        if (this.running === running && !channel.holds(running.run)) {
+          // Another mode's run freed it meanwhile: the section starts again at the next frame.
+          this.running = null;
+          this.picture = null;
+        } else if (this.running === running && this.shown)
+          this.services.notify(`The section stopped: ${errorMessage(error)}`, 'section-failed');
         running.done = true;
       })
       .finally(() => {
