@@ -156,6 +156,8 @@ interface RecordingRun {
 
 interface StructuredMap {
   readonly structuredMs: number | null;
+  /** When the page was ready (window.twolinks.ready), ms from navigation. */
+  readonly readyMs: number;
   readonly level: number | null;
   readonly t: number | null;
   readonly flipped?: number;
@@ -169,6 +171,9 @@ interface FirstMap {
   readonly loads: number;
   readonly structuredMs: readonly (number | null)[];
   readonly medianStructuredMs: number;
+  /** From the page ready (the mode chosen) to the structured picture, ms. */
+  readonly afterReadyMs: readonly (number | null)[];
+  readonly medianAfterReadyMs: number;
   readonly levels: readonly (number | null)[];
   readonly settledSizes: readonly (number | null | undefined)[];
   readonly readouts: readonly string[];
@@ -391,6 +396,7 @@ async function firstStructuredMapOnce(
       async ({ timeoutMs, settleMs, quantity, structureTSecs, chaoticPerSec, readEveryMs }) => {
         await window.twolinks.ready;
         const started = performance.now();
+        const readyMs = started;
         let lastRead = -Infinity;
         const structured = async (map: NonNullable<ReturnType<typeof window.twolinks.map>>): Promise<boolean> => {
           if (quantity === 'flip') return map.t >= 1 && map.flippedFraction >= 0.1;
@@ -417,6 +423,7 @@ async function firstStructuredMapOnce(
             const readout = document.getElementById('map-readout')?.textContent ?? '';
             return {
               structuredMs,
+              readyMs,
               level: map.level,
               t: map.t,
               flipped: map.flippedFraction,
@@ -425,7 +432,7 @@ async function firstStructuredMapOnce(
             };
           }
           if (performance.now() - started > timeoutMs)
-            return { structuredMs: null, level: map?.level ?? null, t: map?.t ?? null, readout: '' };
+            return { structuredMs: null, readyMs, level: map?.level ?? null, t: map?.t ?? null, readout: '' };
           await new Promise((resolve) => requestAnimationFrame(resolve));
         }
       },
@@ -582,11 +589,17 @@ async function runBrowser(
     const mapLoads = async (quantity: MapQuantityMeasured): Promise<FirstMap> => {
       const maps: StructuredMap[] = [];
       for (let i = 0; i < MAP_LOADS; i++) maps.push(take(await firstStructuredMapOnce(browser, expectedBackend, label, quantity)));
-      log(`${label}: first structured ${quantity} map ${maps.map((m) => (m.structuredMs ?? NaN).toFixed(0)).join(', ')} ms`);
+      const afterReady = maps.map((m) => (m.structuredMs === null ? null : m.structuredMs - m.readyMs));
+      const each = (values: readonly (number | null)[]): string => values.map((v) => (v ?? NaN).toFixed(0)).join(', ');
+      log(
+        `${label}: first structured ${quantity} map ${each(maps.map((m) => m.structuredMs))} ms (after the page was ready: ${each(afterReady)} ms)`,
+      );
       return {
         loads: MAP_LOADS,
         structuredMs: maps.map((m) => m.structuredMs),
         medianStructuredMs: median(maps.map((m) => m.structuredMs).filter((v) => v !== null)),
+        afterReadyMs: afterReady,
+        medianAfterReadyMs: median(afterReady.filter((v) => v !== null)),
         levels: maps.map((m) => m.level),
         settledSizes: maps.map((m) => m.settledSize),
         readouts: maps.map((m) => m.readout),
@@ -716,6 +729,14 @@ function markdown(report: Report): string {
       first(r)
         .structuredMs.map((v) => ms(v, 0))
         .join(', '),
+    );
+    rowOf('… from the page ready (the mode chosen): median / each load, ms', (r) =>
+      [
+        ms(first(r).medianAfterReadyMs, 0),
+        first(r)
+          .afterReadyMs.map((v) => ms(v, 0))
+          .join(', '),
+      ].join(' / '),
     );
     rowOf(
       '… the level shown then / the size settled on (cells a side)',
