@@ -283,6 +283,8 @@ async function main(): Promise<void> {
       commands.push({ kind: 'openStart', thetaARad, thetaBRad, omegaARadps, omegaBRadps }),
     showMode: (mode, settings) => commands.push({ kind: 'showMode', mode, settings }),
     faultInjected: (fault) => faultInjected(fault as ModeFault),
+    // The worker's client comes with the first mode that steps many pendulums, not in the first chunk.
+    pendulumWorker: () => import('./worker/client').then((client) => client.sharedPendulumWorker()),
   });
   // Each mode but the home one comes with its panel in a chunk of its own; its button and key
   // work before it arrives (ModeButtons, keyboard.ts).

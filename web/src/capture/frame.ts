@@ -1,6 +1,6 @@
 // What a clip's frame or a snapshot shows: the page's canvas as this frame drew it, the canvases
-// drawn over it that belong to the picture (the chaos map's legend, class `canvas-overlay`),
-// and, when asked, the read-out written in. Call it in the frame that drew the canvas: a WebGL2
+// drawn over it that belong to the picture (the chaos map's legend, class `canvas-overlay`, beside
+// the canvas in its container), and, when asked, the read-out written in. Call it in the frame that drew the canvas: a WebGL2
 // canvas is cleared once the frame is shown, and a WebGPU one hands its texture on.
 
 /** A clip's long side at most, px (a larger canvas is scaled down). */
@@ -38,7 +38,9 @@ export function composeFrame(g: CanvasRenderingContext2D, canvas: HTMLCanvasElem
   const box = canvas.getBoundingClientRect();
   if (box.width === 0) return;
   const pxPerCss = w / box.width;
-  for (const overlay of document.querySelectorAll<HTMLCanvasElement>('canvas.canvas-overlay')) {
+  // The canvas's own overlays (ui/canvas-overlay.ts puts them beside it): not another widget's in
+  // the same notebook, and found also where the canvas lives in a shadow root (marimo's cells).
+  for (const overlay of canvas.parentElement?.querySelectorAll<HTMLCanvasElement>(':scope > canvas.canvas-overlay') ?? []) {
     if (overlay.hidden || overlay.width === 0) continue;
     const r = overlay.getBoundingClientRect();
     g.drawImage(overlay, x + (r.left - box.left) * pxPerCss, y + (r.top - box.top) * pxPerCss, r.width * pxPerCss, r.height * pxPerCss);

@@ -10,6 +10,7 @@ import type { PointerSample } from '../input/pointer';
 import type { Entry } from '../settings/entry';
 import type { Pendulum } from '../wasm/pendulum';
 import type { Renderer } from '../wasm/renderer';
+import type { PendulumWorker } from '../worker/client';
 
 /** What a mode sees of the session: the pendulum, the clock, and its own settings. */
 export interface ModeSession<S> {
@@ -53,6 +54,11 @@ export interface ModeServices<S> {
   showMode(mode: string, settings: Readonly<Record<string, number>>): void;
   /** Whether a test asked for `fault`, one its manifest names (`window.twolinksFaults`). */
   faultInjected(fault: string): boolean;
+  /**
+   * The many-pendulum worker its CPU engines use, started when first asked for. It holds one
+   * run at a time: the page's modes share one, and each view of the notebook widget has its own.
+   */
+  pendulumWorker(): Promise<PendulumWorker>;
 }
 
 /** Who computes a mode's many pendulums: the GPU, or the worker on the CPU (with or without SIMD). */

@@ -20,6 +20,7 @@ import {
   type ModesTestApi,
 } from '../modes/registry';
 import type { Renderer } from '../wasm/renderer';
+import { PendulumWorker } from '../worker/client';
 
 /** The page's modes the widget shows, by the names Python gives them (twolinks.widget.WIDGET_MODES). */
 export const WIDGET_MODES = ['live', 'butterfly', 'map'] as const satisfies readonly ModeName[];
@@ -90,6 +91,12 @@ export class WidgetModes {
   private wanted: WidgetModeName = 'live';
   /** The modes' members of the test interface: how the widget reads a mode back. */
   readonly read: ModesTestApi;
+  /**
+   * This view's many-pendulum worker, once a mode asked for it. Not the page's shared one: a
+   * worker holds one run at a time, and two views in a notebook (a butterfly and a CPU map)
+   * would each supersede the other's run.
+   */
+  private worker: Promise<PendulumWorker> | null = null;
 
   constructor(
     private readonly host: ModesHost,
@@ -156,6 +163,28 @@ export class WidgetModes {
     this.shownName = 'live';
   }
 
+  /** The view is gone: the shown mode leaves and its worker stops. */
+  dispose(): void {
+    this.backHome();
+    const worker = this.worker;
+    this.worker = null;
+    void worker?.then(
+      (client) => client.terminate(),
+      () => undefined,
+    );
+  }
+
+  /** This view's worker, started on the first call; one that failed to start is tried again next time. */
+  private pendulumWorker(): Promise<PendulumWorker> {
+    if (this.worker !== null) return this.worker;
+    const starting = PendulumWorker.start();
+    starting.catch(() => {
+      if (this.worker === starting) this.worker = null;
+    });
+    this.worker = starting;
+    return starting;
+  }
+
   private started(name: WidgetModeName): Promise<Mode> {
     const mode = this.modes.get(name);
     if (mode !== undefined) return Promise.resolve(mode);
@@ -185,6 +214,7 @@ export class WidgetModes {
       // The widget's modes are the live pendulum, the butterfly and the map: another mode a mode
       // hands over to (the map's "Section at this energy") is the page's.
       showMode: (mode) => this.host.notify(`the ${mode} view is the page's, not the widget's`, 'mode-unavailable'),
+      pendulumWorker: () => this.pendulumWorker(),
     };
     const mode = guardedMode(startMode(services), (work) => this.guard(name, work), homeMode);
     // The mode holds its fields now: their ids go, so that another view's panel is found by its own.

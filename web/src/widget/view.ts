@@ -156,7 +156,7 @@ export class PendulumView {
     for (const id of this.mapValueRequests) this.reply({ kind: 'map_values', id, error: 'the widget was closed before it drew again' });
     this.mapValueRequests = [];
     if (this.parts !== null) {
-      this.parts.modes.backHome();
+      this.parts.modes.dispose();
       this.parts.renderer.free();
       this.parts.target.pendulum.free();
       this.parts = null;

@@ -12,7 +12,7 @@ import { errorMessage } from '../../errors';
 import { constants } from '../../wasm/constants';
 import type { Pendulum } from '../../wasm/pendulum';
 import type { Renderer } from '../../wasm/renderer';
-import { sharedPendulumWorker, type PendulumWorker } from '../../worker/client';
+import type { PendulumWorker } from '../../worker/client';
 import type { CanvasMode, EngineKind, ModeServices, ModeSession, ModeTestHooks } from '../mode';
 import type { ButterflyReport, ButterflySpec } from './engine';
 import { WorkerButterfly } from './engine-cpu';
@@ -53,7 +53,7 @@ function lowering(): Lowering {
 
 /** The butterfly with its panel. */
 export function start(services: ModeServices<ButterflySettings>): ButterflyMode {
-  return new ButterflyMode(services, sharedPendulumWorker);
+  return new ButterflyMode(services, () => services.pendulumWorker());
 }
 
 export class ButterflyMode implements CanvasMode<ButterflySettings> {

@@ -9,7 +9,6 @@ import { readNumber } from '../../settings/entry';
 import { byId, fieldNumber, setText } from '../../ui/dom';
 import type { Renderer } from '../../wasm/renderer';
 import type { ModeChannel, PendulumWorker } from '../../worker/client';
-import { sharedPendulumWorker } from '../../worker/client';
 import type { CanvasMode, ModeServices, ModeSession } from '../mode';
 import { EnergyPlot } from './plot';
 import { ENERGY_BATCH, ENERGY_COUNT, type EnergySettings } from './settings';
@@ -33,7 +32,7 @@ interface RunSpec {
 }
 
 export function start(services: ModeServices<EnergySettings>): EnergyMode {
-  return new EnergyMode(services, sharedPendulumWorker);
+  return new EnergyMode(services, () => services.pendulumWorker());
 }
 
 export class EnergyMode implements CanvasMode<EnergySettings> {

@@ -17,7 +17,7 @@
 // page opens on the map).
 import type { PointerSample } from '../../input/pointer';
 import type { Pendulum } from '../../wasm/pendulum';
-import { sharedPendulumWorker, type PendulumWorker } from '../../worker/client';
+import type { PendulumWorker } from '../../worker/client';
 import { constants, type ParamsObject } from '../../wasm/constants';
 import {
   FULL_WINDOW,
@@ -75,7 +75,7 @@ interface FrozenLevel {
 
 /** The map with its panel. */
 export function start(services: ModeServices<MapSettings>): MapMode {
-  return new MapMode(services, sharedPendulumWorker);
+  return new MapMode(services, () => services.pendulumWorker());
 }
 
 export class MapMode implements CanvasMode<MapSettings> {

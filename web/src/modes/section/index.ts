@@ -13,7 +13,7 @@ import type { PointerSample } from '../../input/pointer';
 import { errorMessage } from '../../errors';
 import type { ParamsObject } from '../../wasm/physics';
 import type { Renderer } from '../../wasm/renderer';
-import { sharedPendulumWorker, type ModeChannel, type PendulumWorker } from '../../worker/client';
+import type { ModeChannel, PendulumWorker } from '../../worker/client';
 import type { CanvasMode, EngineKind, ModeServices, ModeSession } from '../mode';
 import { SectionKey } from './key';
 import { SectionPanel, type SectionField } from './panel';
@@ -50,7 +50,7 @@ interface RunningSection extends SectionStarted {
 
 /** The section with its panel. */
 export function start(services: ModeServices<SectionSettings>): SectionMode {
-  return new SectionMode(services, sharedPendulumWorker);
+  return new SectionMode(services, () => services.pendulumWorker());
 }
 
 export class SectionMode implements CanvasMode<SectionSettings> {
