@@ -165,10 +165,15 @@ def test_the_settings_table_bounds_are_taken():
                 assert widget.mode_settings[key] == choice
 
 
+def _report(widget, **traits):
+    """What a view sends of the traits it set (web/src/widget/view.ts's `tell`)."""
+    widget._handle_custom_msg({"kind": "report", "traits": traits}, [])
+
+
 def test_what_a_view_reports_reaches_python():
     widget = twolinks.Widget()
-    # As ipywidgets applies a front end's update: a drag's gravity and the state.
-    widget.set_state({"gravity": [-9.8, 0.0], "state": [0.1, 0.2, 0.3, 0.4, 5.0], "backend": "webgl2"})
+    # A drag's gravity and the state, as the view reports them.
+    _report(widget, gravity=[-9.8, 0.0], state=[0.1, 0.2, 0.3, 0.4, 5.0], backend="webgl2")
     assert widget.gravity == (-9.8, 0.0)
     assert widget.state == [0.1, 0.2, 0.3, 0.4, 5.0] and widget.backend == "webgl2"
 
@@ -177,10 +182,31 @@ def test_a_views_mode_and_settings_reach_python():
     widget = twolinks.Widget(mode="map")
     settings = {**widget.mode_settings, "map.window": "0.5,0.5,1"}
     # A click on a map pixel opened its start live; a zoom came back as the window.
-    widget.set_state({"mode": "live", "mode_settings": settings, "notice": "the CPU computes the map",
-                      "mode_state": {"mode": "live", "readout": ""}})
+    _report(widget, mode="live", mode_settings=settings, notice="the CPU computes the map",
+            mode_state={"mode": "live", "readout": ""})
     assert widget.mode == "live" and widget.mode_settings["map.window"] == "0.5,0.5,1"
     assert widget.notice == "the CPU computes the map" and widget.mode_state["mode"] == "live"
+
+
+def test_what_a_view_reports_is_not_sent_back_to_it(monkeypatch):
+    widget = twolinks.Widget()
+    sent = []
+    monkeypatch.setattr(widget, "send_state", lambda key=None: sent.append(key))
+    _report(widget, gravity=[0.0, -3.71], mode="map", state=[0.1, 0.2, 0.0, 0.0, 1.0])
+    assert widget.gravity == (0.0, -3.71) and widget.mode == "map"
+    assert sent == []
+    # Set from Python, it goes to the views.
+    widget.mode = "butterfly"
+    assert sent != []
+
+
+def test_a_refused_report_names_the_trait_and_keeps_the_rest():
+    widget = twolinks.Widget()
+    # Raised in the message's handler (the kernel logs it, as a refused widget sync).
+    with pytest.raises(twolinks.ParameterError, match="mode must be one of") as refused:
+        widget._take_report({"mode": "icon", "gravity": [1.0, -9.8]})
+    assert refused.value.field == "mode"
+    assert widget.mode == "live" and widget.gravity == (1.0, -9.8)
 
 
 def test_snapshot_needs_a_displayed_widget():
@@ -189,7 +215,7 @@ def test_snapshot_needs_a_displayed_widget():
 
 
 def reported(widget):
-    widget.set_state({"state": [0.1, 0.2, 0.0, 0.0, 1.0]})
+    _report(widget, state=[0.1, 0.2, 0.0, 0.0, 1.0])
     return widget
 
 

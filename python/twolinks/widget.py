@@ -40,6 +40,8 @@ WIDGET_MODES: Tuple[str, ...] = ("live", "butterfly", "map")
 #: The page's time-rate range, simulated seconds per wall-clock second.
 _TIME_RATE_RANGE = (0.1, 2.0)
 _PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+#: The traits a view sets and reports to Python in a message of its own (kind "report").
+_VIEW_TRAITS: Tuple[str, ...] = ("state", "mode_state", "notice", "backend", "gravity", "mode", "mode_settings")
 
 
 def _seed_links() -> Dict[str, float]:
@@ -425,7 +427,34 @@ class Widget(anywidget.AnyWidget):
         finally:
             self._answers.pop(ident, None)
 
+    def _take_report(self, traits: Any) -> None:
+        """The traits a view set (its state, a drag's gravity, the mode a map pixel opened...), applied here.
+
+        They come as a message, not as a widget sync: JupyterLab's widget manager sends a model's
+        next sync only after the kernel's idle for its last, which a sync handled while a cell
+        awaited never got. Each is validated as if set here, and not sent back to the view,
+        which holds it already; a refused one leaves the trait as it was and is raised once the
+        others are applied.
+        """
+        if not isinstance(traits, dict):
+            return
+        refused: Optional[Exception] = None
+        for name in _VIEW_TRAITS:
+            if name not in traits:
+                continue
+            value = traits[name]
+            try:
+                with self._lock_property(**{name: value}):
+                    self.set_trait(name, value)
+            except (traitlets.TraitError, ParameterError, TypeError, ValueError) as error:
+                refused = refused or error
+        if refused is not None:
+            raise refused
+
     def _on_custom_message(self, _widget: "Widget", content: Any, buffers: Any) -> None:
+        if isinstance(content, dict) and content.get("kind") == "report":
+            self._take_report(content.get("traits"))
+            return
         if not isinstance(content, dict) or content.get("kind") not in ("snapshot", "map_values"):
             return
         ident = content.get("id")

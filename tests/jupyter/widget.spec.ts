@@ -324,7 +324,7 @@ test("the widget shows the page's butterfly and chaos map, read back from Python
   await expect(page.locator('.jp-Notebook-ExecutionIndicator[data-status="idle"]')).toBeVisible({ timeout: 120_000 });
   await runCell(
     page,
-    `import twolinks; w = twolinks.Widget(mode_settings={"butterfly.copies": 400, "butterfly.epsilon": 0.05, "map.size": ${MAP_SIZE}}); w`,
+    `import twolinks; w = twolinks.Widget(mode_settings={"butterfly.copies": 400, "butterfly.epsilon": 0.05, "map.size": ${MAP_SIZE / 2}}); w`,
   );
   const widget = page.locator('.twolinks-widget');
   const canvas = widget.locator('canvas').first();
@@ -346,18 +346,76 @@ test("the widget shows the page's butterfly and chaos map, read back from Python
     .poll(async () => (await canvasStats(canvas)).distinctColours, { message: 'the copies in rainbow colours' })
     .toBeGreaterThan(50);
 
+  // New settings from Python while it shows: the copies start over as asked, as after a link.
+  await runCell(page, 'w.mode_settings = {"butterfly.copies": 200, "butterfly.epsilon": 0.01}');
+  const fewer = await waitModeState(page, 'state.get("count") == 200 and "200 copies" in state.get("readout", "")');
+  expect(fewer['mode']).toBe('butterfly');
+  await expect(widget.locator('.twolinks-status')).toContainText('butterfly: 200 copies');
+
   // A bad mode or setting raises in Python naming it, and what the widget uses is kept.
   expect(await refusal(page, "w.mode = 'icon'")).toContain("ParameterError mode mode must be one of 'live', 'butterfly', 'map'");
   expect(await refusal(page, 'w.mode_settings = {"butterfly.copies": 0}')).toContain(
     'ParameterError butterfly.copies butterfly.copies must be a whole number',
   );
   expect(await refusal(page, 'w.mode_settings = {"map.quantity": "energy"}')).toContain('ParameterError map.quantity');
-  expect(await pythonValue(page, '[w.mode, w.mode_settings["butterfly.copies"]]')).toEqual(['butterfly', 400]);
+  expect(await pythonValue(page, '[w.mode, w.mode_settings["butterfly.copies"], w.mode_settings["butterfly.epsilon"]]')).toEqual([
+    'butterfly',
+    200,
+    0.01,
+  ]);
+  expect((await modeState(page))['count'], 'the view still runs the last good copies').toBe(200);
 
-  // The map: the grid of starts coloured by flip time, its values flip_map's.
+  // The map: the grid of starts coloured by flip time; a new size from Python starts it over at
+  // that size, and its values are flip_map's.
   await runCell(page, "w.mode = 'map'");
+  await waitMapTime(page, MAP_SIZE / 2, 0.2);
+  await runCell(page, `w.mode_settings = {"map.size": ${MAP_SIZE}}`);
   await waitMapTime(page, MAP_SIZE, 1.05);
   await expect.poll(async () => (await canvasStats(canvas)).distinctColours, { message: 'the map and its legend' }).toBeGreaterThan(30);
   expect((await modeState(page))['engine']).toBe(backend === 'webgpu' ? 'gpu' : 'cpu-simd');
   await expectMapAgrees(page);
+
+  // The snapshot is the picture as shown: the map and, right of its square, its legend. Its
+  // time-out is long: with a software GPU drawing the map on two busy cores, the kernel hears
+  // the view 10 to 20 s late here (Python's `w.state` lags the view's status line as much).
+  const snapshot = decodePng(
+    Buffer.from(
+      (await runCell(page, 'import base64; png = await w.snapshot(timeout_secs=60); print(base64.b64encode(png).decode())')).trim(),
+      'base64',
+    ),
+  );
+  const square = (await modeState(page))['square_css'] as { left: number; top: number; side: number };
+  await saveShot(widget, testInfo.outputPath(`widget-map-${backend}.png`));
+  // The snapshot is at the canvas's drawing-buffer size: CSS px here (deviceScaleFactor 1).
+  const legend = colourStats(snapshot, [{ x: 0, y: 0, width: Math.ceil(square.left + square.side) + 2, height: snapshot.height }]);
+  expect(legend.distinctColours, "the legend's colour bar and labels in the snapshot").toBeGreaterThan(20);
+
+  // A click on a pixel opens its start in the live view: Python's mode reads 'live' again, and
+  // (paused, so it stays there) its state is that start, at rest.
+  const [i, j] = [MAP_SIZE - 8, 8];
+  const axes = (await pythonValue(
+    page,
+    `(lambda m: [float(m.theta_a_rad[${i}]), float(m.theta_b_rad[${j}])])(await w.map_values())`,
+  )) as number[];
+  await runCell(page, 'w.running = False');
+  // The cells above pushed the widget out of view: the person scrolls back to it.
+  await canvas.scrollIntoViewIfNeeded();
+  const box = await canvas.boundingBox();
+  if (box === null) throw new Error('the canvas has no box');
+  const cellCss = square.side / MAP_SIZE;
+  await page.mouse.click(box.x + square.left + (i + 0.5) * cellCss, box.y + square.top + square.side - (j + 0.5) * cellCss);
+  await expect.poll(async () => pythonValue(page, 'w.mode'), { message: "the click sets Python's mode back" }).toBe('live');
+  await expect
+    .poll(async () => {
+      const state = (await pythonValue(page, 'w.state')) as number[];
+      return [...state.slice(0, 4).map((value) => Math.round(value * 1e6) / 1e6)];
+    })
+    .toEqual([...axes.map((value) => Math.round(value * 1e6) / 1e6), 0, 0]);
+  await saveShot(widget, testInfo.outputPath(`widget-picked-${backend}.png`));
 });
+
+/** The widget's cell as the person sees it, saved for a look at what the test checked. */
+async function saveShot(widget: Locator, path: string): Promise<void> {
+  await widget.scrollIntoViewIfNeeded();
+  await widget.screenshot({ path });
+}

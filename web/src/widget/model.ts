@@ -33,9 +33,11 @@ export interface MapValuesHeader {
 
 /**
  * A message to Python: the snapshot asked for (its PNG in the one buffer), the map's values
- * (flip times as float32 in the first buffer, λ_T in a second), or why there is none.
+ * (flip times as float32 in the first buffer, λ_T in a second), or why there is none; or the
+ * traits the view set (its state, gravity, mode and settings, mode state, notice, backend).
  */
 export type WidgetMessage =
+  | { readonly kind: 'report'; readonly traits: Readonly<Record<string, unknown>> }
   | { readonly kind: 'snapshot'; readonly id: number; readonly error: null }
   | { readonly kind: 'snapshot'; readonly id: number; readonly error: string }
   | { readonly kind: 'map_values'; readonly id: number; readonly error: null; readonly map: MapValuesHeader }

@@ -216,8 +216,7 @@ export class PendulumView {
         session,
         modes,
       };
-      this.model.set('backend', renderer.backend());
-      this.model.save_changes();
+      this.tell({ backend: renderer.backend() });
       this.listen();
       this.guard(() => this.takeSettings());
       this.guard(() => this.takeMode());
@@ -296,8 +295,7 @@ export class PendulumView {
   /** Python's `mode`, set from here (a mode that failed, a start a map pixel opened). */
   private setMode(name: WidgetModeName): void {
     if (this.model.get('mode') === name) return;
-    this.model.set('mode', name);
-    this.model.save_changes();
+    this.tell({ mode: name });
   }
 
   /** A start a mode picked: the live view swings it, at rest, its trace cleared. */
@@ -315,8 +313,7 @@ export class PendulumView {
   /** A notice: in the widget's message line, and in Python's `notice`. */
   private say(text: string): void {
     this.noticeLine.textContent = text;
-    this.model.set('notice', text);
-    this.model.save_changes();
+    this.tell({ notice: text });
   }
 
   private readonly frame = (nowMs: number): void => {
@@ -365,18 +362,16 @@ export class PendulumView {
     if (parts === null) return;
     const { target, renderer, modes, session } = parts;
     const snapshot = target.pendulum.snapshot();
-    let changed = false;
+    const told: Record<string, unknown> = {};
     if (target.steered && nowMs - this.lastGravityMs >= GRAVITY_PERIOD_MS) {
       target.steered = false;
       this.lastGravityMs = nowMs;
       const gravity = target.gravity();
-      this.model.set('gravity', [gravity.x, gravity.y]);
-      changed = true;
+      told['gravity'] = [gravity.x, gravity.y];
     }
     if (nowMs - this.lastStateMs >= STATE_PERIOD_MS) {
       this.lastStateMs = nowMs;
-      this.model.set('state', [snapshot.thetaARad, snapshot.thetaBRad, snapshot.omegaARadps, snapshot.omegaBRadps, snapshot.tSecs]);
-      changed = true;
+      told['state'] = [snapshot.thetaARad, snapshot.thetaBRad, snapshot.omegaARadps, snapshot.omegaBRadps, snapshot.tSecs];
       const g = snapshot.gravity;
       const readout = modes.shown.readout();
       this.status.textContent =
@@ -385,18 +380,30 @@ export class PendulumView {
       const settings = JSON.stringify(writtenSettings(session.modeSettings));
       if (settings !== this.sentSettings) {
         this.sentSettings = settings;
-        this.model.set('mode_settings', JSON.parse(settings));
+        told['mode_settings'] = JSON.parse(settings);
       }
       const modeState = JSON.stringify(this.modeState(modes, readout));
       if (modeState !== this.sentModeState) {
         this.sentModeState = modeState;
-        this.model.set('mode_state', JSON.parse(modeState));
+        told['mode_state'] = JSON.parse(modeState);
       }
     }
-    if (changed) this.model.save_changes();
+    if (Object.keys(told).length > 0) this.tell(told);
   }
 
-  /** What Python's `mode_state` reads of the mode shown: its pendulums, the map's numbers, its read-out. */
+  /**
+   * Traits the view sets, for Python: set here, and sent in a message of their own, which Python
+   * applies (python/twolinks/widget.py). Not by `save_changes`: JupyterLab's widget manager sends
+   * a model's next change only once the kernel said idle after its last, and a change that
+   * reached the kernel while a cell awaited (`await w.map_values()`) got no idle, so every
+   * later one (the state, the mode a map pixel opened) stayed in the page.
+   */
+  private tell(traits: Record<string, unknown>): void {
+    for (const [name, value] of Object.entries(traits)) this.model.set(name, value);
+    this.model.send({ kind: 'report', traits } satisfies WidgetMessage);
+  }
+
+  /** What Python's `mode_state` reads of the mode shown: its pendulums, the map's numbers and square, its read-out. */
   private modeState(modes: WidgetModes, readout: string): Record<string, unknown> {
     const pendulums = modes.shown.test?.pendulums?.() ?? null;
     const map = modes.name === 'map' ? modes.read.map() : null;
@@ -406,7 +413,15 @@ export class PendulumView {
       ...(pendulums === null ? {} : { count: pendulums.count, engine: pendulums.engine, spread_rad: pendulums.spreadRad }),
       ...(map === null
         ? {}
-        : { size: map.width, level: map.level, t_secs: map.t, flipped_fraction: map.flippedFraction, quantity: map.quantity }),
+        : {
+            size: map.width,
+            level: map.level,
+            t_secs: map.t,
+            flipped_fraction: map.flippedFraction,
+            quantity: map.quantity,
+            // Where the map's pixels lie on the canvas (the legend is outside them).
+            square_css: { left: map.square.leftCss, top: map.square.topCss, side: map.square.sideCss },
+          }),
     };
   }
 
@@ -455,15 +470,14 @@ export class PendulumView {
       return;
     }
     composeFrame(g, canvas, false);
-    picture.toBlob((blob) => {
-      if (blob === null) {
-        for (const id of ids) this.reply({ kind: 'snapshot', id, error: 'the browser gave no PNG of the canvas' });
-        return;
-      }
-      void blob.arrayBuffer().then((png) => {
-        for (const id of ids) this.model.send({ kind: 'snapshot', id, error: null } satisfies WidgetMessage, undefined, [png]);
-      });
-    }, 'image/png');
+    // Encoded now: toBlob waits for the main thread's idle time, which a notebook busy with a
+    // map on a software GPU gave only after 7 s, close to Python's time-out.
+    const png = pngBytes(picture.toDataURL('image/png'));
+    if (png === null) {
+      for (const id of ids) this.reply({ kind: 'snapshot', id, error: 'the browser gave no PNG of the canvas' });
+      return;
+    }
+    for (const id of ids) this.model.send({ kind: 'snapshot', id, error: null } satisfies WidgetMessage, undefined, [png.buffer]);
   }
 
   private reply(message: WidgetMessage): void {
@@ -492,6 +506,16 @@ export class PendulumView {
     for (const id of this.mapValueRequests) this.reply({ kind: 'map_values', id, error: message });
     this.mapValueRequests = [];
   }
+}
+
+/** The PNG's bytes of a `data:image/png;base64,…` URL, or null for another (a browser that could not encode it gives `data:,`). */
+function pngBytes(dataUrl: string): Uint8Array<ArrayBuffer> | null {
+  const prefix = 'data:image/png;base64,';
+  if (!dataUrl.startsWith(prefix)) return null;
+  const text = atob(dataUrl.slice(prefix.length));
+  const bytes = new Uint8Array(text.length);
+  for (let k = 0; k < text.length; k++) bytes[k] = text.charCodeAt(k);
+  return bytes;
 }
 
 /** The page's styles for what the modes draw over the canvas (style.css's), within the widget. */
