@@ -341,7 +341,9 @@ export class PendulumView {
       const applied = target.pendulum.gravity();
       if (applied.x !== gravity.x || applied.y !== gravity.y) target.pendulum.setGravity(gravity);
       if (this.running && dtSecs > 0) target.pendulum.advance(dtSecs * this.timeRate);
-      mode.draw(renderer, session, nowMs);
+      // The mode shown now: a pointer's pick may have left the mode (a map pixel opens its start
+      // live), which then must not draw again, or its legend would stay over the live view.
+      modes.shown.draw(renderer, session, nowMs);
       modes.sync();
       // Same task as the draw: the canvas still holds the frame.
       if (this.snapshots.length > 0) this.takeSnapshots(parts.canvas);
