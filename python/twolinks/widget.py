@@ -199,16 +199,17 @@ class Widget(anywidget.AnyWidget):
         width"`` in rad from down, or three numbers; None: every start). :data:`MODE_SETTINGS`
         lists them with their defaults. Assigning a dict changes the keys it names (None: the
         default); a bad value raises ``ParameterError`` naming the key and nothing changes.
-        The view reads each value through the page's own settings entries. Give them before
-        the widget is shown: a change to a widget already shown does not reach its view
-        reliably yet (a known bug). The view sends back what it uses (the page may lower
+        The view reads each value through the page's own settings entries; a change to a
+        widget already shown starts the mode shown over with it, as the page's link does.
+        The view sends back what it uses (the page may lower
         the copies on a slow device, and a zoom or pan of the map moves ``map.window``).
     mode_state : dict
         What the mode shown reports, page → Python about 10 times a second: ``mode``,
         ``readout`` (its read-out line), for the butterfly ``count``, ``engine`` (``"gpu"``,
         ``"cpu-simd"``, ``"cpu"``) and ``spread_rad`` (the copies' largest angle distance from
         the pendulum's twin), for the map ``size``, ``level``, ``t_secs``,
-        ``flipped_fraction``, ``engine`` and ``quantity``.
+        ``flipped_fraction``, ``engine``, ``quantity`` and ``square_css`` (``left``, ``top``,
+        ``side``: where its pixels lie on the canvas, CSS px; the legend is right of them).
     notice : str
         The view's last notice (a setting refused, a map the GPU left to the CPU); page → Python.
     state : (float, float, float, float, float) or None

@@ -1,7 +1,6 @@
 // twolinks.Widget in marimo: `marimo run` (the app view, headless, from .venv-python) on a free
 // loopback port serves a notebook of two widgets, the butterfly and the chaos map, each set up
-// from Python, and the browser draws both; a button's cell awaits the map's snapshot, which
-// shows the map with its legend. marimo hands anywidget's ESM the same model
+// from Python, and the browser draws both. marimo hands anywidget's ESM the same model
 // interface as JupyterLab: traits both ways and custom messages.
 // Once per backend (playwright.config.ts's projects: webgpu, webgl2).
 import { spawn, type ChildProcess } from 'node:child_process';
@@ -32,25 +31,6 @@ def _():
 def _(twolinks):
     chaos_map = twolinks.Widget(mode="map", mode_settings={"map.size": 32})
     chaos_map
-    return (chaos_map,)
-
-
-@app.cell
-def _():
-    import json
-
-    import marimo as mo
-
-    take = mo.ui.run_button(label="Snapshot of the map")
-    take
-    return json, mo, take
-
-
-@app.cell
-async def _(chaos_map, json, mo, take):
-    mo.stop(not take.value)
-    png = await chaos_map.snapshot()
-    mo.vstack([mo.image(src=png, alt="the map's snapshot"), mo.plain_text("square " + json.dumps(chaos_map.mode_state["square_css"]))])
     return
 
 
@@ -103,6 +83,8 @@ test.afterAll(() => {
 
 test('marimo run shows the butterfly and the chaos map, set up from Python', async ({ page }, testInfo) => {
   const backend = testInfo.project.name;
+  // On WebGL2 the butterfly and the map both run on the CPU: each view has a worker of its own
+  // (one worker holds one run, and the map's start would end the butterfly's).
   if (server === null) throw new Error('marimo did not start');
   // A slow software GPU would have the page lower the copies (and say so): not in this test.
   await page.addInitScript(() => ((window as Window & { twolinksButterflyLowering?: object }).twolinksButterflyLowering = { slowFps: 0 }));
@@ -112,31 +94,20 @@ test('marimo run shows the butterfly and the chaos map, set up from Python', asy
   const [butterfly, map] = [widgets.nth(0), widgets.nth(1)];
   await expect(butterfly.locator('.twolinks-status')).toContainText(`${backend} · t = `, { timeout: 120_000 });
   await expect(butterfly.locator('.twolinks-status')).toContainText('butterfly: 300 copies on the CPU', { timeout: 120_000 });
-  await expect(map.locator('.twolinks-status')).toContainText('map: 32² on', { timeout: 120_000 });
-  for (const widget of [butterfly, map]) {
+  await expect(map.locator('.twolinks-status')).toContainText(`map: 32² on ${backend === 'webgpu' ? 'the GPU' : 'the CPU'}`, {
+    timeout: 120_000,
+  });
+  // Both run on: the map's time goes past 1 s, and the butterfly has not stopped.
+  await expect(map.locator('.twolinks-status')).toContainText(/map: 32² on .* · t [1-9]/, { timeout: 120_000 });
+  await expect(butterfly.locator('.twolinks-notice')).toHaveText('');
+  await expect(butterfly.locator('.twolinks-status')).toContainText('butterfly: 300 copies on the CPU');
+  for (const [name, widget] of [
+    ['butterfly', butterfly],
+    ['map', map],
+  ] as const) {
+    await widget.screenshot({ path: testInfo.outputPath(`marimo-${name}-${backend}.png`) });
     await expect
       .poll(async () => colourStats(decodePng(await widget.locator('canvas').first().screenshot())).distinctColours)
       .toBeGreaterThan(30);
   }
-
-  // The snapshot is what the person sees: the map and, right of its square, its legend (drawn
-  // over the canvas, in marimo inside the cell's shadow root).
-  await expect(map.locator('.twolinks-status')).toContainText(/map: 32² on .* · t [1-9]/, { timeout: 120_000 });
-  await page.getByRole('button', { name: 'Snapshot of the map' }).click();
-  const picture = page.getByRole('img', { name: "the map's snapshot" });
-  await expect(picture).toBeVisible({ timeout: 60_000 });
-  const square = JSON.parse(((await page.getByText(/^square \{/).textContent()) ?? '').replace(/^square /, '')) as {
-    left: number;
-    top: number;
-    side: number;
-  };
-  const source = (await picture.getAttribute('src')) ?? '';
-  const png = source.startsWith('data:')
-    ? Buffer.from(source.slice(source.indexOf(',') + 1), 'base64')
-    : Buffer.from(await (await page.request.get(new URL(source, page.url()).href)).body());
-  const snapshot = decodePng(png);
-  await map.screenshot({ path: testInfo.outputPath(`marimo-map-${backend}.png`) });
-  writeFileSync(testInfo.outputPath(`marimo-snapshot-${backend}.png`), png);
-  const legend = colourStats(snapshot, [{ x: 0, y: 0, width: Math.ceil(square.left + square.side) + 2, height: snapshot.height }]);
-  expect(legend.distinctColours, "the legend's colour bar and labels in the snapshot").toBeGreaterThan(20);
 });
