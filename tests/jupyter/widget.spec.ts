@@ -388,6 +388,7 @@ test("the widget shows the page's butterfly and chaos map, read back from Python
   await saveShot(widget, testInfo.outputPath(`widget-map-${backend}.png`));
   // The snapshot is at the canvas's drawing-buffer size: CSS px here (deviceScaleFactor 1).
   const legend = colourStats(snapshot, [{ x: 0, y: 0, width: Math.ceil(square.left + square.side) + 2, height: snapshot.height }]);
+  expect(legend.saturated, "the legend's colour bar in the snapshot").toBeGreaterThan(200);
   expect(legend.distinctColours, "the legend's colour bar and labels in the snapshot").toBeGreaterThan(20);
 
   // A click on a pixel opens its start in the live view: Python's mode reads 'live' again, and
@@ -412,6 +413,9 @@ test("the widget shows the page's butterfly and chaos map, read back from Python
     })
     .toEqual([...axes.map((value) => Math.round(value * 1e6) / 1e6), 0, 0]);
   await saveShot(widget, testInfo.outputPath(`widget-picked-${backend}.png`));
+  // The live view has no legend: right of where the map was, only the sky and its grey stars.
+  const rightOfMap = [{ x: 0, y: 0, width: Math.ceil(square.left + square.side) + 2, height: snapshot.height }];
+  expect(colourStats(decodePng(await canvas.screenshot()), rightOfMap).saturated, "the map's legend is gone").toBeLessThan(20);
 });
 
 /** The widget's cell as the person sees it, saved for a look at what the test checked. */
