@@ -40,6 +40,8 @@ WIDGET_MODES: Tuple[str, ...] = ("live", "butterfly", "map")
 #: The page's time-rate range, simulated seconds per wall-clock second.
 _TIME_RATE_RANGE = (0.1, 2.0)
 _PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+#: The traits a view sets and reports to Python in a message of its own (kind "report").
+_VIEW_TRAITS: Tuple[str, ...] = ("state", "mode_state", "notice", "backend", "gravity", "mode", "mode_settings")
 
 
 def _seed_links() -> Dict[str, float]:
@@ -197,16 +199,17 @@ class Widget(anywidget.AnyWidget):
         width"`` in rad from down, or three numbers; None: every start). :data:`MODE_SETTINGS`
         lists them with their defaults. Assigning a dict changes the keys it names (None: the
         default); a bad value raises ``ParameterError`` naming the key and nothing changes.
-        The view reads each value through the page's own settings entries. Give them before
-        the widget is shown: a change to a widget already shown does not reach its view
-        reliably yet (a known bug). The view sends back what it uses (the page may lower
+        The view reads each value through the page's own settings entries; a change to a
+        widget already shown starts the mode shown over with it, as the page's link does.
+        The view sends back what it uses (the page may lower
         the copies on a slow device, and a zoom or pan of the map moves ``map.window``).
     mode_state : dict
         What the mode shown reports, page → Python about 10 times a second: ``mode``,
         ``readout`` (its read-out line), for the butterfly ``count``, ``engine`` (``"gpu"``,
         ``"cpu-simd"``, ``"cpu"``) and ``spread_rad`` (the copies' largest angle distance from
         the pendulum's twin), for the map ``size``, ``level``, ``t_secs``,
-        ``flipped_fraction``, ``engine`` and ``quantity``.
+        ``flipped_fraction``, ``engine``, ``quantity`` and ``square_css`` (``left``, ``top``,
+        ``side``: where its pixels lie on the canvas, CSS px; the legend is right of them).
     notice : str
         The view's last notice (a setting refused, a map the GPU left to the CPU); page → Python.
     state : (float, float, float, float, float) or None
@@ -425,7 +428,34 @@ class Widget(anywidget.AnyWidget):
         finally:
             self._answers.pop(ident, None)
 
+    def _take_report(self, traits: Any) -> None:
+        """The traits a view set (its state, a drag's gravity, the mode a map pixel opened...), applied here.
+
+        They come as a message, not as a widget sync: JupyterLab's widget manager sends a model's
+        next sync only after the kernel's idle for its last, which a sync handled while a cell
+        awaited never got. Each is validated as if set here, and not sent back to the view,
+        which holds it already; a refused one leaves the trait as it was and is raised once the
+        others are applied.
+        """
+        if not isinstance(traits, dict):
+            return
+        refused: Optional[Exception] = None
+        for name in _VIEW_TRAITS:
+            if name not in traits:
+                continue
+            value = traits[name]
+            try:
+                with self._lock_property(**{name: value}):
+                    self.set_trait(name, value)
+            except (traitlets.TraitError, ParameterError, TypeError, ValueError) as error:
+                refused = refused or error
+        if refused is not None:
+            raise refused
+
     def _on_custom_message(self, _widget: "Widget", content: Any, buffers: Any) -> None:
+        if isinstance(content, dict) and content.get("kind") == "report":
+            self._take_report(content.get("traits"))
+            return
         if not isinstance(content, dict) or content.get("kind") not in ("snapshot", "map_values"):
             return
         ident = content.get("id")

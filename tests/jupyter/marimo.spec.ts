@@ -83,9 +83,8 @@ test.afterAll(() => {
 
 test('marimo run shows the butterfly and the chaos map, set up from Python', async ({ page }, testInfo) => {
   const backend = testInfo.project.name;
-  // A known fault, not yet understood: in marimo on WebGL2 the butterfly's worker never starts
-  // ("starting…" after a minute), while JupyterLab on WebGL2 and marimo on WebGPU run it.
-  test.skip(backend === 'webgl2', "marimo on WebGL2: the butterfly's worker does not start (a known fault)");
+  // On WebGL2 the butterfly and the map both run on the CPU: each view has a worker of its own
+  // (one worker holds one run, and the map's start would end the butterfly's).
   if (server === null) throw new Error('marimo did not start');
   // A slow software GPU would have the page lower the copies (and say so): not in this test.
   await page.addInitScript(() => ((window as Window & { twolinksButterflyLowering?: object }).twolinksButterflyLowering = { slowFps: 0 }));
@@ -95,8 +94,18 @@ test('marimo run shows the butterfly and the chaos map, set up from Python', asy
   const [butterfly, map] = [widgets.nth(0), widgets.nth(1)];
   await expect(butterfly.locator('.twolinks-status')).toContainText(`${backend} · t = `, { timeout: 120_000 });
   await expect(butterfly.locator('.twolinks-status')).toContainText('butterfly: 300 copies on the CPU', { timeout: 120_000 });
-  await expect(map.locator('.twolinks-status')).toContainText('map: 32² on', { timeout: 120_000 });
-  for (const widget of [butterfly, map]) {
+  await expect(map.locator('.twolinks-status')).toContainText(`map: 32² on ${backend === 'webgpu' ? 'the GPU' : 'the CPU'}`, {
+    timeout: 120_000,
+  });
+  // Both run on: the map's time goes past 1 s, and the butterfly has not stopped.
+  await expect(map.locator('.twolinks-status')).toContainText(/map: 32² on .* · t [1-9]/, { timeout: 120_000 });
+  await expect(butterfly.locator('.twolinks-notice')).toHaveText('');
+  await expect(butterfly.locator('.twolinks-status')).toContainText('butterfly: 300 copies on the CPU');
+  for (const [name, widget] of [
+    ['butterfly', butterfly],
+    ['map', map],
+  ] as const) {
+    await widget.screenshot({ path: testInfo.outputPath(`marimo-${name}-${backend}.png`) });
     await expect
       .poll(async () => colourStats(decodePng(await widget.locator('canvas').first().screenshot())).distinctColours)
       .toBeGreaterThan(30);
