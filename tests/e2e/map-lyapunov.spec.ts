@@ -55,3 +55,13 @@ test(
     expect(await page.evaluate(async () => (await window.twolinks.mapPixel(16, 16)).lyapunovPerSec)).toBeNull();
   },
 );
+
+test('a link straight to the Lyapunov map opens it, and it runs with its colour bar', ON_BOTH_BACKENDS, async ({ open, page }) => {
+  test.setTimeout(120_000);
+  await open({ path: `/#mode=map&map.size=${SIZE}&map.quantity=lyapunov` });
+  await waitMapTime(page, 1);
+  expect(await page.evaluate(() => window.twolinks.mode)).toBe('map');
+  expect((await mapNow(page))?.quantity).toBe('lyapunov');
+  await expect(page.locator('#map-readout')).toContainText('λ_T, ');
+  expect(await lambdaAt(page, 26, 26)).not.toBeNull();
+});

@@ -49,7 +49,8 @@ export class WorkerMapEngine implements MapEngine {
     this.lyapunovPerSec = null;
     this.tSecs = 0;
     this.flippedCount = 0;
-    await this.client.call('start', {
+    this.lyapunovTopPerSec = 0;
+    const started = await this.client.call('start', {
       size: run.size,
       window: run.window,
       params: run.params,
@@ -60,6 +61,7 @@ export class WorkerMapEngine implements MapEngine {
       quantity: run.quantity,
     });
     this.gravity = null;
+    this.lyapunovTopPerSec = started.lyapunovTopPerSec;
     this.size = run.size;
   }
 

@@ -54,9 +54,11 @@ export function drawLegend(g: CanvasRenderingContext2D, content: LegendContent, 
   drawFrameAndAxes(g, content.square, content.window, palette);
   if (content.square.strip.widthCss <= 0) return;
   if (content.colouring === 'flip') drawColourBar(g, content.square, content.tauSecs, palette);
-  else if (content.colouring === 'lyapunov' && content.lyapunov !== undefined)
-    drawLyapunovBar(g, content.square, content.lyapunov, content.tauSecs, palette);
-  else drawAngleKey(g, content.square, palette);
+  else if (content.colouring === 'lyapunov') {
+    // Its top is the running map's: no bar until the map's run has started.
+    if (content.lyapunov !== undefined && content.lyapunov.topPerSec > 0)
+      drawLyapunovBar(g, content.square, content.lyapunov, content.tauSecs, palette);
+  } else drawAngleKey(g, content.square, palette);
 }
 
 export class MapLegend {

@@ -51,7 +51,8 @@ export interface CpuMapStep {
 
 /** The map's requests: each kind's argument and result. */
 export interface MapWorkerApi {
-  start: { args: CpuMapStart; result: { run: number } };
+  /** The run, and the λ_T at the top of a Lyapunov map's colours, s⁻¹. */
+  start: { args: CpuMapStart; result: { run: number; lyapunovTopPerSec: number } };
   setColouring: { args: MapColouring; result: null };
   step: { args: CpuMapStep; result: CpuMapFrame };
 }

@@ -38,7 +38,7 @@ export const worker: ModeWorker<MapWorkerApi> = {
       );
       const run = loan.newRun();
       map = { run, sim, dtSecs: start.dtSecs, tMaxSecs, colouring: start.colouring };
-      return { result: { run } };
+      return { result: { run, lyapunovTopPerSec: sim.lyapunovTopPerSec } };
     },
     setColouring(colouring) {
       if (map !== null) map.colouring = colouring;
