@@ -12,6 +12,8 @@
 //   npm run bench:web            (builds dist/ first if it is missing)
 //   npm run bench:web -- --startup   only the page weight and the start-up marks (5 cold loads
 //                                    per path), printed; nothing written to docs/
+//   npm run bench:web -- --maps      those, then the flip and Lyapunov maps' first structured
+//                                    pictures (3 cold loads each per path), printed likewise
 //
 // Node runs this file through scripts/bench-web.mjs (which hands it TypeScript's output);
 // `npm run typecheck` checks it (scripts/tsconfig.json).
@@ -74,6 +76,8 @@ const WEIGHT_WINDOW_MS = 10_000;
 const FIRST_FRAME_LOADS = 5;
 /** `--startup`: the weight and the cold loads only, no map and no bench.html. */
 const STARTUP_ONLY = process.argv.includes('--startup');
+/** `--maps`: the start-up figures and the maps' first structured pictures, no bench.html. */
+const MAPS_ONLY = process.argv.includes('--maps');
 /** Cold loads of the chaos map, for its first structured picture. */
 const MAP_LOADS = 3;
 /** How long after its first structured picture the map is read again (its settled size), ms. */
@@ -560,7 +564,8 @@ async function runBrowser(
   { expectedBackend, flags }: BrowserRunSettings,
   sizes: Sizes,
   startupOnly: boolean,
-): Promise<Measured<{ startup: StartupRun; full: BrowserRun | null }>> {
+  mapsOnly: boolean,
+): Promise<Measured<{ startup: StartupRun; maps: readonly FirstMap[]; full: BrowserRun | null }>> {
   const label = `${expectedBackend} run`;
   const broken: string[] = [];
   /** The value of a measurement, its breakages kept. */
@@ -584,7 +589,7 @@ async function runBrowser(
       rendererCreatedAfterWasmLoadedMs: loads.map((l) => (l.stagesMs.rendererCreated ?? NaN) - (l.stagesMs.wasmLoaded ?? NaN)),
       medianStagesMs: medianStages(loads),
     };
-    if (startupOnly) return { value: { startup, full: null }, broken };
+    if (startupOnly) return { value: { startup, maps: [], full: null }, broken };
     log(`${label}: running the map and bench.html`);
     const mapLoads = async (quantity: MapQuantityMeasured): Promise<FirstMap> => {
       const maps: StructuredMap[] = [];
@@ -607,6 +612,8 @@ async function runBrowser(
     };
     const firstMap = await mapLoads('flip');
     const firstLyapunovMap = await mapLoads('lyapunov');
+    const maps = [firstMap, firstLyapunovMap];
+    if (mapsOnly) return { value: { startup, maps, full: null }, broken };
     const bench = take(await benchPage(browser, expectedBackend, label));
     const recording = take(await recordingOnce(browser, expectedBackend, label));
     log(
@@ -634,7 +641,7 @@ async function runBrowser(
 
       bench,
     };
-    return { value: { startup, full }, broken };
+    return { value: { startup, maps, full }, broken };
   } finally {
     await browser.close();
   }
@@ -874,6 +881,21 @@ function startupText(runs: readonly StartupRun[]): string {
   return `${lines.join('\n')}\n`;
 }
 
+/** What `--maps` prints: each path's maps, from navigation and from the page ready, and the load. */
+function mapsText(runs: readonly { backend: Backend; maps: readonly FirstMap[] }[], loadBefore: number[], loadAfter: number[]): string {
+  const each = (values: readonly (number | null)[]): string => values.map((v) => ms(v, 0)).join(', ');
+  const lines = runs.flatMap(({ backend, maps }) =>
+    maps.map(
+      (map, k) =>
+        `${backend}: ${k === 0 ? 'flip' : 'Lyapunov'} map, first structured picture: from navigation ${each(map.structuredMs)} ms ` +
+        `(median ${ms(map.medianStructuredMs, 0)}), from the page ready ${each(map.afterReadyMs)} ms (median ${ms(map.medianAfterReadyMs, 0)}); ` +
+        `level ${map.levels.join(', ')}, settled at ${map.settledSizes.join(', ')} cells a side`,
+    ),
+  );
+  lines.push(`load average before ${loadBefore.map((v) => v.toFixed(2)).join(' ')}, after ${loadAfter.map((v) => v.toFixed(2)).join(' ')}`);
+  return `${lines.join('\n')}\n`;
+}
+
 /** The command a reader can run again: bench.sh passes its own, npm gives its script's name. */
 function commandLine(): string {
   if (process.env['BENCH_COMMAND']) return process.env['BENCH_COMMAND'];
@@ -898,19 +920,22 @@ async function main(): Promise<void> {
   process.on('SIGINT', onSignal);
   process.on('SIGTERM', onSignal);
   const startups: StartupRun[] = [];
+  const mapRuns: { backend: Backend; maps: readonly FirstMap[] }[] = [];
   const runs: BrowserRun[] = [];
   try {
     for (const run of RUNS) {
-      const measured = await runBrowser(run, sizes, STARTUP_ONLY);
+      const measured = await runBrowser(run, sizes, STARTUP_ONLY, MAPS_ONLY);
       failures.push(...measured.broken);
       startups.push(measured.value.startup);
+      mapRuns.push({ backend: run.expectedBackend, maps: measured.value.maps });
       if (measured.value.full !== null) runs.push(measured.value.full);
     }
   } finally {
     stopServer();
   }
-  if (STARTUP_ONLY) {
+  if (STARTUP_ONLY || MAPS_ONLY) {
     process.stdout.write(startupText(startups));
+    if (MAPS_ONLY) process.stdout.write(mapsText(mapRuns, loadBefore, loadavg()));
     for (const failure of failures) log(`broken: ${failure}`);
     process.exitCode = failures.length > 0 ? 1 : 0;
     return;
