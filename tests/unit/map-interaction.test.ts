@@ -4,7 +4,15 @@
 import { describe, expect, test } from 'vitest';
 import type { PointerSample } from '../../web/src/input/pointer';
 import { CLICK_SLOP_CSS, LONG_PRESS_MS, MapGestures } from '../../web/src/modes/map/gestures';
-import { decideLevel, firstLevel, FIRST_LEVEL, LEVEL_MEASURE_MS, LEVEL_READY_SECS, PaceMeter } from '../../web/src/modes/map/levels';
+import {
+  decideLevel,
+  firstLevel,
+  FIRST_LEVEL,
+  LEVEL_MEASURE_MS,
+  LEVEL_READY_SECS,
+  LYAPUNOV_LEVEL_READY_SECS,
+  PaceMeter,
+} from '../../web/src/modes/map/levels';
 import { mapReadout } from '../../web/src/modes/map/readout';
 import type { MapReport } from '../../web/src/modes/map/test-api';
 import { anglesAt, cellAt, pannedWindow, sameWindow, zoomedWindow } from '../../web/src/modes/map/window-math';
@@ -82,7 +90,7 @@ describe("the window's arithmetic", () => {
 });
 
 describe('levels', () => {
-  const ready = { tSecs: LEVEL_READY_SECS, ageMs: LEVEL_MEASURE_MS, ceiling: 1024 };
+  const ready = { quantity: 'flip', tSecs: LEVEL_READY_SECS, ageMs: LEVEL_MEASURE_MS, ceiling: 1024 } as const;
   test('a map starts coarse, or at the size asked for when that is smaller', () => {
     expect(firstLevel(0)).toBe(FIRST_LEVEL);
     expect(firstLevel(2048)).toBe(FIRST_LEVEL);
@@ -93,6 +101,12 @@ describe('levels', () => {
     expect(decideLevel({ ...ready, size: 64, requested: 0, pace: 3, tSecs: LEVEL_READY_SECS / 2 })).toEqual({ kind: 'wait' });
     expect(decideLevel({ ...ready, size: 64, requested: 0, pace: 3, ageMs: LEVEL_MEASURE_MS - 1 })).toEqual({ kind: 'wait' });
     expect(decideLevel({ ...ready, size: 64, requested: 0, pace: 0 })).toEqual({ kind: 'wait' });
+  });
+
+  test('a Lyapunov level waits longer, until its λ_T reads: then it refines as a flip map does', () => {
+    const lyapunov = { ...ready, quantity: 'lyapunov', size: 64, requested: 0, pace: 3 } as const;
+    expect(decideLevel({ ...lyapunov, tSecs: LEVEL_READY_SECS })).toEqual({ kind: 'wait' });
+    expect(decideLevel({ ...lyapunov, tSecs: LYAPUNOV_LEVEL_READY_SECS })).toEqual({ kind: 'refine', size: 128 });
   });
 
   test("the device's size: doubled while it keeps real time, settled once it does not or at the ceiling", () => {

@@ -464,6 +464,7 @@ export class MapMode implements CanvasMode<MapSettings> {
       size: this.size,
       requested: this.requestedSize,
       ceiling: this.autoCeiling(engine),
+      quantity: this.runQuantity,
       tSecs: engine.tSecs,
       ageMs: nowMs - this.levelStartMs,
       pace: this.pace.pace,

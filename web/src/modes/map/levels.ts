@@ -1,11 +1,17 @@
 // How a map refines: it starts coarse (a picture within a second on any device) and doubles its
 // side while the device keeps pace, up to the size asked for, or, with none asked for, up to
 // the largest this device keeps at a quarter of real time. Pure: the mode asks, then acts.
+import type { MapQuantity } from '../../wasm/map-grid';
 
 /** The first level of a refining map, cells a side. */
 export const FIRST_LEVEL = 64;
 /** A level is ready to give way to the next once its map has run this long (its structure shows), s. */
 export const LEVEL_READY_SECS = 1;
+/**
+ * ...or, for a Lyapunov map, this long: λ_T over one second is mostly the start's own shear (the
+ * regular end ln(T)/T is not yet below the chaotic values), so its picture reads from about two.
+ */
+export const LYAPUNOV_LEVEL_READY_SECS = 2;
 /** ...and its pace has been measured over this much wall time, ms. */
 export const LEVEL_MEASURE_MS = 1500;
 /**
@@ -27,6 +33,8 @@ export interface LevelNow {
   readonly requested: number;
   /** The largest size the page picks by itself on this engine. */
   readonly ceiling: number;
+  /** What its pixels measure. */
+  readonly quantity: MapQuantity;
   /** The level's map time, s. */
   readonly tSecs: number;
   /** How long the level has run, wall ms. */
@@ -39,7 +47,8 @@ export interface LevelNow {
 export type LevelDecision = { readonly kind: 'wait' } | { readonly kind: 'settle' } | { readonly kind: 'refine'; readonly size: number };
 
 export function decideLevel(level: LevelNow): LevelDecision {
-  if (level.tSecs < LEVEL_READY_SECS || level.ageMs < LEVEL_MEASURE_MS || level.pace <= 0) return { kind: 'wait' };
+  const readySecs = level.quantity === 'lyapunov' ? LYAPUNOV_LEVEL_READY_SECS : LEVEL_READY_SECS;
+  if (level.tSecs < readySecs || level.ageMs < LEVEL_MEASURE_MS || level.pace <= 0) return { kind: 'wait' };
   const ceiling = level.requested > 0 ? level.requested : level.ceiling;
   const next = Math.min(2 * level.size, ceiling);
   if (next <= level.size || (level.requested === 0 && level.pace < PROMOTE_PACE)) return { kind: 'settle' };
