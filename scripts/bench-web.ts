@@ -407,7 +407,9 @@ async function firstStructuredMapOnce(
           if (map.quantity !== 'lyapunov' || map.t < structureTSecs) return false;
           if (performance.now() - lastRead < readEveryMs) return false;
           lastRead = performance.now();
-          const values = await window.twolinks.mapValues();
+          // Between two levels' pictures there can be a moment with none to read.
+          const values = await window.twolinks.mapValues().catch(() => null);
+          if (values === null) return false;
           const lambdas = values.lyapunovPerSec;
           if (lambdas === null || values.tSecs < structureTSecs) return false;
           let chaotic = 0;

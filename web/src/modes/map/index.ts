@@ -400,7 +400,8 @@ export class MapMode implements CanvasMode<MapSettings> {
   /** Pixel (i, j) of the picture shown (its level's grid): its start and its first flip so far. */
   async pixel(i: number, j: number): Promise<MapPixelReport> {
     const engine = this.engine;
-    if (engine === null || this.starting) throw new Error('the map is not running');
+    // While a finer level starts, the coarser one's picture shows: it is what is read.
+    if (engine === null || (this.starting && this.frozen === null)) throw new Error('the map is not running');
     const frozen = this.frozen;
     const size = frozen?.size ?? this.size;
     if (!Number.isInteger(i) || !Number.isInteger(j) || i < 0 || j < 0 || i >= size || j >= size) {
@@ -422,7 +423,8 @@ export class MapMode implements CanvasMode<MapSettings> {
   /** Every pixel of the picture shown (its level's grid), with the grid's axes. */
   async values(): Promise<MapValues> {
     const engine = this.engine;
-    if (engine === null || this.starting) throw new Error('the map is not running');
+    // While a finer level starts, the coarser one's picture shows: it is what is read.
+    if (engine === null || (this.starting && this.frozen === null)) throw new Error('the map is not running');
     const frozen = this.frozen;
     const size = frozen?.size ?? this.size;
     const quantity = this.runQuantity;
