@@ -104,7 +104,7 @@ def test_without_tqdm_a_map_is_silent(monkeypatch, capfd):
 
 
 def test_another_python_thread_runs_while_a_map_computes():
-    assert_gil_released(lambda: twolinks.flip_map(size=96, duration_secs=10.0, progress=False))
+    assert_gil_released(lambda: twolinks.flip_map(size=192, duration_secs=10.0, progress=False))
 
 
 def test_keyboard_interrupt_stops_a_long_map():
