@@ -399,8 +399,7 @@ async function firstStructuredMapOnce(
     const result = await page.evaluate(
       async ({ timeoutMs, settleMs, quantity, structureTSecs, chaoticPerSec, readEveryMs }) => {
         await window.twolinks.ready;
-        const started = performance.now();
-        const readyMs = started;
+        const readyMs = performance.now();
         let lastRead = -Infinity;
         const structured = async (map: NonNullable<ReturnType<typeof window.twolinks.map>>): Promise<boolean> => {
           if (quantity === 'flip') return map.t >= 1 && map.flippedFraction >= 0.1;
@@ -437,7 +436,7 @@ async function firstStructuredMapOnce(
               readout,
             };
           }
-          if (performance.now() - started > timeoutMs)
+          if (performance.now() - readyMs > timeoutMs)
             return { structuredMs: null, readyMs, level: map?.level ?? null, t: map?.t ?? null, readout: '' };
           await new Promise((resolve) => requestAnimationFrame(resolve));
         }
@@ -597,7 +596,6 @@ async function runBrowser(
       const maps: StructuredMap[] = [];
       for (let i = 0; i < MAP_LOADS; i++) maps.push(take(await firstStructuredMapOnce(browser, expectedBackend, label, quantity)));
       const afterReady = maps.map((m) => (m.structuredMs === null ? null : m.structuredMs - m.readyMs));
-      const each = (values: readonly (number | null)[]): string => values.map((v) => (v ?? NaN).toFixed(0)).join(', ');
       log(
         `${label}: first structured ${quantity} map ${each(maps.map((m) => m.structuredMs))} ms (after the page was ready: ${each(afterReady)} ms)`,
       );
@@ -883,9 +881,13 @@ function startupText(runs: readonly StartupRun[]): string {
   return `${lines.join('\n')}\n`;
 }
 
+/** Each of `values`, ms, whole. */
+function each(values: readonly (number | null)[]): string {
+  return values.map((v) => ms(v, 0)).join(', ');
+}
+
 /** What `--maps` prints: each path's maps, from navigation and from the page ready, and the load. */
 function mapsText(runs: readonly { backend: Backend; maps: readonly FirstMap[] }[], loadBefore: number[], loadAfter: number[]): string {
-  const each = (values: readonly (number | null)[]): string => values.map((v) => ms(v, 0)).join(', ');
   const lines = runs.flatMap(({ backend, maps }) =>
     maps.map(
       (map, k) =>

@@ -8,6 +8,17 @@ use common::{temp, twolinks, written};
 use twolinks_core::section::{SECTION_TOLERANCES, Section, SectionPoint};
 use twolinks_core::{Model, Params};
 
+/// The run both figure tests draw: six orbits of a hundred crossings at −0.15 J.
+const FIGURE_RUN: [&str; 7] = [
+    "section",
+    "--energy",
+    "-0.15",
+    "--orbits",
+    "6",
+    "--crossings",
+    "100",
+];
+
 /// One CSV row: orbit, crossing, t, θb, p_b, E, λ_T.
 #[derive(Clone, Copy, Debug)]
 struct Row {
@@ -130,18 +141,7 @@ fn near_the_least_energy_orbits_are_regular_and_past_the_flip_energy_chaotic() {
 
 #[test]
 fn the_png_is_a_figure_with_points_in_the_lyapunov_colours() {
-    let (output, out) = written(
-        &[
-            "section",
-            "--energy",
-            "-0.15",
-            "--orbits",
-            "6",
-            "--crossings",
-            "100",
-        ],
-        "section.png",
-    );
+    let (output, out) = written(&FIGURE_RUN, "section.png");
     let summary = String::from_utf8_lossy(&output.stdout);
     assert!(
         summary.starts_with("6 orbits, 600 crossings at E = -0.15 J"),
@@ -178,18 +178,9 @@ fn the_png_is_a_figure_with_points_in_the_lyapunov_colours() {
 
 #[test]
 fn the_svg_is_the_pngs_figure_with_its_words_as_text_and_every_point_a_circle() {
-    let run = [
-        "section",
-        "--energy",
-        "-0.15",
-        "--orbits",
-        "6",
-        "--crossings",
-        "100",
-    ];
     let mut figures = Vec::new();
     for (format, name) in [("png", "twin.png"), ("svg", "section.svg")] {
-        let mut args = run.to_vec();
+        let mut args = FIGURE_RUN.to_vec();
         args.extend(["--format", format]);
         let (_, out) = written(&args, name);
         figures.push(std::fs::read(&out).expect("written"));
